@@ -1,0 +1,93 @@
+cmake_minimum_required(VERSION 3.22)
+project(mlei VERSION 0.1.0 LANGUAGES C CXX)
+
+# Options --------------------------------------------------------------------
+option(MLEI_BUILD_TESTS "Build the test suite" ON)
+option(MLEI_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(MLEI_BUILD_APPS "Build the mlei command line" ON)
+option(MLEI_WITH_HEXAPOD "Build the MuJoCo hexapod simulator" ON)
+option(MLEI_WITH_MPI "Build distributed MAP-Elites over MPI" ON)
+option(MLEI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The selection step is vectorised code (Eigen); tuning for the build machine's CPU makes it
+# 2-3x faster. Turn off to build binaries that run on any x86-64.
+option(MLEI_NATIVE "Optimise for the CPU of the build machine (-march=native)" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+add_library(mlei_warnings INTERFACE)
+target_compile_options(mlei_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(MLEI_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(MLEI_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Dependencies (all from Debian's packages, see scripts/setup.sh) -------------
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(NLopt REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Threads REQUIRED)
+find_library(CERF_LIBRARY cerf REQUIRED)
+
+include(GNUInstallDirs)
+
+# Libraries ------------------------------------------------------------------
+# mlei: the Bayesian-optimisation engine (core, gp, prior, acquisition, search, bo).
+add_library(mlei)
+add_library(mlei::mlei ALIAS mlei)
+target_include_directories(mlei PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(mlei PUBLIC Eigen3::Eigen TBB::tbb Threads::Threads
+                           PRIVATE NLopt::nlopt ${CERF_LIBRARY} mlei_warnings)
+target_compile_features(mlei PUBLIC cxx_std_20)
+
+# mlei_qd: MAP-Elites and the map files (qd, io).
+add_library(mlei_qd)
+add_library(mlei::qd ALIAS mlei_qd)
+target_link_libraries(mlei_qd PUBLIC mlei PRIVATE mlei_warnings)
+
+# mlei_tasks: the planar arm (and, in mlei_hexapod, the MuJoCo hexapod).
+add_library(mlei_tasks)
+add_library(mlei::tasks ALIAS mlei_tasks)
+target_link_libraries(mlei_tasks PUBLIC mlei PRIVATE mlei_warnings)
+
+# mlei_experiments: the paper's protocols, statistics and reports.
+add_library(mlei_experiments)
+add_library(mlei::experiments ALIAS mlei_experiments)
+target_link_libraries(mlei_experiments PUBLIC mlei mlei_tasks mlei_qd PRIVATE mlei_warnings)
+
+add_subdirectory(src/mlei)
+
+if(MLEI_BUILD_APPS)
+  add_subdirectory(apps/mlei)
+endif()
+if(MLEI_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MLEI_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# Installation: find_package(mlei) --------------------------------------------
+set(MLEI_INSTALL_TARGETS mlei mlei_qd mlei_tasks mlei_experiments mlei_warnings)
+install(TARGETS ${MLEI_INSTALL_TARGETS} EXPORT mleiTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY src/mlei DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT mleiTargets NAMESPACE mlei:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mlei)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/mleiConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/mleiConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mlei)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mleiConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mleiConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/mleiConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mlei)

@@ -1,0 +1,15 @@
+#pragma once
+// Each subcommand of `mlei` lives in its own file and registers itself on the root app.
+#include <CLI/CLI.hpp>
+
+namespace mlei::cli {
+
+/// Exit codes of `mlei`.
+enum ExitCode : int {
+  kOk = 0,
+  kFailure = 1,     ///< the job ran and failed (I/O error, numerical failure)
+  kUsage = 2,       ///< unknown or malformed option, bad input file, bad value
+  kInterrupted = 130,
+};
+
+}  // namespace mlei::cli

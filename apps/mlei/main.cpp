@@ -1,0 +1,39 @@
+// mlei: Bayesian optimisation with automatic prior selection (MLEI), MAP-Elites and the
+// hexapod simulator, over one command line.
+#include <cstdio>
+#include <exception>
+
+#include "commands.hpp"
+#include "mlei/core/error.hpp"
+
+int main(int argc, char** argv) {
+  using namespace mlei::cli;
+  CLI::App app{
+      "mlei: data-efficient direct policy search by Bayesian optimisation with automatic prior\n"
+      "selection (Pautrat, Chatzilygeroudis, Mouret, ICRA 2018).\n\n"
+      "Each subcommand is one job; `mlei SUBCOMMAND --help` tells its options.\n"
+      "Exit codes: 0 success, 1 the job failed, 2 bad usage or bad input."};
+  app.set_version_flag("--version", std::string("mlei ") + MLEI_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough(false);
+  // Subcommands register here.
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kUsage;
+  } catch (const mlei::InputError& e) {
+    std::fprintf(stderr, "mlei: error: %s\n", e.what());
+    return kUsage;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mlei: failed: %s\n", e.what());
+    return kFailure;
+  }
+  return kOk;
+}

@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+# mlei_add_benchmark(NAME SOURCES ... LIBS ...)
+function(mlei_add_benchmark name)
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark mlei_warnings)
+endfunction()

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Sets everything up, then runs the test suite: once on the release build and once under
+# AddressSanitizer + UndefinedBehaviorSanitizer. `scripts/test.sh --fast` skips the sanitizer run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs="${MLEI_JOBS:-$(nproc)}"
+if [ "${1:-}" = "--fast" ]; then
+  scripts/setup.sh
+  ctest --test-dir build/release --output-on-failure -j "$jobs"
+else
+  scripts/setup.sh sanitize
+  ctest --test-dir build/release --output-on-failure -j "$jobs"
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -LE no-sanitize
+fi

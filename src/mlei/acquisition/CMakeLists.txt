@@ -1,0 +1,1 @@
+# acquisition layer: sources are added to the mlei library.

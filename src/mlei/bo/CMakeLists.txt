@@ -1,0 +1,1 @@
+# bo layer: sources are added to the mlei library.

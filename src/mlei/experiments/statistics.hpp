@@ -1,0 +1,23 @@
+#pragma once
+// Statistics for comparing variants: quantiles and the two-sided Mann-Whitney U test.
+#include <vector>
+
+namespace mlei::experiments {
+
+/// Quantile q in [0, 1] with linear interpolation between order statistics (numpy's default,
+/// "linear"). Throws InputError on an empty sample or q outside [0, 1].
+double quantile(std::vector<double> sample, double q);
+
+struct MannWhitneyResult {
+  double u;        ///< U statistic of the first sample
+  double p_value;  ///< two-sided
+  bool exact;      ///< exact distribution (small samples, no ties) or normal approximation
+};
+
+/// Two-sided Mann-Whitney U test of x against y, as SciPy's mannwhitneyu(x, y,
+/// alternative="two-sided", method="auto"): the exact distribution when both samples have
+/// fewer than 8 values and there are no ties; otherwise the normal approximation with tie
+/// correction and continuity correction. Throws InputError on an empty sample or a NaN.
+MannWhitneyResult mann_whitney_u(const std::vector<double>& x, const std::vector<double>& y);
+
+}  // namespace mlei::experiments

@@ -1,0 +1,1 @@
+# gp layer: sources are added to the mlei library.

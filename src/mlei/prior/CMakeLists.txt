@@ -1,0 +1,1 @@
+# prior layer: sources are added to the mlei library.

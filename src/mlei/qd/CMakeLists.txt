@@ -1,0 +1,1 @@
+# qd layer: MAP-Elites; sources are added to mlei_qd.

@@ -1,0 +1,1 @@
+# search layer: sources are added to the mlei library.

@@ -1,0 +1,2 @@
+# tasks layer: the planar arm (mlei_tasks) and the MuJoCo hexapod (mlei_hexapod, in hexapod/).
+target_sources(mlei_tasks PRIVATE arm.cpp)
