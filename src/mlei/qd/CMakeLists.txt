@@ -1,1 +1,2 @@
 # qd layer: MAP-Elites; sources are added to mlei_qd.
+target_sources(mlei_qd PRIVATE grid_archive.cpp)
