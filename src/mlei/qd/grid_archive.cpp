@@ -8,82 +8,10 @@
 
 namespace mlei::qd {
 
-GridShape GridShape::uniform(int dims, int bins, Binning binning) {
-  require(dims > 0, "grid: needs at least one dimension");
-  return GridShape{std::vector<int>(dims, bins), Vector::Zero(dims), Vector::Ones(dims), binning};
-}
-
-std::size_t GridShape::cells() const {
-  std::size_t n = 1;
-  for (int b : bins) n *= static_cast<std::size_t>(b);
-  return n;
-}
-
-void GridShape::validate() const {
-  require(!bins.empty(), "grid: needs at least one dimension");
-  require(lower.size() == dims() && upper.size() == dims(),
-          "grid: descriptor range has " + std::to_string(lower.size()) + " dimensions, the grid " +
-              std::to_string(dims()));
-  double total = 1;
-  for (int d = 0; d < dims(); ++d) {
-    require(bins[d] >= 1, "grid: dimension " + std::to_string(d) + " needs at least one bin");
-    require(std::isfinite(lower[d]) && std::isfinite(upper[d]) && lower[d] < upper[d],
-            "grid: descriptor range of dimension " + std::to_string(d) + " is empty or not finite");
-    total *= bins[d];
-  }
-  require(total <= 1e9, "grid: more than 1e9 cells");
-}
-
 GridArchive::GridArchive(GridShape shape, int genome_size) : shape_(std::move(shape)), genome_size_(genome_size) {
   shape_.validate();
   require(genome_size > 0, "archive: genome size must be positive");
   cells_.resize(shape_.cells());
-}
-
-std::size_t GridArchive::cell_of(const Vector& descriptor) const {
-  require(descriptor.size() == dims(), "archive: descriptor has " + std::to_string(descriptor.size()) +
-                                           " dimensions, the grid " + std::to_string(dims()));
-  std::size_t cell = 0;
-  for (int d = 0; d < dims(); ++d) {
-    require(std::isfinite(descriptor[d]), "archive: descriptor value " + std::to_string(d) + " is not finite");
-    int n = shape_.bins[d];
-    double v = (descriptor[d] - shape_.lower[d]) / (shape_.upper[d] - shape_.lower[d]);
-    double raw = shape_.binning == Binning::Floor ? std::floor(v * n) : std::round(v * (n - 1));
-    int bin = static_cast<int>(std::clamp(raw, 0.0, static_cast<double>(n - 1)));
-    cell = cell * static_cast<std::size_t>(n) + static_cast<std::size_t>(bin);
-  }
-  return cell;
-}
-
-std::vector<int> GridArchive::bin_indices(std::size_t cell) const {
-  require(cell < cells(), "archive: cell " + std::to_string(cell) + " is out of range");
-  std::vector<int> bins(dims());
-  for (int d = dims() - 1; d >= 0; --d) {
-    bins[d] = static_cast<int>(cell % static_cast<std::size_t>(shape_.bins[d]));
-    cell /= static_cast<std::size_t>(shape_.bins[d]);
-  }
-  return bins;
-}
-
-std::size_t GridArchive::cell_from_bins(const std::vector<int>& bins) const {
-  require(static_cast<int>(bins.size()) == dims(), "archive: wrong number of bin indices");
-  std::size_t cell = 0;
-  for (int d = 0; d < dims(); ++d) {
-    require(bins[d] >= 0 && bins[d] < shape_.bins[d], "archive: bin index out of range");
-    cell = cell * static_cast<std::size_t>(shape_.bins[d]) + static_cast<std::size_t>(bins[d]);
-  }
-  return cell;
-}
-
-Vector GridArchive::cell_center(std::size_t cell) const {
-  std::vector<int> bins = bin_indices(cell);
-  Vector c(dims());
-  for (int d = 0; d < dims(); ++d) {
-    int n = shape_.bins[d];
-    double v = shape_.binning == Binning::Floor ? (bins[d] + 0.5) / n : (n == 1 ? 0.5 : double(bins[d]) / (n - 1));
-    c[d] = shape_.lower[d] + v * (shape_.upper[d] - shape_.lower[d]);
-  }
-  return c;
 }
 
 Insertion GridArchive::insert(const Vector& descriptor, double reward, const Vector& genome) {
@@ -144,9 +72,7 @@ double GridArchive::qd_score(double offset) const {
 }
 
 bool GridArchive::operator==(const GridArchive& o) const {
-  if (shape_.bins != o.shape_.bins || shape_.binning != o.shape_.binning || shape_.lower != o.shape_.lower ||
-      shape_.upper != o.shape_.upper || genome_size_ != o.genome_size_)
-    return false;
+  if (!(shape_ == o.shape_) || genome_size_ != o.genome_size_) return false;
   for (std::size_t c = 0; c < cells_.size(); ++c) {
     const auto &a = cells_[c], &b = o.cells_[c];
     if (a.has_value() != b.has_value()) return false;

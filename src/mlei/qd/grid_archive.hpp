@@ -5,39 +5,20 @@
 #include <optional>
 #include <vector>
 
+#include "mlei/core/grid.hpp"
 #include "mlei/core/types.hpp"
 
 namespace mlei::qd {
 
-/// How a normalised descriptor value v in [0, 1] picks one of n bins along a dimension.
-enum class Binning {
-  /// bin = min(floor(v n), n - 1): cells are the intervals [k/n, (k+1)/n). The paper's body
-  /// orientation descriptor ({0, 0.2, ..., 0.8} with 5 bins) is binned this way.
-  Floor,
-  /// bin = round(v (n - 1)): cells are centred on the grid points k/(n-1). The Sferes2 MAP-Elites
-  /// of Intelligent Trial & Error (Nature 2015) bins this way: its duty-cycle map of 5 bins has
-  /// one elite per point of {0, 0.25, ..., 1}^6.
-  Round,
-};
+// The grid geometry lives in core (the map priors use it too).
+using mlei::Binning;
+using mlei::GridShape;
 
 struct Elite {
   std::size_t cell = 0;
   Vector descriptor;
   double reward = 0;
   Vector genome;
-};
-
-struct GridShape {
-  std::vector<int> bins;  ///< bins per dimension
-  Vector lower, upper;    ///< descriptor range per dimension
-  Binning binning = Binning::Floor;
-
-  /// `dims` dimensions of `bins` bins each over [0, 1].
-  static GridShape uniform(int dims, int bins, Binning binning = Binning::Floor);
-  int dims() const { return static_cast<int>(bins.size()); }
-  std::size_t cells() const;
-  /// Throws InputError if the shape is empty, a dimension has fewer than 1 bin, or a range is bad.
-  void validate() const;
 };
 
 enum class Insertion { New, Improved, Rejected };
@@ -56,12 +37,12 @@ class GridArchive {
 
   /// The cell of a descriptor. Values outside the range are clamped to the border cells.
   /// Throws InputError on a wrong dimension or a non-finite value.
-  std::size_t cell_of(const Vector& descriptor) const;
+  std::size_t cell_of(const Vector& descriptor) const { return shape_.cell_of(descriptor); }
   /// Per-dimension bin indices of a cell (row-major, the last dimension varies fastest).
-  std::vector<int> bin_indices(std::size_t cell) const;
-  std::size_t cell_from_bins(const std::vector<int>& bins) const;
+  std::vector<int> bin_indices(std::size_t cell) const { return shape_.bin_indices(cell); }
+  std::size_t cell_from_bins(const std::vector<int>& bins) const { return shape_.cell_from_bins(bins); }
   /// The descriptor at the centre of a cell (the grid point for Binning::Round).
-  Vector cell_center(std::size_t cell) const;
+  Vector cell_center(std::size_t cell) const { return shape_.cell_center(cell); }
 
   /// Keeps the genome if its cell is empty or it beats the cell's elite (strictly higher reward).
   /// Throws InputError on a wrong genome size or a non-finite reward.
