@@ -1,2 +1,4 @@
 # io layer: result files and map files; sources are added to mlei_qd.
-target_sources(mlei_qd PRIVATE csv.cpp)
+find_package(ZLIB REQUIRED)
+target_sources(mlei_qd PRIVATE csv.cpp text_numbers.cpp map_binary.cpp map_text.cpp sferes_archive.cpp map_file.cpp)
+target_link_libraries(mlei_qd PRIVATE ZLIB::ZLIB)

@@ -1,0 +1,215 @@
+// The mlei binary map format, version 1 (docs/map-format.md): little-endian integers, doubles as
+// their IEEE-754 bit patterns, and a CRC-32 of everything before it, so a file written on any
+// machine reads back bit-identical on any other.
+#include <zlib.h>
+
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <istream>
+#include <iterator>
+#include <limits>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "mlei/core/error.hpp"
+#include "mlei/io/grid_limits.hpp"
+#include "mlei/io/map_binary_layout.hpp"
+#include "mlei/io/map_file.hpp"
+#include "mlei/io/map_readers.hpp"
+
+namespace mlei::io {
+
+static_assert(std::numeric_limits<double>::is_iec559, "the binary map format stores IEEE-754 doubles");
+
+namespace {
+
+using namespace binary_layout;
+
+class Encoder {
+ public:
+  void u32(std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) bytes_.push_back(static_cast<char>((v >> (8 * i)) & 0xffu));
+  }
+  void u64(std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) bytes_.push_back(static_cast<char>((v >> (8 * i)) & 0xffu));
+  }
+  void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
+  void raw(std::string_view s) { bytes_.append(s); }
+  std::string& bytes() { return bytes_; }
+
+ private:
+  std::string bytes_;
+};
+
+/// Reads fields at known offsets of a buffer whose size was checked beforehand.
+class Decoder {
+ public:
+  Decoder(std::string_view bytes, const std::string& source) : bytes_(bytes), source_(source) {}
+  std::uint32_t u32(std::size_t at) const {
+    std::uint32_t v = 0;
+    for (int i = 3; i >= 0; --i) v = (v << 8) | byte(at + static_cast<std::size_t>(i));
+    return v;
+  }
+  std::uint64_t u64(std::size_t at) const {
+    std::uint64_t v = 0;
+    for (int i = 7; i >= 0; --i) v = (v << 8) | byte(at + static_cast<std::size_t>(i));
+    return v;
+  }
+  double f64(std::size_t at) const { return std::bit_cast<double>(u64(at)); }
+  [[noreturn]] void fail(std::size_t at, const std::string& message) const {
+    throw InputError(source_ + ": byte " + std::to_string(at) + ": " + message);
+  }
+  double finite(std::size_t at, const std::string& what) const {
+    double v = f64(at);
+    if (!std::isfinite(v)) fail(at, what + " is not finite");
+    return v;
+  }
+
+ private:
+  std::uint8_t byte(std::size_t at) const { return static_cast<std::uint8_t>(bytes_[at]); }
+  std::string_view bytes_;
+  const std::string& source_;
+};
+
+std::uint32_t crc32_of(std::string_view bytes) {
+  uLong crc = crc32_z(0L, Z_NULL, 0);
+  crc = crc32_z(crc, reinterpret_cast<const Bytef*>(bytes.data()), bytes.size());
+  return static_cast<std::uint32_t>(crc);
+}
+
+struct Header {
+  std::uint32_t dims = 0, genome_size = 0;
+  qd::Binning binning = qd::Binning::Floor;
+  std::uint64_t elites = 0;
+  qd::GridShape shape;
+  std::size_t cells = 0;
+};
+
+Header read_header(std::string_view bytes, const Decoder& dec, const std::string& source,
+                   const MapReadOptions& options) {
+  if (bytes.empty()) throw InputError(source + ": empty file, not a map");
+  if (bytes.size() < kMagic.size() || bytes.substr(0, kMagic.size()) != kMagic)
+    dec.fail(0, "not an mlei binary map (the file does not start with the magic bytes \\x89MLEIMAP)");
+  if (bytes.size() < kFixedHeader)
+    dec.fail(bytes.size(), "truncated header: the file has " + std::to_string(bytes.size()) + " bytes, the header " +
+                               std::to_string(kFixedHeader) + " at least");
+  Header h;
+  if (std::uint32_t v = dec.u32(kVersionAt); v != kVersion)
+    dec.fail(kVersionAt, "unsupported format version " + std::to_string(v) + " (this reader knows version " +
+                             std::to_string(kVersion) + ")");
+  h.dims = dec.u32(kDimsAt);
+  if (h.dims < 1 || h.dims > kMaxDims)
+    dec.fail(kDimsAt, "descriptor dimension " + std::to_string(h.dims) + " is not in [1, " +
+                          std::to_string(kMaxDims) + "]");
+  std::uint32_t binning = dec.u32(kBinningAt);
+  if (binning > 1) dec.fail(kBinningAt, "unknown binning code " + std::to_string(binning) + " (0 floor, 1 round)");
+  h.binning = binning == 0 ? qd::Binning::Floor : qd::Binning::Round;
+  h.genome_size = dec.u32(kGenomeAt);
+  if (h.genome_size < 1 || h.genome_size > kMaxGenome)
+    dec.fail(kGenomeAt, "genome size " + std::to_string(h.genome_size) + " is not in [1, " +
+                            std::to_string(kMaxGenome) + "]");
+  h.elites = dec.u64(kElitesAt);
+  std::size_t header = header_size(h.dims);
+  if (bytes.size() < header)
+    dec.fail(bytes.size(), "truncated header: the file has " + std::to_string(bytes.size()) + " bytes, a " +
+                               std::to_string(h.dims) + "-D header " + std::to_string(header));
+  std::vector<long long> bins(h.dims);
+  for (std::uint32_t d = 0; d < h.dims; ++d) bins[d] = dec.u32(kFixedHeader + 4 * d);
+  h.cells = detail::checked_cells(bins, options.max_cells, source + ": byte " + std::to_string(kFixedHeader));
+  h.shape.bins.assign(bins.begin(), bins.end());
+  h.shape.lower.resize(h.dims);
+  h.shape.upper.resize(h.dims);
+  for (std::uint32_t d = 0; d < h.dims; ++d) {
+    std::size_t lo = kFixedHeader + 4 * h.dims + 8 * d, hi = lo + 8 * h.dims;
+    h.shape.lower[d] = dec.finite(lo, "lower bound of dimension " + std::to_string(d));
+    h.shape.upper[d] = dec.finite(hi, "upper bound of dimension " + std::to_string(d));
+    if (!(h.shape.lower[d] < h.shape.upper[d]))
+      dec.fail(lo, "descriptor range of dimension " + std::to_string(d) + " is empty");
+  }
+  h.shape.binning = h.binning;
+  if (h.elites > h.cells)
+    dec.fail(kElitesAt, std::to_string(h.elites) + " elites for a grid of " + std::to_string(h.cells) + " cells");
+  return h;
+}
+
+void read_elites(const Decoder& dec, const Header& h, qd::GridArchive& archive) {
+  std::size_t at = header_size(h.dims), stride = elite_size(h.dims, h.genome_size);
+  Vector descriptor(h.dims), genome(h.genome_size);
+  for (std::uint64_t e = 0; e < h.elites; ++e, at += stride) {
+    std::uint64_t cell = dec.u64(at);
+    if (cell >= h.cells)
+      dec.fail(at, "elite " + std::to_string(e) + ": cell " + std::to_string(cell) + " is outside the grid of " +
+                       std::to_string(h.cells) + " cells");
+    std::size_t p = at + 8;
+    for (std::uint32_t d = 0; d < h.dims; ++d, p += 8)
+      descriptor[d] = dec.finite(p, "elite " + std::to_string(e) + ": descriptor value " + std::to_string(d));
+    double reward = dec.finite(p, "elite " + std::to_string(e) + ": reward");
+    p += 8;
+    for (std::uint32_t g = 0; g < h.genome_size; ++g, p += 8)
+      genome[g] = dec.finite(p, "elite " + std::to_string(e) + ": gene " + std::to_string(g));
+    if (archive.cell_of(descriptor) != cell)
+      dec.fail(at, "elite " + std::to_string(e) + ": its descriptor falls in cell " +
+                       std::to_string(archive.cell_of(descriptor)) + ", not in the stored cell " + std::to_string(cell));
+    if (archive.at(cell)) dec.fail(at, "elite " + std::to_string(e) + ": cell " + std::to_string(cell) + " appears twice");
+    archive.insert(descriptor, reward, genome);
+  }
+}
+
+}  // namespace
+
+void write_map_binary(std::ostream& out, const qd::GridArchive& archive) {
+  const qd::GridShape& s = archive.shape();
+  Encoder enc;
+  enc.raw(kMagic);
+  enc.u32(kVersion);
+  enc.u32(static_cast<std::uint32_t>(s.dims()));
+  enc.u32(s.binning == qd::Binning::Floor ? 0 : 1);
+  enc.u32(static_cast<std::uint32_t>(archive.genome_size()));
+  enc.u64(archive.size());
+  for (int b : s.bins) enc.u32(static_cast<std::uint32_t>(b));
+  for (int d = 0; d < s.dims(); ++d) enc.f64(s.lower[d]);
+  for (int d = 0; d < s.dims(); ++d) enc.f64(s.upper[d]);
+  for (const qd::Elite* e : archive.elites()) {
+    enc.u64(e->cell);
+    for (double v : e->descriptor) enc.f64(v);
+    enc.f64(e->reward);
+    for (double v : e->genome) enc.f64(v);
+  }
+  enc.u32(crc32_of(enc.bytes()));
+  out.write(enc.bytes().data(), static_cast<std::streamsize>(enc.bytes().size()));
+}
+
+namespace detail {
+qd::GridArchive read_map_binary_bytes(std::string_view bytes, const std::string& source,
+                                      const MapReadOptions& options) {
+  Decoder dec(bytes, source);
+  Header h = read_header(bytes, dec, source, options);
+  std::uint64_t expected =
+      header_size(h.dims) + h.elites * elite_size(h.dims, h.genome_size) + kChecksumSize;  // < 2^63: sizes are capped
+  if (bytes.size() < expected)
+    dec.fail(bytes.size(), "truncated: the file has " + std::to_string(bytes.size()) + " bytes, its header announces " +
+                               std::to_string(h.elites) + " elites, " + std::to_string(expected) + " bytes");
+  if (bytes.size() > expected)
+    dec.fail(expected, "unexpected data after the checksum: the file has " + std::to_string(bytes.size()) +
+                           " bytes, its header announces " + std::to_string(expected));
+  std::size_t crc_at = bytes.size() - kChecksumSize;
+  std::uint32_t stored = dec.u32(crc_at), computed = crc32_of(bytes.substr(0, crc_at));
+  if (stored != computed)
+    dec.fail(crc_at, "checksum mismatch (stored " + std::to_string(stored) + ", computed " + std::to_string(computed) +
+                         "): the file is corrupt");
+  qd::GridArchive archive(h.shape, static_cast<int>(h.genome_size));
+  read_elites(dec, h, archive);
+  return archive;
+}
+}  // namespace detail
+
+qd::GridArchive read_map_binary(std::istream& in, const std::string& source_name, const MapReadOptions& options) {
+  std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw Error("cannot read " + source_name);
+  return detail::read_map_binary_bytes(bytes, source_name, options);
+}
+
+}  // namespace mlei::io

@@ -1,0 +1,90 @@
+#include "mlei/io/map_file.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "mlei/core/atomic_file.hpp"
+#include "mlei/core/error.hpp"
+#include "mlei/io/map_binary_layout.hpp"
+#include "mlei/io/map_readers.hpp"
+
+namespace mlei::io {
+
+std::string_view format_name(MapFormat format) {
+  switch (format) {
+    case MapFormat::Binary: return "binary";
+    case MapFormat::Text: return "text";
+    case MapFormat::Sferes: return "sferes";
+  }
+  return "unknown";
+}
+
+std::optional<MapFormat> format_from_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".bin") return MapFormat::Binary;
+  if (ext == ".txt" || ext == ".map") return MapFormat::Text;
+  if (ext == ".dat") return MapFormat::Sferes;
+  return std::nullopt;
+}
+
+std::optional<MapFormat> format_from_content(std::string_view head) {
+  if (head.substr(0, binary_layout::kMagic.size()) == binary_layout::kMagic) return MapFormat::Binary;
+  constexpr std::string_view text_magic = "mlei-map-text";
+  if (head.substr(0, text_magic.size()) == text_magic) return MapFormat::Text;
+  return std::nullopt;
+}
+
+void save_map(const std::filesystem::path& path, const qd::GridArchive& archive, MapFormat format) {
+  switch (format) {
+    case MapFormat::Binary:
+      write_file_atomically(path, [&](std::ostream& out) { write_map_binary(out, archive); }, true);
+      return;
+    case MapFormat::Text:
+      write_file_atomically(path, [&](std::ostream& out) { write_map_text(out, archive); });
+      return;
+    case MapFormat::Sferes:
+      write_file_atomically(path, [&](std::ostream& out) { write_sferes_archive(out, archive); });
+      return;
+  }
+}
+
+void save_map(const std::filesystem::path& path, const qd::GridArchive& archive) {
+  std::optional<MapFormat> format = format_from_extension(path);
+  if (!format)
+    throw InputError(path.string() + ": unknown map extension '" + path.extension().string() +
+                     "' (use .bin for the binary format, .txt or .map for text, .dat for Sferes2)");
+  save_map(path, archive, *format);
+}
+
+qd::GridArchive read_map(std::string_view content, const std::string& source_name,
+                         std::optional<MapFormat> format_hint, const MapReadOptions& options, MapReadReport* report) {
+  if (content.empty()) throw InputError(source_name + ": empty file, not a map");
+  MapFormat format = format_from_content(content).value_or(format_hint.value_or(MapFormat::Sferes));
+  MapReadReport local;
+  MapReadReport& r = report ? *report : local;
+  r = MapReadReport{};
+  r.format = format;
+  if (format == MapFormat::Binary) {
+    qd::GridArchive archive = detail::read_map_binary_bytes(content, source_name, options);
+    r.descriptor_dims = archive.dims();
+    r.genome_size = archive.genome_size();
+    return archive;
+  }
+  std::istringstream in{std::string(content)};
+  if (format == MapFormat::Text) return read_map_text(in, source_name, options, &r);
+  return read_sferes_archive(in, source_name, options, &r);
+}
+
+qd::GridArchive load_map(const std::filesystem::path& path, const MapReadOptions& options, MapReadReport* report) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot open map file " + path.string());
+  std::string content{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw Error("cannot read " + path.string());
+  return read_map(content, path.string(), format_from_extension(path), options, report);
+}
+
+}  // namespace mlei::io

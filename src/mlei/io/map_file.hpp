@@ -1,0 +1,99 @@
+#pragma once
+// Behavior-performance map files: the mlei binary format, the mlei text format, and the Sferes2
+// `archive_*.dat` text files of the original Intelligent Trial & Error experiments. The formats are
+// documented byte by byte in docs/map-format.md.
+//
+// Every reader throws mlei::InputError naming the source, and the line (text formats) or the byte
+// offset (binary format), for any malformed input; none of them crashes or allocates more than the
+// file's content and MapReadOptions::max_cells justify.
+#include <cstddef>
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "mlei/qd/grid_archive.hpp"
+
+namespace mlei::io {
+
+enum class MapFormat {
+  Binary,  ///< mlei binary map (.bin): exact, checksummed, portable
+  Text,    ///< mlei text map (.txt, .map): exact, human-readable
+  Sferes,  ///< Sferes2 archive_*.dat (.dat): descriptor, reward, genome per line; no grid shape
+};
+
+/// "binary", "text", "sferes".
+std::string_view format_name(MapFormat format);
+/// The format for a file name: .bin binary, .txt/.map text, .dat Sferes; nullopt otherwise.
+std::optional<MapFormat> format_from_extension(const std::filesystem::path& path);
+/// The format announced by the first bytes of a file (the binary magic or the text header line);
+/// nullopt if neither (Sferes files have no magic).
+std::optional<MapFormat> format_from_content(std::string_view head);
+
+/// How to build the grid for a Sferes2 archive, which stores no grid shape. The defaults are those of
+/// the Intelligent Trial & Error map (Cully et al., Nature 2015): 5 bins per dimension over [0, 1],
+/// Binning::Round (bin = round(4 v)), which puts each of the fixture's 13161 elites in its own cell.
+struct SferesImportOptions {
+  /// Number of descriptor columns at the start of each line; 0 infers it (see docs/map-format.md:
+  /// the reward is the only column with a value outside [0, 1]).
+  int descriptor_dims = 0;
+  int bins = 5;                              ///< bins along every dimension
+  qd::Binning binning = qd::Binning::Round;  ///< how a descriptor value picks its bin
+  double lower = 0.0;                        ///< descriptor range, every dimension
+  double upper = 1.0;
+};
+
+struct MapReadOptions {
+  /// Grids with more cells are refused. The archive stores every cell (about 56 bytes each even when
+  /// empty), so a corrupt or hostile size field must not make the reader allocate gigabytes:
+  /// 2^25 cells is about 1.9 GB.
+  std::size_t max_cells = std::size_t{1} << 25;
+  SferesImportOptions sferes;
+};
+
+/// What a reader found beside the archive.
+struct MapReadReport {
+  MapFormat format = MapFormat::Binary;
+  std::size_t lines = 0;   ///< elite lines read (text and Sferes formats)
+  std::size_t merged = 0;  ///< Sferes lines that fell in an already filled cell (the better one is kept)
+  int descriptor_dims = 0;
+  int genome_size = 0;
+  /// How the Sferes descriptor dimension was chosen ("given", or the inference rule that fired).
+  std::string descriptor_dims_rule;
+};
+
+// Binary format --------------------------------------------------------------------------------
+void write_map_binary(std::ostream& out, const qd::GridArchive& archive);
+/// Errors name `source_name` and the byte offset.
+qd::GridArchive read_map_binary(std::istream& in, const std::string& source_name,
+                                const MapReadOptions& options = {});
+
+// Text format ----------------------------------------------------------------------------------
+void write_map_text(std::ostream& out, const qd::GridArchive& archive);
+qd::GridArchive read_map_text(std::istream& in, const std::string& source_name, const MapReadOptions& options = {},
+                              MapReadReport* report = nullptr);
+
+// Sferes2 archive_*.dat ------------------------------------------------------------------------
+/// One line per elite: descriptor, reward, genome, with shortest round-trip numbers. The grid shape
+/// is not stored: reading it back needs the same SferesImportOptions.
+void write_sferes_archive(std::ostream& out, const qd::GridArchive& archive);
+qd::GridArchive read_sferes_archive(std::istream& in, const std::string& source_name,
+                                    const MapReadOptions& options = {}, MapReadReport* report = nullptr);
+
+// Files ----------------------------------------------------------------------------------------
+/// Writes atomically (a crash never leaves a half file); the format comes from the extension
+/// (.bin, .txt/.map, .dat). Throws InputError for any other extension.
+void save_map(const std::filesystem::path& path, const qd::GridArchive& archive);
+void save_map(const std::filesystem::path& path, const qd::GridArchive& archive, MapFormat format);
+/// Reads a map, the format detected from the content (binary magic, text header) first, else from
+/// the extension; a file with neither is read as a Sferes archive.
+qd::GridArchive load_map(const std::filesystem::path& path, const MapReadOptions& options = {},
+                         MapReadReport* report = nullptr);
+
+/// Reads any map from memory (the fuzz target's entry point; load_map reads the file then calls it).
+qd::GridArchive read_map(std::string_view content, const std::string& source_name,
+                         std::optional<MapFormat> format_hint, const MapReadOptions& options = {},
+                         MapReadReport* report = nullptr);
+
+}  // namespace mlei::io
