@@ -1,0 +1,215 @@
+#include "mlei/qd/checkpoint.hpp"
+
+#include <bit>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "mlei/core/atomic_file.hpp"
+#include "mlei/core/error.hpp"
+#include "mlei/io/map_file.hpp"
+
+namespace mlei::qd {
+namespace {
+
+constexpr char kMagic[8] = {'M', 'L', 'E', 'I', 'C', 'K', 'P', 'T'};
+
+std::uint64_t fnv1a(const char* data, std::size_t n) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= static_cast<unsigned char>(data[i]);
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+// Little-endian whatever the machine, so a checkpoint moves between hosts of a cluster.
+class Writer {
+ public:
+  void u64(std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) out_.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+  }
+  void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
+  void str(const std::string& s) {
+    u64(s.size());
+    out_ += s;
+  }
+  std::string& bytes() { return out_; }
+
+ private:
+  std::string out_;
+};
+
+class Reader {
+ public:
+  Reader(const std::string& bytes, std::size_t begin, std::size_t end, const std::string& source)
+      : bytes_(bytes), pos_(begin), end_(end), source_(source) {}
+  std::uint64_t u64() {
+    need(8, "a number");
+    std::uint64_t v = 0;
+    for (int i = 0; i < 8; ++i) v |= std::uint64_t(static_cast<unsigned char>(bytes_[pos_ + i])) << (8 * i);
+    pos_ += 8;
+    return v;
+  }
+  double f64() { return std::bit_cast<double>(u64()); }
+  std::string str(const char* what) {
+    std::uint64_t n = u64();
+    need(n, what);
+    std::string s = bytes_.substr(pos_, n);
+    pos_ += n;
+    return s;
+  }
+  bool at_end() const { return pos_ == end_; }
+  [[noreturn]] void fail(const std::string& why) const {
+    throw InputError(source_ + ": corrupt checkpoint at byte " + std::to_string(pos_) + ": " + why);
+  }
+
+ private:
+  void need(std::uint64_t n, const char* what) {
+    if (n > end_ - pos_) fail(std::string("truncated while reading ") + what);
+  }
+  const std::string& bytes_;
+  std::size_t pos_, end_;
+  const std::string& source_;
+};
+
+void write_options(Writer& w, const MapElitesOptions& o) {
+  w.u64(o.initial);
+  w.u64(o.batch);
+  w.u64(static_cast<std::uint64_t>(o.variation.kind));
+  w.f64(o.variation.rate);
+  w.u64(static_cast<std::uint64_t>(o.variation.grid_steps));
+  w.f64(o.variation.eta);
+}
+
+MapElitesOptions read_options(Reader& r) {
+  MapElitesOptions o;
+  o.initial = r.u64();
+  o.batch = r.u64();
+  std::uint64_t kind = r.u64();
+  if (kind > static_cast<std::uint64_t>(MutationKind::Polynomial)) r.fail("unknown mutation kind");
+  o.variation.kind = static_cast<MutationKind>(kind);
+  o.variation.rate = r.f64();
+  std::uint64_t steps = r.u64();
+  if (steps > 1u << 30) r.fail("grid steps out of range");
+  o.variation.grid_steps = static_cast<int>(steps);
+  o.variation.eta = r.f64();
+  return o;
+}
+
+void write_counters(Writer& w, const Counters& c) {
+  for (std::uint64_t v : {c.evaluations, c.alive, c.dead, c.failed, c.added, c.improved}) w.u64(v);
+  w.u64(c.failures.size());
+  for (const auto& [message, count] : c.failures) {
+    w.str(message);
+    w.u64(count);
+  }
+}
+
+Counters read_counters(Reader& r) {
+  Counters c;
+  for (std::uint64_t* v : {&c.evaluations, &c.alive, &c.dead, &c.failed, &c.added, &c.improved}) *v = r.u64();
+  std::uint64_t n = r.u64();
+  if (n > Counters::kMaxMessages + 1) r.fail("too many failure messages");
+  for (std::uint64_t i = 0; i < n; ++i) {
+    std::string message = r.str("a failure message");
+    c.failures[message] = r.u64();
+  }
+  return c;
+}
+
+}  // namespace
+
+std::string serialize_checkpoint(const Checkpoint& cp) {
+  Writer w;
+  const MapElites::State& s = cp.state;
+  w.str(cp.task);
+  w.u64(s.seed);
+  w.u64(s.batches);
+  write_options(w, s.options);
+  write_counters(w, s.counters);
+  w.u64(cp.budget);
+  w.f64(cp.elapsed_seconds);
+  std::ostringstream archive;
+  io::write_map_binary(archive, s.archive);
+  w.str(archive.str());
+
+  std::string payload = std::move(w.bytes());
+  Writer file;
+  file.bytes().append(kMagic, sizeof kMagic);
+  file.u64(kCheckpointVersion);
+  file.u64(payload.size());
+  file.bytes() += payload;
+  file.u64(fnv1a(payload.data(), payload.size()));
+  return std::move(file.bytes());
+}
+
+Checkpoint parse_checkpoint(const std::string& bytes, const std::string& source) {
+  if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+    throw InputError(source + ": not an mlei MAP-Elites checkpoint (bad magic)");
+  Reader head(bytes, sizeof kMagic, bytes.size(), source);
+  std::uint64_t version = head.u64();
+  if (version != kCheckpointVersion)
+    throw InputError(source + ": checkpoint version " + std::to_string(version) + ", this mlei reads version " +
+                     std::to_string(kCheckpointVersion));
+  std::uint64_t size = head.u64();
+  std::size_t begin = sizeof kMagic + 16;
+  if (size > bytes.size() - begin || bytes.size() - begin - size != 8)
+    throw InputError(source + ": checkpoint is truncated or has trailing bytes (" + std::to_string(bytes.size()) +
+                     " bytes, the header announces " + std::to_string(size) + " of payload)");
+  Reader tail(bytes, begin + size, bytes.size(), source);
+  if (tail.u64() != fnv1a(bytes.data() + begin, size))
+    throw InputError(source + ": checkpoint checksum mismatch (the file is corrupt)");
+
+  Reader r(bytes, begin, begin + size, source);
+  std::string task = r.str("the task");
+  std::uint64_t seed = r.u64();
+  std::uint64_t batches = r.u64();
+  MapElitesOptions options = read_options(r);
+  Counters counters = read_counters(r);
+  std::uint64_t budget = r.u64();
+  double elapsed = r.f64();
+  std::istringstream archive(r.str("the archive"));
+  if (!r.at_end()) r.fail("unexpected bytes after the archive");
+  GridArchive a = io::read_map_binary(archive, source + " (archive)");
+  try {
+    options.validate();
+  } catch (const InputError& e) {
+    throw InputError(source + ": checkpoint holds invalid options: " + e.what());
+  }
+  return Checkpoint{MapElites::State{std::move(a), options, seed, batches, std::move(counters)}, std::move(task),
+                    budget, elapsed};
+}
+
+void write_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint) {
+  write_file_atomically(path, serialize_checkpoint(checkpoint));
+}
+
+Checkpoint read_checkpoint(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot read checkpoint " + path.string());
+  std::ostringstream content;
+  content << in.rdbuf();
+  return parse_checkpoint(content.str(), path.string());
+}
+
+void check_resumable(const Checkpoint& cp, const std::string& source, const std::string& task,
+                     const MapElitesOptions& options, std::uint64_t seed, const GridShape& shape, int genome_size) {
+  const MapElites::State& s = cp.state;
+  auto refuse = [&](const std::string& what) {
+    throw InputError("cannot resume from " + source + ": " + what +
+                     " (resume with the options of the original run, or start a new run without --resume)");
+  };
+  if (cp.task != task) refuse("it was made for task '" + cp.task + "', this run is '" + task + "'");
+  if (s.seed != seed) refuse("it was made with --seed " + std::to_string(s.seed) + ", not " + std::to_string(seed));
+  const MapElitesOptions& o = s.options;
+  if (o.initial != options.initial)
+    refuse("it was made with --initial " + std::to_string(o.initial) + ", not " + std::to_string(options.initial));
+  if (o.batch != options.batch)
+    refuse("it was made with --batch " + std::to_string(o.batch) + ", not " + std::to_string(options.batch));
+  if (!(o.variation == options.variation)) refuse("it was made with other mutation options");
+  if (!(s.archive.shape() == shape) || s.archive.genome_size() != genome_size)
+    refuse("its archive has another grid or genome size than the task");
+}
+
+}  // namespace mlei::qd

@@ -1,0 +1,40 @@
+#pragma once
+// Checkpoints of a MAP-Elites run: everything needed to continue it after a crash or a kill -9
+// (the archive, the batch counter, the counters, the options, the seed and the task), in a
+// versioned, checksummed, byte-order independent binary file written atomically. The format is
+// described in docs/map-elites.md.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "mlei/qd/map_elites.hpp"
+
+namespace mlei::qd {
+
+struct Checkpoint {
+  MapElites::State state;
+  /// Which task the run evaluates ("arm dofs=5 bins=50", ...); a resume for another is refused.
+  std::string task;
+  /// The evaluation budget the run was started with (informational; a resume may change it).
+  std::uint64_t budget = 0;
+  /// Wall-clock seconds spent on the run up to this checkpoint, over all its sessions.
+  double elapsed_seconds = 0;
+};
+
+inline constexpr std::uint32_t kCheckpointVersion = 1;
+
+/// Writes atomically: the previous checkpoint stays intact until the new one is complete.
+void write_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
+/// Throws InputError naming the file if it is missing, not a checkpoint, of another version,
+/// truncated or corrupt (checksum mismatch).
+Checkpoint read_checkpoint(const std::filesystem::path& path);
+/// The same, from memory (`source` names it in errors).
+Checkpoint parse_checkpoint(const std::string& bytes, const std::string& source);
+std::string serialize_checkpoint(const Checkpoint& checkpoint);
+
+/// Throws InputError, naming the checkpoint and what differs, unless the checkpoint was made
+/// for the same task, options, seed and grid as the run about to resume it.
+void check_resumable(const Checkpoint& checkpoint, const std::string& source, const std::string& task,
+                     const MapElitesOptions& options, std::uint64_t seed, const GridShape& shape, int genome_size);
+
+}  // namespace mlei::qd

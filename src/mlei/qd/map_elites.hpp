@@ -1,0 +1,100 @@
+#pragma once
+// MAP-Elites as ask/tell (the pyribs scheduler shape): ask() gives a batch of genomes, the caller
+// evaluates them however it likes (threads, MPI ranks, a real robot), tell() inserts the results.
+//
+// Determinism: the genomes of batch b are drawn from the stream derived from (seed, b) and the
+// results are inserted in batch order, so a run depends only on its seed and options - not on
+// how many threads or ranks evaluated it, nor on whether it was stopped and resumed in between.
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mlei/qd/evaluation.hpp"
+#include "mlei/qd/grid_archive.hpp"
+#include "mlei/qd/variation.hpp"
+
+namespace mlei::qd {
+
+struct MapElitesOptions {
+  /// Random genomes of the first batch (G in the paper: 200).
+  std::size_t initial = 200;
+  /// Offspring per later batch, each a mutation of a uniformly chosen elite (the paper: 200).
+  std::size_t batch = 200;
+  VariationOptions variation;
+
+  /// Throws InputError naming the option.
+  void validate() const;
+  bool operator==(const MapElitesOptions&) const = default;
+};
+
+/// Totals over a run.
+struct Counters {
+  std::uint64_t evaluations = 0;  ///< results told (alive + dead + failed)
+  std::uint64_t alive = 0;
+  std::uint64_t dead = 0;
+  std::uint64_t failed = 0;
+  std::uint64_t added = 0;     ///< results that filled an empty cell
+  std::uint64_t improved = 0;  ///< results that replaced a worse elite
+  /// Failure messages and how often each occurred (at most kMaxMessages distinct ones; the
+  /// rest are counted under kOtherMessages).
+  std::map<std::string, std::uint64_t> failures;
+
+  static constexpr std::size_t kMaxMessages = 32;
+  static inline const std::string kOtherMessages = "(other messages)";
+  void count_failure(const std::string& message);
+  bool operator==(const Counters&) const = default;
+};
+
+/// What one tell() did.
+struct BatchSummary {
+  std::uint64_t batch = 0;  ///< index of the batch (0 = the first)
+  std::size_t size = 0;
+  std::size_t alive = 0, dead = 0, failed = 0;
+  std::size_t added = 0, improved = 0;
+};
+
+class MapElites {
+ public:
+  /// Everything that determines the rest of a run; a checkpoint stores it.
+  struct State {
+    GridArchive archive;
+    MapElitesOptions options;
+    std::uint64_t seed = 0;
+    std::uint64_t batches = 0;  ///< batches told so far
+    Counters counters;
+  };
+
+  /// Starts a run on `archive` (usually empty). Throws InputError on bad options.
+  MapElites(GridArchive archive, MapElitesOptions options, std::uint64_t seed);
+  /// Continues a run from a saved state.
+  explicit MapElites(State state);
+
+  /// The genomes of the next batch: `initial` random ones for batch 0, then `batch` mutants of
+  /// uniformly chosen elites (random ones again while the archive is empty). `max_size` cuts
+  /// the batch short (the last batch of an evaluation budget); the genomes kept are the same
+  /// as the first ones of the full batch. Throws Error if the previous batch was not told.
+  const std::vector<Vector>& ask(std::size_t max_size = std::numeric_limits<std::size_t>::max());
+  /// Inserts the results of the asked batch, in batch order. Dead and failed results are
+  /// counted, never inserted; an alive result with a non-finite reward or descriptor, or a
+  /// descriptor of the wrong size, counts as failed. Throws Error without a pending ask() and
+  /// InputError if the number of results differs from the number of genomes asked.
+  BatchSummary tell(const std::vector<EvaluationResult>& results);
+
+  /// Size of the next full batch.
+  std::size_t next_batch_size() const;
+  bool pending() const { return pending_; }
+  const State& state() const { return state_; }
+  const GridArchive& archive() const { return state_.archive; }
+  const Counters& counters() const { return state_.counters; }
+  std::uint64_t batches() const { return state_.batches; }
+
+ private:
+  Vector make_genome(const std::vector<const Elite*>& parents, Rng& rng) const;
+  State state_;
+  std::vector<Vector> asked_;
+  bool pending_ = false;
+};
+
+}  // namespace mlei::qd
