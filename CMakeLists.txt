@@ -66,6 +66,9 @@ add_library(mlei::experiments ALIAS mlei_experiments)
 target_link_libraries(mlei_experiments PUBLIC mlei mlei_tasks mlei_qd PRIVATE mlei_warnings)
 
 add_subdirectory(src/mlei)
+if(MLEI_WITH_HEXAPOD)
+  target_link_libraries(mlei_experiments PUBLIC mlei_hexapod)
+endif()
 
 if(MLEI_BUILD_APPS)
   add_subdirectory(apps/mlei)
@@ -80,6 +83,9 @@ endif()
 
 # Installation: find_package(mlei) --------------------------------------------
 set(MLEI_INSTALL_TARGETS mlei mlei_qd mlei_tasks mlei_experiments mlei_warnings)
+if(MLEI_WITH_HEXAPOD)
+  list(APPEND MLEI_INSTALL_TARGETS mlei_hexapod)
+endif()
 install(TARGETS ${MLEI_INSTALL_TARGETS} EXPORT mleiTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY src/mlei DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")

@@ -1,0 +1,110 @@
+#include "mlei/tasks/hexapod/controller.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "mlei/core/error.hpp"
+
+namespace mlei::hexapod {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr int kFilterHalfWidth = 10;
+// The reference computes sigma as the integer division 10 / 3.
+constexpr double kFilterSigma = static_cast<double>(kFilterHalfWidth / 3);
+
+std::array<double, 2 * kFilterHalfWidth + 1> gaussian_kernel() {
+  std::array<double, 2 * kFilterHalfWidth + 1> k{};
+  double sum = 0;
+  for (int i = -kFilterHalfWidth; i <= kFilterHalfWidth; ++i) {
+    k[i + kFilterHalfWidth] = std::exp(-(i * i) / (2 * kFilterSigma * kFilterSigma));
+    sum += k[i + kFilterHalfWidth];
+  }
+  for (double& v : k) v /= sum;
+  return k;
+}
+
+int wrap(long i) { return static_cast<int>(((i % kSignalSamples) + kSignalSamples) % kSignalSamples); }
+
+}  // namespace
+
+ControllerKind parse_controller(std::string_view name) {
+  if (name == "36") return ControllerKind::k36;
+  if (name == "54") return ControllerKind::k54;
+  throw InputError("unknown hexapod controller '" + std::string(name) + "' (expected 36 or 54)");
+}
+
+std::string_view controller_name(ControllerKind kind) { return kind == ControllerKind::k36 ? "36" : "54"; }
+
+std::size_t parameter_count(ControllerKind kind) { return kind == ControllerKind::k36 ? 36 : 54; }
+
+std::array<double, kSignalSamples> periodic_signal(double amplitude, double phase, double duty) {
+  std::array<double, kSignalSamples> raw{};
+  const int high = static_cast<int>(std::floor(duty * kSignalSamples));
+  for (int i = 0; i < kSignalSamples; ++i) raw[i] = i < high ? amplitude : -amplitude;
+  static const auto kernel = gaussian_kernel();
+  std::array<double, kSignalSamples> smooth{};
+  for (int i = 0; i < kSignalSamples; ++i) {
+    double s = 0;
+    for (int j = -kFilterHalfWidth; j <= kFilterHalfWidth; ++j) s += raw[wrap(i + j)] * kernel[j + kFilterHalfWidth];
+    smooth[i] = s;
+  }
+  const int shift = static_cast<int>(std::floor(phase * kSignalSamples));
+  std::array<double, kSignalSamples> out{};
+  for (int i = 0; i < kSignalSamples; ++i) out[i] = smooth[wrap(i + shift)];
+  return out;
+}
+
+void validate_parameters(ControllerKind kind, const Vector& params) {
+  const auto expected = parameter_count(kind);
+  if (static_cast<std::size_t>(params.size()) != expected) {
+    std::ostringstream msg;
+    msg << "the " << controller_name(kind) << "-parameter hexapod controller needs " << expected
+        << " parameters, got " << params.size();
+    throw InputError(msg.str());
+  }
+  for (Eigen::Index i = 0; i < params.size(); ++i) {
+    if (!(params[i] >= 0.0 && params[i] <= 1.0)) {
+      std::ostringstream msg;
+      msg << "hexapod controller parameter " << i << " is " << params[i] << ", outside [0, 1]";
+      throw InputError(msg.str());
+    }
+  }
+}
+
+OpenLoopController::OpenLoopController(ControllerKind kind, const Vector& params) : kind_(kind) {
+  validate_parameters(kind, params);
+  const int per_leg = kind == ControllerKind::k36 ? 6 : 9;
+  const int signals = per_leg / 3;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    for (int s = 0; s < signals; ++s) {
+      const int base = leg * per_leg + 3 * s;
+      signals_[leg][s] = periodic_signal(params[base], params[base + 1], params[base + 2]);
+    }
+  }
+}
+
+JointTargets OpenLoopController::targets_at_sample(long k) const {
+  const int i = wrap(k);
+  JointTargets q{};
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const double hip = -(kPi / 8) * signals_[leg][0][i];
+    const double knee1 = (kPi / 4) * signals_[leg][1][i];
+    // 54 parameters: s3 in [-1, 1] maps affinely onto the paper's interval
+    // [-knee1, -knee1 + pi/4], so the tibia is vertical at s3 = -1 and at most pi/4 off it.
+    const double knee2 =
+        kind_ == ControllerKind::k36 ? -knee1 : -knee1 + (kPi / 8) * (1.0 + signals_[leg][2][i]);
+    q[leg * 3 + 0] = hip;
+    q[leg * 3 + 1] = knee1;
+    q[leg * 3 + 2] = knee2;
+  }
+  return q;
+}
+
+JointTargets OpenLoopController::targets(double t) const {
+  // The small epsilon keeps t = k * 0.01 computed in floating point on sample k.
+  return targets_at_sample(static_cast<long>(std::floor(t * kSignalSamples + 1e-9)));
+}
+
+}  // namespace mlei::hexapod

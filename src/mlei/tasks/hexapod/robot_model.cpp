@@ -1,0 +1,145 @@
+#include "mlei/tasks/hexapod/robot_model.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <numbers>
+#include <sstream>
+
+#include "mlei/core/error.hpp"
+
+namespace mlei::hexapod {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Collision filtering: terrain geoms have contype 1 and feet conaffinity 1; every other pair is 0,
+// so only feet touch the ground or the stairs (no self-collisions, no terrain-terrain pairs).
+constexpr const char* kTerrainCollide = R"( contype="1" conaffinity="0")";
+constexpr const char* kFootCollide = R"( contype="0" conaffinity="1")";
+
+void write_leg(std::ostream& o, int leg, bool shortened) {
+  const auto& h = dims::kHips[leg];
+  // The leg frame's +x points outward along the leg's rest direction, so the same local knee axis
+  // (-y) lifts the femur on both sides (the mirrored axis of hexapod.md, seen in world frame).
+  const double outward_yaw = (h.left ? kPi / 2 : -kPi / 2) + h.rest_yaw;
+  const double tibia = dims::kTibiaFootOffset * (shortened ? kShortenedTibiaFactor : 1.0);
+  const double tibia_mass = dims::kTibiaMass * (shortened ? kShortenedTibiaFactor : 1.0);
+  const std::string range1 = std::to_string(-kPi / 2) + " " + std::to_string(kPi / 2);
+  const std::string range2 = std::to_string(-kPi / 4) + " " + std::to_string(kPi / 4);
+  o << "    <body name=\"" << leg_body_name(leg, 0) << "\" pos=\"" << h.x << " " << h.y << " 0\" euler=\"0 0 "
+    << outward_yaw << "\">\n"
+    << "      <joint name=\"" << joint_name(leg, 0) << "\" axis=\"0 0 1\" range=\"" << range1 << "\"/>\n"
+    << "      <geom type=\"box\" pos=\"" << dims::kCoxaLength / 2 << " 0 0\" size=\"" << dims::kCoxaLength / 2 << " "
+    << dims::kCoxaThick / 2 << " " << dims::kCoxaThick / 2 << "\" mass=\"" << dims::kCoxaMass << "\"/>\n"
+    << "      <body name=\"" << leg_body_name(leg, 1) << "\" pos=\"" << dims::kCoxaLength << " 0 0\">\n"
+    << "        <joint name=\"" << joint_name(leg, 1) << "\" axis=\"0 -1 0\" range=\"" << range2 << "\"/>\n"
+    << "        <geom type=\"box\" pos=\"" << dims::kFemurLength / 2 << " 0 0\" size=\"" << dims::kFemurLength / 2
+    << " " << dims::kFemurThick / 2 << " " << dims::kFemurThick / 2 << "\" mass=\"" << dims::kFemurMass << "\"/>\n"
+    << "        <body name=\"" << leg_body_name(leg, 2) << "\" pos=\"" << dims::kFemurLength << " 0 0\">\n"
+    << "          <joint name=\"" << joint_name(leg, 2) << "\" axis=\"0 -1 0\" range=\"" << range2 << "\"/>\n"
+    << "          <geom type=\"capsule\" fromto=\"0 0 0 0 0 " << -tibia << "\" size=\"" << dims::kTibiaRadius
+    << "\" mass=\"" << tibia_mass << "\" rgba=\"0.3 0.3 0.35 1\"/>\n"
+    << "          <geom name=\"" << foot_geom_name(leg) << "\" type=\"sphere\" pos=\"0 0 " << -tibia << "\" size=\""
+    << dims::kFootRadius << "\" mass=\"0\" rgba=\"0.1 0.1 0.1 1\"" << kFootCollide << "/>\n"
+    << "        </body>\n      </body>\n    </body>\n";
+}
+
+void write_terrain(std::ostream& o, Environment env) {
+  o << "    <geom name=\"ground\" type=\"plane\" size=\"0 0 1\" material=\"grid\"" << kTerrainCollide << "/>\n";
+  int k = 0;
+  for (const StepBox& s : stair_boxes(env)) {
+    o << "    <geom name=\"step" << k++ << "\" type=\"box\" pos=\"" << (s.x_begin + s.x_end) / 2 << " 0 " << s.top / 2
+      << "\" size=\"" << (s.x_end - s.x_begin) / 2 << " " << s.width / 2 << " " << s.top / 2
+      << "\" rgba=\"0.75 0.6 0.45 1\"" << kTerrainCollide << "/>\n";
+  }
+}
+
+void write_actuators(std::ostream& o, const Damage& damage, const ModelOptions& opt) {
+  o << "  <actuator>\n";
+  for (int leg = 0; leg < 6; ++leg) {
+    if (damage.removed[leg]) continue;
+    for (int j = 0; j < 3; ++j) {
+      o << "    <position name=\"" << joint_name(leg, j) << "\" joint=\"" << joint_name(leg, j) << "\" kp=\""
+        << opt.servo_kp << "\" forcelimited=\"true\" forcerange=\"" << -opt.servo_force_limit << " "
+        << opt.servo_force_limit << "\"/>\n";
+    }
+  }
+  o << "  </actuator>\n";
+}
+
+}  // namespace
+
+void ModelOptions::validate() const {
+  const auto positive = [](double v, const char* name) {
+    require(std::isfinite(v) && v > 0, std::string("hexapod model option ") + name + " must be > 0, got " +
+                                           std::to_string(v));
+  };
+  positive(time_step, "time_step");
+  positive(servo_kp, "servo_kp");
+  positive(servo_force_limit, "servo_force_limit");
+  positive(reference_gain, "reference_gain");
+  positive(speed_limit, "speed_limit");
+  positive(friction, "friction");
+  positive(solver_tolerance, "solver_tolerance");
+  positive(contact_time_constant, "contact_time_constant");
+  require(std::isfinite(joint_armature) && joint_armature >= 0, "hexapod model option joint_armature must be >= 0");
+  positive(start_height, "start_height");
+  require(std::isfinite(joint_damping) && joint_damping >= 0, "hexapod model option joint_damping must be >= 0");
+  require(std::isfinite(settle_time) && settle_time >= 0, "hexapod model option settle_time must be >= 0");
+  require(solver == "PGS" || solver == "Newton" || solver == "CG",
+          "hexapod model option solver must be PGS, Newton or CG, got '" + solver + "'");
+  require(solver_iterations >= 1, "hexapod model option solver_iterations must be >= 1");
+  require(render_width >= 16 && render_height >= 16, "hexapod model option render size must be >= 16 pixels");
+}
+
+std::string leg_body_name(int leg, int segment) {
+  static constexpr const char* kSegments[] = {"coxa", "femur", "tibia"};
+  return std::string(kSegments[segment]) + std::to_string(leg);
+}
+
+std::string joint_name(int leg, int joint) {
+  static constexpr const char* kJointNames[] = {"hip", "knee1_", "knee2_"};
+  return std::string(kJointNames[joint]) + std::to_string(leg);
+}
+
+std::string foot_geom_name(int leg) { return "foot" + std::to_string(leg); }
+
+std::string robot_mjcf(Environment env, const Damage& damage, const ModelOptions& opt) {
+  opt.validate();
+  std::ostringstream o;
+  o << std::setprecision(17);
+  o << "<mujoco model=\"hexapod\">\n"
+    << "  <compiler angle=\"radian\" inertiafromgeom=\"true\"/>\n"
+    << "  <option timestep=\"" << opt.time_step << "\" integrator=\"Euler\" solver=\"" << opt.solver << "\" iterations=\""
+    << opt.solver_iterations << "\" tolerance=\"" << opt.solver_tolerance << "\" cone=\"pyramidal\"/>\n"
+    << "  <size njmax=\"120\" nconmax=\"40\"/>\n"
+    << "  <visual><global offwidth=\"" << opt.render_width << "\" offheight=\"" << opt.render_height
+    << "\"/><quality shadowsize=\"1024\"/></visual>\n"
+    << "  <asset>\n"
+    << "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.85 0.85 0.85\" rgb2=\"0.65 0.65 0.7\""
+       " width=\"256\" height=\"256\"/>\n"
+    << "    <material name=\"grid\" texture=\"grid\" texrepeat=\"8 8\" texuniform=\"true\"/>\n"
+    << "  </asset>\n"
+    << "  <default>\n"
+    << "    <geom contype=\"0\" conaffinity=\"0\" condim=\"3\" friction=\"" << opt.friction
+    << " 0.005 0.0001\" solref=\"" << opt.contact_time_constant << " 1\" rgba=\"0.55 0.6 0.7 1\"/>\n"
+    << "    <joint type=\"hinge\" limited=\"true\" damping=\"" << opt.joint_damping << "\" armature=\""
+    << opt.joint_armature << "\"/>\n"
+    << "  </default>\n"
+    << "  <worldbody>\n"
+    << "    <light directional=\"true\" pos=\"0 0 3\" dir=\"-0.3 0.2 -1\" diffuse=\"0.8 0.8 0.8\"/>\n";
+  write_terrain(o, env);
+  o << "    <body name=\"torso\" pos=\"0 0 " << opt.start_height << "\">\n"
+    << "    <freejoint name=\"root\"/>\n"
+    << "    <geom name=\"torso\" type=\"box\" size=\"" << dims::kTorsoLength / 2 << " " << dims::kTorsoWidth / 2 << " "
+    << dims::kTorsoHeight / 2 << "\" mass=\"" << dims::kTorsoMass << "\" rgba=\"0.2 0.45 0.8 1\"/>\n";
+  for (int leg = 0; leg < 6; ++leg) {
+    if (!damage.removed[leg]) write_leg(o, leg, damage.shortened[leg]);
+  }
+  o << "    </body>\n  </worldbody>\n";
+  write_actuators(o, damage, opt);
+  o << "</mujoco>\n";
+  return o.str();
+}
+
+}  // namespace mlei::hexapod
