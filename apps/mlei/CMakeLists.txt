@@ -1,5 +1,17 @@
 # The `mlei` command line: one file per subcommand, registered in main.cpp.
 add_executable(mlei_cli main.cpp)
+target_sources(mlei_cli PRIVATE cmd_map_elites.cpp map_elites_task.cpp)
+if(TARGET mlei_hexapod)
+  target_sources(mlei_cli PRIVATE map_elites_hexapod.cpp)
+else()
+  target_sources(mlei_cli PRIVATE map_elites_no_hexapod.cpp)
+endif()
+if(TARGET mlei_qd_mpi)
+  target_sources(mlei_cli PRIVATE map_elites_mpi.cpp)
+  target_link_libraries(mlei_cli PRIVATE mlei_qd_mpi)
+else()
+  target_sources(mlei_cli PRIVATE map_elites_no_mpi.cpp)
+endif()
 set_target_properties(mlei_cli PROPERTIES OUTPUT_NAME mlei RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(mlei_cli PRIVATE mlei_experiments mlei_warnings)
 target_compile_definitions(mlei_cli PRIVATE MLEI_VERSION="${PROJECT_VERSION}"

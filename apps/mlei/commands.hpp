@@ -12,4 +12,7 @@ enum ExitCode : int {
   kInterrupted = 130,
 };
 
+/// `mlei map-elites`: build a behavior-performance map with MAP-Elites (cmd_map_elites.cpp).
+void add_map_elites_command(CLI::App& app);
+
 }  // namespace mlei::cli

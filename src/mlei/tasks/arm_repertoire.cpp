@@ -27,7 +27,7 @@ Vector ArmRepertoire::joint_angles(const Vector& genome) const {
 qd::EvaluationResult ArmRepertoire::evaluate(const Vector& genome) const {
   Vector q = joint_angles(genome);
   qd::EvaluationResult r;
-  r.reward = -(q.array() - q.mean()).square().mean();
+  r.reward = 0.0 - (q.array() - q.mean()).square().mean();  // 0.0 - x: a straight arm scores +0, not -0
   double reach = static_cast<double>(options_.dofs);
   Eigen::Vector2d tip = arm_.forward(q);
   r.descriptor.resize(2);

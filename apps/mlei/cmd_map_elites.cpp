@@ -1,0 +1,202 @@
+// `mlei map-elites`: builds a behavior-performance map with MAP-Elites, on all cores of this
+// machine or over MPI ranks, with checkpoints that survive a kill -9 and per-batch statistics.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "commands.hpp"
+#include "map_elites_distributed.hpp"
+#include "map_elites_task.hpp"
+#include "mlei/core/error.hpp"
+#include "mlei/core/parallel.hpp"
+#include "mlei/io/map_file.hpp"
+#include "mlei/qd/checkpoint.hpp"
+#include "mlei/qd/local_evaluation.hpp"
+#include "mlei/qd/run.hpp"
+
+namespace mlei::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct MapElitesArgs {
+  MapElitesTaskArgs task;
+  std::uint64_t evaluations = 100000;
+  std::size_t batch = 200, initial = 200;
+  std::uint64_t seed = 1;
+  int threads = 0;
+  std::string out, checkpoint, stats;
+  std::uint64_t checkpoint_every = 10;
+  bool resume = false;
+  std::string mutation = "grid";
+  double rate = 0.05, eta = 15;
+  int grid_steps = 20;
+  bool mpi = false;
+  std::size_t mpi_chunk = 0;
+  bool quiet = false;
+};
+
+qd::MapElitesOptions algorithm_options(const MapElitesArgs& a) {
+  qd::MapElitesOptions o;
+  o.initial = a.initial;
+  o.batch = a.batch;
+  if (a.mutation == "grid")
+    o.variation.kind = qd::MutationKind::Grid;
+  else if (a.mutation == "polynomial")
+    o.variation.kind = qd::MutationKind::Polynomial;
+  else
+    throw InputError("--mutation: unknown operator '" + a.mutation + "' (choose grid or polynomial)");
+  o.variation.rate = a.rate;
+  o.variation.eta = a.eta;
+  o.variation.grid_steps = a.grid_steps;
+  o.validate();
+  return o;
+}
+
+void check_paths(const MapElitesArgs& a) {
+  if (!io::format_from_extension(a.out))
+    throw InputError("--out " + a.out + ": unknown map format; use .bin (binary), .txt (text) or .dat (Sferes2)");
+  if (a.resume && a.checkpoint.empty()) throw InputError("--resume needs --checkpoint FILE (the run to continue)");
+  if (a.resume && !fs::exists(a.checkpoint))
+    throw InputError("--resume: checkpoint " + a.checkpoint + " does not exist");
+  if (!a.resume && !a.checkpoint.empty() && fs::exists(a.checkpoint))
+    throw InputError("--checkpoint " + a.checkpoint +
+                     " already exists: pass --resume to continue that run, or remove the file to start over");
+}
+
+qd::MapElites start_or_resume(const MapElitesArgs& a, const MapElitesTask& task, const qd::MapElitesOptions& options,
+                              double& elapsed_before) {
+  if (!a.resume) return qd::MapElites(qd::GridArchive(task.grid, task.genome_size), options, a.seed);
+  qd::Checkpoint cp = qd::read_checkpoint(a.checkpoint);
+  qd::check_resumable(cp, a.checkpoint, task.description, options, a.seed, task.grid, task.genome_size);
+  qd::trim_stats_file(a.stats, cp.state.batches);
+  elapsed_before = cp.elapsed_seconds;
+  if (!a.quiet)
+    std::fprintf(stderr, "resuming %s at batch %llu (%llu evaluations done, %zu cells filled)\n", a.checkpoint.c_str(),
+                 static_cast<unsigned long long>(cp.state.batches),
+                 static_cast<unsigned long long>(cp.state.counters.evaluations), cp.state.archive.size());
+  return qd::MapElites(std::move(cp.state));
+}
+
+void print_summary(const qd::MapElites& me, const qd::RunSummary& s, const MapElitesArgs& a, double qd_offset,
+                   int workers) {
+  const qd::Counters& c = me.counters();
+  const qd::GridArchive& archive = me.archive();
+  std::printf("map-elites: %llu evaluations (%llu alive, %llu dead, %llu failed) in %llu batches\n",
+              static_cast<unsigned long long>(c.evaluations), static_cast<unsigned long long>(c.alive),
+              static_cast<unsigned long long>(c.dead), static_cast<unsigned long long>(c.failed),
+              static_cast<unsigned long long>(me.batches()));
+  std::printf("cells filled: %zu of %zu (coverage %.4f), QD-score %.6g (offset %g)\n", archive.size(), archive.cells(),
+              archive.coverage(), archive.qd_score(qd_offset), qd_offset);
+  if (const qd::Elite* best = archive.best()) std::printf("best reward: %.6g (cell %zu)\n", best->reward, best->cell);
+  double rate = s.seconds > 0 ? static_cast<double>(s.evaluations_run) / s.seconds : 0;
+  std::printf("this session: %llu evaluations in %.2f s (%.0f evaluations/s, %d %s)\n",
+              static_cast<unsigned long long>(s.evaluations_run), s.seconds, rate, workers,
+              a.mpi ? "MPI worker ranks" : "threads");
+  for (const auto& [message, count] : c.failures)
+    std::printf("failed %llu x: %s\n", static_cast<unsigned long long>(count), message.c_str());
+  std::printf("map written to %s\n", a.out.c_str());
+}
+
+void run(const MapElitesArgs& a) {
+  require(a.threads >= 0, "--threads must be 0 (all cores) or positive");
+  require(a.evaluations >= 1, "--evaluations must be at least 1");
+  require(a.checkpoint_every >= 1, "--checkpoint-every must be at least 1");
+  qd::MapElitesOptions options = algorithm_options(a);
+  MapElitesTask task = make_map_elites_task(a.task);
+  auto root = [&](const qd::BatchEvaluator& evaluate, int workers) {
+    check_paths(a);
+    double elapsed_before = 0;
+    qd::MapElites me = start_or_resume(a, task, options, elapsed_before);
+    qd::RunOptions ro;
+    ro.evaluations = a.evaluations;
+    ro.checkpoint = a.checkpoint;
+    ro.checkpoint_every = a.checkpoint_every;
+    ro.stats = a.stats;
+    ro.qd_offset = task.qd_offset;
+    ro.task = task.description;
+    ro.progress = !a.quiet;
+    qd::RunSummary summary = qd::run_map_elites(me, evaluate, ro, elapsed_before);
+    io::save_map(a.out, me.archive());
+    print_summary(me, summary, a, task.qd_offset, workers);
+  };
+  if (a.mpi) {
+    run_over_mpi(task.evaluate, a.threads == 0 ? 1 : a.threads, a.mpi_chunk,
+                 [&](const qd::BatchEvaluator& evaluate, int ranks) {
+                   root(evaluate, ranks > 1 ? ranks - 1 : resolve_threads(a.threads));
+                 });
+    return;
+  }
+  root([&](const std::vector<Vector>& genomes) { return qd::evaluate_batch(genomes, task.evaluate, a.threads); },
+       resolve_threads(a.threads));
+}
+
+}  // namespace
+
+void add_map_elites_command(CLI::App& app) {
+  auto args = std::make_shared<MapElitesArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "map-elites",
+      "Build a behavior-performance map with MAP-Elites (the priors of the paper, section IV-B-3).\n"
+      "Starts with --initial random genomes, then evaluates batches of --batch mutants of elites\n"
+      "chosen uniformly, keeping in each cell of the descriptor grid the best genome found.\n"
+      "The run depends only on --seed and the options (not on --threads or MPI ranks).\n\n"
+      "Examples:\n"
+      "  mlei map-elites --task arm --evaluations 100000 --out arm.bin --stats arm.csv\n"
+      "  mlei map-elites --task hexapod --env flat --damage none --evaluations 20000000 \\\n"
+      "      --out flat.bin --checkpoint flat.ckpt --checkpoint-every 50    # kill it, then add --resume\n"
+      "  mpirun -np 64 --hostfile hosts mlei map-elites --mpi --task hexapod ... (docs/map-elites.md)");
+  cmd->add_option("--task", args->task.task, "What to illuminate: arm (planar arm repertoire) or hexapod")
+      ->capture_default_str();
+  cmd->add_option("--evaluations", args->evaluations,
+                  "Evaluation budget of the whole run (a resumed run may raise it to go on)")
+      ->capture_default_str();
+  cmd->add_option("--batch", args->batch, "Offspring per batch after the first")->capture_default_str();
+  cmd->add_option("--initial", args->initial, "Random genomes of the first batch")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the run; the same seed gives the same map")->capture_default_str();
+  cmd->add_option("--threads", args->threads,
+                  "Threads evaluating on this machine (0 = all cores); with --mpi, threads per worker rank (0 = 1)")
+      ->capture_default_str();
+  cmd->add_option("--out", args->out, "Map file written at the end (.bin binary, .txt text, .dat Sferes2)")
+      ->required();
+  cmd->add_option("--checkpoint", args->checkpoint,
+                  "Checkpoint file, rewritten atomically every --checkpoint-every batches and at the end");
+  cmd->add_option("--checkpoint-every", args->checkpoint_every, "Batches between checkpoints")->capture_default_str();
+  cmd->add_flag("--resume", args->resume,
+                "Continue the run saved in --checkpoint (same task, options and seed); ends with the map an "
+                "uninterrupted run would give");
+  cmd->add_option("--stats", args->stats,
+                  "Per-batch statistics CSV (evaluations, alive/dead/failed, cells filled, coverage, QD-score, "
+                  "best reward, elapsed seconds)");
+  cmd->add_option("--mutation", args->mutation,
+                  "Variation operator: grid (genes on {0, 1/steps, ..., 1}, each redrawn with probability "
+                  "--mutation-rate, as Sferes2) or polynomial (bounded polynomial mutation)")
+      ->capture_default_str();
+  cmd->add_option("--mutation-rate", args->rate, "Per-gene mutation probability")->capture_default_str();
+  cmd->add_option("--grid-steps", args->grid_steps, "Grid mutation: genes take grid-steps + 1 values")
+      ->capture_default_str();
+  cmd->add_option("--eta", args->eta, "Polynomial mutation: distribution index (larger = smaller steps)")
+      ->capture_default_str();
+  cmd->add_option("--arm-dofs", args->task.arm_dofs, "Arm task: number of joints (links of 1 m)")
+      ->capture_default_str();
+  cmd->add_option("--arm-bins", args->task.arm_bins, "Arm task: bins per axis of the end-effector grid")
+      ->capture_default_str();
+  cmd->add_option("--env", args->task.env, "Hexapod task: flat, easy_stairs, medium_stairs or hard_stairs")
+      ->capture_default_str();
+  cmd->add_option("--damage", args->task.damage, "Hexapod task: none, or e.g. remove:1,shorten:3")
+      ->capture_default_str();
+  cmd->add_option("--ctrl", args->task.ctrl, "Hexapod task: controller with 54 or 36 parameters")
+      ->capture_default_str();
+  cmd->add_option("--descriptor", args->task.descriptor,
+                  "Hexapod task: body-orientation (the paper's, 6 x 5 bins) or duty-cycle")
+      ->capture_default_str();
+  cmd->add_flag("--mpi", args->mpi,
+                "Distribute evaluations over MPI ranks (start with mpirun): rank 0 runs MAP-Elites, the others "
+                "evaluate");
+  cmd->add_option("--mpi-chunk", args->mpi_chunk, "Genomes per MPI message (0 = automatic)")->capture_default_str();
+  cmd->add_flag("--quiet", args->quiet, "No progress bar");
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace mlei::cli

@@ -1,0 +1,26 @@
+#include "map_elites_task.hpp"
+
+#include <memory>
+
+#include "mlei/core/error.hpp"
+#include "mlei/tasks/arm_repertoire.hpp"
+
+namespace mlei::cli {
+namespace {
+
+MapElitesTask make_arm_task(const MapElitesTaskArgs& args) {
+  auto arm = std::make_shared<const tasks::ArmRepertoire>(tasks::ArmRepertoireOptions{args.arm_dofs, args.arm_bins});
+  return MapElitesTask{arm->describe(), arm->grid(), arm->genome_size(),
+                       [arm](const Vector& genome) { return arm->evaluate(genome); },
+                       tasks::ArmRepertoire::reward_lower_bound()};
+}
+
+}  // namespace
+
+MapElitesTask make_map_elites_task(const MapElitesTaskArgs& args) {
+  if (args.task == "arm") return make_arm_task(args);
+  if (args.task == "hexapod") return make_hexapod_task(args);
+  throw InputError("--task: unknown task '" + args.task + "' (choose arm or hexapod)");
+}
+
+}  // namespace mlei::cli
