@@ -64,7 +64,9 @@ TEST(HexapodController, Targets36FollowTheConventions) {
     EXPECT_DOUBLE_EQ(q[7], (kPi / 4) * s2[k]) << k;
     EXPECT_DOUBLE_EQ(q[8], -q[7]) << k;
     for (int j = 0; j < 18; ++j) {
-      if (j < 6 || j > 8) EXPECT_EQ(q[j], 0.0);
+      if (j < 6 || j > 8) {
+        EXPECT_EQ(q[j], 0.0);
+      }
     }
   }
   // Periodic with a period of one second; t = 1.255 is sample 25.
