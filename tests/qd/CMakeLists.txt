@@ -10,3 +10,22 @@ if(TARGET mlei_qd_mpi)
   set_tests_properties(qd.mpi_equals_single_process PROPERTIES LABELS no-sanitize TIMEOUT 120
                        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 endif()
+
+mlei_add_test(test_qd_checkpoint SOURCES test_checkpoint.cpp LIBS mlei_qd mlei_tasks)
+# Kills the `mlei` binary with SIGKILL and resumes it.
+if(TARGET mlei_cli)
+  mlei_add_test(test_qd_resume SOURCES test_resume_after_kill.cpp LIBS mlei_qd)
+  add_dependencies(test_qd_resume mlei_cli)
+endif()
+
+# The same through the command line: `mpirun -np 3 mlei map-elites --mpi` writes the map file
+# of the single-process run, byte for byte.
+if(TARGET mlei_qd_mpi AND TARGET mlei_cli)
+  set(me_args "map-elites --task arm --arm-bins 30 --evaluations 6000 --batch 150 --seed 21 --quiet")
+  add_test(NAME qd.mpi_cli_equals_single_process
+           COMMAND sh -c "\"$0\" --oversubscribe -np 3 \"$1\" ${me_args} --mpi --out mpi_cli.bin >/dev/null \
+&& \"$1\" ${me_args} --threads 2 --out local_cli.bin >/dev/null && cmp mpi_cli.bin local_cli.bin"
+                   ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mlei_cli>)
+  set_tests_properties(qd.mpi_cli_equals_single_process PROPERTIES LABELS no-sanitize TIMEOUT 120
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()

@@ -1,0 +1,116 @@
+// A run of the `mlei` binary killed with SIGKILL and resumed from its checkpoint ends with the
+// same map and statistics as an uninterrupted run with the same seed and budget.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "mlei/io/map_file.hpp"
+#include "mlei/qd/checkpoint.hpp"
+
+namespace fs = std::filesystem;
+using namespace mlei;
+
+namespace {
+
+const std::string kMlei = std::string(MLEI_BINARY_DIR) + "/mlei";
+
+pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
+  pid_t pid = fork();
+  if (pid == 0) {
+    int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, 1);
+      dup2(fd, 2);
+    }
+    std::vector<char*> argv{const_cast<char*>(kMlei.c_str())};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(kMlei.c_str(), argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int run(const std::vector<std::string>& args, const fs::path& log) {
+  int status = 0;
+  waitpid(spawn(args, log), &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The statistics without the elapsed-time column, which differs between runs.
+std::string without_elapsed(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line, out;
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+std::vector<std::string> common(const fs::path& dir, const std::string& budget, const std::string& name) {
+  return {"map-elites", "--task", "arm", "--arm-bins", "30", "--batch", "100", "--initial", "150", "--seed", "11",
+          "--threads", "2", "--quiet", "--evaluations", budget, "--out", (dir / (name + ".bin")).string(),
+          "--stats", (dir / (name + ".csv")).string()};
+}
+
+}  // namespace
+
+TEST(ResumeAfterKill, EqualsUninterruptedRun) {
+  ASSERT_TRUE(fs::exists(kMlei)) << kMlei;
+  fs::path dir = fs::path(testing::TempDir()) / ("mlei_resume_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::path ckpt = dir / "run.ckpt";
+
+  // A run with a budget it cannot finish, checkpointing every batch, killed once it has a few.
+  std::vector<std::string> args = common(dir, "2000000000", "run");
+  for (const char* a : {"--checkpoint", ckpt.c_str(), "--checkpoint-every", "1"}) args.push_back(a);
+  pid_t pid = spawn(args, dir / "killed.log");
+  auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  std::uint64_t batches = 0;
+  while (batches < 4 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (fs::exists(ckpt)) batches = qd::read_checkpoint(ckpt).state.batches;  // atomic: never half written
+  }
+  ASSERT_EQ(kill(pid, SIGKILL), 0);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << read(dir / "killed.log");
+  ASSERT_FALSE(fs::exists(dir / "run.bin"));
+  qd::Checkpoint cp = qd::read_checkpoint(ckpt);
+  ASSERT_GE(cp.state.batches, 4u);
+
+  // Resume to a budget some batches beyond the checkpoint, not a multiple of the batch size.
+  std::string budget = std::to_string(cp.state.counters.evaluations + 1234);
+  std::vector<std::string> resume = common(dir, budget, "run");
+  for (const char* a : {"--checkpoint", ckpt.c_str(), "--resume"}) resume.push_back(a);
+  ASSERT_EQ(run(resume, dir / "resume.log"), 0) << read(dir / "resume.log");
+  ASSERT_EQ(run(common(dir, budget, "whole"), dir / "whole.log"), 0) << read(dir / "whole.log");
+
+  qd::GridArchive resumed = io::load_map(dir / "run.bin"), whole = io::load_map(dir / "whole.bin");
+  EXPECT_GT(whole.size(), 100u);
+  EXPECT_TRUE(resumed == whole);
+  EXPECT_EQ(without_elapsed(read(dir / "run.csv")), without_elapsed(read(dir / "whole.csv")));
+  EXPECT_EQ(qd::read_checkpoint(ckpt).state.counters.evaluations, std::stoull(budget));
+
+  // Another seed cannot resume this checkpoint.
+  std::vector<std::string> wrong = common(dir, budget, "wrong");
+  wrong[10] = "12";
+  for (const char* a : {"--checkpoint", ckpt.c_str(), "--resume"}) wrong.push_back(a);
+  EXPECT_EQ(run(wrong, dir / "wrong.log"), 2);
+  EXPECT_NE(read(dir / "wrong.log").find("--seed 11"), std::string::npos) << read(dir / "wrong.log");
+  fs::remove_all(dir);
+}
