@@ -12,6 +12,9 @@ enum ExitCode : int {
   kInterrupted = 130,
 };
 
+/// `mlei map info|convert|plot`: behavior-performance map files (cmd_map.cpp).
+void add_map_command(CLI::App& app);
+
 /// `mlei map-elites`: build a behavior-performance map with MAP-Elites (cmd_map_elites.cpp).
 void add_map_elites_command(CLI::App& app);
 

@@ -1,0 +1,171 @@
+// `mlei map info | convert | plot`: look at, convert and draw behavior-performance maps in any of
+// the formats of docs/map-format.md (mlei binary, mlei text, Sferes2 archive_*.dat).
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "mlei/core/error.hpp"
+#include "mlei/io/map_file.hpp"
+#include "mlei/io/map_plot.hpp"
+#include "mlei/io/map_summary.hpp"
+#include "mlei/io/text_numbers.hpp"
+
+namespace mlei::cli {
+namespace {
+
+struct MapArgs {
+  std::string input, output, png;
+  int descriptor_dims = 0, bins = 5;
+  std::string binning = "round";
+  std::vector<double> range{0.0, 1.0};
+  int cell_px = 0;
+  std::vector<double> scale;
+};
+
+std::string num(double v) { return io::detail::shortest(v); }
+
+std::string join(const std::vector<int>& v) {
+  std::string s;
+  for (int x : v) s += (s.empty() ? "" : " ") + std::to_string(x);
+  return s;
+}
+
+io::MapReadOptions read_options(const MapArgs& a) {
+  io::MapReadOptions o;
+  if (a.descriptor_dims < 0) throw InputError("--descriptor-dims must be 0 (infer) or positive");
+  if (a.bins < 1) throw InputError("--bins must be at least 1");
+  if (a.binning != "round" && a.binning != "floor") throw InputError("--binning must be 'round' or 'floor'");
+  if (a.range.size() != 2 || !(a.range[0] < a.range[1])) throw InputError("--range needs two numbers LOW HIGH, LOW < HIGH");
+  o.sferes.descriptor_dims = a.descriptor_dims;
+  o.sferes.bins = a.bins;
+  o.sferes.binning = a.binning == "round" ? qd::Binning::Round : qd::Binning::Floor;
+  o.sferes.lower = a.range[0];
+  o.sferes.upper = a.range[1];
+  return o;
+}
+
+qd::GridArchive load(const MapArgs& a, io::MapReadReport& report) {
+  qd::GridArchive archive = io::load_map(a.input, read_options(a), &report);
+  if (report.format == io::MapFormat::Sferes)
+    std::printf("sferes import: %zu lines, descriptor dims %d (%s), genome size %d, %zu lines merged into already "
+                "filled cells (the better kept)\n",
+                report.lines, report.descriptor_dims, report.descriptor_dims_rule.c_str(), report.genome_size,
+                report.merged);
+  return archive;
+}
+
+void info(const MapArgs& a) {
+  io::MapReadReport report;
+  qd::GridArchive archive = load(a, report);
+  io::MapSummary s = io::summarize(archive);
+  std::printf("file: %s\n", a.input.c_str());
+  std::printf("format: %s\n", std::string(io::format_name(report.format)).c_str());
+  std::printf("dims: %d\n", s.dims);
+  std::printf("bins: %s (%s binning)\n", join(s.bins).c_str(), s.binning == qd::Binning::Round ? "round" : "floor");
+  std::string lower, upper;
+  for (int d = 0; d < s.dims; ++d) {
+    lower += (d ? " " : "") + num(archive.shape().lower[d]);
+    upper += (d ? " " : "") + num(archive.shape().upper[d]);
+  }
+  std::printf("descriptor range: lower %s, upper %s\n", lower.c_str(), upper.c_str());
+  std::printf("genome size: %d\n", s.genome_size);
+  std::printf("cells: %zu\n", s.cells);
+  std::printf("filled cells: %zu\n", s.filled);
+  std::printf("coverage: %.2f %%\n", 100.0 * s.coverage);
+  if (!s.best_reward) {
+    std::printf("best reward: none (empty map)\n");
+    return;
+  }
+  std::printf("best reward: %s in cell %zu (bins %s)\n", num(*s.best_reward).c_str(), s.best_cell,
+              join(s.best_bins).c_str());
+  const auto& q = *s.reward_quantiles;
+  std::printf("reward quantiles: min %s, 25%% %s, median %s, 75%% %s, max %s\n", num(q[0]).c_str(), num(q[1]).c_str(),
+              num(q[2]).c_str(), num(q[3]).c_str(), num(q[4]).c_str());
+}
+
+void convert(const MapArgs& a) {
+  std::optional<io::MapFormat> out_format = io::format_from_extension(a.output);
+  if (!out_format)
+    throw InputError("OUT '" + a.output + "': unknown map extension (use .bin, .txt or .map, or .dat for Sferes2)");
+  io::MapReadReport report;
+  qd::GridArchive archive = load(a, report);
+  io::save_map(a.output, archive, *out_format);
+  std::printf("wrote %s: %s format, %zu elites in %zu cells\n", a.output.c_str(),
+              std::string(io::format_name(*out_format)).c_str(), archive.size(), archive.cells());
+  if (*out_format == io::MapFormat::Sferes)
+    std::printf("note: a Sferes archive keeps no grid shape; read it back with the same --bins, --binning, --range\n");
+}
+
+void plot(const MapArgs& a) {
+  if (a.png.empty()) throw InputError("--out is required: the PNG file to write");
+  if (a.cell_px < 0) throw InputError("--cell-px must be positive (0 picks a size)");
+  io::MapPlotOptions o;
+  o.cell_px = a.cell_px;
+  if (!a.scale.empty()) {
+    if (a.scale.size() != 2 || !(a.scale[0] < a.scale[1])) throw InputError("--scale needs two numbers MIN MAX, MIN < MAX");
+    o.reward_min = a.scale[0];
+    o.reward_max = a.scale[1];
+  }
+  io::MapReadReport report;
+  qd::GridArchive archive = load(a, report);
+  o.title = std::filesystem::path(a.input).filename().string() + " (" + std::to_string(archive.dims()) + "-D, " +
+            std::to_string(archive.size()) + " ELITES)";
+  io::plot_map(a.png, archive, o);
+  std::printf("wrote %s\n", a.png.c_str());
+}
+
+void add_import_options(CLI::App* cmd, MapArgs& a) {
+  cmd->add_option("--descriptor-dims", a.descriptor_dims,
+                  "Sferes .dat input only: how many leading columns are the descriptor (0 = infer: the reward is\n"
+                  "the one column with values outside [0, 1])")
+      ->capture_default_str();
+  cmd->add_option("--bins", a.bins, "Sferes .dat input only: bins per descriptor dimension")->capture_default_str();
+  cmd->add_option("--binning", a.binning,
+                  "Sferes .dat input only: round (bin = round(v (bins-1)), Sferes2/ITE) or floor (bin = floor(v bins))")
+      ->capture_default_str();
+  cmd->add_option("--range", a.range, "Sferes .dat input only: descriptor range LOW HIGH of every dimension")
+      ->expected(2)
+      ->capture_default_str();
+}
+
+}  // namespace
+
+void add_map_command(CLI::App& app) {
+  auto* map = app.add_subcommand(
+      "map",
+      "Behavior-performance maps (MAP-Elites archives): print a summary, convert between formats, draw them.\n"
+      "Formats (docs/map-format.md): .bin mlei binary, .txt/.map mlei text, .dat Sferes2 archive_*.dat;\n"
+      "an input's format is recognised from its content, else its extension.");
+  map->require_subcommand(1);
+  auto args = std::make_shared<MapArgs>();
+
+  auto* info_cmd = map->add_subcommand(
+      "info", "Print a map's format, dimensions, bins, genome size, coverage, best elite and reward quantiles");
+  info_cmd->add_option("FILE", args->input, "The map file")->required();
+  add_import_options(info_cmd, *args);
+  info_cmd->callback([args] { info(*args); });
+
+  auto* convert_cmd = map->add_subcommand(
+      "convert", "Convert a map to the format given by OUT's extension (.bin, .txt/.map or .dat); written atomically");
+  convert_cmd->add_option("IN", args->input, "The map to read")->required();
+  convert_cmd->add_option("OUT", args->output, "The map to write")->required();
+  add_import_options(convert_cmd, *args);
+  convert_cmd->callback([args] { convert(*args); });
+
+  auto* plot_cmd = map->add_subcommand(
+      "plot",
+      "Draw a PNG heat-map of a map's rewards. Dimensions are nested 2-D grids (Cully et al. 2015): dims 0, 1\n"
+      "place a cell in a small grid, dims 2, 3 the small grid in a block, dims 4, 5 the block. Empty cells are grey.");
+  plot_cmd->add_option("FILE", args->input, "The map file")->required();
+  plot_cmd->add_option("--out", args->png, "The PNG file to write")->required();
+  plot_cmd->add_option("--cell-px", args->cell_px, "Pixels per cell (0 = fit the map in about 720 x 720)")
+      ->capture_default_str();
+  plot_cmd->add_option("--scale", args->scale, "Colour scale MIN MAX (default: the map's lowest and highest reward)")
+      ->expected(2);
+  add_import_options(plot_cmd, *args);
+  plot_cmd->callback([args] { plot(*args); });
+}
+
+}  // namespace mlei::cli

@@ -1,0 +1,91 @@
+// The `mlei map` commands end to end: exit codes, what they print, the files they write.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "mlei/io/map_file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kFixture = std::string(MLEI_SHARED_DIR) + "/fixtures/ite_nature2015_archive0.dat";
+
+struct CliResult {
+  int code;
+  std::string out;
+};
+
+CliResult run_mlei(const std::string& args) {
+  std::string cmd = std::string(MLEI_BINARY_DIR) + "/mlei " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+class MapCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("mlei_test_map_cli_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(MapCli, InfoOnTheIteFixture) {
+  CliResult r = run_mlei("map info " + kFixture);
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* line : {"format: sferes", "dims: 6", "bins: 5 5 5 5 5 5 (round binning)", "genome size: 36",
+                           "cells: 15625", "filled cells: 13161", "coverage: 84.23 %", "best reward: 2.13",
+                           "reward quantiles: min -0.43,", "max 2.13", "0 lines merged"})
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
+}
+
+TEST_F(MapCli, ConvertsThroughEveryFormatAndBack) {
+  ASSERT_EQ(run_mlei("map convert " + kFixture + " " + path("m.bin")).code, 0);
+  ASSERT_EQ(run_mlei("map convert " + path("m.bin") + " " + path("m.txt")).code, 0);
+  ASSERT_EQ(run_mlei("map convert " + path("m.txt") + " " + path("m.dat")).code, 0);
+  mlei::qd::GridArchive original = mlei::io::load_map(kFixture);
+  EXPECT_TRUE(mlei::io::load_map(path("m.bin")) == original);
+  EXPECT_TRUE(mlei::io::load_map(path("m.txt")) == original);
+  EXPECT_TRUE(mlei::io::load_map(path("m.dat")) == original);
+  CliResult floor = run_mlei("map convert " + kFixture + " " + path("f.bin") + " --binning floor --bins 5");
+  ASSERT_EQ(floor.code, 0);
+  EXPECT_EQ(floor.out.find("0 lines merged"), std::string::npos) << floor.out;
+}
+
+TEST_F(MapCli, PlotWritesAPng) {
+  CliResult r = run_mlei("map plot " + kFixture + " --out " + path("map.png"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream in(path("map.png"), std::ios::binary);
+  std::string head(8, '\0');
+  in.read(head.data(), 8);
+  EXPECT_EQ(head, std::string("\x89PNG\r\n\x1a\n", 8));
+}
+
+TEST_F(MapCli, BadInputExitsWithCode2AndNamesTheFile) {
+  std::ofstream(path("bad.dat")) << "0.1 2 0.5\n0.2 oops 0.5\n";
+  CliResult r = run_mlei("map info " + path("bad.dat"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("bad.dat:2: value 'oops' is not a number"), std::string::npos) << r.out;
+  std::ofstream(path("empty.bin")).close();
+  r = run_mlei("map info " + path("empty.bin"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("empty.bin: empty file"), std::string::npos) << r.out;
+  EXPECT_EQ(run_mlei("map info " + kFixture + " --binning ceil").code, 2);
+  EXPECT_EQ(run_mlei("map convert " + kFixture + " " + path("out.xyz")).code, 2);
+  EXPECT_FALSE(fs::exists(path("out.xyz")));
+  EXPECT_EQ(run_mlei("map info " + path("missing.bin")).code, 2);
+}
