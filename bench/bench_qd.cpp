@@ -1,0 +1,86 @@
+// MAP-Elites costs: archive insertion, the overhead of ask + tell per evaluation (everything but
+// the evaluation itself), and batch evaluation throughput on 1 and 2 threads.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "mlei/core/random.hpp"
+#include "mlei/qd/local_evaluation.hpp"
+#include "mlei/qd/map_elites.hpp"
+
+using namespace mlei;
+using namespace mlei::qd;
+
+namespace {
+
+// The paper's hexapod map: 6 dimensions x 5 bins, 54 parameters.
+GridArchive hexapod_archive() { return GridArchive(GridShape::uniform(6, 5), 54); }
+
+EvaluationResult trivial(const Vector& g) {
+  EvaluationResult r;
+  r.descriptor = g.head(6);
+  r.reward = g.sum();
+  return r;
+}
+
+// About 1 ms of floating-point work on one core (a stand-in for a short simulation).
+EvaluationResult synthetic_1ms(const Vector& g) {
+  double x = g[0];
+  for (int i = 0; i < 120000; ++i) x = x * 0.999999 + 1e-7 * std::sqrt(x + 1.0);
+  EvaluationResult r = trivial(g);
+  r.reward += x * 1e-12;
+  return r;
+}
+
+void BM_ArchiveInsert(benchmark::State& state) {
+  GridArchive archive = hexapod_archive();
+  Rng rng(1);
+  const int n = 4096;
+  std::vector<Vector> descriptors, genomes;
+  std::vector<double> rewards;
+  for (int i = 0; i < n; ++i) {
+    descriptors.push_back(rng.uniform(Vector::Zero(6), Vector::Ones(6)));
+    genomes.push_back(rng.uniform(Vector::Zero(54), Vector::Ones(54)));
+    rewards.push_back(rng.uniform());
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(archive.insert(descriptors[i], rewards[i], genomes[i]));
+    i = (i + 1) % n;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ArchiveInsert);
+
+// ask + tell of batches of 200 on the hexapod archive, with an evaluation that costs nothing.
+// Time per item = MAP-Elites overhead per evaluation.
+void BM_MapElitesOverheadPerEvaluation(benchmark::State& state) {
+  MapElites me(hexapod_archive(), MapElitesOptions{}, 7);
+  auto step = [&] {
+    const std::vector<Vector>& genomes = me.ask();
+    std::vector<EvaluationResult> results;
+    results.reserve(genomes.size());
+    for (const Vector& g : genomes) results.push_back(trivial(g));
+    me.tell(results);
+  };
+  for (int i = 0; i < 50; ++i) step();  // a partly filled archive, as during a run
+  for (auto _ : state) step();
+  state.SetItemsProcessed(state.iterations() * 200);
+  state.counters["cells"] = static_cast<double>(me.archive().size());
+}
+BENCHMARK(BM_MapElitesOverheadPerEvaluation)->Unit(benchmark::kMicrosecond);
+
+// A batch of 200 evaluations of ~1 ms each on 1 and 2 threads: evaluations/s and speed-up.
+void BM_EvaluateBatch1ms(benchmark::State& state) {
+  Rng rng(3);
+  std::vector<Vector> genomes;
+  for (int i = 0; i < 200; ++i) genomes.push_back(rng.uniform(Vector::Zero(54), Vector::Ones(54)));
+  Evaluator eval = synthetic_1ms;
+  for (auto _ : state) benchmark::DoNotOptimize(evaluate_batch(genomes, eval, static_cast<int>(state.range(0))));
+  state.SetItemsProcessed(state.iterations() * 200);
+}
+BENCHMARK(BM_EvaluateBatch1ms)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+
+}  // namespace
+
+BENCHMARK_MAIN();
