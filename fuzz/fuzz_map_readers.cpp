@@ -1,0 +1,65 @@
+// libFuzzer target over every map reader (scripts/fuzz.sh builds and runs it). Each input is fed
+// to the binary, text and Sferes readers and to the dispatching read_map. A reader may only
+// accept the input or throw mlei::InputError; anything else (a crash, a sanitizer report, another
+// exception, a leak) is a bug. An accepted map must survive a write/read round trip unchanged.
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <string_view>
+
+#include "mlei/core/error.hpp"
+#include "mlei/io/map_file.hpp"
+
+namespace {
+
+using mlei::io::MapFormat;
+using mlei::io::MapReadOptions;
+using mlei::qd::GridArchive;
+
+void check_round_trip(const GridArchive& a, MapFormat format, const MapReadOptions& options) {
+  std::ostringstream out;
+  if (format == MapFormat::Binary) mlei::io::write_map_binary(out, a);
+  else if (format == MapFormat::Text) mlei::io::write_map_text(out, a);
+  else mlei::io::write_sferes_archive(out, a);
+  if (format == MapFormat::Sferes && a.empty()) return;  // an empty Sferes file is (rightly) an error
+  GridArchive b = mlei::io::read_map(out.str(), "round-trip", format, options);
+  if (format == MapFormat::Sferes) {
+    // The Sferes file keeps no shape: compare what it keeps.
+    if (b.size() != a.size()) std::abort();
+    return;
+  }
+  if (!(a == b)) std::abort();
+}
+
+void read_with(std::string_view data, MapFormat format, const MapReadOptions& options) {
+  try {
+    std::istringstream in{std::string(data)};
+    GridArchive a = format == MapFormat::Binary ? mlei::io::read_map_binary(in, "fuzz", options)
+                    : format == MapFormat::Text ? mlei::io::read_map_text(in, "fuzz", options)
+                                                : mlei::io::read_sferes_archive(in, "fuzz", options);
+    check_round_trip(a, format, options);
+  } catch (const mlei::InputError&) {
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  MapReadOptions options;
+  options.max_cells = 1u << 16;  // keeps every accepted grid small enough for the fuzzer's memory limit
+  read_with(bytes, MapFormat::Binary, options);
+  read_with(bytes, MapFormat::Text, options);
+  read_with(bytes, MapFormat::Sferes, options);
+  MapReadOptions given = options;
+  given.sferes.descriptor_dims = 2;
+  given.sferes.binning = mlei::qd::Binning::Floor;
+  read_with(bytes, MapFormat::Sferes, given);
+  try {
+    mlei::io::read_map(bytes, "fuzz", std::nullopt, options);
+  } catch (const mlei::InputError&) {
+  }
+  return 0;
+}
