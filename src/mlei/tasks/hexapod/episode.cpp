@@ -115,18 +115,22 @@ EpisodeResult simulate(const Scenario& scenario, const Vector& params, const Epi
   std::array<long, 6> touching{};
   long done = 0;
   long samples_due = 0;
+  // mj_step1 + mj_step2 is mj_step for the Euler integrator; splitting it makes the kinematics
+  // and contacts seen after each step those of the new state, at its own time.
+  mj_step1(&m, &d);
   for (long step = 0; step < steps; ++step) {
     reference.track(controller.targets(step * dt));
     const auto& ref = reference.value();
     for (int k = 0; k < kJoints; ++k)
       if (world.actuators()[k] >= 0) d.ctrl[world.actuators()[k]] = ref[k];
-    mj_step(&m, &d);
+    mj_step2(&m, &d);
     ++done;
     const double t = done * dt;
     if (unstable(m, d, options.max_speed)) {
       r.end = EpisodeEnd::kUnstable;
       break;
     }
+    mj_step1(&m, &d);
     if (options.observer) options.observer(m, d, t);
     const auto contact = foot_contacts(world, d);
     for (int leg = 0; leg < kLegs; ++leg) touching[leg] += contact[leg];

@@ -1,0 +1,150 @@
+// `mlei hexapod run`: one episode of the hexapod simulator, with its reward, descriptors and
+// optionally its trajectory (CSV) and a picture (GIF).
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "mlei/core/error.hpp"
+#include "mlei/tasks/hexapod/episode.hpp"
+#include "mlei/tasks/hexapod/render.hpp"
+#include "mlei/tasks/hexapod/trajectory_csv.hpp"
+
+namespace mlei::cli {
+namespace {
+
+struct HexapodRunArgs {
+  std::string params_text, params_file;
+  long line = 0;
+  std::string env = "flat", damage = "none", ctrl = "54";
+  double duration = 10.0;
+  std::string trajectory, render;
+  hexapod::ModelOptions model;
+  hexapod::RenderOptions camera;
+};
+
+std::vector<double> parse_numbers(const std::string& text, const std::string& where) {
+  std::vector<double> values;
+  std::istringstream in(text);
+  std::string token;
+  while (in >> token) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(token, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != token.size()) throw InputError(where + ": '" + token + "' is not a number");
+    values.push_back(v);
+  }
+  return values;
+}
+
+// A file of one gait (just its parameters), or with --line K the K-th line of a file such as a
+// Sferes archive, whose last `count` numbers are the parameters.
+std::vector<double> read_params_file(const std::string& path, long line, std::size_t count) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot read the parameter file '" + path + "'");
+  if (line <= 0) {
+    std::stringstream all;
+    all << in.rdbuf();
+    return parse_numbers(all.str(), path);
+  }
+  std::string text;
+  for (long k = 1; k <= line; ++k) {
+    if (!std::getline(in, text)) throw InputError(path + " has fewer than " + std::to_string(line) + " lines");
+  }
+  const std::string where = path + ":" + std::to_string(line);
+  std::vector<double> values = parse_numbers(text, where);
+  if (values.size() < count)
+    throw InputError(where + " has " + std::to_string(values.size()) + " numbers, fewer than the " +
+                     std::to_string(count) + " parameters of the controller");
+  return {values.end() - static_cast<long>(count), values.end()};
+}
+
+std::string join(const Vector& v) {
+  std::ostringstream o;
+  for (Eigen::Index i = 0; i < v.size(); ++i) o << (i ? " " : "") << v[i];
+  return o.str();
+}
+
+void run(const HexapodRunArgs& a) {
+  if (a.params_text.empty() == a.params_file.empty())
+    throw InputError("give the gait with exactly one of --params or --params-file");
+  if (a.line != 0 && a.params_file.empty()) throw InputError("--line needs --params-file");
+  hexapod::ModelOptions model = a.model;
+  const hexapod::Scenario scenario = hexapod::Scenario::parse(a.env, a.damage, a.ctrl, model);
+  const std::vector<double> values = a.params_file.empty()
+                                         ? parse_numbers(a.params_text, "--params")
+                                         : read_params_file(a.params_file, a.line, scenario.parameter_count());
+  const Vector params = Eigen::Map<const Vector>(values.data(), static_cast<Eigen::Index>(values.size()));
+  hexapod::EpisodeOptions options;
+  options.duration = a.duration;
+  options.record_trajectory = !a.trajectory.empty();
+  const hexapod::EpisodeResult r = a.render.empty()
+                                       ? hexapod::simulate(scenario, params, options)
+                                       : hexapod::simulate_and_render(scenario, params, options, a.camera, a.render);
+  std::printf("scenario: %s\n", scenario.name().c_str());
+  std::printf("reward: %.6g\n", r.reward);
+  std::printf("alive: %s\n", r.alive ? "true" : "false");
+  std::printf("end: %s after %.3g s (distance %.6g m)\n", std::string(hexapod::episode_end_name(r.end)).c_str(), r.time,
+              r.distance);
+  std::printf("orientation: %s\n", join(r.orientation).c_str());
+  std::printf("duty_cycle: %s\n", join(r.duty_cycle).c_str());
+  if (r.trajectory) {
+    hexapod::write_trajectory_csv(a.trajectory, *r.trajectory);
+    std::printf("trajectory: %s (%zu rows)\n", a.trajectory.c_str(), r.trajectory->size());
+  }
+  if (!a.render.empty()) std::printf("render: %s\n", a.render.c_str());
+}
+
+}  // namespace
+
+void add_hexapod_command(CLI::App& app) {
+  auto* hex = app.add_subcommand("hexapod", "The 6-legged robot simulator (MuJoCo): run a gait, see what it does");
+  hex->require_subcommand(1);
+  auto args = std::make_shared<HexapodRunArgs>();
+  auto* run_cmd = hex->add_subcommand(
+      "run",
+      "Simulate one episode of an open-loop gait and print its reward (distance walked along +x in a 1 m wide\n"
+      "corridor), its two behavior descriptors (body orientation, duty cycle) and whether the robot survived.");
+  run_cmd->add_option("--params", args->params_text,
+                      "The gait: 36 or 54 numbers in [0, 1] (see --ctrl), separated by spaces, in quotes");
+  run_cmd->add_option("--params-file", args->params_file, "Read the gait's numbers from this file instead");
+  run_cmd->add_option("--line", args->line,
+                      "With --params-file: take line K (1 = first) and use its last 36/54 numbers, e.g. to replay\n"
+                      "gait K of a Sferes archive_*.dat map");
+  run_cmd->add_option("--env", args->env, "Terrain: flat, easy_stairs, medium_stairs or hard_stairs")
+      ->capture_default_str();
+  run_cmd->add_option("--damage", args->damage,
+                      "Damage: none, or comma-separated remove:LEG / shorten:LEG items, LEG 0..5 (0 rear-left,\n"
+                      "1 middle-left, 2 front-left, 3 front-right, 4 middle-right, 5 rear-right), e.g. remove:1,shorten:3")
+      ->capture_default_str();
+  run_cmd->add_option("--ctrl", args->ctrl,
+                      "Controller: 36 (Nature 2015 maps, knee 2 follows knee 1) or 54 (the paper's, knee 2 free)")
+      ->capture_default_str();
+  run_cmd->add_option("--duration", args->duration, "Seconds of walking")->capture_default_str();
+  run_cmd->add_option("--trajectory", args->trajectory,
+                      "Write the torso pose and foot contacts of every time step to this CSV file");
+  run_cmd->add_option("--render", args->render, "Write an animated GIF of the episode (offscreen, no display needed)");
+  run_cmd->add_option("--fps", args->camera.fps, "Frames per second of the GIF")->capture_default_str();
+  run_cmd->add_option("--width", args->model.render_width, "GIF width in pixels")->capture_default_str();
+  run_cmd->add_option("--height", args->model.render_height, "GIF height in pixels")->capture_default_str();
+  run_cmd->add_option("--azimuth", args->camera.azimuth, "Camera azimuth in degrees (90: left side, 180: behind)")
+      ->capture_default_str();
+  run_cmd->add_option("--dt", args->model.time_step,
+                      "Physics time step in seconds (0.01 is the fast default; 0.002 for a fidelity check)")
+      ->capture_default_str();
+  run_cmd->add_option("--solver", args->model.solver, "MuJoCo constraint solver: PGS, Newton or CG")
+      ->capture_default_str();
+  run_cmd->add_option("--solver-iterations", args->model.solver_iterations, "Constraint solver iterations per step")
+      ->capture_default_str();
+  run_cmd->callback([args] { run(*args); });
+}
+
+}  // namespace mlei::cli
