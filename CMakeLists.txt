@@ -21,7 +21,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 add_library(mlei_warnings INTERFACE)
-target_compile_options(mlei_warnings INTERFACE -Wall -Wextra -Wpedantic)
+target_compile_options(mlei_warnings INTERFACE -Wall -Wextra -Wpedantic
+  # GCC 12 reports false 'maybe-uninitialized' warnings inside its own AVX-512 intrinsics when
+  # Eigen is inlined with -march=native (a known GCC bug, not in our code).
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 if(MLEI_NATIVE)
   add_compile_options(-march=native)
 endif()

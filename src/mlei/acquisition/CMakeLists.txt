@@ -1,1 +1,1 @@
-# acquisition layer: sources are added to the mlei library.
+target_sources(mlei PRIVATE expected_improvement.cpp prior_selection.cpp)

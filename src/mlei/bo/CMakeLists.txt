@@ -1,1 +1,1 @@
-# bo layer: sources are added to the mlei library.
+target_sources(mlei PRIVATE optimizer.cpp)

@@ -1,1 +1,1 @@
-# gp layer: sources are added to the mlei library.
+target_sources(mlei PRIVATE kernel.cpp gaussian_process.cpp marginal_likelihood.cpp fit.cpp)

@@ -1,1 +1,1 @@
-# prior layer: sources are added to the mlei library.
+target_sources(mlei PRIVATE prior.cpp map_prior.cpp)

@@ -1,1 +1,1 @@
-# search layer: sources are added to the mlei library.
+target_sources(mlei PRIVATE acquisition_spec.cpp candidate_search.cpp box_search.cpp)

@@ -1,0 +1,59 @@
+#include "mlei/acquisition/expected_improvement.hpp"
+
+#include <cmath>
+#include <limits>
+
+// libcerf's scaled complementary error function erfcx(x) = exp(x^2) erfc(x). Declared here
+// rather than through <cerf.h>, whose C99 complex declarations are not valid C++.
+extern "C" double erfcx(double x);
+
+namespace mlei::acquisition {
+
+namespace {
+constexpr double kInvSqrt2 = 0.70710678118654752440084436210;
+constexpr double kInvSqrt2Pi = 0.39894228040143267793994605993;
+constexpr double kLogSqrt2Pi = 0.91893853320467274178032973640;
+constexpr double kSqrtPiOver2 = 1.25331413731550025120788264241;
+
+double normal_cdf(double z) { return 0.5 * std::erfc(-z * kInvSqrt2); }
+
+// 1 - x R(x) for x > 0, R the Mills ratio Phi(-x) / phi(x), by Laplace's continued fraction
+// R(x) = 1 / (x + 1 / (x + 2 / (x + 3 / ...))): writing R = 1 / (x + c), 1 - x R = c / (x + c)
+// has no cancellation. Converges fast for large x only.
+double one_minus_x_mills_cf(double x) {
+  double t = 0;
+  for (int k = 40; k >= 2; --k) t = k / (x + t);
+  double c = 1.0 / (x + t);
+  return c / (x + c);
+}
+}  // namespace
+
+double ei_h(double z) { return z * normal_cdf(z) + kInvSqrt2Pi * std::exp(-0.5 * z * z); }
+
+double log_ei_h(double z) {
+  if (z > -1.0) return std::log(ei_h(z));
+  const double x = -z;
+  const double log_phi = -0.5 * z * z - kLogSqrt2Pi;
+  // h(z) = phi(z) (1 - x R(x)); x R(x) via erfcx loses ~log10(x^2) digits to cancellation, so
+  // switch to the continued fraction where that loss would matter.
+  if (x < 100.0) return log_phi + std::log1p(-x * kSqrtPiOver2 * erfcx(x * kInvSqrt2));
+  return log_phi + std::log(one_minus_x_mills_cf(x));
+}
+
+double expected_improvement(double mu, double sigma, double best, double xi) {
+  double gain = mu - xi - best;
+  if (!(sigma > 0)) return std::max(gain, 0.0);
+  return sigma * ei_h(gain / sigma);
+}
+
+double log_expected_improvement(double mu, double sigma, double best, double xi) {
+  double gain = mu - xi - best;
+  if (!(sigma > 0)) return gain > 0 ? std::log(gain) : -std::numeric_limits<double>::infinity();
+  return std::log(sigma) + log_ei_h(gain / sigma);
+}
+
+double log_expected_improvement_bound(double mu, double sigma, double best, double xi) {
+  return std::log(std::max(mu - xi - best, 0.0) + kInvSqrt2Pi * std::max(sigma, 0.0));
+}
+
+}  // namespace mlei::acquisition

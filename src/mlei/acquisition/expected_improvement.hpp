@@ -1,0 +1,25 @@
+#pragma once
+// Acquisition functions of a Gaussian predictive distribution N(mu, sigma^2), for maximisation.
+//   EI(mu, sigma; M) = (mu - M) Phi(z) + sigma phi(z),  z = (mu - M) / sigma   (paper eq. 7)
+// log EI is computed without ever forming EI, so it stays finite (and accurate) where EI
+// underflows to 0: for z = -40, EI ~ 1e-350 but log EI ~ -805.
+
+namespace mlei::acquisition {
+
+/// h(z) = phi(z) + z Phi(z), so that EI = sigma h(z).
+double ei_h(double z);
+/// log h(z), accurate for every finite z (relative error ~1e-12 or better in h).
+double log_ei_h(double z);
+
+/// EI for best observed value `best` and exploration jitter xi (EI of mu - xi). 0 if sigma = 0
+/// and mu - xi <= best.
+double expected_improvement(double mu, double sigma, double best, double xi = 0.0);
+/// log of expected_improvement(); -inf only where EI is exactly 0 (sigma = 0 and no improvement).
+double log_expected_improvement(double mu, double sigma, double best, double xi = 0.0);
+/// An upper bound of log EI that needs one log: EI <= max(0, mu - xi - best) + sigma / sqrt(2 pi).
+double log_expected_improvement_bound(double mu, double sigma, double best, double xi = 0.0);
+
+/// Upper confidence bound mu + kappa sigma.
+inline double upper_confidence_bound(double mu, double sigma, double kappa) { return mu + kappa * sigma; }
+
+}  // namespace mlei::acquisition

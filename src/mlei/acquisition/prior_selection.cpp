@@ -1,0 +1,49 @@
+#include "mlei/acquisition/prior_selection.hpp"
+
+#include "mlei/core/error.hpp"
+
+namespace mlei::acquisition {
+
+PriorSelection parse_prior_selection(const std::string& name) {
+  if (name == "mlei") return PriorSelection::Mlei;
+  if (name == "fixed") return PriorSelection::Fixed;
+  if (name == "random") return PriorSelection::Random;
+  throw InputError("unknown prior selection '" + name + "' (expected mlei, fixed or random)");
+}
+
+std::string to_string(PriorSelection s) {
+  switch (s) {
+    case PriorSelection::Mlei: return "mlei";
+    case PriorSelection::Fixed: return "fixed";
+    case PriorSelection::Random: return "random";
+  }
+  return "?";
+}
+
+PriorChoice choose_priors(PriorSelection selection, const std::vector<double>& log_likelihoods, int fixed_prior,
+                          Rng& rng) {
+  const int m = static_cast<int>(log_likelihoods.size());
+  require(m > 0, "prior selection: no prior given");
+  PriorChoice choice;
+  switch (selection) {
+    case PriorSelection::Mlei:
+      for (int p = 0; p < m; ++p) {
+        choice.priors.push_back(p);
+        choice.log_weights.push_back(log_likelihoods[p]);
+      }
+      break;
+    case PriorSelection::Fixed:
+      require(fixed_prior >= 0 && fixed_prior < m, "prior selection: fixed prior " + std::to_string(fixed_prior) +
+                                                       " is not one of the " + std::to_string(m) + " priors");
+      choice.priors = {fixed_prior};
+      choice.log_weights = {0.0};
+      break;
+    case PriorSelection::Random:
+      choice.priors = {static_cast<int>(rng.index(static_cast<std::size_t>(m)))};
+      choice.log_weights = {0.0};
+      break;
+  }
+  return choice;
+}
+
+}  // namespace mlei::acquisition

@@ -1,0 +1,30 @@
+#pragma once
+// How a BO iteration chooses among its priors (paper section III and IV-A):
+//  - MLEI: every prior, weighted by its likelihood: maximise log EI_p(x) + log p(data | P_p)
+//    over x and p (eq. 10-11);
+//  - a fixed prior: EI under one prior (EI with the zero / constant / flat-ground prior);
+//  - a random prior: EI under a prior drawn uniformly at each iteration.
+#include <string>
+#include <vector>
+
+#include "mlei/core/random.hpp"
+
+namespace mlei::acquisition {
+
+enum class PriorSelection { Mlei, Fixed, Random };
+
+/// "mlei" / "fixed" / "random"; throws InputError on anything else.
+PriorSelection parse_prior_selection(const std::string& name);
+std::string to_string(PriorSelection s);
+
+/// The priors an iteration optimises over, each with the log weight added to its log EI.
+struct PriorChoice {
+  std::vector<int> priors;
+  std::vector<double> log_weights;
+};
+
+/// `log_likelihoods` has one entry per prior. Fixed uses `fixed_prior`; Random draws from rng.
+PriorChoice choose_priors(PriorSelection selection, const std::vector<double>& log_likelihoods, int fixed_prior,
+                          Rng& rng);
+
+}  // namespace mlei::acquisition

@@ -1,0 +1,185 @@
+#include "mlei/bo/optimizer.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "mlei/core/error.hpp"
+#include "mlei/core/parallel.hpp"
+#include "mlei/core/random.hpp"
+
+namespace mlei::bo {
+
+namespace {
+// Stream identifiers for derive_seed, so each use of randomness has its own stream.
+enum Stream : std::uint64_t { kInitial = 1, kSelection = 2, kSearch = 3 };
+}  // namespace
+
+void Options::validate(int num_priors) const {
+  require(num_priors > 0, "BO: at least one prior is needed (use a zero prior for plain BO)");
+  require(initial_samples >= 1, "BO: initial_samples must be at least 1");
+  require(std::isfinite(noise_variance) && noise_variance >= 0, "BO: noise_variance must be finite and >= 0");
+  require(fit.iterations >= 0, "BO: fit iterations must be >= 0");
+  if (selection == acquisition::PriorSelection::Fixed)
+    require(fixed_prior >= 0 && fixed_prior < num_priors,
+            "BO: fixed prior " + std::to_string(fixed_prior) + " is not one of the " + std::to_string(num_priors) +
+                " priors");
+  require(!(selection == acquisition::PriorSelection::Mlei && acquisition.kind == search::AcquisitionKind::Ucb),
+          "BO: MLEI multiplies EI by the likelihood; it cannot be used with UCB");
+  require(threads >= 0, "BO: threads must be >= 0");
+}
+
+Optimizer::Optimizer(Box space, std::vector<prior::PriorPtr> priors, Options options)
+    : space_(std::move(space)), priors_(std::move(priors)), options_(options) {
+  options_.validate(static_cast<int>(priors_.size()));
+  for (const auto& p : priors_) {
+    require(p != nullptr, "BO: a prior is null");
+    gps_.emplace_back(gp::Kernel(options_.kernel, space_.dim()), p, options_.noise_variance);
+  }
+}
+
+Optimizer::Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> priors, Options options)
+    : Optimizer(std::move(space), std::move(priors), options) {
+  require(candidates.rows() == space_.dim(), "BO: candidates have " + std::to_string(candidates.rows()) +
+                                                 " dimensions, the space " + std::to_string(space_.dim()));
+  require(candidates.cols() > 0, "BO: the candidate set is empty");
+  Matrix U(candidates.rows(), candidates.cols());
+  for (Eigen::Index i = 0; i < candidates.cols(); ++i) {
+    require(space_.contains(candidates.col(i)), "BO: candidate " + std::to_string(i) + " lies outside the space");
+    U.col(i) = space_.to_unit(candidates.col(i));
+  }
+  // Priors are looked up once here, never again during the search.
+  Matrix values(candidates.cols(), static_cast<Eigen::Index>(priors_.size()));
+  parallel_for(priors_.size(), options_.threads, [&](std::size_t p) {
+    values.col(static_cast<Eigen::Index>(p)) = priors_[p]->evaluate(candidates);
+  });
+  require(values.allFinite(), "BO: a prior gave a non-finite value on the candidate set");
+  candidate_x_ = std::move(candidates);
+  candidates_.emplace(std::move(U), std::move(values));
+}
+
+std::vector<const gp::GaussianProcess*> Optimizer::model_pointers() const {
+  std::vector<const gp::GaussianProcess*> out;
+  for (const auto& g : gps_) out.push_back(&g);
+  return out;
+}
+
+Suggestion Optimizer::random_suggestion() {
+  Rng rng(options_.seed, {kInitial, static_cast<std::uint64_t>(observations())});
+  Suggestion s;
+  s.random = true;
+  if (finite()) {
+    s.candidate = static_cast<long>(rng.index(static_cast<std::size_t>(candidate_x_.cols())));
+    s.x = candidate_x_.col(s.candidate);
+  } else {
+    s.x = rng.uniform(space_.lower(), space_.upper());
+  }
+  return s;
+}
+
+void Optimizer::fit_models() {
+  if (fitted_ || !options_.fit_hyperparameters) return;
+  if (options_.share_hyperparameters) {
+    std::vector<gp::GaussianProcess*> all;
+    for (auto& g : gps_) all.push_back(&g);
+    gp::fit_shared_hyperparameters(all, options_.fit);
+  } else {
+    parallel_for(gps_.size(), options_.threads, [&](std::size_t p) { gp::fit_hyperparameters(gps_[p], options_.fit); });
+  }
+  fitted_ = true;
+}
+
+Suggestion Optimizer::ask() {
+  if (pending_) return *pending_;
+  auto start = std::chrono::steady_clock::now();
+  Suggestion s;
+  if (observations() < options_.initial_samples) {
+    s = random_suggestion();
+  } else {
+    fit_models();
+    for (const auto& g : gps_) s.log_likelihoods.push_back(g.log_likelihood());
+    Rng rng(options_.seed, {kSelection, static_cast<std::uint64_t>(observations())});
+    acquisition::PriorChoice choice =
+        acquisition::choose_priors(options_.selection, s.log_likelihoods, options_.fixed_prior, rng);
+    search::SearchResult r;
+    if (finite()) {
+      r = candidates_->maximize(model_pointers(), choice, options_.acquisition, options_.threads);
+      s.x = candidate_x_.col(r.candidate);
+    } else {
+      std::uint64_t seed = derive_seed(options_.seed, {kSearch, static_cast<std::uint64_t>(observations())});
+      search::BoxSearchResult b = search::maximize_box(model_pointers(), space_, choice, options_.acquisition,
+                                                       options_.box_search, seed, options_.threads);
+      r = b.best;
+      s.x = space_.from_unit(b.u).cwiseMax(space_.lower()).cwiseMin(space_.upper());
+    }
+    s.prior = r.prior;
+    s.candidate = r.candidate;
+    s.acquisition = r.acquisition;
+    s.score = r.score;
+  }
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  pending_ = s;
+  return s;
+}
+
+void Optimizer::tell(const Vector& x, double reward) {
+  require(x.size() == space_.dim(), "BO: tell() got a point of " + std::to_string(x.size()) +
+                                        " dimensions, the space has " + std::to_string(space_.dim()));
+  require(x.allFinite(), "BO: tell() got a point with a non-finite coordinate");
+  require(space_.contains(x), "BO: tell() got a point outside the search space");
+  require(std::isfinite(reward), "BO: the reward of episode " + std::to_string(observations() + 1) +
+                                     " is not finite (" + std::to_string(reward) + "); rewards must be numbers");
+  // Evaluate every prior before touching any GP, so a failing prior leaves the state unchanged.
+  const bool asked = pending_ && pending_->x == x;
+  std::vector<double> prior_values(priors_.size());
+  for (std::size_t p = 0; p < priors_.size(); ++p) {
+    prior_values[p] = asked && pending_->candidate >= 0
+                          ? candidates_->prior_values()(pending_->candidate, static_cast<Eigen::Index>(p))
+                          : (*priors_[p])(x);
+    require(std::isfinite(prior_values[p]), "BO: prior '" + priors_[p]->name() + "' is not finite at the point");
+  }
+  Vector u = space_.to_unit(x);
+  for (std::size_t p = 0; p < gps_.size(); ++p) gps_[p].add(u, reward, prior_values[p]);
+
+  TraceEntry e;
+  e.iteration = observations() + 1;
+  e.x = x;
+  e.reward = reward;
+  e.best_reward = trace_.empty() ? reward : std::max(trace_.back().best_reward, reward);
+  if (asked) {
+    e.prior = pending_->prior;
+    e.candidate = pending_->candidate;
+    e.acquisition = pending_->acquisition;
+    e.score = pending_->score;
+    e.log_likelihoods = pending_->log_likelihoods;
+    e.random = pending_->random;
+    e.ask_seconds = pending_->seconds;
+  }
+  trace_.push_back(std::move(e));
+  pending_.reset();
+  fitted_ = false;
+}
+
+const Trace& Optimizer::run(const std::function<double(const Vector&)>& objective, int budget) {
+  require(budget >= 0, "BO: budget must be >= 0");
+  for (int t = 0; t < budget; ++t) {
+    Suggestion s = ask();
+    tell(s.x, objective(s.x));
+  }
+  return trace_;
+}
+
+double Optimizer::best_reward() const {
+  require(!trace_.empty(), "BO: no observation yet");
+  return trace_.back().best_reward;
+}
+
+Vector Optimizer::best_x() const {
+  require(!trace_.empty(), "BO: no observation yet");
+  const TraceEntry* best = &trace_.front();
+  for (const auto& e : trace_)
+    if (e.reward > best->reward) best = &e;
+  return best->x;
+}
+
+}  // namespace mlei::bo

@@ -1,0 +1,112 @@
+#pragma once
+// The Bayesian optimiser with automatic prior selection (paper Procedure 1), as ask / tell:
+//
+//   mlei::bo::Optimizer opt(space, priors, options);
+//   for (int t = 0; t < budget; ++t) {
+//     mlei::bo::Suggestion s = opt.ask();     // next policy (and the prior that chose it)
+//     opt.tell(s.x, run_on_robot(s.x));       // its measured reward
+//   }
+//
+// One GP per prior holds the same observations. Each ask() after the initial random trials
+// fits every GP's hyper-parameters (RPROP), computes every prior's log-likelihood once, and
+// maximises the acquisition of the prior selection strategy (MLEI by default) over a
+// continuous box (NLopt) or a finite candidate set (exhaustive). Deterministic for a seed,
+// whatever the thread count.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "mlei/acquisition/prior_selection.hpp"
+#include "mlei/bo/trace.hpp"
+#include "mlei/core/box.hpp"
+#include "mlei/gp/fit.hpp"
+#include "mlei/gp/gaussian_process.hpp"
+#include "mlei/prior/prior.hpp"
+#include "mlei/search/acquisition_spec.hpp"
+#include "mlei/search/box_search.hpp"
+#include "mlei/search/candidate_search.hpp"
+
+namespace mlei::bo {
+
+struct Options {
+  /// Random trials before BO starts (the arm experiment's 3).
+  int initial_samples = 3;
+  acquisition::PriorSelection selection = acquisition::PriorSelection::Mlei;
+  /// The prior of PriorSelection::Fixed.
+  int fixed_prior = 0;
+  search::AcquisitionSpec acquisition;
+  gp::KernelType kernel = gp::KernelType::SquaredExponentialArd;
+  /// sigma_n^2 added to the kernel matrix's diagonal (the paper's code adds 1e-5).
+  double noise_variance = 1e-5;
+  /// Fit the hyper-parameters at every iteration (otherwise length scales and sf stay 1).
+  bool fit_hyperparameters = true;
+  /// One set of hyper-parameters for all priors' GPs (maximising the sum of their
+  /// log-likelihoods) instead of one per prior (the paper's code).
+  bool share_hyperparameters = false;
+  gp::FitOptions fit;
+  search::BoxSearchOptions box_search;
+  /// Worker threads for fitting and search (0 = all cores). Results do not depend on it.
+  int threads = 0;
+  std::uint64_t seed = 0;
+
+  /// Throws InputError naming the first invalid field.
+  void validate(int num_priors) const;
+};
+
+struct Suggestion {
+  Vector x;              ///< the point to evaluate, in the space's own units
+  int prior = -1;        ///< the prior whose acquisition chose x; -1 for a random initial trial
+  long candidate = -1;   ///< index in the candidate set (finite searches), else -1
+  double acquisition = 0;  ///< log EI (or UCB) of x under that prior
+  double score = 0;        ///< acquisition + the prior's log weight (MLEI: its log-likelihood)
+  std::vector<double> log_likelihoods;  ///< every prior's log-likelihood (empty for random trials)
+  bool random = false;
+  double seconds = 0;  ///< wall time of ask()
+};
+
+class Optimizer {
+ public:
+  /// Continuous search over `space`.
+  Optimizer(Box space, std::vector<prior::PriorPtr> priors, Options options);
+  /// Search over a finite set of candidates (columns of `candidates`, in the space's units).
+  Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> priors, Options options);
+
+  /// The next point to evaluate. Calling ask() again without tell() returns the same suggestion.
+  Suggestion ask();
+  /// Adds an observation (x need not be the last suggestion: any point of the space works).
+  /// Throws InputError if x has the wrong dimension or lies outside the space, or the reward is
+  /// NaN or infinite; nothing is changed then.
+  void tell(const Vector& x, double reward);
+  /// ask / objective / tell `budget` times; returns the trace.
+  const Trace& run(const std::function<double(const Vector&)>& objective, int budget);
+
+  const Trace& trace() const { return trace_; }
+  int observations() const { return static_cast<int>(trace_.size()); }
+  double best_reward() const;
+  Vector best_x() const;
+  const Box& space() const { return space_; }
+  const Options& options() const { return options_; }
+  const std::vector<prior::PriorPtr>& priors() const { return priors_; }
+  /// The GP of prior p, with the hyper-parameters of the last ask().
+  const gp::GaussianProcess& model(int p) const { return gps_.at(static_cast<std::size_t>(p)); }
+  bool finite() const { return candidates_.has_value(); }
+
+ private:
+  Suggestion random_suggestion();
+  void fit_models();
+  std::vector<const gp::GaussianProcess*> model_pointers() const;
+
+  Box space_;
+  std::vector<prior::PriorPtr> priors_;
+  Options options_;
+  std::vector<gp::GaussianProcess> gps_;
+  std::optional<search::CandidateSearch> candidates_;
+  Matrix candidate_x_;  // candidates in the space's units
+  Trace trace_;
+  std::optional<Suggestion> pending_;
+  bool fitted_ = false;
+};
+
+}  // namespace mlei::bo

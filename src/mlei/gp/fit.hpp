@@ -1,0 +1,41 @@
+#pragma once
+// Hyper-parameter fitting by RPROP (iRprop-) on the log marginal likelihood, as in the paper
+// (300 iterations, from signal std 1, length scales 1, noise 1e-5).
+#include <vector>
+
+#include "mlei/gp/gaussian_process.hpp"
+
+namespace mlei::gp {
+
+struct FitOptions {
+  int iterations = 300;
+  /// Also fit the noise variance (the paper keeps it fixed).
+  bool fit_noise = false;
+  /// Start every fit from length scales 1 and signal std 1 (the paper's values), or from the
+  /// GP's current hyper-parameters.
+  bool warm_start = false;
+  /// Stop early once every |gradient| component is below this.
+  double gradient_tolerance = 1e-9;
+  // RPROP step sizes (in log space) and factors; Limbo's defaults.
+  double delta0 = 0.1, delta_min = 1e-6, delta_max = 50, eta_minus = 0.5, eta_plus = 1.2;
+  /// Log hyper-parameters are kept in [log_min, log_max] (length scales and sf in [1e-3, 1e3]
+  /// over the unit cube) so a degenerate data set cannot send them to infinity.
+  double log_min = -6.907755, log_max = 6.907755;
+  /// Range of log(noise variance) when it is fitted.
+  double log_noise_min = -23.0, log_noise_max = 2.0;
+};
+
+struct FitSummary {
+  double initial_log_likelihood = 0;
+  double final_log_likelihood = 0;
+  int iterations = 0;
+};
+
+/// Fits one GP's hyper-parameters and refactorises it. A GP with no observation is left as is.
+FitSummary fit_hyperparameters(GaussianProcess& gp, const FitOptions& options = {});
+
+/// Fits one set of hyper-parameters shared by GPs that hold the same points (one per prior), by
+/// maximising the sum of their log-likelihoods, and sets it on all of them.
+FitSummary fit_shared_hyperparameters(std::vector<GaussianProcess*> gps, const FitOptions& options = {});
+
+}  // namespace mlei::gp

@@ -1,0 +1,144 @@
+#include "mlei/gp/gaussian_process.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <limits>
+
+#include "mlei/core/error.hpp"
+
+namespace mlei::gp {
+
+namespace {
+constexpr double kLog2Pi = 1.83787706640934548356065947281;
+}
+
+double cholesky_with_jitter(const Matrix& K, Matrix& L) {
+  const Eigen::Index n = K.rows();
+  double scale = n > 0 ? K.diagonal().mean() : 1.0;
+  if (!(scale > 0) || !std::isfinite(scale)) scale = 1.0;
+  double jitter = 0;
+  for (int attempt = 0; attempt < 10; ++attempt) {
+    Eigen::LLT<Matrix> llt(K + jitter * Matrix::Identity(n, n));
+    if (llt.info() == Eigen::Success && llt.matrixL().toDenseMatrix().diagonal().minCoeff() > 0) {
+      L = llt.matrixL();
+      return jitter;
+    }
+    jitter = jitter == 0 ? 1e-10 * scale : jitter * 10;
+  }
+  throw NumericalError("GP: kernel matrix is not positive definite even with jitter " + std::to_string(jitter / 10));
+}
+
+GaussianProcess::GaussianProcess(Kernel kernel, prior::PriorPtr prior, double noise_variance)
+    : kernel_(std::move(kernel)), prior_(std::move(prior)), noise_(noise_variance), X_(kernel_.dim(), 0) {
+  require(prior_ != nullptr, "GP: no prior given");
+  require(std::isfinite(noise_variance) && noise_variance >= 0, "GP: noise variance must be finite and >= 0");
+}
+
+void GaussianProcess::add(const Vector& u, double reward, double prior_value) {
+  require(u.size() == dim(), "GP: point has " + std::to_string(u.size()) + " dimensions, expected " +
+                                 std::to_string(dim()));
+  require(u.allFinite(), "GP: point has a non-finite coordinate");
+  require(std::isfinite(reward), "GP: reward is not finite (" + std::to_string(reward) + ")");
+  require(std::isfinite(prior_value), "GP: prior '" + prior_->name() + "' gave a non-finite value");
+  const Eigen::Index n = size();
+  X_.conservativeResize(Eigen::NoChange, n + 1);
+  X_.col(n) = u;
+  y_.conservativeResize(n + 1);
+  y_[n] = reward;
+  r_.conservativeResize(n + 1);
+  r_[n] = reward - prior_value;
+
+  // Incremental Cholesky: [L 0; l^T d] with l = L^-1 k, d = sqrt(k(x,x) + noise - l.l).
+  if (jitter_ == 0) {
+    Vector k = kernel_.cross(X_.leftCols(n), X_.col(n)).col(0);
+    double kxx = kernel_.signal_variance() + noise_;
+    Vector l = n > 0 ? Vector(L_.triangularView<Eigen::Lower>().solve(k)) : Vector();
+    double d2 = kxx - l.squaredNorm();
+    // A new point (nearly) equal to an old one makes d2 ~ 0: refactorise with jitter instead.
+    if (d2 > 1e-12 * kxx) {
+      Matrix L(n + 1, n + 1);
+      L.setZero();
+      L.topLeftCorner(n, n) = L_;
+      L.block(n, 0, 1, n) = l.transpose();
+      L(n, n) = std::sqrt(d2);
+      L_.swap(L);
+      solve_alpha();
+      return;
+    }
+  }
+  refactorize();
+}
+
+void GaussianProcess::set_hyperparameters(const Vector& kernel_log_params, double noise_variance) {
+  require(std::isfinite(noise_variance) && noise_variance >= 0, "GP: noise variance must be finite and >= 0");
+  kernel_.set_log_params(kernel_log_params);
+  noise_ = noise_variance;
+  refactorize();
+}
+
+void GaussianProcess::refactorize() {
+  if (size() == 0) {
+    L_.resize(0, 0);
+    alpha_.resize(0);
+    jitter_ = 0;
+    return;
+  }
+  Matrix K = kernel_.gram(X_);
+  K.diagonal().array() += noise_;
+  jitter_ = cholesky_with_jitter(K, L_);
+  solve_alpha();
+}
+
+void GaussianProcess::solve_alpha() {
+  alpha_ = L_.triangularView<Eigen::Lower>().solve(r_);
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(alpha_);
+}
+
+Prediction GaussianProcess::predict(const Vector& u, double prior_value) const {
+  Vector mean, var;
+  Matrix U = u;
+  Vector p(1);
+  p[0] = prior_value;
+  predict(U, p, mean, var);
+  return {mean[0], var[0]};
+}
+
+void GaussianProcess::predict(const Matrix& U, const Vector& prior_values, Vector& mean, Vector& variance) const {
+  require(U.rows() == dim(), "GP: prediction points have " + std::to_string(U.rows()) + " dimensions, expected " +
+                                 std::to_string(dim()));
+  require(prior_values.size() == U.cols(), "GP: one prior value per prediction point is needed");
+  double sf2 = kernel_.signal_variance();
+  if (size() == 0) {
+    mean = prior_values;
+    variance = Vector::Constant(U.cols(), sf2);
+    return;
+  }
+  Matrix Ks = kernel_.cross(X_, U);  // n x m
+  mean = prior_values + Ks.transpose() * alpha_;
+  L_.triangularView<Eigen::Lower>().solveInPlace(Ks);
+  variance = (sf2 - Ks.colwise().squaredNorm().array()).max(0.0).matrix().transpose();
+}
+
+double GaussianProcess::log_likelihood() const {
+  if (size() == 0) return 0.0;
+  return -0.5 * r_.dot(alpha_) - L_.diagonal().array().log().sum() - 0.5 * size() * kLog2Pi;
+}
+
+Vector GaussianProcess::log_likelihood_gradient() const {
+  const int p = kernel_.num_params();
+  Vector grad = Vector::Zero(p + 1);
+  if (size() == 0) return grad;
+  const Eigen::Index n = size();
+  Matrix Kinv = L_.triangularView<Eigen::Lower>().solve(Matrix::Identity(n, n));
+  Kinv = Kinv.transpose() * Kinv;
+  Matrix W = alpha_ * alpha_.transpose() - Kinv;
+  grad.head(p) = kernel_.contract_gradient(squared_differences(X_), W);
+  grad[p] = 0.5 * noise_ * W.trace();  // dK/dlog(noise) = noise * I
+  return grad;
+}
+
+double GaussianProcess::best_reward() const {
+  return size() == 0 ? -std::numeric_limits<double>::infinity() : y_.maxCoeff();
+}
+
+}  // namespace mlei::gp

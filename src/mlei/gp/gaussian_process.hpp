@@ -1,0 +1,80 @@
+#pragma once
+// A Gaussian process whose mean function is a prior (paper eq. 1-6): it models the residuals
+// r = y - P(x) with a zero-mean GP, so
+//   mu(x)      = P(x) + k^T K^-1 r
+//   sigma^2(x) = k(x, x) - k^T K^-1 k,     K = gram(X) + sigma_n^2 I.
+// Inputs are points of the unit cube (the bo layer maps the search space there); the prior is
+// called with the caller's own coordinates, given alongside.
+#include <vector>
+
+#include "mlei/core/types.hpp"
+#include "mlei/gp/kernel.hpp"
+#include "mlei/prior/prior.hpp"
+
+namespace mlei::gp {
+
+struct Prediction {
+  double mean;
+  double variance;  ///< of the latent f (without observation noise), >= 0
+};
+
+class GaussianProcess {
+ public:
+  /// `noise_variance` is sigma_n^2 added to the diagonal. The paper's value 1e-5 is what its
+  /// code (Limbo) adds to the diagonal.
+  GaussianProcess(Kernel kernel, prior::PriorPtr prior, double noise_variance = 1e-5);
+
+  int dim() const { return kernel_.dim(); }
+  int size() const { return static_cast<int>(y_.size()); }
+  const Kernel& kernel() const { return kernel_; }
+  const prior::Prior& prior() const { return *prior_; }
+  const prior::PriorPtr& prior_ptr() const { return prior_; }
+  double noise_variance() const { return noise_; }
+
+  /// Adds an observation: u is the point in the unit cube, prior_value the prior's prediction
+  /// there. The Cholesky factor is extended in O(n^2). Throws InputError on a wrong dimension or
+  /// a non-finite value.
+  void add(const Vector& u, double reward, double prior_value);
+  /// Replaces the hyper-parameters (kernel log-params, and the noise variance) and refactorises.
+  void set_hyperparameters(const Vector& kernel_log_params, double noise_variance);
+
+  Prediction predict(const Vector& u, double prior_value) const;
+  /// Means and variances at the columns of U (d x m), prior values given per column.
+  void predict(const Matrix& U, const Vector& prior_values, Vector& mean, Vector& variance) const;
+
+  /// log p(y | X, P) (eq. 6 in log form). 0 for an empty GP.
+  double log_likelihood() const;
+  /// Gradient of log_likelihood() with respect to the kernel's log-params and, last, the log
+  /// noise variance.
+  Vector log_likelihood_gradient() const;
+
+  const Matrix& points() const { return X_; }
+  const Vector& rewards() const { return y_; }
+  const Vector& residuals() const { return r_; }
+  /// Cholesky factor L of K (+ jitter), lower triangular, and alpha = K^-1 r.
+  const Matrix& cholesky() const { return L_; }
+  const Vector& alpha() const { return alpha_; }
+  /// Jitter added to the diagonal on top of the noise by the last factorisation (0 normally).
+  double jitter() const { return jitter_; }
+  /// Best observed reward (the M_t of EI); -inf for an empty GP.
+  double best_reward() const;
+
+ private:
+  void refactorize();
+  void solve_alpha();
+
+  Kernel kernel_;
+  prior::PriorPtr prior_;
+  double noise_;
+  double jitter_ = 0;
+  Matrix X_;  // d x n
+  Vector y_, r_, alpha_;
+  Matrix L_;
+};
+
+/// Cholesky factor of K with a bounded jitter escalation: if K is not positive definite,
+/// jitter = 1e-10 * scale, then x10 up to 1e-2 * scale (scale = mean of the diagonal) is added.
+/// Returns the jitter used; throws NumericalError if even the largest fails.
+double cholesky_with_jitter(const Matrix& K, Matrix& L);
+
+}  // namespace mlei::gp

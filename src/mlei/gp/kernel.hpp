@@ -1,0 +1,60 @@
+#pragma once
+// Stationary ARD covariance functions with their hyper-parameters held in log space:
+//   theta = [log l_1, ..., log l_D, log sigma_f]
+// Squared exponential (the paper's): k(a, b) = sf^2 exp(-r^2 / 2)
+// Matern 5/2:                        k(a, b) = sf^2 (1 + sqrt5 r + 5 r^2 / 3) exp(-sqrt5 r)
+// with r^2 = sum_d (a_d - b_d)^2 / l_d^2.
+#include <string>
+
+#include "mlei/core/types.hpp"
+
+namespace mlei::gp {
+
+enum class KernelType { SquaredExponentialArd, Matern52Ard };
+
+/// "se" / "matern52" (throws InputError on anything else), and back.
+KernelType parse_kernel_type(const std::string& name);
+std::string to_string(KernelType type);
+
+class Kernel {
+ public:
+  /// Length scales 1 and signal standard deviation 1 (the paper's initial values).
+  Kernel(KernelType type, int dim);
+
+  KernelType type() const { return type_; }
+  int dim() const { return dim_; }
+  int num_params() const { return dim_ + 1; }
+
+  const Vector& log_params() const { return log_params_; }
+  /// Throws InputError on a wrong size or a non-finite value.
+  void set_log_params(const Vector& log_params);
+  Vector length_scales() const { return log_params_.head(dim_).array().exp(); }
+  double signal_variance() const { return std::exp(2 * log_params_[dim_]); }
+
+  double operator()(const Vector& a, const Vector& b) const;
+  /// k as a function of the scaled squared distance r^2 (without sf^2).
+  double correlation(double r2) const;
+  /// Elementwise correlation of scaled squared distances, vectorised.
+  void correlation_inplace(Eigen::Ref<Eigen::ArrayXXd> r2) const;
+
+  /// Covariance between the columns of A (d x n) and of B (d x m): an n x m matrix.
+  Matrix cross(const Matrix& A, const Matrix& B) const;
+  /// Covariance matrix of the columns of X (without noise).
+  Matrix gram(const Matrix& X) const { return cross(X, X); }
+
+  /// For each hyper-parameter p, 0.5 * sum_ij W_ij dK_ij / dtheta_p, where K = gram(X) and
+  /// `sq_diff` holds, for each dimension d, the n x n matrix of (x_i,d - x_j,d)^2 stacked as
+  /// columns of an (n*n) x D matrix. This is the gradient of the log marginal likelihood when
+  /// W = alpha alpha^T - K^-1.
+  Vector contract_gradient(const Matrix& sq_diff, const Matrix& W) const;
+
+ private:
+  KernelType type_;
+  int dim_;
+  Vector log_params_;
+};
+
+/// (x_i,d - x_j,d)^2 for all pairs of columns of X, as an (n*n) x D matrix (column-major pairs).
+Matrix squared_differences(const Matrix& X);
+
+}  // namespace mlei::gp

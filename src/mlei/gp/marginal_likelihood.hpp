@@ -1,0 +1,30 @@
+#pragma once
+// The log marginal likelihood of GP hyper-parameters and its gradient, for fitting. Several
+// residual vectors (one per prior) can share one kernel: the objective is then the sum of their
+// log-likelihoods, which is how shared hyper-parameters are fitted.
+#include "mlei/core/types.hpp"
+#include "mlei/gp/kernel.hpp"
+
+namespace mlei::gp {
+
+class MarginalLikelihood {
+ public:
+  /// X: d x n points; residuals: n x P (one column per prior). If fit_noise, the last parameter
+  /// is log(noise variance); otherwise the noise variance is fixed to `noise_variance`.
+  MarginalLikelihood(KernelType type, Matrix X, Matrix residuals, double noise_variance, bool fit_noise);
+
+  /// D + 1 kernel log-params, plus one if the noise is fitted.
+  int num_params() const { return static_cast<int>(X_.rows()) + 1 + (fit_noise_ ? 1 : 0); }
+  /// Sum over residual columns of log p(r | X, theta); fills *gradient if given. Returns -inf if
+  /// the kernel matrix is numerically singular at theta.
+  double evaluate(const Vector& theta, Vector* gradient) const;
+  double noise_variance(const Vector& theta) const;
+
+ private:
+  Kernel kernel_;
+  Matrix X_, R_, sq_diff_;
+  double noise_;
+  bool fit_noise_;
+};
+
+}  // namespace mlei::gp

@@ -1,0 +1,55 @@
+#pragma once
+// Prior mean functions of the GP (the "priors" of MLEI): the GP models the difference between
+// the observations and the prior (paper eq. 5).
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "mlei/core/types.hpp"
+
+namespace mlei::prior {
+
+class Prior {
+ public:
+  virtual ~Prior() = default;
+  /// The prior's prediction of the reward at x (in the search space's own units).
+  virtual double operator()(const Vector& x) const = 0;
+  /// Predictions at the columns of X; the default calls operator() per column.
+  virtual Vector evaluate(const Matrix& X) const;
+  virtual std::string name() const = 0;
+};
+
+using PriorPtr = std::shared_ptr<const Prior>;
+
+/// m(x) = 0: plain BO, an optimistic prior when rewards are negative.
+class ZeroPrior final : public Prior {
+ public:
+  double operator()(const Vector&) const override { return 0.0; }
+  std::string name() const override { return "zero"; }
+};
+
+/// m(x) = c.
+class ConstantPrior final : public Prior {
+ public:
+  explicit ConstantPrior(double value);
+  double operator()(const Vector&) const override { return value_; }
+  std::string name() const override;
+  double value() const { return value_; }
+
+ private:
+  double value_;
+};
+
+/// Any callable; a non-finite value it returns is reported as an error naming the prior.
+class FunctionPrior final : public Prior {
+ public:
+  FunctionPrior(std::string name, std::function<double(const Vector&)> f);
+  double operator()(const Vector& x) const override;
+  std::string name() const override { return name_; }
+
+ private:
+  std::string name_;
+  std::function<double(const Vector&)> f_;
+};
+
+}  // namespace mlei::prior

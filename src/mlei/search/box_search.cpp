@@ -1,0 +1,117 @@
+#include "mlei/search/box_search.hpp"
+
+#include <cmath>
+#include <limits>
+#include <nlopt.hpp>
+
+#include "mlei/acquisition/expected_improvement.hpp"
+#include "mlei/core/error.hpp"
+#include "mlei/core/parallel.hpp"
+#include "mlei/core/random.hpp"
+
+namespace mlei::search {
+
+namespace {
+
+constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+
+// The acquisition of one prior at unit-cube points; remembers the best point it was asked about,
+// so an NLopt failure (roundoff, forced stop) never loses the progress made.
+struct Objective {
+  const gp::GaussianProcess* gp;
+  const Box* space;
+  const AcquisitionSpec* acq;
+  double best_value = kNegInf;
+  Vector best_u;
+  int evaluations = 0;
+
+  double operator()(const Vector& u) {
+    ++evaluations;
+    double prior_value = gp->prior()(space->from_unit(u));
+    gp::Prediction pr = gp->predict(u, prior_value);
+    double sigma = std::sqrt(pr.variance);
+    double v = acq->kind == AcquisitionKind::Ucb
+                   ? acquisition::upper_confidence_bound(pr.mean, sigma, acq->ucb_kappa)
+                   : acquisition::log_expected_improvement(pr.mean, sigma, gp->best_reward(), acq->ei_jitter);
+    if (v > best_value || best_u.size() == 0) {
+      best_value = v;
+      best_u = u;
+    }
+    return v;
+  }
+};
+
+double nlopt_objective(unsigned n, const double* x, double* grad, void* data) {
+  (void)grad;  // derivative-free algorithms only
+  Vector u = Eigen::Map<const Vector>(x, n);
+  double v = (*static_cast<Objective*>(data))(u);
+  // NLopt needs finite values; -inf (EI exactly 0) becomes a very low finite value.
+  return std::isfinite(v) ? v : -1e300;
+}
+
+void run_nlopt(nlopt::algorithm algorithm, Objective& objective, Vector start, int max_evaluations) {
+  const unsigned d = static_cast<unsigned>(start.size());
+  nlopt::opt opt(algorithm, d);
+  opt.set_lower_bounds(std::vector<double>(d, 0.0));
+  opt.set_upper_bounds(std::vector<double>(d, 1.0));
+  opt.set_max_objective(nlopt_objective, &objective);
+  opt.set_maxeval(max_evaluations);
+  opt.set_xtol_rel(1e-8);
+  std::vector<double> x(start.data(), start.data() + d);
+  for (double& v : x) v = std::clamp(v, 0.0, 1.0);
+  double f = 0;
+  try {
+    opt.optimize(x, f);
+  } catch (const std::exception&) {
+    // Roundoff-limited or similar: the objective kept the best point it saw.
+  }
+}
+
+BoxSearchResult search_one(const gp::GaussianProcess& gp, const Box& space, const AcquisitionSpec& acq,
+                           const BoxSearchOptions& o, Rng& rng) {
+  const int d = gp.dim();
+  Objective objective{&gp, &space, &acq, kNegInf, Vector(), 0};
+  run_nlopt(nlopt::GN_DIRECT_L, objective, Vector::Constant(d, 0.5), o.global_evaluations);
+  std::vector<Vector> starts;
+  if (objective.best_u.size() > 0) starts.push_back(objective.best_u);
+  if (gp.size() > 0) {  // the best observation: EI is often highest close to it
+    Eigen::Index i;
+    gp.rewards().maxCoeff(&i);
+    starts.push_back(gp.points().col(i));
+  }
+  for (int r = 0; r < o.local_restarts; ++r) starts.push_back(rng.uniform(Vector::Zero(d), Vector::Ones(d)));
+  // BOBYQA needs at least 2 dimensions; a 1-D problem is refined with Sbplx.
+  nlopt::algorithm local = d >= 2 ? nlopt::LN_BOBYQA : nlopt::LN_SBPLX;
+  for (const Vector& s : starts) run_nlopt(local, objective, s, o.local_evaluations);
+  BoxSearchResult r;
+  r.u = objective.best_u;
+  r.best.acquisition = objective.best_value;
+  return r;
+}
+
+}  // namespace
+
+BoxSearchResult maximize_box(const std::vector<const gp::GaussianProcess*>& gps, const Box& space,
+                             const acquisition::PriorChoice& choice, const AcquisitionSpec& acq,
+                             const BoxSearchOptions& options, std::uint64_t seed, int threads) {
+  require(!choice.priors.empty(), "box search: no prior to search");
+  require(options.global_evaluations > 0 && options.local_evaluations > 0 && options.local_restarts >= 0,
+          "box search: evaluation budgets must be positive");
+  const std::size_t m = choice.priors.size();
+  std::vector<BoxSearchResult> results(m);
+  parallel_for(m, threads, [&](std::size_t c) {
+    int p = choice.priors[c];
+    require(p >= 0 && p < static_cast<int>(gps.size()), "box search: prior index out of range");
+    require(gps[p]->dim() == space.dim(), "box search: GP and space dimensions differ");
+    Rng rng(seed, {static_cast<std::uint64_t>(p)});
+    results[c] = search_one(*gps[p], space, acq, options, rng);
+    results[c].best.prior = p;
+    results[c].best.score = choice.log_weights[c] + results[c].best.acquisition;
+  });
+  std::size_t best = 0;
+  for (std::size_t c = 1; c < m; ++c)
+    if (results[c].best.score > results[best].best.score) best = c;
+  return results[best];
+}
+
+}  // namespace mlei::search

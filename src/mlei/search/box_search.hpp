@@ -1,0 +1,32 @@
+#pragma once
+// Maximisation of the acquisition over the continuous unit cube with NLopt: for each prior of
+// the choice, a global DIRECT-L search, then local BOBYQA refinements started from its best point,
+// the best observations and random points. Every algorithm used is deterministic given its start
+// points, which come from a seeded stream, so results do not depend on the thread count.
+#include <cstdint>
+#include <vector>
+
+#include "mlei/acquisition/prior_selection.hpp"
+#include "mlei/core/box.hpp"
+#include "mlei/gp/gaussian_process.hpp"
+#include "mlei/search/acquisition_spec.hpp"
+
+namespace mlei::search {
+
+struct BoxSearchOptions {
+  int global_evaluations = 1000;  ///< DIRECT-L budget per prior
+  int local_restarts = 4;         ///< local starts besides the global optimum
+  int local_evaluations = 200;    ///< BOBYQA budget per start
+};
+
+struct BoxSearchResult {
+  SearchResult best;
+  Vector u;  ///< the maximiser in the unit cube
+};
+
+/// gps[p] is the GP of prior p; `space` maps unit-cube points to the priors' coordinates.
+BoxSearchResult maximize_box(const std::vector<const gp::GaussianProcess*>& gps, const Box& space,
+                             const acquisition::PriorChoice& choice, const AcquisitionSpec& acquisition,
+                             const BoxSearchOptions& options, std::uint64_t seed, int threads);
+
+}  // namespace mlei::search

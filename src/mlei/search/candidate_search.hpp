@@ -1,0 +1,38 @@
+#pragma once
+// Exhaustive maximisation of the acquisition over a finite candidate set (e.g. the 15625 cells
+// of a behavior-performance map), batched over all candidates and priors and multi-threaded.
+//
+// Per prior, the posterior of a block of candidates is two dense products: the cross-kernel
+// K* (n x B), then [L^-1; alpha^T] K*, whose first n rows give sigma^2 = sf^2 - |L^-1 k|^2 and
+// last row the mean. Priors are looked up once per candidate set, not per call. EI is pruned
+// with a cheap upper bound (one log) before the exact log EI, so the result is the exact
+// maximiser; ties go to the first prior of the choice, then the lowest candidate index, so the
+// answer does not depend on the number of threads.
+#include <vector>
+
+#include "mlei/acquisition/prior_selection.hpp"
+#include "mlei/core/types.hpp"
+#include "mlei/gp/gaussian_process.hpp"
+#include "mlei/search/acquisition_spec.hpp"
+
+namespace mlei::search {
+
+class CandidateSearch {
+ public:
+  /// U: d x N candidates in the unit cube; prior_values: N x P, the value of prior p at candidate i.
+  CandidateSearch(Matrix U, Matrix prior_values);
+
+  long size() const { return static_cast<long>(U_.cols()); }
+  const Matrix& points() const { return U_; }
+  const Matrix& prior_values() const { return prior_values_; }
+
+  /// gps[p] is the GP of prior p (all holding the same observations).
+  SearchResult maximize(const std::vector<const gp::GaussianProcess*>& gps, const acquisition::PriorChoice& choice,
+                        const AcquisitionSpec& acquisition, int threads) const;
+
+ private:
+  Matrix U_;
+  Matrix prior_values_;
+};
+
+}  // namespace mlei::search

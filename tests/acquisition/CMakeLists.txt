@@ -1,0 +1,1 @@
+mlei_add_test(test_acquisition SOURCES test_expected_improvement.cpp test_prior_selection.cpp LIBS mlei)

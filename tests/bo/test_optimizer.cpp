@@ -1,0 +1,170 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "mlei/bo/optimizer.hpp"
+#include "mlei/core/error.hpp"
+
+using namespace mlei;
+using namespace mlei::bo;
+
+namespace {
+// Bumps centred at different points: prior k predicts a maximum at centre k.
+prior::PriorPtr bump(const Vector& centre, const std::string& name) {
+  return std::make_shared<prior::FunctionPrior>(
+      name, [centre](const Vector& x) { return -(x - centre).squaredNorm(); });
+}
+
+std::vector<prior::PriorPtr> bump_priors(std::vector<Vector>& centres) {
+  std::vector<prior::PriorPtr> priors;
+  for (std::size_t k = 0; k < centres.size(); ++k) priors.push_back(bump(centres[k], "bump" + std::to_string(k)));
+  return priors;
+}
+
+std::vector<Vector> three_centres() {
+  Vector a(2), b(2), c(2);
+  a << 0.2, 0.8;
+  b << 0.7, 0.3;
+  c << 0.5, 0.5;
+  return {a, b, c};
+}
+
+Matrix grid_candidates(int per_side) {
+  Matrix X(2, per_side * per_side);
+  for (int i = 0; i < per_side; ++i)
+    for (int j = 0; j < per_side; ++j) X.col(i * per_side + j) << i / (per_side - 1.0), j / (per_side - 1.0);
+  return X;
+}
+}  // namespace
+
+TEST(Optimizer, MleiSelectsThePriorThatGeneratedTheData) {
+  std::vector<Vector> centres = three_centres();
+  auto priors = bump_priors(centres);
+  Vector truth = centres[1];
+  auto objective = [&](const Vector& x) { return -(x - truth).squaredNorm() + 0.01 * std::sin(10 * x[0]); };
+  Options o;
+  o.seed = 3;
+  Optimizer opt(Box::unit(2), grid_candidates(41), priors, o);
+  opt.run(objective, 8);
+  const Trace& t = opt.trace();
+  for (int i = 3; i < 8; ++i) {
+    EXPECT_EQ(t[i].prior, 1) << "iteration " << i;
+    EXPECT_GT(t[i].log_likelihoods[1], t[i].log_likelihoods[0]);
+    EXPECT_GT(t[i].log_likelihoods[1], t[i].log_likelihoods[2]);
+  }
+  EXPECT_GT(opt.best_reward(), -1e-3);  // found the optimum (0 at the centre, on the grid)
+}
+
+TEST(Optimizer, ContinuousMleiFindsTheOptimumFast) {
+  std::vector<Vector> centres = three_centres();
+  auto priors = bump_priors(centres);
+  Box space(Vector::Constant(2, -1.0), Vector::Constant(2, 1.0));
+  // Priors are written over [0, 1]^2: map the space there.
+  std::vector<prior::PriorPtr> shifted;
+  for (std::size_t k = 0; k < centres.size(); ++k)
+    shifted.push_back(std::make_shared<prior::FunctionPrior>(std::to_string(k).insert(0, "p"), [&, k](const Vector& x) {
+      return (*priors[k])(space.to_unit(x));
+    }));
+  auto objective = [&](const Vector& x) { return (*priors[0])(space.to_unit(x)) + 0.05; };
+  Options o;
+  o.seed = 1;
+  Optimizer opt(space, shifted, o);
+  opt.run(objective, 6);
+  EXPECT_GT(opt.best_reward(), 0.05 - 1e-3);
+  EXPECT_EQ(opt.trace().back().prior, 0);
+  EXPECT_TRUE(space.contains(opt.best_x()));
+}
+
+TEST(Optimizer, DeterministicForASeedWhateverTheThreads) {
+  std::vector<Vector> centres = three_centres();
+  auto priors = bump_priors(centres);
+  auto objective = [](const Vector& x) { return -std::abs(x[0] - 0.33) - std::abs(x[1] - 0.66); };
+  auto trace_of = [&](int threads, std::uint64_t seed, bool finite) {
+    Options o;
+    o.seed = seed;
+    o.threads = threads;
+    o.selection = acquisition::PriorSelection::Random;
+    Optimizer opt = finite ? Optimizer(Box::unit(2), grid_candidates(21), priors, o) : Optimizer(Box::unit(2), priors, o);
+    opt.run(objective, 7);
+    return opt.trace();
+  };
+  for (bool finite : {true, false}) {
+    Trace a = trace_of(1, 9, finite), b = trace_of(2, 9, finite), c = trace_of(1, 10, finite);
+    bool differs = false;
+    for (int i = 0; i < 7; ++i) {
+      EXPECT_EQ(a[i].x, b[i].x);
+      EXPECT_EQ(a[i].prior, b[i].prior);
+      EXPECT_EQ(a[i].log_likelihoods, b[i].log_likelihoods);
+      differs |= a[i].x != c[i].x;
+    }
+    EXPECT_TRUE(differs) << "another seed should give another run";
+  }
+}
+
+TEST(Optimizer, TraceRecordsEveryIteration) {
+  std::vector<Vector> centres = three_centres();
+  Options o;
+  o.initial_samples = 2;
+  o.selection = acquisition::PriorSelection::Fixed;
+  o.fixed_prior = 2;
+  Optimizer opt(Box::unit(2), bump_priors(centres), o);
+  opt.run([](const Vector& x) { return x.sum(); }, 5);
+  const Trace& t = opt.trace();
+  ASSERT_EQ(t.size(), 5u);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(t[i].iteration, i + 1);
+    EXPECT_EQ(t[i].random, i < 2);
+    EXPECT_EQ(t[i].prior, i < 2 ? -1 : 2);
+    EXPECT_EQ(t[i].log_likelihoods.size(), i < 2 ? 0u : 3u);
+    if (i > 0) {
+      EXPECT_GE(t[i].best_reward, t[i - 1].best_reward);
+    }
+    EXPECT_NEAR(t[i].reward, t[i].x.sum(), 1e-15);
+  }
+}
+
+TEST(Optimizer, AskIsIdempotentUntilTell) {
+  std::vector<Vector> centres = three_centres();
+  Optimizer opt(Box::unit(2), bump_priors(centres), Options{});
+  Suggestion a = opt.ask(), b = opt.ask();
+  EXPECT_EQ(a.x, b.x);
+  opt.tell(a.x, 1.0);
+  // A point that was not asked for is accepted too.
+  opt.tell(Vector::Constant(2, 0.5), 0.5);
+  EXPECT_EQ(opt.observations(), 2);
+  EXPECT_EQ(opt.trace()[1].prior, -1);
+}
+
+TEST(Optimizer, RefusesBadInputAndKeepsItsState) {
+  std::vector<Vector> centres = three_centres();
+  Optimizer opt(Box::unit(2), bump_priors(centres), Options{});
+  opt.tell(Vector::Constant(2, 0.5), 1.0);
+  EXPECT_THROW(opt.tell(Vector::Constant(2, 0.5), NAN), InputError);
+  EXPECT_THROW(opt.tell(Vector::Constant(2, 0.5), -INFINITY), InputError);
+  EXPECT_THROW(opt.tell(Vector::Constant(3, 0.5), 1.0), InputError);
+  EXPECT_THROW(opt.tell(Vector::Constant(2, 1.5), 1.0), InputError);
+  EXPECT_EQ(opt.observations(), 1);
+  EXPECT_EQ(opt.model(0).size(), 1);
+
+  Options bad;
+  bad.selection = acquisition::PriorSelection::Fixed;
+  bad.fixed_prior = 7;
+  EXPECT_THROW(Optimizer(Box::unit(2), bump_priors(centres), bad), InputError);
+  Options ucb;
+  ucb.acquisition.kind = search::AcquisitionKind::Ucb;
+  EXPECT_THROW(Optimizer(Box::unit(2), bump_priors(centres), ucb), InputError);
+  EXPECT_THROW(Optimizer(Box::unit(2), {}, Options{}), InputError);
+  EXPECT_THROW(Optimizer(Box::unit(2), Matrix::Constant(2, 3, 2.0), bump_priors(centres), Options{}), InputError);
+  EXPECT_THROW(Optimizer(Box::unit(2), Matrix::Constant(3, 3, 0.5), bump_priors(centres), Options{}), InputError);
+}
+
+TEST(Optimizer, SharedHyperparametersAreShared) {
+  std::vector<Vector> centres = three_centres();
+  Options o;
+  o.share_hyperparameters = true;
+  Optimizer opt(Box::unit(2), grid_candidates(11), bump_priors(centres), o);
+  opt.run([](const Vector& x) { return -x.squaredNorm(); }, 5);
+  EXPECT_EQ(opt.model(0).kernel().log_params(), opt.model(2).kernel().log_params());
+  EXPECT_NE(opt.model(0).kernel().log_params(), Vector::Zero(3));
+}

@@ -1,0 +1,105 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "mlei/core/random.hpp"
+#include "mlei/gp/fit.hpp"
+#include "mlei/gp/marginal_likelihood.hpp"
+
+using namespace mlei;
+using namespace mlei::gp;
+
+namespace {
+GaussianProcess make_gp(KernelType type, int dim, int n, std::uint64_t seed, double noise = 1e-3) {
+  GaussianProcess gp(Kernel(type, dim), std::make_shared<prior::ConstantPrior>(0.3), noise);
+  Rng rng(seed);
+  for (int i = 0; i < n; ++i) {
+    Vector x = rng.uniform(Vector::Zero(dim), Vector::Ones(dim));
+    gp.add(x, std::sin(4 * x[0]) + 0.5 * x.sum(), 0.3);
+  }
+  return gp;
+}
+}  // namespace
+
+class LikelihoodGradient : public ::testing::TestWithParam<KernelType> {};
+
+TEST_P(LikelihoodGradient, MatchesCentralFiniteDifferences) {
+  GaussianProcess gp = make_gp(GetParam(), 3, 9, 11);
+  Vector theta(4);
+  theta << -0.4, 0.3, -1.0, 0.2;
+  gp.set_hyperparameters(theta, 2e-3);
+  Vector grad = gp.log_likelihood_gradient();  // kernel params, then log noise
+  const double h = 1e-6;
+  for (int i = 0; i < 5; ++i) {
+    Vector tp = theta, tm = theta;
+    double np = 2e-3, nm = 2e-3;
+    if (i < 4) {
+      tp[i] += h;
+      tm[i] -= h;
+    } else {
+      np *= std::exp(h);
+      nm *= std::exp(-h);
+    }
+    GaussianProcess a = gp, b = gp;
+    a.set_hyperparameters(tp, np);
+    b.set_hyperparameters(tm, nm);
+    double fd = (a.log_likelihood() - b.log_likelihood()) / (2 * h);
+    EXPECT_NEAR(grad[i], fd, 1e-5 * std::max(1.0, std::abs(fd))) << "parameter " << i;
+  }
+  // The fitting objective gives the same value and gradient.
+  MarginalLikelihood f(GetParam(), gp.points(), gp.residuals(), 2e-3, true);
+  Vector full(5), g;
+  full << theta, std::log(2e-3);
+  EXPECT_NEAR(f.evaluate(full, &g), gp.log_likelihood(), 1e-10);
+  EXPECT_LT((g - grad).norm(), 1e-8);
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, LikelihoodGradient,
+                         ::testing::Values(KernelType::SquaredExponentialArd, KernelType::Matern52Ard));
+
+TEST(Fit, RpropIncreasesTheLikelihood) {
+  for (KernelType t : {KernelType::SquaredExponentialArd, KernelType::Matern52Ard}) {
+    GaussianProcess gp = make_gp(t, 2, 15, 5);
+    double before = gp.log_likelihood();
+    FitSummary s = fit_hyperparameters(gp);
+    EXPECT_NEAR(s.initial_log_likelihood, before, 1e-9);
+    EXPECT_GT(s.final_log_likelihood, before + 1.0);
+    EXPECT_NEAR(gp.log_likelihood(), s.final_log_likelihood, 1e-8);
+    EXPECT_LE(s.iterations, 300);
+  }
+}
+
+TEST(Fit, FittingTheNoiseFindsTheNoiseLevel) {
+  // Data with noise of variance 0.04 around a smooth function: the fitted noise is of that order.
+  GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 1), std::make_shared<prior::ZeroPrior>(), 1e-5);
+  Rng rng(3);
+  for (int i = 0; i < 80; ++i) {
+    Vector x = Vector::Constant(1, rng.uniform());
+    gp.add(x, std::sin(6 * x[0]) + 0.2 * rng.normal(), 0.0);
+  }
+  FitOptions o;
+  o.fit_noise = true;
+  fit_hyperparameters(gp, o);
+  EXPECT_GT(gp.noise_variance(), 0.01);
+  EXPECT_LT(gp.noise_variance(), 0.1);
+}
+
+TEST(Fit, SharedHyperparametersMaximiseTheSum) {
+  GaussianProcess a = make_gp(KernelType::SquaredExponentialArd, 2, 10, 8);
+  GaussianProcess b(a.kernel(), std::make_shared<prior::ZeroPrior>(), a.noise_variance());
+  for (int i = 0; i < a.size(); ++i) b.add(a.points().col(i), a.rewards()[i], 0.0);
+  double before = a.log_likelihood() + b.log_likelihood();
+  fit_shared_hyperparameters({&a, &b});
+  EXPECT_EQ(a.kernel().log_params(), b.kernel().log_params());
+  EXPECT_GT(a.log_likelihood() + b.log_likelihood(), before);
+}
+
+TEST(Fit, EmptyAndSingleObservationGps) {
+  GaussianProcess empty(Kernel(KernelType::SquaredExponentialArd, 2), std::make_shared<prior::ZeroPrior>(), 1e-5);
+  EXPECT_EQ(fit_hyperparameters(empty).iterations, 0);
+  GaussianProcess one = make_gp(KernelType::SquaredExponentialArd, 2, 1, 1);
+  fit_hyperparameters(one);
+  EXPECT_TRUE(std::isfinite(one.log_likelihood()));
+  EXPECT_TRUE(one.kernel().log_params().allFinite());
+}

@@ -1,0 +1,118 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "mlei/core/error.hpp"
+#include "mlei/gp/gaussian_process.hpp"
+
+using namespace mlei;
+using namespace mlei::gp;
+
+namespace {
+Vector v1(double a) { return Vector::Constant(1, a); }
+std::shared_ptr<prior::ConstantPrior> constant(double c) { return std::make_shared<prior::ConstantPrior>(c); }
+}  // namespace
+
+// Two observations in 1-D, SE kernel (l = 1, sf = 1), noise s: the posterior by the explicit
+// 2x2 inverse, independent of the Cholesky code.
+TEST(GaussianProcess, PosteriorMatchesClosedFormWithTwoPoints) {
+  const double s = 0.01, c = 0.5;
+  GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 1), constant(c), s);
+  gp.add(v1(0.2), 1.0, c);
+  gp.add(v1(0.7), -0.5, c);
+  auto k = [](double a, double b) { return std::exp(-0.5 * (a - b) * (a - b)); };
+  double k12 = k(0.2, 0.7), a = 1 + s, det = a * a - k12 * k12;
+  // K^-1 = [a -k12; -k12 a] / det
+  double r1 = 1.0 - c, r2 = -0.5 - c, xs = 0.4;
+  double ks1 = k(xs, 0.2), ks2 = k(xs, 0.7);
+  double w1 = (a * ks1 - k12 * ks2) / det, w2 = (-k12 * ks1 + a * ks2) / det;  // K^-1 k*
+  Prediction p = gp.predict(v1(xs), c);
+  EXPECT_NEAR(p.mean, c + w1 * r1 + w2 * r2, 1e-12);
+  EXPECT_NEAR(p.variance, 1.0 - (w1 * ks1 + w2 * ks2), 1e-12);
+  // Log-likelihood: -r^T K^-1 r / 2 - log|K| / 2 - log(2 pi).
+  double quad = (a * r1 * r1 - 2 * k12 * r1 * r2 + a * r2 * r2) / det;
+  EXPECT_NEAR(gp.log_likelihood(), -0.5 * quad - 0.5 * std::log(det) - std::log(2 * M_PI), 1e-12);
+}
+
+TEST(GaussianProcess, SingleObservation) {
+  GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 2), std::make_shared<prior::ZeroPrior>(), 1e-5);
+  Vector x = Vector::Constant(2, 0.5);
+  gp.add(x, 3.0, 0.0);
+  Prediction at = gp.predict(x, 0.0);
+  EXPECT_NEAR(at.mean, 3.0 / (1 + 1e-5), 1e-9);
+  EXPECT_NEAR(at.variance, 1 - 1 / (1 + 1e-5), 1e-9);
+  EXPECT_NEAR(gp.log_likelihood(), -0.5 * 9 / (1 + 1e-5) - 0.5 * std::log(2 * M_PI * (1 + 1e-5)), 1e-9);
+  // Far away the prior (0) and the prior variance come back.
+  Prediction far = gp.predict(Vector::Constant(2, 50.0), 0.0);
+  EXPECT_NEAR(far.mean, 0.0, 1e-12);
+  EXPECT_NEAR(far.variance, 1.0, 1e-12);
+}
+
+TEST(GaussianProcess, PriorIsTheMeanWithoutData) {
+  GaussianProcess gp(Kernel(KernelType::Matern52Ard, 1), constant(-7), 1e-5);
+  Prediction p = gp.predict(v1(0.3), -7);
+  EXPECT_EQ(p.mean, -7);
+  EXPECT_EQ(p.variance, 1);
+  EXPECT_EQ(gp.log_likelihood(), 0);
+}
+
+TEST(GaussianProcess, IncrementalCholeskyEqualsFullFactorisation) {
+  Matrix X = Matrix::Random(4, 12).array() * 0.5 + 0.5;
+  GaussianProcess inc(Kernel(KernelType::SquaredExponentialArd, 4), std::make_shared<prior::ZeroPrior>(), 1e-4);
+  for (int i = 0; i < 12; ++i) inc.add(X.col(i), std::sin(3 * X(0, i)) + X(1, i), 0.0);
+  GaussianProcess full = inc;
+  full.set_hyperparameters(full.kernel().log_params(), full.noise_variance());  // refactorises
+  EXPECT_LT((inc.cholesky() - full.cholesky()).norm(), 1e-10);
+  EXPECT_NEAR(inc.log_likelihood(), full.log_likelihood(), 1e-9);
+}
+
+TEST(GaussianProcess, BatchedPredictionMatchesSingle) {
+  GaussianProcess gp(Kernel(KernelType::Matern52Ard, 3), std::make_shared<prior::ZeroPrior>(), 1e-5);
+  Matrix X = Matrix::Random(3, 6);
+  for (int i = 0; i < 6; ++i) gp.add(X.col(i), X(0, i) * X(1, i), 0.1 * i);
+  Matrix U = Matrix::Random(3, 20);
+  Vector pv = Vector::LinSpaced(20, -1, 1), mean, var;
+  gp.predict(U, pv, mean, var);
+  for (int j = 0; j < 20; ++j) {
+    Prediction p = gp.predict(U.col(j), pv[j]);
+    EXPECT_NEAR(mean[j], p.mean, 1e-12);
+    EXPECT_NEAR(var[j], p.variance, 1e-12);
+  }
+}
+
+TEST(GaussianProcess, DuplicatePointsStayFinite) {
+  // Zero noise and the same point three times: K is singular, the jitter escalation copes.
+  GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 2), std::make_shared<prior::ZeroPrior>(), 0.0);
+  Vector x = Vector::Constant(2, 0.3);
+  gp.add(x, 1.0, 0.0);
+  gp.add(x, 1.2, 0.0);
+  gp.add(x, 0.8, 0.0);
+  EXPECT_GT(gp.jitter(), 0);
+  EXPECT_TRUE(std::isfinite(gp.log_likelihood()));
+  Prediction p = gp.predict(x, 0.0);
+  EXPECT_NEAR(p.mean, 1.0, 1e-3);
+  EXPECT_GE(p.variance, 0);
+}
+
+TEST(GaussianProcess, HugeAndTinyRewardsAndHighDimensions) {
+  for (double scale : {1e-9, 1e9}) {
+    GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 50), std::make_shared<prior::ZeroPrior>(), 1e-5);
+    Matrix X = Matrix::Random(50, 8);
+    for (int i = 0; i < 8; ++i) gp.add(X.col(i), scale * (i - 4), 0.0);
+    Prediction p = gp.predict(X.col(2), 0.0);
+    EXPECT_TRUE(std::isfinite(p.mean) && std::isfinite(p.variance));
+    EXPECT_NEAR(p.mean / scale, -2.0, 0.01);
+    EXPECT_TRUE(std::isfinite(gp.log_likelihood()));
+  }
+}
+
+TEST(GaussianProcess, RefusesBadObservations) {
+  GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 2), std::make_shared<prior::ZeroPrior>(), 1e-5);
+  EXPECT_THROW(gp.add(Vector::Zero(3), 1.0, 0.0), InputError);
+  EXPECT_THROW(gp.add(Vector::Zero(2), NAN, 0.0), InputError);
+  EXPECT_THROW(gp.add(Vector::Zero(2), INFINITY, 0.0), InputError);
+  EXPECT_THROW(gp.add(Vector::Zero(2), 1.0, NAN), InputError);
+  EXPECT_EQ(gp.size(), 0);
+  EXPECT_THROW(GaussianProcess(Kernel(KernelType::SquaredExponentialArd, 2), nullptr, 1e-5), InputError);
+}

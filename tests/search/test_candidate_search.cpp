@@ -1,0 +1,107 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "mlei/acquisition/expected_improvement.hpp"
+#include "mlei/core/error.hpp"
+#include "mlei/core/random.hpp"
+#include "mlei/gp/gaussian_process.hpp"
+#include "mlei/search/candidate_search.hpp"
+
+using namespace mlei;
+using namespace mlei::search;
+
+namespace {
+struct Problem {
+  Matrix U, values;
+  std::vector<gp::GaussianProcess> gps;
+  std::vector<const gp::GaussianProcess*> ptrs() const {
+    std::vector<const gp::GaussianProcess*> out;
+    for (const auto& g : gps) out.push_back(&g);
+    return out;
+  }
+};
+
+Problem make_problem(int dim, int n_candidates, int n_priors, int n_obs, std::uint64_t seed) {
+  Problem pb;
+  Rng rng(seed);
+  pb.U = (Matrix::Random(dim, n_candidates).array() * 0.5 + 0.5).matrix();
+  pb.values.resize(n_candidates, n_priors);
+  for (int p = 0; p < n_priors; ++p)
+    for (int i = 0; i < n_candidates; ++i) pb.values(i, p) = std::sin((p + 1) * pb.U(0, i)) - 0.2 * p;
+  for (int p = 0; p < n_priors; ++p) {
+    gp::Kernel k(gp::KernelType::SquaredExponentialArd, dim);
+    Vector lp = Vector::Constant(dim + 1, -0.5 + 0.1 * p);
+    k.set_log_params(lp);
+    pb.gps.emplace_back(k, std::make_shared<prior::ZeroPrior>(), 1e-5);
+  }
+  for (int j = 0; j < n_obs; ++j) {
+    int i = static_cast<int>(rng.index(n_candidates));
+    double y = std::sin(3 * pb.U(0, i)) + pb.U(1 % dim, i);
+    for (int p = 0; p < n_priors; ++p) pb.gps[p].add(pb.U.col(i), y, pb.values(i, p));
+  }
+  return pb;
+}
+
+// Brute force over every (prior, candidate) with the single-point prediction.
+SearchResult brute_force(const Problem& pb, const acquisition::PriorChoice& choice) {
+  SearchResult best;
+  best.score = -INFINITY;
+  for (std::size_t c = 0; c < choice.priors.size(); ++c) {
+    int p = choice.priors[c];
+    for (int i = 0; i < pb.U.cols(); ++i) {
+      gp::Prediction pr = pb.gps[p].predict(pb.U.col(i), pb.values(i, p));
+      double a = acquisition::log_expected_improvement(pr.mean, std::sqrt(pr.variance), pb.gps[p].best_reward());
+      if (choice.log_weights[c] + a > best.score) best = {p, i, choice.log_weights[c] + a, a};
+    }
+  }
+  return best;
+}
+}  // namespace
+
+TEST(CandidateSearch, MleiEqualsBruteForce) {
+  Problem pb = make_problem(3, 1500, 4, 7, 2);
+  acquisition::PriorChoice choice{{0, 1, 2, 3}, {}};
+  for (const auto& g : pb.gps) choice.log_weights.push_back(g.log_likelihood());
+  CandidateSearch search(pb.U, pb.values);
+  SearchResult fast = search.maximize(pb.ptrs(), choice, {}, 1);
+  SearchResult ref = brute_force(pb, choice);
+  EXPECT_EQ(fast.prior, ref.prior);
+  EXPECT_EQ(fast.candidate, ref.candidate);
+  EXPECT_NEAR(fast.score, ref.score, 1e-9 * std::abs(ref.score));
+}
+
+TEST(CandidateSearch, SameAnswerWithAnyThreadCount) {
+  Problem pb = make_problem(6, 3000, 5, 10, 4);
+  acquisition::PriorChoice choice{{0, 1, 2, 3, 4}, {-1, -2, -1.5, -3, -1.1}};
+  CandidateSearch search(pb.U, pb.values);
+  SearchResult one = search.maximize(pb.ptrs(), choice, {}, 1);
+  for (int threads : {2, 3, 8}) {
+    SearchResult r = search.maximize(pb.ptrs(), choice, {}, threads);
+    EXPECT_EQ(r.prior, one.prior);
+    EXPECT_EQ(r.candidate, one.candidate);
+    EXPECT_EQ(r.score, one.score);
+  }
+}
+
+TEST(CandidateSearch, EmptyGpUsesThePrior) {
+  Problem pb = make_problem(2, 200, 2, 0, 1);
+  CandidateSearch search(pb.U, pb.values);
+  // No data: best = -inf, so EI is infinite everywhere... the mean decides through UCB instead.
+  AcquisitionSpec ucb;
+  ucb.kind = AcquisitionKind::Ucb;
+  SearchResult r = search.maximize(pb.ptrs(), {{1}, {0}}, ucb, 2);
+  Eigen::Index argmax;
+  pb.values.col(1).maxCoeff(&argmax);
+  EXPECT_EQ(r.candidate, argmax);
+  EXPECT_EQ(r.prior, 1);
+}
+
+TEST(CandidateSearch, RejectsMismatchedInputs) {
+  EXPECT_THROW(CandidateSearch(Matrix::Zero(2, 10), Matrix::Zero(9, 1)), InputError);
+  EXPECT_THROW(CandidateSearch(Matrix::Zero(2, 0), Matrix::Zero(0, 1)), InputError);
+  Problem pb = make_problem(2, 50, 2, 3, 1);
+  CandidateSearch search(pb.U, pb.values);
+  EXPECT_THROW(search.maximize(pb.ptrs(), {{5}, {0}}, {}, 1), InputError);
+}
