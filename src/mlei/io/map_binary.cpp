@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <istream>
-#include <iterator>
+#include <sstream>
 #include <limits>
 #include <ostream>
 #include <string>
@@ -38,6 +38,7 @@ class Encoder {
   }
   void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
   void raw(std::string_view s) { bytes_.append(s); }
+  void reserve(std::size_t n) { bytes_.reserve(n); }
   std::string& bytes() { return bytes_; }
 
  private:
@@ -62,9 +63,26 @@ class Decoder {
   [[noreturn]] void fail(std::size_t at, const std::string& message) const {
     throw InputError(source_ + ": byte " + std::to_string(at) + ": " + message);
   }
-  double finite(std::size_t at, const std::string& what) const {
+  /// The double at `at`; fails naming "<what> <index>" (index omitted if negative) of elite
+  /// `elite` (omitted if negative). The message is only built on failure: this runs per value.
+  double finite(std::size_t at, const char* what, long long index = -1, long long elite = -1) const {
     double v = f64(at);
-    if (!std::isfinite(v)) fail(at, what + " is not finite");
+    if (!std::isfinite(v)) {
+      // Appending piecewise: GCC 12 raises a false -Wrestrict on `"literal" + std::string`.
+      std::string m;
+      if (elite >= 0) {
+        m += "elite ";
+        m += std::to_string(elite);
+        m += ": ";
+      }
+      m += what;
+      if (index >= 0) {
+        m += ' ';
+        m += std::to_string(index);
+      }
+      m += " is not finite";
+      fail(at, m);
+    }
     return v;
   }
 
@@ -124,8 +142,8 @@ Header read_header(std::string_view bytes, const Decoder& dec, const std::string
   h.shape.upper.resize(h.dims);
   for (std::uint32_t d = 0; d < h.dims; ++d) {
     std::size_t lo = kFixedHeader + 4 * h.dims + 8 * d, hi = lo + 8 * h.dims;
-    h.shape.lower[d] = dec.finite(lo, "lower bound of dimension " + std::to_string(d));
-    h.shape.upper[d] = dec.finite(hi, "upper bound of dimension " + std::to_string(d));
+    h.shape.lower[d] = dec.finite(lo, "lower bound of dimension", d);
+    h.shape.upper[d] = dec.finite(hi, "upper bound of dimension", d);
     if (!(h.shape.lower[d] < h.shape.upper[d]))
       dec.fail(lo, "descriptor range of dimension " + std::to_string(d) + " is empty");
   }
@@ -145,14 +163,14 @@ void read_elites(const Decoder& dec, const Header& h, qd::GridArchive& archive) 
                        std::to_string(h.cells) + " cells");
     std::size_t p = at + 8;
     for (std::uint32_t d = 0; d < h.dims; ++d, p += 8)
-      descriptor[d] = dec.finite(p, "elite " + std::to_string(e) + ": descriptor value " + std::to_string(d));
-    double reward = dec.finite(p, "elite " + std::to_string(e) + ": reward");
+      descriptor[d] = dec.finite(p, "descriptor value", d, static_cast<long long>(e));
+    double reward = dec.finite(p, "reward", -1, static_cast<long long>(e));
     p += 8;
     for (std::uint32_t g = 0; g < h.genome_size; ++g, p += 8)
-      genome[g] = dec.finite(p, "elite " + std::to_string(e) + ": gene " + std::to_string(g));
-    if (archive.cell_of(descriptor) != cell)
-      dec.fail(at, "elite " + std::to_string(e) + ": its descriptor falls in cell " +
-                       std::to_string(archive.cell_of(descriptor)) + ", not in the stored cell " + std::to_string(cell));
+      genome[g] = dec.finite(p, "gene", g, static_cast<long long>(e));
+    if (std::size_t own = archive.cell_of(descriptor); own != cell)
+      dec.fail(at, "elite " + std::to_string(e) + ": its descriptor falls in cell " + std::to_string(own) +
+                       ", not in the stored cell " + std::to_string(cell));
     if (archive.at(cell)) dec.fail(at, "elite " + std::to_string(e) + ": cell " + std::to_string(cell) + " appears twice");
     archive.insert(descriptor, reward, genome);
   }
@@ -163,6 +181,9 @@ void read_elites(const Decoder& dec, const Header& h, qd::GridArchive& archive) 
 void write_map_binary(std::ostream& out, const qd::GridArchive& archive) {
   const qd::GridShape& s = archive.shape();
   Encoder enc;
+  enc.reserve(header_size(static_cast<std::size_t>(s.dims())) +
+              archive.size() * elite_size(static_cast<std::size_t>(s.dims()), static_cast<std::size_t>(archive.genome_size())) +
+              kChecksumSize);
   enc.raw(kMagic);
   enc.u32(kVersion);
   enc.u32(static_cast<std::uint32_t>(s.dims()));
@@ -207,9 +228,10 @@ qd::GridArchive read_map_binary_bytes(std::string_view bytes, const std::string&
 }  // namespace detail
 
 qd::GridArchive read_map_binary(std::istream& in, const std::string& source_name, const MapReadOptions& options) {
-  std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::ostringstream all;
+  all << in.rdbuf();
   if (in.bad()) throw Error("cannot read " + source_name);
-  return detail::read_map_binary_bytes(bytes, source_name, options);
+  return detail::read_map_binary_bytes(all.str(), source_name, options);
 }
 
 }  // namespace mlei::io

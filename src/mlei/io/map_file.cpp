@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 
 #include "mlei/core/atomic_file.hpp"
@@ -82,9 +81,10 @@ qd::GridArchive read_map(std::string_view content, const std::string& source_nam
 qd::GridArchive load_map(const std::filesystem::path& path, const MapReadOptions& options, MapReadReport* report) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot open map file " + path.string());
-  std::string content{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::ostringstream all;
+  all << in.rdbuf();
   if (in.bad()) throw Error("cannot read " + path.string());
-  return read_map(content, path.string(), format_from_extension(path), options, report);
+  return read_map(all.view(), path.string(), format_from_extension(path), options, report);
 }
 
 }  // namespace mlei::io
