@@ -2,55 +2,23 @@
 // same map and statistics as an uninterrupted run with the same seed and budget.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
-#include <fcntl.h>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <thread>
 
 #include "mlei/io/map_file.hpp"
 #include "mlei/qd/checkpoint.hpp"
+#include "run_mlei.hpp"
 
 namespace fs = std::filesystem;
 using namespace mlei;
+using test::kMlei;
 
 namespace {
 
-const std::string kMlei = std::string(MLEI_BINARY_DIR) + "/mlei";
-
-pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
-  pid_t pid = fork();
-  if (pid == 0) {
-    int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      dup2(fd, 1);
-      dup2(fd, 2);
-    }
-    std::vector<char*> argv{const_cast<char*>(kMlei.c_str())};
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(kMlei.c_str(), argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-int run(const std::vector<std::string>& args, const fs::path& log) {
-  int status = 0;
-  waitpid(spawn(args, log), &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+pid_t spawn(const std::vector<std::string>& args, const fs::path& log) { return test::spawn_mlei(args, log); }
+int run(const std::vector<std::string>& args, const fs::path& log) { return test::run_mlei(args, log); }
+std::string read(const fs::path& p) { return test::read_text(p); }
 
 // The statistics without the elapsed-time column, which differs between runs.
 std::string without_elapsed(const std::string& csv) {
@@ -70,9 +38,7 @@ std::vector<std::string> common(const fs::path& dir, const std::string& budget, 
 
 TEST(ResumeAfterKill, EqualsUninterruptedRun) {
   ASSERT_TRUE(fs::exists(kMlei)) << kMlei;
-  fs::path dir = fs::path(testing::TempDir()) / ("mlei_resume_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  fs::path dir = test::fresh_dir("mlei_resume");
   fs::path ckpt = dir / "run.ckpt";
 
   // A run with a budget it cannot finish, checkpointing every batch, killed once it has a few.
