@@ -24,7 +24,9 @@ add_library(mlei_warnings INTERFACE)
 target_compile_options(mlei_warnings INTERFACE -Wall -Wextra -Wpedantic
   # GCC 12 reports false 'maybe-uninitialized' warnings inside its own AVX-512 intrinsics when
   # Eigen is inlined with -march=native (a known GCC bug, not in our code).
-  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>
+  # GCC 12 also reports false 'restrict' overlaps in std::string concatenation (GCC bug 105329).
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(MLEI_NATIVE)
   add_compile_options(-march=native)
 endif()

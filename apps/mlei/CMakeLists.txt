@@ -1,5 +1,6 @@
 # The `mlei` command line: one file per subcommand, registered in main.cpp.
 add_executable(mlei_cli main.cpp)
+target_sources(mlei_cli PRIVATE cmd_arm.cpp figures.cpp)
 target_sources(mlei_cli PRIVATE cmd_hexapod.cpp)
 target_sources(mlei_cli PRIVATE cmd_map.cpp)
 target_sources(mlei_cli PRIVATE cmd_map_elites.cpp map_elites_task.cpp)
@@ -17,5 +18,7 @@ endif()
 set_target_properties(mlei_cli PROPERTIES OUTPUT_NAME mlei RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(mlei_cli PRIVATE mlei_experiments mlei_warnings)
 target_compile_definitions(mlei_cli PRIVATE MLEI_VERSION="${PROJECT_VERSION}"
-                                            MLEI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                                            MLEI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                            MLEI_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/mlei")
 install(TARGETS mlei_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/python DESTINATION ${CMAKE_INSTALL_DATADIR}/mlei FILES_MATCHING PATTERN "*.py")

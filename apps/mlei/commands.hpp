@@ -12,6 +12,9 @@ enum ExitCode : int {
   kInterrupted = 130,
 };
 
+/// `mlei arm`: the planar-arm experiment of the paper (cmd_arm.cpp).
+void add_arm_command(CLI::App& app);
+
 /// `mlei map info|convert|plot`: behavior-performance map files (cmd_map.cpp).
 void add_map_command(CLI::App& app);
 

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough(false);
   // Subcommands register here.
+  add_arm_command(app);
   add_hexapod_command(app);
   add_map_command(app);
   add_map_elites_command(app);

@@ -1,2 +1,2 @@
 # experiments layer: sources are added to mlei_experiments.
-target_sources(mlei_experiments PRIVATE statistics.cpp)
+target_sources(mlei_experiments PRIVATE statistics.cpp arm_experiment.cpp arm_report.cpp)

@@ -1,0 +1,80 @@
+// `mlei arm`: the planar-arm experiment of the paper (section IV-A, Fig. 3).
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "figures.hpp"
+#include "mlei/core/error.hpp"
+#include "mlei/experiments/arm_report.hpp"
+
+namespace mlei::cli {
+namespace {
+
+struct ArmArgs {
+  experiments::ArmExperimentOptions options;
+  std::string out = "results/arm";
+  std::string kernel = "se";
+  bool no_plots = false, quiet = false;
+};
+
+void run_arm(const ArmArgs& a) {
+  experiments::ArmExperimentOptions o = a.options;
+  o.bo.kernel = gp::parse_kernel_type(a.kernel);
+  o.progress = !a.quiet;
+  o.validate();
+  std::filesystem::path out(a.out);
+  if (!a.quiet)
+    std::fprintf(stderr, "arm experiment: %d replicates x %zu variants, %d random + %d BO episodes, seed %llu\n",
+                 o.replicates, o.variants.size(), o.initial_samples, o.iterations,
+                 static_cast<unsigned long long>(o.seed));
+  experiments::ArmResults results = experiments::run_arm_experiment(o);
+  experiments::ArmSummary summary = experiments::summarize(results);
+  experiments::write_arm_results(results, summary, out);
+  std::printf("%s", experiments::format_summary(results, summary).c_str());
+  std::printf("results in %s (episodes.csv, summary.csv, summary.txt, setup.json)\n", out.c_str());
+  if (!a.no_plots) draw_figures("plot_arm.py", out, {"fig3a_arm", "fig3b_distance"});
+}
+
+}  // namespace
+
+void add_arm_command(CLI::App& app) {
+  auto args = std::make_shared<ArmArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "arm",
+      "The planar-arm experiment of the paper (section IV-A, Fig. 3): a 5-DOF arm with 1 m links must\n"
+      "bring its end effector to [3, 3]. Each run makes 3 random trials then 17 BO iterations; the\n"
+      "variants are EI with the null prior (ei-zero), EI with the constant prior -7 (ei-constant), EI\n"
+      "with one of the 10 priors drawn at random each iteration (ei-random) and MLEI over the 10 priors\n"
+      "(mlei). Writes per-episode CSV, a summary with Mann-Whitney U tests and the figures of Fig. 3.");
+  ArmArgs& a = *args;
+  cmd->add_option("--replicates", a.options.replicates, "Replicates per variant")->capture_default_str();
+  cmd->add_option("--variants", a.options.variants, "Variants to run: ei-zero ei-constant ei-random mlei")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--initial", a.options.initial_samples, "Random trials before BO starts")->capture_default_str();
+  cmd->add_option("--iterations", a.options.iterations, "BO iterations after the random trials")
+      ->capture_default_str();
+  cmd->add_option("--seed", a.options.seed, "Seed of the runs (replicate r uses a stream derived from it)")
+      ->capture_default_str();
+  cmd->add_option("--targets-seed", a.options.targets_seed,
+                  "Seed of the 5 random prior targets (drawn once, written to setup.json)")
+      ->capture_default_str();
+  cmd->add_option("--constant-prior", a.options.constant_prior, "Value of the constant prior")->capture_default_str();
+  cmd->add_option("--kernel", a.kernel, "GP kernel: se (the paper's) or matern52")->capture_default_str();
+  cmd->add_option("--fit-iterations", a.options.bo.fit.iterations, "RPROP iterations of the hyper-parameter fit")
+      ->capture_default_str();
+  cmd->add_flag("--share-hyperparameters", a.options.bo.share_hyperparameters,
+                "One set of GP hyper-parameters for all priors (default: one per prior, as the paper's code)");
+  cmd->add_option("--threads", a.options.threads, "Worker threads (0 = all cores); results do not depend on it")
+      ->capture_default_str();
+  cmd->add_option("--out", a.out, "Output folder")->capture_default_str();
+  cmd->add_flag("--no-plots", a.no_plots, "Do not draw the figures (they need python3 with matplotlib)");
+  cmd->add_flag("--quiet", a.quiet, "No progress bar");
+  cmd->callback([args] { run_arm(*args); });
+}
+
+}  // namespace mlei::cli

@@ -1,0 +1,133 @@
+#include "mlei/experiments/arm_experiment.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "mlei/core/error.hpp"
+#include "mlei/core/parallel.hpp"
+#include "mlei/core/progress.hpp"
+#include "mlei/core/random.hpp"
+
+namespace mlei::experiments {
+
+ArmSetup ArmSetup::paper(std::uint64_t targets_seed) {
+  ArmSetup s;
+  s.targets_seed = targets_seed;
+  s.prior_targets = {{3.6, 3.3}, {2.0, 2.0}, {0.0, 0.0}, {-3.0, -3.0}};
+  Rng rng(targets_seed, {0xA4});
+  for (int i = 0; i < 5; ++i) s.prior_targets.emplace_back(rng.uniform(-3, 3), rng.uniform(-3, 3));
+  return s;
+}
+
+std::vector<prior::PriorPtr> ArmSetup::priors() const {
+  std::vector<prior::PriorPtr> out{std::make_shared<prior::ZeroPrior>()};
+  for (const Eigen::Vector2d& y : prior_targets) {
+    char name[64];
+    std::snprintf(name, sizeof name, "target(%.2f,%.2f)", y.x(), y.y());
+    tasks::PlanarArm a = arm;
+    out.push_back(std::make_shared<prior::FunctionPrior>(name, [a, y](const Vector& q) { return a.reward(q, y); }));
+  }
+  return out;
+}
+
+const std::vector<ArmVariant>& arm_variants() {
+  static const std::vector<ArmVariant> variants = {
+      {"ei-zero", "EI, null prior"},
+      {"ei-constant", "EI, constant prior"},
+      {"ei-random", "EI, random prior"},
+      {"mlei", "MLEI"},
+  };
+  return variants;
+}
+
+const ArmVariant& find_arm_variant(const std::string& name) {
+  std::string known;
+  for (const ArmVariant& v : arm_variants()) {
+    if (v.name == name) return v;
+    known += (known.empty() ? "" : ", ") + v.name;
+  }
+  throw InputError("unknown arm variant '" + name + "' (known: " + known + ")");
+}
+
+void ArmExperimentOptions::validate() const {
+  require(replicates >= 1, "arm: --replicates must be at least 1");
+  require(initial_samples >= 1, "arm: --initial must be at least 1");
+  require(iterations >= 0, "arm: --iterations must be >= 0");
+  require(!variants.empty(), "arm: no variant to run");
+  for (const std::string& v : variants) find_arm_variant(v);
+  require(std::isfinite(constant_prior), "arm: the constant prior must be finite");
+  require(reach_threshold > 0, "arm: the reach threshold must be positive");
+  for (int e : test_episodes)
+    require(e >= 1 && e <= episodes(), "arm: test episode " + std::to_string(e) + " is outside 1.." +
+                                           std::to_string(episodes()));
+  require(threads >= 0, "arm: --threads must be >= 0");
+}
+
+namespace {
+
+struct VariantConfig {
+  std::vector<prior::PriorPtr> priors;
+  acquisition::PriorSelection selection;
+};
+
+VariantConfig configure(const std::string& variant, const ArmSetup& setup, const ArmExperimentOptions& o) {
+  using acquisition::PriorSelection;
+  if (variant == "ei-zero") return {{std::make_shared<prior::ZeroPrior>()}, PriorSelection::Fixed};
+  if (variant == "ei-constant")
+    return {{std::make_shared<prior::ConstantPrior>(o.constant_prior)}, PriorSelection::Fixed};
+  if (variant == "ei-random") return {setup.priors(), PriorSelection::Random};
+  return {setup.priors(), PriorSelection::Mlei};
+}
+
+}  // namespace
+
+ArmResults run_arm_experiment(const ArmExperimentOptions& o) {
+  o.validate();
+  ArmResults results;
+  results.setup = ArmSetup::paper(o.targets_seed);
+  results.options = o;
+  const ArmSetup& setup = results.setup;
+  const std::size_t V = o.variants.size(), R = static_cast<std::size_t>(o.replicates);
+  results.runs.resize(V * R);
+  ProgressBar progress("arm", V * R * static_cast<std::size_t>(o.episodes()), o.progress);
+  auto start = std::chrono::steady_clock::now();
+
+  // Replicates run in parallel, each optimiser on one thread: the work is embarrassingly
+  // parallel and every run stays deterministic.
+  parallel_for(V * R, o.threads, [&](std::size_t job) {
+    const std::string& variant = o.variants[job / R];
+    const int replicate = static_cast<int>(job % R);
+    VariantConfig config = configure(variant, setup, o);
+    bo::Options bo = o.bo;
+    bo.initial_samples = o.initial_samples;
+    bo.selection = config.selection;
+    bo.fixed_prior = 0;
+    bo.threads = 1;
+    bo.seed = derive_seed(o.seed, {static_cast<std::uint64_t>(replicate)});
+    bo::Optimizer opt(setup.arm.joint_box(), config.priors, bo);
+    ArmRun& run = results.runs[job];
+    run.variant = variant;
+    run.replicate = replicate;
+    for (const auto& p : config.priors) run.prior_names.push_back(p->name());
+    for (int e = 0; e < o.episodes(); ++e) {
+      bo::Suggestion s = opt.ask();
+      opt.tell(s.x, setup.reward(s.x));
+      progress.advance();
+    }
+    run.trace = opt.trace();
+  });
+  progress.finish();
+  results.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return results;
+}
+
+std::vector<std::vector<std::vector<double>>> ArmResults::best_distances() const {
+  const std::size_t V = options.variants.size(), R = static_cast<std::size_t>(options.replicates);
+  std::vector<std::vector<std::vector<double>>> out(V, std::vector<std::vector<double>>(R));
+  for (std::size_t v = 0; v < V; ++v)
+    for (std::size_t r = 0; r < R; ++r)
+      for (const bo::TraceEntry& e : runs[v * R + r].trace) out[v][r].push_back(-e.best_reward);
+  return out;
+}
+
+}  // namespace mlei::experiments

@@ -1,0 +1,222 @@
+#include "mlei/experiments/arm_report.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "mlei/core/atomic_file.hpp"
+#include "mlei/core/error.hpp"
+#include "mlei/experiments/statistics.hpp"
+#include "mlei/io/csv.hpp"
+
+namespace mlei::experiments {
+
+namespace {
+
+using io::CsvWriter;
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+std::vector<double> column(const std::vector<std::vector<double>>& per_replicate, int episode) {
+  std::vector<double> out;
+  for (const auto& r : per_replicate) out.push_back(r[static_cast<std::size_t>(episode - 1)]);
+  return out;
+}
+
+void write_episodes(std::ostream& out, const ArmResults& res) {
+  const int dofs = res.setup.arm.dofs();
+  const std::size_t max_priors = res.setup.prior_targets.size() + 1;
+  std::vector<std::string> header{"variant", "replicate", "episode", "reward", "distance", "best_distance", "random",
+                                  "prior", "prior_name", "acquisition", "score", "ask_seconds"};
+  for (int j = 0; j < dofs; ++j) header.push_back("q" + std::to_string(j));
+  header.insert(header.end(), {"end_x", "end_y"});
+  for (std::size_t p = 0; p < max_priors; ++p) header.push_back("loglik_" + std::to_string(p));
+  CsvWriter csv(out, header);
+  for (const ArmRun& run : res.runs) {
+    for (const bo::TraceEntry& e : run.trace) {
+      Eigen::Vector2d end = res.setup.arm.forward(e.x);
+      std::vector<std::string> row{run.variant,
+                                   std::to_string(run.replicate),
+                                   std::to_string(e.iteration),
+                                   CsvWriter::number(e.reward),
+                                   CsvWriter::number(-e.reward),
+                                   CsvWriter::number(-e.best_reward),
+                                   e.random ? "1" : "0",
+                                   e.prior >= 0 ? std::to_string(e.prior) : "",
+                                   e.prior >= 0 ? run.prior_names[static_cast<std::size_t>(e.prior)] : "",
+                                   e.random ? "" : CsvWriter::number(e.acquisition),
+                                   e.random ? "" : CsvWriter::number(e.score),
+                                   CsvWriter::number(e.ask_seconds)};
+      for (int j = 0; j < dofs; ++j) row.push_back(CsvWriter::number(e.x[j]));
+      row.push_back(CsvWriter::number(end.x()));
+      row.push_back(CsvWriter::number(end.y()));
+      for (std::size_t p = 0; p < max_priors; ++p)
+        row.push_back(p < e.log_likelihoods.size() ? CsvWriter::number(e.log_likelihoods[p]) : "");
+      csv.row(row);
+    }
+  }
+}
+
+void write_summary_csv(std::ostream& out, const ArmResults& res, const ArmSummary& s) {
+  CsvWriter csv(out, {"variant", "episode", "median_best_distance", "q25_best_distance", "q75_best_distance"});
+  for (std::size_t v = 0; v < s.variants.size(); ++v)
+    for (std::size_t e = 0; e < s.median[v].size(); ++e)
+      csv.row({s.variants[v], std::to_string(e + 1), CsvWriter::number(s.median[v][e]),
+               CsvWriter::number(s.q25[v][e]), CsvWriter::number(s.q75[v][e])});
+  (void)res;
+}
+
+nlohmann::json setup_json(const ArmResults& res, const ArmSummary& s) {
+  nlohmann::json j;
+  const ArmExperimentOptions& o = res.options;
+  j["target"] = {res.setup.target.x(), res.setup.target.y()};
+  j["links"] = res.setup.arm.dofs();
+  j["targets_seed"] = res.setup.targets_seed;
+  nlohmann::json priors = nlohmann::json::array();
+  priors.push_back({{"name", "zero"}});
+  for (std::size_t k = 0; k < res.setup.prior_targets.size(); ++k)
+    priors.push_back({{"name", "target"},
+                      {"target", {res.setup.prior_targets[k].x(), res.setup.prior_targets[k].y()}},
+                      {"drawn", k >= 4}});
+  j["priors"] = priors;
+  j["options"] = {{"replicates", o.replicates},   {"initial_samples", o.initial_samples},
+                  {"iterations", o.iterations},   {"variants", o.variants},
+                  {"seed", o.seed},               {"constant_prior", o.constant_prior},
+                  {"reach_threshold", o.reach_threshold}, {"kernel", gp::to_string(o.bo.kernel)},
+                  {"noise_variance", o.bo.noise_variance}, {"fit_iterations", o.bo.fit.iterations},
+                  {"share_hyperparameters", o.bo.share_hyperparameters}};
+  nlohmann::json variants = nlohmann::json::array();
+  for (std::size_t v = 0; v < s.variants.size(); ++v)
+    variants.push_back({{"name", s.variants[v]},
+                        {"description", find_arm_variant(s.variants[v]).description},
+                        {"episodes_to_reach", s.episodes_to_reach[v]},
+                        {"fraction_reached", s.fraction_reached[v]}});
+  j["variants"] = variants;
+  nlohmann::json tests = nlohmann::json::array();
+  for (const ArmTest& t : s.tests)
+    tests.push_back({{"baseline", t.baseline}, {"episode", t.episode}, {"u", t.u}, {"p_value", t.p_value}});
+  j["tests"] = tests;
+  j["seconds"] = res.seconds;
+  return j;
+}
+
+// The best configuration of MLEI's median replicate (by final best distance), for Fig. 3a.
+void write_solution(std::ostream& out, const ArmResults& res) {
+  const ArmRun* chosen = nullptr;
+  std::vector<const ArmRun*> mlei;
+  for (const ArmRun& r : res.runs)
+    if (r.variant == "mlei") mlei.push_back(&r);
+  if (mlei.empty())
+    for (const ArmRun& r : res.runs) mlei.push_back(&r);
+  std::sort(mlei.begin(), mlei.end(), [](const ArmRun* a, const ArmRun* b) {
+    return a->trace.back().best_reward > b->trace.back().best_reward;
+  });
+  chosen = mlei[mlei.size() / 2];
+  const bo::TraceEntry* best = &chosen->trace.front();
+  for (const bo::TraceEntry& e : chosen->trace)
+    if (e.reward > best->reward) best = &e;
+  Eigen::Matrix2Xd pts = res.setup.arm.joint_positions(best->x);
+  CsvWriter csv(out, {"variant", "replicate", "episode", "joint", "x", "y"});
+  for (Eigen::Index j = 0; j < pts.cols(); ++j)
+    csv.row({chosen->variant, std::to_string(chosen->replicate), std::to_string(best->iteration), std::to_string(j),
+             CsvWriter::number(pts(0, j)), CsvWriter::number(pts(1, j))});
+}
+
+}  // namespace
+
+ArmSummary summarize(const ArmResults& res) {
+  ArmSummary s;
+  s.variants = res.options.variants;
+  const auto best = res.best_distances();
+  const int E = res.options.episodes();
+  for (std::size_t v = 0; v < s.variants.size(); ++v) {
+    std::vector<double> med, lo, hi;
+    int reach = -1;
+    for (int e = 1; e <= E; ++e) {
+      std::vector<double> c = column(best[v], e);
+      med.push_back(quantile(c, 0.5));
+      lo.push_back(quantile(c, 0.25));
+      hi.push_back(quantile(c, 0.75));
+      if (reach < 0 && med.back() < res.options.reach_threshold) reach = e;
+    }
+    std::vector<double> last = column(best[v], E);
+    double reached = 0;
+    for (double d : last) reached += d < res.options.reach_threshold ? 1 : 0;
+    s.median.push_back(med);
+    s.q25.push_back(lo);
+    s.q75.push_back(hi);
+    s.episodes_to_reach.push_back(reach);
+    s.fraction_reached.push_back(reached / static_cast<double>(last.size()));
+  }
+  auto mlei = std::find(s.variants.begin(), s.variants.end(), "mlei");
+  if (mlei != s.variants.end()) {
+    std::size_t m = static_cast<std::size_t>(mlei - s.variants.begin());
+    for (std::size_t v = 0; v < s.variants.size(); ++v) {
+      if (v == m) continue;
+      for (int e : res.options.test_episodes) {
+        MannWhitneyResult t = mann_whitney_u(column(best[m], e), column(best[v], e));
+        s.tests.push_back({s.variants[v], e, t.u, t.p_value});
+      }
+    }
+  }
+  return s;
+}
+
+std::string format_summary(const ArmResults& res, const ArmSummary& s) {
+  std::ostringstream out;
+  const int E = res.options.episodes();
+  std::vector<int> shown;
+  for (int e : {1, res.options.initial_samples, 5, 8, 10, 15, E})
+    if (e >= 1 && e <= E && std::find(shown.begin(), shown.end(), e) == shown.end()) shown.push_back(e);
+  std::sort(shown.begin(), shown.end());
+  out << "Best distance to the target [m], median (first - third quartile) over " << res.options.replicates
+      << " replicates\n";
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%-20s", "variant \\ episode");
+  out << buf;
+  for (int e : shown) {
+    std::snprintf(buf, sizeof buf, " %20d", e);
+    out << buf;
+  }
+  out << "   reach " << fmt("%.2f", res.options.reach_threshold) << " m\n";
+  for (std::size_t v = 0; v < s.variants.size(); ++v) {
+    std::snprintf(buf, sizeof buf, "%-20s", find_arm_variant(s.variants[v]).description.c_str());
+    out << buf;
+    for (int e : shown) {
+      std::size_t i = static_cast<std::size_t>(e - 1);
+      std::snprintf(buf, sizeof buf, " %6.3f (%5.3f-%5.3f)", s.median[v][i], s.q25[v][i], s.q75[v][i]);
+      out << buf;
+    }
+    if (s.episodes_to_reach[v] > 0)
+      std::snprintf(buf, sizeof buf, "   episode %d", s.episodes_to_reach[v]);
+    else
+      std::snprintf(buf, sizeof buf, "   > %d", E);
+    out << buf << " (" << fmt("%.0f", 100 * s.fraction_reached[v]) << " % of replicates by episode " << E << ")\n";
+  }
+  if (!s.tests.empty()) {
+    out << "\nTwo-sided Mann-Whitney U, MLEI against each baseline (best distance):\n";
+    for (const ArmTest& t : s.tests) {
+      std::snprintf(buf, sizeof buf, "  vs %-20s episode %2d: U = %6.1f, p = %.3g\n",
+                    find_arm_variant(t.baseline).description.c_str(), t.episode, t.u, t.p_value);
+      out << buf;
+    }
+  }
+  out << "\n" << fmt("%.1f", res.seconds) << " s for " << res.runs.size() << " runs\n";
+  return out.str();
+}
+
+void write_arm_results(const ArmResults& res, const ArmSummary& s, const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir / "episodes.csv", [&](std::ostream& o) { write_episodes(o, res); });
+  write_file_atomically(dir / "summary.csv", [&](std::ostream& o) { write_summary_csv(o, res, s); });
+  write_file_atomically(dir / "summary.txt", format_summary(res, s));
+  write_file_atomically(dir / "setup.json", setup_json(res, s).dump(2) + "\n");
+  write_file_atomically(dir / "solution.csv", [&](std::ostream& o) { write_solution(o, res); });
+}
+
+}  // namespace mlei::experiments
