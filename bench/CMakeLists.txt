@@ -11,3 +11,4 @@ target_compile_definitions(bench_map_io PRIVATE MLEI_SOURCE_DIR="${PROJECT_SOURC
 if(MLEI_WITH_HEXAPOD)
   mlei_add_benchmark(bench_hexapod SOURCES bench_hexapod.cpp LIBS mlei_hexapod)
 endif()
+mlei_add_benchmark(bench_bo SOURCES bench_bo.cpp LIBS mlei_experiments)
