@@ -10,6 +10,7 @@
 
 #include "mlei/bo/optimizer.hpp"
 #include "mlei/core/grid.hpp"
+#include "mlei/core/parallel.hpp"
 #include "mlei/core/random.hpp"
 #include "mlei/experiments/arm_experiment.hpp"
 #include "mlei/gp/fit.hpp"
@@ -70,13 +71,20 @@ void BM_MleiSelectionStep(benchmark::State& state) {
   static HexapodSizedProblem pb = make_problem(true);
   search::CandidateSearch search(pb.U, pb.values);
   const int threads = static_cast<int>(state.range(0));
+  // equal_weights = 1: every prior equally likely, so no prior can be skipped whole (the worst case).
+  acquisition::PriorChoice choice = pb.choice;
+  if (state.range(1) == 1) std::fill(choice.log_weights.begin(), choice.log_weights.end(), 0.0);
   for (auto _ : state) {
-    search::SearchResult r = search.maximize(pb.ptrs(), pb.choice, {}, threads);
+    search::SearchResult r = search.maximize(pb.ptrs(), choice, {}, threads);
     benchmark::DoNotOptimize(r);
   }
   state.counters["candidates_x_priors"] = 15625.0 * 35;
 }
-BENCHMARK(BM_MleiSelectionStep)->Arg(1)->Arg(0)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MleiSelectionStep)
+    ->ArgsProduct({{1, 0}, {0, 1}})
+    ->ArgNames({"threads", "equal_weights"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_FitHyperparameters35Gps(benchmark::State& state) {
   static HexapodSizedProblem pb = make_problem(false);

@@ -44,9 +44,18 @@ TEST(ExpectedImprovement, LogEiIsFiniteWhereEiUnderflows) {
 
 TEST(ExpectedImprovement, BoundIsAnUpperBound) {
   for (double mu = -30; mu <= 30; mu += 0.37)
-    for (double sigma : {1e-8, 0.01, 0.3, 1.0, 7.0})
-      EXPECT_GE(log_expected_improvement_bound(mu, sigma, 0.5) + 1e-12, log_expected_improvement(mu, sigma, 0.5))
-          << mu << " " << sigma;
+    for (double sigma : {1e-8, 0.01, 0.3, 1.0, 7.0}) {
+      double bound = log_expected_improvement_bound(mu, sigma, 0.5), exact = log_expected_improvement(mu, sigma, 0.5);
+      EXPECT_GE(bound + 1e-12 * (1 + std::abs(bound)), exact) << mu << " " << sigma;
+      // Tight in the far tail: within log(1.5) for z < -1, and the gap shrinks like 2 / z^2.
+      double z = (mu - 0.5) / sigma;
+      if (z < -1) {
+        EXPECT_LT(bound - exact, std::log(1.5) + 1e-14 * std::abs(exact)) << z;
+      }
+      if (z < -10) {
+        EXPECT_LT(bound - exact, 2.5 / (z * z) + 1e-14 * std::abs(exact)) << z;
+      }
+    }
 }
 
 TEST(ExpectedImprovement, LogHIsSmoothAcrossBranches) {

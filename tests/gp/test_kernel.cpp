@@ -43,6 +43,18 @@ TEST(Kernel, CrossMatchesPointwise) {
   }
 }
 
+TEST(Kernel, CrossRowsIsTheTransposedCross) {
+  for (KernelType t : {KernelType::SquaredExponentialArd, KernelType::Matern52Ard}) {
+    Kernel k(t, 3);
+    Vector p(4);
+    p << 0.4, -0.2, 0.1, -0.3;
+    k.set_log_params(p);
+    Matrix A = Matrix::Random(3, 4), B = Matrix::Random(3, 7), out;
+    k.cross_rows(B.transpose(), A, out);
+    EXPECT_LT((out - k.cross(A, B).transpose()).norm(), 1e-12);
+  }
+}
+
 TEST(Kernel, RejectsBadParameters) {
   Kernel k(KernelType::SquaredExponentialArd, 2);
   EXPECT_THROW(k.set_log_params(Vector::Zero(2)), InputError);

@@ -53,7 +53,19 @@ double log_expected_improvement(double mu, double sigma, double best, double xi)
 }
 
 double log_expected_improvement_bound(double mu, double sigma, double best, double xi) {
-  return std::log(std::max(mu - xi - best, 0.0) + kInvSqrt2Pi * std::max(sigma, 0.0));
+  Eigen::ArrayXd m = Eigen::ArrayXd::Constant(1, mu), s = Eigen::ArrayXd::Constant(1, sigma);
+  return log_expected_improvement_bound(m, s, best, xi)[0];
+}
+
+Eigen::ArrayXd log_expected_improvement_bound(const Eigen::ArrayXd& mu, const Eigen::ArrayXd& sigma, double best,
+                                              double xi) {
+  // One log per element (log1p is not vectorised by Eigen; log(1 + z^2) is exact enough for a bound).
+  Eigen::ArrayXd gain = mu - (xi + best);
+  Eigen::ArrayXd z2 = (gain / sigma).square();
+  Eigen::ArrayXd above = gain + kInvSqrt2Pi * sigma;
+  Eigen::ArrayXd below = sigma / (1.0 + z2);
+  return (gain >= 0.0).select(above, below).log() - (gain >= 0.0).select(Eigen::ArrayXd::Zero(mu.size()),
+                                                                         0.5 * z2 + kLogSqrt2Pi);
 }
 
 }  // namespace mlei::acquisition

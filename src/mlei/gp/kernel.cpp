@@ -65,6 +65,25 @@ Matrix Kernel::cross(const Matrix& A, const Matrix& B) const {
   return signal_variance() * r2.matrix();
 }
 
+void Kernel::cross_rows(const Eigen::Ref<const Matrix>& Bt, const Matrix& A, Matrix& out) const {
+  require(A.rows() == dim_ && Bt.cols() == dim_, "kernel: points have the wrong dimension");
+  const Eigen::Index m = Bt.rows(), n = A.cols();
+  Eigen::ArrayXd inv_l2 = (-2.0 * log_params_.head(dim_)).array().exp();
+  const double sf2 = signal_variance();
+  out.resize(m, n);
+  Eigen::ArrayXd r2(m);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    r2 = inv_l2[0] * (Bt.col(0).array() - A(0, i)).square();
+    for (int d = 1; d < dim_; ++d) r2 += inv_l2[d] * (Bt.col(d).array() - A(d, i)).square();
+    if (type_ == KernelType::SquaredExponentialArd) {
+      out.col(i) = (sf2 * (-0.5 * r2).exp()).matrix();
+    } else {
+      Eigen::ArrayXd r = r2.sqrt();
+      out.col(i) = (sf2 * (1 + kSqrt5 * r + (5.0 / 3.0) * r2) * (-kSqrt5 * r).exp()).matrix();
+    }
+  }
+}
+
 Vector Kernel::contract_gradient(const Matrix& sq_diff, const Matrix& W) const {
   const Eigen::Index n = W.rows();
   Eigen::ArrayXd inv_l2 = (-2.0 * log_params_.head(dim_)).array().exp();

@@ -39,6 +39,10 @@ class Kernel {
 
   /// Covariance between the columns of A (d x n) and of B (d x m): an n x m matrix.
   Matrix cross(const Matrix& A, const Matrix& B) const;
+  /// The same as cross(A, B)^T with B given as rows (Bt: m x d, column-major): each coordinate of
+  /// B is then a contiguous vector, so the computation vectorises along the m points. This is the
+  /// hot loop of the exhaustive search.
+  void cross_rows(const Eigen::Ref<const Matrix>& Bt, const Matrix& A, Matrix& out) const;
   /// Covariance matrix of the columns of X (without noise).
   Matrix gram(const Matrix& X) const { return cross(X, X); }
 

@@ -1,5 +1,6 @@
 #include "mlei/search/candidate_search.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -36,32 +37,40 @@ void raise_to(std::atomic<double>& target, double value) {
 
 // What a prior's GP contributes to every block: [L^-1; alpha^T] and its best observation.
 struct PosteriorFactors {
-  Matrix A;  // (n + 1) x n
+  Matrix At;  // n x (n + 1): [L^-T, alpha]
   double sf2 = 1;
   double best = kNegInf;
+  // Bound of log EI over every candidate: mu <= max prior + sf^2 |alpha|_1 since 0 <= k_i <= sf^2,
+  // and sigma <= sf. A prior whose bound plus weight is below the running best is skipped whole.
+  double log_ei_bound = std::numeric_limits<double>::infinity();
 };
 
-PosteriorFactors factors_of(const gp::GaussianProcess& gp) {
+PosteriorFactors factors_of(const gp::GaussianProcess& gp, double max_prior, double xi) {
   PosteriorFactors f;
   const Eigen::Index n = gp.size();
   f.sf2 = gp.kernel().signal_variance();
   f.best = gp.best_reward();
-  f.A.resize(n + 1, n);
+  f.At.resize(n, n + 1);
   if (n > 0) {
-    f.A.topRows(n) = gp.cholesky().triangularView<Eigen::Lower>().solve(Matrix::Identity(n, n));
-    f.A.row(n) = gp.alpha().transpose();
+    f.At.leftCols(n) = gp.cholesky().triangularView<Eigen::Lower>().solve(Matrix::Identity(n, n)).transpose();
+    f.At.col(n) = gp.alpha();
   }
+  double max_mean = max_prior + f.sf2 * gp.alpha().lpNorm<1>();
+  f.log_ei_bound = std::log(std::max(max_mean - xi - f.best, 0.0) + 0.3989422804014327 * std::sqrt(f.sf2));
+  f.log_ei_bound += 1e-9 * (1.0 + std::abs(f.log_ei_bound));
   return f;
 }
 
 }  // namespace
 
-CandidateSearch::CandidateSearch(Matrix U, Matrix prior_values) : U_(std::move(U)), prior_values_(std::move(prior_values)) {
+CandidateSearch::CandidateSearch(Matrix U, Matrix prior_values)
+    : U_(std::move(U)), Ut_(U_.transpose()), prior_values_(std::move(prior_values)) {
   require(U_.cols() > 0, "candidate search: no candidate given");
   require(prior_values_.rows() == U_.cols(), "candidate search: prior values for " +
                                                  std::to_string(prior_values_.rows()) + " candidates, but " +
                                                  std::to_string(U_.cols()) + " candidates");
   require(U_.allFinite() && prior_values_.allFinite(), "candidate search: candidates and prior values must be finite");
+  for (Eigen::Index p = 0; p < prior_values_.cols(); ++p) prior_max_.push_back(prior_values_.col(p).maxCoeff());
 }
 
 SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProcess*>& gps,
@@ -75,15 +84,20 @@ SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProce
   for (int c = 0; c < positions; ++c) {
     int p = choice.priors[c];
     require(p >= 0 && p < static_cast<int>(gps.size()), "candidate search: prior index out of range");
-    factors[c] = factors_of(*gps[p]);
+    factors[c] = factors_of(*gps[p], prior_max_[static_cast<std::size_t>(p)], acq.ei_jitter);
   }
   const long N = size();
   const long blocks = (N + kBlock - 1) / kBlock;
+  // Likeliest priors first: the pruning threshold then rises early.
+  std::vector<int> order(positions);
+  for (int c = 0; c < positions; ++c) order[c] = c;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return choice.log_weights[a] > choice.log_weights[b]; });
   std::vector<Best> local(static_cast<std::size_t>(positions * blocks));
   std::atomic<double> threshold(kNegInf);
 
   parallel_for(local.size(), threads, [&](std::size_t task) {
-    const int c = static_cast<int>(task / static_cast<std::size_t>(blocks));
+    const int c = order[task / static_cast<std::size_t>(blocks)];
     const long start = static_cast<long>(task % static_cast<std::size_t>(blocks)) * kBlock;
     const long len = std::min(kBlock, N - start);
     const int p = choice.priors[c];
@@ -91,46 +105,50 @@ SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProce
     const PosteriorFactors& f = factors[c];
     const double w = choice.log_weights[c];
     const Eigen::Index n = gp.size();
+    Best& best = local[task];
+    best.position = c;
+    if (acq.kind == AcquisitionKind::Ei && w + f.log_ei_bound < threshold.load(std::memory_order_relaxed)) return;
 
     Eigen::ArrayXd mean = prior_values_.col(p).segment(start, len).array();
     Eigen::ArrayXd sigma;
     if (n > 0) {
-      Matrix M = f.A * gp.kernel().cross(gp.points(), U_.middleCols(start, len));  // (n+1) x len
-      mean += M.row(n).transpose().array();
-      sigma = (f.sf2 - M.topRows(n).colwise().squaredNorm().transpose().array()).max(0.0).sqrt();
+      thread_local Matrix K, M;
+      gp.kernel().cross_rows(Ut_.middleRows(start, len), gp.points(), K);  // len x n
+      M.noalias() = K * f.At;                                               // len x (n + 1)
+      mean += M.col(n).array();
+      Eigen::ArrayXd explained = M.col(0).array().square();
+      for (Eigen::Index i = 1; i < n; ++i) explained += M.col(i).array().square();
+      sigma = (f.sf2 - explained).max(0.0).sqrt();
     } else {
       sigma = Eigen::ArrayXd::Constant(len, std::sqrt(f.sf2));
     }
 
-    Best best;
-    best.position = c;
     if (acq.kind == AcquisitionKind::Ucb) {
       Eigen::ArrayXd ucb = mean + acq.ucb_kappa * sigma;
       Eigen::Index i;
       double v = ucb.maxCoeff(&i);  // first maximum
       best = {w + v, v, c, start + static_cast<long>(i)};
-    } else {
-      const double target = f.best + acq.ei_jitter;
-      // Upper bound of log EI: log(max(0, mu - M) + sigma / sqrt(2 pi)), vectorised.
-      Eigen::ArrayXd bound = ((mean - target).max(0.0) + 0.3989422804014327 * sigma).log() + w;
-      // Start from the block's most promising candidate so pruning bites at once.
-      Eigen::Index first;
-      bound.maxCoeff(&first);
-      auto score_one = [&](Eigen::Index i) {
-        double a = acquisition::log_expected_improvement(mean[i], sigma[i], f.best, acq.ei_jitter);
-        Best b{w + a, a, c, start + static_cast<long>(i)};
-        if (b.beats(best)) best = b;
-      };
-      score_one(first);
-      raise_to(threshold, best.score);
-      for (Eigen::Index i = 0; i < len; ++i) {
-        // The margin covers rounding: the bound and the exact value are computed differently.
-        if (i == first || bound[i] + 1e-9 < threshold.load(std::memory_order_relaxed)) continue;
-        score_one(i);
-        raise_to(threshold, best.score);
-      }
+      return;
     }
-    local[task] = best;
+    Eigen::ArrayXd bound = acquisition::log_expected_improvement_bound(mean, sigma, f.best, acq.ei_jitter) + w;
+    // A relative margin covers rounding: the bound is tight in the far tail, and it is computed
+    // differently from the exact value.
+    bound += 1e-9 * (1.0 + bound.abs());
+    // Start from the block's most promising candidate so pruning bites at once.
+    Eigen::Index first;
+    bound.maxCoeff(&first);
+    auto score_one = [&](Eigen::Index i) {
+      double a = acquisition::log_expected_improvement(mean[i], sigma[i], f.best, acq.ei_jitter);
+      Best b{w + a, a, c, start + static_cast<long>(i)};
+      if (b.beats(best)) best = b;
+    };
+    score_one(first);
+    raise_to(threshold, best.score);
+    for (Eigen::Index i = 0; i < len; ++i) {
+      if (i == first || !(bound[i] >= threshold.load(std::memory_order_relaxed))) continue;
+      score_one(i);
+      raise_to(threshold, best.score);
+    }
   });
 
   Best overall;

@@ -2,9 +2,9 @@
 // Exhaustive maximisation of the acquisition over a finite candidate set (e.g. the 15625 cells
 // of a behavior-performance map), batched over all candidates and priors and multi-threaded.
 //
-// Per prior, the posterior of a block of candidates is two dense products: the cross-kernel
-// K* (n x B), then [L^-1; alpha^T] K*, whose first n rows give sigma^2 = sf^2 - |L^-1 k|^2 and
-// last row the mean. Priors are looked up once per candidate set, not per call. EI is pruned
+// Per prior, the posterior of a block of B candidates is the cross-kernel K* (B x n), then one
+// dense product K* [L^-T, alpha], whose first n columns give sigma^2 = sf^2 - |L^-1 k|^2 and
+// last column the mean. Priors are looked up once per candidate set, not per call. EI is pruned
 // with a cheap upper bound (one log) before the exact log EI, so the result is the exact
 // maximiser; ties go to the first prior of the choice, then the lowest candidate index, so the
 // answer does not depend on the number of threads.
@@ -32,7 +32,9 @@ class CandidateSearch {
 
  private:
   Matrix U_;
+  Matrix Ut_;  // N x d: the candidates as rows, for the vectorised kernel
   Matrix prior_values_;
+  std::vector<double> prior_max_;  // per prior, over the candidates
 };
 
 }  // namespace mlei::search
