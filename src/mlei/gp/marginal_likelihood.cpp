@@ -21,24 +21,42 @@ double MarginalLikelihood::noise_variance(const Vector& theta) const {
 
 double MarginalLikelihood::evaluate(const Vector& theta, Vector* gradient) const {
   const Eigen::Index n = X_.cols(), d = X_.rows(), P = R_.cols();
-  Kernel kernel = kernel_;
-  kernel.set_log_params(theta.head(d + 1));
-  double noise = noise_variance(theta);
-  Matrix K = kernel.gram(X_);
-  K.diagonal().array() += noise;
-  Eigen::LLT<Matrix> llt(K);
-  if (llt.info() != Eigen::Success) {
+  Workspace& w = work_;
+  const Eigen::ArrayXd inv_l2 = (-2.0 * theta.head(d)).array().exp();
+  const double sf2 = std::exp(2.0 * theta[d]);
+  const double noise = noise_variance(theta);
+  // Correlations of every pair from the cached squared differences: one exp per pair.
+  w.r2 = (sq_diff_ * inv_l2.matrix()).array();
+  if (kernel_.type() == KernelType::SquaredExponentialArd) {
+    w.corr = (-0.5 * w.r2).exp();
+    w.dcorr = w.corr;
+  } else {
+    Eigen::ArrayXd r = w.r2.sqrt();
+    Eigen::ArrayXd e = (-2.23606797749978969640917366873 * r).exp();
+    w.corr = (1 + 2.23606797749978969640917366873 * r + (5.0 / 3.0) * w.r2) * e;
+    w.dcorr = (5.0 / 3.0) * (1 + 2.23606797749978969640917366873 * r) * e;
+  }
+  w.K = sf2 * Eigen::Map<const Matrix>(w.corr.data(), n, n);
+  w.K.diagonal().array() += noise;
+  w.llt.compute(w.K);
+  if (w.llt.info() != Eigen::Success) {
     if (gradient) gradient->setZero(num_params());
     return -std::numeric_limits<double>::infinity();
   }
-  Matrix alpha = llt.solve(R_);  // n x P
-  double log_det_half = Eigen::Matrix<double, Eigen::Dynamic, 1>(llt.matrixLLT().diagonal()).array().log().sum();
-  double value = -0.5 * (R_.array() * alpha.array()).sum() - P * (log_det_half + 0.5 * n * kLog2Pi);
+  w.alpha = w.llt.solve(R_);  // n x P
+  double log_det_half = w.llt.matrixLLT().diagonal().array().log().sum();
+  double value = -0.5 * (R_.array() * w.alpha.array()).sum() - P * (log_det_half + 0.5 * n * kLog2Pi);
   if (gradient) {
-    Matrix W = alpha * alpha.transpose() - P * llt.solve(Matrix::Identity(n, n));
+    // d log p / d theta = 0.5 tr(W dK/dtheta), W = alpha alpha^T - P K^-1.
+    w.W.setIdentity(n, n);
+    w.llt.solveInPlace(w.W);
+    w.W *= -static_cast<double>(P);
+    w.W.noalias() += w.alpha * w.alpha.transpose();
+    Eigen::Map<const Eigen::ArrayXd> wv(w.W.data(), n * n);
     gradient->resize(num_params());
-    gradient->head(d + 1) = kernel.contract_gradient(sq_diff_, W);
-    if (fit_noise_) (*gradient)[d + 1] = 0.5 * noise * W.trace();
+    gradient->head(d) = 0.5 * sf2 * (sq_diff_.transpose() * (wv * w.dcorr).matrix()).array() * inv_l2;
+    (*gradient)[d] = sf2 * (wv * w.corr).sum();  // dK/dlog sf = 2 K (off the noise)
+    if (fit_noise_) (*gradient)[d + 1] = 0.5 * noise * w.W.trace();
   }
   return value;
 }

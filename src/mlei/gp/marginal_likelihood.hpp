@@ -2,6 +2,8 @@
 // The log marginal likelihood of GP hyper-parameters and its gradient, for fitting. Several
 // residual vectors (one per prior) can share one kernel: the objective is then the sum of their
 // log-likelihoods, which is how shared hyper-parameters are fitted.
+#include <Eigen/Cholesky>
+
 #include "mlei/core/types.hpp"
 #include "mlei/gp/kernel.hpp"
 
@@ -16,13 +18,21 @@ class MarginalLikelihood {
   /// D + 1 kernel log-params, plus one if the noise is fitted.
   int num_params() const { return static_cast<int>(X_.rows()) + 1 + (fit_noise_ ? 1 : 0); }
   /// Sum over residual columns of log p(r | X, theta); fills *gradient if given. Returns -inf if
-  /// the kernel matrix is numerically singular at theta.
+  /// the kernel matrix is numerically singular at theta. Not thread-safe (it reuses buffers).
   double evaluate(const Vector& theta, Vector* gradient) const;
   double noise_variance(const Vector& theta) const;
 
  private:
+  // Buffers reused across evaluations (fitting calls evaluate() hundreds of times): one object
+  // is used by one thread at a time.
+  struct Workspace {
+    Eigen::ArrayXd r2, corr, dcorr;
+    Matrix K, alpha, W;
+    Eigen::LLT<Matrix> llt;
+  };
   Kernel kernel_;
   Matrix X_, R_, sq_diff_;
+  mutable Workspace work_;
   double noise_;
   bool fit_noise_;
 };
