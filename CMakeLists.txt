@@ -27,8 +27,11 @@ target_compile_options(mlei_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>
   # GCC 12 also reports false 'restrict' overlaps in std::string concatenation (GCC bug 105329).
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+# The CPU flags are part of mlei's interface: Eigen's object layout (alignment) depends on them,
+# so code that links mlei must be compiled with the same ones or it crashes.
+add_library(mlei_arch INTERFACE)
 if(MLEI_NATIVE)
-  add_compile_options(-march=native)
+  target_compile_options(mlei_arch INTERFACE -march=native)
 endif()
 if(MLEI_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -51,7 +54,7 @@ add_library(mlei::mlei ALIAS mlei)
 target_include_directories(mlei PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(mlei PUBLIC Eigen3::Eigen TBB::tbb Threads::Threads
+target_link_libraries(mlei PUBLIC mlei_arch Eigen3::Eigen TBB::tbb Threads::Threads
                            PRIVATE NLopt::nlopt ${CERF_LIBRARY} mlei_warnings)
 target_compile_features(mlei PUBLIC cxx_std_20)
 
@@ -87,7 +90,7 @@ if(MLEI_BUILD_BENCHMARKS)
 endif()
 
 # Installation: find_package(mlei) --------------------------------------------
-set(MLEI_INSTALL_TARGETS mlei mlei_qd mlei_tasks mlei_experiments mlei_warnings)
+set(MLEI_INSTALL_TARGETS mlei mlei_qd mlei_tasks mlei_experiments mlei_warnings mlei_arch)
 if(MLEI_WITH_HEXAPOD)
   list(APPEND MLEI_INSTALL_TARGETS mlei_hexapod)
 endif()
