@@ -2,8 +2,11 @@
 // into the model, the stairs where they should be.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <set>
+#include <utility>
 
 #include "mlei/core/error.hpp"
 #include "mlei/tasks/hexapod/world.hpp"
@@ -94,14 +97,29 @@ TEST(HexapodModel, PositiveKnee1LiftsTheFootOnBothSides) {
 }
 
 TEST(HexapodModel, OnlyFeetCollideWithTheTerrain) {
-  const World w(Environment::kHardStairs, {}, {});
+  // Contacts come only from the predefined pairs: every foot against the ground and each of the
+  // 16 hard steps, and no geom takes part in dynamic (broadphase) collisions.
+  const World w(Environment::kHardStairs, parse_damage("remove:2"), {});
   const mjModel* m = &w.model();
+  EXPECT_EQ(m->opt.collision, mjCOL_PAIR);
   for (int g = 0; g < m->ngeom; ++g) {
-    const bool foot = std::find(w.foot_geoms().begin(), w.foot_geoms().end(), g) != w.foot_geoms().end();
-    const bool terrain = m->geom_bodyid[g] == 0;
-    EXPECT_EQ(m->geom_contype[g], terrain ? 1 : 0) << g;
-    EXPECT_EQ(m->geom_conaffinity[g], foot ? 1 : 0) << g;
+    EXPECT_EQ(m->geom_contype[g], 0) << g;
+    EXPECT_EQ(m->geom_conaffinity[g], 0) << g;
   }
+  ASSERT_EQ(m->npair, 5 * (1 + 16));
+  std::set<std::pair<int, int>> pairs;
+  for (int p = 0; p < m->npair; ++p) {
+    // MuJoCo's compiler may swap the two geoms of a pair.
+    const bool terrain_first = m->geom_bodyid[m->pair_geom1[p]] == 0;
+    const int foot = terrain_first ? m->pair_geom2[p] : m->pair_geom1[p];
+    const int terrain = terrain_first ? m->pair_geom1[p] : m->pair_geom2[p];
+    EXPECT_NE(std::find(w.foot_geoms().begin(), w.foot_geoms().end(), foot), w.foot_geoms().end()) << p;
+    EXPECT_EQ(m->geom_bodyid[terrain], 0) << p;
+    EXPECT_EQ(m->pair_dim[p], 3) << p;
+    EXPECT_DOUBLE_EQ(m->pair_friction[5 * p], 1.0) << p;
+    pairs.insert({foot, terrain});
+  }
+  EXPECT_EQ(pairs.size(), static_cast<std::size_t>(m->npair));
 }
 
 TEST(HexapodModel, RemovedLegsAreGone) {

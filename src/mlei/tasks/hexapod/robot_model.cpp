@@ -12,11 +12,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// Collision filtering: terrain geoms have contype 1 and feet conaffinity 1; every other pair is 0,
-// so only feet touch the ground or the stairs (no self-collisions, no terrain-terrain pairs).
-constexpr const char* kTerrainCollide = R"( contype="1" conaffinity="0")";
-constexpr const char* kFootCollide = R"( contype="0" conaffinity="1")";
-
 void write_leg(std::ostream& o, int leg, bool shortened) {
   const auto& h = dims::kHips[leg];
   // The leg frame's +x points outward along the leg's rest direction, so the same local knee axis
@@ -40,18 +35,39 @@ void write_leg(std::ostream& o, int leg, bool shortened) {
     << "          <geom type=\"capsule\" fromto=\"0 0 0 0 0 " << -tibia << "\" size=\"" << dims::kTibiaRadius
     << "\" mass=\"" << tibia_mass << "\" rgba=\"0.3 0.3 0.35 1\"/>\n"
     << "          <geom name=\"" << foot_geom_name(leg) << "\" type=\"sphere\" pos=\"0 0 " << -tibia << "\" size=\""
-    << dims::kFootRadius << "\" mass=\"0\" rgba=\"0.1 0.1 0.1 1\"" << kFootCollide << "/>\n"
+    << dims::kFootRadius << "\" mass=\"0\" rgba=\"0.1 0.1 0.1 1\"/>\n"
     << "        </body>\n      </body>\n    </body>\n";
 }
 
+std::string terrain_geom_name(int step) { return step < 0 ? "ground" : "step" + std::to_string(step); }
+
 void write_terrain(std::ostream& o, Environment env) {
-  o << "    <geom name=\"ground\" type=\"plane\" size=\"0 0 1\" material=\"grid\"" << kTerrainCollide << "/>\n";
+  o << "    <geom name=\"ground\" type=\"plane\" size=\"0 0 1\" material=\"grid\"/>\n";
   int k = 0;
   for (const StepBox& s : stair_boxes(env)) {
-    o << "    <geom name=\"step" << k++ << "\" type=\"box\" pos=\"" << (s.x_begin + s.x_end) / 2 << " 0 " << s.top / 2
-      << "\" size=\"" << (s.x_end - s.x_begin) / 2 << " " << s.width / 2 << " " << s.top / 2
-      << "\" rgba=\"0.75 0.6 0.45 1\"" << kTerrainCollide << "/>\n";
+    o << "    <geom name=\"" << terrain_geom_name(k++) << "\" type=\"box\" pos=\"" << (s.x_begin + s.x_end) / 2 << " 0 "
+      << s.top / 2 << "\" size=\"" << (s.x_end - s.x_begin) / 2 << " " << s.width / 2 << " " << s.top / 2
+      << "\" rgba=\"0.75 0.6 0.45 1\"/>\n";
   }
+}
+
+// Contacts: only these explicit pairs, each foot against the ground and every step, are ever
+// tested (option collision="predefined"; every geom has contype = conaffinity = 0). MuJoCo then
+// skips its broadphase over all bodies (principal axes, sort and sweep), a sixth of the step
+// time; a sphere-plane or bounding-sphere-rejected sphere-box test is far cheaper, even for the
+// 20 steps of the medium stairs.
+void write_contact_pairs(std::ostream& o, Environment env, const Damage& damage, const ModelOptions& opt) {
+  const int steps = static_cast<int>(stair_boxes(env).size());
+  o << "  <contact>\n";
+  for (int leg = 0; leg < 6; ++leg) {
+    if (damage.removed[leg]) continue;
+    for (int k = -1; k < steps; ++k) {
+      o << "    <pair geom1=\"" << foot_geom_name(leg) << "\" geom2=\"" << terrain_geom_name(k)
+        << "\" condim=\"3\" friction=\"" << opt.friction << " " << opt.friction << " 0.005 0.0001 0.0001\" solref=\""
+        << opt.contact_time_constant << " 1\"/>\n";
+    }
+  }
+  o << "  </contact>\n";
 }
 
 void write_actuators(std::ostream& o, const Damage& damage, const ModelOptions& opt) {
@@ -111,7 +127,7 @@ std::string robot_mjcf(Environment env, const Damage& damage, const ModelOptions
   o << "<mujoco model=\"hexapod\">\n"
     << "  <compiler angle=\"radian\" inertiafromgeom=\"true\"/>\n"
     << "  <option timestep=\"" << opt.time_step << "\" integrator=\"Euler\" solver=\"" << opt.solver << "\" iterations=\""
-    << opt.solver_iterations << "\" tolerance=\"" << opt.solver_tolerance << "\" cone=\"pyramidal\"/>\n"
+    << opt.solver_iterations << "\" tolerance=\"" << opt.solver_tolerance << "\" cone=\"pyramidal\" collision=\"predefined\"/>\n"
     << "  <size njmax=\"120\" nconmax=\"40\"/>\n"
     << "  <visual><global offwidth=\"" << opt.render_width << "\" offheight=\"" << opt.render_height
     << "\"/><quality shadowsize=\"1024\"/></visual>\n"
@@ -137,6 +153,7 @@ std::string robot_mjcf(Environment env, const Damage& damage, const ModelOptions
     if (!damage.removed[leg]) write_leg(o, leg, damage.shortened[leg]);
   }
   o << "    </body>\n  </worldbody>\n";
+  write_contact_pairs(o, env, damage, opt);
   write_actuators(o, damage, opt);
   o << "</mujoco>\n";
   return o.str();
