@@ -63,6 +63,9 @@ void add_arm_command(CLI::App& app) {
   cmd->add_option("--targets-seed", a.options.targets_seed,
                   "Seed of the 5 random prior targets (drawn once, written to setup.json)")
       ->capture_default_str();
+  cmd->add_option("--test-episodes", a.options.test_episodes,
+                  "Episodes at which MLEI is compared with each baseline (default: 5, 10, 20 and the last)")
+      ->delimiter(',');
   cmd->add_option("--constant-prior", a.options.constant_prior, "Value of the constant prior")->capture_default_str();
   cmd->add_option("--kernel", a.kernel, "GP kernel: se (the paper's) or matern52")->capture_default_str();
   cmd->add_option("--fit-iterations", a.options.bo.fit.iterations, "RPROP iterations of the hyper-parameter fit")

@@ -63,6 +63,15 @@ void ArmExperimentOptions::validate() const {
   require(threads >= 0, "arm: --threads must be >= 0");
 }
 
+std::vector<int> ArmExperimentOptions::effective_test_episodes() const {
+  if (!test_episodes.empty()) return test_episodes;
+  std::vector<int> out;
+  for (int e : {5, 10, 20})
+    if (e < episodes()) out.push_back(e);
+  out.push_back(episodes());
+  return out;
+}
+
 namespace {
 
 struct VariantConfig {

@@ -49,7 +49,9 @@ struct ArmExperimentOptions {
   std::uint64_t targets_seed = 5;
   double constant_prior = -7.0;
   double reach_threshold = 0.15;  ///< "reaches the target": distance under 15 cm
-  std::vector<int> test_episodes = {5, 10, 20};
+  /// Episodes at which MLEI is tested against each baseline; empty = 5, 10 and 20 (the paper's
+  /// points of comparison) where the run is that long, and the last episode.
+  std::vector<int> test_episodes;
   int threads = 0;
   bool progress = true;
   /// BO settings shared by every variant (selection and priors are set per variant).
@@ -57,6 +59,7 @@ struct ArmExperimentOptions {
 
   void validate() const;
   int episodes() const { return initial_samples + iterations; }
+  std::vector<int> effective_test_episodes() const;
 };
 
 /// One replicate of one variant.

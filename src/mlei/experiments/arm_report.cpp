@@ -158,7 +158,7 @@ ArmSummary summarize(const ArmResults& res) {
     std::size_t m = static_cast<std::size_t>(mlei - s.variants.begin());
     for (std::size_t v = 0; v < s.variants.size(); ++v) {
       if (v == m) continue;
-      for (int e : res.options.test_episodes) {
+      for (int e : res.options.effective_test_episodes()) {
         MannWhitneyResult t = mann_whitney_u(column(best[m], e), column(best[v], e));
         s.tests.push_back({s.variants[v], e, t.u, t.p_value});
       }

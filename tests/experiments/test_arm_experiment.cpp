@@ -1,0 +1,135 @@
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "mlei/core/error.hpp"
+#include "mlei/experiments/arm_report.hpp"
+
+using namespace mlei;
+using namespace mlei::experiments;
+namespace fs = std::filesystem;
+
+namespace {
+ArmExperimentOptions small_options() {
+  ArmExperimentOptions o;
+  o.replicates = 3;
+  o.iterations = 3;
+  o.test_episodes = {2, 6};
+  o.progress = false;
+  o.bo.box_search.global_evaluations = 200;
+  o.bo.box_search.local_evaluations = 50;
+  o.bo.fit.iterations = 50;
+  return o;
+}
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int run_cli(const std::string& args) {
+  std::string cmd = std::string(MLEI_BINARY_DIR) + "/mlei " + args + " >/dev/null 2>&1";
+  int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+}  // namespace
+
+TEST(ArmSetup, ThePapersTenPriors) {
+  ArmSetup s = ArmSetup::paper(5);
+  ASSERT_EQ(s.prior_targets.size(), 9u);
+  EXPECT_EQ(s.prior_targets[0], Eigen::Vector2d(3.6, 3.3));
+  EXPECT_EQ(s.prior_targets[3], Eigen::Vector2d(-3.0, -3.0));
+  for (std::size_t k = 4; k < 9; ++k) EXPECT_LE(s.prior_targets[k].cwiseAbs().maxCoeff(), 3.0);
+  EXPECT_EQ(ArmSetup::paper(5).prior_targets, s.prior_targets);
+  EXPECT_NE(ArmSetup::paper(6).prior_targets[4], s.prior_targets[4]);
+  auto priors = s.priors();
+  ASSERT_EQ(priors.size(), 10u);
+  Vector q = Vector::Zero(5);  // end effector at (5, 0)
+  EXPECT_EQ((*priors[0])(q), 0.0);
+  EXPECT_NEAR((*priors[3])(q), -5.0, 1e-12);  // target [0, 0]
+  EXPECT_NEAR(s.reward(q), -std::hypot(2.0, 3.0), 1e-12);
+}
+
+TEST(ArmExperiment, DeterministicWhateverTheThreadsAndVariantsShareInitialTrials) {
+  ArmExperimentOptions o = small_options();
+  o.threads = 1;
+  ArmResults a = run_arm_experiment(o);
+  o.threads = 2;
+  ArmResults b = run_arm_experiment(o);
+  ASSERT_EQ(a.runs.size(), 12u);
+  for (std::size_t i = 0; i < a.runs.size(); ++i)
+    for (std::size_t e = 0; e < a.runs[i].trace.size(); ++e) EXPECT_EQ(a.runs[i].trace[e].x, b.runs[i].trace[e].x);
+  // Replicate 1 of every variant starts from the same three random trials.
+  for (std::size_t v = 1; v < 4; ++v)
+    for (int e = 0; e < 3; ++e) EXPECT_EQ(a.runs[v * 3 + 1].trace[e].x, a.runs[1].trace[e].x);
+  for (const ArmRun& run : a.runs) {
+    ASSERT_EQ(run.trace.size(), 6u);
+    for (std::size_t e = 1; e < run.trace.size(); ++e) EXPECT_GE(run.trace[e].best_reward, run.trace[e - 1].best_reward);
+    EXPECT_EQ(run.prior_names.size(), run.variant == "mlei" || run.variant == "ei-random" ? 10u : 1u);
+  }
+}
+
+TEST(ArmExperiment, SummaryIsConsistentWithTheRuns) {
+  ArmResults r = run_arm_experiment(small_options());
+  ArmSummary s = summarize(r);
+  auto best = r.best_distances();
+  ASSERT_EQ(s.variants.size(), 4u);
+  for (std::size_t v = 0; v < 4; ++v) {
+    ASSERT_EQ(s.median[v].size(), 6u);
+    for (std::size_t e = 0; e < 6; ++e) {
+      EXPECT_LE(s.q25[v][e], s.median[v][e]);
+      EXPECT_LE(s.median[v][e], s.q75[v][e]);
+    }
+    std::vector<double> last{best[v][0][5], best[v][1][5], best[v][2][5]};
+    std::sort(last.begin(), last.end());
+    EXPECT_EQ(s.median[v][5], last[1]);
+  }
+  ASSERT_EQ(s.tests.size(), 3u * 2u);  // 3 baselines x 2 test episodes
+  for (const ArmTest& t : s.tests) {
+    EXPECT_GE(t.p_value, 0.0);
+    EXPECT_LE(t.p_value, 1.0);
+  }
+  EXPECT_NE(format_summary(r, s).find("MLEI"), std::string::npos);
+}
+
+TEST(ArmExperiment, RejectsBadOptions) {
+  ArmExperimentOptions o = small_options();
+  o.replicates = 0;
+  EXPECT_THROW(run_arm_experiment(o), InputError);
+  o = small_options();
+  o.variants = {"mlei", "ucb-magic"};
+  EXPECT_THROW(run_arm_experiment(o), InputError);
+  o = small_options();
+  o.test_episodes = {50};
+  EXPECT_THROW(run_arm_experiment(o), InputError);
+}
+
+TEST(ArmCli, EndToEndWithASmallBudget) {
+  fs::path out = fs::temp_directory_path() / "mlei_test_arm_cli";
+  fs::remove_all(out);
+  ASSERT_EQ(run_cli("arm --replicates 2 --iterations 2 --fit-iterations 30 --no-plots --quiet --out " + out.string()),
+            0);
+  for (const char* f : {"episodes.csv", "summary.csv", "summary.txt", "setup.json", "solution.csv"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  std::string episodes = read_all(out / "episodes.csv");
+  EXPECT_EQ(std::count(episodes.begin(), episodes.end(), '\n'), 1 + 4 * 2 * 5);  // header + rows
+  EXPECT_EQ(episodes.rfind("variant,replicate,episode,reward,distance,best_distance", 0), 0u);
+  EXPECT_NE(read_all(out / "setup.json").find("\"targets_seed\": 5"), std::string::npos);
+  fs::remove_all(out);
+}
+
+TEST(ArmCli, BadUsageExitsWithTwo) {
+  EXPECT_EQ(run_cli("arm --replicates 0 --no-plots --quiet --out /tmp/mlei_never"), 2);
+  EXPECT_EQ(run_cli("arm --variants mlei,bogus --no-plots --quiet --out /tmp/mlei_never"), 2);
+  EXPECT_EQ(run_cli("arm --no-such-option"), 2);
+  EXPECT_EQ(run_cli("arm --replicates abc"), 2);
+  EXPECT_EQ(run_cli("nonsense"), 2);
+  EXPECT_EQ(run_cli("--help"), 0);
+  EXPECT_EQ(run_cli("arm --help"), 0);
+  EXPECT_FALSE(fs::exists("/tmp/mlei_never"));
+}
