@@ -38,7 +38,7 @@ TEST(MapFile, SavesByExtensionAndLoadsBack) {
   qd::GridArchive a = io::testing::sample_archive(2, 5, 3, qd::Binning::Round, 2);
   // Sferes files keep no shape: give it one the importer's defaults reproduce.
   qd::GridArchive sferes_like(qd::GridShape::uniform(2, 5, qd::Binning::Round), 3);
-  for (const qd::Elite* e : io::testing::sample_archive(2, 5, 3, qd::Binning::Round, 2).elites()) {
+  for (const qd::Elite* e : a.elites()) {
     Vector d = e->descriptor;
     d[0] = 0.5;  // into [0, 1]
     sferes_like.insert(d, e->reward + 5.0, e->genome);  // rewards above 1 name the reward column
