@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "mlei/core/error.hpp"
+#include "mlei/gp/marginal_likelihood.hpp"
 
 namespace mlei::gp {
 
@@ -126,14 +127,12 @@ double GaussianProcess::log_likelihood() const {
 
 Vector GaussianProcess::log_likelihood_gradient() const {
   const int p = kernel_.num_params();
-  Vector grad = Vector::Zero(p + 1);
-  if (size() == 0) return grad;
-  const Eigen::Index n = size();
-  Matrix Kinv = L_.triangularView<Eigen::Lower>().solve(Matrix::Identity(n, n));
-  Kinv = Kinv.transpose() * Kinv;
-  Matrix W = alpha_ * alpha_.transpose() - Kinv;
-  grad.head(p) = kernel_.contract_gradient(squared_differences(X_), W);
-  grad[p] = 0.5 * noise_ * W.trace();  // dK/dlog(noise) = noise * I
+  if (size() == 0) return Vector::Zero(p + 1);
+  // The fitting objective with the noise as a free parameter has exactly this gradient.
+  MarginalLikelihood f(kernel_.type(), X_, r_, noise_, /*fit_noise=*/true);
+  Vector theta(p + 1), grad;
+  theta << kernel_.log_params(), std::log(noise_);
+  f.evaluate(theta, &grad);
   return grad;
 }
 

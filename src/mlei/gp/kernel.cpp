@@ -84,31 +84,6 @@ void Kernel::cross_rows(const Eigen::Ref<const Matrix>& Bt, const Matrix& A, Mat
   }
 }
 
-Vector Kernel::contract_gradient(const Matrix& sq_diff, const Matrix& W) const {
-  const Eigen::Index n = W.rows();
-  Eigen::ArrayXd inv_l2 = (-2.0 * log_params_.head(dim_)).array().exp();
-  // Scaled squared distance of every pair, as a vector over pairs.
-  Eigen::ArrayXd r2 = sq_diff * inv_l2.matrix();
-  double sf2 = signal_variance();
-  Eigen::Map<const Eigen::ArrayXd> w(W.data(), n * n);
-  Vector grad(num_params());
-  Eigen::ArrayXd k = r2;
-  Eigen::ArrayXd dk_factor;  // dK_ij / dlog l_d = sf2 * dk_factor_ij * (x_i,d - x_j,d)^2 / l_d^2
-  if (type_ == KernelType::SquaredExponentialArd) {
-    k = (-0.5 * r2).exp();
-    dk_factor = k;
-  } else {
-    Eigen::ArrayXd r = r2.sqrt();
-    Eigen::ArrayXd e = (-kSqrt5 * r).exp();
-    k = (1 + kSqrt5 * r + (5.0 / 3.0) * r2) * e;
-    dk_factor = (5.0 / 3.0) * (1 + kSqrt5 * r) * e;
-  }
-  Eigen::ArrayXd wk = w * dk_factor;
-  grad.head(dim_) = 0.5 * sf2 * (sq_diff.transpose() * wk.matrix()).array() * inv_l2;
-  grad[dim_] = 0.5 * 2.0 * sf2 * (w * k).sum();  // dK/dlog sf = 2 K
-  return grad;
-}
-
 Matrix squared_differences(const Matrix& X) {
   const Eigen::Index n = X.cols(), d = X.rows();
   Matrix out(n * n, d);

@@ -46,12 +46,6 @@ class Kernel {
   /// Covariance matrix of the columns of X (without noise).
   Matrix gram(const Matrix& X) const { return cross(X, X); }
 
-  /// For each hyper-parameter p, 0.5 * sum_ij W_ij dK_ij / dtheta_p, where K = gram(X) and
-  /// `sq_diff` holds, for each dimension d, the n x n matrix of (x_i,d - x_j,d)^2 stacked as
-  /// columns of an (n*n) x D matrix. This is the gradient of the log marginal likelihood when
-  /// W = alpha alpha^T - K^-1.
-  Vector contract_gradient(const Matrix& sq_diff, const Matrix& W) const;
-
  private:
   KernelType type_;
   int dim_;
