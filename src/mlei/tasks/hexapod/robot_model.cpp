@@ -70,13 +70,16 @@ void write_contact_pairs(std::ostream& o, Environment env, const Damage& damage,
   o << "  </contact>\n";
 }
 
+// A position servo with a velocity term, force = clamp(kp (ctrl - q) - damping qdot): MuJoCo's
+// <position> actuator written out as <general>, since 2.2 has no kv attribute.
 void write_actuators(std::ostream& o, const Damage& damage, const ModelOptions& opt) {
   o << "  <actuator>\n";
   for (int leg = 0; leg < 6; ++leg) {
     if (damage.removed[leg]) continue;
     for (int j = 0; j < 3; ++j) {
-      o << "    <position name=\"" << joint_name(leg, j) << "\" joint=\"" << joint_name(leg, j) << "\" kp=\""
-        << opt.servo_kp << "\" forcelimited=\"true\" forcerange=\"" << -opt.servo_force_limit << " "
+      o << "    <general name=\"" << joint_name(leg, j) << "\" joint=\"" << joint_name(leg, j)
+        << "\" gaintype=\"fixed\" gainprm=\"" << opt.servo_kp << "\" biastype=\"affine\" biasprm=\"0 " << -opt.servo_kp
+        << " " << -opt.joint_damping << "\" forcelimited=\"true\" forcerange=\"" << -opt.servo_force_limit << " "
         << opt.servo_force_limit << "\"/>\n";
     }
   }
@@ -139,7 +142,7 @@ std::string robot_mjcf(Environment env, const Damage& damage, const ModelOptions
     << "  <default>\n"
     << "    <geom contype=\"0\" conaffinity=\"0\" condim=\"3\" friction=\"" << opt.friction
     << " 0.005 0.0001\" solref=\"" << opt.contact_time_constant << " 1\" rgba=\"0.55 0.6 0.7 1\"/>\n"
-    << "    <joint type=\"hinge\" limited=\"true\" damping=\"" << opt.joint_damping << "\" armature=\""
+    << "    <joint type=\"hinge\" limited=\"true\" armature=\""
     << opt.joint_armature << "\"/>\n"
     << "  </default>\n"
     << "  <worldbody>\n"

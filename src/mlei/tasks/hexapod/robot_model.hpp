@@ -15,7 +15,11 @@ struct ModelOptions {
   double time_step = 0.01;        ///< s; the reference's stiff servo needs <= 0.002
   double servo_kp = 10.0;         ///< position servo stiffness, N m / rad
   double servo_force_limit = 5.0; ///< N m; the real servos give up to 30
-  double joint_damping = 0.1;     ///< N m s / rad
+  /// N m s / rad. The damping is the servo's velocity term (inside its force limit), not a
+  /// MuJoCo joint damping: Euler integrates joint damping implicitly, at the price of a second
+  /// mass-matrix factorisation per step (5 % of the step time); explicit is stable here since
+  /// damping * dt / (armature + link inertia) < 0.5.
+  double joint_damping = 0.1;
   /// The commanded position follows the controller's target like the reference's velocity servo:
   /// at reference_gain * error, clipped at speed_limit (the real servo's 7 rad/s).
   double reference_gain = 21.0;   ///< 1/s
@@ -30,7 +34,8 @@ struct ModelOptions {
   /// MuJoCo's constraint solver: "PGS" (default: the fastest here, same gait distances within
   /// the dt effects), "Newton" or "CG" (see docs/hexapod.md for the measurements).
   std::string solver = "PGS";
-  int solver_iterations = 10;
+  /// PGS sweeps per step: 10 or 20 change the gait distances by < 2 % and cost 10-20 % more.
+  int solver_iterations = 5;
   double solver_tolerance = 1e-6;
   double settle_time = 1.0;       ///< s of standing still before an episode's clock starts
   double start_height = 0.2;      ///< torso z (m) at which the robot is dropped to settle

@@ -17,7 +17,8 @@ std::mutex& compile_mutex() {
 }
 
 mjModel* compile(const std::string& xml) {
-  auto vfs = std::make_unique<mjVFS>();
+  // Default-initialised: mj_defaultVFS clears it, and zeroing the 2 MB twice showed in profiles.
+  std::unique_ptr<mjVFS> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
   const char* name = "hexapod.xml";
   if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
