@@ -27,6 +27,19 @@ void BM_EpisodeFromScratch(benchmark::State& state) {
 }
 BENCHMARK(BM_EpisodeFromScratch)->Unit(benchmark::kMillisecond);
 
+// The same at dt = 0.015 (the reference DART step; 667 steps instead of 1000), the faster option
+// whose fidelity docs/hexapod.md reports.
+void BM_EpisodeFromScratchDt015(benchmark::State& state) {
+  const mlei::Vector p = tripod36();
+  ModelOptions options;
+  options.time_step = 0.015;
+  for (auto _ : state) {
+    const Scenario s(Environment::kFlat, {}, ControllerKind::k36, options);
+    benchmark::DoNotOptimize(evaluate(s, p).reward);
+  }
+}
+BENCHMARK(BM_EpisodeFromScratchDt015)->Unit(benchmark::kMillisecond);
+
 void BM_EpisodeSharedWorld(benchmark::State& state) {
   const mlei::Vector p = tripod36();
   const Scenario s(Environment::kFlat, {}, ControllerKind::k36);

@@ -134,22 +134,25 @@ EpisodeResult simulate(const Scenario& scenario, const Vector& params, const Epi
     if (options.observer) options.observer(m, d, t);
     const auto contact = foot_contacts(world, d);
     for (int leg = 0; leg < kLegs; ++leg) touching[leg] += contact[leg];
-    const TrajectoryPoint p = pose(world, d, q0, t, contact);
-    if (r.trajectory) r.trajectory->push_back(p);
-    // One orientation sample each time the clock passes a multiple of the period.
-    for (const long due = static_cast<long>(std::floor(t / options.descriptor_period + 1e-9)); samples_due < due;
-         ++samples_due)
-      orientation.add({p.roll, p.pitch, p.yaw});
-    r.distance = p.x - x0;
+    if (r.trajectory) r.trajectory->push_back(pose(world, d, q0, t, contact));
+    // One orientation sample each time the clock passes a multiple of the period; the angles
+    // (two atan2 and an asin) are computed only then.
+    const long due = static_cast<long>(std::floor(t / options.descriptor_period + 1e-9));
+    if (samples_due < due) {
+      const RollPitchYaw a = relative_rpy(q0, d.xquat + 4 * torso);
+      for (; samples_due < due; ++samples_due) orientation.add(a);
+    }
+    const double* x = d.xpos + 3 * torso;
+    r.distance = x[0] - x0;
     if (turned_over(d.xquat + 4 * torso)) {
       r.end = EpisodeEnd::kTurnedOver;
       break;
     }
-    if (p.z - world.terrain_height(p.x, p.y) > options.max_height_above_terrain) {
+    if (x[2] - world.terrain_height(x[0], x[1]) > options.max_height_above_terrain) {
       r.end = EpisodeEnd::kThrown;
       break;
     }
-    if (std::abs(p.y) > options.corridor_half_width) {
+    if (std::abs(x[1]) > options.corridor_half_width) {
       r.end = EpisodeEnd::kLeftCorridor;
       break;
     }
