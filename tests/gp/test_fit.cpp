@@ -56,7 +56,8 @@ TEST_P(LikelihoodGradient, MatchesCentralFiniteDifferences) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Kernels, LikelihoodGradient,
-                         ::testing::Values(KernelType::SquaredExponentialArd, KernelType::Matern52Ard));
+                         ::testing::Values(KernelType::SquaredExponentialArd, KernelType::Matern52Ard),
+                         [](const ::testing::TestParamInfo<KernelType>& info) { return to_string(info.param); });
 
 TEST(Fit, RpropIncreasesTheLikelihood) {
   for (KernelType t : {KernelType::SquaredExponentialArd, KernelType::Matern52Ard}) {
