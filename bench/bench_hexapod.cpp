@@ -4,22 +4,15 @@
 #include <benchmark/benchmark.h>
 
 #include "mlei/core/parallel.hpp"
+#include "mlei/tasks/hexapod/controller.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
 
 using namespace mlei::hexapod;
 
 namespace {
 
-mlei::Vector tripod36() {
-  const double hip_phase[6] = {0, 0.5, 0, 0, 0.5, 0};
-  const double knee_phase[6] = {0.25, 0.75, 0.25, 0.75, 0.25, 0.75};
-  mlei::Vector p(36);
-  for (int leg = 0; leg < 6; ++leg) p.segment(6 * leg, 6) << 1, hip_phase[leg], 0.5, 0.25, knee_phase[leg], 0.5;
-  return p;
-}
-
 void BM_EpisodeFromScratch(benchmark::State& state) {
-  const mlei::Vector p = tripod36();
+  const mlei::Vector p = tripod_gait_36();
   for (auto _ : state) {
     const Scenario s(Environment::kFlat, {}, ControllerKind::k36);
     benchmark::DoNotOptimize(evaluate(s, p).reward);
@@ -30,7 +23,7 @@ BENCHMARK(BM_EpisodeFromScratch)->Unit(benchmark::kMillisecond);
 // The same at dt = 0.015 (the reference DART step; 667 steps instead of 1000), the faster option
 // whose fidelity docs/hexapod.md reports.
 void BM_EpisodeFromScratchDt015(benchmark::State& state) {
-  const mlei::Vector p = tripod36();
+  const mlei::Vector p = tripod_gait_36();
   ModelOptions options;
   options.time_step = 0.015;
   for (auto _ : state) {
@@ -41,7 +34,7 @@ void BM_EpisodeFromScratchDt015(benchmark::State& state) {
 BENCHMARK(BM_EpisodeFromScratchDt015)->Unit(benchmark::kMillisecond);
 
 void BM_EpisodeSharedWorld(benchmark::State& state) {
-  const mlei::Vector p = tripod36();
+  const mlei::Vector p = tripod_gait_36();
   const Scenario s(Environment::kFlat, {}, ControllerKind::k36);
   for (auto _ : state) benchmark::DoNotOptimize(evaluate(s, p).reward);
 }
@@ -57,7 +50,7 @@ BENCHMARK(BM_ScenarioCreation)->Unit(benchmark::kMillisecond);
 
 // Episodes per second on all cores: a batch of 32 episodes through mlei::parallel_for.
 void BM_ThroughputAllCores(benchmark::State& state) {
-  const mlei::Vector p = tripod36();
+  const mlei::Vector p = tripod_gait_36();
   const Scenario s(Environment::kFlat, {}, ControllerKind::k36);
   constexpr std::size_t kBatch = 32;
   for (auto _ : state) {

@@ -10,22 +10,12 @@
 #include "mlei/core/parallel.hpp"
 #include "mlei/core/random.hpp"
 #include "mlei/tasks/hexapod/descriptors.hpp"
+#include "mlei/tasks/hexapod/controller.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
 
 using namespace mlei::hexapod;
 
 namespace {
-
-// A tripod gait for the 36-parameter controller: legs 0, 2, 4 swing forward at t = 0 and legs
-// 1, 3, 5 half a period later. The hip signal moves left and right feet in opposite directions
-// (hexapod.md), hence the right legs' half-period hip phase; each knee lifts around its swing.
-mlei::Vector tripod36() {
-  const double hip_phase[6] = {0, 0.5, 0, 0, 0.5, 0};
-  const double knee_phase[6] = {0.25, 0.75, 0.25, 0.75, 0.25, 0.75};
-  mlei::Vector p(36);
-  for (int leg = 0; leg < 6; ++leg) p.segment(6 * leg, 6) << 1, hip_phase[leg], 0.5, 0.25, knee_phase[leg], 0.5;
-  return p;
-}
 
 const Scenario& flat36() {
   static const Scenario s(Environment::kFlat, {}, ControllerKind::k36);
@@ -68,7 +58,7 @@ TEST(HexapodEpisode, TripodWalksForward) {
   EpisodeOptions o;
   o.duration = 5;
   o.record_trajectory = true;
-  const EpisodeResult r = simulate(flat36(), tripod36(), o);
+  const EpisodeResult r = simulate(flat36(), tripod_gait_36(), o);
   EXPECT_TRUE(r.alive);
   EXPECT_GT(r.reward, 0.5);
   EXPECT_EQ(r.reward, r.distance);
@@ -84,7 +74,7 @@ TEST(HexapodEpisode, HardStairsClimbAStepOrStopHonestly) {
   const Scenario stairs(Environment::kHardStairs, {}, ControllerKind::k36);
   EpisodeOptions o;
   o.record_trajectory = true;
-  const EpisodeResult r = simulate(stairs, tripod36(), o);
+  const EpisodeResult r = simulate(stairs, tripod_gait_36(), o);
   ASSERT_TRUE(std::isfinite(r.reward));
   double rise = 0;
   for (const TrajectoryPoint& p : *r.trajectory) rise = std::max(rise, p.z - r.trajectory->front().z);
@@ -125,7 +115,7 @@ TEST(HexapodEpisode, DeterministicAcrossThreads) {
   std::vector<mlei::Vector> params(8, mlei::Vector(36));
   for (auto& p : params)
     for (auto& v : p) v = rng.uniform();
-  params[0] = tripod36();
+  params[0] = tripod_gait_36();
   EpisodeOptions o;
   o.duration = 2;
   std::vector<EpisodeResult> serial, parallel(params.size());
@@ -204,7 +194,7 @@ TEST(HexapodEpisode, LeavingTheCorridorStopsTheEpisode) {
   o.duration = 10;
   o.corridor_half_width = 0.003;
   o.record_trajectory = true;
-  const EpisodeResult r = simulate(flat36(), tripod36(), o);
+  const EpisodeResult r = simulate(flat36(), tripod_gait_36(), o);
   EXPECT_EQ(r.end, EpisodeEnd::kLeftCorridor);
   EXPECT_TRUE(r.alive);
   EXPECT_LT(r.time, 10.0);
@@ -238,14 +228,14 @@ TEST(HexapodEpisode, BlowUpIsDeadNotACrash) {
 
 TEST(HexapodEpisode, RefusesBadInput) {
   EXPECT_THROW(simulate(flat36(), mlei::Vector::Zero(54)), mlei::InputError);
-  mlei::Vector p = tripod36();
+  mlei::Vector p = tripod_gait_36();
   p[10] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(evaluate(flat36(), p), mlei::InputError);
   p[10] = 2;
   EXPECT_THROW(evaluate(flat36(), p), mlei::InputError);
   EpisodeOptions o;
   o.duration = 0;
-  EXPECT_THROW(simulate(flat36(), tripod36(), o), mlei::InputError);
+  EXPECT_THROW(simulate(flat36(), tripod_gait_36(), o), mlei::InputError);
   EXPECT_THROW(Scenario::parse("flat", "remove:9", "36"), mlei::InputError);
   EXPECT_THROW(Scenario::parse("moon", "", "36"), mlei::InputError);
   EXPECT_THROW(Scenario::parse("flat", "", "18"), mlei::InputError);

@@ -107,4 +107,12 @@ JointTargets OpenLoopController::targets(double t) const {
   return targets_at_sample(static_cast<long>(std::floor(t * kSignalSamples + 1e-9)));
 }
 
+Vector tripod_gait_36() {
+  const double hip_phase[6] = {0, 0.5, 0, 0, 0.5, 0};
+  const double knee_phase[6] = {0.25, 0.75, 0.25, 0.75, 0.25, 0.75};
+  Vector p(36);
+  for (int leg = 0; leg < 6; ++leg) p.segment(6 * leg, 6) << 1, hip_phase[leg], 0.5, 0.25, knee_phase[leg], 0.5;
+  return p;
+}
+
 }  // namespace mlei::hexapod

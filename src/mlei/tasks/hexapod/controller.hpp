@@ -56,4 +56,10 @@ class OpenLoopController {
 /// Throws InputError unless params has the kind's count and every value is in [0, 1].
 void validate_parameters(ControllerKind kind, const Vector& params);
 
+/// A tripod gait for the 36-parameter controller: legs 0, 2, 4 swing forward at t = 0 and legs
+/// 1, 3, 5 half a period later. The hip signal moves left and right feet in opposite directions
+/// (hexapod.md), hence the right legs' half-period hip phase; each knee lifts around its swing.
+/// The reference gait of the tests and benchmarks.
+Vector tripod_gait_36();
+
 }  // namespace mlei::hexapod
