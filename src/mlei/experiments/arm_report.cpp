@@ -1,7 +1,6 @@
 #include "mlei/experiments/arm_report.hpp"
 
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -62,13 +61,12 @@ void write_episodes(std::ostream& out, const ArmResults& res) {
   }
 }
 
-void write_summary_csv(std::ostream& out, const ArmResults& res, const ArmSummary& s) {
+void write_summary_csv(std::ostream& out, const ArmSummary& s) {
   CsvWriter csv(out, {"variant", "episode", "median_best_distance", "q25_best_distance", "q75_best_distance"});
   for (std::size_t v = 0; v < s.variants.size(); ++v)
     for (std::size_t e = 0; e < s.median[v].size(); ++e)
       csv.row({s.variants[v], std::to_string(e + 1), CsvWriter::number(s.median[v][e]),
                CsvWriter::number(s.q25[v][e]), CsvWriter::number(s.q75[v][e])});
-  (void)res;
 }
 
 nlohmann::json setup_json(const ArmResults& res, const ArmSummary& s) {
@@ -107,7 +105,6 @@ nlohmann::json setup_json(const ArmResults& res, const ArmSummary& s) {
 
 // The best configuration of MLEI's median replicate (by final best distance), for Fig. 3a.
 void write_solution(std::ostream& out, const ArmResults& res) {
-  const ArmRun* chosen = nullptr;
   std::vector<const ArmRun*> mlei;
   for (const ArmRun& r : res.runs)
     if (r.variant == "mlei") mlei.push_back(&r);
@@ -116,7 +113,7 @@ void write_solution(std::ostream& out, const ArmResults& res) {
   std::sort(mlei.begin(), mlei.end(), [](const ArmRun* a, const ArmRun* b) {
     return a->trace.back().best_reward > b->trace.back().best_reward;
   });
-  chosen = mlei[mlei.size() / 2];
+  const ArmRun* chosen = mlei[mlei.size() / 2];
   const bo::TraceEntry* best = &chosen->trace.front();
   for (const bo::TraceEntry& e : chosen->trace)
     if (e.reward > best->reward) best = &e;
@@ -213,7 +210,7 @@ std::string format_summary(const ArmResults& res, const ArmSummary& s) {
 void write_arm_results(const ArmResults& res, const ArmSummary& s, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   write_file_atomically(dir / "episodes.csv", [&](std::ostream& o) { write_episodes(o, res); });
-  write_file_atomically(dir / "summary.csv", [&](std::ostream& o) { write_summary_csv(o, res, s); });
+  write_file_atomically(dir / "summary.csv", [&](std::ostream& o) { write_summary_csv(o, s); });
   write_file_atomically(dir / "summary.txt", format_summary(res, s));
   write_file_atomically(dir / "setup.json", setup_json(res, s).dump(2) + "\n");
   write_file_atomically(dir / "solution.csv", [&](std::ostream& o) { write_solution(o, res); });

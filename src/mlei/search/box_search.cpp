@@ -23,10 +23,8 @@ struct Objective {
   const AcquisitionSpec* acq;
   double best_value = kNegInf;
   Vector best_u;
-  int evaluations = 0;
 
   double operator()(const Vector& u) {
-    ++evaluations;
     double prior_value = gp->prior()(space->from_unit(u));
     gp::Prediction pr = gp->predict(u, prior_value);
     double sigma = std::sqrt(pr.variance);
@@ -70,7 +68,7 @@ void run_nlopt(nlopt::algorithm algorithm, Objective& objective, Vector start, i
 BoxSearchResult search_one(const gp::GaussianProcess& gp, const Box& space, const AcquisitionSpec& acq,
                            const BoxSearchOptions& o, Rng& rng) {
   const int d = gp.dim();
-  Objective objective{&gp, &space, &acq, kNegInf, Vector(), 0};
+  Objective objective{&gp, &space, &acq, kNegInf, Vector()};
   run_nlopt(nlopt::GN_DIRECT_L, objective, Vector::Constant(d, 0.5), o.global_evaluations);
   std::vector<Vector> starts;
   if (objective.best_u.size() > 0) starts.push_back(objective.best_u);
