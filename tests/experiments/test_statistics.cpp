@@ -46,3 +46,29 @@ TEST(Quantile, LinearInterpolationLikeNumpy) {
   EXPECT_THROW(quantile({}, 0.5), InputError);
   EXPECT_THROW(quantile(s, 1.5), InputError);
 }
+
+TEST(Ranks, TiesShareTheirMeanRank) {
+  const std::vector<double> r = mid_ranks({3.0, 1.0, 2.0, 1.0, 5.0});
+  EXPECT_EQ(r, (std::vector<double>{4, 1.5, 3, 1.5, 5}));
+  EXPECT_THROW(mid_ranks({1.0, NAN}), InputError);
+}
+
+TEST(Spearman, ClosedFormsWithAndWithoutTies) {
+  // No ties: rho = 1 - 6 sum d^2 / (n (n^2 - 1)) = 1 - 6 * 4 / 120.
+  EXPECT_DOUBLE_EQ(spearman_rho({1, 2, 3, 4, 5}, {2, 1, 4, 3, 5}), 0.8);
+  // Ties: Pearson of the ranks (1, 2.5, 2.5, 4) and (1, 3, 2, 4) = 4.5 / sqrt(4.5 * 5).
+  EXPECT_NEAR(spearman_rho({1, 2, 2, 3}, {1, 3, 2, 4}), 4.5 / std::sqrt(22.5), 1e-15);
+  // Only the order matters.
+  const std::vector<double> x{0.3, -1.0, 2.5, 0.7, 9.0};
+  std::vector<double> expx, neg;
+  for (double v : x) expx.push_back(std::exp(v)), neg.push_back(-v);
+  EXPECT_DOUBLE_EQ(spearman_rho(x, expx), 1.0);
+  EXPECT_DOUBLE_EQ(spearman_rho(x, neg), -1.0);
+}
+
+TEST(Spearman, BadInput) {
+  EXPECT_THROW(spearman_rho({1, 2, 3}, {1, 2}), InputError);
+  EXPECT_THROW(spearman_rho({1}, {1}), InputError);
+  EXPECT_THROW(spearman_rho({1, 1, 1}, {1, 2, 3}), InputError);
+  EXPECT_THROW(spearman_rho({1, NAN}, {1, 2}), InputError);
+}

@@ -6,11 +6,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
-#include <numeric>
 #include <sstream>
 
 #include "mlei/core/parallel.hpp"
 #include "mlei/core/random.hpp"
+#include "mlei/experiments/statistics.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
 
 using namespace mlei::hexapod;
@@ -44,37 +44,7 @@ std::vector<Gait> read_archive(const std::string& path) {
   return gaits;
 }
 
-std::vector<double> ranks(const std::vector<double>& x) {
-  std::vector<std::size_t> order(x.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
-  std::vector<double> r(x.size());
-  for (std::size_t i = 0; i < order.size();) {
-    std::size_t j = i;
-    while (j + 1 < order.size() && x[order[j + 1]] == x[order[i]]) ++j;
-    for (std::size_t k = i; k <= j; ++k) r[order[k]] = (i + j) / 2.0;  // ties share their mean rank
-    i = j + 1;
-  }
-  return r;
-}
-
-double spearman(const std::vector<double>& a, const std::vector<double>& b) {
-  const auto ra = ranks(a), rb = ranks(b);
-  const double ma = std::accumulate(ra.begin(), ra.end(), 0.0) / ra.size();
-  const double mb = std::accumulate(rb.begin(), rb.end(), 0.0) / rb.size();
-  double sab = 0, saa = 0, sbb = 0;
-  for (std::size_t i = 0; i < ra.size(); ++i) {
-    sab += (ra[i] - ma) * (rb[i] - mb);
-    saa += (ra[i] - ma) * (ra[i] - ma);
-    sbb += (rb[i] - mb) * (rb[i] - mb);
-  }
-  return sab / std::sqrt(saa * sbb);
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
-}
+double median(const std::vector<double>& v) { return mlei::experiments::quantile(v, 0.5); }
 
 }  // namespace
 
@@ -101,7 +71,7 @@ TEST(HexapodArchive, BestNatureGaitsWalkForward) {
   const std::vector<double> rnd10(at10.begin() + 50, at10.end());
   const auto walking = std::count_if(top5.begin(), top5.end(), [](double d) { return d > 0.5; });
   const auto forward = std::count_if(top10.begin(), top10.end(), [](double d) { return d > 0.1; });
-  const double rho5 = spearman(fitness, at5), rho10 = spearman(fitness, at10);
+  const double rho5 = mlei::experiments::spearman_rho(fitness, at5), rho10 = mlei::experiments::spearman_rho(fitness, at10);
   std::printf("top 50: %ld walk > 0.5 m in 5 s, %ld go > 0.1 m forward in 10 s; median x %.3f m (5 s) / %.3f m (10 s)\n",
               static_cast<long>(walking), static_cast<long>(forward), median(top5), median(top10));
   std::printf("50 random: median x %.3f m (10 s); Spearman rho (stored fitness vs our distance, 100 gaits) "

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <string>
 
 #include "mlei/core/error.hpp"
 
@@ -85,6 +86,38 @@ MannWhitneyResult mann_whitney_u(const std::vector<double>& x, const std::vector
   double z = (ubig - mean - 0.5) / std::sqrt(var);
   double p = std::min(1.0, std::erfc(z / std::sqrt(2.0)));  // 2 * (1 - Phi(z))
   return {u, p, false};
+}
+
+std::vector<double> mid_ranks(const std::vector<double>& x) {
+  for (double v : x) require(!std::isnan(v), "ranks: sample contains NaN");
+  std::vector<std::size_t> order(x.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
+  std::vector<double> rank(x.size());
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t j = i;
+    while (j < order.size() && x[order[j]] == x[order[i]]) ++j;
+    const double mid = (static_cast<double>(i + 1) + static_cast<double>(j)) / 2.0;
+    for (std::size_t k = i; k < j; ++k) rank[order[k]] = mid;
+    i = j;
+  }
+  return rank;
+}
+
+double spearman_rho(const std::vector<double>& x, const std::vector<double>& y) {
+  require(x.size() == y.size(), "Spearman's rho: the samples have " + std::to_string(x.size()) + " and " +
+                                    std::to_string(y.size()) + " values");
+  require(x.size() >= 2, "Spearman's rho needs at least 2 pairs");
+  const std::vector<double> rx = mid_ranks(x), ry = mid_ranks(y);
+  const double mean = (static_cast<double>(x.size()) + 1) / 2.0;  // of the ranks 1..n, with or without ties
+  double sxy = 0, sxx = 0, syy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxy += (rx[i] - mean) * (ry[i] - mean);
+    sxx += (rx[i] - mean) * (rx[i] - mean);
+    syy += (ry[i] - mean) * (ry[i] - mean);
+  }
+  require(sxx > 0 && syy > 0, "Spearman's rho is undefined for a constant sample");
+  return sxy / std::sqrt(sxx * syy);
 }
 
 }  // namespace mlei::experiments

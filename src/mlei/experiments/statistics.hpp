@@ -1,5 +1,6 @@
 #pragma once
-// Statistics for comparing variants: quantiles and the two-sided Mann-Whitney U test.
+// Statistics for comparing variants: quantiles, the two-sided Mann-Whitney U test, and Spearman's
+// rank correlation (how well one simulator setting ranks gaits like another).
 #include <vector>
 
 namespace mlei::experiments {
@@ -19,5 +20,14 @@ struct MannWhitneyResult {
 /// fewer than 8 values and there are no ties; otherwise the normal approximation with tie
 /// correction and continuity correction. Throws InputError on an empty sample or a NaN.
 MannWhitneyResult mann_whitney_u(const std::vector<double>& x, const std::vector<double>& y);
+
+/// Ranks 1..n of the values, ties sharing their mean rank (SciPy's rankdata, method="average").
+/// Throws InputError on a NaN.
+std::vector<double> mid_ranks(const std::vector<double>& x);
+
+/// Spearman's rho: the Pearson correlation of the mid-ranks, as SciPy's spearmanr. Throws
+/// InputError when the samples differ in size, have fewer than 2 values, contain a NaN, or one of
+/// them is constant (rho is undefined).
+double spearman_rho(const std::vector<double>& x, const std::vector<double>& y);
 
 }  // namespace mlei::experiments
