@@ -20,18 +20,18 @@ void BM_EpisodeFromScratch(benchmark::State& state) {
 }
 BENCHMARK(BM_EpisodeFromScratch)->Unit(benchmark::kMillisecond);
 
-// The same at dt = 0.015 (the reference DART step; 667 steps instead of 1000), the faster option
-// whose fidelity docs/hexapod.md reports.
-void BM_EpisodeFromScratchDt015(benchmark::State& state) {
+// The same at dt = 0.01 (1000 steps instead of 667), the finer option whose fidelity
+// docs/hexapod.md reports.
+void BM_EpisodeFromScratchDt010(benchmark::State& state) {
   const mlei::Vector p = tripod_gait_36();
   ModelOptions options;
-  options.time_step = 0.015;
+  options.time_step = 0.01;
   for (auto _ : state) {
     const Scenario s(Environment::kFlat, {}, ControllerKind::k36, options);
     benchmark::DoNotOptimize(evaluate(s, p).reward);
   }
 }
-BENCHMARK(BM_EpisodeFromScratchDt015)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EpisodeFromScratchDt010)->Unit(benchmark::kMillisecond);
 
 void BM_EpisodeSharedWorld(benchmark::State& state) {
   const mlei::Vector p = tripod_gait_36();

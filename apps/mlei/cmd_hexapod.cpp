@@ -138,7 +138,7 @@ void add_hexapod_command(CLI::App& app) {
   run_cmd->add_option("--azimuth", args->camera.azimuth, "Camera azimuth in degrees (90: left side, 180: behind)")
       ->capture_default_str();
   run_cmd->add_option("--dt", args->model.time_step,
-                      "Physics time step in seconds (0.01 is the fast default; 0.002 for a fidelity check)")
+                      "Physics time step in seconds (0.015, the reference step, is the default; 0.002 for a fidelity check)")
       ->capture_default_str();
   run_cmd->add_option("--solver", args->model.solver, "MuJoCo constraint solver: PGS, Newton or CG")
       ->capture_default_str();

@@ -41,7 +41,10 @@ TEST(HexapodEpisode, StandingRobotStaysPutAndUpright) {
   const EpisodeResult r = simulate(flat36(), mlei::Vector::Zero(36), o);
   EXPECT_TRUE(r.alive);
   EXPECT_EQ(r.end, EpisodeEnd::kCompleted);
-  EXPECT_NEAR(r.time, 10.0, 1e-9);
+  // Whole steps: the one nearest to 10 s ends the episode (667 steps of 0.015 s: 10.005 s).
+  const double dt = ModelOptions{}.time_step;
+  const long steps = std::lround(10.0 / dt);
+  EXPECT_NEAR(r.time, steps * dt, 1e-9);
   EXPECT_LT(std::abs(r.reward), 0.005);
   const TrajectoryPoint& last = r.trajectory->back();
   EXPECT_LT(std::abs(last.y), 0.005);
@@ -51,7 +54,7 @@ TEST(HexapodEpisode, StandingRobotStaysPutAndUpright) {
     EXPECT_EQ(r.orientation[i], 0.0) << i;  // never tilted by more than 0.005 pi
     EXPECT_EQ(r.duty_cycle[i], 1.0) << i;   // every foot always on the ground
   }
-  EXPECT_EQ(r.trajectory->size(), 1001u);
+  EXPECT_EQ(r.trajectory->size(), static_cast<std::size_t>(steps) + 1);
 }
 
 TEST(HexapodEpisode, TripodWalksForward) {

@@ -3,6 +3,7 @@
 #include <gif_lib.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -33,7 +34,10 @@ TEST(HexapodRender, WritesAnAnimatedGif) {
   ASSERT_EQ(DGifSlurp(gif), GIF_OK);
   EXPECT_EQ(gif->SWidth, 96);
   EXPECT_EQ(gif->SHeight, 64);
-  EXPECT_EQ(gif->ImageCount, 11);  // t = 0, 0.05, ..., 0.5
+  // A frame each time the clock passes a multiple of 0.05 s: t = 0, 0.05, ... up to the episode's
+  // last step (0.495 s at dt = 0.015, so 10 frames).
+  EXPECT_EQ(gif->ImageCount, static_cast<int>(std::floor(watched.time / 0.05 + 1e-9)) + 1);
+  EXPECT_GE(gif->ImageCount, 10);
   // The picture is not blank: the robot and the floor give many colours.
   const SavedImage& frame = gif->SavedImages[5];
   std::vector<bool> seen(256);

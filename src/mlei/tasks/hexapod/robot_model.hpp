@@ -10,9 +10,12 @@
 namespace mlei::hexapod {
 
 /// Physics and servo settings. The defaults are the measured speed/fidelity choice documented in
-/// docs/hexapod.md: a soft torque-limited position servo that is stable at dt = 0.01 with Euler.
+/// docs/hexapod.md: a soft torque-limited position servo, stable at dt = 0.015 with Euler.
 struct ModelOptions {
-  double time_step = 0.01;        ///< s; the reference's stiff servo needs <= 0.002
+  /// s. The reference simulator's (DART) step and the paper's 15 ms descriptor period, so each
+  /// step gives one body-orientation sample. 1.4x faster than 0.01, for a small loss of rank
+  /// fidelity against dt = 0.002 (docs/hexapod.md); the reference's stiff servo needs <= 0.002.
+  double time_step = 0.015;
   double servo_kp = 10.0;         ///< position servo stiffness, N m / rad
   double servo_force_limit = 5.0; ///< N m; the real servos give up to 30
   /// N m s / rad. The damping is the servo's velocity term (inside its force limit), not a
@@ -25,11 +28,13 @@ struct ModelOptions {
   double reference_gain = 21.0;   ///< 1/s
   double speed_limit = 7.0;       ///< rad/s
   double friction = 1.0;          ///< sliding friction of feet on ground and stairs
-  /// Contact softness (MuJoCo solref time constant, s). MuJoCo needs at least 2 time steps; a
-  /// contact stiffer than the step can resolve makes a standing robot chatter and creep.
-  double contact_time_constant = 0.02;
+  /// Contact softness (MuJoCo solref time constant, s): 2 steps of the default dt, the stiffest
+  /// contact it resolves. MuJoCo silently uses 2 dt for anything smaller (a stiffer contact makes a
+  /// standing robot chatter and creep), so a finer dt with this same value simulates the same
+  /// model: a tripod walks 2.415 m at dt 0.015 and 2.441 m at dt 0.002.
+  double contact_time_constant = 0.03;
   /// kg m^2 of rotor inertia added to every joint: a geared servo's reflected rotor inertia is of
-  /// this order, and without it the light legs oscillate under the servo at dt = 0.01.
+  /// this order, and without it the light legs oscillate under the servo at dt >= 0.01.
   double joint_armature = 0.002;
   /// MuJoCo's constraint solver: "PGS" (default: the fastest here, same gait distances within
   /// the dt effects), "Newton" or "CG" (see docs/hexapod.md for the measurements).
