@@ -168,3 +168,40 @@ TEST(Optimizer, SharedHyperparametersAreShared) {
   EXPECT_EQ(opt.model(0).kernel().log_params(), opt.model(2).kernel().log_params());
   EXPECT_NE(opt.model(0).kernel().log_params(), Vector::Zero(3));
 }
+
+// initial_samples = 0: no random trial; the first trial is the candidate the (allowed) priors
+// predict best, then BO goes on from that one observation.
+TEST(Optimizer, PriorBestFirstTrialWithoutRandomSamples) {
+  std::vector<Vector> centres = three_centres();
+  std::vector<prior::PriorPtr> priors;
+  const double offsets[] = {0.0, 0.2, 0.5};  // prior 2 predicts the highest reward
+  for (int k = 0; k < 3; ++k)
+    priors.push_back(std::make_shared<prior::FunctionPrior>("p" + std::to_string(k), [c = centres[k], o = offsets[k]](
+                                                                                        const Vector& x) {
+      return o - (x - c).squaredNorm();
+    }));
+  Options o;
+  o.initial_samples = 0;
+  Optimizer mlei(Box::unit(2), grid_candidates(41), priors, o);
+  Suggestion first = mlei.ask();
+  EXPECT_FALSE(first.random);
+  EXPECT_EQ(first.prior, 2);
+  EXPECT_TRUE(first.x.isApprox(centres[2]));
+  EXPECT_DOUBLE_EQ(first.acquisition, 0.5);  // the prior's value there
+
+  o.selection = acquisition::PriorSelection::Fixed;
+  o.fixed_prior = 1;
+  Optimizer fixed(Box::unit(2), grid_candidates(41), priors, o);
+  first = fixed.ask();
+  EXPECT_EQ(first.prior, 1);
+  EXPECT_TRUE(first.x.isApprox(centres[1]));
+  fixed.tell(first.x, -0.3);
+  const Suggestion second = fixed.ask();  // a BO step on one observation
+  EXPECT_FALSE(second.random);
+  EXPECT_NE(second.log_likelihoods[1], 0.0);
+
+  // A continuous search has no candidate to start from.
+  Options box;
+  box.initial_samples = 0;
+  EXPECT_THROW(Optimizer(Box::unit(2), priors, box), InputError);
+}

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "mlei/core/error.hpp"
@@ -17,7 +18,7 @@ enum Stream : std::uint64_t { kInitial = 1, kSelection = 2, kSearch = 3 };
 
 void Options::validate(int num_priors) const {
   require(num_priors > 0, "BO: at least one prior is needed (use a zero prior for plain BO)");
-  require(initial_samples >= 1, "BO: initial_samples must be at least 1");
+  require(initial_samples >= 0, "BO: initial_samples must be >= 0");
   require(std::isfinite(noise_variance) && noise_variance >= 0, "BO: noise_variance must be finite and >= 0");
   require(fit.iterations >= 0, "BO: fit iterations must be >= 0");
   if (selection == acquisition::PriorSelection::Fixed)
@@ -31,15 +32,14 @@ void Options::validate(int num_priors) const {
 
 Optimizer::Optimizer(Box space, std::vector<prior::PriorPtr> priors, Options options)
     : space_(std::move(space)), priors_(std::move(priors)), options_(options) {
-  options_.validate(static_cast<int>(priors_.size()));
-  for (const auto& p : priors_) {
-    require(p != nullptr, "BO: a prior is null");
-    gps_.emplace_back(gp::Kernel(options_.kernel, space_.dim()), p, options_.noise_variance);
-  }
+  make_models();
+  require(options_.initial_samples >= 1,
+          "BO: a continuous search needs initial_samples >= 1 (starting from the prior's best needs candidates)");
 }
 
 Optimizer::Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> priors, Options options)
-    : Optimizer(std::move(space), std::move(priors), options) {
+    : space_(std::move(space)), priors_(std::move(priors)), options_(options) {
+  make_models();
   require(candidates.rows() == space_.dim(), "BO: candidates have " + std::to_string(candidates.rows()) +
                                                  " dimensions, the space " + std::to_string(space_.dim()));
   require(candidates.cols() > 0, "BO: the candidate set is empty");
@@ -56,6 +56,14 @@ Optimizer::Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> 
   require(values.allFinite(), "BO: a prior gave a non-finite value on the candidate set");
   candidate_x_ = std::move(candidates);
   candidates_.emplace(std::move(U), std::move(values));
+}
+
+void Optimizer::make_models() {
+  options_.validate(static_cast<int>(priors_.size()));
+  for (const auto& p : priors_) {
+    require(p != nullptr, "BO: a prior is null");
+    gps_.emplace_back(gp::Kernel(options_.kernel, space_.dim()), p, options_.noise_variance);
+  }
 }
 
 std::vector<const gp::GaussianProcess*> Optimizer::model_pointers() const {
@@ -77,6 +85,31 @@ Suggestion Optimizer::random_suggestion() {
   return s;
 }
 
+// With no observation EI has no incumbent: like Intelligent Trial & Error, the first trial is the
+// candidate the prior predicts best (over every prior MLEI may choose, which all have likelihood 1).
+Suggestion Optimizer::prior_best_suggestion() const {
+  Suggestion s;
+  s.log_likelihoods.assign(priors_.size(), 0.0);
+  Rng rng(options_.seed, {kSelection, 0});
+  const acquisition::PriorChoice choice =
+      acquisition::choose_priors(options_.selection, s.log_likelihoods, options_.fixed_prior, rng);
+  const Matrix& values = candidates_->prior_values();
+  double best = -std::numeric_limits<double>::infinity();
+  for (int p : choice.priors) {
+    Eigen::Index i = 0;
+    const double v = values.col(p).maxCoeff(&i);  // the first maximiser: deterministic ties
+    if (v > best || (v == best && i < s.candidate)) {
+      best = v;
+      s.prior = p;
+      s.candidate = static_cast<long>(i);
+    }
+  }
+  s.x = candidate_x_.col(s.candidate);
+  s.acquisition = best;
+  s.score = best;
+  return s;
+}
+
 void Optimizer::fit_models() {
   if (fitted_ || !options_.fit_hyperparameters) return;
   if (options_.share_hyperparameters) {
@@ -95,6 +128,8 @@ Suggestion Optimizer::ask() {
   Suggestion s;
   if (observations() < options_.initial_samples) {
     s = random_suggestion();
+  } else if (observations() == 0) {
+    s = prior_best_suggestion();
   } else {
     fit_models();
     for (const auto& g : gps_) s.log_likelihoods.push_back(g.log_likelihood());

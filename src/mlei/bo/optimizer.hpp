@@ -31,7 +31,9 @@
 namespace mlei::bo {
 
 struct Options {
-  /// Random trials before BO starts (the arm experiment's 3).
+  /// Random trials before BO starts (the arm experiment's 3). 0 (finite candidate sets only):
+  /// the first trial is the candidate the priors predict best, as in Intelligent Trial & Error
+  /// and the paper's hexapod experiments.
   int initial_samples = 3;
   acquisition::PriorSelection selection = acquisition::PriorSelection::Mlei;
   /// The prior of PriorSelection::Fixed.
@@ -59,7 +61,7 @@ struct Suggestion {
   Vector x;              ///< the point to evaluate, in the space's own units
   int prior = -1;        ///< the prior whose acquisition chose x; -1 for a random initial trial
   long candidate = -1;   ///< index in the candidate set (finite searches), else -1
-  double acquisition = 0;  ///< log EI (or UCB) of x under that prior
+  double acquisition = 0;  ///< log EI (or UCB) of x under that prior; the prior's value for a prior-best first trial
   double score = 0;        ///< acquisition + the prior's log weight (MLEI: its log-likelihood)
   std::vector<double> log_likelihoods;  ///< every prior's log-likelihood (empty for random trials)
   bool random = false;
@@ -94,7 +96,9 @@ class Optimizer {
   bool finite() const { return candidates_.has_value(); }
 
  private:
+  void make_models();
   Suggestion random_suggestion();
+  Suggestion prior_best_suggestion() const;
   void fit_models();
   std::vector<const gp::GaussianProcess*> model_pointers() const;
 
