@@ -106,7 +106,7 @@ void run(const HexapodRunArgs& a) {
 }  // namespace
 
 void add_hexapod_command(CLI::App& app) {
-  auto* hex = app.add_subcommand("hexapod", "The 6-legged robot simulator (MuJoCo): run a gait, see what it does");
+  auto* hex = app.add_subcommand("hexapod", "The 6-legged robot (MuJoCo): run a gait, see what it does; the paper's adaptation experiments");
   hex->require_subcommand(1);
   auto args = std::make_shared<HexapodRunArgs>();
   auto* run_cmd = hex->add_subcommand(
@@ -145,6 +145,7 @@ void add_hexapod_command(CLI::App& app) {
   run_cmd->add_option("--solver-iterations", args->model.solver_iterations, "Constraint solver iterations per step")
       ->capture_default_str();
   run_cmd->callback([args] { run(*args); });
+  add_hexapod_adapt_command(*hex);
 }
 
 }  // namespace mlei::cli

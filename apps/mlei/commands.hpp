@@ -24,4 +24,7 @@ void add_map_elites_command(CLI::App& app);
 /// `mlei hexapod run`: one episode of the hexapod simulator (cmd_hexapod.cpp).
 void add_hexapod_command(CLI::App& app);
 
+/// `mlei hexapod adapt`: the paper's hexapod adaptation experiments (cmd_hexapod_adapt.cpp).
+void add_hexapod_adapt_command(CLI::App& hexapod);
+
 }  // namespace mlei::cli

@@ -1,0 +1,105 @@
+// `mlei hexapod adapt`: the paper's hexapod adaptation experiments (section IV-B, Fig. 4 A-F).
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "figures.hpp"
+#include "mlei/core/error.hpp"
+#include "mlei/experiments/hexapod_report.hpp"
+
+namespace mlei::cli {
+namespace {
+
+struct AdaptArgs {
+  std::string case_id = "A";
+  std::string maps_dir = "results/hexapod_maps";
+  std::string out;  // default: results/hexapod_<case>
+  experiments::PriorMapOptions maps;
+  experiments::AdaptationOptions options;
+  bool no_plots = false, quiet = false;
+};
+
+void run_adapt(AdaptArgs a, bool variants_given) {
+  experiments::AdaptationOptions o = a.options;
+  o.adaptation_case = experiments::paper_case(a.case_id);
+  if (!variants_given && o.adaptation_case.target_prior() < 0)
+    o.variants.erase(std::remove(o.variants.begin(), o.variants.end(), "ei-right"), o.variants.end());
+  o.progress = !a.quiet;
+  o.validate();
+  a.maps.progress = !a.quiet;
+  a.maps.threads = o.threads;
+  a.maps.validate();
+  const std::filesystem::path out = a.out.empty() ? "results/hexapod_" + o.adaptation_case.id : a.out;
+
+  std::map<std::string, std::vector<qd::GridArchive>> maps;
+  for (const experiments::Situation& s : o.adaptation_case.priors)
+    maps[s.name()] = experiments::prior_maps(s, a.maps, a.maps_dir);
+  if (!a.quiet)
+    std::fprintf(stderr, "hexapod case %s (%s): %d replicates x %zu variants, %d trials, %d maps per situation\n",
+                 o.adaptation_case.id.c_str(), o.adaptation_case.target.name().c_str(), o.replicates,
+                 o.variants.size(), o.iterations, o.maps_per_replicate);
+  const experiments::AdaptationResults results = experiments::run_adaptation(o, maps);
+  const experiments::AdaptationSummary summary = experiments::summarize(results);
+  experiments::write_adaptation_results(results, summary, out);
+  std::printf("%s", experiments::format_summary(results, summary).c_str());
+  std::printf("results in %s (trials.csv, summary.csv, summary.txt, setup.json)\n", out.c_str());
+  if (!a.no_plots) draw_figures("plot_hexapod.py", out, {"fig4_" + o.adaptation_case.id});
+}
+
+}  // namespace
+
+void add_hexapod_adapt_command(CLI::App& hexapod) {
+  auto args = std::make_shared<AdaptArgs>();
+  AdaptArgs& a = *args;
+  CLI::App* cmd = hexapod.add_subcommand(
+      "adapt",
+      "The hexapod adaptation experiments of the paper (section IV-B, Fig. 4): the robot, in a situation\n"
+      "it has no map for, runs Bayesian optimisation over the cells of behavior-performance maps built\n"
+      "by MAP-Elites in other situations. Cases (--case):\n"
+      "  A  intact robot on hard stairs; priors flat, easy, medium, hard stairs (20 maps)\n"
+      "  B  intact robot on medium stairs; priors flat, easy, hard stairs (15 maps)\n"
+      "  C  left middle leg removed, hard stairs; the stairs priors of A (20 maps)\n"
+      "  D  left middle leg removed, medium stairs; the stairs priors of B (15 maps)\n"
+      "  E  left middle leg removed, flat ground; priors intact + each leg removed (35 maps)\n"
+      "  F  front-right and middle-left legs shortened, flat ground; the priors of E (35 maps)\n"
+      "Variants: ei-flat (IT&E: one flat-ground map), ei-random (a random map each trial), ei-right (one\n"
+      "map of the target situation, when it is a prior) and mlei. Missing maps are built first and\n"
+      "cached in --maps (MAP-Elites, --map-evaluations each); writes trials.csv, a summary with\n"
+      "Mann-Whitney U tests and the figure.");
+  cmd->add_option("--case", a.case_id, "A, B, C, D, E or F (the panels of Fig. 4)")->capture_default_str();
+  cmd->add_option("--maps", a.maps_dir, "Folder of the prior maps (built there when missing, reused after)")
+      ->capture_default_str();
+  cmd->add_option("--maps-per-situation", a.maps.maps_per_situation,
+                  "Maps built per prior situation (the paper: 15)")
+      ->capture_default_str();
+  cmd->add_option("--map-evaluations", a.maps.evaluations, "MAP-Elites evaluations per map")->capture_default_str();
+  cmd->add_option("--map-seed", a.maps.seed, "Seed of the maps (map k of a situation uses a stream derived from it)")
+      ->capture_default_str();
+  cmd->add_option("--replicates", a.options.replicates, "Replicates per variant")->capture_default_str();
+  cmd->add_option("--iterations", a.options.iterations, "Trials on the robot per replicate")->capture_default_str();
+  cmd->add_option("--maps-per-replicate", a.options.maps_per_replicate,
+                  "Maps each replicate draws per prior situation (the paper: 5)")
+      ->capture_default_str();
+  auto* variants = cmd->add_option("--variants", a.options.variants,
+                                   "Variants: ei-flat ei-random ei-right mlei (default: those the case allows)")
+                       ->delimiter(',');
+  cmd->add_option("--test-iterations", a.options.test_iterations,
+                  "Trials after which MLEI is compared with each baseline")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--seed", a.options.seed, "Seed of the runs (replicate r draws its maps from a stream derived from it)")
+      ->capture_default_str();
+  cmd->add_option("--threads", a.options.threads, "Worker threads (0 = all cores); results do not depend on it")
+      ->capture_default_str();
+  cmd->add_option("--out", a.out, "Output folder (default: results/hexapod_<case>)");
+  cmd->add_flag("--no-plots", a.no_plots, "Do not draw the figure (it needs python3 with matplotlib)");
+  cmd->add_flag("--quiet", a.quiet, "No progress bars");
+  cmd->callback([args, variants] { run_adapt(*args, variants->count() > 0); });
+}
+
+}  // namespace mlei::cli

@@ -1,0 +1,220 @@
+#include "mlei/experiments/hexapod_adaptation.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "mlei/core/error.hpp"
+#include "mlei/core/parallel.hpp"
+#include "mlei/core/progress.hpp"
+#include "mlei/core/random.hpp"
+#include "mlei/prior/map_prior.hpp"
+#include "mlei/tasks/hexapod/episode.hpp"
+
+namespace mlei::experiments {
+namespace {
+
+const std::vector<std::string> kVariants{"ei-flat", "ei-random", "ei-right", "mlei"};
+
+Situation at(hexapod::Environment env, const char* damage = "none") {
+  return Situation{env, hexapod::parse_damage(damage)};
+}
+
+// One map of the replicate, known by its situation and its index among that situation's maps.
+struct MapRef {
+  const qd::GridArchive* map;
+  std::string situation;
+  int index;
+};
+
+// Draws `k` distinct map indices out of `n` (a partial Fisher-Yates shuffle).
+std::vector<int> draw_maps(int n, int k, Rng& rng) {
+  std::vector<int> all(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) all[static_cast<std::size_t>(i)] = i;
+  for (int i = 0; i < k; ++i) {
+    const std::size_t j = static_cast<std::size_t>(i) + rng.index(static_cast<std::size_t>(n - i));
+    std::swap(all[static_cast<std::size_t>(i)], all[j]);
+  }
+  all.resize(static_cast<std::size_t>(k));
+  return all;
+}
+
+// The cells filled in every map.
+std::vector<std::size_t> common_cells(const std::vector<MapRef>& maps) {
+  std::vector<std::size_t> cells;
+  const qd::GridArchive& first = *maps.front().map;
+  for (std::size_t c = 0; c < first.cells(); ++c) {
+    const bool everywhere =
+        std::all_of(maps.begin(), maps.end(), [c](const MapRef& m) { return m.map->at(c) != nullptr; });
+    if (everywhere) cells.push_back(c);
+  }
+  return cells;
+}
+
+prior::PriorPtr map_prior(const MapRef& m) {
+  Vector values = Vector::Constant(static_cast<Eigen::Index>(m.map->cells()), std::numeric_limits<double>::quiet_NaN());
+  for (const qd::Elite* e : m.map->elites()) values[static_cast<Eigen::Index>(e->cell)] = e->reward;
+  return std::make_shared<prior::MapPrior>(m.situation + "#" + std::to_string(m.index), m.map->shape(), values, 0.0);
+}
+
+AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, int replicate,
+                      const std::vector<std::vector<MapRef>>& drawn, const hexapod::Scenario& target,
+                      ProgressBar& progress) {
+  const AdaptationCase& c = o.adaptation_case;
+  std::vector<MapRef> maps;
+  bo::Options bo = o.bo;
+  bo.initial_samples = 0;
+  bo.threads = 1;
+  bo.seed = derive_seed(o.seed, {static_cast<std::uint64_t>(replicate)});
+  if (variant == "ei-flat" || variant == "ei-right") {
+    const int situation = variant == "ei-flat" ? 0 : c.target_prior();
+    maps.push_back(drawn[static_cast<std::size_t>(situation)].front());
+    bo.selection = acquisition::PriorSelection::Fixed;
+    bo.fixed_prior = 0;
+  } else {
+    for (const auto& per_situation : drawn) maps.insert(maps.end(), per_situation.begin(), per_situation.end());
+    bo.selection = variant == "mlei" ? acquisition::PriorSelection::Mlei : acquisition::PriorSelection::Random;
+  }
+  const std::vector<std::size_t> cells = common_cells(maps);
+  require(!cells.empty(), "hexapod adaptation: the maps of replicate " + std::to_string(replicate) +
+                              " share no filled cell; build the maps with more evaluations");
+  const GridShape& grid = maps.front().map->shape();
+  Matrix candidates(grid.dims(), static_cast<Eigen::Index>(cells.size()));
+  for (std::size_t i = 0; i < cells.size(); ++i) candidates.col(static_cast<Eigen::Index>(i)) = grid.cell_center(cells[i]);
+  std::vector<prior::PriorPtr> priors;
+  for (const MapRef& m : maps) priors.push_back(map_prior(m));
+
+  bo::Optimizer opt(Box::unit(grid.dims()), candidates, priors, bo);
+  AdaptationRun run;
+  run.variant = variant;
+  run.replicate = replicate;
+  run.candidates = cells.size();
+  double best = -std::numeric_limits<double>::infinity();
+  for (int t = 0; t < o.iterations; ++t) {
+    const bo::Suggestion s = opt.ask();
+    const MapRef& m = maps[static_cast<std::size_t>(s.prior)];
+    const std::size_t cell = cells[static_cast<std::size_t>(s.candidate)];
+    const qd::Elite* elite = m.map->at(cell);
+    AdaptationTrial trial;
+    trial.situation = m.situation;
+    trial.map = m.index;
+    trial.cell = cell;
+    trial.predicted = elite->reward;
+    trial.reward = hexapod::evaluate(target, elite->genome).reward;
+    trial.log_likelihood = s.log_likelihoods.at(static_cast<std::size_t>(s.prior));
+    trial.seconds = s.seconds;
+    best = std::max(best, trial.reward);
+    trial.best = best;
+    opt.tell(s.x, trial.reward);
+    run.trials.push_back(trial);
+    progress.advance();
+  }
+  return run;
+}
+
+}  // namespace
+
+int AdaptationCase::target_prior() const {
+  const auto it = std::find(priors.begin(), priors.end(), target);
+  return it == priors.end() ? -1 : static_cast<int>(it - priors.begin());
+}
+
+const std::vector<AdaptationCase>& paper_cases() {
+  using hexapod::Environment;
+  static const std::vector<AdaptationCase> cases = [] {
+    const std::vector<Situation> terrains{at(Environment::kFlat), at(Environment::kEasyStairs),
+                                          at(Environment::kMediumStairs), at(Environment::kHardStairs)};
+    const std::vector<Situation> terrains_but_medium{at(Environment::kFlat), at(Environment::kEasyStairs),
+                                                     at(Environment::kHardStairs)};
+    std::vector<Situation> damages{at(Environment::kFlat)};
+    for (int leg = 0; leg < 6; ++leg) damages.push_back(at(Environment::kFlat, ("remove:" + std::to_string(leg)).c_str()));
+    return std::vector<AdaptationCase>{
+        {"A", "intact robot on hard stairs; stairs priors including the hard stairs (20 maps)",
+         at(Environment::kHardStairs), terrains},
+        {"B", "intact robot on medium stairs; stairs priors without the medium stairs (15 maps)",
+         at(Environment::kMediumStairs), terrains_but_medium},
+        {"C", "left middle leg removed, on hard stairs; stairs priors including the hard stairs, no damage prior (20 maps)",
+         at(Environment::kHardStairs, "remove:1"), terrains},
+        {"D", "left middle leg removed, on medium stairs; stairs priors without the medium stairs (15 maps)",
+         at(Environment::kMediumStairs, "remove:1"), terrains_but_medium},
+        {"E", "left middle leg removed, on flat ground; priors of the intact robot and each removed leg (35 maps)",
+         at(Environment::kFlat, "remove:1"), damages},
+        {"F", "front right and middle left legs shortened, on flat ground; the same 35 damage priors",
+         at(Environment::kFlat, "shorten:1,shorten:3"), damages},
+    };
+  }();
+  return cases;
+}
+
+const AdaptationCase& paper_case(const std::string& id) {
+  std::string up = id;
+  std::transform(up.begin(), up.end(), up.begin(), [](unsigned char ch) { return static_cast<char>(std::toupper(ch)); });
+  for (const AdaptationCase& c : paper_cases())
+    if (c.id == up) return c;
+  throw InputError("unknown hexapod case '" + id + "' (choose A, B, C, D, E or F: the panels of the paper's Fig. 4)");
+}
+
+void AdaptationOptions::validate() const {
+  const AdaptationCase& c = adaptation_case;
+  require(!c.priors.empty(), "hexapod adaptation: the case has no prior situation");
+  require(c.priors.front() == Situation{}, "hexapod adaptation: the first prior situation must be the intact robot on flat ground");
+  require(!variants.empty(), "hexapod adaptation: no variant to run");
+  for (const std::string& v : variants) {
+    require(std::find(kVariants.begin(), kVariants.end(), v) != kVariants.end(),
+            "hexapod adaptation: unknown variant '" + v + "' (choose ei-flat, ei-random, ei-right, mlei)");
+    require(v != "ei-right" || c.target_prior() >= 0,
+            "hexapod adaptation: ei-right needs maps of the target situation " + c.target.name() +
+                ", which is not among case " + c.id + "'s priors");
+  }
+  require(replicates >= 1, "hexapod adaptation: replicates must be >= 1");
+  require(iterations >= 1, "hexapod adaptation: iterations must be >= 1");
+  require(maps_per_replicate >= 1, "hexapod adaptation: maps per replicate must be >= 1");
+  for (int t : test_iterations)
+    require(t >= 1 && t <= iterations, "hexapod adaptation: test iteration " + std::to_string(t) +
+                                           " is outside 1.." + std::to_string(iterations));
+  require(threads >= 0, "hexapod adaptation: threads must be >= 0");
+}
+
+AdaptationResults run_adaptation(const AdaptationOptions& o,
+                                 const std::map<std::string, std::vector<qd::GridArchive>>& maps) {
+  o.validate();
+  const AdaptationCase& c = o.adaptation_case;
+  for (const Situation& s : c.priors) {
+    const auto it = maps.find(s.name());
+    require(it != maps.end(), "hexapod adaptation: no maps for the prior situation " + s.name());
+    require(static_cast<int>(it->second.size()) >= o.maps_per_replicate,
+            "hexapod adaptation: " + s.name() + " has " + std::to_string(it->second.size()) + " maps, fewer than the " +
+                std::to_string(o.maps_per_replicate) + " each replicate draws");
+  }
+  // Each replicate's maps, drawn once and shared by its variants (common random numbers).
+  std::vector<std::vector<std::vector<MapRef>>> drawn(static_cast<std::size_t>(o.replicates));
+  for (int r = 0; r < o.replicates; ++r) {
+    Rng rng(o.seed, {0x6d617073ull /* "maps" */, static_cast<std::uint64_t>(r)});
+    for (const Situation& s : c.priors) {
+      const auto& all = maps.at(s.name());
+      std::vector<MapRef> chosen;
+      for (int k : draw_maps(static_cast<int>(all.size()), o.maps_per_replicate, rng))
+        chosen.push_back(MapRef{&all[static_cast<std::size_t>(k)], s.name(), k});
+      drawn[static_cast<std::size_t>(r)].push_back(std::move(chosen));
+    }
+  }
+  const hexapod::Scenario target(c.target.env, c.target.damage, hexapod::ControllerKind::k54);
+  const std::size_t V = o.variants.size(), R = static_cast<std::size_t>(o.replicates);
+  AdaptationResults results;
+  results.options = o;
+  results.runs.resize(V * R);
+  ProgressBar progress("hexapod " + c.id, V * R * static_cast<std::size_t>(o.iterations), o.progress);
+  const auto start = std::chrono::steady_clock::now();
+  parallel_for(V * R, o.threads, [&](std::size_t job) {
+    const int replicate = static_cast<int>(job % R);
+    results.runs[job] = run_one(o, o.variants[job / R], replicate, drawn[static_cast<std::size_t>(replicate)], target, progress);
+  });
+  progress.finish();
+  results.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return results;
+}
+
+}  // namespace mlei::experiments

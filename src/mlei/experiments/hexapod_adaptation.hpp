@@ -1,0 +1,90 @@
+#pragma once
+// The paper's hexapod adaptation experiments (section IV-B, Fig. 4 A-F): a robot in a situation
+// it has no map for (unknown stairs, a damage) searches, by Bayesian optimisation over the cells
+// of behavior-performance maps, for a gait that walks far in 10 s. Each replicate draws 5 of the
+// maps of every prior situation; the variants are
+//   ei-flat    EI with one map of the intact robot on flat ground (Intelligent Trial & Error);
+//   ei-random  EI with a map drawn at random among the replicate's maps at every iteration;
+//   ei-right   EI with one map of the target situation itself (only when it is a prior situation);
+//   mlei       MLEI over all the replicate's maps.
+// A trial runs, in the target situation, the gait that the chosen map stores in the chosen cell.
+// The multi-map variants search the cells filled in all their maps (as the paper's code does);
+// the single-map ones, every cell of their map. There are no random trials: the first trial is
+// the cell the maps predict best (IT&E).
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mlei/bo/optimizer.hpp"
+#include "mlei/experiments/hexapod_priors.hpp"
+#include "mlei/qd/grid_archive.hpp"
+
+namespace mlei::experiments {
+
+/// One of the paper's test situations with the prior situations it may draw on.
+struct AdaptationCase {
+  std::string id;           ///< "A".."F" (the panels of Fig. 4)
+  std::string description;
+  Situation target;
+  std::vector<Situation> priors;  ///< the first one is the intact robot on flat ground (ei-flat)
+
+  /// The index of the target among the prior situations, or -1 (then ei-right is unavailable).
+  int target_prior() const;
+};
+
+/// The six cases of Fig. 4 (see docs/hexapod-experiments.md for the choices the paper leaves open).
+const std::vector<AdaptationCase>& paper_cases();
+/// By id ("A".."F", case-insensitive); throws InputError listing the ids.
+const AdaptationCase& paper_case(const std::string& id);
+
+struct AdaptationOptions {
+  AdaptationCase adaptation_case;
+  std::vector<std::string> variants{"ei-flat", "ei-random", "ei-right", "mlei"};
+  int replicates = 30;             ///< the paper's 30
+  int iterations = 10;             ///< trials per replicate (the paper's code: 10; Fig. 4 shows 5)
+  int maps_per_replicate = 5;      ///< maps drawn per prior situation (the paper's 5)
+  std::vector<int> test_iterations{5, 10};  ///< where MLEI is compared with each baseline
+  std::uint64_t seed = 1;
+  int threads = 0;                 ///< replicates run in parallel; results do not depend on it
+  bool progress = true;
+  /// GP, fit and search settings. The defaults are the paper's code: SE-ARD kernel, noise 1e-5,
+  /// RPROP 300 iterations at every trial; initial_samples is forced to 0.
+  bo::Options bo;
+
+  /// Throws InputError naming the first bad field (unknown variant, ei-right without a target
+  /// prior, test iterations outside 1..iterations, ...).
+  void validate() const;
+};
+
+/// One trial of one replicate.
+struct AdaptationTrial {
+  std::string situation;    ///< the situation of the map whose gait was run
+  int map = -1;             ///< its index among that situation's maps
+  std::size_t cell = 0;     ///< its cell
+  double reward = 0;        ///< distance walked (0 if the robot fell)
+  double predicted = 0;     ///< the map's reward for that cell (the prior)
+  double best = 0;          ///< best reward so far
+  double log_likelihood = 0;  ///< of the chosen map's GP before the trial
+  double seconds = 0;       ///< wall time of ask()
+};
+
+struct AdaptationRun {
+  std::string variant;
+  int replicate = 0;
+  std::size_t candidates = 0;  ///< cells searched
+  std::vector<AdaptationTrial> trials;
+};
+
+struct AdaptationResults {
+  AdaptationOptions options;
+  std::vector<AdaptationRun> runs;  ///< variant-major, replicate-minor
+  double seconds = 0;
+};
+
+/// `maps[situation name]` holds every map of each prior situation of the case (at least
+/// options.maps_per_replicate each).
+AdaptationResults run_adaptation(const AdaptationOptions& options,
+                                 const std::map<std::string, std::vector<qd::GridArchive>>& maps);
+
+}  // namespace mlei::experiments

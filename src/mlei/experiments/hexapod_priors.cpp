@@ -1,0 +1,147 @@
+#include "mlei/experiments/hexapod_priors.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "mlei/core/atomic_file.hpp"
+#include "mlei/core/error.hpp"
+#include "mlei/core/random.hpp"
+#include "mlei/io/map_file.hpp"
+#include "mlei/qd/local_evaluation.hpp"
+#include "mlei/qd/run.hpp"
+#include "mlei/tasks/hexapod/episode.hpp"
+
+namespace mlei::experiments {
+namespace {
+
+constexpr int kGenomeSize = 54;  // the paper's controller, with the knee-2 constraint
+
+// A stable 64-bit hash of the situation's name (FNV-1a), so a situation's maps are the same
+// whatever experiment asks for them and in whatever order.
+std::uint64_t name_hash(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+nlohmann::json build_record(const Situation& situation, const PriorMapOptions& o, int index) {
+  const auto& me = o.map_elites;
+  return {{"situation", situation.name()},
+          {"index", index},
+          {"evaluations", o.evaluations},
+          {"seed", o.seed},
+          {"initial", me.initial},
+          {"batch", me.batch},
+          {"mutation", me.variation.kind == qd::MutationKind::Grid ? "grid" : "polynomial"},
+          {"mutation_rate", me.variation.rate},
+          {"grid_steps", me.variation.grid_steps},
+          {"eta", me.variation.eta},
+          {"controller", "54"},
+          {"descriptor", "body-orientation"}};
+}
+
+// The cached map at `path`, or nothing if it is not there yet; a map built differently is an error.
+std::optional<qd::GridArchive> load_cached(const std::filesystem::path& path, const nlohmann::json& expected) {
+  std::filesystem::path record_path = path;
+  record_path.replace_extension(".json");
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  std::ifstream in(record_path);
+  if (!in) throw InputError(path.string() + " has no " + record_path.filename().string() +
+                            " beside it, so how it was built is unknown; delete it or use another --maps folder");
+  nlohmann::json record;
+  try {
+    record = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(record_path.string() + ": not valid JSON (" + e.what() + ")");
+  }
+  if (record != expected)
+    throw InputError(path.string() + " was built with other settings (" + record.dump() + ", asked " +
+                     expected.dump() + "); delete it or use another --maps folder");
+  qd::GridArchive map = io::load_map(path);
+  if (map.genome_size() != kGenomeSize || !(map.shape() == prior_map_grid()))
+    throw InputError(path.string() + " is not a 6-D body-orientation map of 54-parameter gaits");
+  return map;
+}
+
+}  // namespace
+
+std::string Situation::name() const {
+  const std::string env_name(hexapod::environment_name(env));
+  return damage.intact() ? env_name : env_name + "/" + hexapod::damage_name(damage);
+}
+
+std::string Situation::file_stem() const {
+  return std::string(hexapod::environment_name(env)) + "-" + hexapod::damage_name(damage);
+}
+
+bool Situation::operator==(const Situation& other) const { return env == other.env && damage == other.damage; }
+
+Situation parse_situation(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  Situation s;
+  s.env = hexapod::parse_environment(text.substr(0, slash));
+  if (slash != std::string::npos) s.damage = hexapod::parse_damage(text.substr(slash + 1));
+  return s;
+}
+
+void PriorMapOptions::validate() const {
+  require(maps_per_situation >= 1, "prior maps: maps per situation must be >= 1");
+  require(evaluations >= 1, "prior maps: evaluations per map must be >= 1");
+  require(threads >= 0, "prior maps: threads must be >= 0");
+  map_elites.validate();
+}
+
+GridShape prior_map_grid() { return GridShape::uniform(6, 5, Binning::Floor); }
+
+qd::GridArchive build_prior_map(const Situation& situation, const PriorMapOptions& o, int index) {
+  o.validate();
+  const hexapod::Scenario scenario(situation.env, situation.damage, hexapod::ControllerKind::k54);
+  const qd::Evaluator evaluate = [&scenario](const Vector& genome) {
+    const hexapod::EpisodeResult e = hexapod::evaluate(scenario, genome);
+    qd::EvaluationResult r;
+    r.reward = e.reward;
+    r.alive = e.alive;
+    r.descriptor = e.orientation;
+    return r;
+  };
+  const std::uint64_t seed = derive_seed(o.seed, {name_hash(situation.file_stem()), static_cast<std::uint64_t>(index)});
+  qd::MapElites me(qd::GridArchive(prior_map_grid(), kGenomeSize), o.map_elites, seed);
+  qd::RunOptions run;
+  run.evaluations = o.evaluations;
+  run.qd_offset = -10.0;  // no gait walks 10 m backwards in 10 s
+  run.task = "hexapod " + scenario.name();
+  run.progress = o.progress;
+  qd::run_map_elites(me, [&](const std::vector<Vector>& g) { return qd::evaluate_batch(g, evaluate, o.threads); }, run);
+  return me.archive();
+}
+
+std::vector<qd::GridArchive> prior_maps(const Situation& situation, const PriorMapOptions& o,
+                                        const std::filesystem::path& dir) {
+  o.validate();
+  std::filesystem::create_directories(dir);
+  std::vector<qd::GridArchive> maps;
+  for (int k = 0; k < o.maps_per_situation; ++k) {
+    const std::filesystem::path path = dir / (situation.file_stem() + "-" + std::to_string(k) + ".bin");
+    const nlohmann::json record = build_record(situation, o, k);
+    if (auto cached = load_cached(path, record)) {
+      maps.push_back(std::move(*cached));
+      continue;
+    }
+    if (o.progress)
+      std::fprintf(stderr, "building prior map %d/%d of %s (%llu evaluations)\n", k + 1, o.maps_per_situation,
+                   situation.name().c_str(), static_cast<unsigned long long>(o.evaluations));
+    qd::GridArchive map = build_prior_map(situation, o, k);
+    require(!map.empty(), "prior map " + path.string() + ": MAP-Elites found no gait that stays alive");
+    // The map first, then its record: a map without a record is never trusted (see load_cached).
+    io::save_map(path, map);
+    std::filesystem::path record_path = path;
+    record_path.replace_extension(".json");
+    write_file_atomically(record_path, record.dump(2) + "\n");
+    maps.push_back(std::move(map));
+  }
+  return maps;
+}
+
+}  // namespace mlei::experiments

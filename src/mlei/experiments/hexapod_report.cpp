@@ -1,0 +1,153 @@
+#include "mlei/experiments/hexapod_report.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "mlei/core/atomic_file.hpp"
+#include "mlei/experiments/statistics.hpp"
+#include "mlei/io/csv.hpp"
+
+namespace mlei::experiments {
+namespace {
+
+using io::CsvWriter;
+
+// The best distance after `trial` trials, one value per replicate of `variant`.
+std::vector<double> best_after(const AdaptationResults& res, const std::string& variant, int trial) {
+  std::vector<double> v;
+  for (const AdaptationRun& r : res.runs)
+    if (r.variant == variant) v.push_back(r.trials[static_cast<std::size_t>(trial - 1)].best);
+  return v;
+}
+
+void write_trials_csv(std::ostream& out, const AdaptationResults& res) {
+  CsvWriter csv(out, {"variant", "replicate", "trial", "situation", "map", "cell", "predicted", "distance",
+                      "best_distance", "log_likelihood", "candidates", "ask_seconds"});
+  for (const AdaptationRun& r : res.runs)
+    for (std::size_t t = 0; t < r.trials.size(); ++t) {
+      const AdaptationTrial& e = r.trials[t];
+      csv.row({r.variant, std::to_string(r.replicate), std::to_string(t + 1), e.situation, std::to_string(e.map),
+               std::to_string(e.cell), CsvWriter::number(e.predicted), CsvWriter::number(e.reward),
+               CsvWriter::number(e.best), CsvWriter::number(e.log_likelihood), std::to_string(r.candidates),
+               CsvWriter::number(e.seconds)});
+    }
+}
+
+void write_summary_csv(std::ostream& out, const AdaptationSummary& s) {
+  CsvWriter csv(out, {"variant", "trial", "median_best_distance", "q25_best_distance", "q75_best_distance"});
+  for (std::size_t v = 0; v < s.variants.size(); ++v)
+    for (std::size_t t = 0; t < s.median[v].size(); ++t)
+      csv.row({s.variants[v], std::to_string(t + 1), CsvWriter::number(s.median[v][t]), CsvWriter::number(s.q25[v][t]),
+               CsvWriter::number(s.q75[v][t])});
+}
+
+nlohmann::json setup_json(const AdaptationResults& res, const AdaptationSummary& s) {
+  const AdaptationOptions& o = res.options;
+  const AdaptationCase& c = o.adaptation_case;
+  nlohmann::json priors = nlohmann::json::array();
+  for (const Situation& p : c.priors) priors.push_back(p.name());
+  nlohmann::json tests = nlohmann::json::array();
+  for (const AdaptationTest& t : s.tests)
+    tests.push_back({{"baseline", t.baseline}, {"iteration", t.iteration}, {"u", t.u}, {"p_value", t.p_value}});
+  return {{"case", c.id},
+          {"description", c.description},
+          {"target", c.target.name()},
+          {"prior_situations", priors},
+          {"options",
+           {{"variants", o.variants},
+            {"replicates", o.replicates},
+            {"iterations", o.iterations},
+            {"maps_per_replicate", o.maps_per_replicate},
+            {"test_iterations", o.test_iterations},
+            {"seed", o.seed},
+            {"kernel", gp::to_string(o.bo.kernel)},
+            {"noise_variance", o.bo.noise_variance},
+            {"fit_iterations", o.bo.fit.iterations}}},
+          {"tests", tests},
+          {"seconds", res.seconds}};
+}
+
+}  // namespace
+
+AdaptationSummary summarize(const AdaptationResults& res) {
+  AdaptationSummary s;
+  s.variants = res.options.variants;
+  const int T = res.options.iterations;
+  for (const std::string& v : s.variants) {
+    std::vector<double> med, lo, hi;
+    for (int t = 1; t <= T; ++t) {
+      const std::vector<double> b = best_after(res, v, t);
+      med.push_back(quantile(b, 0.5));
+      lo.push_back(quantile(b, 0.25));
+      hi.push_back(quantile(b, 0.75));
+    }
+    s.median.push_back(med);
+    s.q25.push_back(lo);
+    s.q75.push_back(hi);
+  }
+  const bool has_mlei = std::find(s.variants.begin(), s.variants.end(), "mlei") != s.variants.end();
+  if (has_mlei) {
+    for (int t : res.options.test_iterations)
+      for (const std::string& v : s.variants) {
+        if (v == "mlei") continue;
+        const MannWhitneyResult m = mann_whitney_u(best_after(res, "mlei", t), best_after(res, v, t));
+        s.tests.push_back({v, t, m.u, m.p_value});
+      }
+    for (const AdaptationRun& r : res.runs)
+      if (r.variant == "mlei")
+        for (const AdaptationTrial& e : r.trials) ++s.mlei_choices[e.situation];
+  }
+  return s;
+}
+
+std::string format_summary(const AdaptationResults& res, const AdaptationSummary& s) {
+  const AdaptationOptions& o = res.options;
+  std::ostringstream out;
+  char line[256];
+  out << "case " << o.adaptation_case.id << ": " << o.adaptation_case.description << "\n";
+  out << "best distance walked in 10 s (m), median (quartiles) over " << o.replicates << " replicates\n";
+  std::snprintf(line, sizeof line, "%-10s", "variant");
+  out << line;
+  for (int t : o.test_iterations) {
+    std::snprintf(line, sizeof line, "  %-22s", ("trial " + std::to_string(t)).c_str());
+    out << line;
+  }
+  out << "\n";
+  for (std::size_t v = 0; v < s.variants.size(); ++v) {
+    std::snprintf(line, sizeof line, "%-10s", s.variants[v].c_str());
+    out << line;
+    for (int t : o.test_iterations) {
+      const std::size_t i = static_cast<std::size_t>(t - 1);
+      std::snprintf(line, sizeof line, "  %.3f (%.3f-%.3f)    ", s.median[v][i], s.q25[v][i], s.q75[v][i]);
+      out << line;
+    }
+    out << "\n";
+  }
+  if (!s.tests.empty()) {
+    out << "MLEI against each baseline (two-sided Mann-Whitney U on the best distances):\n";
+    for (const AdaptationTest& t : s.tests) {
+      std::snprintf(line, sizeof line, "  vs %-10s trial %2d: U = %6.1f, p = %.3g\n", t.baseline.c_str(), t.iteration,
+                    t.u, t.p_value);
+      out << line;
+    }
+    out << "MLEI's trials by prior situation:";
+    for (const auto& [situation, n] : s.mlei_choices) out << " " << situation << " " << n;
+    out << "\n";
+  }
+  std::snprintf(line, sizeof line, "%.1f s for %zu runs\n", res.seconds, res.runs.size());
+  out << line;
+  return out.str();
+}
+
+void write_adaptation_results(const AdaptationResults& res, const AdaptationSummary& s,
+                              const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir / "trials.csv", [&](std::ostream& out) { write_trials_csv(out, res); });
+  write_file_atomically(dir / "summary.csv", [&](std::ostream& out) { write_summary_csv(out, s); });
+  write_file_atomically(dir / "summary.txt", format_summary(res, s));
+  write_file_atomically(dir / "setup.json", setup_json(res, s).dump(2) + "\n");
+}
+
+}  // namespace mlei::experiments

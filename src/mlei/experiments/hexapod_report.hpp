@@ -1,0 +1,44 @@
+#pragma once
+// Statistics and result files of a hexapod adaptation experiment.
+//
+// Files written in the output folder (all atomically):
+//   trials.csv    one row per (variant, replicate, trial): the map and cell whose gait ran, the
+//                 map's prediction, the distance walked, the best so far, the chosen map's
+//                 log-likelihood and the wall time of the BO step
+//   summary.csv   per variant and trial: median, first and third quartiles of the best distance
+//   summary.txt   the table printed at the end (medians and quartiles, p-values, MLEI's choices)
+//   setup.json    the case, its target and prior situations, the options
+//   fig4_<case>.{png,svg}   drawn by python/plot_hexapod.py (box plots at each test iteration)
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mlei/experiments/hexapod_adaptation.hpp"
+
+namespace mlei::experiments {
+
+struct AdaptationTest {
+  std::string baseline;
+  int iteration = 0;
+  double u = 0, p_value = 1;
+};
+
+struct AdaptationSummary {
+  std::vector<std::string> variants;
+  /// [variant][trial - 1], over the replicates: the best distance so far.
+  std::vector<std::vector<double>> median, q25, q75;
+  /// MLEI against each other variant at each test iteration (two-sided Mann-Whitney U on the
+  /// best distances); empty if MLEI was not run.
+  std::vector<AdaptationTest> tests;
+  /// How often MLEI ran a gait from each prior situation, over all its trials.
+  std::map<std::string, int> mlei_choices;
+};
+
+AdaptationSummary summarize(const AdaptationResults& results);
+std::string format_summary(const AdaptationResults& results, const AdaptationSummary& summary);
+/// Writes every file above except the figure.
+void write_adaptation_results(const AdaptationResults& results, const AdaptationSummary& summary,
+                              const std::filesystem::path& dir);
+
+}  // namespace mlei::experiments

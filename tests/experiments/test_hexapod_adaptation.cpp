@@ -1,0 +1,207 @@
+// The hexapod adaptation experiments: situations and the paper's cases, the cache of prior maps,
+// and the BO runs' invariants (which maps each variant may use, running best, the prior-best
+// first trial, determinism whatever the threads), on small synthetic maps of random gaits.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "mlei/core/error.hpp"
+#include "mlei/core/random.hpp"
+#include "mlei/experiments/hexapod_report.hpp"
+#include "mlei/tasks/hexapod/episode.hpp"
+
+using namespace mlei;
+using namespace mlei::experiments;
+
+namespace {
+
+// `cells` random 54-parameter gaits in random cells, with made-up predicted rewards.
+qd::GridArchive random_map(std::uint64_t seed, int cells) {
+  qd::GridArchive map(prior_map_grid(), 54);
+  Rng rng(seed);
+  while (static_cast<int>(map.size()) < cells) {
+    Vector d(6);
+    for (int i = 0; i < 6; ++i) d[i] = 0.2 * static_cast<double>(rng.index(2));  // 64 cells
+    map.insert(d, rng.uniform(), rng.uniform(Vector::Zero(54), Vector::Ones(54)));
+  }
+  return map;
+}
+
+std::map<std::string, std::vector<qd::GridArchive>> random_maps(const AdaptationCase& c, int per_situation) {
+  std::map<std::string, std::vector<qd::GridArchive>> maps;
+  std::uint64_t seed = 1;
+  for (const Situation& s : c.priors)
+    for (int k = 0; k < per_situation; ++k) maps[s.name()].push_back(random_map(seed++, 40));
+  return maps;
+}
+
+AdaptationOptions small_options(const std::string& case_id) {
+  AdaptationOptions o;
+  o.adaptation_case = paper_case(case_id);
+  o.replicates = 2;
+  o.iterations = 3;
+  o.maps_per_replicate = 2;
+  o.test_iterations = {3};
+  o.progress = false;
+  o.bo.fit.iterations = 50;
+  return o;
+}
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  const auto dir = std::filesystem::path(MLEI_BINARY_DIR) / name;
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+}  // namespace
+
+TEST(HexapodSituation, NamesRoundTripAndBadInputIsNamed) {
+  EXPECT_EQ(parse_situation("hard_stairs").name(), "hard_stairs");
+  EXPECT_EQ(parse_situation("flat/remove:1").name(), "flat/remove:1");
+  EXPECT_EQ(parse_situation("flat/remove:1").file_stem(), "flat-remove:1");
+  EXPECT_EQ(parse_situation("easy_stairs").file_stem(), "easy_stairs-none");
+  EXPECT_EQ(parse_situation("flat/none"), parse_situation("flat"));
+  EXPECT_THROW(parse_situation("moon"), InputError);
+  EXPECT_THROW(parse_situation("flat/remove:9"), InputError);
+}
+
+TEST(HexapodCases, ThePapersSixPanels) {
+  ASSERT_EQ(paper_cases().size(), 6u);
+  const AdaptationCase& a = paper_case("a");
+  EXPECT_EQ(a.priors.size(), 4u);  // x 5 maps = the paper's 20 priors
+  EXPECT_EQ(a.target_prior(), 3);
+  EXPECT_EQ(paper_case("B").priors.size(), 3u);  // 15 priors, without the medium stairs
+  EXPECT_EQ(paper_case("B").target_prior(), -1);
+  EXPECT_EQ(paper_case("E").priors.size(), 7u);  // 35 priors: intact + 6 removed legs
+  EXPECT_EQ(paper_case("E").target.name(), "flat/remove:1");
+  EXPECT_EQ(paper_case("F").target_prior(), -1);
+  for (const AdaptationCase& c : paper_cases()) EXPECT_EQ(c.priors.front(), Situation{}) << c.id;
+  EXPECT_THROW(paper_case("G"), InputError);
+}
+
+TEST(HexapodAdaptation, RejectsBadOptions) {
+  AdaptationOptions o = small_options("B");
+  EXPECT_THROW(o.validate(), InputError);  // ei-right, but the medium stairs are not a prior
+  o.variants = {"mlei", "ei-flat"};
+  EXPECT_NO_THROW(o.validate());
+  o.variants = {"mlei", "ucb"};
+  EXPECT_THROW(o.validate(), InputError);
+  o = small_options("A");
+  o.test_iterations = {4};
+  EXPECT_THROW(o.validate(), InputError);
+  o = small_options("A");
+  auto maps = random_maps(o.adaptation_case, 1);  // fewer maps than a replicate draws
+  EXPECT_THROW(run_adaptation(o, maps), InputError);
+}
+
+TEST(HexapodAdaptation, VariantsUseTheirMapsAndRunsAreDeterministic) {
+  AdaptationOptions o = small_options("A");
+  const auto maps = random_maps(o.adaptation_case, 3);
+  o.threads = 1;
+  const AdaptationResults one = run_adaptation(o, maps);
+  o.threads = 2;
+  const AdaptationResults two = run_adaptation(o, maps);
+  ASSERT_EQ(one.runs.size(), 8u);
+  const hexapod::Scenario target(hexapod::Environment::kHardStairs, {}, hexapod::ControllerKind::k54);
+  for (std::size_t i = 0; i < one.runs.size(); ++i) {
+    const AdaptationRun& r = one.runs[i];
+    ASSERT_EQ(r.trials.size(), 3u);
+    double best = -1e300;
+    for (std::size_t t = 0; t < r.trials.size(); ++t) {
+      const AdaptationTrial& e = r.trials[t];
+      const qd::Elite* elite = maps.at(e.situation).at(static_cast<std::size_t>(e.map)).at(e.cell);
+      ASSERT_NE(elite, nullptr) << "a trial ran an empty cell";
+      EXPECT_EQ(e.predicted, elite->reward);
+      if (t == 0) {
+        EXPECT_EQ(e.reward, hexapod::evaluate(target, elite->genome).reward);  // the gait that ran
+      }
+      best = std::max(best, e.reward);
+      EXPECT_EQ(e.best, best);
+      if (r.variant == "ei-flat") {
+        EXPECT_EQ(e.situation, "flat");
+      } else if (r.variant == "ei-right") {
+        EXPECT_EQ(e.situation, "hard_stairs");
+      }
+      const AdaptationTrial& f = two.runs[i].trials[t];
+      EXPECT_EQ(e.reward, f.reward);
+      EXPECT_EQ(e.cell, f.cell);
+      EXPECT_EQ(e.situation + std::to_string(e.map), f.situation + std::to_string(f.map));
+    }
+  }
+  // ei-flat searches every cell of its one map; MLEI only the cells all its 8 maps fill.
+  EXPECT_GE(one.runs[0].candidates, one.runs[6].candidates);
+
+  const AdaptationSummary s = summarize(one);
+  EXPECT_EQ(s.tests.size(), 3u);  // MLEI against the 3 baselines at trial 3
+  int chosen = 0;
+  for (const auto& [situation, n] : s.mlei_choices) chosen += n;
+  EXPECT_EQ(chosen, 2 * 3);
+  const auto dir = fresh_dir("test_hexapod_adaptation_out");
+  write_adaptation_results(one, s, dir);
+  for (const char* f : {"trials.csv", "summary.csv", "summary.txt", "setup.json"}) EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+}
+
+TEST(HexapodAdaptation, FirstTrialIsTheBestPredictedCell) {
+  AdaptationOptions o = small_options("A");
+  o.variants = {"ei-flat"};
+  o.replicates = 1;
+  o.iterations = 1;
+  o.test_iterations = {};
+  const auto maps = random_maps(o.adaptation_case, 2);
+  const AdaptationResults r = run_adaptation(o, maps);
+  const AdaptationTrial& first = r.runs[0].trials[0];
+  const qd::GridArchive& map = maps.at("flat").at(static_cast<std::size_t>(first.map));
+  EXPECT_EQ(first.predicted, map.best()->reward);
+}
+
+TEST(HexapodPriorMaps, CachedMapsAreReusedAndOtherSettingsRefused) {
+  const auto dir = fresh_dir("test_hexapod_prior_maps");
+  PriorMapOptions o;
+  o.maps_per_situation = 2;
+  o.evaluations = 40;
+  o.map_elites.initial = 20;
+  o.map_elites.batch = 20;
+  o.progress = false;
+  const Situation flat;
+  const std::vector<qd::GridArchive> built = prior_maps(flat, o, dir);
+  ASSERT_EQ(built.size(), 2u);
+  EXPECT_FALSE(built[0].empty());
+  EXPECT_FALSE(built[0] == built[1]);  // two independent runs
+  EXPECT_TRUE(std::filesystem::exists(dir / "flat-none-0.bin"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "flat-none-1.json"));
+  o.threads = 2;  // the maps do not depend on the threads
+  const std::vector<qd::GridArchive> again = prior_maps(flat, o, dir);
+  EXPECT_TRUE(again[0] == built[0] && again[1] == built[1]);
+  EXPECT_TRUE(build_prior_map(flat, o, 1) == built[1]);
+
+  PriorMapOptions other = o;
+  other.evaluations = 60;
+  try {
+    prior_maps(flat, other, dir);
+    ADD_FAILURE() << "a map built with other settings was reused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("flat-none-0.bin"), std::string::npos) << e.what();
+  }
+  std::ofstream(dir / "flat-none-0.json") << "{ not json";
+  EXPECT_THROW(prior_maps(flat, o, dir), InputError);
+  std::filesystem::remove(dir / "flat-none-0.json");
+  EXPECT_THROW(prior_maps(flat, o, dir), InputError);  // a map without its record is not trusted
+}
+
+TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
+  const auto dir = fresh_dir("test_hexapod_adapt_cli");
+  const std::string mlei = std::string(MLEI_BINARY_DIR) + "/mlei";
+  const std::string common = " --maps " + (dir / "maps").string() + " --out " + (dir / "out").string() +
+                             " --no-plots --quiet >/dev/null 2>&1";
+  const std::string tiny = " --maps-per-situation 1 --map-evaluations 20 --maps-per-replicate 1 --replicates 2"
+                           " --iterations 2 --test-iterations 2";
+  EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --case B" + tiny + common).c_str())), 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "summary.txt"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "maps" / "hard_stairs-none-0.bin"));
+  EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --case Q" + common).c_str())), 2);
+  EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --case B --variants ei-right" + tiny + common).c_str())), 2);
+  EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --iterations 0" + common).c_str())), 2);
+}
