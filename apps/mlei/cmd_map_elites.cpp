@@ -3,12 +3,14 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "commands.hpp"
 #include "map_elites_distributed.hpp"
 #include "map_elites_task.hpp"
 #include "mlei/core/error.hpp"
+#include "mlei/core/interrupt.hpp"
 #include "mlei/core/parallel.hpp"
 #include "mlei/io/map_file.hpp"
 #include "mlei/qd/checkpoint.hpp"
@@ -117,9 +119,19 @@ void run(const MapElitesArgs& a) {
     ro.qd_offset = task.qd_offset;
     ro.task = task.description;
     ro.progress = !a.quiet;
+    // Over MPI the ranks get the signals too and stop on their own; graceful stops are local.
+    std::optional<InterruptGuard> guard;
+    if (!a.mpi) {
+      guard.emplace();
+      ro.stop_requested = interrupt_requested;
+    }
     qd::RunSummary summary = qd::run_map_elites(me, evaluate, ro, elapsed_before);
     io::save_map(a.out, me.archive());
     print_summary(me, summary, a, task.qd_offset, workers);
+    if (summary.interrupted)
+      throw Interrupted("stopped after batch " + std::to_string(me.batches()) + " (" +
+                        std::to_string(me.counters().evaluations) + " evaluations); the map so far is in " + a.out +
+                        (a.checkpoint.empty() ? "" : "; continue with the same command and --resume"));
   };
   if (a.mpi) {
     run_over_mpi(task.evaluate, a.threads == 0 ? 1 : a.threads, a.mpi_chunk,

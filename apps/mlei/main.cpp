@@ -35,6 +35,9 @@ int main(int argc, char** argv) {
   } catch (const mlei::InputError& e) {
     std::fprintf(stderr, "mlei: error: %s\n", e.what());
     return kUsage;
+  } catch (const mlei::Interrupted& e) {
+    std::fprintf(stderr, "mlei: interrupted: %s\n", e.what());
+    return kInterrupted;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mlei: failed: %s\n", e.what());
     return kFailure;

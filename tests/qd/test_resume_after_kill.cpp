@@ -80,3 +80,36 @@ TEST(ResumeAfterKill, EqualsUninterruptedRun) {
   EXPECT_NE(read(dir / "wrong.log").find("--seed 11"), std::string::npos) << read(dir / "wrong.log");
   fs::remove_all(dir);
 }
+
+// SIGTERM (and SIGINT) stop the run after the batch in progress: the checkpoint and the map so far
+// are written, the exit code is 130, and --resume ends with the map of an uninterrupted run.
+TEST(ResumeAfterKill, SigtermStopsGracefullyAndResumes) {
+  fs::path dir = test::fresh_dir("mlei_sigterm");
+  fs::path ckpt = dir / "run.ckpt";
+  std::vector<std::string> args = common(dir, "2000000000", "run");
+  // Checkpoints only every 1000 batches: what the stop saves is the stop's own checkpoint.
+  for (const char* a : {"--checkpoint", ckpt.c_str(), "--checkpoint-every", "1000"}) args.push_back(a);
+  pid_t pid = spawn(args, dir / "stopped.log");
+  auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(dir / "run.csv") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // a few batches
+  ASSERT_EQ(kill(pid, SIGTERM), 0);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const std::string log = read(dir / "stopped.log");
+  ASSERT_TRUE(WIFEXITED(status)) << log;
+  EXPECT_EQ(WEXITSTATUS(status), 130) << log;
+  EXPECT_NE(log.find("--resume"), std::string::npos) << log;
+  ASSERT_TRUE(fs::exists(dir / "run.bin")) << log;  // the map so far
+  const qd::Checkpoint cp = qd::read_checkpoint(ckpt);
+  EXPECT_TRUE(io::load_map(dir / "run.bin") == cp.state.archive);
+
+  const std::string budget = std::to_string(cp.state.counters.evaluations + 250);
+  std::vector<std::string> resume = common(dir, budget, "run");
+  for (const char* a : {"--checkpoint", ckpt.c_str(), "--resume"}) resume.push_back(a);
+  ASSERT_EQ(run(resume, dir / "resume.log"), 0) << read(dir / "resume.log");
+  ASSERT_EQ(run(common(dir, budget, "whole"), dir / "whole.log"), 0) << read(dir / "whole.log");
+  EXPECT_TRUE(io::load_map(dir / "run.bin") == io::load_map(dir / "whole.bin"));
+  fs::remove_all(dir);
+}

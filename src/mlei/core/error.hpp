@@ -24,6 +24,13 @@ class NumericalError : public Error {
   using Error::Error;
 };
 
+/// A long job stopped early at the user's request (SIGINT, SIGTERM) after saving its state; the
+/// message says what was kept and how to continue.
+class Interrupted : public Error {
+ public:
+  using Error::Error;
+};
+
 /// Throws InputError(message) unless condition holds.
 inline void require(bool condition, const std::string& message) {
   if (!condition) throw InputError(message);

@@ -120,6 +120,11 @@ RunSummary run_map_elites(MapElites& me, const BatchEvaluator& evaluate, const R
     log.add(make_stats(me, batch, options.qd_offset, elapsed()));
     bar.advance(batch.size);
     bool last = me.counters().evaluations >= options.evaluations;
+    if (!last && options.stop_requested && options.stop_requested()) {
+      save();
+      summary.interrupted = true;
+      break;
+    }
     if (last || me.batches() % options.checkpoint_every == 0) save();
   }
   if (summary.batches_run == 0) save();

@@ -31,12 +31,16 @@ struct RunOptions {
   /// Stored in the checkpoint; a resume for another task is refused.
   std::string task;
   bool progress = true;
+  /// Polled after every batch: true stops the run there (after a checkpoint), e.g.
+  /// mlei::interrupt_requested on SIGINT / SIGTERM. Empty: never.
+  std::function<bool()> stop_requested;
 };
 
 struct RunSummary {
   std::uint64_t batches_run = 0;  ///< in this session
   std::uint64_t evaluations_run = 0;
   double seconds = 0;  ///< wall-clock time of this session
+  bool interrupted = false;  ///< stopped by stop_requested before the budget was spent
   Counters counters;   ///< over the whole run
 };
 

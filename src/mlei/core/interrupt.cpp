@@ -1,0 +1,41 @@
+#include "mlei/core/interrupt.hpp"
+
+#include <atomic>
+#include <csignal>
+
+#include "mlei/core/error.hpp"
+
+namespace mlei {
+namespace {
+
+std::atomic<bool> g_requested{false};
+std::atomic<bool> g_guarded{false};
+struct sigaction g_old_int, g_old_term;
+
+extern "C" void on_signal(int signal) {
+  g_requested.store(true);
+  // The next signal gets the default action: a user who insists is not kept waiting.
+  std::signal(signal, SIG_DFL);
+}
+
+}  // namespace
+
+InterruptGuard::InterruptGuard() {
+  if (g_guarded.exchange(true)) throw Error("InterruptGuard: a guard is already installed");
+  g_requested.store(false);
+  struct sigaction action {};
+  action.sa_handler = on_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, &g_old_int);
+  sigaction(SIGTERM, &action, &g_old_term);
+}
+
+InterruptGuard::~InterruptGuard() {
+  sigaction(SIGINT, &g_old_int, nullptr);
+  sigaction(SIGTERM, &g_old_term, nullptr);
+  g_guarded.store(false);
+}
+
+bool interrupt_requested() { return g_requested.load(); }
+
+}  // namespace mlei
