@@ -6,7 +6,8 @@ usage: plot_hexapod.py RESULTS_DIR
 
 fig4_<case>: left, box plots of the best distance walked after each test iteration (the paper
 shows iteration 5), one box per variant, with MLEI's two-sided Mann-Whitney p-value against each
-baseline as stars (**** < 1e-4, *** < 1e-3, ** < 1e-2, * < 0.05); right, the median and
+baseline as stars (**** < 1e-4, *** < 1e-3, ** < 1e-2, * < 0.05; "(lower)" when MLEI is the
+worse of the two); right, the median and
 interquartile range of the best distance per trial. As PNG and SVG.
 """
 import csv
@@ -59,7 +60,8 @@ def main():
         patch.set_facecolor(color)
         patch.set_alpha(0.6)
     for i, t in enumerate(tests):
-        notes = [f"{x['baseline']}: {stars(x['p_value'])}" for x in setup["tests"] if x["iteration"] == t]
+        notes = [f"{x['baseline']}: {stars(x['p_value'])}" + ("" if x["mlei_higher"] or x["p_value"] >= 0.05 else " (lower)")
+                 for x in setup["tests"] if x["iteration"] == t]
         if notes:
             left.annotate("MLEI vs " + "\n".join(notes), xy=(ticks[i], 1.01), xycoords=("data", "axes fraction"),
                           ha="center", va="bottom", fontsize=7)

@@ -205,3 +205,36 @@ TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
   EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --case B --variants ei-right" + tiny + common).c_str())), 2);
   EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --iterations 0" + common).c_str())), 2);
 }
+
+// The summary on hand-made runs: quartiles of the best distances, and a test whose direction is
+// known (MLEI's 3 bests all above the baseline's: U = 9, exact two-sided p = 2 / C(6, 3) = 0.1).
+TEST(HexapodReport, SummaryOfHandMadeRuns) {
+  AdaptationResults res;
+  res.options = small_options("A");
+  res.options.variants = {"ei-flat", "mlei"};
+  res.options.replicates = 3;
+  res.options.iterations = 1;
+  res.options.test_iterations = {1};
+  const double best[2][3] = {{0.0, 1.0, 2.0}, {3.0, 4.0, 5.0}};
+  for (int v = 0; v < 2; ++v)
+    for (int r = 0; r < 3; ++r) {
+      AdaptationRun run;
+      run.variant = res.options.variants[static_cast<std::size_t>(v)];
+      run.replicate = r;
+      AdaptationTrial t;
+      t.situation = "flat";
+      t.reward = t.best = best[v][r];
+      run.trials.push_back(t);
+      res.runs.push_back(run);
+    }
+  const AdaptationSummary s = summarize(res);
+  EXPECT_EQ(s.median[0][0], 1.0);
+  EXPECT_EQ(s.q25[1][0], 3.5);
+  EXPECT_EQ(s.q75[1][0], 4.5);
+  ASSERT_EQ(s.tests.size(), 1u);
+  EXPECT_EQ(s.tests[0].u, 9.0);
+  EXPECT_NEAR(s.tests[0].p_value, 0.1, 1e-12);
+  EXPECT_TRUE(s.tests[0].mlei_higher);
+  EXPECT_EQ(s.mlei_choices.at("flat"), 3);
+  EXPECT_NE(format_summary(res, s).find("MLEI higher"), std::string::npos);
+}

@@ -50,7 +50,11 @@ nlohmann::json setup_json(const AdaptationResults& res, const AdaptationSummary&
   for (const Situation& p : c.priors) priors.push_back(p.name());
   nlohmann::json tests = nlohmann::json::array();
   for (const AdaptationTest& t : s.tests)
-    tests.push_back({{"baseline", t.baseline}, {"iteration", t.iteration}, {"u", t.u}, {"p_value", t.p_value}});
+    tests.push_back({{"baseline", t.baseline},
+                     {"iteration", t.iteration},
+                     {"u", t.u},
+                     {"p_value", t.p_value},
+                     {"mlei_higher", t.mlei_higher}});
   return {{"case", c.id},
           {"description", c.description},
           {"target", c.target.name()},
@@ -92,8 +96,10 @@ AdaptationSummary summarize(const AdaptationResults& res) {
     for (int t : res.options.test_iterations)
       for (const std::string& v : s.variants) {
         if (v == "mlei") continue;
-        const MannWhitneyResult m = mann_whitney_u(best_after(res, "mlei", t), best_after(res, v, t));
-        s.tests.push_back({v, t, m.u, m.p_value});
+        const std::vector<double> mlei = best_after(res, "mlei", t), other = best_after(res, v, t);
+        const MannWhitneyResult m = mann_whitney_u(mlei, other);
+        const double null_mean = static_cast<double>(mlei.size() * other.size()) / 2.0;
+        s.tests.push_back({v, t, m.u, m.p_value, m.u > null_mean});
       }
     for (const AdaptationRun& r : res.runs)
       if (r.variant == "mlei")
@@ -128,8 +134,8 @@ std::string format_summary(const AdaptationResults& res, const AdaptationSummary
   if (!s.tests.empty()) {
     out << "MLEI against each baseline (two-sided Mann-Whitney U on the best distances):\n";
     for (const AdaptationTest& t : s.tests) {
-      std::snprintf(line, sizeof line, "  vs %-10s trial %2d: U = %6.1f, p = %.3g\n", t.baseline.c_str(), t.iteration,
-                    t.u, t.p_value);
+      std::snprintf(line, sizeof line, "  vs %-10s trial %2d: U = %6.1f, p = %-9.3g (MLEI %s)\n", t.baseline.c_str(),
+                    t.iteration, t.u, t.p_value, t.mlei_higher ? "higher" : "lower or equal");
       out << line;
     }
     out << "MLEI's trials by prior situation:";

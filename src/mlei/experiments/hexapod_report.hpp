@@ -22,6 +22,8 @@ struct AdaptationTest {
   std::string baseline;
   int iteration = 0;
   double u = 0, p_value = 1;
+  /// U above its null mean: MLEI's best distances tend to be the larger (p alone has no sign).
+  bool mlei_higher = false;
 };
 
 struct AdaptationSummary {
