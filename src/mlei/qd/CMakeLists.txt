@@ -4,10 +4,13 @@ target_sources(mlei_qd PRIVATE grid_archive.cpp variation.cpp map_elites.cpp loc
 
 # mlei_qd_mpi: MAP-Elites batches evaluated over MPI ranks (rank 0 owns the archive).
 if(MLEI_WITH_MPI)
-  find_package(MPI REQUIRED COMPONENTS C)
+  # The C API called from C++, found through FindMPI's CXX component: an installed mlei_qd_mpi
+  # then needs only the CXX language in the user's project (the C component needs C enabled).
+  # MPI_CXX_SKIP_MPICXX keeps the deprecated C++ bindings out.
+  set(MPI_CXX_SKIP_MPICXX ON CACHE BOOL "Skip the MPI C++ bindings")
+  find_package(MPI REQUIRED COMPONENTS CXX)
   add_library(mlei_qd_mpi mpi_farm.cpp)
   add_library(mlei::qd_mpi ALIAS mlei_qd_mpi)
-  target_link_libraries(mlei_qd_mpi PUBLIC mlei_qd PRIVATE MPI::MPI_C mlei_warnings)
-  # The C API from C++: keep OpenMPI's and MPICH's deprecated C++ bindings out.
+  target_link_libraries(mlei_qd_mpi PUBLIC mlei_qd PRIVATE MPI::MPI_CXX mlei_warnings)
   target_compile_definitions(mlei_qd_mpi PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
 endif()
