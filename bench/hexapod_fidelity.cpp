@@ -9,7 +9,6 @@
 // It is a measurement, not a Google Benchmark: its time per episode is the median over the sample
 // (episodes run on --threads cores, one per core), only indicative of bench_hexapod's figures.
 #include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -117,10 +116,11 @@ int main(int argc, char** argv) {
                 gaits.size(), a.duration, a.candidate.time_step, a.candidate.solver.c_str(),
                 a.candidate.solver_iterations, a.candidate.contact_time_constant, a.candidate.joint_armature,
                 a.reference.time_step, a.reference.solver.c_str(), a.reference.solver_iterations);
-    std::printf("spearman_rho %.3f  alive_agreement %.0f %%  unstable %ld (reference %ld)  tripod %.3f m "
-                "(reference %.3f m)  median_episode %.2f ms\n",
-                experiments::spearman_rho(cand.distance, ref.distance), 100.0 * agree / gaits.size(), cand.unstable(),
-                ref.unstable(), cand.tripod, ref.tripod, 1e3 * experiments::quantile(cand.seconds, 0.5));
+    std::printf(
+        "spearman_rho %.3f  alive_agreement %.0f %%  unstable %ld (reference %ld)  tripod %.3f m "
+        "(reference %.3f m)  median_episode %.2f ms\n",
+        experiments::spearman_rho(cand.distance, ref.distance), 100.0 * agree / gaits.size(), cand.unstable(),
+        ref.unstable(), cand.tripod, ref.tripod, 1e3 * experiments::quantile(cand.seconds, 0.5));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hexapod_fidelity: %s\n", e.what());
     return 2;

@@ -41,8 +41,8 @@ void run_adapt(AdaptArgs a, bool variants_given) {
     maps[s.name()] = experiments::prior_maps(s, a.maps, a.maps_dir);
   if (!a.quiet)
     std::fprintf(stderr, "hexapod case %s (%s): %d replicates x %zu variants, %d trials, %d maps per situation\n",
-                 o.adaptation_case.id.c_str(), o.adaptation_case.target.name().c_str(), o.replicates,
-                 o.variants.size(), o.iterations, o.maps_per_replicate);
+                 o.adaptation_case.id.c_str(), o.adaptation_case.target.name().c_str(), o.replicates, o.variants.size(),
+                 o.iterations, o.maps_per_replicate);
   const experiments::AdaptationResults results = experiments::run_adaptation(o, maps);
   const experiments::AdaptationSummary summary = experiments::summarize(results);
   experiments::write_adaptation_results(results, summary, out);
@@ -74,8 +74,7 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
   cmd->add_option("--case", a.case_id, "A, B, C, D, E or F (the panels of Fig. 4)")->capture_default_str();
   cmd->add_option("--maps", a.maps_dir, "Folder of the prior maps (built there when missing, reused after)")
       ->capture_default_str();
-  cmd->add_option("--maps-per-situation", a.maps.maps_per_situation,
-                  "Maps built per prior situation (the paper: 15)")
+  cmd->add_option("--maps-per-situation", a.maps.maps_per_situation, "Maps built per prior situation (the paper: 15)")
       ->capture_default_str();
   cmd->add_option("--map-evaluations", a.maps.evaluations, "MAP-Elites evaluations per map")->capture_default_str();
   cmd->add_option("--map-seed", a.maps.seed, "Seed of the maps (map k of a situation uses a stream derived from it)")
@@ -92,7 +91,8 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
                   "Trials after which MLEI is compared with each baseline")
       ->delimiter(',')
       ->capture_default_str();
-  cmd->add_option("--seed", a.options.seed, "Seed of the runs (replicate r draws its maps from a stream derived from it)")
+  cmd->add_option("--seed", a.options.seed,
+                  "Seed of the runs (replicate r draws its maps from a stream derived from it)")
       ->capture_default_str();
   cmd->add_option("--threads", a.options.threads, "Worker threads (0 = all cores); results do not depend on it")
       ->capture_default_str();

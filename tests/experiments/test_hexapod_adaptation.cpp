@@ -141,7 +141,8 @@ TEST(HexapodAdaptation, VariantsUseTheirMapsAndRunsAreDeterministic) {
   EXPECT_EQ(chosen, 2 * 3);
   const auto dir = fresh_dir("test_hexapod_adaptation_out");
   write_adaptation_results(one, s, dir);
-  for (const char* f : {"trials.csv", "summary.csv", "summary.txt", "setup.json"}) EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  for (const char* f : {"trials.csv", "summary.csv", "summary.txt", "setup.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
 }
 
 TEST(HexapodAdaptation, FirstTrialIsTheBestPredictedCell) {
@@ -194,15 +195,17 @@ TEST(HexapodPriorMaps, CachedMapsAreReusedAndOtherSettingsRefused) {
 TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
   const auto dir = fresh_dir("test_hexapod_adapt_cli");
   const std::string mlei = std::string(MLEI_BINARY_DIR) + "/mlei";
-  const std::string common = " --maps " + (dir / "maps").string() + " --out " + (dir / "out").string() +
-                             " --no-plots --quiet >/dev/null 2>&1";
-  const std::string tiny = " --maps-per-situation 1 --map-evaluations 20 --maps-per-replicate 1 --replicates 2"
-                           " --iterations 2 --test-iterations 2";
+  const std::string common =
+      " --maps " + (dir / "maps").string() + " --out " + (dir / "out").string() + " --no-plots --quiet >/dev/null 2>&1";
+  const std::string tiny =
+      " --maps-per-situation 1 --map-evaluations 20 --maps-per-replicate 1 --replicates 2"
+      " --iterations 2 --test-iterations 2";
   EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --case B" + tiny + common).c_str())), 0);
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "summary.txt"));
   EXPECT_TRUE(std::filesystem::exists(dir / "maps" / "hard_stairs-none-0.bin"));
   EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --case Q" + common).c_str())), 2);
-  EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --case B --variants ei-right" + tiny + common).c_str())), 2);
+  EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --case B --variants ei-right" + tiny + common).c_str())),
+            2);
   EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --iterations 0" + common).c_str())), 2);
 }
 

@@ -83,7 +83,8 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
                               " share no filled cell; build the maps with more evaluations");
   const GridShape& grid = maps.front().map->shape();
   Matrix candidates(grid.dims(), static_cast<Eigen::Index>(cells.size()));
-  for (std::size_t i = 0; i < cells.size(); ++i) candidates.col(static_cast<Eigen::Index>(i)) = grid.cell_center(cells[i]);
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    candidates.col(static_cast<Eigen::Index>(i)) = grid.cell_center(cells[i]);
   std::vector<prior::PriorPtr> priors;
   for (const MapRef& m : maps) priors.push_back(map_prior(m));
 
@@ -130,13 +131,15 @@ const std::vector<AdaptationCase>& paper_cases() {
     const std::vector<Situation> terrains_but_medium{at(Environment::kFlat), at(Environment::kEasyStairs),
                                                      at(Environment::kHardStairs)};
     std::vector<Situation> damages{at(Environment::kFlat)};
-    for (int leg = 0; leg < 6; ++leg) damages.push_back(at(Environment::kFlat, ("remove:" + std::to_string(leg)).c_str()));
+    for (int leg = 0; leg < 6; ++leg)
+      damages.push_back(at(Environment::kFlat, ("remove:" + std::to_string(leg)).c_str()));
     return std::vector<AdaptationCase>{
         {"A", "intact robot on hard stairs; stairs priors including the hard stairs (20 maps)",
          at(Environment::kHardStairs), terrains},
         {"B", "intact robot on medium stairs; stairs priors without the medium stairs (15 maps)",
          at(Environment::kMediumStairs), terrains_but_medium},
-        {"C", "left middle leg removed, on hard stairs; stairs priors including the hard stairs, no damage prior (20 maps)",
+        {"C",
+         "left middle leg removed, on hard stairs; stairs priors including the hard stairs, no damage prior (20 maps)",
          at(Environment::kHardStairs, "remove:1"), terrains},
         {"D", "left middle leg removed, on medium stairs; stairs priors without the medium stairs (15 maps)",
          at(Environment::kMediumStairs, "remove:1"), terrains_but_medium},
@@ -151,7 +154,8 @@ const std::vector<AdaptationCase>& paper_cases() {
 
 const AdaptationCase& paper_case(const std::string& id) {
   std::string up = id;
-  std::transform(up.begin(), up.end(), up.begin(), [](unsigned char ch) { return static_cast<char>(std::toupper(ch)); });
+  std::transform(up.begin(), up.end(), up.begin(),
+                 [](unsigned char ch) { return static_cast<char>(std::toupper(ch)); });
   for (const AdaptationCase& c : paper_cases())
     if (c.id == up) return c;
   throw InputError("unknown hexapod case '" + id + "' (choose A, B, C, D, E or F: the panels of the paper's Fig. 4)");
@@ -160,7 +164,8 @@ const AdaptationCase& paper_case(const std::string& id) {
 void AdaptationOptions::validate() const {
   const AdaptationCase& c = adaptation_case;
   require(!c.priors.empty(), "hexapod adaptation: the case has no prior situation");
-  require(c.priors.front() == Situation{}, "hexapod adaptation: the first prior situation must be the intact robot on flat ground");
+  require(c.priors.front() == Situation{},
+          "hexapod adaptation: the first prior situation must be the intact robot on flat ground");
   require(!variants.empty(), "hexapod adaptation: no variant to run");
   for (const std::string& v : variants) {
     require(std::find(kVariants.begin(), kVariants.end(), v) != kVariants.end(),
@@ -173,8 +178,8 @@ void AdaptationOptions::validate() const {
   require(iterations >= 1, "hexapod adaptation: iterations must be >= 1");
   require(maps_per_replicate >= 1, "hexapod adaptation: maps per replicate must be >= 1");
   for (int t : test_iterations)
-    require(t >= 1 && t <= iterations, "hexapod adaptation: test iteration " + std::to_string(t) +
-                                           " is outside 1.." + std::to_string(iterations));
+    require(t >= 1 && t <= iterations,
+            "hexapod adaptation: test iteration " + std::to_string(t) + " is outside 1.." + std::to_string(iterations));
   require(threads >= 0, "hexapod adaptation: threads must be >= 0");
 }
 
@@ -210,7 +215,8 @@ AdaptationResults run_adaptation(const AdaptationOptions& o,
   const auto start = std::chrono::steady_clock::now();
   parallel_for(V * R, o.threads, [&](std::size_t job) {
     const int replicate = static_cast<int>(job % R);
-    results.runs[job] = run_one(o, o.variants[job / R], replicate, drawn[static_cast<std::size_t>(replicate)], target, progress);
+    results.runs[job] =
+        run_one(o, o.variants[job / R], replicate, drawn[static_cast<std::size_t>(replicate)], target, progress);
   });
   progress.finish();
   results.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -24,7 +24,7 @@ namespace mlei::experiments {
 
 /// One of the paper's test situations with the prior situations it may draw on.
 struct AdaptationCase {
-  std::string id;           ///< "A".."F" (the panels of Fig. 4)
+  std::string id;  ///< "A".."F" (the panels of Fig. 4)
   std::string description;
   Situation target;
   std::vector<Situation> priors;  ///< the first one is the intact robot on flat ground (ei-flat)
@@ -41,12 +41,12 @@ const AdaptationCase& paper_case(const std::string& id);
 struct AdaptationOptions {
   AdaptationCase adaptation_case;
   std::vector<std::string> variants{"ei-flat", "ei-random", "ei-right", "mlei"};
-  int replicates = 30;             ///< the paper's 30
-  int iterations = 10;             ///< trials per replicate (the paper's code: 10; Fig. 4 shows 5)
-  int maps_per_replicate = 5;      ///< maps drawn per prior situation (the paper's 5)
+  int replicates = 30;                      ///< the paper's 30
+  int iterations = 10;                      ///< trials per replicate (the paper's code: 10; Fig. 4 shows 5)
+  int maps_per_replicate = 5;               ///< maps drawn per prior situation (the paper's 5)
   std::vector<int> test_iterations{5, 10};  ///< where MLEI is compared with each baseline
   std::uint64_t seed = 1;
-  int threads = 0;                 ///< replicates run in parallel; results do not depend on it
+  int threads = 0;  ///< replicates run in parallel; results do not depend on it
   bool progress = true;
   /// GP, fit and search settings. The defaults are the paper's code: SE-ARD kernel, noise 1e-5,
   /// RPROP 300 iterations at every trial; initial_samples is forced to 0.
@@ -59,14 +59,14 @@ struct AdaptationOptions {
 
 /// One trial of one replicate.
 struct AdaptationTrial {
-  std::string situation;    ///< the situation of the map whose gait was run
-  int map = -1;             ///< its index among that situation's maps
-  std::size_t cell = 0;     ///< its cell
-  double reward = 0;        ///< distance walked (0 if the robot fell)
-  double predicted = 0;     ///< the map's reward for that cell (the prior)
-  double best = 0;          ///< best reward so far
+  std::string situation;      ///< the situation of the map whose gait was run
+  int map = -1;               ///< its index among that situation's maps
+  std::size_t cell = 0;       ///< its cell
+  double reward = 0;          ///< distance walked (0 if the robot fell)
+  double predicted = 0;       ///< the map's reward for that cell (the prior)
+  double best = 0;            ///< best reward so far
   double log_likelihood = 0;  ///< of the chosen map's GP before the trial
-  double seconds = 0;       ///< wall time of ask()
+  double seconds = 0;         ///< wall time of ask()
 };
 
 struct AdaptationRun {

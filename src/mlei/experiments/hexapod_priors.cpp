@@ -48,8 +48,9 @@ std::optional<qd::GridArchive> load_cached(const std::filesystem::path& path, co
   record_path.replace_extension(".json");
   if (!std::filesystem::exists(path)) return std::nullopt;
   std::ifstream in(record_path);
-  if (!in) throw InputError(path.string() + " has no " + record_path.filename().string() +
-                            " beside it, so how it was built is unknown; delete it or use another --maps folder");
+  if (!in)
+    throw InputError(path.string() + " has no " + record_path.filename().string() +
+                     " beside it, so how it was built is unknown; delete it or use another --maps folder");
   nlohmann::json record;
   try {
     record = nlohmann::json::parse(in);
@@ -57,8 +58,8 @@ std::optional<qd::GridArchive> load_cached(const std::filesystem::path& path, co
     throw InputError(record_path.string() + ": not valid JSON (" + e.what() + ")");
   }
   if (record != expected)
-    throw InputError(path.string() + " was built with other settings (" + record.dump() + ", asked " +
-                     expected.dump() + "); delete it or use another --maps folder");
+    throw InputError(path.string() + " was built with other settings (" + record.dump() + ", asked " + expected.dump() +
+                     "); delete it or use another --maps folder");
   qd::GridArchive map = io::load_map(path);
   if (map.genome_size() != kGenomeSize || !(map.shape() == prior_map_grid()))
     throw InputError(path.string() + " is not a 6-D body-orientation map of 54-parameter gaits");
@@ -113,7 +114,8 @@ qd::GridArchive build_prior_map(const Situation& situation, const PriorMapOption
   run.qd_offset = -10.0;  // no gait walks 10 m backwards in 10 s
   run.task = "hexapod " + scenario.name();
   run.progress = o.progress;
-  qd::run_map_elites(me, [&](const std::vector<Vector>& g) { return qd::evaluate_batch(g, evaluate, o.threads); }, run);
+  qd::run_map_elites(
+      me, [&](const std::vector<Vector>& g) { return qd::evaluate_batch(g, evaluate, o.threads); }, run);
   return me.archive();
 }
 
