@@ -69,8 +69,9 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
       "  F  front-right and middle-left legs shortened, flat ground; the priors of E (35 maps)\n"
       "Variants: ei-flat (IT&E: one flat-ground map), ei-random (a random map each trial), ei-right (one\n"
       "map of the target situation, when it is a prior) and mlei. Missing maps are built first and\n"
-      "cached in --maps (MAP-Elites, --map-evaluations each); writes trials.csv, a summary with\n"
-      "Mann-Whitney U tests and the figure.");
+      "cached in --maps (MAP-Elites, --map-evaluations each: at the default budget about 80 s per map on\n"
+      "2 cores, so 80 minutes for the 60 maps of case A; --maps-per-situation 5 --map-evaluations 4000\n"
+      "is a 6-minute version); writes trials.csv, a summary with Mann-Whitney U tests and the figure.");
   cmd->add_option("--case", a.case_id, "A, B, C, D, E or F (the panels of Fig. 4)")->capture_default_str();
   cmd->add_option("--maps", a.maps_dir, "Folder of the prior maps (built there when missing, reused after)")
       ->capture_default_str();
