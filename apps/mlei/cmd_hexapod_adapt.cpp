@@ -27,7 +27,7 @@ struct AdaptArgs {
 void run_adapt(AdaptArgs a, bool variants_given) {
   experiments::AdaptationOptions o = a.options;
   o.adaptation_case = experiments::paper_case(a.case_id);
-  if (!variants_given && o.adaptation_case.target_prior() < 0)
+  if (!variants_given && o.adaptation_case.right_prior < 0)
     o.variants.erase(std::remove(o.variants.begin(), o.variants.end(), "ei-right"), o.variants.end());
   o.progress = !a.quiet;
   o.validate();
@@ -68,7 +68,7 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
       "  E  left middle leg removed, flat ground; priors intact + each leg removed (35 maps)\n"
       "  F  front-right and middle-left legs shortened, flat ground; the priors of E (35 maps)\n"
       "Variants: ei-flat (IT&E: one flat-ground map), ei-random (a random map each trial), ei-right (one\n"
-      "map of the target situation, when it is a prior) and mlei. Missing maps are built first and\n"
+      "map of the actual stairs or damage: cases A, C, E) and mlei. Missing maps are built first and\n"
       "cached in --maps (MAP-Elites, --map-evaluations each: at the default budget about 80 s per map on\n"
       "2 cores, so 80 minutes for the 60 maps of case A; --maps-per-situation 5 --map-evaluations 4000\n"
       "is a 6-minute version); writes trials.csv, a summary with Mann-Whitney U tests and the figure.");

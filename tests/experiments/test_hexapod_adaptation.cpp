@@ -72,12 +72,17 @@ TEST(HexapodCases, ThePapersSixPanels) {
   ASSERT_EQ(paper_cases().size(), 6u);
   const AdaptationCase& a = paper_case("a");
   EXPECT_EQ(a.priors.size(), 4u);  // x 5 maps = the paper's 20 priors
-  EXPECT_EQ(a.target_prior(), 3);
+  EXPECT_EQ(a.priors[static_cast<std::size_t>(a.right_prior)], a.target);  // the hard stairs
   EXPECT_EQ(paper_case("B").priors.size(), 3u);  // 15 priors, without the medium stairs
-  EXPECT_EQ(paper_case("B").target_prior(), -1);
+  EXPECT_EQ(paper_case("B").right_prior, -1);
   EXPECT_EQ(paper_case("E").priors.size(), 7u);  // 35 priors: intact + 6 removed legs
   EXPECT_EQ(paper_case("E").target.name(), "flat/remove:1");
-  EXPECT_EQ(paper_case("F").target_prior(), -1);
+  EXPECT_EQ(paper_case("F").right_prior, -1);
+  // On the hard stairs without its left middle leg, the "right" prior is the real stairs.
+  const AdaptationCase& c = paper_case("C");
+  EXPECT_EQ(c.priors[static_cast<std::size_t>(c.right_prior)].name(), "hard_stairs");
+  const AdaptationCase& e = paper_case("E");
+  EXPECT_EQ(e.priors[static_cast<std::size_t>(e.right_prior)], e.target);
   for (const AdaptationCase& c : paper_cases()) EXPECT_EQ(c.priors.front(), Situation{}) << c.id;
   EXPECT_THROW(paper_case("G"), InputError);
 }

@@ -70,7 +70,7 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
   bo.threads = 1;
   bo.seed = derive_seed(o.seed, {static_cast<std::uint64_t>(replicate)});
   if (variant == "ei-flat" || variant == "ei-right") {
-    const int situation = variant == "ei-flat" ? 0 : c.target_prior();
+    const int situation = variant == "ei-flat" ? 0 : c.right_prior;
     maps.push_back(drawn[static_cast<std::size_t>(situation)].front());
     bo.selection = acquisition::PriorSelection::Fixed;
     bo.fixed_prior = 0;
@@ -118,11 +118,6 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
 
 }  // namespace
 
-int AdaptationCase::target_prior() const {
-  const auto it = std::find(priors.begin(), priors.end(), target);
-  return it == priors.end() ? -1 : static_cast<int>(it - priors.begin());
-}
-
 const std::vector<AdaptationCase>& paper_cases() {
   using hexapod::Environment;
   static const std::vector<AdaptationCase> cases = [] {
@@ -135,18 +130,18 @@ const std::vector<AdaptationCase>& paper_cases() {
       damages.push_back(at(Environment::kFlat, ("remove:" + std::to_string(leg)).c_str()));
     return std::vector<AdaptationCase>{
         {"A", "intact robot on hard stairs; stairs priors including the hard stairs (20 maps)",
-         at(Environment::kHardStairs), terrains},
+         at(Environment::kHardStairs), terrains, 3},
         {"B", "intact robot on medium stairs; stairs priors without the medium stairs (15 maps)",
-         at(Environment::kMediumStairs), terrains_but_medium},
+         at(Environment::kMediumStairs), terrains_but_medium, -1},
         {"C",
          "left middle leg removed, on hard stairs; stairs priors including the hard stairs, no damage prior (20 maps)",
-         at(Environment::kHardStairs, "remove:1"), terrains},
+         at(Environment::kHardStairs, "remove:1"), terrains, 3},
         {"D", "left middle leg removed, on medium stairs; stairs priors without the medium stairs (15 maps)",
-         at(Environment::kMediumStairs, "remove:1"), terrains_but_medium},
+         at(Environment::kMediumStairs, "remove:1"), terrains_but_medium, -1},
         {"E", "left middle leg removed, on flat ground; priors of the intact robot and each removed leg (35 maps)",
-         at(Environment::kFlat, "remove:1"), damages},
+         at(Environment::kFlat, "remove:1"), damages, 2},
         {"F", "front right and middle left legs shortened, on flat ground; the same 35 damage priors",
-         at(Environment::kFlat, "shorten:1,shorten:3"), damages},
+         at(Environment::kFlat, "shorten:1,shorten:3"), damages, -1},
     };
   }();
   return cases;
@@ -166,13 +161,15 @@ void AdaptationOptions::validate() const {
   require(!c.priors.empty(), "hexapod adaptation: the case has no prior situation");
   require(c.priors.front() == Situation{},
           "hexapod adaptation: the first prior situation must be the intact robot on flat ground");
+  require(c.right_prior >= -1 && c.right_prior < static_cast<int>(c.priors.size()),
+          "hexapod adaptation: the ei-right prior situation is not one of the case's");
   require(!variants.empty(), "hexapod adaptation: no variant to run");
   for (const std::string& v : variants) {
     require(std::find(kVariants.begin(), kVariants.end(), v) != kVariants.end(),
             "hexapod adaptation: unknown variant '" + v + "' (choose ei-flat, ei-random, ei-right, mlei)");
-    require(v != "ei-right" || c.target_prior() >= 0,
-            "hexapod adaptation: ei-right needs maps of the target situation " + c.target.name() +
-                ", which is not among case " + c.id + "'s priors");
+    require(v != "ei-right" || c.right_prior >= 0,
+            "hexapod adaptation: ei-right needs maps of the actual stairs or damage of " + c.target.name() +
+                ", and case " + c.id + " has none among its priors");
   }
   require(replicates >= 1, "hexapod adaptation: replicates must be >= 1");
   require(iterations >= 1, "hexapod adaptation: iterations must be >= 1");

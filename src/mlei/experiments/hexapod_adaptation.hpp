@@ -5,7 +5,7 @@
 // maps of every prior situation; the variants are
 //   ei-flat    EI with one map of the intact robot on flat ground (Intelligent Trial & Error);
 //   ei-random  EI with a map drawn at random among the replicate's maps at every iteration;
-//   ei-right   EI with one map of the target situation itself (only when it is a prior situation);
+//   ei-right   EI with one map of the actual stairs or damage (only when a prior situation is that);
 //   mlei       MLEI over all the replicate's maps.
 // A trial runs, in the target situation, the gait that the chosen map stores in the chosen cell.
 // The multi-map variants search the cells filled in all their maps (as the paper's code does);
@@ -28,9 +28,10 @@ struct AdaptationCase {
   std::string description;
   Situation target;
   std::vector<Situation> priors;  ///< the first one is the intact robot on flat ground (ei-flat)
-
-  /// The index of the target among the prior situations, or -1 (then ei-right is unavailable).
-  int target_prior() const;
+  /// The prior situation of ei-right, "the prior corresponding to the real stairs or damage"
+  /// (the paper's Fig. 4): the target itself, or for a damaged robot on stairs the intact robot on
+  /// those stairs; -1 when no prior situation corresponds (then ei-right is unavailable).
+  int right_prior = -1;
 };
 
 /// The six cases of Fig. 4 (see docs/hexapod-experiments.md for the choices the paper leaves open).
