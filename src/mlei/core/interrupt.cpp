@@ -12,11 +12,7 @@ std::atomic<bool> g_requested{false};
 std::atomic<bool> g_guarded{false};
 struct sigaction g_old_int, g_old_term;
 
-extern "C" void on_signal(int signal) {
-  g_requested.store(true);
-  // The next signal gets the default action: a user who insists is not kept waiting.
-  std::signal(signal, SIG_DFL);
-}
+extern "C" void on_signal(int) { g_requested.store(true); }
 
 }  // namespace
 
@@ -25,6 +21,9 @@ InterruptGuard::InterruptGuard() {
   g_requested.store(false);
   struct sigaction action {};
   action.sa_handler = on_signal;
+  // One delivery only: the next signal gets the default action, so a user who insists is not
+  // kept waiting.
+  action.sa_flags = SA_RESETHAND;
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, &g_old_int);
   sigaction(SIGTERM, &action, &g_old_term);
