@@ -106,7 +106,8 @@ void run(const HexapodRunArgs& a) {
 }  // namespace
 
 void add_hexapod_command(CLI::App& app) {
-  auto* hex = app.add_subcommand("hexapod", "The 6-legged robot (MuJoCo): run a gait, see what it does; the paper's adaptation experiments");
+  auto* hex = app.add_subcommand(
+      "hexapod", "The 6-legged robot (MuJoCo): run a gait and see what it does; the paper's adaptation experiments");
   hex->require_subcommand(1);
   auto args = std::make_shared<HexapodRunArgs>();
   auto* run_cmd = hex->add_subcommand(
@@ -138,7 +139,8 @@ void add_hexapod_command(CLI::App& app) {
   run_cmd->add_option("--azimuth", args->camera.azimuth, "Camera azimuth in degrees (90: left side, 180: behind)")
       ->capture_default_str();
   run_cmd->add_option("--dt", args->model.time_step,
-                      "Physics time step in seconds (0.015, the reference step, is the default; 0.002 for a fidelity check)")
+                      "Physics time step in seconds (the default 0.015 is DART's reference step; 0.002 for a\n"
+                      "fidelity check)")
       ->capture_default_str();
   run_cmd->add_option("--solver", args->model.solver, "MuJoCo constraint solver: PGS, Newton or CG")
       ->capture_default_str();
