@@ -4,6 +4,7 @@
 #include <signal.h>
 
 #include <chrono>
+#include <functional>
 #include <thread>
 
 #include "mlei/io/map_file.hpp"
@@ -34,6 +35,20 @@ std::vector<std::string> common(const fs::path& dir, const std::string& budget, 
           "--stats", (dir / (name + ".csv")).string()};
 }
 
+// Starts a run with a budget it cannot finish, checkpointing every `every` batches.
+pid_t spawn_endless_run(const fs::path& dir, const fs::path& ckpt, const char* every, const fs::path& log) {
+  std::vector<std::string> args = common(dir, "2000000000", "run");
+  for (const char* a : {"--checkpoint", ckpt.c_str(), "--checkpoint-every", every}) args.push_back(a);
+  return spawn(args, log);
+}
+
+// Polls `done` every 5 ms, for at most two minutes.
+void wait_until(const std::function<bool()>& done) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!done() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+}
+
 }  // namespace
 
 TEST(ResumeAfterKill, EqualsUninterruptedRun) {
@@ -41,16 +56,11 @@ TEST(ResumeAfterKill, EqualsUninterruptedRun) {
   fs::path dir = test::fresh_dir("mlei_resume");
   fs::path ckpt = dir / "run.ckpt";
 
-  // A run with a budget it cannot finish, checkpointing every batch, killed once it has a few.
-  std::vector<std::string> args = common(dir, "2000000000", "run");
-  for (const char* a : {"--checkpoint", ckpt.c_str(), "--checkpoint-every", "1"}) args.push_back(a);
-  pid_t pid = spawn(args, dir / "killed.log");
-  auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  std::uint64_t batches = 0;
-  while (batches < 4 && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    if (fs::exists(ckpt)) batches = qd::read_checkpoint(ckpt).state.batches;  // atomic: never half written
-  }
+  // Checkpointing every batch, killed once it has a few.
+  pid_t pid = spawn_endless_run(dir, ckpt, "1", dir / "killed.log");
+  wait_until([&] {  // the checkpoint is written atomically: never half written
+    return fs::exists(ckpt) && qd::read_checkpoint(ckpt).state.batches >= 4;
+  });
   ASSERT_EQ(kill(pid, SIGKILL), 0);
   int status = 0;
   waitpid(pid, &status, 0);
@@ -86,13 +96,9 @@ TEST(ResumeAfterKill, EqualsUninterruptedRun) {
 TEST(ResumeAfterKill, SigtermStopsGracefullyAndResumes) {
   fs::path dir = test::fresh_dir("mlei_sigterm");
   fs::path ckpt = dir / "run.ckpt";
-  std::vector<std::string> args = common(dir, "2000000000", "run");
   // Checkpoints only every 1000 batches: what the stop saves is the stop's own checkpoint.
-  for (const char* a : {"--checkpoint", ckpt.c_str(), "--checkpoint-every", "1000"}) args.push_back(a);
-  pid_t pid = spawn(args, dir / "stopped.log");
-  auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!fs::exists(dir / "run.csv") && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  pid_t pid = spawn_endless_run(dir, ckpt, "1000", dir / "stopped.log");
+  wait_until([&] { return fs::exists(dir / "run.csv"); });
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // a few batches
   ASSERT_EQ(kill(pid, SIGTERM), 0);
   int status = 0;
