@@ -2,6 +2,7 @@ if(MLEI_WITH_HEXAPOD)
   mlei_add_test(test_hexapod_controller SOURCES test_controller.cpp LIBS mlei_hexapod)
   mlei_add_test(test_hexapod_model SOURCES test_model.cpp LIBS mlei_hexapod)
   mlei_add_test(test_hexapod_episode SOURCES test_episode.cpp LIBS mlei_hexapod)
+  mlei_add_test(test_hexapod_repertoire SOURCES test_repertoire.cpp LIBS mlei_hexapod)
   # Replays 100 gaits of the Nature 2015 map; too slow for the sanitizer build.
   mlei_add_test(test_hexapod_archive SOURCES test_archive.cpp LIBS mlei_hexapod mlei_experiments LABELS no-sanitize)
   # Mesa's software OpenGL keeps allocations LeakSanitizer reports; it runs in the release build.

@@ -25,7 +25,7 @@ double weight(int j) {
 
 TEST(HexapodSignal, FilteredSquareWaveSamples) {
   const auto s = periodic_signal(1.0, 0.0, 0.5);
-  EXPECT_NEAR(s[25], 1.0, 1e-12);   // more than 10 samples from either edge
+  EXPECT_NEAR(s[25], 1.0, 1e-12);  // more than 10 samples from either edge
   EXPECT_NEAR(s[75], -1.0, 1e-12);
   // At a rising edge, 11 taps see +1 and 10 see -1: the sum is the centre weight.
   EXPECT_NEAR(s[0], weight(0), 1e-12);
@@ -85,12 +85,37 @@ TEST(HexapodController, Knee2Of54StaysInThePapersInterval) {
       EXPECT_GE(knee2, -knee1 - 1e-12);
       EXPECT_LE(knee2, -knee1 + kPi / 4 + 1e-12);
     }
-    EXPECT_NEAR(q[17], -q[16] + kPi / 8, 1e-12);  // s3 = 0 is the middle of the interval
+    EXPECT_NEAR(q[17], -q[16], 1e-12);  // s3 = 0: the tibia is vertical
   }
   mlei::Vector hi = mlei::Vector::Zero(54);
   hi.segment(6, 3) << 1, 0, 1;  // leg 0's s3 = +1 always: the far end of the interval
   const auto q = OpenLoopController(ControllerKind::k54, hi).targets(0.3);
   EXPECT_NEAR(q[2], -q[1] + kPi / 4, 1e-12);
+}
+
+// The paper's code: s3 is a square wave between +a and 0 (not -a), and knee 2 = -(pi/4) s2 +
+// (pi/4) s3. Values computed by hand from the filter's weights w_j = exp(-j^2 / 18) / Z.
+TEST(HexapodController, Knee2Of54AgainstHandComputedValues) {
+  double Z = 0;
+  for (int j = -10; j <= 10; ++j) Z += std::exp(-(j * j) / 18.0);
+  const double w0 = 1.0 / Z;
+  mlei::Vector p = mlei::Vector::Zero(54);
+  // Leg 1: s2 = (0.5, 0, 1): constant +0.5; s3 = (0.8, 0, 0.5): 0.8 on samples 0..49, 0 after.
+  p.segment(9 + 3, 3) << 0.5, 0.0, 1.0;
+  p.segment(9 + 6, 3) << 0.8, 0.0, 0.5;
+  const OpenLoopController c(ControllerKind::k54, p);
+  const double knee1 = (kPi / 4) * 0.5;
+  auto knee2 = [&](int k) { return c.targets_at_sample(k)[1 * 3 + 2]; };
+  EXPECT_NEAR(c.targets_at_sample(25)[1 * 3 + 1], knee1, 1e-12);
+  EXPECT_NEAR(knee2(25), -knee1 + (kPi / 4) * 0.8, 1e-12);  // inside the high half
+  EXPECT_NEAR(knee2(75), -knee1, 1e-12);                    // inside the low half: 0, not -a
+  // At sample 0 the filter window sees samples 0..10 high and 90..99 low: s3 = 0.8 (1 + w0) / 2.
+  EXPECT_NEAR(knee2(0), -knee1 + (kPi / 4) * 0.8 * (1 + w0) / 2, 1e-12);
+  // Sample 50 sees 40..49 high: s3 = 0.8 (1 - w0) / 2.
+  EXPECT_NEAR(knee2(50), -knee1 + (kPi / 4) * 0.8 * (1 - w0) / 2, 1e-12);
+  // The plus-zero wave is the plus-minus one shifted up by a and halved.
+  const auto pm = periodic_signal(0.8, 0.3, 0.4), pz = periodic_signal(0.8, 0.3, 0.4, SignalLevels::kPlusZero);
+  for (int k = 0; k < 100; ++k) EXPECT_NEAR(pz[k], (pm[k] + 0.8) / 2, 1e-12) << k;
 }
 
 TEST(HexapodController, RefusesBadParameters) {

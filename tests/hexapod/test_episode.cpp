@@ -9,8 +9,8 @@
 #include "mlei/core/error.hpp"
 #include "mlei/core/parallel.hpp"
 #include "mlei/core/random.hpp"
-#include "mlei/tasks/hexapod/descriptors.hpp"
 #include "mlei/tasks/hexapod/controller.hpp"
+#include "mlei/tasks/hexapod/descriptors.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
 
 using namespace mlei::hexapod;
@@ -87,8 +87,9 @@ TEST(HexapodEpisode, HardStairsClimbAStepOrStopHonestly) {
     // Alive but not up a step: it must have stopped before the second step.
     EXPECT_LT(r.distance, kStairsStartX + 0.25) << "walked past the first step without climbing it";
   } else {
-    // Dead on the stairs (e.g. turned over on a riser): no reward, the episode stopped there.
-    EXPECT_EQ(r.reward, 0.0);
+    // Dead on the stairs (e.g. turned over on a riser): the episode stopped there, and a robot
+    // that turned over scores -1 (the paper's code), a failed simulation 0.
+    EXPECT_EQ(r.reward, r.end == EpisodeEnd::kTurnedOver ? kTurnedOverReward : 0.0);
     EXPECT_LT(r.time, 10.0);
     EXPECT_NE(r.end, EpisodeEnd::kCompleted);
     EXPECT_NEAR(r.trajectory->back().t, r.time, 1e-9);
@@ -153,25 +154,32 @@ TEST(HexapodEpisode, DescriptorsAreInTheirBins) {
 }
 
 TEST(HexapodDescriptors, OrientationBinsAndAngles) {
+  // round(5 p) capped at bin 4 (Sferes2): the edges 0.1, 0.3, 0.5, 0.7 round up, 0.9 and 1.0
+  // fall in the last bin.
   EXPECT_EQ(orientation_bin(0.0), 0.0);
-  EXPECT_EQ(orientation_bin(0.199), 0.0);
-  EXPECT_EQ(orientation_bin(0.2), 0.2);
-  EXPECT_EQ(orientation_bin(0.79), 0.6);
+  EXPECT_EQ(orientation_bin(0.099), 0.0);
+  EXPECT_EQ(orientation_bin(0.1), 0.2);
+  EXPECT_EQ(orientation_bin(0.299), 0.2);
+  EXPECT_EQ(orientation_bin(0.3), 0.4);
+  EXPECT_EQ(orientation_bin(0.5), 0.6);
+  EXPECT_EQ(orientation_bin(0.699), 0.6);
+  EXPECT_EQ(orientation_bin(0.7), 0.8);
+  EXPECT_EQ(orientation_bin(0.9), 0.8);
   EXPECT_EQ(orientation_bin(1.0), 0.8);
   OrientationDescriptor d;
   const double t = 0.005 * std::numbers::pi;
-  d.add({0, 2 * t, 0});   // pitch up
+  d.add({0, 2 * t, 0});  // pitch up
   d.add({0, 2 * t, 0});
-  d.add({-2 * t, 0, 0});  // roll negative
-  d.add({0, 0, 0.5 * t}); // within the dead band
+  d.add({-2 * t, 0, 0});   // roll negative
+  d.add({0, 0, 0.5 * t});  // within the dead band
   const mlei::Vector p = d.proportions();
-  EXPECT_DOUBLE_EQ(p[0], 0.5);   // pitch > t
+  EXPECT_DOUBLE_EQ(p[0], 0.5);  // pitch > t
   EXPECT_DOUBLE_EQ(p[1], 0.0);
   EXPECT_DOUBLE_EQ(p[2], 0.0);
   EXPECT_DOUBLE_EQ(p[3], 0.25);  // roll < -t
   EXPECT_DOUBLE_EQ(p[4], 0.0);
-  EXPECT_DOUBLE_EQ(d.value()[0], 0.4);
-  EXPECT_DOUBLE_EQ(d.value()[3], 0.2);
+  EXPECT_DOUBLE_EQ(d.value()[0], 0.6);  // round(5 x 0.5) = 3
+  EXPECT_DOUBLE_EQ(d.value()[3], 0.2);  // round(5 x 0.25) = 1
   // A rotation about z by 0.3 relative to a start already yawed by 1.0.
   const double q0[4] = {std::cos(0.5), 0, 0, std::sin(0.5)};
   const double q[4] = {std::cos(0.65), 0, 0, std::sin(0.65)};
@@ -223,10 +231,27 @@ TEST(HexapodEpisode, BlowUpIsDeadNotACrash) {
   mlei::Vector p = mlei::Vector::Ones(36);
   const EpisodeResult r = simulate(s, p);
   EXPECT_FALSE(r.alive);
-  EXPECT_EQ(r.reward, 0.0);
+  EXPECT_EQ(r.reward, r.end == EpisodeEnd::kTurnedOver ? kTurnedOverReward : 0.0);
   EXPECT_TRUE(r.end == EpisodeEnd::kUnstable || r.end == EpisodeEnd::kThrown || r.end == EpisodeEnd::kTurnedOver)
       << episode_end_name(r.end);
   EXPECT_EQ(r.orientation.size(), 6);
+}
+
+TEST(HexapodEpisode, CoveringTheMaximumDistanceStopsTheEpisode) {
+  EpisodeOptions o;
+  o.max_distance = 0.3;  // the paper's code stops at 3 m; the tripod covers 0.3 m in a few s
+  o.record_trajectory = true;
+  const EpisodeResult r = simulate(flat36(), tripod_gait_36(), o);
+  EXPECT_EQ(r.end, EpisodeEnd::kReachedEnd);
+  EXPECT_TRUE(r.alive);
+  EXPECT_LT(r.time, 10.0);
+  EXPECT_GT(r.reward, 0.3);
+  EXPECT_LT(r.reward, 0.31);  // it stopped at the first step past 0.3 m
+  EXPECT_EQ(r.reward, r.distance);
+  // The previous step was still within the distance.
+  const auto& t = *r.trajectory;
+  EXPECT_LE(t[t.size() - 2].x - t.front().x, 0.3);
+  EXPECT_EQ(EpisodeOptions{}.max_distance, 3.0);
 }
 
 TEST(HexapodEpisode, RefusesBadInput) {

@@ -98,7 +98,7 @@ TEST(HexapodModel, PositiveKnee1LiftsTheFootOnBothSides) {
 
 TEST(HexapodModel, OnlyFeetCollideWithTheTerrain) {
   // Contacts come only from the predefined pairs: every foot against the ground and each of the
-  // 16 hard steps, and no geom takes part in dynamic (broadphase) collisions.
+  // 5 hard steps, and no geom takes part in dynamic (broadphase) collisions.
   const World w(Environment::kHardStairs, parse_damage("remove:2"), {});
   const mjModel* m = &w.model();
   EXPECT_EQ(m->opt.collision, mjCOL_PAIR);
@@ -106,7 +106,7 @@ TEST(HexapodModel, OnlyFeetCollideWithTheTerrain) {
     EXPECT_EQ(m->geom_contype[g], 0) << g;
     EXPECT_EQ(m->geom_conaffinity[g], 0) << g;
   }
-  ASSERT_EQ(m->npair, 5 * (1 + 16));
+  ASSERT_EQ(m->npair, 5 * (1 + 5));
   std::set<std::pair<int, int>> pairs;
   for (int p = 0; p < m->npair; ++p) {
     // MuJoCo's compiler may swap the two geoms of a pair.
@@ -146,26 +146,37 @@ TEST(HexapodModel, ShortenedLegHasAHalfTibia) {
   }
 }
 
-TEST(HexapodModel, StairsAreWhereTheySay) {
+// The reference's boxes (hexapod.md's stairs table): box i of length L_i centred on (cx_i, cz_i)
+// with height h_box, i.e. x in [cx - L/2, cx + L/2] with its top at cz + h_box / 2.
+TEST(HexapodModel, StairsAreWhereTheReferencePutsThem) {
   struct Case {
     Environment env;
-    double height, depth;
+    double length0, length_step, cx0, cx_step, box_height, rise;
   };
-  for (const Case c : {Case{Environment::kEasyStairs, 0.04, 0.5}, Case{Environment::kMediumStairs, 0.05, 0.2},
-                       Case{Environment::kHardStairs, 0.075, 0.25}}) {
+  for (const Case c : {Case{Environment::kEasyStairs, 2.8, 0.5, 1.9, 0.25, 0.08, 0.04},
+                       Case{Environment::kMediumStairs, 2.6, 0.2, 1.8, 0.1, 0.10, 0.05},
+                       Case{Environment::kHardStairs, 2.6, 0.25, 1.8, 0.125, 0.15, 0.075}}) {
     const World w(c.env, {}, {});
     const mjModel* m = &w.model();
-    for (int k = 0; k < 3; ++k) {
-      const int g = mj_name2id(m, mjOBJ_GEOM, ("step" + std::to_string(k)).c_str());
+    ASSERT_EQ(stair_boxes(c.env).size(), 5u);
+    EXPECT_LT(mj_name2id(m, mjOBJ_GEOM, "step5"), 0);
+    for (int i = 0; i < 5; ++i) {
+      const double L = c.length0 - c.length_step * i, cx = c.cx0 + c.cx_step * i;
+      const double top = c.rise * i + c.box_height / 2;
+      const int g = mj_name2id(m, mjOBJ_GEOM, ("step" + std::to_string(i)).c_str());
       ASSERT_GE(g, 0);
-      EXPECT_NEAR(m->geom_pos[3 * g] - m->geom_size[3 * g], kStairsStartX + k * c.depth, 1e-9);  // front edge
-      EXPECT_NEAR(2 * m->geom_size[3 * g], c.depth, 1e-9);
+      EXPECT_NEAR(m->geom_pos[3 * g] - m->geom_size[3 * g], cx - L / 2, 1e-9) << i;  // front edge
+      EXPECT_NEAR(m->geom_pos[3 * g] + m->geom_size[3 * g], cx + L / 2, 1e-9) << i;  // back edge
       EXPECT_NEAR(2 * m->geom_size[3 * g + 1], 1.2, 1e-9);
-      EXPECT_NEAR(m->geom_pos[3 * g + 2] + m->geom_size[3 * g + 2], (k + 1) * c.height, 1e-9);  // top
-      EXPECT_NEAR(w.terrain_height(kStairsStartX + (k + 0.5) * c.depth, 0.0), (k + 1) * c.height, 1e-12);
+      EXPECT_NEAR(m->geom_pos[3 * g + 2] + m->geom_size[3 * g + 2], top, 1e-9) << i;
+      // On the step's tread (between its front edge and the next one) the terrain is its top.
+      EXPECT_NEAR(w.terrain_height(cx - L / 2 + 0.05, 0.1), top, 1e-12) << i;
     }
-    EXPECT_EQ(w.terrain_height(0.0, 0.0), 0.0);
-    EXPECT_GE(stair_boxes(c.env).back().x_end, kStairsStartX + kStairsLength - 1e-9);
+    // The first step starts 0.5 m ahead; the plateau is the fifth step's top, up to its end.
+    EXPECT_NEAR(stair_boxes(c.env).front().x_begin, 0.5, 1e-12);
+    EXPECT_EQ(w.terrain_height(0.45, 0.0), 0.0);
+    EXPECT_NEAR(w.terrain_height(3.0, 0.0), 5 * c.rise, 1e-12);
+    EXPECT_EQ(w.terrain_height(1.0, 0.7), 0.0);  // beside the 1.2 m wide flight
   }
   const World flat(Environment::kFlat, {}, {});
   EXPECT_LT(mj_name2id(&flat.model(), mjOBJ_GEOM, "step0"), 0);

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -11,7 +12,7 @@
 #include "mlei/io/map_file.hpp"
 #include "mlei/qd/local_evaluation.hpp"
 #include "mlei/qd/run.hpp"
-#include "mlei/tasks/hexapod/episode.hpp"
+#include "mlei/tasks/hexapod/repertoire.hpp"
 
 namespace mlei::experiments {
 namespace {
@@ -39,7 +40,13 @@ nlohmann::json build_record(const Situation& situation, const PriorMapOptions& o
           {"grid_steps", me.variation.grid_steps},
           {"eta", me.variation.eta},
           {"controller", "54"},
-          {"descriptor", "body-orientation"}};
+          {"descriptor", "body-orientation"},
+          // The robot of the paper's code (issue 8): a map built before these is refused.
+          {"knee2_signal", "plus-zero"},
+          {"orientation_binning", "round"},
+          {"stairs", "five-steps-plateau"},
+          {"max_distance", 3.0},
+          {"turned_over_reward", hexapod::kTurnedOverReward}};
 }
 
 // The cached map at `path`, or nothing if it is not there yet; a map built differently is an error.
@@ -94,25 +101,19 @@ void PriorMapOptions::validate() const {
   map_elites.validate();
 }
 
-GridShape prior_map_grid() { return GridShape::uniform(6, 5, Binning::Floor); }
+GridShape prior_map_grid() { return hexapod::descriptor_grid(hexapod::DescriptorKind::kBodyOrientation); }
 
 qd::GridArchive build_prior_map(const Situation& situation, const PriorMapOptions& o, int index) {
   o.validate();
-  const hexapod::Scenario scenario(situation.env, situation.damage, hexapod::ControllerKind::k54);
-  const qd::Evaluator evaluate = [&scenario](const Vector& genome) {
-    const hexapod::EpisodeResult e = hexapod::evaluate(scenario, genome);
-    qd::EvaluationResult r;
-    r.reward = e.reward;
-    r.alive = e.alive;
-    r.descriptor = e.orientation;
-    return r;
-  };
+  auto scenario =
+      std::make_shared<const hexapod::Scenario>(situation.env, situation.damage, hexapod::ControllerKind::k54);
+  const qd::Evaluator evaluate = hexapod::make_evaluator(scenario, hexapod::DescriptorKind::kBodyOrientation);
   const std::uint64_t seed = derive_seed(o.seed, {name_hash(situation.file_stem()), static_cast<std::uint64_t>(index)});
   qd::MapElites me(qd::GridArchive(prior_map_grid(), kGenomeSize), o.map_elites, seed);
   qd::RunOptions run;
   run.evaluations = o.evaluations;
-  run.qd_offset = -10.0;  // no gait walks 10 m backwards in 10 s
-  run.task = "hexapod " + scenario.name();
+  run.qd_offset = hexapod::kRewardLowerBound;
+  run.task = "hexapod " + scenario->name();
   run.progress = o.progress;
   qd::run_map_elites(
       me, [&](const std::vector<Vector>& g) { return qd::evaluate_batch(g, evaluate, o.threads); }, run);

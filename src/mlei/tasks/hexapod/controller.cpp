@@ -39,10 +39,11 @@ std::string_view controller_name(ControllerKind kind) { return kind == Controlle
 
 std::size_t parameter_count(ControllerKind kind) { return kind == ControllerKind::k36 ? 36 : 54; }
 
-std::array<double, kSignalSamples> periodic_signal(double amplitude, double phase, double duty) {
+std::array<double, kSignalSamples> periodic_signal(double amplitude, double phase, double duty, SignalLevels levels) {
   std::array<double, kSignalSamples> raw{};
   const int high = static_cast<int>(std::floor(duty * kSignalSamples));
-  for (int i = 0; i < kSignalSamples; ++i) raw[i] = i < high ? amplitude : -amplitude;
+  const double low = levels == SignalLevels::kPlusMinus ? -amplitude : 0.0;
+  for (int i = 0; i < kSignalSamples; ++i) raw[i] = i < high ? amplitude : low;
   static const auto kernel = gaussian_kernel();
   std::array<double, kSignalSamples> smooth{};
   for (int i = 0; i < kSignalSamples; ++i) {
@@ -60,8 +61,8 @@ void validate_parameters(ControllerKind kind, const Vector& params) {
   const auto expected = parameter_count(kind);
   if (static_cast<std::size_t>(params.size()) != expected) {
     std::ostringstream msg;
-    msg << "the " << controller_name(kind) << "-parameter hexapod controller needs " << expected
-        << " parameters, got " << params.size();
+    msg << "the " << controller_name(kind) << "-parameter hexapod controller needs " << expected << " parameters, got "
+        << params.size();
     throw InputError(msg.str());
   }
   for (Eigen::Index i = 0; i < params.size(); ++i) {
@@ -80,7 +81,9 @@ OpenLoopController::OpenLoopController(ControllerKind kind, const Vector& params
   for (int leg = 0; leg < kLegs; ++leg) {
     for (int s = 0; s < signals; ++s) {
       const int base = leg * per_leg + 3 * s;
-      signals_[leg][s] = periodic_signal(params[base], params[base + 1], params[base + 2]);
+      // The 54-parameter controller's third signal swings between +a and 0 (the paper's code).
+      const SignalLevels levels = s == 2 ? SignalLevels::kPlusZero : SignalLevels::kPlusMinus;
+      signals_[leg][s] = periodic_signal(params[base], params[base + 1], params[base + 2], levels);
     }
   }
 }
@@ -91,10 +94,9 @@ JointTargets OpenLoopController::targets_at_sample(long k) const {
   for (int leg = 0; leg < kLegs; ++leg) {
     const double hip = -(kPi / 8) * signals_[leg][0][i];
     const double knee1 = (kPi / 4) * signals_[leg][1][i];
-    // 54 parameters: s3 in [-1, 1] maps affinely onto the paper's interval
-    // [-knee1, -knee1 + pi/4], so the tibia is vertical at s3 = -1 and at most pi/4 off it.
-    const double knee2 =
-        kind_ == ControllerKind::k36 ? -knee1 : -knee1 + (kPi / 8) * (1.0 + signals_[leg][2][i]);
+    // 54 parameters: s3 in [0, a] keeps knee 2 in the paper's [-knee1, -knee1 + pi/4]: the tibia
+    // is vertical when s3 = 0 and at most pi/4 off the vertical.
+    const double knee2 = kind_ == ControllerKind::k36 ? -knee1 : -knee1 + (kPi / 4) * signals_[leg][2][i];
     q[leg * 3 + 0] = hip;
     q[leg * 3 + 1] = knee1;
     q[leg * 3 + 2] = knee2;

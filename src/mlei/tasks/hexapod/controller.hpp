@@ -18,18 +18,23 @@ inline constexpr int kSignalSamples = 100;
 
 enum class ControllerKind {
   k36,  ///< per leg (a, phi, d) of the hip signal then of the knee signal; knee 2 = -knee 1
-  k54,  ///< per leg (a, phi, d) of hip, knee 1 and knee 2 signals; knee 2 in [-knee1, -knee1 + pi/4]
+  k54,  ///< per leg (a, phi, d) of hip, knee 1 and knee 2 signals; knee 2 = -knee 1 + (pi/4) s3, s3 in [0, a]
 };
+
+/// The two levels of a square wave: +a and -a (hip and knee 1), or +a and 0 (the 54-parameter
+/// controller's knee 2, so that the tibia is vertical when the signal is low).
+enum class SignalLevels { kPlusMinus, kPlusZero };
 
 /// "36" or "54"; throws InputError naming the value otherwise.
 ControllerKind parse_controller(std::string_view name);
 std::string_view controller_name(ControllerKind kind);
 std::size_t parameter_count(ControllerKind kind);
 
-/// One period of a periodic signal: a square wave of amplitude a that is high for floor(100 d)
-/// of its 100 samples, smoothed by a circular Gaussian (half-width 10, sigma 3 samples) and
-/// shifted forward by floor(100 phi) samples. All arguments in [0, 1].
-std::array<double, kSignalSamples> periodic_signal(double amplitude, double phase, double duty);
+/// One period of a periodic signal: a square wave that is +a for floor(100 d) of its 100 samples
+/// and -a (or 0) for the rest, smoothed by a circular Gaussian (half-width 10, sigma 3 samples)
+/// and shifted forward by floor(100 phi) samples. All arguments in [0, 1].
+std::array<double, kSignalSamples> periodic_signal(double amplitude, double phase, double duty,
+                                                   SignalLevels levels = SignalLevels::kPlusMinus);
 
 /// Joint targets (rad) in the order leg 0..5, (hip, knee 1, knee 2) per leg.
 using JointTargets = std::array<double, kJoints>;

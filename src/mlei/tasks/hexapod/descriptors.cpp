@@ -27,7 +27,8 @@ bool turned_over(const double quat[4]) {
 }
 
 double orientation_bin(double proportion) {
-  const int bin = std::clamp(static_cast<int>(std::floor(proportion * 5)), 0, 4);
+  // Sferes2's MAP-Elites (the paper's maps): round(5 p), capped at the last of the 5 bins.
+  const int bin = std::clamp(static_cast<int>(std::round(proportion * 5)), 0, 4);
   return bin / 5.0;
 }
 

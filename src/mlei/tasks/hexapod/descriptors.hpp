@@ -19,7 +19,8 @@ RollPitchYaw relative_rpy(const double q0[4], const double q[4]);
 /// True when the torso's up axis points below the horizontal (the robot has turned over).
 bool turned_over(const double quat[4]);
 
-/// The bin value of a proportion: one of {0, 0.2, 0.4, 0.6, 0.8} (floor(5 p) / 5, capped at 0.8).
+/// The bin value of a proportion: one of {0, 0.2, 0.4, 0.6, 0.8}, round(5 p) / 5 capped at 0.8, as
+/// Sferes2 bins the paper's maps: [0, 0.1) -> 0, [0.1, 0.3) -> 0.2, ..., [0.7, 1] -> 0.8.
 double orientation_bin(double proportion);
 
 /// Accumulates samples and gives the paper's 6-D body-orientation descriptor, in the order of its

@@ -1,7 +1,5 @@
 #include "mlei/tasks/hexapod/environment.hpp"
 
-#include <cmath>
-
 #include "mlei/core/error.hpp"
 
 namespace mlei::hexapod {
@@ -19,10 +17,14 @@ Environment parse_environment(std::string_view name) {
 
 std::string_view environment_name(Environment env) {
   switch (env) {
-    case Environment::kFlat: return "flat";
-    case Environment::kEasyStairs: return "easy_stairs";
-    case Environment::kMediumStairs: return "medium_stairs";
-    case Environment::kHardStairs: return "hard_stairs";
+    case Environment::kFlat:
+      return "flat";
+    case Environment::kEasyStairs:
+      return "easy_stairs";
+    case Environment::kMediumStairs:
+      return "medium_stairs";
+    case Environment::kHardStairs:
+      return "hard_stairs";
   }
   return "flat";
 }
@@ -34,10 +36,14 @@ std::vector<Environment> all_environments() {
 StairsSpec stairs_spec(Environment env) {
   // The paper's table (section IV-B-4): height, width, depth in metres.
   switch (env) {
-    case Environment::kFlat: return {};
-    case Environment::kEasyStairs: return {0.04, 1.2, 0.50};
-    case Environment::kMediumStairs: return {0.05, 1.2, 0.20};
-    case Environment::kHardStairs: return {0.075, 1.2, 0.25};
+    case Environment::kFlat:
+      return {};
+    case Environment::kEasyStairs:
+      return {0.04, 1.2, 0.50};
+    case Environment::kMediumStairs:
+      return {0.05, 1.2, 0.20};
+    case Environment::kHardStairs:
+      return {0.075, 1.2, 0.25};
   }
   return {};
 }
@@ -46,11 +52,11 @@ std::vector<StepBox> stair_boxes(Environment env) {
   const StairsSpec s = stairs_spec(env);
   std::vector<StepBox> boxes;
   if (s.depth <= 0) return boxes;
-  const int steps = static_cast<int>(std::ceil(kStairsLength / s.depth - 1e-9));
-  for (int k = 0; k < steps; ++k) {
-    const double x0 = kStairsStartX + k * s.depth;
-    boxes.push_back({x0, x0 + s.depth, s.width, (k + 1) * s.height});
-  }
+  // Where the reference's boxes end: box i is (2.8 - 0.5 i) m long centred on 1.9 + 0.25 i (easy),
+  // (2.6 - 0.2 i) on 1.8 + 0.1 i (medium), (2.6 - 0.25 i) on 1.8 + 0.125 i (hard).
+  const double end = env == Environment::kEasyStairs ? 3.3 : 3.1;
+  for (int k = 0; k < kStairsSteps; ++k)
+    boxes.push_back({kStairsStartX + k * s.depth, end, s.width, (k + 1) * s.height});
   return boxes;
 }
 

@@ -72,6 +72,7 @@ TrajectoryPoint pose(const World& world, const mjData& d, const double q0[4], do
 void EpisodeOptions::validate() const {
   require(std::isfinite(duration) && duration > 0, "hexapod episode duration must be > 0 s");
   require(std::isfinite(corridor_half_width) && corridor_half_width > 0, "hexapod corridor half-width must be > 0 m");
+  require(max_distance > 0, "hexapod max_distance must be > 0 m (infinity: never stop for distance)");
   require(std::isfinite(descriptor_period) && descriptor_period > 0, "hexapod descriptor period must be > 0 s");
   require(max_height_above_terrain > 0, "hexapod max_height_above_terrain must be > 0 m");
   require(max_speed > 0, "hexapod max_speed must be > 0");
@@ -79,11 +80,18 @@ void EpisodeOptions::validate() const {
 
 std::string_view episode_end_name(EpisodeEnd end) {
   switch (end) {
-    case EpisodeEnd::kCompleted: return "completed";
-    case EpisodeEnd::kLeftCorridor: return "left_corridor";
-    case EpisodeEnd::kTurnedOver: return "turned_over";
-    case EpisodeEnd::kThrown: return "thrown";
-    case EpisodeEnd::kUnstable: return "unstable";
+    case EpisodeEnd::kCompleted:
+      return "completed";
+    case EpisodeEnd::kLeftCorridor:
+      return "left_corridor";
+    case EpisodeEnd::kReachedEnd:
+      return "reached_end";
+    case EpisodeEnd::kTurnedOver:
+      return "turned_over";
+    case EpisodeEnd::kThrown:
+      return "thrown";
+    case EpisodeEnd::kUnstable:
+      return "unstable";
   }
   return "completed";
 }
@@ -156,10 +164,14 @@ EpisodeResult simulate(const Scenario& scenario, const Vector& params, const Epi
       r.end = EpisodeEnd::kLeftCorridor;
       break;
     }
+    if (r.distance > options.max_distance) {
+      r.end = EpisodeEnd::kReachedEnd;
+      break;
+    }
   }
   r.time = done * dt;
-  r.alive = r.end == EpisodeEnd::kCompleted || r.end == EpisodeEnd::kLeftCorridor;
-  r.reward = r.alive ? r.distance : 0.0;
+  r.alive = r.end == EpisodeEnd::kCompleted || r.end == EpisodeEnd::kLeftCorridor || r.end == EpisodeEnd::kReachedEnd;
+  r.reward = r.alive ? r.distance : r.end == EpisodeEnd::kTurnedOver ? kTurnedOverReward : 0.0;
   r.orientation = orientation.value();
   r.duty_cycle = Vector::Zero(6);
   for (int leg = 0; leg < kLegs; ++leg) r.duty_cycle[leg] = static_cast<double>(touching[leg]) / done;

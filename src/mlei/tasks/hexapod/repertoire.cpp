@@ -1,0 +1,34 @@
+#include "mlei/tasks/hexapod/repertoire.hpp"
+
+#include "mlei/core/error.hpp"
+
+namespace mlei::hexapod {
+
+DescriptorKind parse_descriptor(std::string_view name) {
+  if (name == "body-orientation") return DescriptorKind::kBodyOrientation;
+  if (name == "duty-cycle") return DescriptorKind::kDutyCycle;
+  throw InputError("unknown hexapod descriptor '" + std::string(name) + "' (choose body-orientation or duty-cycle)");
+}
+
+std::string_view descriptor_name(DescriptorKind kind) {
+  return kind == DescriptorKind::kBodyOrientation ? "body-orientation" : "duty-cycle";
+}
+
+GridShape descriptor_grid(DescriptorKind kind) {
+  return GridShape::uniform(6, 5, kind == DescriptorKind::kBodyOrientation ? Binning::Floor : Binning::Round);
+}
+
+qd::EvaluationResult to_evaluation(const EpisodeResult& episode, DescriptorKind kind) {
+  if (episode.simulation_failed()) return qd::EvaluationResult::dead();
+  qd::EvaluationResult r;
+  r.reward = episode.reward;
+  r.descriptor = kind == DescriptorKind::kBodyOrientation ? episode.orientation : episode.duty_cycle;
+  return r;
+}
+
+qd::Evaluator make_evaluator(std::shared_ptr<const Scenario> scenario, DescriptorKind kind) {
+  require(scenario != nullptr, "hexapod evaluator: no scenario given");
+  return [scenario, kind](const Vector& genome) { return to_evaluation(evaluate(*scenario, genome), kind); };
+}
+
+}  // namespace mlei::hexapod
