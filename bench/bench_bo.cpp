@@ -22,9 +22,9 @@ using namespace mlei;
 namespace {
 
 struct HexapodSizedProblem {
-  Matrix U;                                   // 6 x 15625 cell centres
-  Matrix values;                              // 15625 x 35
-  std::vector<gp::GaussianProcess> gps;       // fitted, 10 observations each
+  Matrix U;                              // 6 x 15625 cell centres
+  Matrix values;                         // 15625 x 35
+  std::vector<gp::GaussianProcess> gps;  // fitted, 10 observations each
   acquisition::PriorChoice choice;
 
   std::vector<const gp::GaussianProcess*> ptrs() const {
@@ -75,7 +75,7 @@ void BM_MleiSelectionStep(benchmark::State& state) {
   acquisition::PriorChoice choice = pb.choice;
   if (state.range(1) == 1) std::fill(choice.log_weights.begin(), choice.log_weights.end(), 0.0);
   for (auto _ : state) {
-    search::SearchResult r = search.maximize(pb.ptrs(), choice, {}, threads);
+    search::SearchResult r = search.maximize(pb.ptrs(), choice, {}, search.known(), threads);
     benchmark::DoNotOptimize(r);
   }
   state.counters["candidates_x_priors"] = 15625.0 * 35;

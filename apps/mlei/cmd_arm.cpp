@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,11 +19,21 @@ struct ArmArgs {
   experiments::ArmExperimentOptions options;
   std::string out = "results/arm";
   std::string kernel = "se";
+  std::string protocol = "mlei";
+  // Settings a protocol presets; a flag given on the command line overrides the preset.
+  std::optional<bool> fit_signal, warm_start, fit_restart;
+  std::optional<std::string> inner_search;
   bool no_plots = false, quiet = false;
 };
 
 void run_arm(const ArmArgs& a) {
   experiments::ArmExperimentOptions o = a.options;
+  o.protocol = experiments::parse_protocol(a.protocol);
+  const bo::Options preset = experiments::arm_bo_options(o.protocol);
+  o.bo.fit.fit_signal_variance = a.fit_signal.value_or(preset.fit.fit_signal_variance);
+  o.bo.fit.warm_start = a.warm_start.value_or(preset.fit.warm_start);
+  o.bo.fit.restart_from_initial = a.fit_restart.value_or(preset.fit.restart_from_initial);
+  o.bo.box_search.strategy = a.inner_search ? search::parse_box_strategy(*a.inner_search) : preset.box_search.strategy;
   o.bo.kernel = gp::parse_kernel_type(a.kernel);
   o.progress = !a.quiet;
   o.validate();
@@ -56,8 +67,7 @@ void add_arm_command(CLI::App& app) {
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--initial", a.options.initial_samples, "Random trials before BO starts")->capture_default_str();
-  cmd->add_option("--iterations", a.options.iterations, "BO iterations after the random trials")
-      ->capture_default_str();
+  cmd->add_option("--iterations", a.options.iterations, "BO iterations after the random trials")->capture_default_str();
   cmd->add_option("--seed", a.options.seed, "Seed of the runs (replicate r uses a stream derived from it)")
       ->capture_default_str();
   cmd->add_option("--targets-seed", a.options.targets_seed,
@@ -67,6 +77,21 @@ void add_arm_command(CLI::App& app) {
                   "Episodes at which MLEI is compared with each baseline (default: 5, 10, 20 and the last)")
       ->delimiter(',');
   cmd->add_option("--constant-prior", a.options.constant_prior, "Value of the constant prior")->capture_default_str();
+  cmd->add_option("--protocol", a.protocol,
+                  "paper: the paper's code (sigma_f fixed at 1, warm-started length-scale fits, DIRECT-L +\n"
+                  "BOBYQA inner search); mlei: ours (the same, plus a fit restarted from the initial values\n"
+                  "and the best of 2000 random points as the inner search); the flags below override it")
+      ->capture_default_str();
+  cmd->add_option("--inner-search", a.inner_search,
+                  "direct-bobyqa (the acquisition's maximiser) or random (the best of --random-candidates\n"
+                  "fresh uniform points per iteration)");
+  cmd->add_option("--random-candidates", a.options.bo.box_search.random_candidates,
+                  "Points per iteration of --inner-search random")
+      ->capture_default_str();
+  cmd->add_option("--fit-sigma-f", a.fit_signal, "Fit the GP's signal variance too (true/false)");
+  cmd->add_option("--warm-start", a.warm_start, "Start each hyper-parameter fit from the previous one (true/false)");
+  cmd->add_option("--fit-restart", a.fit_restart,
+                  "With warm starts, also fit from the initial values and keep the likelier (true/false)");
   cmd->add_option("--kernel", a.kernel, "GP kernel: se (the paper's) or matern52")->capture_default_str();
   cmd->add_option("--fit-iterations", a.options.bo.fit.iterations, "RPROP iterations of the hyper-parameter fit")
       ->capture_default_str();

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,11 +22,23 @@ struct AdaptArgs {
   std::string out;  // default: results/hexapod_<case>
   experiments::PriorMapOptions maps;
   experiments::AdaptationOptions options;
+  std::string protocol = "mlei";
+  // Settings a protocol presets; a flag given on the command line overrides the preset.
+  std::optional<std::string> cells, repeats;
+  std::optional<bool> fit_restart;
   bool no_plots = false, quiet = false;
 };
 
 void run_adapt(AdaptArgs a, bool variants_given) {
   experiments::AdaptationOptions o = a.options;
+  o.protocol = experiments::parse_protocol(a.protocol);
+  const bo::Options preset = experiments::adaptation_bo_options(o.protocol);
+  o.cells = a.cells ? experiments::parse_cell_set(*a.cells) : experiments::adaptation_cells(o.protocol);
+  o.bo.repeats = a.repeats ? bo::parse_repeat_rule(*a.repeats) : preset.repeats;
+  o.bo.fit.fit_signal_variance = preset.fit.fit_signal_variance;
+  o.bo.fit.warm_start = preset.fit.warm_start;
+  o.bo.fit.initial_length_scale = preset.fit.initial_length_scale;
+  o.bo.fit.restart_from_initial = a.fit_restart.value_or(preset.fit.restart_from_initial);
   o.adaptation_case = experiments::paper_case(a.case_id);
   if (!variants_given && o.adaptation_case.right_prior < 0)
     o.variants.erase(std::remove(o.variants.begin(), o.variants.end(), "ei-right"), o.variants.end());
@@ -73,6 +86,18 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
       "2 cores, so 80 minutes for the 60 maps of case A; --maps-per-situation 5 --map-evaluations 4000\n"
       "is a 6-minute version); writes trials.csv, a summary with Mann-Whitney U tests and the figure.");
   cmd->add_option("--case", a.case_id, "A, B, C, D, E or F (the panels of Fig. 4)")->capture_default_str();
+  cmd->add_option("--protocol", a.protocol,
+                  "paper: the paper's code (every variant searches the cells all the replicate's maps fill;\n"
+                  "sigma_f fixed at 1, warm-started length-scale fits, GP inputs on the scale of bins); mlei:\n"
+                  "ours (each map searches its own cells, and the fit also restarts from the initial values);\n"
+                  "the flags below override it")
+      ->capture_default_str();
+  cmd->add_option("--cells", a.cells, "Cells a map may propose: own (every cell it fills) or intersection");
+  cmd->add_option("--repeats", a.repeats,
+                  "pair (never run an evaluated (map, cell) pair again, both protocols), candidate (never the\n"
+                  "same cell again) or allow (the paper's code as published)");
+  cmd->add_option("--fit-restart", a.fit_restart,
+                  "Also fit the GP from the initial hyper-parameters and keep the likelier (true/false)");
   cmd->add_option("--maps", a.maps_dir, "Folder of the prior maps (built there when missing, reused after)")
       ->capture_default_str();
   cmd->add_option("--maps-per-situation", a.maps.maps_per_situation, "Maps built per prior situation (the paper: 15)")

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "mlei/core/error.hpp"
 #include "mlei/core/random.hpp"
@@ -71,9 +72,9 @@ TEST(HexapodSituation, NamesRoundTripAndBadInputIsNamed) {
 TEST(HexapodCases, ThePapersSixPanels) {
   ASSERT_EQ(paper_cases().size(), 6u);
   const AdaptationCase& a = paper_case("a");
-  EXPECT_EQ(a.priors.size(), 4u);  // x 5 maps = the paper's 20 priors
+  EXPECT_EQ(a.priors.size(), 4u);                                          // x 5 maps = the paper's 20 priors
   EXPECT_EQ(a.priors[static_cast<std::size_t>(a.right_prior)], a.target);  // the hard stairs
-  EXPECT_EQ(paper_case("B").priors.size(), 3u);  // 15 priors, without the medium stairs
+  EXPECT_EQ(paper_case("B").priors.size(), 3u);                            // 15 priors, without the medium stairs
   EXPECT_EQ(paper_case("B").right_prior, -1);
   EXPECT_EQ(paper_case("E").priors.size(), 7u);  // 35 priors: intact + 6 removed legs
   EXPECT_EQ(paper_case("E").target.name(), "flat/remove:1");
@@ -85,6 +86,51 @@ TEST(HexapodCases, ThePapersSixPanels) {
   EXPECT_EQ(e.priors[static_cast<std::size_t>(e.right_prior)], e.target);
   for (const AdaptationCase& c : paper_cases()) EXPECT_EQ(c.priors.front(), Situation{}) << c.id;
   EXPECT_THROW(paper_case("G"), InputError);
+}
+
+// The paper's code: every variant searches the cells that all the replicate's maps fill.
+TEST(HexapodAdaptation, PaperProtocolSearchesTheIntersectionForEveryVariant) {
+  AdaptationOptions o = small_options("A");
+  o.protocol = Protocol::kPaper;
+  o.cells = adaptation_cells(Protocol::kPaper);
+  o.bo = adaptation_bo_options(Protocol::kPaper);
+  const auto maps = random_maps(o.adaptation_case, 3);
+  const AdaptationResults res = run_adaptation(o, maps);
+  for (int replicate = 0; replicate < o.replicates; ++replicate) {
+    std::size_t candidates = 0;
+    for (const AdaptationRun& r : res.runs) {
+      if (r.replicate != replicate) continue;
+      if (candidates == 0) candidates = r.candidates;
+      EXPECT_EQ(r.candidates, candidates) << r.variant;
+      for (const AdaptationTrial& t : r.trials) {
+        // Every map of the replicate fills the cell that ran.
+        int filled = 0;
+        for (const auto& [situation, list] : maps)
+          for (const qd::GridArchive& m : list) filled += m.at(t.cell) != nullptr;
+        EXPECT_GE(filled, 8) << r.variant;
+      }
+    }
+    EXPECT_GT(candidates, 0u);
+  }
+  EXPECT_FALSE(adaptation_bo_options(Protocol::kPaper).fit.fit_signal_variance);
+  EXPECT_TRUE(adaptation_bo_options(Protocol::kPaper).fit.warm_start);
+  EXPECT_EQ(adaptation_cells(Protocol::kMlei), CellSet::kOwn);
+}
+
+// No variant runs the same gait (map, cell) twice while it has new ones (bo::RepeatRule::kNewPair).
+TEST(HexapodAdaptation, NoVariantRepeatsAGait) {
+  AdaptationOptions o = small_options("A");
+  o.iterations = 8;
+  o.test_iterations = {8};
+  const AdaptationResults res = run_adaptation(o, random_maps(o.adaptation_case, 3));
+  for (const AdaptationRun& r : res.runs) {
+    std::set<std::string> seen;
+    for (const AdaptationTrial& t : r.trials) {
+      EXPECT_FALSE(t.repeat);
+      EXPECT_TRUE(seen.insert(t.situation + "#" + std::to_string(t.map) + "@" + std::to_string(t.cell)).second)
+          << r.variant << " replicate " << r.replicate << " ran a gait twice";
+    }
+  }
 }
 
 TEST(HexapodAdaptation, RejectsBadOptions) {
@@ -136,8 +182,9 @@ TEST(HexapodAdaptation, VariantsUseTheirMapsAndRunsAreDeterministic) {
       EXPECT_EQ(e.situation + std::to_string(e.map), f.situation + std::to_string(f.map));
     }
   }
-  // ei-flat searches every cell of its one map; MLEI only the cells all its 8 maps fill.
-  EXPECT_GE(one.runs[0].candidates, one.runs[6].candidates);
+  // Own cells (the default): ei-flat searches the cells of its one map, MLEI the union of its 8.
+  EXPECT_EQ(one.runs[0].candidates, maps.at("flat").at(static_cast<std::size_t>(one.runs[0].trials[0].map)).size());
+  EXPECT_GE(one.runs[6].candidates, one.runs[0].candidates);
 
   const AdaptationSummary s = summarize(one);
   EXPECT_EQ(s.tests.size(), 3u);  // MLEI against the 3 baselines at trial 3

@@ -65,7 +65,7 @@ TEST(CandidateSearch, MleiEqualsBruteForce) {
   acquisition::PriorChoice choice{{0, 1, 2, 3}, {}};
   for (const auto& g : pb.gps) choice.log_weights.push_back(g.log_likelihood());
   CandidateSearch search(pb.U, pb.values);
-  SearchResult fast = search.maximize(pb.ptrs(), choice, {}, 1);
+  SearchResult fast = search.maximize(pb.ptrs(), choice, {}, search.known(), 1);
   SearchResult ref = brute_force(pb, choice);
   EXPECT_EQ(fast.prior, ref.prior);
   EXPECT_EQ(fast.candidate, ref.candidate);
@@ -76,9 +76,9 @@ TEST(CandidateSearch, SameAnswerWithAnyThreadCount) {
   Problem pb = make_problem(6, 3000, 5, 10, 4);
   acquisition::PriorChoice choice{{0, 1, 2, 3, 4}, {-1, -2, -1.5, -3, -1.1}};
   CandidateSearch search(pb.U, pb.values);
-  SearchResult one = search.maximize(pb.ptrs(), choice, {}, 1);
+  SearchResult one = search.maximize(pb.ptrs(), choice, {}, search.known(), 1);
   for (int threads : {2, 3, 8}) {
-    SearchResult r = search.maximize(pb.ptrs(), choice, {}, threads);
+    SearchResult r = search.maximize(pb.ptrs(), choice, {}, search.known(), threads);
     EXPECT_EQ(r.prior, one.prior);
     EXPECT_EQ(r.candidate, one.candidate);
     EXPECT_EQ(r.score, one.score);
@@ -91,7 +91,7 @@ TEST(CandidateSearch, EmptyGpUsesThePrior) {
   // No data: best = -inf, so EI is infinite everywhere... the mean decides through UCB instead.
   AcquisitionSpec ucb;
   ucb.kind = AcquisitionKind::Ucb;
-  SearchResult r = search.maximize(pb.ptrs(), {{1}, {0}}, ucb, 2);
+  SearchResult r = search.maximize(pb.ptrs(), {{1}, {0}}, ucb, search.known(), 2);
   Eigen::Index argmax;
   pb.values.col(1).maxCoeff(&argmax);
   EXPECT_EQ(r.candidate, argmax);
@@ -103,5 +103,5 @@ TEST(CandidateSearch, RejectsMismatchedInputs) {
   EXPECT_THROW(CandidateSearch(Matrix::Zero(2, 0), Matrix::Zero(0, 1)), InputError);
   Problem pb = make_problem(2, 50, 2, 3, 1);
   CandidateSearch search(pb.U, pb.values);
-  EXPECT_THROW(search.maximize(pb.ptrs(), {{5}, {0}}, {}, 1), InputError);
+  EXPECT_THROW(search.maximize(pb.ptrs(), {{5}, {0}}, {}, search.known(), 1), InputError);
 }

@@ -16,15 +16,35 @@ namespace {
 enum Stream : std::uint64_t { kInitial = 1, kSelection = 2, kSearch = 3 };
 }  // namespace
 
+RepeatRule parse_repeat_rule(const std::string& name) {
+  if (name == "pair") return RepeatRule::kNewPair;
+  if (name == "candidate") return RepeatRule::kNewCandidate;
+  if (name == "allow") return RepeatRule::kAllow;
+  throw InputError("unknown repeat rule '" + name + "' (expected pair, candidate or allow)");
+}
+
+std::string to_string(RepeatRule rule) {
+  switch (rule) {
+    case RepeatRule::kNewPair:
+      return "pair";
+    case RepeatRule::kNewCandidate:
+      return "candidate";
+    case RepeatRule::kAllow:
+      return "allow";
+  }
+  return "?";
+}
+
 void Options::validate(int num_priors) const {
   require(num_priors > 0, "BO: at least one prior is needed (use a zero prior for plain BO)");
   require(initial_samples >= 0, "BO: initial_samples must be >= 0");
   require(std::isfinite(noise_variance) && noise_variance >= 0, "BO: noise_variance must be finite and >= 0");
   require(fit.iterations >= 0, "BO: fit iterations must be >= 0");
+  gp::initial_log_params(1, fit);  // throws on bad initial hyper-parameters
   if (selection == acquisition::PriorSelection::Fixed)
-    require(fixed_prior >= 0 && fixed_prior < num_priors,
-            "BO: fixed prior " + std::to_string(fixed_prior) + " is not one of the " + std::to_string(num_priors) +
-                " priors");
+    require(fixed_prior >= 0 && fixed_prior < num_priors, "BO: fixed prior " + std::to_string(fixed_prior) +
+                                                              " is not one of the " + std::to_string(num_priors) +
+                                                              " priors");
   require(!(selection == acquisition::PriorSelection::Mlei && acquisition.kind == search::AcquisitionKind::Ucb),
           "BO: MLEI multiplies EI by the likelihood; it cannot be used with UCB");
   require(threads >= 0, "BO: threads must be >= 0");
@@ -49,13 +69,25 @@ Optimizer::Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> 
     U.col(i) = space_.to_unit(candidates.col(i));
   }
   // Priors are looked up once here, never again during the search.
-  Matrix values(candidates.cols(), static_cast<Eigen::Index>(priors_.size()));
+  const Eigen::Index N = candidates.cols(), P = static_cast<Eigen::Index>(priors_.size());
+  Matrix values(N, P);
+  search::CandidateMask known(N, P);
   parallel_for(priors_.size(), options_.threads, [&](std::size_t p) {
-    values.col(static_cast<Eigen::Index>(p)) = priors_[p]->evaluate(candidates);
+    const auto j = static_cast<Eigen::Index>(p);
+    // Only what the search needs: the values a prior knows. An imputation (a map's empty cell)
+    // is computed in tell(), if ever that candidate is run.
+    for (Eigen::Index i = 0; i < N; ++i) {
+      known(i, j) = priors_[p]->knows(candidates.col(i));
+      values(i, j) = known(i, j) ? priors_[p]->value_at(candidates.col(i)).value : 0.0;
+    }
   });
   require(values.allFinite(), "BO: a prior gave a non-finite value on the candidate set");
+  for (Eigen::Index p = 0; p < P; ++p)
+    require(known.col(p).any(), "BO: prior '" + priors_[static_cast<std::size_t>(p)]->name() +
+                                    "' knows none of the candidates (a map fills none of their cells)");
   candidate_x_ = std::move(candidates);
-  candidates_.emplace(std::move(U), std::move(values));
+  offered_ = known;
+  candidates_.emplace(std::move(U), std::move(values), std::move(known));
 }
 
 void Optimizer::make_models() {
@@ -63,6 +95,7 @@ void Optimizer::make_models() {
   for (const auto& p : priors_) {
     require(p != nullptr, "BO: a prior is null");
     gps_.emplace_back(gp::Kernel(options_.kernel, space_.dim()), p, options_.noise_variance);
+    gps_.back().set_hyperparameters(gp::initial_log_params(space_.dim(), options_.fit), options_.noise_variance);
   }
 }
 
@@ -77,7 +110,13 @@ Suggestion Optimizer::random_suggestion() {
   Suggestion s;
   s.random = true;
   if (finite()) {
-    s.candidate = static_cast<long>(rng.index(static_cast<std::size_t>(candidate_x_.cols())));
+    // Among the candidates some prior still offers (all of them once every one was tried).
+    std::vector<long> open;
+    for (Eigen::Index i = 0; i < offered_.rows(); ++i)
+      if (offered_.row(i).any()) open.push_back(static_cast<long>(i));
+    const std::size_t n = open.empty() ? static_cast<std::size_t>(candidate_x_.cols()) : open.size();
+    const std::size_t k = rng.index(n);
+    s.candidate = open.empty() ? static_cast<long>(k) : open[k];
     s.x = candidate_x_.col(s.candidate);
   } else {
     s.x = rng.uniform(space_.lower(), space_.upper());
@@ -96,14 +135,17 @@ Suggestion Optimizer::prior_best_suggestion() const {
   const Matrix& values = candidates_->prior_values();
   double best = -std::numeric_limits<double>::infinity();
   for (int p : choice.priors) {
-    Eigen::Index i = 0;
-    const double v = values.col(p).maxCoeff(&i);  // the first maximiser: deterministic ties
-    if (v > best || (v == best && i < s.candidate)) {
-      best = v;
-      s.prior = p;
-      s.candidate = static_cast<long>(i);
+    for (Eigen::Index i = 0; i < values.rows(); ++i) {  // the first maximiser: deterministic ties
+      if (!offered_(i, p)) continue;
+      const double v = values(i, p);
+      if (s.candidate < 0 || v > best || (v == best && i < s.candidate)) {
+        best = v;
+        s.prior = p;
+        s.candidate = static_cast<long>(i);
+      }
     }
   }
+  require(s.candidate >= 0, "BO: the chosen prior offers no candidate");
   s.x = candidate_x_.col(s.candidate);
   s.acquisition = best;
   s.score = best;
@@ -138,7 +180,12 @@ Suggestion Optimizer::ask() {
         acquisition::choose_priors(options_.selection, s.log_likelihoods, options_.fixed_prior, rng);
     search::SearchResult r;
     if (finite()) {
-      r = candidates_->maximize(model_pointers(), choice, options_.acquisition, options_.threads);
+      r = candidates_->maximize(model_pointers(), choice, options_.acquisition, offered_, options_.threads);
+      if (r.candidate < 0) {  // every pair the chosen priors know was evaluated: allow repeats
+        r = candidates_->maximize(model_pointers(), choice, options_.acquisition, candidates_->known(),
+                                  options_.threads);
+        s.repeat = true;
+      }
       s.x = candidate_x_.col(r.candidate);
     } else {
       std::uint64_t seed = derive_seed(options_.seed, {kSearch, static_cast<std::uint64_t>(observations())});
@@ -166,15 +213,25 @@ void Optimizer::tell(const Vector& x, double reward) {
                                      " is not finite (" + std::to_string(reward) + "); rewards must be numbers");
   // Evaluate every prior before touching any GP, so a failing prior leaves the state unchanged.
   const bool asked = pending_ && pending_->x == x;
-  std::vector<double> prior_values(priors_.size());
+  std::vector<prior::PriorValue> prior_values(priors_.size());
   for (std::size_t p = 0; p < priors_.size(); ++p) {
-    prior_values[p] = asked && pending_->candidate >= 0
-                          ? candidates_->prior_values()(pending_->candidate, static_cast<Eigen::Index>(p))
-                          : (*priors_[p])(x);
-    require(std::isfinite(prior_values[p]), "BO: prior '" + priors_[p]->name() + "' is not finite at the point");
+    const auto j = static_cast<Eigen::Index>(p);
+    if (asked && pending_->candidate >= 0 && candidates_->known()(pending_->candidate, j)) {
+      prior_values[p] = {candidates_->prior_values()(pending_->candidate, j), 0.0, true};
+    } else {
+      prior_values[p] = priors_[p]->value_at(x);
+    }
+    require(std::isfinite(prior_values[p].value) && std::isfinite(prior_values[p].variance) &&
+                prior_values[p].variance >= 0,
+            "BO: prior '" + priors_[p]->name() + "' is not finite at the point");
   }
+  // All GPs or none: a GP that fails to add the point is rolled back with the others.
   Vector u = space_.to_unit(x);
-  for (std::size_t p = 0; p < gps_.size(); ++p) gps_[p].add(u, reward, prior_values[p]);
+  std::vector<gp::GaussianProcess> updated = gps_;
+  for (std::size_t p = 0; p < updated.size(); ++p)
+    updated[p].add(u, reward, prior_values[p].value, prior_values[p].variance);
+  gps_.swap(updated);
+  if (asked) withdraw(*pending_);
 
   TraceEntry e;
   e.iteration = observations() + 1;
@@ -188,11 +245,21 @@ void Optimizer::tell(const Vector& x, double reward) {
     e.score = pending_->score;
     e.log_likelihoods = pending_->log_likelihoods;
     e.random = pending_->random;
+    e.repeat = pending_->repeat;
     e.ask_seconds = pending_->seconds;
   }
   trace_.push_back(std::move(e));
   pending_.reset();
   fitted_ = false;
+}
+
+void Optimizer::withdraw(const Suggestion& s) {
+  if (!finite() || s.candidate < 0 || options_.repeats == RepeatRule::kAllow) return;
+  if (options_.repeats == RepeatRule::kNewCandidate || s.prior < 0) {
+    offered_.row(s.candidate).setConstant(false);  // a random trial has no prior: withdraw it from all
+  } else {
+    offered_(s.candidate, s.prior) = false;
+  }
 }
 
 const Trace& Optimizer::run(const std::function<double(const Vector&)>& objective, int budget) {

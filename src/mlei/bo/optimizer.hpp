@@ -16,6 +16,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "mlei/acquisition/prior_selection.hpp"
@@ -30,6 +31,18 @@
 
 namespace mlei::bo {
 
+/// Whether a finite-candidate search may propose again what was already evaluated. A candidate
+/// run with prior p is a (prior, candidate) pair; with maps, the pair is one gait (the gait that
+/// map p stores in that cell), and another map's gait in the same cell is another policy.
+enum class RepeatRule {
+  kNewPair,       ///< never propose an evaluated (prior, candidate) pair again (the default)
+  kNewCandidate,  ///< never propose an evaluated candidate again, under any prior
+  kAllow,         ///< the acquisition alone decides (the paper's code)
+};
+/// "pair" / "candidate" / "allow"; throws InputError on anything else.
+RepeatRule parse_repeat_rule(const std::string& name);
+std::string to_string(RepeatRule rule);
+
 struct Options {
   /// Random trials before BO starts (the arm experiment's 3). 0 (finite candidate sets only):
   /// the first trial is the candidate the priors predict best, as in Intelligent Trial & Error
@@ -42,13 +55,16 @@ struct Options {
   gp::KernelType kernel = gp::KernelType::SquaredExponentialArd;
   /// sigma_n^2 added to the kernel matrix's diagonal (the paper's code adds 1e-5).
   double noise_variance = 1e-5;
-  /// Fit the hyper-parameters at every iteration (otherwise length scales and sf stay 1).
+  /// Fit the hyper-parameters at every iteration (otherwise they stay at fit's initial values).
   bool fit_hyperparameters = true;
   /// One set of hyper-parameters for all priors' GPs (maximising the sum of their
   /// log-likelihoods) instead of one per prior (the paper's code).
   bool share_hyperparameters = false;
   gp::FitOptions fit;
   search::BoxSearchOptions box_search;
+  /// Finite candidate sets: what may be proposed again. When every pair a prior knows has been
+  /// evaluated, the search falls back to allowing repeats (Suggestion::repeat says so).
+  RepeatRule repeats = RepeatRule::kNewPair;
   /// Worker threads for fitting and search (0 = all cores). Results do not depend on it.
   int threads = 0;
   std::uint64_t seed = 0;
@@ -58,26 +74,30 @@ struct Options {
 };
 
 struct Suggestion {
-  Vector x;              ///< the point to evaluate, in the space's own units
-  int prior = -1;        ///< the prior whose acquisition chose x; -1 for a random initial trial
-  long candidate = -1;   ///< index in the candidate set (finite searches), else -1
+  Vector x;                ///< the point to evaluate, in the space's own units
+  int prior = -1;          ///< the prior whose acquisition chose x; -1 for a random initial trial
+  long candidate = -1;     ///< index in the candidate set (finite searches), else -1
   double acquisition = 0;  ///< log EI (or UCB) of x under that prior; the prior's value for a prior-best first trial
   double score = 0;        ///< acquisition + the prior's log weight (MLEI: its log-likelihood)
   std::vector<double> log_likelihoods;  ///< every prior's log-likelihood (empty for random trials)
   bool random = false;
-  double seconds = 0;  ///< wall time of ask()
+  bool repeat = false;  ///< every new pair was exhausted: an evaluated one was proposed again
+  double seconds = 0;   ///< wall time of ask()
 };
 
 class Optimizer {
  public:
   /// Continuous search over `space`.
   Optimizer(Box space, std::vector<prior::PriorPtr> priors, Options options);
-  /// Search over a finite set of candidates (columns of `candidates`, in the space's units).
+  /// Search over a finite set of candidates (columns of `candidates`, in the space's units). Each
+  /// prior proposes only the candidates it knows (Prior::value_at; a map: the cells it fills);
+  /// throws InputError if a prior knows none of them.
   Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> priors, Options options);
 
   /// The next point to evaluate. Calling ask() again without tell() returns the same suggestion.
   Suggestion ask();
-  /// Adds an observation (x need not be the last suggestion: any point of the space works).
+  /// Adds an observation (x need not be the last suggestion: any point of the space works). The
+  /// repeat rule withdraws the suggestion's (prior, candidate) pair when x is the pending one.
   /// Throws InputError if x has the wrong dimension or lies outside the space, or the reward is
   /// NaN or infinite; nothing is changed then.
   void tell(const Vector& x, double reward);
@@ -100,6 +120,7 @@ class Optimizer {
   Suggestion random_suggestion();
   Suggestion prior_best_suggestion() const;
   void fit_models();
+  void withdraw(const Suggestion& s);
   std::vector<const gp::GaussianProcess*> model_pointers() const;
 
   Box space_;
@@ -107,7 +128,8 @@ class Optimizer {
   Options options_;
   std::vector<gp::GaussianProcess> gps_;
   std::optional<search::CandidateSearch> candidates_;
-  Matrix candidate_x_;  // candidates in the space's units
+  Matrix candidate_x_;             // candidates in the space's units
+  search::CandidateMask offered_;  // N x P: known and, by the repeat rule, not yet evaluated
   Trace trace_;
   std::optional<Suggestion> pending_;
   bool fitted_ = false;

@@ -17,6 +17,7 @@ struct TraceEntry {
   double score = 0;
   std::vector<double> log_likelihoods;
   bool random = false;
+  bool repeat = false;  ///< an evaluated (prior, candidate) pair proposed again (all new ones exhausted)
   double ask_seconds = 0;
 };
 

@@ -30,6 +30,17 @@ std::vector<prior::PriorPtr> ArmSetup::priors() const {
   return out;
 }
 
+bo::Options arm_bo_options(Protocol protocol) {
+  bo::Options o;
+  o.fit.fit_signal_variance = false;  // sigma_f^2 = 1, as Limbo's SquaredExpARD in the paper's code
+  o.fit.warm_start = true;
+  if (protocol == Protocol::kMlei) {
+    o.fit.restart_from_initial = true;
+    o.box_search.strategy = search::BoxStrategy::kRandomCandidates;
+  }
+  return o;
+}
+
 const std::vector<ArmVariant>& arm_variants() {
   static const std::vector<ArmVariant> variants = {
       {"ei-zero", "EI, null prior"},
@@ -58,8 +69,8 @@ void ArmExperimentOptions::validate() const {
   require(std::isfinite(constant_prior), "arm: the constant prior must be finite");
   require(reach_threshold > 0, "arm: the reach threshold must be positive");
   for (int e : test_episodes)
-    require(e >= 1 && e <= episodes(), "arm: test episode " + std::to_string(e) + " is outside 1.." +
-                                           std::to_string(episodes()));
+    require(e >= 1 && e <= episodes(),
+            "arm: test episode " + std::to_string(e) + " is outside 1.." + std::to_string(episodes()));
   require(threads >= 0, "arm: --threads must be >= 0");
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mlei/bo/optimizer.hpp"
+#include "mlei/experiments/protocol.hpp"
 #include "mlei/prior/prior.hpp"
 #include "mlei/tasks/arm.hpp"
 
@@ -40,6 +41,10 @@ const std::vector<ArmVariant>& arm_variants();
 /// Throws InputError for an unknown name, listing the known ones.
 const ArmVariant& find_arm_variant(const std::string& name);
 
+/// The BO settings of a protocol on the arm: paper = the paper's code (sigma_f fixed at 1, warm
+/// starts, DIRECT-L + BOBYQA); mlei = see docs and the README's arm table.
+bo::Options arm_bo_options(Protocol protocol);
+
 struct ArmExperimentOptions {
   int replicates = 30;
   int initial_samples = 3;
@@ -54,8 +59,10 @@ struct ArmExperimentOptions {
   std::vector<int> test_episodes;
   int threads = 0;
   bool progress = true;
+  /// Which preset `bo` came from (recorded in setup.json; the settings themselves are in `bo`).
+  Protocol protocol = Protocol::kMlei;
   /// BO settings shared by every variant (selection and priors are set per variant).
-  bo::Options bo;
+  bo::Options bo = arm_bo_options(Protocol::kMlei);
 
   void validate() const;
   int episodes() const { return initial_samples + iterations; }

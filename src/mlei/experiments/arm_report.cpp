@@ -30,8 +30,8 @@ std::vector<double> column(const std::vector<std::vector<double>>& per_replicate
 void write_episodes(std::ostream& out, const ArmResults& res) {
   const int dofs = res.setup.arm.dofs();
   const std::size_t max_priors = res.setup.prior_targets.size() + 1;
-  std::vector<std::string> header{"variant", "replicate", "episode", "reward", "distance", "best_distance", "random",
-                                  "prior", "prior_name", "acquisition", "score", "ask_seconds"};
+  std::vector<std::string> header{"variant", "replicate", "episode",    "reward",      "distance", "best_distance",
+                                  "random",  "prior",     "prior_name", "acquisition", "score",    "ask_seconds"};
   for (int j = 0; j < dofs; ++j) header.push_back("q" + std::to_string(j));
   header.insert(header.end(), {"end_x", "end_y"});
   for (std::size_t p = 0; p < max_priors; ++p) header.push_back("loglik_" + std::to_string(p));
@@ -65,8 +65,8 @@ void write_summary_csv(std::ostream& out, const ArmSummary& s) {
   CsvWriter csv(out, {"variant", "episode", "median_best_distance", "q25_best_distance", "q75_best_distance"});
   for (std::size_t v = 0; v < s.variants.size(); ++v)
     for (std::size_t e = 0; e < s.median[v].size(); ++e)
-      csv.row({s.variants[v], std::to_string(e + 1), CsvWriter::number(s.median[v][e]),
-               CsvWriter::number(s.q25[v][e]), CsvWriter::number(s.q75[v][e])});
+      csv.row({s.variants[v], std::to_string(e + 1), CsvWriter::number(s.median[v][e]), CsvWriter::number(s.q25[v][e]),
+               CsvWriter::number(s.q75[v][e])});
 }
 
 nlohmann::json setup_json(const ArmResults& res, const ArmSummary& s) {
@@ -82,12 +82,15 @@ nlohmann::json setup_json(const ArmResults& res, const ArmSummary& s) {
                       {"target", {res.setup.prior_targets[k].x(), res.setup.prior_targets[k].y()}},
                       {"drawn", k >= 4}});
   j["priors"] = priors;
-  j["options"] = {{"replicates", o.replicates},   {"initial_samples", o.initial_samples},
-                  {"iterations", o.iterations},   {"variants", o.variants},
-                  {"seed", o.seed},               {"constant_prior", o.constant_prior},
-                  {"reach_threshold", o.reach_threshold}, {"kernel", gp::to_string(o.bo.kernel)},
-                  {"noise_variance", o.bo.noise_variance}, {"fit_iterations", o.bo.fit.iterations},
-                  {"share_hyperparameters", o.bo.share_hyperparameters}};
+  j["options"] = {{"replicates", o.replicates},
+                  {"initial_samples", o.initial_samples},
+                  {"iterations", o.iterations},
+                  {"variants", o.variants},
+                  {"seed", o.seed},
+                  {"constant_prior", o.constant_prior},
+                  {"reach_threshold", o.reach_threshold},
+                  {"protocol", to_string(o.protocol)},
+                  {"bo", bo_settings_json(o.bo)}};
   nlohmann::json variants = nlohmann::json::array();
   for (std::size_t v = 0; v < s.variants.size(); ++v)
     variants.push_back({{"name", s.variants[v]},
@@ -110,9 +113,8 @@ void write_solution(std::ostream& out, const ArmResults& res) {
     if (r.variant == "mlei") mlei.push_back(&r);
   if (mlei.empty())
     for (const ArmRun& r : res.runs) mlei.push_back(&r);
-  std::sort(mlei.begin(), mlei.end(), [](const ArmRun* a, const ArmRun* b) {
-    return a->trace.back().best_reward > b->trace.back().best_reward;
-  });
+  std::sort(mlei.begin(), mlei.end(),
+            [](const ArmRun* a, const ArmRun* b) { return a->trace.back().best_reward > b->trace.back().best_reward; });
   const ArmRun* chosen = mlei[mlei.size() / 2];
   const bo::TraceEntry* best = &chosen->trace.front();
   for (const bo::TraceEntry& e : chosen->trace)

@@ -42,22 +42,29 @@ std::vector<int> draw_maps(int n, int k, Rng& rng) {
   return all;
 }
 
-// The cells filled in every map.
-std::vector<std::size_t> common_cells(const std::vector<MapRef>& maps) {
+// The cells filled in every map (all = true) or in at least one.
+std::vector<std::size_t> filled_cells(const std::vector<MapRef>& maps, bool all) {
   std::vector<std::size_t> cells;
   const qd::GridArchive& first = *maps.front().map;
   for (std::size_t c = 0; c < first.cells(); ++c) {
-    const bool everywhere =
-        std::all_of(maps.begin(), maps.end(), [c](const MapRef& m) { return m.map->at(c) != nullptr; });
-    if (everywhere) cells.push_back(c);
+    auto filled = [c](const MapRef& m) { return m.map->at(c) != nullptr; };
+    if (all ? std::all_of(maps.begin(), maps.end(), filled) : std::any_of(maps.begin(), maps.end(), filled))
+      cells.push_back(c);
   }
   return cells;
 }
 
+std::vector<MapRef> all_maps(const std::vector<std::vector<MapRef>>& drawn) {
+  std::vector<MapRef> maps;
+  for (const auto& per_situation : drawn) maps.insert(maps.end(), per_situation.begin(), per_situation.end());
+  return maps;
+}
+
+// A map's empty cells are imputed from its nearest filled ones (MapPrior), never a constant.
 prior::PriorPtr map_prior(const MapRef& m) {
   Vector values = Vector::Constant(static_cast<Eigen::Index>(m.map->cells()), std::numeric_limits<double>::quiet_NaN());
   for (const qd::Elite* e : m.map->elites()) values[static_cast<Eigen::Index>(e->cell)] = e->reward;
-  return std::make_shared<prior::MapPrior>(m.situation + "#" + std::to_string(m.index), m.map->shape(), values, 0.0);
+  return std::make_shared<prior::MapPrior>(m.situation + "#" + std::to_string(m.index), m.map->shape(), values);
 }
 
 AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, int replicate,
@@ -75,12 +82,15 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
     bo.selection = acquisition::PriorSelection::Fixed;
     bo.fixed_prior = 0;
   } else {
-    for (const auto& per_situation : drawn) maps.insert(maps.end(), per_situation.begin(), per_situation.end());
+    maps = all_maps(drawn);
     bo.selection = variant == "mlei" ? acquisition::PriorSelection::Mlei : acquisition::PriorSelection::Random;
   }
-  const std::vector<std::size_t> cells = common_cells(maps);
+  // Own cells: the union of the variant's maps (each map proposes only those it fills). The
+  // intersection: the cells of all the replicate's maps, whatever the variant (the paper's code).
+  const std::vector<std::size_t> cells =
+      o.cells == CellSet::kOwn ? filled_cells(maps, false) : filled_cells(all_maps(drawn), true);
   require(!cells.empty(), "hexapod adaptation: the maps of replicate " + std::to_string(replicate) +
-                              " share no filled cell; build the maps with more evaluations");
+                              " share no filled cell; build the maps with more evaluations or use the own cells");
   const GridShape& grid = maps.front().map->shape();
   Matrix candidates(grid.dims(), static_cast<Eigen::Index>(cells.size()));
   for (std::size_t i = 0; i < cells.size(); ++i)
@@ -107,6 +117,7 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
     trial.reward = hexapod::evaluate(target, elite->genome).reward;
     trial.log_likelihood = s.log_likelihoods.at(static_cast<std::size_t>(s.prior));
     trial.seconds = s.seconds;
+    trial.repeat = s.repeat;
     best = std::max(best, trial.reward);
     trial.best = best;
     opt.tell(s.x, trial.reward);
@@ -117,6 +128,29 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
 }
 
 }  // namespace
+
+CellSet parse_cell_set(const std::string& name) {
+  if (name == "own") return CellSet::kOwn;
+  if (name == "intersection") return CellSet::kIntersection;
+  throw InputError("unknown cell set '" + name + "' (expected own or intersection)");
+}
+
+std::string to_string(CellSet cells) { return cells == CellSet::kOwn ? "own" : "intersection"; }
+
+bo::Options adaptation_bo_options(Protocol protocol) {
+  bo::Options o;
+  o.fit.fit_signal_variance = false;  // sigma_f^2 = 1 (Limbo's SquaredExpARD in the paper's code)
+  o.fit.warm_start = true;
+  // The paper's GP inputs are bin indices 0..4, ours the cell centres (k + 0.5) / 5: a length
+  // scale of one bin is 0.2 here.
+  o.fit.initial_length_scale = 0.2;
+  o.fit.restart_from_initial = protocol == Protocol::kMlei;
+  return o;
+}
+
+CellSet adaptation_cells(Protocol protocol) {
+  return protocol == Protocol::kPaper ? CellSet::kIntersection : CellSet::kOwn;
+}
 
 const std::vector<AdaptationCase>& paper_cases() {
   using hexapod::Environment;

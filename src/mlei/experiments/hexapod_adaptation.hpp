@@ -8,9 +8,9 @@
 //   ei-right   EI with one map of the actual stairs or damage (only when a prior situation is that);
 //   mlei       MLEI over all the replicate's maps.
 // A trial runs, in the target situation, the gait that the chosen map stores in the chosen cell.
-// The multi-map variants search the cells filled in all their maps (as the paper's code does);
-// the single-map ones, every cell of their map. There are no random trials: the first trial is
-// the cell the maps predict best (IT&E).
+// Which cells a map may propose is CellSet: its own (our default) or, as the paper's code does,
+// only those filled in all the replicate's maps. There are no random trials: the first trial is
+// the cell the maps predict best (IT&E). An evaluated (map, cell) pair is never proposed again.
 #include <cstdint>
 #include <map>
 #include <string>
@@ -18,6 +18,7 @@
 
 #include "mlei/bo/optimizer.hpp"
 #include "mlei/experiments/hexapod_priors.hpp"
+#include "mlei/experiments/protocol.hpp"
 #include "mlei/qd/grid_archive.hpp"
 
 namespace mlei::experiments {
@@ -39,6 +40,23 @@ const std::vector<AdaptationCase>& paper_cases();
 /// By id ("A".."F", case-insensitive); throws InputError listing the ids.
 const AdaptationCase& paper_case(const std::string& id);
 
+/// The cells a map may propose.
+enum class CellSet {
+  kOwn,           ///< every cell the map fills (each (map, cell) pair it has)
+  kIntersection,  ///< the cells filled in all the replicate's maps, for every variant (the paper's code)
+};
+/// "own" / "intersection"; throws InputError on anything else.
+CellSet parse_cell_set(const std::string& name);
+std::string to_string(CellSet cells);
+
+/// The BO settings of a protocol (protocol.hpp). Both: SE-ARD, noise 1e-5, RPROP 300 iterations
+/// before every trial, sigma_f fixed at 1, warm-started fits, initial length scale 0.2 in the unit
+/// cube of cell centres, i.e. one cell (the paper's inputs are bin indices). mlei adds a fit
+/// restarted from the initial values.
+bo::Options adaptation_bo_options(Protocol protocol);
+/// The cells of a protocol: paper = kIntersection, mlei = kOwn.
+CellSet adaptation_cells(Protocol protocol);
+
 struct AdaptationOptions {
   AdaptationCase adaptation_case;
   std::vector<std::string> variants{"ei-flat", "ei-random", "ei-right", "mlei"};
@@ -49,9 +67,12 @@ struct AdaptationOptions {
   std::uint64_t seed = 1;
   int threads = 0;  ///< replicates run in parallel; results do not depend on it
   bool progress = true;
-  /// GP, fit and search settings. The defaults are the paper's code: SE-ARD kernel, noise 1e-5,
-  /// RPROP 300 iterations at every trial; initial_samples is forced to 0.
-  bo::Options bo;
+  /// Which preset the settings below came from (recorded in setup.json).
+  Protocol protocol = Protocol::kMlei;
+  CellSet cells = adaptation_cells(Protocol::kMlei);
+  /// GP, fit and search settings; initial_samples is forced to 0, selection and threads are set
+  /// per variant.
+  bo::Options bo = adaptation_bo_options(Protocol::kMlei);
 
   /// Throws InputError naming the first bad field (unknown variant, ei-right without a target
   /// prior, test iterations outside 1..iterations, ...).
@@ -68,6 +89,7 @@ struct AdaptationTrial {
   double best = 0;            ///< best reward so far
   double log_likelihood = 0;  ///< of the chosen map's GP before the trial
   double seconds = 0;         ///< wall time of ask()
+  bool repeat = false;        ///< an evaluated (map, cell) pair run again (every new one was exhausted)
 };
 
 struct AdaptationRun {

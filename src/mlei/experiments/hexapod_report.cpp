@@ -24,14 +24,14 @@ std::vector<double> best_after(const AdaptationResults& res, const std::string& 
 
 void write_trials_csv(std::ostream& out, const AdaptationResults& res) {
   CsvWriter csv(out, {"variant", "replicate", "trial", "situation", "map", "cell", "predicted", "distance",
-                      "best_distance", "log_likelihood", "candidates", "ask_seconds"});
+                      "best_distance", "log_likelihood", "candidates", "repeat", "ask_seconds"});
   for (const AdaptationRun& r : res.runs)
     for (std::size_t t = 0; t < r.trials.size(); ++t) {
       const AdaptationTrial& e = r.trials[t];
       csv.row({r.variant, std::to_string(r.replicate), std::to_string(t + 1), e.situation, std::to_string(e.map),
                std::to_string(e.cell), CsvWriter::number(e.predicted), CsvWriter::number(e.reward),
                CsvWriter::number(e.best), CsvWriter::number(e.log_likelihood), std::to_string(r.candidates),
-               CsvWriter::number(e.seconds)});
+               e.repeat ? "1" : "0", CsvWriter::number(e.seconds)});
     }
 }
 
@@ -66,9 +66,9 @@ nlohmann::json setup_json(const AdaptationResults& res, const AdaptationSummary&
             {"maps_per_replicate", o.maps_per_replicate},
             {"test_iterations", o.test_iterations},
             {"seed", o.seed},
-            {"kernel", gp::to_string(o.bo.kernel)},
-            {"noise_variance", o.bo.noise_variance},
-            {"fit_iterations", o.bo.fit.iterations}}},
+            {"protocol", to_string(o.protocol)},
+            {"cells", to_string(o.cells)},
+            {"bo", bo_settings_json(o.bo)}}},
           {"tests", tests},
           {"seconds", res.seconds}};
 }

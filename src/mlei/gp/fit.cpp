@@ -1,5 +1,6 @@
 #include "mlei/gp/fit.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "mlei/core/error.hpp"
@@ -9,13 +10,20 @@ namespace mlei::gp {
 
 namespace {
 
-// iRprop- ascent on f; keeps and returns the best parameters seen.
-FitSummary rprop(const MarginalLikelihood& f, Vector& theta, const Vector& lo, const Vector& hi,
-                 const FitOptions& o) {
+// iRprop- ascent on f(theta, &gradient) over the parameters marked free; keeps and returns the best
+// parameters seen.
+template <class Objective>
+FitSummary rprop(const Objective& f, Vector& theta, const Vector& lo, const Vector& hi,
+                 const Eigen::Array<bool, Eigen::Dynamic, 1>& free, const FitOptions& o) {
   const Eigen::Index p = theta.size();
   Vector grad(p), prev_grad = Vector::Zero(p), delta = Vector::Constant(p, o.delta0);
   FitSummary summary;
-  double value = f.evaluate(theta, &grad);
+  auto evaluate = [&] {
+    double v = f(theta, &grad);
+    grad = free.select(grad, 0.0);
+    return v;
+  };
+  double value = evaluate();
   summary.initial_log_likelihood = value;
   Vector best_theta = theta;
   double best = value;
@@ -33,7 +41,7 @@ FitSummary rprop(const MarginalLikelihood& f, Vector& theta, const Vector& lo, c
       theta[i] = std::clamp(theta[i] + (grad[i] > 0 ? 1.0 : grad[i] < 0 ? -1.0 : 0.0) * delta[i], lo[i], hi[i]);
     }
     prev_grad = grad;
-    value = f.evaluate(theta, &grad);
+    value = evaluate();
     if (value > best) {
       best = value;
       best_theta = theta;
@@ -45,32 +53,101 @@ FitSummary rprop(const MarginalLikelihood& f, Vector& theta, const Vector& lo, c
   return summary;
 }
 
+// The objective of a set of GPs holding the same points: one MarginalLikelihood over all their
+// residuals when they share their extra variances (one factorisation per evaluation), else the sum
+// of one per GP.
+class SharedObjective {
+ public:
+  SharedObjective(const std::vector<GaussianProcess*>& gps, bool fit_noise) {
+    const GaussianProcess& first = *gps.front();
+    const bool same_extras = std::all_of(gps.begin(), gps.end(), [&](const GaussianProcess* g) {
+      return g->extra_variances() == first.extra_variances();
+    });
+    if (same_extras) {
+      Matrix R(first.size(), static_cast<Eigen::Index>(gps.size()));
+      for (std::size_t j = 0; j < gps.size(); ++j) R.col(static_cast<Eigen::Index>(j)) = gps[j]->residuals();
+      parts_.emplace_back(first.kernel().type(), first.points(), R, first.noise_variance(), fit_noise,
+                          first.extra_variances());
+    } else {
+      for (const GaussianProcess* g : gps)
+        parts_.emplace_back(g->kernel().type(), g->points(), g->residuals(), g->noise_variance(), fit_noise,
+                            g->extra_variances());
+    }
+  }
+  const std::vector<MarginalLikelihood>& parts() const { return parts_; }
+  double operator()(const Vector& theta, Vector* gradient) const {
+    if (parts_.size() == 1) return parts_.front().evaluate(theta, gradient);
+    double value = 0;
+    Vector g;
+    if (gradient) gradient->setZero(theta.size());
+    for (const MarginalLikelihood& f : parts_) {
+      value += f.evaluate(theta, gradient ? &g : nullptr);
+      if (gradient) *gradient += g;
+    }
+    return value;
+  }
+
+ private:
+  std::vector<MarginalLikelihood> parts_;
+};
+
 FitSummary fit(const std::vector<GaussianProcess*>& gps, const FitOptions& o) {
   GaussianProcess& first = *gps.front();
   const int d = first.dim();
   const int n = first.size();
-  Matrix R(n, static_cast<Eigen::Index>(gps.size()));
-  for (std::size_t j = 0; j < gps.size(); ++j) {
-    require(gps[j]->size() == n && gps[j]->dim() == d, "shared fit: the GPs must hold the same points");
-    R.col(static_cast<Eigen::Index>(j)) = gps[j]->residuals();
-  }
-  MarginalLikelihood f(first.kernel().type(), first.points(), R, first.noise_variance(), o.fit_noise);
-  Vector theta(f.num_params());
-  theta.head(d + 1) = o.warm_start ? first.kernel().log_params() : Vector::Zero(d + 1);
-  Vector lo = Vector::Constant(theta.size(), o.log_min), hi = Vector::Constant(theta.size(), o.log_max);
+  for (const GaussianProcess* g : gps)
+    require(g->size() == n && g->dim() == d, "shared fit: the GPs must hold the same points");
+  const SharedObjective objective(gps, o.fit_noise);
+  const int params = objective.parts().front().num_params();
+  Vector lo = Vector::Constant(params, o.log_min), hi = Vector::Constant(params, o.log_max);
+  Eigen::Array<bool, Eigen::Dynamic, 1> free = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(params, true);
+  free[d] = o.fit_signal_variance;
   if (o.fit_noise) {
-    theta[d + 1] = std::log(std::max(first.noise_variance(), std::exp(o.log_noise_min)));
     lo[d + 1] = o.log_noise_min;
     hi[d + 1] = o.log_noise_max;
   }
-  theta = theta.cwiseMax(lo).cwiseMin(hi);
-  FitSummary summary = rprop(f, theta, lo, hi, o);
-  double noise = f.noise_variance(theta);
-  for (GaussianProcess* gp : gps) gp->set_hyperparameters(theta.head(d + 1), noise);
+  auto start_at = [&](const Vector& kernel_log_params) {
+    Vector theta(params);
+    theta.head(d + 1) = kernel_log_params;
+    if (o.fit_noise) theta[d + 1] = std::log(std::max(first.noise_variance(), std::exp(o.log_noise_min)));
+    // A fixed sigma_f is not clamped: it stays what the caller set.
+    Vector clamped = theta.cwiseMax(lo).cwiseMin(hi);
+    clamped[d] = o.fit_signal_variance ? clamped[d] : theta[d];
+    return clamped;
+  };
+  Vector initial = initial_log_params(d, o);
+  if (!o.fit_signal_variance) initial[d] = first.kernel().log_params()[d];
+  std::vector<Vector> starts{o.warm_start ? first.kernel().log_params() : initial};
+  if (o.warm_start && o.restart_from_initial) starts.push_back(initial);
+
+  FitSummary summary;
+  Vector best_theta;
+  for (std::size_t s = 0; s < starts.size(); ++s) {
+    Vector theta = start_at(starts[s]);
+    const FitSummary run = rprop(objective, theta, lo, hi, free, o);
+    if (s == 0) summary.initial_log_likelihood = run.initial_log_likelihood;
+    if (s == 0 || run.final_log_likelihood > summary.final_log_likelihood) {
+      summary.final_log_likelihood = run.final_log_likelihood;
+      summary.iterations = run.iterations;
+      best_theta = theta;
+    }
+  }
+  const double noise = objective.parts().front().noise_variance(best_theta);
+  for (GaussianProcess* gp : gps) gp->set_hyperparameters(best_theta.head(d + 1), noise);
   return summary;
 }
 
 }  // namespace
+
+Vector initial_log_params(int dim, const FitOptions& o) {
+  require(o.initial_length_scale > 0 && std::isfinite(o.initial_length_scale) && o.initial_signal_std > 0 &&
+              std::isfinite(o.initial_signal_std),
+          "GP fit: initial_length_scale and initial_signal_std must be positive");
+  Vector theta(dim + 1);
+  theta.head(dim).setConstant(std::log(o.initial_length_scale));
+  theta[dim] = std::log(o.initial_signal_std);
+  return theta;
+}
 
 FitSummary fit_hyperparameters(GaussianProcess& gp, const FitOptions& options) {
   if (gp.size() == 0) return {};

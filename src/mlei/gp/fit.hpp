@@ -11,9 +11,20 @@ struct FitOptions {
   int iterations = 300;
   /// Also fit the noise variance (the paper keeps it fixed).
   bool fit_noise = false;
-  /// Start every fit from length scales 1 and signal std 1 (the paper's values), or from the
-  /// GP's current hyper-parameters.
+  /// Fit the signal variance sigma_f^2; false keeps sigma_f at initial_signal_std (the paper's
+  /// code fits only the length scales, with sigma_f^2 = 1).
+  bool fit_signal_variance = true;
+  /// Where a fit starts: from the initial values below, or (warm start, the paper's code) from the
+  /// GP's current hyper-parameters, i.e. the previous fit.
   bool warm_start = false;
+  /// With warm_start, also run RPROP from the initial values and keep the likelier result. A
+  /// warm-started length scale that reached its bound can sit where its gradient is exactly 0
+  /// (every kernel entry with the other points underflows) and never leave; the second start
+  /// gets it out.
+  bool restart_from_initial = false;
+  /// The initial hyper-parameters, in the unit cube the GP's inputs live in (the paper: 1 and 1).
+  double initial_length_scale = 1.0;
+  double initial_signal_std = 1.0;
   /// Stop early once every |gradient| component is below this.
   double gradient_tolerance = 1e-9;
   // RPROP step sizes (in log space) and factors; Limbo's defaults.
@@ -33,6 +44,9 @@ struct FitSummary {
 
 /// Fits one GP's hyper-parameters and refactorises it. A GP with no observation is left as is.
 FitSummary fit_hyperparameters(GaussianProcess& gp, const FitOptions& options = {});
+
+/// The kernel log-params of the initial hyper-parameters (length scales, then sigma_f).
+Vector initial_log_params(int dim, const FitOptions& options);
 
 /// Fits one set of hyper-parameters shared by GPs that hold the same points (one per prior), by
 /// maximising the sum of their log-likelihoods, and sets it on all of them.

@@ -35,39 +35,62 @@ GaussianProcess::GaussianProcess(Kernel kernel, prior::PriorPtr prior, double no
   require(std::isfinite(noise_variance) && noise_variance >= 0, "GP: noise variance must be finite and >= 0");
 }
 
-void GaussianProcess::add(const Vector& u, double reward, double prior_value) {
-  require(u.size() == dim(), "GP: point has " + std::to_string(u.size()) + " dimensions, expected " +
-                                 std::to_string(dim()));
+void GaussianProcess::add(const Vector& u, double reward, double prior_value, double prior_variance) {
+  require(u.size() == dim(),
+          "GP: point has " + std::to_string(u.size()) + " dimensions, expected " + std::to_string(dim()));
   require(u.allFinite(), "GP: point has a non-finite coordinate");
   require(std::isfinite(reward), "GP: reward is not finite (" + std::to_string(reward) + ")");
   require(std::isfinite(prior_value), "GP: prior '" + prior_->name() + "' gave a non-finite value");
+  require(std::isfinite(prior_variance) && prior_variance >= 0,
+          "GP: prior '" + prior_->name() + "' gave a variance that is negative or not finite");
+  // The data grow only once the factorisation has succeeded, so a failure leaves the GP as it was.
   const Eigen::Index n = size();
-  X_.conservativeResize(Eigen::NoChange, n + 1);
-  X_.col(n) = u;
-  y_.conservativeResize(n + 1);
-  y_[n] = reward;
-  r_.conservativeResize(n + 1);
-  r_[n] = reward - prior_value;
+  Matrix X(X_.rows(), n + 1);
+  X.leftCols(n) = X_;
+  X.col(n) = u;
+  Vector r(n + 1), extra(n + 1);
+  r.head(n) = r_;
+  r[n] = reward - prior_value;
+  extra.head(n) = extra_;
+  extra[n] = prior_variance;
 
   // Incremental Cholesky: [L 0; l^T d] with l = L^-1 k, d = sqrt(k(x,x) + noise - l.l).
+  Matrix L;
+  double jitter = jitter_;
+  bool extended = false;
   if (jitter_ == 0) {
-    Vector k = kernel_.cross(X_.leftCols(n), X_.col(n)).col(0);
-    double kxx = kernel_.signal_variance() + noise_;
+    Vector k = kernel_.cross(X_, u).col(0);
+    double kxx = kernel_.signal_variance() + noise_ + prior_variance;
     Vector l = n > 0 ? Vector(L_.triangularView<Eigen::Lower>().solve(k)) : Vector();
     double d2 = kxx - l.squaredNorm();
     // A new point (nearly) equal to an old one makes d2 ~ 0: refactorise with jitter instead.
     if (d2 > 1e-12 * kxx) {
-      Matrix L(n + 1, n + 1);
-      L.setZero();
+      L.setZero(n + 1, n + 1);
       L.topLeftCorner(n, n) = L_;
       L.block(n, 0, 1, n) = l.transpose();
       L(n, n) = std::sqrt(d2);
-      L_.swap(L);
-      solve_alpha();
-      return;
+      extended = true;
     }
   }
-  refactorize();
+  X_.swap(X);
+  r_.swap(r);
+  extra_.swap(extra);
+  if (!extended) {
+    try {
+      Matrix K = noisy_gram();
+      jitter = cholesky_with_jitter(K, L);
+    } catch (...) {
+      X_.swap(X);
+      r_.swap(r);
+      extra_.swap(extra);
+      throw;
+    }
+  }
+  y_.conservativeResize(n + 1);
+  y_[n] = reward;
+  L_.swap(L);
+  jitter_ = jitter;
+  solve_alpha();
 }
 
 void GaussianProcess::set_hyperparameters(const Vector& kernel_log_params, double noise_variance) {
@@ -84,10 +107,14 @@ void GaussianProcess::refactorize() {
     jitter_ = 0;
     return;
   }
-  Matrix K = kernel_.gram(X_);
-  K.diagonal().array() += noise_;
-  jitter_ = cholesky_with_jitter(K, L_);
+  jitter_ = cholesky_with_jitter(noisy_gram(), L_);
   solve_alpha();
+}
+
+Matrix GaussianProcess::noisy_gram() const {
+  Matrix K = kernel_.gram(X_);
+  K.diagonal().array() += noise_ + extra_.array();
+  return K;
 }
 
 void GaussianProcess::solve_alpha() {
@@ -105,8 +132,8 @@ Prediction GaussianProcess::predict(const Vector& u, double prior_value) const {
 }
 
 void GaussianProcess::predict(const Matrix& U, const Vector& prior_values, Vector& mean, Vector& variance) const {
-  require(U.rows() == dim(), "GP: prediction points have " + std::to_string(U.rows()) + " dimensions, expected " +
-                                 std::to_string(dim()));
+  require(U.rows() == dim(),
+          "GP: prediction points have " + std::to_string(U.rows()) + " dimensions, expected " + std::to_string(dim()));
   require(prior_values.size() == U.cols(), "GP: one prior value per prediction point is needed");
   double sf2 = kernel_.signal_variance();
   if (size() == 0) {
@@ -129,7 +156,7 @@ Vector GaussianProcess::log_likelihood_gradient() const {
   const int p = kernel_.num_params();
   if (size() == 0) return Vector::Zero(p + 1);
   // The fitting objective with the noise as a free parameter has exactly this gradient.
-  MarginalLikelihood f(kernel_.type(), X_, r_, noise_, /*fit_noise=*/true);
+  MarginalLikelihood f(kernel_.type(), X_, r_, noise_, /*fit_noise=*/true, extra_);
   Vector theta(p + 1), grad;
   theta << kernel_.log_params(), std::log(noise_);
   f.evaluate(theta, &grad);

@@ -2,7 +2,10 @@
 // A Gaussian process whose mean function is a prior (paper eq. 1-6): it models the residuals
 // r = y - P(x) with a zero-mean GP, so
 //   mu(x)      = P(x) + k^T K^-1 r
-//   sigma^2(x) = k(x, x) - k^T K^-1 k,     K = gram(X) + sigma_n^2 I.
+//   sigma^2(x) = k(x, x) - k^T K^-1 k,     K = gram(X) + sigma_n^2 I + diag(v).
+// v_i is an extra variance of observation i, for a prior whose value there is uncertain (a map's
+// value imputed at a cell it does not fill): the residual there is then trusted less, in the
+// posterior and in the likelihood. It is 0 for a prior that knows its value.
 // Inputs are points of the unit cube (the bo layer maps the search space there); the prior is
 // called with the caller's own coordinates, given alongside.
 #include <vector>
@@ -32,9 +35,10 @@ class GaussianProcess {
   double noise_variance() const { return noise_; }
 
   /// Adds an observation: u is the point in the unit cube, prior_value the prior's prediction
-  /// there. The Cholesky factor is extended in O(n^2). Throws InputError on a wrong dimension or
-  /// a non-finite value.
-  void add(const Vector& u, double reward, double prior_value);
+  /// there and prior_variance its uncertainty (0 when the prior knows it). The Cholesky factor is
+  /// extended in O(n^2). Throws InputError on a wrong dimension, a non-finite value or a negative
+  /// variance, NumericalError if the kernel matrix cannot be factorised; the GP is unchanged then.
+  void add(const Vector& u, double reward, double prior_value, double prior_variance = 0.0);
   /// Replaces the hyper-parameters (kernel log-params, and the noise variance) and refactorises.
   void set_hyperparameters(const Vector& kernel_log_params, double noise_variance);
 
@@ -51,6 +55,8 @@ class GaussianProcess {
   const Matrix& points() const { return X_; }
   const Vector& rewards() const { return y_; }
   const Vector& residuals() const { return r_; }
+  /// The extra variance of each observation (the prior's uncertainty there; zeros normally).
+  const Vector& extra_variances() const { return extra_; }
   /// Cholesky factor L of K (+ jitter), lower triangular, and alpha = K^-1 r.
   const Matrix& cholesky() const { return L_; }
   const Vector& alpha() const { return alpha_; }
@@ -62,13 +68,14 @@ class GaussianProcess {
  private:
   void refactorize();
   void solve_alpha();
+  Matrix noisy_gram() const;
 
   Kernel kernel_;
   prior::PriorPtr prior_;
   double noise_;
   double jitter_ = 0;
   Matrix X_;  // d x n
-  Vector y_, r_, alpha_;
+  Vector y_, r_, extra_, alpha_;
   Matrix L_;
 };
 

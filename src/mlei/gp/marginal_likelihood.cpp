@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "mlei/core/error.hpp"
+
 namespace mlei::gp {
 
 namespace {
@@ -11,9 +13,17 @@ constexpr double kLog2Pi = 1.83787706640934548356065947281;
 }
 
 MarginalLikelihood::MarginalLikelihood(KernelType type, Matrix X, Matrix residuals, double noise_variance,
-                                       bool fit_noise)
-    : kernel_(type, static_cast<int>(X.rows())), X_(std::move(X)), R_(std::move(residuals)),
-      sq_diff_(squared_differences(X_)), noise_(noise_variance), fit_noise_(fit_noise) {}
+                                       bool fit_noise, Vector extra_variances)
+    : kernel_(type, static_cast<int>(X.rows())),
+      X_(std::move(X)),
+      R_(std::move(residuals)),
+      sq_diff_(squared_differences(X_)),
+      extra_(std::move(extra_variances)),
+      noise_(noise_variance),
+      fit_noise_(fit_noise) {
+  if (extra_.size() == 0) extra_ = Vector::Zero(X_.cols());
+  require(extra_.size() == X_.cols(), "marginal likelihood: one extra variance per observation is needed");
+}
 
 double MarginalLikelihood::noise_variance(const Vector& theta) const {
   return fit_noise_ ? std::exp(theta[theta.size() - 1]) : noise_;
@@ -37,7 +47,7 @@ double MarginalLikelihood::evaluate(const Vector& theta, Vector* gradient) const
     w.dcorr = (5.0 / 3.0) * (1 + 2.23606797749978969640917366873 * r) * e;
   }
   w.K = sf2 * Eigen::Map<const Matrix>(w.corr.data(), n, n);
-  w.K.diagonal().array() += noise;
+  w.K.diagonal().array() += noise + extra_.array();
   w.llt.compute(w.K);
   if (w.llt.info() != Eigen::Success) {
     if (gradient) gradient->setZero(num_params());

@@ -1,7 +1,20 @@
 #pragma once
 // A behavior-performance map as a prior: the reward stored in the map for the cell of x
 // (Intelligent Trial & Error; the paper's hexapod priors).
+//
+// A map fills only some of its cells. Where it does not, the prior is not known: a candidate
+// search never offers that cell for this map, and the value the likelihood needs there (the cell
+// was run with another map's gait) comes from the map's empty-cell rule:
+//   - Nearest (the default): the mean of the filled cells nearest to it (Euclidean distance in
+//     cells, i.e. in bin indices), with the variance s^2 (1 - exp(-d^2)), where d is that distance
+//     and s^2 the variance of the map's rewards: what a GP over the map with unit length scale
+//     (one cell) knows at distance d from one filled cell. One cell away that is 63 % of s^2, so
+//     an imputed value counts for little, and a sparse map does not look likely for it;
+//   - Constant: a fixed value with no variance (the old behaviour; a 0 made sparse maps look
+//     likely wherever rewards are small).
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "mlei/core/grid.hpp"
 #include "mlei/prior/prior.hpp"
@@ -10,24 +23,41 @@ namespace mlei::prior {
 
 class MapPrior final : public Prior {
  public:
-  /// `values` holds one reward per cell of `grid` (row-major, see GridShape::cell_of); a NaN
-  /// marks an empty cell, whose prediction is `empty_value`. Throws InputError on a size mismatch
-  /// or a non-finite empty_value.
+  /// `values` holds one reward per cell of `grid` (row-major, see GridShape::cell_of); a NaN marks
+  /// an empty cell, imputed from its nearest filled cells. Throws InputError on a size mismatch, an
+  /// infinite value or a map with no filled cell.
+  MapPrior(std::string name, GridShape grid, Vector values);
+  /// The same, with every empty cell predicted as `empty_value` (no variance). Throws InputError
+  /// also on a non-finite empty_value.
   MapPrior(std::string name, GridShape grid, Vector values, double empty_value);
 
-  double operator()(const Vector& x) const override;
+  double operator()(const Vector& x) const override { return value_at(x).value; }
+  PriorValue value_at(const Vector& x) const override;
+  bool knows(const Vector& x) const override {
+    return !std::isnan(values_[static_cast<Eigen::Index>(grid_.cell_of(x))]);
+  }
   std::string name() const override { return name_; }
 
   const GridShape& grid() const { return grid_; }
   /// Raw per-cell values (NaN = empty).
   const Vector& values() const { return values_; }
-  double empty_value() const { return empty_value_; }
+  /// The prediction at a cell (filled, or by the empty-cell rule).
+  PriorValue cell_value(std::size_t cell) const;
+  /// The variance of the filled cells' values (s^2 of the Nearest rule).
+  double reward_variance() const { return reward_variance_; }
 
  private:
+  void check();
+  PriorValue nearest(std::size_t cell) const;
+
   std::string name_;
   GridShape grid_;
   Vector values_;
-  double empty_value_;
+  bool constant_empty_ = false;
+  double empty_value_ = 0;
+  double reward_variance_ = 0;
+  std::vector<std::size_t> filled_;  // the filled cells, increasing
+  std::vector<int> filled_bins_;     // their bin indices, dims() per cell
 };
 
 }  // namespace mlei::prior

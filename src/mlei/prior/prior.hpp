@@ -9,11 +9,25 @@
 
 namespace mlei::prior {
 
+/// What a prior says at a point: its value, how uncertain that value is, and whether the prior
+/// knows the point itself (a map's filled cell) or only imputes it (a map's empty cell).
+struct PriorValue {
+  double value = 0;
+  double variance = 0;  ///< 0 when known; the imputation rule's uncertainty otherwise
+  bool known = true;
+};
+
 class Prior {
  public:
   virtual ~Prior() = default;
   /// The prior's prediction of the reward at x (in the search space's own units).
   virtual double operator()(const Vector& x) const = 0;
+  /// The prediction with its uncertainty. A finite-candidate search offers a prior's candidates
+  /// only where it is known; the GP trusts an imputed value less (GaussianProcess::add). The
+  /// default: operator(), known exactly.
+  virtual PriorValue value_at(const Vector& x) const { return {(*this)(x), 0.0, true}; }
+  /// Whether value_at(x) is known, without computing an imputation (which may be costly).
+  virtual bool knows(const Vector&) const { return true; }
   /// Predictions at the columns of X; the default calls operator() per column.
   virtual Vector evaluate(const Matrix& X) const;
   virtual std::string name() const = 0;

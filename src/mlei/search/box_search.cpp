@@ -87,14 +87,67 @@ BoxSearchResult search_one(const gp::GaussianProcess& gp, const Box& space, cons
   return r;
 }
 
+// The best of one shared set of random points, for every prior of the choice.
+BoxSearchResult random_search(const std::vector<const gp::GaussianProcess*>& gps, const Box& space,
+                              const acquisition::PriorChoice& choice, const AcquisitionSpec& acq, int count,
+                              std::uint64_t seed, int threads) {
+  const int d = space.dim();
+  Rng rng(seed, {0x72616e64ull /* "rand" */});
+  Matrix U(d, count), X(d, count);
+  for (int i = 0; i < count; ++i) {
+    U.col(i) = rng.uniform(Vector::Zero(d), Vector::Ones(d));
+    X.col(i) = space.from_unit(U.col(i));
+  }
+  const std::size_t m = choice.priors.size();
+  std::vector<BoxSearchResult> results(m);
+  parallel_for(m, threads, [&](std::size_t c) {
+    const gp::GaussianProcess& gp = *gps[static_cast<std::size_t>(choice.priors[c])];
+    Vector mean, variance;
+    gp.predict(U, gp.prior().evaluate(X), mean, variance);
+    BoxSearchResult& r = results[c];
+    r.best.prior = choice.priors[c];
+    r.best.acquisition = kNegInf;
+    for (int i = 0; i < count; ++i) {
+      const double sigma = std::sqrt(variance[i]);
+      const double v = acq.kind == AcquisitionKind::Ucb
+                           ? acquisition::upper_confidence_bound(mean[i], sigma, acq.ucb_kappa)
+                           : acquisition::log_expected_improvement(mean[i], sigma, gp.best_reward(), acq.ei_jitter);
+      if (v > r.best.acquisition || r.u.size() == 0) {
+        r.best.acquisition = v;
+        r.u = U.col(i);
+      }
+    }
+    r.best.score = choice.log_weights[c] + r.best.acquisition;
+  });
+  std::size_t best = 0;
+  for (std::size_t c = 1; c < m; ++c)
+    if (results[c].best.score > results[best].best.score) best = c;
+  return results[best];
+}
+
 }  // namespace
+
+BoxStrategy parse_box_strategy(const std::string& name) {
+  if (name == "direct-bobyqa") return BoxStrategy::kDirectBobyqa;
+  if (name == "random") return BoxStrategy::kRandomCandidates;
+  throw InputError("unknown box search '" + name + "' (expected direct-bobyqa or random)");
+}
+
+std::string to_string(BoxStrategy strategy) {
+  return strategy == BoxStrategy::kDirectBobyqa ? "direct-bobyqa" : "random";
+}
 
 BoxSearchResult maximize_box(const std::vector<const gp::GaussianProcess*>& gps, const Box& space,
                              const acquisition::PriorChoice& choice, const AcquisitionSpec& acq,
                              const BoxSearchOptions& options, std::uint64_t seed, int threads) {
   require(!choice.priors.empty(), "box search: no prior to search");
-  require(options.global_evaluations > 0 && options.local_evaluations > 0 && options.local_restarts >= 0,
+  require(options.global_evaluations > 0 && options.local_evaluations > 0 && options.local_restarts >= 0 &&
+              options.random_candidates > 0,
           "box search: evaluation budgets must be positive");
+  for (int p : choice.priors)
+    require(p >= 0 && p < static_cast<int>(gps.size()), "box search: prior index out of range");
+  if (options.strategy == BoxStrategy::kRandomCandidates)
+    return random_search(gps, space, choice, acq, options.random_candidates, seed, threads);
   const std::size_t m = choice.priors.size();
   std::vector<BoxSearchResult> results(m);
   parallel_for(m, threads, [&](std::size_t c) {

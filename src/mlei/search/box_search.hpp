@@ -4,6 +4,7 @@
 // the best observations and random points. Every algorithm used is deterministic given its start
 // points, which come from a seeded stream, so results do not depend on the thread count.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "mlei/acquisition/prior_selection.hpp"
@@ -13,10 +14,27 @@
 
 namespace mlei::search {
 
+/// How the box is searched.
+enum class BoxStrategy {
+  /// Per prior, DIRECT-L then BOBYQA refinements: the acquisition's maximiser, as exactly as the
+  /// budget allows.
+  kDirectBobyqa,
+  /// The best of `random_candidates` uniform points, drawn afresh at every step and shared by all
+  /// priors. It does not chase the exact maximiser: where a prior's optimum is a whole level set
+  /// (the arm: every posture that puts the tip on the prior's target), the exact maximiser of EI
+  /// is always another point of that set the GP cannot yet rule out.
+  kRandomCandidates,
+};
+/// "direct-bobyqa" / "random"; throws InputError on anything else.
+BoxStrategy parse_box_strategy(const std::string& name);
+std::string to_string(BoxStrategy strategy);
+
 struct BoxSearchOptions {
+  BoxStrategy strategy = BoxStrategy::kDirectBobyqa;
   int global_evaluations = 1000;  ///< DIRECT-L budget per prior
   int local_restarts = 4;         ///< local starts besides the global optimum
   int local_evaluations = 200;    ///< BOBYQA budget per start
+  int random_candidates = 2000;   ///< points per step of kRandomCandidates
 };
 
 struct BoxSearchResult {

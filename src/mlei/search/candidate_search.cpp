@@ -63,22 +63,32 @@ PosteriorFactors factors_of(const gp::GaussianProcess& gp, double max_prior, dou
 
 }  // namespace
 
-CandidateSearch::CandidateSearch(Matrix U, Matrix prior_values)
-    : U_(std::move(U)), Ut_(U_.transpose()), prior_values_(std::move(prior_values)) {
+CandidateSearch::CandidateSearch(Matrix U, Matrix prior_values, CandidateMask known)
+    : U_(std::move(U)), Ut_(U_.transpose()), prior_values_(std::move(prior_values)), known_(std::move(known)) {
   require(U_.cols() > 0, "candidate search: no candidate given");
   require(prior_values_.rows() == U_.cols(), "candidate search: prior values for " +
                                                  std::to_string(prior_values_.rows()) + " candidates, but " +
                                                  std::to_string(U_.cols()) + " candidates");
   require(U_.allFinite() && prior_values_.allFinite(), "candidate search: candidates and prior values must be finite");
-  for (Eigen::Index p = 0; p < prior_values_.cols(); ++p) prior_max_.push_back(prior_values_.col(p).maxCoeff());
+  if (known_.size() == 0) known_ = CandidateMask::Constant(prior_values_.rows(), prior_values_.cols(), true);
+  require(known_.rows() == prior_values_.rows() && known_.cols() == prior_values_.cols(),
+          "candidate search: the mask of known candidates must be candidates x priors");
+  for (Eigen::Index p = 0; p < prior_values_.cols(); ++p) {
+    double m = kNegInf;
+    for (Eigen::Index i = 0; i < prior_values_.rows(); ++i)
+      if (known_(i, p)) m = std::max(m, prior_values_(i, p));
+    prior_max_.push_back(m);
+  }
 }
 
 SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProcess*>& gps,
                                        const acquisition::PriorChoice& choice, const AcquisitionSpec& acq,
-                                       int threads) const {
+                                       const CandidateMask& offered, int threads) const {
   require(!choice.priors.empty(), "candidate search: no prior to search");
   require(static_cast<Eigen::Index>(gps.size()) == prior_values_.cols(),
           "candidate search: one GP per prior is needed");
+  require(offered.rows() == known_.rows() && offered.cols() == known_.cols(),
+          "candidate search: the mask of offered candidates must be candidates x priors");
   const int positions = static_cast<int>(choice.priors.size());
   std::vector<PosteriorFactors> factors(positions);
   for (int c = 0; c < positions; ++c) {
@@ -108,13 +118,15 @@ SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProce
     Best& best = local[task];
     best.position = c;
     if (acq.kind == AcquisitionKind::Ei && w + f.log_ei_bound < threshold.load(std::memory_order_relaxed)) return;
+    const auto offers = offered.col(p).segment(start, len);
+    if (!offers.any()) return;
 
     Eigen::ArrayXd mean = prior_values_.col(p).segment(start, len).array();
     Eigen::ArrayXd sigma;
     if (n > 0) {
       thread_local Matrix K, M;
       gp.kernel().cross_rows(Ut_.middleRows(start, len), gp.points(), K);  // len x n
-      M.noalias() = K * f.At;                                               // len x (n + 1)
+      M.noalias() = K * f.At;                                              // len x (n + 1)
       mean += M.col(n).array();
       Eigen::ArrayXd explained = M.col(0).array().square();
       for (Eigen::Index i = 1; i < n; ++i) explained += M.col(i).array().square();
@@ -124,19 +136,24 @@ SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProce
     }
 
     if (acq.kind == AcquisitionKind::Ucb) {
-      Eigen::ArrayXd ucb = mean + acq.ucb_kappa * sigma;
-      Eigen::Index i;
-      double v = ucb.maxCoeff(&i);  // first maximum
-      best = {w + v, v, c, start + static_cast<long>(i)};
+      const Eigen::ArrayXd ucb = offers.select(mean + acq.ucb_kappa * sigma, kNegInf);
+      Eigen::Index i = 0;
+      while (!offers[i]) ++i;
+      for (Eigen::Index j = i + 1; j < len; ++j)
+        if (offers[j] && ucb[j] > ucb[i]) i = j;  // the first maximum
+      best = {w + ucb[i], ucb[i], c, start + static_cast<long>(i)};
       return;
     }
     Eigen::ArrayXd bound = acquisition::log_expected_improvement_bound(mean, sigma, f.best, acq.ei_jitter) + w;
     // A relative margin covers rounding: the bound is tight in the far tail, and it is computed
-    // differently from the exact value.
+    // differently from the exact value. A candidate not offered gets NaN, which no test passes.
     bound += 1e-9 * (1.0 + bound.abs());
-    // Start from the block's most promising candidate so pruning bites at once.
-    Eigen::Index first;
-    bound.maxCoeff(&first);
+    bound = offers.select(bound, std::numeric_limits<double>::quiet_NaN());
+    // Start from the block's most promising offered candidate so pruning bites at once.
+    Eigen::Index first = 0;
+    while (!offers[first]) ++first;
+    for (Eigen::Index i = first + 1; i < len; ++i)
+      if (bound[i] > bound[first]) first = i;
     auto score_one = [&](Eigen::Index i) {
       double a = acquisition::log_expected_improvement(mean[i], sigma[i], f.best, acq.ei_jitter);
       Best b{w + a, a, c, start + static_cast<long>(i)};
@@ -153,9 +170,9 @@ SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProce
 
   Best overall;
   for (const Best& b : local)
-    if (b.beats(overall)) overall = b;
-  if (overall.position == std::numeric_limits<int>::max()) overall = {kNegInf, kNegInf, 0, 0};
+    if (b.candidate != std::numeric_limits<long>::max() && b.beats(overall)) overall = b;  // skip empty blocks
   SearchResult r;
+  if (overall.candidate == std::numeric_limits<long>::max()) return r;  // nothing offered
   r.prior = choice.priors[overall.position];
   r.candidate = overall.candidate;
   r.score = overall.score;

@@ -8,6 +8,9 @@
 // with a cheap upper bound (one log) before the exact log EI, so the result is the exact
 // maximiser; ties go to the first prior of the choice, then the lowest candidate index, so the
 // answer does not depend on the number of threads.
+//
+// Each prior searches only the candidates it offers (a mask): a map offers the cells it fills,
+// and a candidate already evaluated with a prior is withdrawn from it (bo::RepeatRule).
 #include <vector>
 
 #include "mlei/acquisition/prior_selection.hpp"
@@ -17,24 +20,33 @@
 
 namespace mlei::search {
 
+/// offered(i, p): prior p may propose candidate i.
+using CandidateMask = Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>;
+
 class CandidateSearch {
  public:
-  /// U: d x N candidates in the unit cube; prior_values: N x P, the value of prior p at candidate i.
-  CandidateSearch(Matrix U, Matrix prior_values);
+  /// U: d x N candidates in the unit cube; prior_values: N x P, the value of prior p at candidate
+  /// i; known: N x P, whether prior p knows candidate i (empty: every prior knows every one). A
+  /// prior only ever offers candidates it knows.
+  CandidateSearch(Matrix U, Matrix prior_values, CandidateMask known = CandidateMask());
 
   long size() const { return static_cast<long>(U_.cols()); }
   const Matrix& points() const { return U_; }
   const Matrix& prior_values() const { return prior_values_; }
+  const CandidateMask& known() const { return known_; }
 
-  /// gps[p] is the GP of prior p (all holding the same observations).
+  /// gps[p] is the GP of prior p (all holding the same observations); `offered` (N x P, within
+  /// known()) says which candidates each prior may propose now. The result's candidate is -1 when
+  /// no prior of the choice offers any candidate.
   SearchResult maximize(const std::vector<const gp::GaussianProcess*>& gps, const acquisition::PriorChoice& choice,
-                        const AcquisitionSpec& acquisition, int threads) const;
+                        const AcquisitionSpec& acquisition, const CandidateMask& offered, int threads) const;
 
  private:
   Matrix U_;
   Matrix Ut_;  // N x d: the candidates as rows, for the vectorised kernel
   Matrix prior_values_;
-  std::vector<double> prior_max_;  // per prior, over the candidates
+  CandidateMask known_;
+  std::vector<double> prior_max_;  // per prior, over the candidates it knows
 };
 
 }  // namespace mlei::search
