@@ -88,6 +88,12 @@ void add_arm_command(CLI::App& app) {
   cmd->add_option("--random-candidates", a.options.bo.box_search.random_candidates,
                   "Points per iteration of --inner-search random")
       ->capture_default_str();
+  cmd->add_option("--local-candidates", a.options.bo.box_search.local_candidates,
+                  "Points per iteration of --inner-search random drawn around the best observation")
+      ->capture_default_str();
+  cmd->add_option("--local-scale", a.options.bo.box_search.local_scale,
+                  "Standard deviation of those points in the unit cube")
+      ->capture_default_str();
   cmd->add_option("--fit-sigma-f", a.fit_signal, "Fit the GP's signal variance too (true/false)");
   cmd->add_option("--warm-start", a.warm_start, "Start each hyper-parameter fit from the previous one (true/false)");
   cmd->add_option("--fit-restart", a.fit_restart,

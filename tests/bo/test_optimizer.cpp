@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <memory>
+#include <set>
 
 #include "mlei/bo/optimizer.hpp"
 #include "mlei/core/error.hpp"
+#include "mlei/prior/map_prior.hpp"
 
 using namespace mlei;
 using namespace mlei::bo;
@@ -204,4 +206,102 @@ TEST(Optimizer, PriorBestFirstTrialWithoutRandomSamples) {
   Options box;
   box.initial_samples = 0;
   EXPECT_THROW(Optimizer(Box::unit(2), priors, box), InputError);
+}
+
+namespace {
+// A map prior over a 1-D grid of `cells` cells: `values` per cell, NaN = not filled.
+prior::PriorPtr line_map(const std::string& name, const std::vector<double>& values) {
+  Vector v = Eigen::Map<const Vector>(values.data(), static_cast<Eigen::Index>(values.size()));
+  return std::make_shared<prior::MapPrior>(name, GridShape::uniform(1, static_cast<int>(values.size())), v);
+}
+Matrix line_centres(int cells) { return GridShape::uniform(1, cells).cell_centers(); }
+}  // namespace
+
+// The paper's code re-ran the gait it had just run when EI collapsed; our finite search never
+// proposes an evaluated (prior, candidate) pair again while a new one is left.
+TEST(Optimizer, NeverRepeatsAnEvaluatedPairUntilAllAreUsed) {
+  // A flat prior with one peak: a GP that believes it would keep proposing the peak.
+  const auto p = line_map("peak", {0, 0, 5, 0});
+  Options o;
+  o.initial_samples = 0;
+  o.fit_hyperparameters = false;
+  Optimizer opt(Box::unit(1), line_centres(4), {p}, o);
+  std::set<long> seen;
+  for (int t = 0; t < 4; ++t) {
+    const Suggestion s = opt.ask();
+    EXPECT_FALSE(s.repeat);
+    EXPECT_TRUE(seen.insert(s.candidate).second) << "candidate " << s.candidate << " proposed twice";
+    opt.tell(s.x, -1.0);  // the peak is a lie: everything scores -1
+  }
+  // Every pair used: a repeat is allowed, and said.
+  const Suggestion again = opt.ask();
+  EXPECT_TRUE(again.repeat);
+  opt.tell(again.x, -1.0);
+  EXPECT_TRUE(opt.trace().back().repeat);
+  // The paper's code, asked for: the peak again and again.
+  o.repeats = RepeatRule::kAllow;
+  Optimizer allow(Box::unit(1), line_centres(4), {p}, o);
+  int peak = 0;
+  for (int t = 0; t < 3; ++t) {
+    const Suggestion s = allow.ask();
+    peak += s.candidate == 2;
+    allow.tell(s.x, 4.0);  // close to the prior: EI stays highest at the peak
+  }
+  EXPECT_GE(peak, 2);
+}
+
+// With two maps, the pair (map, cell) is the policy: the same cell with the other map's gait is
+// new (RepeatRule::kNewPair); RepeatRule::kNewCandidate withdraws the cell from both.
+TEST(Optimizer, RepeatRulesPairAndCandidate) {
+  const auto a = line_map("a", {0, 0, 5, 0}), b = line_map("b", {0, 0, 4.9, 0});
+  Options o;
+  o.initial_samples = 0;
+  o.fit_hyperparameters = false;  // MLEI: both maps are searched at every trial
+  for (RepeatRule rule : {RepeatRule::kNewPair, RepeatRule::kNewCandidate}) {
+    o.repeats = rule;
+    Optimizer opt(Box::unit(1), line_centres(4), {a, b}, o);
+    std::set<std::pair<int, long>> pairs;
+    std::set<long> cells;
+    const int budget = rule == RepeatRule::kNewPair ? 8 : 4;
+    for (int t = 0; t < budget; ++t) {
+      const Suggestion s = opt.ask();
+      EXPECT_FALSE(s.repeat) << to_string(rule) << " trial " << t;
+      EXPECT_TRUE(pairs.insert({s.prior, s.candidate}).second);
+      if (rule == RepeatRule::kNewCandidate) EXPECT_TRUE(cells.insert(s.candidate).second);
+      opt.tell(s.x, -1.0);
+    }
+    EXPECT_TRUE(opt.ask().repeat);
+  }
+  EXPECT_EQ(parse_repeat_rule("pair"), RepeatRule::kNewPair);
+  EXPECT_EQ(to_string(parse_repeat_rule("candidate")), "candidate");
+  EXPECT_THROW(parse_repeat_rule("never"), InputError);
+}
+
+// A map proposes only the cells it fills; where the likelihood needs it elsewhere, its value is
+// imputed (with a variance), never the constant that made sparse maps look likely.
+TEST(Optimizer, EachMapProposesItsOwnCellsAndImputesTheOthers) {
+  const auto left = line_map("left", {1, 2, NAN, NAN, NAN}), right = line_map("right", {NAN, NAN, NAN, 3, 1});
+  Options o;
+  o.initial_samples = 0;
+  o.fit.iterations = 20;
+  Optimizer opt(Box::unit(1), line_centres(5), {left, right}, o);
+  for (int t = 0; t < 4; ++t) {
+    const Suggestion s = opt.ask();
+    ASSERT_GE(s.prior, 0);
+    const auto* map = dynamic_cast<const prior::MapPrior*>(opt.priors()[static_cast<std::size_t>(s.prior)].get());
+    EXPECT_TRUE(map->knows(s.x)) << "map " << map->name() << " proposed cell " << s.candidate << " it does not fill";
+    opt.tell(s.x, 0.5 * t);
+  }
+  // Each GP holds every observation; the other map's cells carry an imputed value's variance.
+  for (int p = 0; p < 2; ++p) {
+    const gp::GaussianProcess& g = opt.model(p);
+    ASSERT_EQ(g.size(), 4);
+    for (int i = 0; i < 4; ++i) {
+      const bool known = opt.priors()[static_cast<std::size_t>(p)]->knows(opt.trace()[static_cast<std::size_t>(i)].x);
+      EXPECT_EQ(g.extra_variances()[i] > 0, !known) << "prior " << p << " observation " << i;
+    }
+  }
+  // The middle cell is filled by no map: it is never proposed, and a prior knowing no candidate
+  // at all is refused.
+  EXPECT_THROW(Optimizer(Box::unit(1), line_centres(5).middleCols(2, 1), {left, right}, o), InputError);
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <memory>
 
+#include "mlei/core/error.hpp"
 #include "mlei/core/random.hpp"
 #include "mlei/gp/fit.hpp"
 #include "mlei/gp/marginal_likelihood.hpp"
@@ -103,4 +104,115 @@ TEST(Fit, EmptyAndSingleObservationGps) {
   fit_hyperparameters(one);
   EXPECT_TRUE(std::isfinite(one.log_likelihood()));
   EXPECT_TRUE(one.kernel().log_params().allFinite());
+}
+
+TEST(Fit, LikelihoodGradientWithPriorVariancesMatchesFiniteDifferences) {
+  GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 2), std::make_shared<prior::ZeroPrior>(), 1e-3);
+  Rng rng(21);
+  for (int i = 0; i < 8; ++i) {
+    Vector x = rng.uniform(Vector::Zero(2), Vector::Ones(2));
+    gp.add(x, std::cos(3 * x[0]) - x[1], 0.0, i % 3 == 0 ? 0.2 : 0.0);
+  }
+  Vector theta(3);
+  theta << -0.7, 0.1, 0.3;
+  gp.set_hyperparameters(theta, 1e-3);
+  const Vector grad = gp.log_likelihood_gradient();
+  const double h = 1e-6;
+  for (int i = 0; i < 3; ++i) {
+    Vector tp = theta, tm = theta;
+    tp[i] += h;
+    tm[i] -= h;
+    GaussianProcess a = gp, b = gp;
+    a.set_hyperparameters(tp, 1e-3);
+    b.set_hyperparameters(tm, 1e-3);
+    EXPECT_NEAR(grad[i], (a.log_likelihood() - b.log_likelihood()) / (2 * h), 1e-5) << i;
+  }
+}
+
+// The paper's code fits the length scales only: sigma_f stays at 1.
+TEST(Fit, FixedSignalVarianceStaysWhereItIs) {
+  GaussianProcess gp = make_gp(KernelType::SquaredExponentialArd, 2, 12, 4);
+  FitOptions o;
+  o.fit_signal_variance = false;
+  const FitSummary s = fit_hyperparameters(gp, o);
+  EXPECT_EQ(gp.kernel().log_params()[2], 0.0);
+  EXPECT_GT(s.final_log_likelihood, s.initial_log_likelihood);
+  // Fitting it too finds a likelier model.
+  GaussianProcess free = make_gp(KernelType::SquaredExponentialArd, 2, 12, 4);
+  EXPECT_GT(fit_hyperparameters(free).final_log_likelihood, s.final_log_likelihood);
+  EXPECT_NE(free.kernel().log_params()[2], 0.0);
+}
+
+TEST(Fit, InitialValuesAndWarmStarts) {
+  FitOptions o;
+  o.initial_length_scale = 0.2;
+  o.initial_signal_std = 2.0;
+  const Vector init = initial_log_params(3, o);
+  EXPECT_NEAR(init[0], std::log(0.2), 1e-15);
+  EXPECT_NEAR(init[2], std::log(0.2), 1e-15);
+  EXPECT_NEAR(init[3], std::log(2.0), 1e-15);
+  o.initial_length_scale = 0;
+  EXPECT_THROW(initial_log_params(3, o), InputError);
+  // A cold start with no iteration lands on the initial values; a warm one stays where it was.
+  GaussianProcess gp = make_gp(KernelType::SquaredExponentialArd, 2, 6, 9);
+  Vector theta(3);
+  theta << 0.4, -0.2, 0.1;
+  gp.set_hyperparameters(theta, gp.noise_variance());
+  FitOptions none;
+  none.iterations = 0;
+  none.warm_start = true;
+  fit_hyperparameters(gp, none);
+  EXPECT_EQ(gp.kernel().log_params(), theta);
+  none.warm_start = false;
+  fit_hyperparameters(gp, none);
+  EXPECT_EQ(gp.kernel().log_params(), Vector::Zero(3));
+}
+
+// With restart_from_initial, the fit runs RPROP from the warm start and from the initial values,
+// and keeps the likelier of the two results.
+TEST(Fit, RestartFromInitialValuesKeepsTheLikelierOfBothStarts) {
+  GaussianProcess gp = make_gp(KernelType::SquaredExponentialArd, 2, 10, 12);
+  Vector far(3);
+  far << 5.0, -5.0, 0.0;  // a poor start: one length scale huge, the other tiny
+  gp.set_hyperparameters(far, gp.noise_variance());
+  FitOptions o;
+  o.iterations = 20;  // short runs, so that the two starts end apart
+  o.fit_signal_variance = false;
+  o.warm_start = true;
+  GaussianProcess warm = gp, cold = gp, both = gp;
+  const double w = fit_hyperparameters(warm, o).final_log_likelihood;
+  FitOptions cold_options = o;
+  cold_options.warm_start = false;
+  const double c = fit_hyperparameters(cold, cold_options).final_log_likelihood;
+  o.restart_from_initial = true;
+  const FitSummary b = fit_hyperparameters(both, o);
+  EXPECT_NE(w, c);
+  EXPECT_EQ(b.final_log_likelihood, std::max(w, c));
+  EXPECT_EQ(both.kernel().log_params(), (w > c ? warm : cold).kernel().log_params());
+  EXPECT_NEAR(both.log_likelihood(), std::max(w, c), 1e-9);
+}
+
+// Shared hyper-parameters over GPs with different prior variances: the objective is the sum of
+// their separate likelihoods.
+TEST(Fit, SharedFitWithDifferentPriorVariances) {
+  GaussianProcess a(Kernel(KernelType::SquaredExponentialArd, 1), std::make_shared<prior::ZeroPrior>(), 1e-4);
+  GaussianProcess b = a;
+  for (int i = 0; i < 7; ++i) {
+    const Vector x = Vector::Constant(1, 0.15 * i);
+    a.add(x, std::sin(4 * x[0]), 0.0);
+    b.add(x, std::sin(4 * x[0]), 0.1, i == 3 ? 0.5 : 0.0);
+  }
+  FitOptions o;
+  o.iterations = 0;
+  fit_shared_hyperparameters({&a, &b}, o);
+  MarginalLikelihood fa(KernelType::SquaredExponentialArd, a.points(), a.residuals(), 1e-4, false);
+  MarginalLikelihood fb(KernelType::SquaredExponentialArd, b.points(), b.residuals(), 1e-4, false,
+                        b.extra_variances());
+  const Vector theta = Vector::Zero(2);
+  EXPECT_NEAR(a.log_likelihood() + b.log_likelihood(), fa.evaluate(theta, nullptr) + fb.evaluate(theta, nullptr),
+              1e-10);
+  const double before = a.log_likelihood() + b.log_likelihood();
+  fit_shared_hyperparameters({&a, &b});
+  EXPECT_EQ(a.kernel().log_params(), b.kernel().log_params());
+  EXPECT_GT(a.log_likelihood() + b.log_likelihood(), before);
 }

@@ -116,3 +116,31 @@ TEST(GaussianProcess, RefusesBadObservations) {
   EXPECT_EQ(gp.size(), 0);
   EXPECT_THROW(GaussianProcess(Kernel(KernelType::SquaredExponentialArd, 2), nullptr, 1e-5), InputError);
 }
+
+// An observation whose prior value is uncertain (variance v) is an observation with noise s + v:
+// the same closed form as above with a different diagonal term for that point.
+TEST(GaussianProcess, PriorVarianceActsAsPerObservationNoise) {
+  const double s = 0.01, c = 0.5, v = 0.3;
+  GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 1), constant(c), s);
+  gp.add(v1(0.2), 1.0, c);
+  gp.add(v1(0.7), -0.5, c, v);
+  EXPECT_EQ(gp.extra_variances()[0], 0.0);
+  EXPECT_EQ(gp.extra_variances()[1], v);
+  auto k = [](double a, double b) { return std::exp(-0.5 * (a - b) * (a - b)); };
+  const double k12 = k(0.2, 0.7), a1 = 1 + s, a2 = 1 + s + v, det = a1 * a2 - k12 * k12;
+  const double r1 = 1.0 - c, r2 = -0.5 - c, xs = 0.4, ks1 = k(xs, 0.2), ks2 = k(xs, 0.7);
+  // K^-1 = [a2 -k12; -k12 a1] / det
+  const double w1 = (a2 * ks1 - k12 * ks2) / det, w2 = (-k12 * ks1 + a1 * ks2) / det;
+  const Prediction p = gp.predict(v1(xs), c);
+  EXPECT_NEAR(p.mean, c + w1 * r1 + w2 * r2, 1e-12);
+  EXPECT_NEAR(p.variance, 1.0 - (w1 * ks1 + w2 * ks2), 1e-12);
+  const double quad = (a2 * r1 * r1 - 2 * k12 * r1 * r2 + a1 * r2 * r2) / det;
+  EXPECT_NEAR(gp.log_likelihood(), -0.5 * quad - 0.5 * std::log(det) - std::log(2 * M_PI), 1e-12);
+  // Refactorising (new hyper-parameters) keeps the extra variance.
+  GaussianProcess same = gp;
+  same.set_hyperparameters(gp.kernel().log_params(), s);
+  EXPECT_NEAR(same.log_likelihood(), gp.log_likelihood(), 1e-12);
+  EXPECT_THROW(gp.add(v1(0.1), 1.0, c, -1.0), InputError);
+  EXPECT_THROW(gp.add(v1(0.1), 1.0, c, NAN), InputError);
+  EXPECT_EQ(gp.size(), 2);
+}

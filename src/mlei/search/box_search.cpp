@@ -89,15 +89,26 @@ BoxSearchResult search_one(const gp::GaussianProcess& gp, const Box& space, cons
 
 // The best of one shared set of random points, for every prior of the choice.
 BoxSearchResult random_search(const std::vector<const gp::GaussianProcess*>& gps, const Box& space,
-                              const acquisition::PriorChoice& choice, const AcquisitionSpec& acq, int count,
-                              std::uint64_t seed, int threads) {
+                              const acquisition::PriorChoice& choice, const AcquisitionSpec& acq,
+                              const BoxSearchOptions& o, std::uint64_t seed, int threads) {
   const int d = space.dim();
   Rng rng(seed, {0x72616e64ull /* "rand" */});
+  const gp::GaussianProcess& any = *gps[static_cast<std::size_t>(choice.priors.front())];
+  const int local = any.size() > 0 ? o.local_candidates : 0;
+  const int count = o.random_candidates + local;
   Matrix U(d, count), X(d, count);
-  for (int i = 0; i < count; ++i) {
-    U.col(i) = rng.uniform(Vector::Zero(d), Vector::Ones(d));
-    X.col(i) = space.from_unit(U.col(i));
+  for (int i = 0; i < o.random_candidates; ++i) U.col(i) = rng.uniform(Vector::Zero(d), Vector::Ones(d));
+  if (local > 0) {
+    Eigen::Index b;
+    any.rewards().maxCoeff(&b);  // the GPs share their observations
+    const Vector centre = any.points().col(b);
+    for (int i = o.random_candidates; i < count; ++i) {
+      Vector u = centre;
+      for (int k = 0; k < d; ++k) u[k] += o.local_scale * rng.normal();
+      U.col(i) = u.cwiseMax(0.0).cwiseMin(1.0);
+    }
   }
+  for (int i = 0; i < count; ++i) X.col(i) = space.from_unit(U.col(i));
   const std::size_t m = choice.priors.size();
   std::vector<BoxSearchResult> results(m);
   parallel_for(m, threads, [&](std::size_t c) {
@@ -142,12 +153,12 @@ BoxSearchResult maximize_box(const std::vector<const gp::GaussianProcess*>& gps,
                              const BoxSearchOptions& options, std::uint64_t seed, int threads) {
   require(!choice.priors.empty(), "box search: no prior to search");
   require(options.global_evaluations > 0 && options.local_evaluations > 0 && options.local_restarts >= 0 &&
-              options.random_candidates > 0,
+              options.random_candidates > 0 && options.local_candidates >= 0 && options.local_scale > 0,
           "box search: evaluation budgets must be positive");
   for (int p : choice.priors)
     require(p >= 0 && p < static_cast<int>(gps.size()), "box search: prior index out of range");
   if (options.strategy == BoxStrategy::kRandomCandidates)
-    return random_search(gps, space, choice, acq, options.random_candidates, seed, threads);
+    return random_search(gps, space, choice, acq, options, seed, threads);
   const std::size_t m = choice.priors.size();
   std::vector<BoxSearchResult> results(m);
   parallel_for(m, threads, [&](std::size_t c) {

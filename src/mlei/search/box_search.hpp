@@ -35,6 +35,11 @@ struct BoxSearchOptions {
   int local_restarts = 4;         ///< local starts besides the global optimum
   int local_evaluations = 200;    ///< BOBYQA budget per start
   int random_candidates = 2000;   ///< points per step of kRandomCandidates
+  /// kRandomCandidates: further points drawn around the best observation, Gaussian with this
+  /// standard deviation in the unit cube (clamped to it), so the search also looks closely where
+  /// the best is known to be, which uniform points in many dimensions never do.
+  int local_candidates = 0;
+  double local_scale = 0.05;
 };
 
 struct BoxSearchResult {
