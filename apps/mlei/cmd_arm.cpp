@@ -94,6 +94,12 @@ void add_arm_command(CLI::App& app) {
   cmd->add_option("--local-scale", a.options.bo.box_search.local_scale,
                   "Standard deviation of those points in the unit cube")
       ->capture_default_str();
+  cmd->add_option("--prior-scale-std", a.options.bo.prior_scaling.scale_std,
+                  "Integrate each prior's scale a ~ N(1, s^2) out of the GP (0: the prior as it is)")
+      ->capture_default_str();
+  cmd->add_option("--prior-offset-std", a.options.bo.prior_scaling.offset_std,
+                  "Integrate each prior's offset b ~ N(0, s^2) out of the GP (0: the prior as it is)")
+      ->capture_default_str();
   cmd->add_option("--fit-sigma-f", a.fit_signal, "Fit the GP's signal variance too (true/false)");
   cmd->add_option("--warm-start", a.warm_start, "Start each hyper-parameter fit from the previous one (true/false)");
   cmd->add_option("--fit-restart", a.fit_restart,

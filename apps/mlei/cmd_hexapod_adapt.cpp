@@ -96,6 +96,12 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
   cmd->add_option("--repeats", a.repeats,
                   "pair (never run an evaluated (map, cell) pair again, both protocols), candidate (never the\n"
                   "same cell again) or allow (the paper's code as published)");
+  cmd->add_option("--prior-scale-std", a.options.bo.prior_scaling.scale_std,
+                  "Integrate each prior's scale a ~ N(1, s^2) out of the GP (0: the prior as it is)")
+      ->capture_default_str();
+  cmd->add_option("--prior-offset-std", a.options.bo.prior_scaling.offset_std,
+                  "Integrate each prior's offset b ~ N(0, s^2) out of the GP (0: the prior as it is)")
+      ->capture_default_str();
   cmd->add_option("--fit-restart", a.fit_restart,
                   "Also fit the GP from the initial hyper-parameters and keep the likelier (true/false)");
   cmd->add_option("--maps", a.maps_dir, "Folder of the prior maps (built there when missing, reused after)")

@@ -207,7 +207,7 @@ TEST(Fit, SharedFitWithDifferentPriorVariances) {
   fit_shared_hyperparameters({&a, &b}, o);
   MarginalLikelihood fa(KernelType::SquaredExponentialArd, a.points(), a.residuals(), 1e-4, false);
   MarginalLikelihood fb(KernelType::SquaredExponentialArd, b.points(), b.residuals(), 1e-4, false,
-                        b.extra_variances());
+                        b.extra_covariance());
   const Vector theta = Vector::Zero(2);
   EXPECT_NEAR(a.log_likelihood() + b.log_likelihood(), fa.evaluate(theta, nullptr) + fb.evaluate(theta, nullptr),
               1e-10);

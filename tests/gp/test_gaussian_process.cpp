@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <cmath>
 #include <memory>
 
@@ -143,4 +144,50 @@ TEST(GaussianProcess, PriorVarianceActsAsPerObservationNoise) {
   EXPECT_THROW(gp.add(v1(0.1), 1.0, c, -1.0), InputError);
   EXPECT_THROW(gp.add(v1(0.1), 1.0, c, NAN), InputError);
   EXPECT_EQ(gp.size(), 2);
+}
+
+// The prior scaling is the GP of Rasmussen & Williams 2.7 with the basis h(x) = [P(x), 1] and
+// beta ~ N([1, 0], diag(s_a^2, s_b^2)): the same mean P, the covariance k + s_a^2 P P' + s_b^2.
+// Checked against that covariance written out densely.
+TEST(GaussianProcess, PriorScalingIsTheBasisFunctionGp) {
+  const PriorScaling scaling{0.7, 0.4};
+  const double noise = 1e-3;
+  auto P = [](double x) { return 2.0 * x - 0.5; };
+  GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 1),
+                     std::make_shared<prior::FunctionPrior>("2x", [&](const Vector& x) { return P(x[0]); }), noise,
+                     scaling);
+  const std::vector<double> xs{0.1, 0.45, 0.8}, ys{-0.9, 0.6, 0.2};
+  for (std::size_t i = 0; i < xs.size(); ++i) gp.add(v1(xs[i]), ys[i], P(xs[i]));
+  auto k = [&](double a, double b) { return std::exp(-0.5 * (a - b) * (a - b)) + 0.49 * P(a) * P(b) + 0.16; };
+  Matrix K(3, 3);
+  Vector r(3);
+  for (int i = 0; i < 3; ++i) {
+    r[i] = ys[i] - P(xs[i]);
+    for (int j = 0; j < 3; ++j) K(i, j) = k(xs[i], xs[j]) + (i == j ? noise : 0.0);
+  }
+  const Matrix Kinv = K.inverse();
+  const double x = 0.6;
+  Vector ks(3);
+  for (int i = 0; i < 3; ++i) ks[i] = k(xs[i], x);
+  const Prediction p = gp.predict(v1(x), P(x));
+  EXPECT_NEAR(p.mean, P(x) + ks.dot(Kinv * r), 1e-10);
+  EXPECT_NEAR(p.variance, k(x, x) - ks.dot(Kinv * ks), 1e-10);
+  const double ll = -0.5 * r.dot(Kinv * r) - 0.5 * std::log(K.determinant()) - 1.5 * std::log(2 * M_PI);
+  EXPECT_NEAR(gp.log_likelihood(), ll, 1e-10);
+  // Without data: the prior and its widened variance.
+  GaussianProcess empty(Kernel(KernelType::SquaredExponentialArd, 1), constant(1.0), noise, scaling);
+  EXPECT_NEAR(empty.predict(v1(0.3), 2.0).variance, 1 + 0.49 * 4 + 0.16, 1e-12);
+  // A prior wrong by a constant offset is likelier with the offset integrated out.
+  GaussianProcess exact(Kernel(KernelType::SquaredExponentialArd, 1), constant(0.0), noise);
+  GaussianProcess offset(Kernel(KernelType::SquaredExponentialArd, 1), constant(0.0), noise, PriorScaling{0, 2.0});
+  for (double xi : {0.0, 6.0, 12.0}) {  // far apart: independent under the kernel alone
+    exact.add(v1(xi), -1.5, 0.0);
+    offset.add(v1(xi), -1.5, 0.0);
+  }
+  EXPECT_GT(offset.log_likelihood(), exact.log_likelihood() + 1.0);
+  // Far from every point: the learnt offset (-1.5 x 12 / 13 with s_b^2 = 4), not the prior's 0.
+  EXPECT_NEAR(offset.predict(v1(30.0), 0.0).mean, -1.5 * 12 / 13, 1e-3);
+  EXPECT_NEAR(exact.predict(v1(30.0), 0.0).mean, 0.0, 1e-12);
+  EXPECT_THROW(GaussianProcess(Kernel(KernelType::SquaredExponentialArd, 1), constant(0), noise, PriorScaling{-1, 0}),
+               InputError);
 }

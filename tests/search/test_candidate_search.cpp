@@ -23,7 +23,8 @@ struct Problem {
   }
 };
 
-Problem make_problem(int dim, int n_candidates, int n_priors, int n_obs, std::uint64_t seed) {
+Problem make_problem(int dim, int n_candidates, int n_priors, int n_obs, std::uint64_t seed,
+                     gp::PriorScaling scaling = {}) {
   Problem pb;
   Rng rng(seed);
   pb.U = (Matrix::Random(dim, n_candidates).array() * 0.5 + 0.5).matrix();
@@ -34,7 +35,7 @@ Problem make_problem(int dim, int n_candidates, int n_priors, int n_obs, std::ui
     gp::Kernel k(gp::KernelType::SquaredExponentialArd, dim);
     Vector lp = Vector::Constant(dim + 1, -0.5 + 0.1 * p);
     k.set_log_params(lp);
-    pb.gps.emplace_back(k, std::make_shared<prior::ZeroPrior>(), 1e-5);
+    pb.gps.emplace_back(k, std::make_shared<prior::ZeroPrior>(), 1e-5, scaling);
   }
   for (int j = 0; j < n_obs; ++j) {
     int i = static_cast<int>(rng.index(n_candidates));
@@ -44,13 +45,15 @@ Problem make_problem(int dim, int n_candidates, int n_priors, int n_obs, std::ui
   return pb;
 }
 
-// Brute force over every (prior, candidate) with the single-point prediction.
-SearchResult brute_force(const Problem& pb, const acquisition::PriorChoice& choice) {
+// Brute force over every offered (prior, candidate) with the single-point prediction.
+SearchResult brute_force(const Problem& pb, const acquisition::PriorChoice& choice,
+                         const CandidateMask& offered = CandidateMask()) {
   SearchResult best;
   best.score = -INFINITY;
   for (std::size_t c = 0; c < choice.priors.size(); ++c) {
     int p = choice.priors[c];
     for (int i = 0; i < pb.U.cols(); ++i) {
+      if (offered.size() > 0 && !offered(i, p)) continue;
       gp::Prediction pr = pb.gps[p].predict(pb.U.col(i), pb.values(i, p));
       double a = acquisition::log_expected_improvement(pr.mean, std::sqrt(pr.variance), pb.gps[p].best_reward());
       if (choice.log_weights[c] + a > best.score) best = {p, i, choice.log_weights[c] + a, a};
@@ -104,4 +107,42 @@ TEST(CandidateSearch, RejectsMismatchedInputs) {
   Problem pb = make_problem(2, 50, 2, 3, 1);
   CandidateSearch search(pb.U, pb.values);
   EXPECT_THROW(search.maximize(pb.ptrs(), {{5}, {0}}, {}, search.known(), 1), InputError);
+}
+
+// Each prior searches only what it offers; with the prior scaling the posterior changes, and the
+// pruned search still finds the brute-force maximiser.
+TEST(CandidateSearch, MaskedAndScaledSearchEqualsBruteForce) {
+  for (const gp::PriorScaling scaling : {gp::PriorScaling{}, gp::PriorScaling{0.5, 0.8}}) {
+    Problem pb = make_problem(3, 1200, 3, 6, 7, scaling);
+    Rng rng(9);
+    CandidateMask known(1200, 3);
+    for (Eigen::Index i = 0; i < known.size(); ++i) known(i) = rng.uniform() < 0.6;
+    CandidateSearch search(pb.U, pb.values, known);
+    CandidateMask offered = known;
+    // Withdraw each prior's best candidate: the next best must come out.
+    acquisition::PriorChoice choice{{0, 1, 2}, {}};
+    for (const auto& g : pb.gps) choice.log_weights.push_back(g.log_likelihood());
+    for (int round = 0; round < 3; ++round) {
+      const SearchResult fast = search.maximize(pb.ptrs(), choice, {}, offered, 2);
+      const SearchResult ref = brute_force(pb, choice, offered);
+      ASSERT_GE(fast.candidate, 0);
+      EXPECT_TRUE(offered(fast.candidate, fast.prior));
+      EXPECT_EQ(fast.prior, ref.prior);
+      EXPECT_EQ(fast.candidate, ref.candidate);
+      EXPECT_NEAR(fast.score, ref.score, 1e-9 * std::abs(ref.score));
+      offered(fast.candidate, fast.prior) = false;
+    }
+  }
+}
+
+TEST(CandidateSearch, NothingOfferedGivesNoCandidate) {
+  Problem pb = make_problem(2, 50, 2, 3, 1);
+  CandidateSearch search(pb.U, pb.values);
+  CandidateMask none = CandidateMask::Constant(50, 2, false);
+  none(7, 1) = true;  // prior 1 offers one candidate, prior 0 none
+  EXPECT_EQ(search.maximize(pb.ptrs(), {{0}, {0}}, {}, none, 1).candidate, -1);
+  const SearchResult r = search.maximize(pb.ptrs(), {{0, 1}, {0, 0}}, {}, none, 1);
+  EXPECT_EQ(r.prior, 1);
+  EXPECT_EQ(r.candidate, 7);
+  EXPECT_THROW(search.maximize(pb.ptrs(), {{0}, {0}}, {}, CandidateMask::Constant(3, 2, true), 1), InputError);
 }

@@ -39,6 +39,9 @@ void Options::validate(int num_priors) const {
   require(num_priors > 0, "BO: at least one prior is needed (use a zero prior for plain BO)");
   require(initial_samples >= 0, "BO: initial_samples must be >= 0");
   require(std::isfinite(noise_variance) && noise_variance >= 0, "BO: noise_variance must be finite and >= 0");
+  require(std::isfinite(prior_scaling.scale_std) && prior_scaling.scale_std >= 0 &&
+              std::isfinite(prior_scaling.offset_std) && prior_scaling.offset_std >= 0,
+          "BO: prior_scaling's scale_std and offset_std must be finite and >= 0");
   require(fit.iterations >= 0, "BO: fit iterations must be >= 0");
   gp::initial_log_params(1, fit);  // throws on bad initial hyper-parameters
   if (selection == acquisition::PriorSelection::Fixed)
@@ -94,7 +97,7 @@ void Optimizer::make_models() {
   options_.validate(static_cast<int>(priors_.size()));
   for (const auto& p : priors_) {
     require(p != nullptr, "BO: a prior is null");
-    gps_.emplace_back(gp::Kernel(options_.kernel, space_.dim()), p, options_.noise_variance);
+    gps_.emplace_back(gp::Kernel(options_.kernel, space_.dim()), p, options_.noise_variance, options_.prior_scaling);
     gps_.back().set_hyperparameters(gp::initial_log_params(space_.dim(), options_.fit), options_.noise_variance);
   }
 }

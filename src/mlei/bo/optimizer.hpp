@@ -55,6 +55,8 @@ struct Options {
   gp::KernelType kernel = gp::KernelType::SquaredExponentialArd;
   /// sigma_n^2 added to the kernel matrix's diagonal (the paper's code adds 1e-5).
   double noise_variance = 1e-5;
+  /// Each prior's scale and offset integrated out (gp::PriorScaling; off in the paper).
+  gp::PriorScaling prior_scaling;
   /// Fit the hyper-parameters at every iteration (otherwise they stay at fit's initial values).
   bool fit_hyperparameters = true;
   /// One set of hyper-parameters for all priors' GPs (maximising the sum of their

@@ -15,6 +15,8 @@ std::string to_string(Protocol protocol) { return protocol == Protocol::kPaper ?
 nlohmann::json bo_settings_json(const bo::Options& o) {
   return {{"kernel", gp::to_string(o.kernel)},
           {"noise_variance", o.noise_variance},
+          {"prior_scale_std", o.prior_scaling.scale_std},
+          {"prior_offset_std", o.prior_scaling.offset_std},
           {"fit_hyperparameters", o.fit_hyperparameters},
           {"share_hyperparameters", o.share_hyperparameters},
           {"fit_iterations", o.fit.iterations},
@@ -26,6 +28,8 @@ nlohmann::json bo_settings_json(const bo::Options& o) {
           {"repeats", bo::to_string(o.repeats)},
           {"box_search", search::to_string(o.box_search.strategy)},
           {"random_candidates", o.box_search.random_candidates},
+          {"local_candidates", o.box_search.local_candidates},
+          {"local_scale", o.box_search.local_scale},
           {"ei_jitter", o.acquisition.ei_jitter}};
 }
 

@@ -54,24 +54,24 @@ FitSummary rprop(const Objective& f, Vector& theta, const Vector& lo, const Vect
 }
 
 // The objective of a set of GPs holding the same points: one MarginalLikelihood over all their
-// residuals when they share their extra variances (one factorisation per evaluation), else the sum
+// residuals when they share their extra covariance (one factorisation per evaluation), else the sum
 // of one per GP.
 class SharedObjective {
  public:
   SharedObjective(const std::vector<GaussianProcess*>& gps, bool fit_noise) {
     const GaussianProcess& first = *gps.front();
     const bool same_extras = std::all_of(gps.begin(), gps.end(), [&](const GaussianProcess* g) {
-      return g->extra_variances() == first.extra_variances();
+      return g->extra_covariance() == first.extra_covariance();
     });
     if (same_extras) {
       Matrix R(first.size(), static_cast<Eigen::Index>(gps.size()));
       for (std::size_t j = 0; j < gps.size(); ++j) R.col(static_cast<Eigen::Index>(j)) = gps[j]->residuals();
       parts_.emplace_back(first.kernel().type(), first.points(), R, first.noise_variance(), fit_noise,
-                          first.extra_variances());
+                          first.extra_covariance());
     } else {
       for (const GaussianProcess* g : gps)
         parts_.emplace_back(g->kernel().type(), g->points(), g->residuals(), g->noise_variance(), fit_noise,
-                            g->extra_variances());
+                            g->extra_covariance());
     }
   }
   const std::vector<MarginalLikelihood>& parts() const { return parts_; }

@@ -29,10 +29,30 @@ double cholesky_with_jitter(const Matrix& K, Matrix& L) {
   throw NumericalError("GP: kernel matrix is not positive definite even with jitter " + std::to_string(jitter / 10));
 }
 
-GaussianProcess::GaussianProcess(Kernel kernel, prior::PriorPtr prior, double noise_variance)
-    : kernel_(std::move(kernel)), prior_(std::move(prior)), noise_(noise_variance), X_(kernel_.dim(), 0) {
+GaussianProcess::GaussianProcess(Kernel kernel, prior::PriorPtr prior, double noise_variance, PriorScaling scaling)
+    : kernel_(std::move(kernel)),
+      prior_(std::move(prior)),
+      noise_(noise_variance),
+      scaling_(scaling),
+      X_(kernel_.dim(), 0) {
   require(prior_ != nullptr, "GP: no prior given");
   require(std::isfinite(noise_variance) && noise_variance >= 0, "GP: noise variance must be finite and >= 0");
+  require(std::isfinite(scaling.scale_std) && scaling.scale_std >= 0 && std::isfinite(scaling.offset_std) &&
+              scaling.offset_std >= 0,
+          "GP: the prior scaling's standard deviations must be finite and >= 0");
+}
+
+Matrix GaussianProcess::scaling_cross(const Vector& prior_values) const {
+  const double sa2 = scaling_.scale_std * scaling_.scale_std, sb2 = scaling_.offset_std * scaling_.offset_std;
+  Matrix C = (sa2 * p_) * prior_values.transpose();
+  C.array() += sb2;
+  return C;
+}
+
+Matrix GaussianProcess::extra_covariance() const {
+  Matrix C = scaling_cross(p_);
+  C.diagonal() += extra_;
+  return C;
 }
 
 void GaussianProcess::add(const Vector& u, double reward, double prior_value, double prior_variance) {
@@ -43,24 +63,27 @@ void GaussianProcess::add(const Vector& u, double reward, double prior_value, do
   require(std::isfinite(prior_value), "GP: prior '" + prior_->name() + "' gave a non-finite value");
   require(std::isfinite(prior_variance) && prior_variance >= 0,
           "GP: prior '" + prior_->name() + "' gave a variance that is negative or not finite");
-  // The data grow only once the factorisation has succeeded, so a failure leaves the GP as it was.
+  // The data change only once the factorisation has succeeded, so a failure leaves the GP as it was.
   const Eigen::Index n = size();
+  auto grown = [n](const Vector& v, double last) {
+    Vector out(n + 1);
+    out.head(n) = v;
+    out[n] = last;
+    return out;
+  };
   Matrix X(X_.rows(), n + 1);
   X.leftCols(n) = X_;
   X.col(n) = u;
-  Vector r(n + 1), extra(n + 1);
-  r.head(n) = r_;
-  r[n] = reward - prior_value;
-  extra.head(n) = extra_;
-  extra[n] = prior_variance;
+  Vector y = grown(y_, reward), r = grown(r_, reward - prior_value), p = grown(p_, prior_value),
+         extra = grown(extra_, prior_variance);
 
   // Incremental Cholesky: [L 0; l^T d] with l = L^-1 k, d = sqrt(k(x,x) + noise - l.l).
   Matrix L;
   double jitter = jitter_;
   bool extended = false;
   if (jitter_ == 0) {
-    Vector k = kernel_.cross(X_, u).col(0);
-    double kxx = kernel_.signal_variance() + noise_ + prior_variance;
+    Vector k = kernel_.cross(X_, u).col(0) + scaling_cross(Vector::Constant(1, prior_value)).col(0);
+    double kxx = this->prior_variance(prior_value) + noise_ + prior_variance;
     Vector l = n > 0 ? Vector(L_.triangularView<Eigen::Lower>().solve(k)) : Vector();
     double d2 = kxx - l.squaredNorm();
     // A new point (nearly) equal to an old one makes d2 ~ 0: refactorise with jitter instead.
@@ -72,22 +95,22 @@ void GaussianProcess::add(const Vector& u, double reward, double prior_value, do
       extended = true;
     }
   }
-  X_.swap(X);
-  r_.swap(r);
-  extra_.swap(extra);
+  auto swap_data = [&] {
+    X_.swap(X);
+    y_.swap(y);
+    r_.swap(r);
+    p_.swap(p);
+    extra_.swap(extra);
+  };
+  swap_data();
   if (!extended) {
     try {
-      Matrix K = noisy_gram();
-      jitter = cholesky_with_jitter(K, L);
+      jitter = cholesky_with_jitter(noisy_gram(), L);
     } catch (...) {
-      X_.swap(X);
-      r_.swap(r);
-      extra_.swap(extra);
+      swap_data();  // back to the old data
       throw;
     }
   }
-  y_.conservativeResize(n + 1);
-  y_[n] = reward;
   L_.swap(L);
   jitter_ = jitter;
   solve_alpha();
@@ -112,8 +135,8 @@ void GaussianProcess::refactorize() {
 }
 
 Matrix GaussianProcess::noisy_gram() const {
-  Matrix K = kernel_.gram(X_);
-  K.diagonal().array() += noise_ + extra_.array();
+  Matrix K = kernel_.gram(X_) + extra_covariance();
+  K.diagonal().array() += noise_;
   return K;
 }
 
@@ -135,16 +158,18 @@ void GaussianProcess::predict(const Matrix& U, const Vector& prior_values, Vecto
   require(U.rows() == dim(),
           "GP: prediction points have " + std::to_string(U.rows()) + " dimensions, expected " + std::to_string(dim()));
   require(prior_values.size() == U.cols(), "GP: one prior value per prediction point is needed");
-  double sf2 = kernel_.signal_variance();
+  Vector prior_var(U.cols());
+  for (Eigen::Index i = 0; i < U.cols(); ++i) prior_var[i] = prior_variance(prior_values[i]);
   if (size() == 0) {
     mean = prior_values;
-    variance = Vector::Constant(U.cols(), sf2);
+    variance = prior_var;
     return;
   }
   Matrix Ks = kernel_.cross(X_, U);  // n x m
+  if (scaling_.active()) Ks += scaling_cross(prior_values);
   mean = prior_values + Ks.transpose() * alpha_;
   L_.triangularView<Eigen::Lower>().solveInPlace(Ks);
-  variance = (sf2 - Ks.colwise().squaredNorm().array()).max(0.0).matrix().transpose();
+  variance = (prior_var.array() - Ks.colwise().squaredNorm().transpose().array()).max(0.0).matrix();
 }
 
 double GaussianProcess::log_likelihood() const {
@@ -156,7 +181,7 @@ Vector GaussianProcess::log_likelihood_gradient() const {
   const int p = kernel_.num_params();
   if (size() == 0) return Vector::Zero(p + 1);
   // The fitting objective with the noise as a free parameter has exactly this gradient.
-  MarginalLikelihood f(kernel_.type(), X_, r_, noise_, /*fit_noise=*/true, extra_);
+  MarginalLikelihood f(kernel_.type(), X_, r_, noise_, /*fit_noise=*/true, extra_covariance());
   Vector theta(p + 1), grad;
   theta << kernel_.log_params(), std::log(noise_);
   f.evaluate(theta, &grad);

@@ -6,6 +6,13 @@
 // v_i is an extra variance of observation i, for a prior whose value there is uncertain (a map's
 // value imputed at a cell it does not fill): the residual there is then trusted less, in the
 // posterior and in the likelihood. It is 0 for a prior that knows its value.
+//
+// Prior scaling (optional, Rasmussen & Williams section 2.7, explicit basis functions): the prior
+// enters as a P(x) + b + g(x) with a ~ N(1, s_a^2) and b ~ N(0, s_b^2) integrated out, i.e. the
+// same mean P(x) with the covariance k(x, x') + s_a^2 P(x) P(x') + s_b^2. A prior that is right up
+// to its scale and offset (a map of flat ground, 1.5 m too optimistic on stairs but ranking the
+// gaits well) then stays likely, and one failure lowers the whole prior, not just one cell.
+//
 // Inputs are points of the unit cube (the bo layer maps the search space there); the prior is
 // called with the caller's own coordinates, given alongside.
 #include <vector>
@@ -21,11 +28,22 @@ struct Prediction {
   double variance;  ///< of the latent f (without observation noise), >= 0
 };
 
+/// The prior's uncertain scale and offset (see above); zero (the default) is the paper's exact
+/// prior mean.
+struct PriorScaling {
+  double scale_std = 0;   ///< s_a
+  double offset_std = 0;  ///< s_b
+  bool active() const { return scale_std > 0 || offset_std > 0; }
+  /// The added covariance s_a^2 p p' + s_b^2 of two points whose prior values are p and p'.
+  double covariance(double p, double q) const { return scale_std * scale_std * p * q + offset_std * offset_std; }
+  bool operator==(const PriorScaling&) const = default;
+};
+
 class GaussianProcess {
  public:
   /// `noise_variance` is sigma_n^2 added to the diagonal. The paper's value 1e-5 is what its
   /// code (Limbo) adds to the diagonal.
-  GaussianProcess(Kernel kernel, prior::PriorPtr prior, double noise_variance = 1e-5);
+  GaussianProcess(Kernel kernel, prior::PriorPtr prior, double noise_variance = 1e-5, PriorScaling scaling = {});
 
   int dim() const { return kernel_.dim(); }
   int size() const { return static_cast<int>(y_.size()); }
@@ -33,6 +51,7 @@ class GaussianProcess {
   const prior::Prior& prior() const { return *prior_; }
   const prior::PriorPtr& prior_ptr() const { return prior_; }
   double noise_variance() const { return noise_; }
+  const PriorScaling& prior_scaling() const { return scaling_; }
 
   /// Adds an observation: u is the point in the unit cube, prior_value the prior's prediction
   /// there and prior_variance its uncertainty (0 when the prior knows it). The Cholesky factor is
@@ -55,8 +74,18 @@ class GaussianProcess {
   const Matrix& points() const { return X_; }
   const Vector& rewards() const { return y_; }
   const Vector& residuals() const { return r_; }
+  /// The prior's values at the observations (rewards - residuals).
+  const Vector& prior_values() const { return p_; }
   /// The extra variance of each observation (the prior's uncertainty there; zeros normally).
   const Vector& extra_variances() const { return extra_; }
+  /// What the kernel matrix has beyond gram + noise: diag(extra variances) + the prior scaling's
+  /// s_a^2 p p^T + s_b^2 (fixed while the hyper-parameters are fitted).
+  Matrix extra_covariance() const;
+  /// The prior scaling's part of the covariance between the observations and points whose prior
+  /// values are given: an n x m matrix (zero without scaling).
+  Matrix scaling_cross(const Vector& prior_values) const;
+  /// The prior variance at a point of prior value p: sf^2 + s_a^2 p^2 + s_b^2.
+  double prior_variance(double p) const { return kernel_.signal_variance() + scaling_.covariance(p, p); }
   /// Cholesky factor L of K (+ jitter), lower triangular, and alpha = K^-1 r.
   const Matrix& cholesky() const { return L_; }
   const Vector& alpha() const { return alpha_; }
@@ -73,9 +102,10 @@ class GaussianProcess {
   Kernel kernel_;
   prior::PriorPtr prior_;
   double noise_;
+  PriorScaling scaling_;
   double jitter_ = 0;
   Matrix X_;  // d x n
-  Vector y_, r_, extra_, alpha_;
+  Vector y_, r_, p_, extra_, alpha_;
   Matrix L_;
 };
 

@@ -13,16 +13,17 @@ constexpr double kLog2Pi = 1.83787706640934548356065947281;
 }
 
 MarginalLikelihood::MarginalLikelihood(KernelType type, Matrix X, Matrix residuals, double noise_variance,
-                                       bool fit_noise, Vector extra_variances)
+                                       bool fit_noise, Matrix extra_covariance)
     : kernel_(type, static_cast<int>(X.rows())),
       X_(std::move(X)),
       R_(std::move(residuals)),
       sq_diff_(squared_differences(X_)),
-      extra_(std::move(extra_variances)),
+      extra_(std::move(extra_covariance)),
       noise_(noise_variance),
       fit_noise_(fit_noise) {
-  if (extra_.size() == 0) extra_ = Vector::Zero(X_.cols());
-  require(extra_.size() == X_.cols(), "marginal likelihood: one extra variance per observation is needed");
+  if (extra_.size() == 0) extra_ = Matrix::Zero(X_.cols(), X_.cols());
+  require(extra_.rows() == X_.cols() && extra_.cols() == X_.cols(),
+          "marginal likelihood: the extra covariance must be n x n for n observations");
 }
 
 double MarginalLikelihood::noise_variance(const Vector& theta) const {
@@ -46,8 +47,8 @@ double MarginalLikelihood::evaluate(const Vector& theta, Vector* gradient) const
     w.corr = (1 + 2.23606797749978969640917366873 * r + (5.0 / 3.0) * w.r2) * e;
     w.dcorr = (5.0 / 3.0) * (1 + 2.23606797749978969640917366873 * r) * e;
   }
-  w.K = sf2 * Eigen::Map<const Matrix>(w.corr.data(), n, n);
-  w.K.diagonal().array() += noise + extra_.array();
+  w.K = sf2 * Eigen::Map<const Matrix>(w.corr.data(), n, n) + extra_;
+  w.K.diagonal().array() += noise;
   w.llt.compute(w.K);
   if (w.llt.info() != Eigen::Success) {
     if (gradient) gradient->setZero(num_params());

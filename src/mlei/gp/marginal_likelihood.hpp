@@ -13,10 +13,10 @@ class MarginalLikelihood {
  public:
   /// X: d x n points; residuals: n x P (one column per prior). If fit_noise, the last parameter
   /// is log(noise variance); otherwise the noise variance is fixed to `noise_variance`.
-  /// extra_variances (n, or empty for zeros) is added to the diagonal on top of the noise: the
-  /// per-observation uncertainty of the prior (GaussianProcess::extra_variances), never fitted.
+  /// extra_covariance (n x n, or empty for zeros) is added to the kernel matrix on top of the
+  /// noise, and never fitted: the prior's uncertainty (GaussianProcess::extra_covariance).
   MarginalLikelihood(KernelType type, Matrix X, Matrix residuals, double noise_variance, bool fit_noise,
-                     Vector extra_variances = Vector());
+                     Matrix extra_covariance = Matrix());
 
   /// D + 1 kernel log-params, plus one if the noise is fitted.
   int num_params() const { return static_cast<int>(X_.rows()) + 1 + (fit_noise_ ? 1 : 0); }
@@ -35,7 +35,7 @@ class MarginalLikelihood {
   };
   Kernel kernel_;
   Matrix X_, R_, sq_diff_;
-  Vector extra_;
+  Matrix extra_;
   mutable Workspace work_;
   double noise_;
   bool fit_noise_;

@@ -39,24 +39,32 @@ void raise_to(std::atomic<double>& target, double value) {
 struct PosteriorFactors {
   Matrix At;  // n x (n + 1): [L^-T, alpha]
   double sf2 = 1;
+  gp::PriorScaling scaling;
+  Vector observed_prior;  // the prior at the observations (for the scaling's covariance)
   double best = kNegInf;
-  // Bound of log EI over every candidate: mu <= max prior + sf^2 |alpha|_1 since 0 <= k_i <= sf^2,
-  // and sigma <= sf. A prior whose bound plus weight is below the running best is skipped whole.
+  // Bound of log EI over every candidate: mu <= max prior + k_max |alpha|_1 since |k_i| <= k_max
+  // (sf^2, plus the scaling's s_a^2 |p| |p_i| + s_b^2), and sigma^2 <= sf^2 + s_a^2 p^2 + s_b^2.
+  // A prior whose bound plus weight is below the running best is skipped whole.
   double log_ei_bound = std::numeric_limits<double>::infinity();
 };
 
-PosteriorFactors factors_of(const gp::GaussianProcess& gp, double max_prior, double xi) {
+PosteriorFactors factors_of(const gp::GaussianProcess& gp, double max_prior, double max_abs_prior, double xi) {
   PosteriorFactors f;
   const Eigen::Index n = gp.size();
   f.sf2 = gp.kernel().signal_variance();
+  f.scaling = gp.prior_scaling();
+  f.observed_prior = gp.prior_values();
   f.best = gp.best_reward();
   f.At.resize(n, n + 1);
   if (n > 0) {
     f.At.leftCols(n) = gp.cholesky().triangularView<Eigen::Lower>().solve(Matrix::Identity(n, n)).transpose();
     f.At.col(n) = gp.alpha();
   }
-  double max_mean = max_prior + f.sf2 * gp.alpha().lpNorm<1>();
-  f.log_ei_bound = std::log(std::max(max_mean - xi - f.best, 0.0) + 0.3989422804014327 * std::sqrt(f.sf2));
+  const double max_abs_observed = n > 0 ? f.observed_prior.cwiseAbs().maxCoeff() : 0.0;
+  const double k_max = f.sf2 + f.scaling.covariance(max_abs_prior, max_abs_observed);
+  const double max_mean = max_prior + k_max * gp.alpha().lpNorm<1>();
+  const double max_sigma = std::sqrt(f.sf2 + f.scaling.covariance(max_abs_prior, max_abs_prior));
+  f.log_ei_bound = std::log(std::max(max_mean - xi - f.best, 0.0) + 0.3989422804014327 * max_sigma);
   f.log_ei_bound += 1e-9 * (1.0 + std::abs(f.log_ei_bound));
   return f;
 }
@@ -74,10 +82,14 @@ CandidateSearch::CandidateSearch(Matrix U, Matrix prior_values, CandidateMask kn
   require(known_.rows() == prior_values_.rows() && known_.cols() == prior_values_.cols(),
           "candidate search: the mask of known candidates must be candidates x priors");
   for (Eigen::Index p = 0; p < prior_values_.cols(); ++p) {
-    double m = kNegInf;
-    for (Eigen::Index i = 0; i < prior_values_.rows(); ++i)
-      if (known_(i, p)) m = std::max(m, prior_values_(i, p));
+    double m = kNegInf, a = 0;
+    for (Eigen::Index i = 0; i < prior_values_.rows(); ++i) {
+      if (!known_(i, p)) continue;
+      m = std::max(m, prior_values_(i, p));
+      a = std::max(a, std::abs(prior_values_(i, p)));
+    }
     prior_max_.push_back(m);
+    prior_abs_max_.push_back(a);
   }
 }
 
@@ -94,7 +106,8 @@ SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProce
   for (int c = 0; c < positions; ++c) {
     int p = choice.priors[c];
     require(p >= 0 && p < static_cast<int>(gps.size()), "candidate search: prior index out of range");
-    factors[c] = factors_of(*gps[p], prior_max_[static_cast<std::size_t>(p)], acq.ei_jitter);
+    factors[c] = factors_of(*gps[p], prior_max_[static_cast<std::size_t>(p)],
+                            prior_abs_max_[static_cast<std::size_t>(p)], acq.ei_jitter);
   }
   const long N = size();
   const long blocks = (N + kBlock - 1) / kBlock;
@@ -121,18 +134,27 @@ SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProce
     const auto offers = offered.col(p).segment(start, len);
     if (!offers.any()) return;
 
-    Eigen::ArrayXd mean = prior_values_.col(p).segment(start, len).array();
+    const auto prior = prior_values_.col(p).segment(start, len);
+    Eigen::ArrayXd mean = prior.array();
+    Eigen::ArrayXd prior_var = Eigen::ArrayXd::Constant(len, f.sf2);
+    if (f.scaling.active())
+      prior_var += f.scaling.scale_std * f.scaling.scale_std * prior.array().square() +
+                   f.scaling.offset_std * f.scaling.offset_std;
     Eigen::ArrayXd sigma;
     if (n > 0) {
       thread_local Matrix K, M;
       gp.kernel().cross_rows(Ut_.middleRows(start, len), gp.points(), K);  // len x n
-      M.noalias() = K * f.At;                                              // len x (n + 1)
+      if (f.scaling.active()) {                                            // + s_a^2 p p_i + s_b^2
+        K.noalias() += (f.scaling.scale_std * f.scaling.scale_std * prior) * f.observed_prior.transpose();
+        K.array() += f.scaling.offset_std * f.scaling.offset_std;
+      }
+      M.noalias() = K * f.At;  // len x (n + 1)
       mean += M.col(n).array();
       Eigen::ArrayXd explained = M.col(0).array().square();
       for (Eigen::Index i = 1; i < n; ++i) explained += M.col(i).array().square();
-      sigma = (f.sf2 - explained).max(0.0).sqrt();
+      sigma = (prior_var - explained).max(0.0).sqrt();
     } else {
-      sigma = Eigen::ArrayXd::Constant(len, std::sqrt(f.sf2));
+      sigma = prior_var.sqrt();
     }
 
     if (acq.kind == AcquisitionKind::Ucb) {

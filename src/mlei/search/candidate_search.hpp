@@ -46,7 +46,7 @@ class CandidateSearch {
   Matrix Ut_;  // N x d: the candidates as rows, for the vectorised kernel
   Matrix prior_values_;
   CandidateMask known_;
-  std::vector<double> prior_max_;  // per prior, over the candidates it knows
+  std::vector<double> prior_max_, prior_abs_max_;  // per prior, over the candidates it knows
 };
 
 }  // namespace mlei::search
