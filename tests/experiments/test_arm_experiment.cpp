@@ -69,7 +69,8 @@ TEST(ArmExperiment, DeterministicWhateverTheThreadsAndVariantsShareInitialTrials
     for (int e = 0; e < 3; ++e) EXPECT_EQ(a.runs[v * 3 + 1].trace[e].x, a.runs[1].trace[e].x);
   for (const ArmRun& run : a.runs) {
     ASSERT_EQ(run.trace.size(), 6u);
-    for (std::size_t e = 1; e < run.trace.size(); ++e) EXPECT_GE(run.trace[e].best_reward, run.trace[e - 1].best_reward);
+    for (std::size_t e = 1; e < run.trace.size(); ++e)
+      EXPECT_GE(run.trace[e].best_reward, run.trace[e - 1].best_reward);
     EXPECT_EQ(run.prior_names.size(), run.variant == "mlei" || run.variant == "ei-random" ? 10u : 1u);
   }
 }
@@ -120,6 +121,39 @@ TEST(ArmCli, EndToEndWithASmallBudget) {
   EXPECT_EQ(std::count(episodes.begin(), episodes.end(), '\n'), 1 + 4 * 2 * 5);  // header + rows
   EXPECT_EQ(episodes.rfind("variant,replicate,episode,reward,distance,best_distance", 0), 0u);
   EXPECT_NE(read_all(out / "setup.json").find("\"targets_seed\": 5"), std::string::npos);
+  fs::remove_all(out);
+}
+
+// The paper protocol is the paper's code: sigma_f fixed at 1, warm starts, DIRECT-L + BOBYQA;
+// ours differs only where the README's arm table says why.
+TEST(ArmProtocol, PresetsAndTheirRecord) {
+  const bo::Options paper = arm_bo_options(Protocol::kPaper), ours = arm_bo_options(Protocol::kMlei);
+  EXPECT_FALSE(paper.fit.fit_signal_variance);
+  EXPECT_TRUE(paper.fit.warm_start);
+  EXPECT_FALSE(paper.fit.restart_from_initial);
+  EXPECT_EQ(paper.box_search.strategy, search::BoxStrategy::kDirectBobyqa);
+  EXPECT_EQ(ours.box_search.strategy, search::BoxStrategy::kRandomCandidates);
+  EXPECT_TRUE(ours.fit.restart_from_initial);
+  EXPECT_EQ(ArmExperimentOptions{}.protocol, Protocol::kMlei);
+  EXPECT_EQ(parse_protocol("paper"), Protocol::kPaper);
+  EXPECT_THROW(parse_protocol("limbo"), InputError);
+  fs::path out = fs::temp_directory_path() / "mlei_test_arm_protocol";
+  fs::remove_all(out);
+  ASSERT_EQ(run_cli("arm --protocol paper --replicates 1 --iterations 1 --variants mlei --fit-iterations 5 "
+                    "--no-plots --quiet --out " +
+                    out.string()),
+            0);
+  const std::string setup = read_all(out / "setup.json");
+  EXPECT_NE(setup.find("\"protocol\": \"paper\""), std::string::npos);
+  EXPECT_NE(setup.find("\"box_search\": \"direct-bobyqa\""), std::string::npos);
+  // A flag overrides the preset.
+  ASSERT_EQ(run_cli("arm --protocol paper --inner-search random --replicates 1 --iterations 1 --variants mlei "
+                    "--fit-iterations 5 --no-plots --quiet --out " +
+                    out.string()),
+            0);
+  EXPECT_NE(read_all(out / "setup.json").find("\"box_search\": \"random\""), std::string::npos);
+  EXPECT_EQ(run_cli("arm --protocol limbo --no-plots --quiet --out /tmp/mlei_never"), 2);
+  EXPECT_EQ(run_cli("arm --inner-search cmaes --no-plots --quiet --out /tmp/mlei_never"), 2);
   fs::remove_all(out);
 }
 
