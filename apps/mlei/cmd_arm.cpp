@@ -94,6 +94,9 @@ void add_arm_command(CLI::App& app) {
   cmd->add_option("--local-scale", a.options.bo.box_search.local_scale,
                   "Standard deviation of those points in the unit cube")
       ->capture_default_str();
+  cmd->add_option("--likelihood-weight", a.options.bo.likelihood_weight,
+                  "MLEI maximises log EI + w x log-likelihood (1: the paper's EI x likelihood)")
+      ->capture_default_str();
   cmd->add_option("--prior-scale-std", a.options.bo.prior_scaling.scale_std,
                   "Integrate each prior's scale a ~ N(1, s^2) out of the GP (0: the prior as it is)")
       ->capture_default_str();

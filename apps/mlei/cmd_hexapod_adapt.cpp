@@ -96,6 +96,9 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
   cmd->add_option("--repeats", a.repeats,
                   "pair (never run an evaluated (map, cell) pair again, both protocols), candidate (never the\n"
                   "same cell again) or allow (the paper's code as published)");
+  cmd->add_option("--likelihood-weight", a.options.bo.likelihood_weight,
+                  "MLEI maximises log EI + w x log-likelihood (1: the paper's EI x likelihood)")
+      ->capture_default_str();
   cmd->add_option("--prior-scale-std", a.options.bo.prior_scaling.scale_std,
                   "Integrate each prior's scale a ~ N(1, s^2) out of the GP (0: the prior as it is)")
       ->capture_default_str();

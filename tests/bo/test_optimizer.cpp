@@ -305,3 +305,25 @@ TEST(Optimizer, EachMapProposesItsOwnCellsAndImputesTheOthers) {
   // at all is refused.
   EXPECT_THROW(Optimizer(Box::unit(1), line_centres(5).middleCols(2, 1), {left, right}, o), InputError);
 }
+
+// MLEI's score is log EI + w x log-likelihood: w = 1 is the paper's EI x likelihood.
+TEST(Optimizer, LikelihoodWeightScalesTheLogLikelihood) {
+  const auto a = line_map("a", {0, 1, 2, 3, 4, 5}), b = line_map("b", {5, 4, 3, 2, 1, 0});
+  for (double w : {0.0, 0.5, 1.0}) {
+    Options o;
+    o.initial_samples = 0;
+    o.fit.iterations = 10;
+    o.likelihood_weight = w;
+    Optimizer opt(Box::unit(1), line_centres(6), {a, b}, o);
+    for (int t = 0; t < 3; ++t) {
+      const Suggestion s = opt.ask();
+      if (t > 0) {
+        EXPECT_NEAR(s.score, s.acquisition + w * s.log_likelihoods[static_cast<std::size_t>(s.prior)], 1e-9);
+      }
+      opt.tell(s.x, 2.0 - t);
+    }
+  }
+  Options bad;
+  bad.likelihood_weight = -1;
+  EXPECT_THROW(bad.validate(2), InputError);
+}

@@ -51,6 +51,7 @@ void Options::validate(int num_priors) const {
   require(!(selection == acquisition::PriorSelection::Mlei && acquisition.kind == search::AcquisitionKind::Ucb),
           "BO: MLEI multiplies EI by the likelihood; it cannot be used with UCB");
   require(threads >= 0, "BO: threads must be >= 0");
+  require(std::isfinite(likelihood_weight) && likelihood_weight >= 0, "BO: likelihood_weight must be finite and >= 0");
 }
 
 Optimizer::Optimizer(Box space, std::vector<prior::PriorPtr> priors, Options options)
@@ -178,9 +179,10 @@ Suggestion Optimizer::ask() {
   } else {
     fit_models();
     for (const auto& g : gps_) s.log_likelihoods.push_back(g.log_likelihood());
+    std::vector<double> weights = s.log_likelihoods;  // MLEI: log EI + w log-likelihood
+    for (double& w : weights) w *= options_.likelihood_weight;
     Rng rng(options_.seed, {kSelection, static_cast<std::uint64_t>(observations())});
-    acquisition::PriorChoice choice =
-        acquisition::choose_priors(options_.selection, s.log_likelihoods, options_.fixed_prior, rng);
+    acquisition::PriorChoice choice = acquisition::choose_priors(options_.selection, weights, options_.fixed_prior, rng);
     search::SearchResult r;
     if (finite()) {
       r = candidates_->maximize(model_pointers(), choice, options_.acquisition, offered_, options_.threads);

@@ -49,6 +49,9 @@ struct Options {
   /// and the paper's hexapod experiments.
   int initial_samples = 3;
   acquisition::PriorSelection selection = acquisition::PriorSelection::Mlei;
+  /// MLEI maximises log EI + likelihood_weight x log-likelihood: 1 is the paper's EI x likelihood;
+  /// below 1 the likelihood counts for less against EI (0: the most optimistic prior wins).
+  double likelihood_weight = 1.0;
   /// The prior of PriorSelection::Fixed.
   int fixed_prior = 0;
   search::AcquisitionSpec acquisition;
