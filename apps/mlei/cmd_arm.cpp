@@ -23,6 +23,8 @@ struct ArmArgs {
   // Settings a protocol presets; a flag given on the command line overrides the preset.
   std::optional<bool> fit_signal, warm_start, fit_restart;
   std::optional<std::string> inner_search;
+  std::optional<int> random_candidates, local_candidates;
+  std::optional<double> local_scale;
   bool no_plots = false, quiet = false;
 };
 
@@ -34,6 +36,9 @@ void run_arm(const ArmArgs& a) {
   o.bo.fit.warm_start = a.warm_start.value_or(preset.fit.warm_start);
   o.bo.fit.restart_from_initial = a.fit_restart.value_or(preset.fit.restart_from_initial);
   o.bo.box_search.strategy = a.inner_search ? search::parse_box_strategy(*a.inner_search) : preset.box_search.strategy;
+  o.bo.box_search.random_candidates = a.random_candidates.value_or(preset.box_search.random_candidates);
+  o.bo.box_search.local_candidates = a.local_candidates.value_or(preset.box_search.local_candidates);
+  o.bo.box_search.local_scale = a.local_scale.value_or(preset.box_search.local_scale);
   o.bo.kernel = gp::parse_kernel_type(a.kernel);
   o.progress = !a.quiet;
   o.validate();
@@ -80,20 +85,18 @@ void add_arm_command(CLI::App& app) {
   cmd->add_option("--protocol", a.protocol,
                   "paper: the paper's code (sigma_f fixed at 1, warm-started length-scale fits, DIRECT-L +\n"
                   "BOBYQA inner search); mlei: ours (the same, plus a fit restarted from the initial values\n"
-                  "and the best of 2000 random points as the inner search); the flags below override it")
+                  "and, as the inner search, the best of 2000 uniform points and 2000 points around the best\n"
+                  "posture so far); the flags below override it")
       ->capture_default_str();
   cmd->add_option("--inner-search", a.inner_search,
                   "direct-bobyqa (the acquisition's maximiser) or random (the best of --random-candidates\n"
                   "fresh uniform points per iteration)");
-  cmd->add_option("--random-candidates", a.options.bo.box_search.random_candidates,
-                  "Points per iteration of --inner-search random")
-      ->capture_default_str();
-  cmd->add_option("--local-candidates", a.options.bo.box_search.local_candidates,
-                  "Points per iteration of --inner-search random drawn around the best observation")
-      ->capture_default_str();
-  cmd->add_option("--local-scale", a.options.bo.box_search.local_scale,
-                  "Standard deviation of those points in the unit cube")
-      ->capture_default_str();
+  cmd->add_option("--random-candidates", a.random_candidates,
+                  "Uniform points per iteration of --inner-search random (mlei: 2000)");
+  cmd->add_option("--local-candidates", a.local_candidates,
+                  "Points per iteration of --inner-search random drawn around the best posture (mlei: 2000)");
+  cmd->add_option("--local-scale", a.local_scale,
+                  "Standard deviation of those points in the unit cube of the joint angles (mlei: 0.02)");
   cmd->add_option("--likelihood-weight", a.options.bo.likelihood_weight,
                   "MLEI maximises log EI + w x log-likelihood (1: the paper's EI x likelihood)")
       ->capture_default_str();

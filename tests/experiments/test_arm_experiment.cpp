@@ -134,6 +134,7 @@ TEST(ArmProtocol, PresetsAndTheirRecord) {
   EXPECT_EQ(paper.box_search.strategy, search::BoxStrategy::kDirectBobyqa);
   EXPECT_EQ(ours.box_search.strategy, search::BoxStrategy::kRandomCandidates);
   EXPECT_TRUE(ours.fit.restart_from_initial);
+  EXPECT_GT(ours.box_search.local_candidates, 0);
   EXPECT_EQ(ArmExperimentOptions{}.protocol, Protocol::kMlei);
   EXPECT_EQ(parse_protocol("paper"), Protocol::kPaper);
   EXPECT_THROW(parse_protocol("limbo"), InputError);

@@ -35,8 +35,14 @@ bo::Options arm_bo_options(Protocol protocol) {
   o.fit.fit_signal_variance = false;  // sigma_f^2 = 1, as Limbo's SquaredExpARD in the paper's code
   o.fit.warm_start = true;
   if (protocol == Protocol::kMlei) {
+    // Measured in the README's arm table: the exact EI maximiser keeps proposing new postures on
+    // the level set of a prior's optimum; the best of random points (uniform, and around the best
+    // posture so far) does not, and the restarted fit keeps length scales from getting stuck.
     o.fit.restart_from_initial = true;
     o.box_search.strategy = search::BoxStrategy::kRandomCandidates;
+    o.box_search.random_candidates = 2000;
+    o.box_search.local_candidates = 2000;
+    o.box_search.local_scale = 0.02;
   }
   return o;
 }
