@@ -103,6 +103,8 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
   run.variant = variant;
   run.replicate = replicate;
   run.candidates = cells.size();
+  for (std::size_t c : cells)
+    for (const MapRef& m : maps) run.pairs += m.map->at(c) != nullptr;
   double best = -std::numeric_limits<double>::infinity();
   for (int t = 0; t < o.iterations; ++t) {
     const bo::Suggestion s = opt.ask();
@@ -238,8 +240,13 @@ AdaptationResults run_adaptation(const AdaptationOptions& o,
     }
   }
   const hexapod::Scenario target(c.target.env, c.target.damage, hexapod::ControllerKind::k54);
-  const std::size_t V = o.variants.size(), R = static_cast<std::size_t>(o.replicates);
   AdaptationResults results;
+  for (const Situation& s : c.priors) {
+    double cells = 0;
+    for (const qd::GridArchive& m : maps.at(s.name())) cells += static_cast<double>(m.size());
+    results.map_cells[s.name()] = cells / static_cast<double>(maps.at(s.name()).size());
+  }
+  const std::size_t V = o.variants.size(), R = static_cast<std::size_t>(o.replicates);
   results.options = o;
   results.runs.resize(V * R);
   ProgressBar progress("hexapod " + c.id, V * R * static_cast<std::size_t>(o.iterations), o.progress);

@@ -96,12 +96,15 @@ struct AdaptationRun {
   std::string variant;
   int replicate = 0;
   std::size_t candidates = 0;  ///< cells searched
+  std::size_t pairs = 0;       ///< (map, cell) pairs offered: the gaits the variant could run
   std::vector<AdaptationTrial> trials;
 };
 
 struct AdaptationResults {
   AdaptationOptions options;
   std::vector<AdaptationRun> runs;  ///< variant-major, replicate-minor
+  /// Per prior situation, the mean number of cells its maps fill (map coverage).
+  std::map<std::string, double> map_cells;
   double seconds = 0;
 };
 

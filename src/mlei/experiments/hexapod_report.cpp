@@ -24,14 +24,14 @@ std::vector<double> best_after(const AdaptationResults& res, const std::string& 
 
 void write_trials_csv(std::ostream& out, const AdaptationResults& res) {
   CsvWriter csv(out, {"variant", "replicate", "trial", "situation", "map", "cell", "predicted", "distance",
-                      "best_distance", "log_likelihood", "candidates", "repeat", "ask_seconds"});
+                      "best_distance", "log_likelihood", "candidates", "pairs", "repeat", "ask_seconds"});
   for (const AdaptationRun& r : res.runs)
     for (std::size_t t = 0; t < r.trials.size(); ++t) {
       const AdaptationTrial& e = r.trials[t];
       csv.row({r.variant, std::to_string(r.replicate), std::to_string(t + 1), e.situation, std::to_string(e.map),
                std::to_string(e.cell), CsvWriter::number(e.predicted), CsvWriter::number(e.reward),
                CsvWriter::number(e.best), CsvWriter::number(e.log_likelihood), std::to_string(r.candidates),
-               e.repeat ? "1" : "0", CsvWriter::number(e.seconds)});
+               std::to_string(r.pairs), e.repeat ? "1" : "0", CsvWriter::number(e.seconds)});
     }
 }
 
@@ -70,6 +70,7 @@ nlohmann::json setup_json(const AdaptationResults& res, const AdaptationSummary&
             {"cells", to_string(o.cells)},
             {"bo", bo_settings_json(o.bo)}}},
           {"tests", tests},
+          {"map_cells", res.map_cells},
           {"seconds", res.seconds}};
 }
 
@@ -142,6 +143,26 @@ std::string format_summary(const AdaptationResults& res, const AdaptationSummary
     for (const auto& [situation, n] : s.mlei_choices) out << " " << situation << " " << n;
     out << "\n";
   }
+  out << "cells filled per map (mean):";
+  for (const auto& [situation, cells] : res.map_cells) {
+    std::snprintf(line, sizeof line, " %s %.0f", situation.c_str(), cells);
+    out << line;
+  }
+  out << "\nsearched per replicate (median cells / (map, cell) pairs), repeated gaits:";
+  for (const std::string& v : s.variants) {
+    std::vector<double> cells, pairs;
+    int repeats = 0;
+    for (const AdaptationRun& r : res.runs) {
+      if (r.variant != v) continue;
+      cells.push_back(static_cast<double>(r.candidates));
+      pairs.push_back(static_cast<double>(r.pairs));
+      for (const AdaptationTrial& t : r.trials) repeats += t.repeat;
+    }
+    std::snprintf(line, sizeof line, " %s %.0f/%.0f, %d;", v.c_str(), quantile(cells, 0.5), quantile(pairs, 0.5),
+                  repeats);
+    out << line;
+  }
+  out << "\n";
   std::snprintf(line, sizeof line, "%.1f s for %zu runs\n", res.seconds, res.runs.size());
   out << line;
   return out.str();

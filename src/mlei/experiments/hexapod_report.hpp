@@ -4,9 +4,11 @@
 // Files written in the output folder (all atomically):
 //   trials.csv    one row per (variant, replicate, trial): the map and cell whose gait ran, the
 //                 map's prediction, the distance walked, the best so far, the chosen map's
-//                 log-likelihood and the wall time of the BO step
+//                 log-likelihood, the cells and (map, cell) pairs searched, whether the gait was
+//                 a repeat, and the wall time of the BO step
 //   summary.csv   per variant and trial: median, first and third quartiles of the best distance
-//   summary.txt   the table printed at the end (medians and quartiles, p-values, MLEI's choices)
+//   summary.txt   the table printed at the end (medians and quartiles, p-values, MLEI's choices,
+//                 map coverage, what each variant searched)
 //   setup.json    the case, its target and prior situations, the options
 //   fig4_<case>.{png,svg}   drawn by python/plot_hexapod.py (box plots at each test iteration)
 #include <filesystem>
