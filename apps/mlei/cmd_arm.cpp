@@ -1,4 +1,5 @@
 // `mlei arm`: the planar-arm experiment of the paper (section IV-A, Fig. 3).
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -68,9 +69,10 @@ void add_arm_command(CLI::App& app) {
       "(mlei). Writes per-episode CSV, a summary with Mann-Whitney U tests and the figures of Fig. 3.");
   ArmArgs& a = *args;
   cmd->add_option("--replicates", a.options.replicates, "Replicates per variant")->capture_default_str();
-  cmd->add_option("--variants", a.options.variants, "Variants to run: ei-zero ei-constant ei-random mlei")
-      ->delimiter(',')
-      ->capture_default_str();
+  std::string variants_help = "Variants to run, comma-separated:";
+  for (const experiments::ArmVariant& v : experiments::arm_variants())
+    variants_help += "\n  " + v.name + std::string(13 - std::min<std::size_t>(12, v.name.size()), ' ') + v.description;
+  cmd->add_option("--variants", a.options.variants, variants_help)->delimiter(',')->capture_default_str();
   cmd->add_option("--initial", a.options.initial_samples, "Random trials before BO starts")->capture_default_str();
   cmd->add_option("--iterations", a.options.iterations, "BO iterations after the random trials")->capture_default_str();
   cmd->add_option("--seed", a.options.seed, "Seed of the runs (replicate r uses a stream derived from it)")

@@ -69,22 +69,21 @@ void run_adapt(AdaptArgs a, bool variants_given) {
 void add_hexapod_adapt_command(CLI::App& hexapod) {
   auto args = std::make_shared<AdaptArgs>();
   AdaptArgs& a = *args;
+  std::string cases;
+  for (const experiments::AdaptationCase& c : experiments::paper_cases())
+    cases += "  " + c.id + "  " + c.description + "\n";
   CLI::App* cmd = hexapod.add_subcommand(
       "adapt",
       "The hexapod adaptation experiments of the paper (section IV-B, Fig. 4): the robot, in a situation\n"
       "it has no map for, runs Bayesian optimisation over the cells of behavior-performance maps built\n"
-      "by MAP-Elites in other situations. Cases (--case):\n"
-      "  A  intact robot on hard stairs; priors flat, easy, medium, hard stairs (20 maps)\n"
-      "  B  intact robot on medium stairs; priors flat, easy, hard stairs (15 maps)\n"
-      "  C  left middle leg removed, hard stairs; the stairs priors of A (20 maps)\n"
-      "  D  left middle leg removed, medium stairs; the stairs priors of B (15 maps)\n"
-      "  E  left middle leg removed, flat ground; priors intact + each leg removed (35 maps)\n"
-      "  F  front-right and middle-left legs shortened, flat ground; the priors of E (35 maps)\n"
-      "Variants: ei-flat (IT&E: one flat-ground map), ei-random (a random map each trial), ei-right (one\n"
-      "map of the actual stairs or damage: cases A, C, E) and mlei. Missing maps are built first and\n"
-      "cached in --maps (MAP-Elites, --map-evaluations each: at the default budget about 80 s per map on\n"
-      "2 cores, so 80 minutes for the 60 maps of case A; --maps-per-situation 5 --map-evaluations 4000\n"
-      "is a 6-minute version); writes trials.csv, a summary with Mann-Whitney U tests and the figure.");
+      "by MAP-Elites in other situations. Cases (--case):\n" +
+          cases +
+          "Variants: ei-flat (IT&E: one flat-ground map), ei-random (a random map each trial), ei-right (one\n"
+          "map of the actual stairs or damage: cases A, C, E) and mlei. Missing maps are built first and\n"
+          "cached in --maps (MAP-Elites, --map-evaluations each: at the default budget 1.3-4.5 minutes per\n"
+          "map on the 2-core test machines, so 1.3-4.5 hours for the 60 maps of case A;\n"
+          "--maps-per-situation 5 --map-evaluations 4000 takes 6-18 minutes); writes trials.csv, a summary\n"
+          "with Mann-Whitney U tests and the figure.");
   cmd->add_option("--case", a.case_id, "A, B, C, D, E or F (the panels of Fig. 4)")->capture_default_str();
   cmd->add_option("--protocol", a.protocol,
                   "paper: the paper's code (every variant searches the cells all the replicate's maps fill;\n"
