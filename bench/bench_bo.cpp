@@ -48,7 +48,8 @@ HexapodSizedProblem make_problem(bool fit) {
     Vector v(N);
     for (Eigen::Index i = 0; i < N; ++i)
       v[i] = rng.uniform() < 0.2 ? NAN : 1.5 * std::exp(-2.0 * (pb.U.col(i) - centre).squaredNorm());
-    priors.push_back(std::make_shared<prior::MapPrior>("map" + std::to_string(p), grid, v, 0.0));
+    priors.push_back(
+        std::make_shared<prior::MapPrior>("map" + std::to_string(p), grid, v, prior::EmptyCells::constant(0.0)));
   }
   pb.values.resize(N, 35);
   for (int p = 0; p < 35; ++p) pb.values.col(p) = priors[p]->evaluate(pb.U);

@@ -92,6 +92,10 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
                   "the flags below override it")
       ->capture_default_str();
   cmd->add_option("--cells", a.cells, "Cells a map may propose: own (every cell it fills) or intersection");
+  cmd->add_option("--imputation-variance", a.options.imputation_variance_scale,
+                  "A map's value where it has no gait is its nearest cells' mean, with this multiple of the\n"
+                  "documented variance (docs/hexapod-experiments.md)")
+      ->capture_default_str();
   cmd->add_option("--repeats", a.repeats,
                   "pair (never run an evaluated (map, cell) pair again, both protocols), candidate (never the\n"
                   "same cell again) or allow (the paper's code as published)");

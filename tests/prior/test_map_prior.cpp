@@ -62,7 +62,7 @@ TEST(MapPrior, EmptyCellsTakeTheirNearestFilledCells) {
 
 TEST(MapPrior, ConstantEmptyValueAndBadInput) {
   const Map m;
-  const MapPrior p("m", m.grid, m.values, -5.0);
+  const MapPrior p("m", m.grid, m.values, EmptyCells::constant(-5.0));
   const PriorValue v = p.value_at(m.centre(2, 2));
   EXPECT_FALSE(v.known);
   EXPECT_EQ(v.value, -5.0);
@@ -72,6 +72,11 @@ TEST(MapPrior, ConstantEmptyValueAndBadInput) {
   Vector inf = m.values;
   inf[3] = INFINITY;
   EXPECT_THROW(MapPrior("m", m.grid, inf), InputError);
-  EXPECT_THROW(MapPrior("m", m.grid, m.values, NAN), InputError);
+  EXPECT_THROW(MapPrior("m", m.grid, m.values, EmptyCells::constant(NAN)), InputError);
+  EXPECT_THROW(MapPrior("m", m.grid, m.values, EmptyCells::nearest(-1)), InputError);
+  // k scales the imputation's variance; k = 0 trusts the nearest cells fully.
+  const MapPrior half("m", m.grid, m.values, EmptyCells::nearest(0.5)), full("m", m.grid, m.values);
+  EXPECT_NEAR(half.value_at(m.centre(0, 1)).variance, 0.5 * full.value_at(m.centre(0, 1)).variance, 1e-15);
+  EXPECT_EQ(MapPrior("m", m.grid, m.values, EmptyCells::nearest(0)).value_at(m.centre(0, 1)).variance, 0.0);
   EXPECT_THROW(p.cell_value(25), InputError);
 }

@@ -61,10 +61,11 @@ std::vector<MapRef> all_maps(const std::vector<std::vector<MapRef>>& drawn) {
 }
 
 // A map's empty cells are imputed from its nearest filled ones (MapPrior), never a constant.
-prior::PriorPtr map_prior(const MapRef& m) {
+prior::PriorPtr map_prior(const MapRef& m, double variance_scale) {
   Vector values = Vector::Constant(static_cast<Eigen::Index>(m.map->cells()), std::numeric_limits<double>::quiet_NaN());
   for (const qd::Elite* e : m.map->elites()) values[static_cast<Eigen::Index>(e->cell)] = e->reward;
-  return std::make_shared<prior::MapPrior>(m.situation + "#" + std::to_string(m.index), m.map->shape(), values);
+  return std::make_shared<prior::MapPrior>(m.situation + "#" + std::to_string(m.index), m.map->shape(), values,
+                                           prior::EmptyCells::nearest(variance_scale));
 }
 
 AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, int replicate,
@@ -96,7 +97,7 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
   for (std::size_t i = 0; i < cells.size(); ++i)
     candidates.col(static_cast<Eigen::Index>(i)) = grid.cell_center(cells[i]);
   std::vector<prior::PriorPtr> priors;
-  for (const MapRef& m : maps) priors.push_back(map_prior(m));
+  for (const MapRef& m : maps) priors.push_back(map_prior(m, o.imputation_variance_scale));
 
   bo::Optimizer opt(Box::unit(grid.dims()), candidates, priors, bo);
   AdaptationRun run;
@@ -214,6 +215,8 @@ void AdaptationOptions::validate() const {
     require(t >= 1 && t <= iterations,
             "hexapod adaptation: test iteration " + std::to_string(t) + " is outside 1.." + std::to_string(iterations));
   require(threads >= 0, "hexapod adaptation: threads must be >= 0");
+  require(std::isfinite(imputation_variance_scale) && imputation_variance_scale >= 0,
+          "hexapod adaptation: imputation_variance_scale must be finite and >= 0");
 }
 
 AdaptationResults run_adaptation(const AdaptationOptions& o,

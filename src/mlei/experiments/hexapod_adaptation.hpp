@@ -70,6 +70,9 @@ struct AdaptationOptions {
   /// Which preset the settings below came from (recorded in setup.json).
   Protocol protocol = Protocol::kMlei;
   CellSet cells = adaptation_cells(Protocol::kMlei);
+  /// A map's value at a cell it does not fill, for the likelihood (prior::MapPrior): its nearest
+  /// filled cells, with this multiple of the documented variance.
+  double imputation_variance_scale = 1.0;
   /// GP, fit and search settings; initial_samples is forced to 0, selection and threads are set
   /// per variant.
   bo::Options bo = adaptation_bo_options(Protocol::kMlei);

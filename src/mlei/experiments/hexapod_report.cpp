@@ -68,6 +68,7 @@ nlohmann::json setup_json(const AdaptationResults& res, const AdaptationSummary&
             {"seed", o.seed},
             {"protocol", to_string(o.protocol)},
             {"cells", to_string(o.cells)},
+            {"imputation_variance_scale", o.imputation_variance_scale},
             {"bo", bo_settings_json(o.bo)}}},
           {"tests", tests},
           {"map_cells", res.map_cells},

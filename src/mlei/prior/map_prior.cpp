@@ -7,18 +7,11 @@
 
 namespace mlei::prior {
 
-MapPrior::MapPrior(std::string name, GridShape grid, Vector values)
-    : name_(std::move(name)), grid_(std::move(grid)), values_(std::move(values)) {
-  check();
-}
-
-MapPrior::MapPrior(std::string name, GridShape grid, Vector values, double empty_value)
-    : name_(std::move(name)),
-      grid_(std::move(grid)),
-      values_(std::move(values)),
-      constant_empty_(true),
-      empty_value_(empty_value) {
-  require(std::isfinite(empty_value_), "map prior '" + name_ + "': the value of empty cells must be finite");
+MapPrior::MapPrior(std::string name, GridShape grid, Vector values, EmptyCells empty)
+    : name_(std::move(name)), grid_(std::move(grid)), values_(std::move(values)), empty_(empty) {
+  require(std::isfinite(empty_.value), "map prior '" + name_ + "': the value of empty cells must be finite");
+  require(std::isfinite(empty_.variance_scale) && empty_.variance_scale >= 0,
+          "map prior '" + name_ + "': the imputation's variance scale must be finite and >= 0");
   check();
 }
 
@@ -47,7 +40,7 @@ PriorValue MapPrior::cell_value(std::size_t cell) const {
   require(cell < grid_.cells(), "map prior '" + name_ + "': cell " + std::to_string(cell) + " is outside the grid");
   const double v = values_[static_cast<Eigen::Index>(cell)];
   if (!std::isnan(v)) return {v, 0.0, true};
-  if (constant_empty_) return {empty_value_, 0.0, false};
+  if (empty_.rule == EmptyCells::Rule::kConstant) return {empty_.value, 0.0, false};
   return nearest(cell);
 }
 
@@ -72,7 +65,7 @@ PriorValue MapPrior::nearest(std::size_t cell) const {
       ++count;
     }
   }
-  return {sum / count, reward_variance_ * (1.0 - std::exp(-static_cast<double>(best))), false};
+  return {sum / count, empty_.variance_scale * reward_variance_ * (1.0 - std::exp(-static_cast<double>(best))), false};
 }
 
 }  // namespace mlei::prior

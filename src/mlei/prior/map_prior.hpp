@@ -6,10 +6,11 @@
 // search never offers that cell for this map, and the value the likelihood needs there (the cell
 // was run with another map's gait) comes from the map's empty-cell rule:
 //   - Nearest (the default): the mean of the filled cells nearest to it (Euclidean distance in
-//     cells, i.e. in bin indices), with the variance s^2 (1 - exp(-d^2)), where d is that distance
-//     and s^2 the variance of the map's rewards: what a GP over the map with unit length scale
-//     (one cell) knows at distance d from one filled cell. One cell away that is 63 % of s^2, so
-//     an imputed value counts for little, and a sparse map does not look likely for it;
+//     cells, i.e. in bin indices), with the variance k s^2 (1 - exp(-d^2)), where d is that
+//     distance and s^2 the variance of the map's rewards: with k = 1, what a GP over the map with
+//     unit length scale (one cell) knows at distance d from one filled cell. One cell away that is
+//     63 % of s^2, so an imputed value counts for less, and a sparse map does not look likely for
+//     it; k = 0 trusts the nearest cells fully;
 //   - Constant: a fixed value with no variance (the old behaviour; a 0 made sparse maps look
 //     likely wherever rewards are small).
 #include <cmath>
@@ -21,15 +22,22 @@
 
 namespace mlei::prior {
 
+/// The empty-cell rule of a map prior (see above).
+struct EmptyCells {
+  enum class Rule { kNearest, kConstant };
+  Rule rule = Rule::kNearest;
+  double variance_scale = 1.0;  ///< k of kNearest
+  double value = 0;             ///< the value of kConstant
+  static EmptyCells nearest(double variance_scale = 1.0) { return {Rule::kNearest, variance_scale, 0.0}; }
+  static EmptyCells constant(double value) { return {Rule::kConstant, 0.0, value}; }
+};
+
 class MapPrior final : public Prior {
  public:
   /// `values` holds one reward per cell of `grid` (row-major, see GridShape::cell_of); a NaN marks
-  /// an empty cell, imputed from its nearest filled cells. Throws InputError on a size mismatch, an
-  /// infinite value or a map with no filled cell.
-  MapPrior(std::string name, GridShape grid, Vector values);
-  /// The same, with every empty cell predicted as `empty_value` (no variance). Throws InputError
-  /// also on a non-finite empty_value.
-  MapPrior(std::string name, GridShape grid, Vector values, double empty_value);
+  /// an empty cell, answered by `empty`. Throws InputError on a size mismatch, an infinite value,
+  /// a map with no filled cell, or a non-finite or negative rule parameter.
+  MapPrior(std::string name, GridShape grid, Vector values, EmptyCells empty = EmptyCells::nearest());
 
   double operator()(const Vector& x) const override { return value_at(x).value; }
   PriorValue value_at(const Vector& x) const override;
@@ -53,8 +61,7 @@ class MapPrior final : public Prior {
   std::string name_;
   GridShape grid_;
   Vector values_;
-  bool constant_empty_ = false;
-  double empty_value_ = 0;
+  EmptyCells empty_;
   double reward_variance_ = 0;
   std::vector<std::size_t> filled_;  // the filled cells, increasing
   std::vector<int> filled_bins_;     // their bin indices, dims() per cell
