@@ -26,6 +26,7 @@ struct AdaptArgs {
   // Settings a protocol presets; a flag given on the command line overrides the preset.
   std::optional<std::string> cells, repeats;
   std::optional<bool> fit_restart;
+  std::optional<double> initial_length_scale;
   bool no_plots = false, quiet = false;
 };
 
@@ -37,7 +38,7 @@ void run_adapt(AdaptArgs a, bool variants_given) {
   o.bo.repeats = a.repeats ? bo::parse_repeat_rule(*a.repeats) : preset.repeats;
   o.bo.fit.fit_signal_variance = preset.fit.fit_signal_variance;
   o.bo.fit.warm_start = preset.fit.warm_start;
-  o.bo.fit.initial_length_scale = preset.fit.initial_length_scale;
+  o.bo.fit.initial_length_scale = a.initial_length_scale.value_or(preset.fit.initial_length_scale);
   o.bo.fit.restart_from_initial = a.fit_restart.value_or(preset.fit.restart_from_initial);
   o.adaptation_case = experiments::paper_case(a.case_id);
   if (!variants_given && o.adaptation_case.right_prior < 0)
@@ -108,6 +109,9 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
   cmd->add_option("--prior-offset-std", a.options.bo.prior_scaling.offset_std,
                   "Integrate each prior's offset b ~ N(0, s^2) out of the GP (0: the prior as it is)")
       ->capture_default_str();
+  cmd->add_option("--initial-length-scale", a.initial_length_scale,
+                  "The GP's initial length scales over the cell centres in [0, 1]^6 (both protocols: 0.2,\n"
+                  "one cell, as the paper's bin indices with length scale 1)");
   cmd->add_option("--fit-restart", a.fit_restart,
                   "Also fit the GP from the initial hyper-parameters and keep the likelier (true/false)");
   cmd->add_option("--maps", a.maps_dir, "Folder of the prior maps (built there when missing, reused after)")
