@@ -25,8 +25,9 @@ struct AdaptArgs {
   std::string protocol = "mlei";
   // Settings a protocol presets; a flag given on the command line overrides the preset.
   std::optional<std::string> cells, repeats;
-  std::optional<bool> fit_restart;
+  std::optional<bool> fit_restart, fit_signal;
   std::optional<double> initial_length_scale;
+  std::optional<std::string> signal_scale;
   bool no_plots = false, quiet = false;
 };
 
@@ -36,9 +37,10 @@ void run_adapt(AdaptArgs a, bool variants_given) {
   const bo::Options preset = experiments::adaptation_bo_options(o.protocol);
   o.cells = a.cells ? experiments::parse_cell_set(*a.cells) : experiments::adaptation_cells(o.protocol);
   o.bo.repeats = a.repeats ? bo::parse_repeat_rule(*a.repeats) : preset.repeats;
-  o.bo.fit.fit_signal_variance = preset.fit.fit_signal_variance;
+  o.bo.fit.fit_signal_variance = a.fit_signal.value_or(preset.fit.fit_signal_variance);
   o.bo.fit.warm_start = preset.fit.warm_start;
   o.bo.fit.initial_length_scale = a.initial_length_scale.value_or(preset.fit.initial_length_scale);
+  o.bo.signal_scale = a.signal_scale ? bo::parse_signal_scale(*a.signal_scale) : preset.signal_scale;
   o.bo.fit.restart_from_initial = a.fit_restart.value_or(preset.fit.restart_from_initial);
   o.adaptation_case = experiments::paper_case(a.case_id);
   if (!variants_given && o.adaptation_case.right_prior < 0)
@@ -112,6 +114,13 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
   cmd->add_option("--initial-length-scale", a.initial_length_scale,
                   "The GP's initial length scales over the cell centres in [0, 1]^6 (both protocols: 0.2,\n"
                   "one cell, as the paper's bin indices with length scale 1)");
+  cmd->add_option("--signal-scale", a.signal_scale,
+                  "sigma_f of each map's GP: absolute (1 m, the paper) or prior-spread (the spread of the\n"
+                  "map's rewards)");
+  cmd->add_option("--signal-std", a.options.bo.fit.initial_signal_std,
+                  "sigma_f, or with --signal-scale prior-spread its multiple of the spread")
+      ->capture_default_str();
+  cmd->add_option("--fit-sigma-f", a.fit_signal, "Fit sigma_f with the length scales (true/false; the paper: false)");
   cmd->add_option("--fit-restart", a.fit_restart,
                   "Also fit the GP from the initial hyper-parameters and keep the likelier (true/false)");
   cmd->add_option("--maps", a.maps_dir, "Folder of the prior maps (built there when missing, reused after)")

@@ -14,8 +14,8 @@ using namespace mlei::bo;
 namespace {
 // Bumps centred at different points: prior k predicts a maximum at centre k.
 prior::PriorPtr bump(const Vector& centre, const std::string& name) {
-  return std::make_shared<prior::FunctionPrior>(
-      name, [centre](const Vector& x) { return -(x - centre).squaredNorm(); });
+  return std::make_shared<prior::FunctionPrior>(name,
+                                                [centre](const Vector& x) { return -(x - centre).squaredNorm(); });
 }
 
 std::vector<prior::PriorPtr> bump_priors(std::vector<Vector>& centres) {
@@ -65,9 +65,8 @@ TEST(Optimizer, ContinuousMleiFindsTheOptimumFast) {
   // Priors are written over [0, 1]^2: map the space there.
   std::vector<prior::PriorPtr> shifted;
   for (std::size_t k = 0; k < centres.size(); ++k)
-    shifted.push_back(std::make_shared<prior::FunctionPrior>(std::to_string(k).insert(0, "p"), [&, k](const Vector& x) {
-      return (*priors[k])(space.to_unit(x));
-    }));
+    shifted.push_back(std::make_shared<prior::FunctionPrior>(
+        std::to_string(k).insert(0, "p"), [&, k](const Vector& x) { return (*priors[k])(space.to_unit(x)); }));
   auto objective = [&](const Vector& x) { return (*priors[0])(space.to_unit(x)) + 0.05; };
   Options o;
   o.seed = 1;
@@ -87,7 +86,8 @@ TEST(Optimizer, DeterministicForASeedWhateverTheThreads) {
     o.seed = seed;
     o.threads = threads;
     o.selection = acquisition::PriorSelection::Random;
-    Optimizer opt = finite ? Optimizer(Box::unit(2), grid_candidates(21), priors, o) : Optimizer(Box::unit(2), priors, o);
+    Optimizer opt =
+        finite ? Optimizer(Box::unit(2), grid_candidates(21), priors, o) : Optimizer(Box::unit(2), priors, o);
     opt.run(objective, 7);
     return opt.trace();
   };
@@ -178,10 +178,9 @@ TEST(Optimizer, PriorBestFirstTrialWithoutRandomSamples) {
   std::vector<prior::PriorPtr> priors;
   const double offsets[] = {0.0, 0.2, 0.5};  // prior 2 predicts the highest reward
   for (int k = 0; k < 3; ++k)
-    priors.push_back(std::make_shared<prior::FunctionPrior>("p" + std::to_string(k), [c = centres[k], o = offsets[k]](
-                                                                                        const Vector& x) {
-      return o - (x - c).squaredNorm();
-    }));
+    priors.push_back(std::make_shared<prior::FunctionPrior>(
+        "p" + std::to_string(k),
+        [c = centres[k], o = offsets[k]](const Vector& x) { return o - (x - c).squaredNorm(); }));
   Options o;
   o.initial_samples = 0;
   Optimizer mlei(Box::unit(2), grid_candidates(41), priors, o);
@@ -326,4 +325,28 @@ TEST(Optimizer, LikelihoodWeightScalesTheLogLikelihood) {
   Options bad;
   bad.likelihood_weight = -1;
   EXPECT_THROW(bad.validate(2), InputError);
+}
+
+// sigma_f from the spread of each prior's values over the candidates it knows.
+TEST(Optimizer, SignalScaleFromThePriorsSpread) {
+  const auto a = line_map("a", {0, 1, 2, 3}), b = line_map("b", {10, 10, NAN, 10});  // b is flat
+  Options o;
+  o.initial_samples = 0;
+  o.signal_scale = SignalScale::kPriorSpread;
+  o.fit.initial_signal_std = 2.0;
+  o.fit.fit_signal_variance = false;
+  Optimizer opt(Box::unit(1), line_centres(4), {a, b}, o);
+  const double spread = std::sqrt(1.25);  // population std of {0, 1, 2, 3}
+  EXPECT_NEAR(std::sqrt(opt.model(0).kernel().signal_variance()), 2.0 * spread, 1e-12);
+  EXPECT_NEAR(std::sqrt(opt.model(1).kernel().signal_variance()), 2.0, 1e-12);  // no spread: absolute
+  // A fixed sigma_f stays through the fits.
+  for (int t = 0; t < 3; ++t) {
+    const Suggestion s = opt.ask();
+    opt.tell(s.x, 1.0 + t);
+  }
+  opt.ask();
+  EXPECT_NEAR(std::sqrt(opt.model(0).kernel().signal_variance()), 2.0 * spread, 1e-12);
+  EXPECT_EQ(parse_signal_scale("prior-spread"), SignalScale::kPriorSpread);
+  EXPECT_EQ(to_string(SignalScale::kAbsolute), "absolute");
+  EXPECT_THROW(parse_signal_scale("relative"), InputError);
 }

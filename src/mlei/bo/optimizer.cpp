@@ -35,6 +35,14 @@ std::string to_string(RepeatRule rule) {
   return "?";
 }
 
+SignalScale parse_signal_scale(const std::string& name) {
+  if (name == "absolute") return SignalScale::kAbsolute;
+  if (name == "prior-spread") return SignalScale::kPriorSpread;
+  throw InputError("unknown signal scale '" + name + "' (expected absolute or prior-spread)");
+}
+
+std::string to_string(SignalScale scale) { return scale == SignalScale::kAbsolute ? "absolute" : "prior-spread"; }
+
 void Options::validate(int num_priors) const {
   require(num_priors > 0, "BO: at least one prior is needed (use a zero prior for plain BO)");
   require(initial_samples >= 0, "BO: initial_samples must be >= 0");
@@ -89,6 +97,15 @@ Optimizer::Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> 
   for (Eigen::Index p = 0; p < P; ++p)
     require(known.col(p).any(), "BO: prior '" + priors_[static_cast<std::size_t>(p)]->name() +
                                     "' knows none of the candidates (a map fills none of their cells)");
+  if (options_.signal_scale == SignalScale::kPriorSpread) {
+    for (Eigen::Index p = 0; p < P; ++p) {
+      double n = 0, sum = 0, sum2 = 0;
+      for (Eigen::Index i = 0; i < N; ++i)
+        if (known(i, p)) n += 1, sum += values(i, p), sum2 += values(i, p) * values(i, p);
+      const double spread = std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n)));
+      if (spread > 0) set_signal_std(static_cast<std::size_t>(p), options_.fit.initial_signal_std * spread);
+    }
+  }
   candidate_x_ = std::move(candidates);
   offered_ = known;
   candidates_.emplace(std::move(U), std::move(values), std::move(known));
@@ -99,8 +116,14 @@ void Optimizer::make_models() {
   for (const auto& p : priors_) {
     require(p != nullptr, "BO: a prior is null");
     gps_.emplace_back(gp::Kernel(options_.kernel, space_.dim()), p, options_.noise_variance, options_.prior_scaling);
+    fits_.push_back(options_.fit);
     gps_.back().set_hyperparameters(gp::initial_log_params(space_.dim(), options_.fit), options_.noise_variance);
   }
+}
+
+void Optimizer::set_signal_std(std::size_t p, double sf) {
+  fits_[p].initial_signal_std = sf;
+  gps_[p].set_hyperparameters(gp::initial_log_params(space_.dim(), fits_[p]), options_.noise_variance);
 }
 
 std::vector<const gp::GaussianProcess*> Optimizer::model_pointers() const {
@@ -161,9 +184,9 @@ void Optimizer::fit_models() {
   if (options_.share_hyperparameters) {
     std::vector<gp::GaussianProcess*> all;
     for (auto& g : gps_) all.push_back(&g);
-    gp::fit_shared_hyperparameters(all, options_.fit);
+    gp::fit_shared_hyperparameters(all, fits_.front());
   } else {
-    parallel_for(gps_.size(), options_.threads, [&](std::size_t p) { gp::fit_hyperparameters(gps_[p], options_.fit); });
+    parallel_for(gps_.size(), options_.threads, [&](std::size_t p) { gp::fit_hyperparameters(gps_[p], fits_[p]); });
   }
   fitted_ = true;
 }
@@ -182,7 +205,8 @@ Suggestion Optimizer::ask() {
     std::vector<double> weights = s.log_likelihoods;  // MLEI: log EI + w log-likelihood
     for (double& w : weights) w *= options_.likelihood_weight;
     Rng rng(options_.seed, {kSelection, static_cast<std::uint64_t>(observations())});
-    acquisition::PriorChoice choice = acquisition::choose_priors(options_.selection, weights, options_.fixed_prior, rng);
+    acquisition::PriorChoice choice =
+        acquisition::choose_priors(options_.selection, weights, options_.fixed_prior, rng);
     search::SearchResult r;
     if (finite()) {
       r = candidates_->maximize(model_pointers(), choice, options_.acquisition, offered_, options_.threads);

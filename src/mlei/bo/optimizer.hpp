@@ -43,6 +43,18 @@ enum class RepeatRule {
 RepeatRule parse_repeat_rule(const std::string& name);
 std::string to_string(RepeatRule rule);
 
+/// The GP's signal standard deviation sigma_f (the scale of what the prior gets wrong), before
+/// any fit and throughout when fit.fit_signal_variance is false.
+enum class SignalScale {
+  kAbsolute,     ///< fit.initial_signal_std, in reward units (the paper: 1)
+  kPriorSpread,  ///< fit.initial_signal_std x the spread (standard deviation) of the prior's values
+                 ///< over the candidates it knows: the model then does not depend on the reward's
+                 ///< unit (finite candidate sets only; a flat prior keeps the absolute scale)
+};
+/// "absolute" / "prior-spread"; throws InputError on anything else.
+SignalScale parse_signal_scale(const std::string& name);
+std::string to_string(SignalScale scale);
+
 struct Options {
   /// Random trials before BO starts (the arm experiment's 3). 0 (finite candidate sets only):
   /// the first trial is the candidate the priors predict best, as in Intelligent Trial & Error
@@ -66,6 +78,7 @@ struct Options {
   /// log-likelihoods) instead of one per prior (the paper's code).
   bool share_hyperparameters = false;
   gp::FitOptions fit;
+  SignalScale signal_scale = SignalScale::kAbsolute;
   search::BoxSearchOptions box_search;
   /// Finite candidate sets: what may be proposed again. When every pair a prior knows has been
   /// evaluated, the search falls back to allowing repeats (Suggestion::repeat says so).
@@ -126,12 +139,14 @@ class Optimizer {
   Suggestion prior_best_suggestion() const;
   void fit_models();
   void withdraw(const Suggestion& s);
+  void set_signal_std(std::size_t prior, double signal_std);
   std::vector<const gp::GaussianProcess*> model_pointers() const;
 
   Box space_;
   std::vector<prior::PriorPtr> priors_;
   Options options_;
   std::vector<gp::GaussianProcess> gps_;
+  std::vector<gp::FitOptions> fits_;  // per GP: the fit options with that GP's initial sigma_f
   std::optional<search::CandidateSearch> candidates_;
   Matrix candidate_x_;             // candidates in the space's units
   search::CandidateMask offered_;  // N x P: known and, by the repeat rule, not yet evaluated
