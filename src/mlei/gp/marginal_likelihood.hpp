@@ -27,8 +27,12 @@ class MarginalLikelihood {
 
  private:
   // Buffers reused across evaluations (fitting calls evaluate() hundreds of times): one object
-  // is used by one thread at a time.
+  // is used by one thread at a time. Copies and moves start with fresh buffers: they hold no
+  // state, and Eigen's LLT reads its uninitialised status when copied before any compute().
   struct Workspace {
+    Workspace() = default;
+    Workspace(const Workspace&) {}
+    Workspace& operator=(const Workspace&) { return *this; }
     Eigen::ArrayXd r2, corr, dcorr;
     Matrix K, alpha, W;
     Eigen::LLT<Matrix> llt;
