@@ -99,6 +99,10 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
                   "A map's value where it has no gait is its nearest cells' mean, with this multiple of the\n"
                   "documented variance (docs/hexapod-experiments.md)")
       ->capture_default_str();
+  cmd->add_option("--pool-situations", a.options.pool_situations,
+                  "MLEI weighs each map by the likelihood of its situation: the product of the likelihoods\n"
+                  "of that situation's maps (true/false; the paper: each map its own)")
+      ->capture_default_str();
   cmd->add_option("--repeats", a.repeats,
                   "pair (never run an evaluated (map, cell) pair again, both protocols), candidate (never the\n"
                   "same cell again) or allow (the paper's code as published)");

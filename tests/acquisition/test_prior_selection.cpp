@@ -27,3 +27,13 @@ TEST(PriorSelection, FixedAndRandom) {
   EXPECT_THROW(choose_priors(PriorSelection::Mlei, {}, 0, rng), InputError);
   EXPECT_THROW(parse_prior_selection("best"), InputError);
 }
+
+TEST(PriorSelection, PoolingSumsEachGroupsLogLikelihoods) {
+  const std::vector<double> ll{-1.0, -2.0, -0.5, -4.0, 0.25};
+  EXPECT_EQ(pool_log_likelihoods(ll, {}), ll);  // no groups: unchanged
+  // groups {0, 1, 0, 2, 1}: 0 -> -1.5, 1 -> -1.75, 2 -> -4
+  EXPECT_EQ(pool_log_likelihoods(ll, {0, 1, 0, 2, 1}), (std::vector<double>{-1.5, -1.75, -1.5, -4.0, -1.75}));
+  // one group per prior: each keeps its own
+  EXPECT_EQ(pool_log_likelihoods(ll, {4, 3, 2, 1, 0}), ll);
+  EXPECT_THROW(pool_log_likelihoods(ll, {0, 1}), InputError);
+}

@@ -327,6 +327,40 @@ TEST(Optimizer, LikelihoodWeightScalesTheLogLikelihood) {
   EXPECT_THROW(bad.validate(2), InputError);
 }
 
+// Pooled likelihoods: a failure at one map counts against its sibling. Maps a1 and a2 (group 0)
+// promise 5.5 (at the right end) and 5, b (group 1) promises 2; the first trial runs a1's best
+// and gets 0. Alone, a2 still wins on EI (its GP knows nothing about a1's failure at a cell it
+// predicts 1); pooled, a2 carries a1's likelihood and b wins.
+TEST(Optimizer, PooledLikelihoodsCountAgainstTheWholeGroup) {
+  const auto a1 = line_map("a1", {0, 0, 0, 0, 0, 5.5}), a2 = line_map("a2", {1, 1, 5, 1, 1, 1}),
+             b = line_map("b", {0, 0, 0, 0, 2, 0.2});
+  auto second_prior = [&](std::vector<int> groups) {
+    Options o;
+    o.initial_samples = 0;
+    o.fit_hyperparameters = false;
+    o.fit.initial_length_scale = 0.05;  // cells uncorrelated: only the likelihood carries the failure
+    o.likelihood_groups = std::move(groups);
+    Optimizer opt(Box::unit(1), line_centres(6), {a1, a2, b}, o);
+    const Suggestion first = opt.ask();
+    EXPECT_EQ(first.prior, 0);
+    EXPECT_EQ(first.candidate, 5);
+    opt.tell(first.x, 0.0);
+    const Suggestion second = opt.ask();
+    if (!o.likelihood_groups.empty()) {
+      const double pooled = second.log_likelihoods[0] + second.log_likelihoods[1];
+      EXPECT_NEAR(second.score, second.acquisition + (second.prior == 2 ? second.log_likelihoods[2] : pooled), 1e-9);
+    }
+    return second.prior;
+  };
+  EXPECT_EQ(second_prior({}), 1);
+  EXPECT_EQ(second_prior({0, 0, 1}), 2);
+  Options bad;
+  bad.likelihood_groups = {0, 1};
+  EXPECT_THROW(bad.validate(3), InputError);
+  bad.likelihood_groups = {0, -1, 1};
+  EXPECT_THROW(bad.validate(3), InputError);
+}
+
 // sigma_f from the spread of each prior's values over the candidates it knows.
 TEST(Optimizer, SignalScaleFromThePriorsSpread) {
   const auto a = line_map("a", {0, 1, 2, 3}), b = line_map("b", {10, 10, NAN, 10});  // b is flat

@@ -1,5 +1,7 @@
 #include "mlei/acquisition/prior_selection.hpp"
 
+#include <map>
+
 #include "mlei/core/error.hpp"
 
 namespace mlei::acquisition {
@@ -18,6 +20,16 @@ std::string to_string(PriorSelection s) {
     case PriorSelection::Random: return "random";
   }
   return "?";
+}
+
+std::vector<double> pool_log_likelihoods(const std::vector<double>& log_likelihoods, const std::vector<int>& groups) {
+  if (groups.empty()) return log_likelihoods;
+  require(groups.size() == log_likelihoods.size(), "prior selection: one group per prior is needed");
+  std::map<int, double> sums;
+  for (std::size_t p = 0; p < groups.size(); ++p) sums[groups[p]] += log_likelihoods[p];
+  std::vector<double> pooled(groups.size());
+  for (std::size_t p = 0; p < groups.size(); ++p) pooled[p] = sums[groups[p]];
+  return pooled;
 }
 
 PriorChoice choose_priors(PriorSelection selection, const std::vector<double>& log_likelihoods, int fixed_prior,

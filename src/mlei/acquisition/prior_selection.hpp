@@ -23,6 +23,12 @@ struct PriorChoice {
   std::vector<double> log_weights;
 };
 
+/// Each prior's log-likelihood replaced by the sum over the priors of its group (groups[p]; empty:
+/// returned unchanged). The product of the group's likelihoods is the evidence that the group's
+/// situation is the right one when each of its priors is an independent model of it: a map whose
+/// gait failed then counts against the maps of the same situation that were not tried yet.
+std::vector<double> pool_log_likelihoods(const std::vector<double>& log_likelihoods, const std::vector<int>& groups);
+
 /// `log_likelihoods` has one entry per prior. Fixed uses `fixed_prior`; Random draws from rng.
 PriorChoice choose_priors(PriorSelection selection, const std::vector<double>& log_likelihoods, int fixed_prior,
                           Rng& rng);

@@ -60,6 +60,10 @@ void Options::validate(int num_priors) const {
           "BO: MLEI multiplies EI by the likelihood; it cannot be used with UCB");
   require(threads >= 0, "BO: threads must be >= 0");
   require(std::isfinite(likelihood_weight) && likelihood_weight >= 0, "BO: likelihood_weight must be finite and >= 0");
+  require(likelihood_groups.empty() || static_cast<int>(likelihood_groups.size()) == num_priors,
+          "BO: likelihood_groups has " + std::to_string(likelihood_groups.size()) + " entries for " +
+              std::to_string(num_priors) + " priors");
+  for (int g : likelihood_groups) require(g >= 0, "BO: likelihood_groups must be >= 0");
 }
 
 Optimizer::Optimizer(Box space, std::vector<prior::PriorPtr> priors, Options options)
@@ -202,7 +206,8 @@ Suggestion Optimizer::ask() {
   } else {
     fit_models();
     for (const auto& g : gps_) s.log_likelihoods.push_back(g.log_likelihood());
-    std::vector<double> weights = s.log_likelihoods;  // MLEI: log EI + w log-likelihood
+    // MLEI: log EI + w log-likelihood (of the prior's group when priors are pooled)
+    std::vector<double> weights = acquisition::pool_log_likelihoods(s.log_likelihoods, options_.likelihood_groups);
     for (double& w : weights) w *= options_.likelihood_weight;
     Rng rng(options_.seed, {kSelection, static_cast<std::uint64_t>(observations())});
     acquisition::PriorChoice choice =

@@ -64,6 +64,11 @@ struct Options {
   /// MLEI maximises log EI + likelihood_weight x log-likelihood: 1 is the paper's EI x likelihood;
   /// below 1 the likelihood counts for less against EI (0: the most optimistic prior wins).
   double likelihood_weight = 1.0;
+  /// Priors that stand or fall together (e.g. maps built in the same situation): empty, each prior
+  /// is weighted by its own log-likelihood (the paper); otherwise one group index >= 0 per prior,
+  /// and every prior of a group is weighted by the sum of its group's log-likelihoods
+  /// (acquisition::pool_log_likelihoods), so one map's failure counts against its siblings.
+  std::vector<int> likelihood_groups;
   /// The prior of PriorSelection::Fixed.
   int fixed_prior = 0;
   search::AcquisitionSpec acquisition;

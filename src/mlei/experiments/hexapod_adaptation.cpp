@@ -85,6 +85,9 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
   } else {
     maps = all_maps(drawn);
     bo.selection = variant == "mlei" ? acquisition::PriorSelection::Mlei : acquisition::PriorSelection::Random;
+    if (o.pool_situations)
+      for (std::size_t s = 0; s < drawn.size(); ++s)
+        bo.likelihood_groups.insert(bo.likelihood_groups.end(), drawn[s].size(), static_cast<int>(s));
   }
   // Own cells: the union of the variant's maps (each map proposes only those it fills). The
   // intersection: the cells of all the replicate's maps, whatever the variant (the paper's code).

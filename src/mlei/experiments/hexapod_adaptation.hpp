@@ -73,6 +73,9 @@ struct AdaptationOptions {
   /// A map's value at a cell it does not fill, for the likelihood (prior::MapPrior): its nearest
   /// filled cells, with this multiple of the documented variance.
   double imputation_variance_scale = 1.0;
+  /// MLEI weighs each map by the likelihood of its prior situation (the sum of the log-likelihoods
+  /// of that situation's maps, bo::Options::likelihood_groups) instead of its own.
+  bool pool_situations = false;
   /// GP, fit and search settings; initial_samples is forced to 0, selection and threads are set
   /// per variant.
   bo::Options bo = adaptation_bo_options(Protocol::kMlei);

@@ -69,6 +69,7 @@ nlohmann::json setup_json(const AdaptationResults& res, const AdaptationSummary&
             {"protocol", to_string(o.protocol)},
             {"cells", to_string(o.cells)},
             {"imputation_variance_scale", o.imputation_variance_scale},
+            {"pool_situations", o.pool_situations},
             {"bo", bo_settings_json(o.bo)}}},
           {"tests", tests},
           {"map_cells", res.map_cells},
