@@ -25,7 +25,7 @@ struct AdaptArgs {
   std::string protocol = "mlei";
   // Settings a protocol presets; a flag given on the command line overrides the preset.
   std::optional<std::string> cells, repeats;
-  std::optional<bool> fit_restart, fit_signal;
+  std::optional<bool> fit_restart, fit_signal, pool_situations;
   std::optional<double> initial_length_scale;
   std::optional<std::string> signal_scale;
   bool no_plots = false, quiet = false;
@@ -36,6 +36,7 @@ void run_adapt(AdaptArgs a, bool variants_given) {
   o.protocol = experiments::parse_protocol(a.protocol);
   const bo::Options preset = experiments::adaptation_bo_options(o.protocol);
   o.cells = a.cells ? experiments::parse_cell_set(*a.cells) : experiments::adaptation_cells(o.protocol);
+  o.pool_situations = a.pool_situations.value_or(experiments::adaptation_pools_situations(o.protocol));
   o.bo.repeats = a.repeats ? bo::parse_repeat_rule(*a.repeats) : preset.repeats;
   o.bo.fit.fit_signal_variance = a.fit_signal.value_or(preset.fit.fit_signal_variance);
   o.bo.fit.warm_start = preset.fit.warm_start;
@@ -91,7 +92,8 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
   cmd->add_option("--protocol", a.protocol,
                   "paper: the paper's code (every variant searches the cells all the replicate's maps fill;\n"
                   "sigma_f fixed at 1, warm-started length-scale fits, GP inputs on the scale of bins); mlei:\n"
-                  "ours (each map searches its own cells, and the fit also restarts from the initial values);\n"
+                  "ours (each map searches its own cells, a map is weighed by the likelihood of its situation,\n"
+                  "and the fit also restarts from the initial values);\n"
                   "the flags below override it")
       ->capture_default_str();
   cmd->add_option("--cells", a.cells, "Cells a map may propose: own (every cell it fills) or intersection");
@@ -99,10 +101,9 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
                   "A map's value where it has no gait is its nearest cells' mean, with this multiple of the\n"
                   "documented variance (docs/hexapod-experiments.md)")
       ->capture_default_str();
-  cmd->add_option("--pool-situations", a.options.pool_situations,
-                  "MLEI weighs each map by the likelihood of its situation: the product of the likelihoods\n"
-                  "of that situation's maps (true/false; the paper: each map its own)")
-      ->capture_default_str();
+  cmd->add_option("--pool-situations", a.pool_situations,
+                  "MLEI weighs each map by the likelihood of its situation, the product of the likelihoods\n"
+                  "of that situation's maps (true/false; mlei: true; paper: false, each map its own)");
   cmd->add_option("--repeats", a.repeats,
                   "pair (never run an evaluated (map, cell) pair again, both protocols), candidate (never the\n"
                   "same cell again) or allow (the paper's code as published)");

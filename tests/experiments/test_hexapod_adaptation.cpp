@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 
 #include "mlei/core/error.hpp"
@@ -115,6 +116,9 @@ TEST(HexapodAdaptation, PaperProtocolSearchesTheIntersectionForEveryVariant) {
   EXPECT_FALSE(adaptation_bo_options(Protocol::kPaper).fit.fit_signal_variance);
   EXPECT_TRUE(adaptation_bo_options(Protocol::kPaper).fit.warm_start);
   EXPECT_EQ(adaptation_cells(Protocol::kMlei), CellSet::kOwn);
+  EXPECT_FALSE(adaptation_pools_situations(Protocol::kPaper));
+  EXPECT_TRUE(adaptation_pools_situations(Protocol::kMlei));
+  EXPECT_TRUE(AdaptationOptions{}.pool_situations);
 }
 
 // No variant runs the same gait (map, cell) twice while it has new ones (bo::RepeatRule::kNewPair).
@@ -255,6 +259,17 @@ TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
   EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --case B" + tiny + common).c_str())), 0);
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "summary.txt"));
   EXPECT_TRUE(std::filesystem::exists(dir / "maps" / "hard_stairs-none-0.bin"));
+  auto setup = [&] {
+    std::ifstream in(dir / "out" / "setup.json");
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_NE(setup().find("\"pool_situations\": true"), std::string::npos);  // the mlei protocol's preset
+  EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --case B --protocol paper --cells own" + tiny + common).c_str())), 0);
+  EXPECT_NE(setup().find("\"pool_situations\": false"), std::string::npos);
+  EXPECT_EQ(WEXITSTATUS(std::system(
+                (mlei + " hexapod adapt --case B --protocol paper --cells own --pool-situations true" + tiny + common).c_str())),
+            0);
+  EXPECT_NE(setup().find("\"pool_situations\": true"), std::string::npos);  // a flag overrides the preset
   EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --case Q" + common).c_str())), 2);
   EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --case B --variants ei-right" + tiny + common).c_str())),
             2);

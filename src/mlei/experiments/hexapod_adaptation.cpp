@@ -154,6 +154,8 @@ bo::Options adaptation_bo_options(Protocol protocol) {
   return o;
 }
 
+bool adaptation_pools_situations(Protocol protocol) { return protocol == Protocol::kMlei; }
+
 CellSet adaptation_cells(Protocol protocol) {
   return protocol == Protocol::kPaper ? CellSet::kIntersection : CellSet::kOwn;
 }

@@ -56,6 +56,8 @@ std::string to_string(CellSet cells);
 bo::Options adaptation_bo_options(Protocol protocol);
 /// The cells of a protocol: paper = kIntersection, mlei = kOwn.
 CellSet adaptation_cells(Protocol protocol);
+/// Whether MLEI pools the likelihoods of each situation's maps: paper = false, mlei = true.
+bool adaptation_pools_situations(Protocol protocol);
 
 struct AdaptationOptions {
   AdaptationCase adaptation_case;
@@ -75,7 +77,7 @@ struct AdaptationOptions {
   double imputation_variance_scale = 1.0;
   /// MLEI weighs each map by the likelihood of its prior situation (the sum of the log-likelihoods
   /// of that situation's maps, bo::Options::likelihood_groups) instead of its own.
-  bool pool_situations = false;
+  bool pool_situations = adaptation_pools_situations(Protocol::kMlei);
   /// GP, fit and search settings; initial_samples is forced to 0, selection and threads are set
   /// per variant.
   bo::Options bo = adaptation_bo_options(Protocol::kMlei);
