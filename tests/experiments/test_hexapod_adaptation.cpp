@@ -264,10 +264,13 @@ TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
     return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   };
   EXPECT_NE(setup().find("\"pool_situations\": true"), std::string::npos);  // the mlei protocol's preset
-  EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --case B --protocol paper --cells own" + tiny + common).c_str())), 0);
+  EXPECT_EQ(
+      WEXITSTATUS(std::system((mlei + " hexapod adapt --case B --protocol paper --cells own" + tiny + common).c_str())),
+      0);
   EXPECT_NE(setup().find("\"pool_situations\": false"), std::string::npos);
   EXPECT_EQ(WEXITSTATUS(std::system(
-                (mlei + " hexapod adapt --case B --protocol paper --cells own --pool-situations true" + tiny + common).c_str())),
+                (mlei + " hexapod adapt --case B --protocol paper --cells own --pool-situations true" + tiny + common)
+                    .c_str())),
             0);
   EXPECT_NE(setup().find("\"pool_situations\": true"), std::string::npos);  // a flag overrides the preset
   EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --case Q" + common).c_str())), 2);

@@ -11,6 +11,7 @@
 // Which cells a map may propose is CellSet: its own (our default) or, as the paper's code does,
 // only those filled in all the replicate's maps. There are no random trials: the first trial is
 // the cell the maps predict best (IT&E). An evaluated (map, cell) pair is never proposed again.
+// With pool_situations (our default), MLEI weighs a map by the likelihood of its whole situation.
 #include <cstdint>
 #include <map>
 #include <string>
