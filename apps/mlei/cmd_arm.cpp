@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bo_flags.hpp"
 #include "commands.hpp"
 #include "figures.hpp"
 #include "mlei/core/error.hpp"
@@ -99,15 +100,7 @@ void add_arm_command(CLI::App& app) {
                   "Points per iteration of --inner-search random drawn around the best posture (mlei: 2000)");
   cmd->add_option("--local-scale", a.local_scale,
                   "Standard deviation of those points in the unit cube of the joint angles (mlei: 0.02)");
-  cmd->add_option("--likelihood-weight", a.options.bo.likelihood_weight,
-                  "MLEI maximises log EI + w x log-likelihood (1: the paper's EI x likelihood)")
-      ->capture_default_str();
-  cmd->add_option("--prior-scale-std", a.options.bo.prior_scaling.scale_std,
-                  "Integrate each prior's scale a ~ N(1, s^2) out of the GP (0: the prior as it is)")
-      ->capture_default_str();
-  cmd->add_option("--prior-offset-std", a.options.bo.prior_scaling.offset_std,
-                  "Integrate each prior's offset b ~ N(0, s^2) out of the GP (0: the prior as it is)")
-      ->capture_default_str();
+  add_mlei_model_flags(*cmd, a.options.bo);
   cmd->add_option("--fit-sigma-f", a.fit_signal, "Fit the GP's signal variance too (true/false)");
   cmd->add_option("--warm-start", a.warm_start, "Start each hyper-parameter fit from the previous one (true/false)");
   cmd->add_option("--fit-restart", a.fit_restart,

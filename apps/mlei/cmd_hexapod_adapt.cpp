@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bo_flags.hpp"
 #include "commands.hpp"
 #include "figures.hpp"
 #include "mlei/core/error.hpp"
@@ -107,15 +108,7 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
   cmd->add_option("--repeats", a.repeats,
                   "pair (never run an evaluated (map, cell) pair again, both protocols), candidate (never the\n"
                   "same cell again) or allow (the paper's code as published)");
-  cmd->add_option("--likelihood-weight", a.options.bo.likelihood_weight,
-                  "MLEI maximises log EI + w x log-likelihood (1: the paper's EI x likelihood)")
-      ->capture_default_str();
-  cmd->add_option("--prior-scale-std", a.options.bo.prior_scaling.scale_std,
-                  "Integrate each prior's scale a ~ N(1, s^2) out of the GP (0: the prior as it is)")
-      ->capture_default_str();
-  cmd->add_option("--prior-offset-std", a.options.bo.prior_scaling.offset_std,
-                  "Integrate each prior's offset b ~ N(0, s^2) out of the GP (0: the prior as it is)")
-      ->capture_default_str();
+  add_mlei_model_flags(*cmd, a.options.bo);
   cmd->add_option("--initial-length-scale", a.initial_length_scale,
                   "The GP's initial length scales over the cell centres in [0, 1]^6 (both protocols: 0.2,\n"
                   "one cell, as the paper's bin indices with length scale 1)");

@@ -1,0 +1,17 @@
+#include "bo_flags.hpp"
+
+namespace mlei::cli {
+
+void add_mlei_model_flags(CLI::App& cmd, bo::Options& options) {
+  cmd.add_option("--likelihood-weight", options.likelihood_weight,
+                 "MLEI maximises log EI + w x log-likelihood (1: the paper's EI x likelihood)")
+      ->capture_default_str();
+  cmd.add_option("--prior-scale-std", options.prior_scaling.scale_std,
+                 "Integrate each prior's scale a ~ N(1, s^2) out of the GP (0: the prior as it is)")
+      ->capture_default_str();
+  cmd.add_option("--prior-offset-std", options.prior_scaling.offset_std,
+                 "Integrate each prior's offset b ~ N(0, s^2) out of the GP (0: the prior as it is)")
+      ->capture_default_str();
+}
+
+}  // namespace mlei::cli
