@@ -266,7 +266,9 @@ TEST(Optimizer, RepeatRulesPairAndCandidate) {
       const Suggestion s = opt.ask();
       EXPECT_FALSE(s.repeat) << to_string(rule) << " trial " << t;
       EXPECT_TRUE(pairs.insert({s.prior, s.candidate}).second);
-      if (rule == RepeatRule::kNewCandidate) EXPECT_TRUE(cells.insert(s.candidate).second);
+      if (rule == RepeatRule::kNewCandidate) {
+        EXPECT_TRUE(cells.insert(s.candidate).second);
+      }
       opt.tell(s.x, -1.0);
     }
     EXPECT_TRUE(opt.ask().repeat);

@@ -85,7 +85,7 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
   } else {
     maps = all_maps(drawn);
     bo.selection = variant == "mlei" ? acquisition::PriorSelection::Mlei : acquisition::PriorSelection::Random;
-    if (o.pool_situations)
+    if (variant == "mlei" && o.pool_situations)  // only MLEI weighs its maps
       for (std::size_t s = 0; s < drawn.size(); ++s)
         bo.likelihood_groups.insert(bo.likelihood_groups.end(), drawn[s].size(), static_cast<int>(s));
   }
