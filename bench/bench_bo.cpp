@@ -3,6 +3,9 @@
 //    hexapod's behavior grid) in 6-D with 10 observations, one thread and all cores.
 //  - Hyper-parameter fitting of those 35 GPs (RPROP, 300 iterations each).
 //  - One BO iteration of the arm experiment (10 priors, continuous 5-D box, NLopt).
+//  - The kernel's cross-covariance of those candidates with 10 points, at a length scale that
+//    makes almost every value underflow and at one that makes none: the two must take about the
+//    same time (subnormal numbers cost a microcode assist each on Intel CPUs; kernel.cpp).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -113,6 +116,25 @@ void BM_ArmBoIteration(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ArmBoIteration)->Arg(1)->Arg(0)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_KernelCrossRows(benchmark::State& state) {
+  const Matrix Ut = GridShape::uniform(6, 5).cell_centers().transpose();  // 15625 x 6
+  Rng rng(7);
+  Matrix X(6, 10);
+  for (Eigen::Index i = 0; i < X.cols(); ++i) X.col(i) = rng.uniform(Vector::Zero(6), Vector::Ones(6));
+  gp::Kernel kernel(gp::KernelType::SquaredExponentialArd, 6);
+  Vector theta = Vector::Zero(7);
+  theta.head(6).setConstant(std::log(state.range(0) == 1 ? 0.02 : 1.0));
+  kernel.set_log_params(theta);
+  Matrix K;
+  for (auto _ : state) {
+    kernel.cross_rows(Ut, X, K);
+    benchmark::DoNotOptimize(K.data());
+  }
+  kernel.cross_rows(Ut, X, K);
+  state.counters["zero_fraction"] = static_cast<double>((K.array() == 0.0).count()) / static_cast<double>(K.size());
+}
+BENCHMARK(BM_KernelCrossRows)->Arg(0)->Arg(1)->ArgName("underflowing")->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -55,6 +55,36 @@ TEST(Kernel, CrossRowsIsTheTransposedCross) {
   }
 }
 
+// Far-apart points: correlations (and their derivatives) are either the closed form or exactly 0,
+// never a subnormal number (the slow path of Intel CPUs), and 0 only where the closed form is below
+// 1e-95.
+TEST(Kernel, FarCorrelationsAreExactZerosNotSubnormals) {
+  for (KernelType t : {KernelType::SquaredExponentialArd, KernelType::Matern52Ard}) {
+    const bool se = t == KernelType::SquaredExponentialArd;
+    Eigen::ArrayXd r2 = Eigen::ArrayXd::LinSpaced(20001, 0.0, 2e5), d;
+    const Eigen::ArrayXd given = r2;
+    correlations_inplace(t, r2, &d);
+    int zeros = 0;
+    for (Eigen::Index i = 0; i < r2.size(); ++i) {
+      ASSERT_NE(std::fpclassify(r2[i]), FP_SUBNORMAL) << "r2 = " << given[i];
+      ASSERT_NE(std::fpclassify(d[i]), FP_SUBNORMAL) << "r2 = " << given[i];
+      const double r = std::sqrt(5.0 * given[i]);  // sqrt5 times the distance
+      const double exact = se ? std::exp(-0.5 * given[i]) : (1 + r + r * r / 3.0) * std::exp(-r);
+      const double exact_derivative = se ? exact : (5.0 / 3.0) * (1 + r) * std::exp(-r);
+      if (r2[i] == 0.0) {
+        ++zeros;
+        EXPECT_LT(exact, 1e-95) << "r2 = " << given[i];
+        EXPECT_EQ(d[i], 0.0);
+      } else {
+        EXPECT_NEAR(r2[i] / exact, 1.0, 1e-13) << "r2 = " << given[i];
+        EXPECT_NEAR(d[i] / exact_derivative, 1.0, 1e-13) << "r2 = " << given[i];
+      }
+    }
+    // The sweep reaches far beyond both cut-offs (r2 = 437 for se, 10 440 for matern52).
+    EXPECT_GT(zeros, 18000);
+  }
+}
+
 TEST(Kernel, RejectsBadParameters) {
   Kernel k(KernelType::SquaredExponentialArd, 2);
   EXPECT_THROW(k.set_log_params(Vector::Zero(2)), InputError);

@@ -60,12 +60,15 @@ double log_expected_improvement_bound(double mu, double sigma, double best, doub
 Eigen::ArrayXd log_expected_improvement_bound(const Eigen::ArrayXd& mu, const Eigen::ArrayXd& sigma, double best,
                                               double xi) {
   // One log per element (log1p is not vectorised by Eigen; log(1 + z^2) is exact enough for a bound).
-  Eigen::ArrayXd gain = mu - (xi + best);
-  Eigen::ArrayXd z2 = (gain / sigma).square();
-  Eigen::ArrayXd above = gain + kInvSqrt2Pi * sigma;
-  Eigen::ArrayXd below = sigma / (1.0 + z2);
-  return (gain >= 0.0).select(above, below).log() - (gain >= 0.0).select(Eigen::ArrayXd::Zero(mu.size()),
-                                                                         0.5 * z2 + kLogSqrt2Pi);
+  // The selects are evaluated into arrays before the log: Eigen 3.4 does not vectorise select, and
+  // a log applied to a select expression runs one scalar log per element.
+  const Eigen::ArrayXd gain = mu - (xi + best);
+  const Eigen::ArrayXd z2 = (gain / sigma).square();
+  const auto improves = gain >= 0.0;
+  Eigen::ArrayXd bound = improves.select(gain + kInvSqrt2Pi * sigma, sigma / (1.0 + z2));
+  bound = bound.log();
+  bound -= improves.select(0.0, 0.5 * z2 + kLogSqrt2Pi);
+  return bound;
 }
 
 }  // namespace mlei::acquisition

@@ -8,7 +8,16 @@ namespace mlei::gp {
 
 namespace {
 constexpr double kSqrt5 = 2.23606797749978969640917366873;
-}
+// Both kernels are exp(-t) times a polynomial of t. Correlations below kNegligible are set to exactly
+// 0: at that size they change no posterior in double precision, while letting exp underflow fills
+// the Gram and cross-covariance matrices with subnormal numbers (and their products with more),
+// each costing a microcode assist in every vector instruction that touches it on Intel CPUs
+// (measured: a 2x slower MLEI step and a 2x slower fit on an AVX-512 Xeon). The exponent is
+// clamped first so that exp itself never underflows (exp(-230) = 1.3e-100, and the Matern's
+// polynomial factor at t = 230 is below 2e4, so a clamped value always lies under kNegligible).
+constexpr double kMaxExponent = 230.0;
+constexpr double kNegligible = 1e-95;
+}  // namespace
 
 KernelType parse_kernel_type(const std::string& name) {
   if (name == "se" || name == "squared-exponential") return KernelType::SquaredExponentialArd;
@@ -31,24 +40,32 @@ void Kernel::set_log_params(const Vector& p) {
   log_params_ = p;
 }
 
-double Kernel::correlation(double r2) const {
-  if (type_ == KernelType::SquaredExponentialArd) return std::exp(-0.5 * r2);
-  double r = std::sqrt(r2);
-  return (1 + kSqrt5 * r + 5.0 / 3.0 * r2) * std::exp(-kSqrt5 * r);
-}
-
-void Kernel::correlation_inplace(Eigen::Ref<Eigen::ArrayXXd> r2) const {
-  if (type_ == KernelType::SquaredExponentialArd) {
-    r2 = (-0.5 * r2).exp();
+void correlations_inplace(KernelType type, Eigen::Ref<Eigen::ArrayXd> values, Eigen::ArrayXd* derivative) {
+  if (type == KernelType::SquaredExponentialArd) {
+    values = (-0.5 * values).max(-kMaxExponent).exp();
   } else {
-    Eigen::ArrayXXd r = r2.sqrt();
-    r2 = (1 + kSqrt5 * r + (5.0 / 3.0) * r2) * (-kSqrt5 * r).exp();
+    const Eigen::ArrayXd t = (kSqrt5 * values.sqrt()).min(kMaxExponent);
+    const Eigen::ArrayXd e = (-t).exp();
+    values = (1 + t + t.square() / 3.0) * e;
+    if (derivative) *derivative = (5.0 / 3.0) * (1 + t) * e;
+  }
+  // A plain loop rather than Eigen's select, which Eigen 3.4 does not vectorise.
+  double* v = values.data();
+  const Eigen::Index n = values.size();
+  for (Eigen::Index i = 0; i < n; ++i) v[i] = v[i] < kNegligible ? 0.0 : v[i];
+  if (!derivative) return;
+  if (type == KernelType::SquaredExponentialArd) {
+    *derivative = values;
+  } else {
+    double* dv = derivative->data();
+    for (Eigen::Index i = 0; i < n; ++i) dv[i] = v[i] == 0.0 ? 0.0 : dv[i];
   }
 }
 
 double Kernel::operator()(const Vector& a, const Vector& b) const {
-  double r2 = ((a - b).array() / length_scales().array()).square().sum();
-  return signal_variance() * correlation(r2);
+  Eigen::ArrayXd r2 = Eigen::ArrayXd::Constant(1, ((a - b).array() / length_scales().array()).square().sum());
+  correlations_inplace(type_, r2);
+  return signal_variance() * r2[0];
 }
 
 Matrix Kernel::cross(const Matrix& A, const Matrix& B) const {
@@ -61,7 +78,7 @@ Matrix Kernel::cross(const Matrix& A, const Matrix& B) const {
   r2.colwise() += As.colwise().squaredNorm().transpose().array();
   r2.rowwise() += Bs.colwise().squaredNorm().array();
   r2 = r2.max(0.0);
-  correlation_inplace(r2);
+  correlations_inplace(type_, Eigen::Map<Eigen::ArrayXd>(r2.data(), r2.size()));
   return signal_variance() * r2.matrix();
 }
 
@@ -75,12 +92,8 @@ void Kernel::cross_rows(const Eigen::Ref<const Matrix>& Bt, const Matrix& A, Mat
   for (Eigen::Index i = 0; i < n; ++i) {
     r2 = inv_l2[0] * (Bt.col(0).array() - A(0, i)).square();
     for (int d = 1; d < dim_; ++d) r2 += inv_l2[d] * (Bt.col(d).array() - A(d, i)).square();
-    if (type_ == KernelType::SquaredExponentialArd) {
-      out.col(i) = (sf2 * (-0.5 * r2).exp()).matrix();
-    } else {
-      Eigen::ArrayXd r = r2.sqrt();
-      out.col(i) = (sf2 * (1 + kSqrt5 * r + (5.0 / 3.0) * r2) * (-kSqrt5 * r).exp()).matrix();
-    }
+    correlations_inplace(type_, r2);
+    out.col(i) = (sf2 * r2).matrix();
   }
 }
 

@@ -32,10 +32,6 @@ class Kernel {
   double signal_variance() const { return std::exp(2 * log_params_[dim_]); }
 
   double operator()(const Vector& a, const Vector& b) const;
-  /// k as a function of the scaled squared distance r^2 (without sf^2).
-  double correlation(double r2) const;
-  /// Elementwise correlation of scaled squared distances, vectorised.
-  void correlation_inplace(Eigen::Ref<Eigen::ArrayXXd> r2) const;
 
   /// Covariance between the columns of A (d x n) and of B (d x m): an n x m matrix.
   Matrix cross(const Matrix& A, const Matrix& B) const;
@@ -51,6 +47,11 @@ class Kernel {
   int dim_;
   Vector log_params_;
 };
+
+/// The correlation k / sf^2 of each scaled squared distance r^2 in values, in place, and, when
+/// derivative is given, -2 dk/d(r^2) / sf^2 (the factor of each length scale's gradient).
+/// Correlations below 1e-95 are exactly 0, and no subnormal number is ever produced (kernel.cpp).
+void correlations_inplace(KernelType type, Eigen::Ref<Eigen::ArrayXd> values, Eigen::ArrayXd* derivative = nullptr);
 
 /// (x_i,d - x_j,d)^2 for all pairs of columns of X, as an (n*n) x D matrix (column-major pairs).
 Matrix squared_differences(const Matrix& X);

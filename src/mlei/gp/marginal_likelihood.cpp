@@ -37,16 +37,8 @@ double MarginalLikelihood::evaluate(const Vector& theta, Vector* gradient) const
   const double sf2 = std::exp(2.0 * theta[d]);
   const double noise = noise_variance(theta);
   // Correlations of every pair from the cached squared differences: one exp per pair.
-  w.r2 = (sq_diff_ * inv_l2.matrix()).array();
-  if (kernel_.type() == KernelType::SquaredExponentialArd) {
-    w.corr = (-0.5 * w.r2).exp();
-    w.dcorr = w.corr;
-  } else {
-    Eigen::ArrayXd r = w.r2.sqrt();
-    Eigen::ArrayXd e = (-2.23606797749978969640917366873 * r).exp();
-    w.corr = (1 + 2.23606797749978969640917366873 * r + (5.0 / 3.0) * w.r2) * e;
-    w.dcorr = (5.0 / 3.0) * (1 + 2.23606797749978969640917366873 * r) * e;
-  }
+  w.corr = (sq_diff_ * inv_l2.matrix()).array();
+  correlations_inplace(kernel_.type(), w.corr, &w.dcorr);
   w.K = sf2 * Eigen::Map<const Matrix>(w.corr.data(), n, n) + extra_;
   w.K.diagonal().array() += noise;
   w.llt.compute(w.K);

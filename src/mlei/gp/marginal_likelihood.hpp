@@ -33,7 +33,7 @@ class MarginalLikelihood {
     Workspace() = default;
     Workspace(const Workspace&) {}
     Workspace& operator=(const Workspace&) { return *this; }
-    Eigen::ArrayXd r2, corr, dcorr;
+    Eigen::ArrayXd corr, dcorr;
     Matrix K, alpha, W;
     Eigen::LLT<Matrix> llt;
   };
