@@ -8,6 +8,7 @@
 
 #include "mlei/core/atomic_file.hpp"
 #include "mlei/core/error.hpp"
+#include "mlei/core/hash.hpp"
 #include "mlei/core/random.hpp"
 #include "mlei/io/map_file.hpp"
 #include "mlei/qd/local_evaluation.hpp"
@@ -18,14 +19,6 @@ namespace mlei::experiments {
 namespace {
 
 constexpr int kGenomeSize = 54;  // the paper's controller, with the knee-2 constraint
-
-// A stable 64-bit hash of the situation's name (FNV-1a), so a situation's maps are the same
-// whatever experiment asks for them and in whatever order.
-std::uint64_t name_hash(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
 
 nlohmann::json build_record(const Situation& situation, const PriorMapOptions& o, int index) {
   const auto& me = o.map_elites;
@@ -108,7 +101,11 @@ qd::GridArchive build_prior_map(const Situation& situation, const PriorMapOption
   auto scenario =
       std::make_shared<const hexapod::Scenario>(situation.env, situation.damage, hexapod::ControllerKind::k54);
   const qd::Evaluator evaluate = hexapod::make_evaluator(scenario, hexapod::DescriptorKind::kBodyOrientation);
-  const std::uint64_t seed = derive_seed(o.seed, {name_hash(situation.file_stem()), static_cast<std::uint64_t>(index)});
+  // Seeded by a hash of the situation's name, so a situation's maps are the same whatever
+  // experiment asks for them and in whatever order. Its basis is FNV's with the last decimal digit
+  // missing, as it was first written: kept, so that maps built before are built again the same.
+  const std::uint64_t name_hash = Fnv1a(1469598103934665603ULL).add(situation.file_stem()).value();
+  const std::uint64_t seed = derive_seed(o.seed, {name_hash, static_cast<std::uint64_t>(index)});
   qd::MapElites me(qd::GridArchive(prior_map_grid(), kGenomeSize), o.map_elites, seed);
   qd::RunOptions run;
   run.evaluations = o.evaluations;

@@ -7,21 +7,13 @@
 
 #include "mlei/core/atomic_file.hpp"
 #include "mlei/core/error.hpp"
+#include "mlei/core/hash.hpp"
 #include "mlei/io/map_file.hpp"
 
 namespace mlei::qd {
 namespace {
 
 constexpr char kMagic[8] = {'M', 'L', 'E', 'I', 'C', 'K', 'P', 'T'};
-
-std::uint64_t fnv1a(const char* data, std::size_t n) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
 
 // Little-endian whatever the machine, so a checkpoint moves between hosts of a cluster.
 class Writer {
