@@ -8,9 +8,18 @@ option(MLEI_BUILD_APPS "Build the mlei command line" ON)
 option(MLEI_WITH_HEXAPOD "Build the MuJoCo hexapod simulator" ON)
 option(MLEI_WITH_MPI "Build distributed MAP-Elites over MPI" ON)
 option(MLEI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-# The selection step is vectorised code (Eigen); tuning for the build machine's CPU makes it
-# 2-3x faster. Turn off to build binaries that run on any x86-64.
-option(MLEI_NATIVE "Optimise for the CPU of the build machine (-march=native)" ON)
+# The instruction set (-march). Every BO decision depends on the arithmetic (vector width, fused
+# multiply-adds), so the default is a fixed level: the same binaries give the same results, bit
+# for bit, on every CPU that runs them (on x86-64: x86-64-v3, AVX2 + FMA, the CPUs of 2015 on).
+# "native" tunes for the build machine (about 1.2x faster MLEI steps on AVX-512 CPUs, but results
+# that depend on the CPU); an empty value leaves the compiler's default.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(MLEI_DEFAULT_ARCH x86-64-v3)
+else()
+  set(MLEI_DEFAULT_ARCH "")
+endif()
+set(MLEI_ARCH "${MLEI_DEFAULT_ARCH}" CACHE STRING
+    "Instruction set passed as -march= (x86-64-v3 by default on x86-64; native; empty: the compiler's default)")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -22,16 +31,16 @@ endif()
 
 add_library(mlei_warnings INTERFACE)
 target_compile_options(mlei_warnings INTERFACE -Wall -Wextra -Wpedantic
-  # GCC 12 reports false 'maybe-uninitialized' warnings inside its own AVX-512 intrinsics when
-  # Eigen is inlined with -march=native (a known GCC bug, not in our code).
+  # GCC 12 reports false 'maybe-uninitialized' warnings inside its own vector intrinsics when
+  # Eigen is inlined with -march=native or x86-64-v3 (a known GCC bug, not in our code).
   $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>
   # GCC 12 also reports false 'restrict' overlaps in std::string concatenation (GCC bug 105329).
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 # The CPU flags are part of mlei's interface: Eigen's object layout (alignment) depends on them,
 # so code that links mlei must be compiled with the same ones or it crashes.
 add_library(mlei_arch INTERFACE)
-if(MLEI_NATIVE)
-  target_compile_options(mlei_arch INTERFACE -march=native)
+if(MLEI_ARCH)
+  target_compile_options(mlei_arch INTERFACE -march=${MLEI_ARCH})
 endif()
 if(MLEI_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

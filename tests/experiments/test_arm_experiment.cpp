@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "mlei/core/error.hpp"
+#include "mlei/core/hash.hpp"
 #include "mlei/experiments/arm_report.hpp"
 
 using namespace mlei;
@@ -167,4 +168,32 @@ TEST(ArmCli, BadUsageExitsWithTwo) {
   EXPECT_EQ(run_cli("--help"), 0);
   EXPECT_EQ(run_cli("arm --help"), 0);
   EXPECT_FALSE(fs::exists("/tmp/mlei_never"));
+}
+
+// The exact trace of a short run, pinned: the results of the default build must be the same on
+// every CPU that runs it (README, "Results and machines"), so any change of arithmetic (compiler
+// flags, instruction set, the order of a sum) must show here. Only the builds with the fixed
+// instruction set promise that; a -march=native build skips it. A deliberate change of the
+// numbers updates the constant, and the README's tables with it.
+TEST(ArmExperiment, PinnedTraceOfTheReproducibleBuild) {
+#ifndef MLEI_PINNED_ARITHMETIC
+  GTEST_SKIP() << "built with -march=" << MLEI_ARCH_NAME << ", whose results depend on the CPU";
+#else
+  ArmExperimentOptions o = small_options();
+  Fnv1a hash;
+  for (Protocol protocol : {Protocol::kMlei, Protocol::kPaper}) {
+    o.protocol = protocol;
+    o.bo = arm_bo_options(protocol);
+    o.bo.box_search.global_evaluations = 200;
+    o.bo.box_search.local_evaluations = 50;
+    o.bo.fit.iterations = 50;
+    for (const ArmRun& run : run_arm_experiment(o).runs)
+      for (const bo::TraceEntry& e : run.trace) {
+        hash.add(e.x.data(), sizeof(double) * static_cast<std::size_t>(e.x.size()));
+        hash.add(&e.reward, sizeof e.reward).add(&e.prior, sizeof e.prior).add(&e.acquisition, sizeof e.acquisition);
+        hash.add(e.log_likelihoods.data(), sizeof(double) * e.log_likelihoods.size());
+      }
+  }
+  EXPECT_EQ(hash.value(), 0x43a3adda0e79586eULL) << std::hex << "trace hash 0x" << hash.value();
+#endif
 }
