@@ -69,13 +69,19 @@ void add_arm_command(CLI::App& app) {
       "with one of the 10 priors drawn at random each iteration (ei-random) and MLEI over the 10 priors\n"
       "(mlei). Writes per-episode CSV, a summary with Mann-Whitney U tests and the figures of Fig. 3.");
   ArmArgs& a = *args;
-  cmd->add_option("--replicates", a.options.replicates, "Replicates per variant")->capture_default_str();
+  cmd->add_option("--replicates", a.options.replicates, "Replicates per variant")
+      ->check(at_least(1))
+      ->capture_default_str();
   std::string variants_help = "Variants to run, comma-separated:";
   for (const experiments::ArmVariant& v : experiments::arm_variants())
     variants_help += "\n  " + v.name + std::string(13 - std::min<std::size_t>(12, v.name.size()), ' ') + v.description;
   cmd->add_option("--variants", a.options.variants, variants_help)->delimiter(',')->capture_default_str();
-  cmd->add_option("--initial", a.options.initial_samples, "Random trials before BO starts")->capture_default_str();
-  cmd->add_option("--iterations", a.options.iterations, "BO iterations after the random trials")->capture_default_str();
+  cmd->add_option("--initial", a.options.initial_samples, "Random trials before BO starts")
+      ->check(at_least(1))
+      ->capture_default_str();
+  cmd->add_option("--iterations", a.options.iterations, "BO iterations after the random trials")
+      ->check(at_least(0))
+      ->capture_default_str();
   cmd->add_option("--seed", a.options.seed, "Seed of the runs (replicate r uses a stream derived from it)")
       ->capture_default_str();
   cmd->add_option("--targets-seed", a.options.targets_seed,
@@ -111,6 +117,7 @@ void add_arm_command(CLI::App& app) {
   cmd->add_flag("--share-hyperparameters", a.options.bo.share_hyperparameters,
                 "One set of GP hyper-parameters for all priors (default: one per prior, as the paper's code)");
   cmd->add_option("--threads", a.options.threads, "Worker threads (0 = all cores); results do not depend on it")
+      ->check(at_least(0))
       ->capture_default_str();
   cmd->add_option("--out", a.out, "Output folder")->capture_default_str();
   cmd->add_flag("--no-plots", a.no_plots, "Do not draw the figures (they need python3 with matplotlib)");

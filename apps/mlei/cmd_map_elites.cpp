@@ -164,8 +164,12 @@ void add_map_elites_command(CLI::App& app) {
   cmd->add_option("--evaluations", args->evaluations,
                   "Evaluation budget of the whole run (a resumed run may raise it to go on)")
       ->capture_default_str();
-  cmd->add_option("--batch", args->batch, "Offspring per batch after the first")->capture_default_str();
-  cmd->add_option("--initial", args->initial, "Random genomes of the first batch")->capture_default_str();
+  cmd->add_option("--batch", args->batch, "Offspring per batch after the first")
+      ->check(at_least(1))
+      ->capture_default_str();
+  cmd->add_option("--initial", args->initial, "Random genomes of the first batch")
+      ->check(at_least(1))
+      ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of the run; the same seed gives the same map")->capture_default_str();
   cmd->add_option("--threads", args->threads,
                   "Threads evaluating on this machine (0 = all cores); with --mpi, threads per worker rank (0 = 1)")
@@ -174,7 +178,9 @@ void add_map_elites_command(CLI::App& app) {
       ->required();
   cmd->add_option("--checkpoint", args->checkpoint,
                   "Checkpoint file, rewritten atomically every --checkpoint-every batches and at the end");
-  cmd->add_option("--checkpoint-every", args->checkpoint_every, "Batches between checkpoints")->capture_default_str();
+  cmd->add_option("--checkpoint-every", args->checkpoint_every, "Batches between checkpoints")
+      ->check(at_least(1))
+      ->capture_default_str();
   cmd->add_flag("--resume", args->resume,
                 "Continue the run saved in --checkpoint (same task, options and seed); ends with the map an "
                 "uninterrupted run would give");
@@ -191,8 +197,10 @@ void add_map_elites_command(CLI::App& app) {
   cmd->add_option("--eta", args->eta, "Polynomial mutation: distribution index (larger = smaller steps)")
       ->capture_default_str();
   cmd->add_option("--arm-dofs", args->task.arm_dofs, "Arm task: number of joints (links of 1 m)")
+      ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_option("--arm-bins", args->task.arm_bins, "Arm task: bins per axis of the end-effector grid")
+      ->check(CLI::Range(1, 10000))
       ->capture_default_str();
   cmd->add_option("--env", args->task.env, "Hexapod task: flat, easy_stairs, medium_stairs or hard_stairs")
       ->capture_default_str();

@@ -12,6 +12,18 @@ enum ExitCode : int {
   kInterrupted = 130,
 };
 
+/// A check for integer flags: the value must be at least `min` (CLI11's PositiveNumber prints the
+/// largest double in its message).
+inline CLI::Validator at_least(long long min) {
+  return CLI::Validator(
+      [min](std::string& value) -> std::string {
+        long long v = 0;
+        if (!CLI::detail::lexical_cast(value, v)) return "'" + value + "' is not an integer";
+        return v >= min ? std::string() : "must be at least " + std::to_string(min) + ", got " + value;
+      },
+      ">=" + std::to_string(min));
+}
+
 /// `mlei arm`: the planar-arm experiment of the paper (cmd_arm.cpp).
 void add_arm_command(CLI::App& app);
 

@@ -2,9 +2,33 @@
 // hexapod simulator, over one command line.
 #include <cstdio>
 #include <exception>
+#include <string>
+#include <utility>
 
 #include "commands.hpp"
 #include "mlei/core/error.hpp"
+
+namespace {
+
+// The library's errors name the options fields it was given (it knows no flags); a user of the
+// command line is told the flag that sets the field as well.
+std::string with_flags(std::string message) {
+  static const std::pair<const char*, const char*> kFlags[] = {
+      {"SferesImportOptions::descriptor_dims", "--descriptor-dims"},
+      {"MapPlotOptions::cell_px", "--cell-px"},
+  };
+  for (const auto& [field, flag] : kFlags) {
+    const std::string name(field);
+    for (std::size_t at = message.find(name); at != std::string::npos; at = message.find(name, at + 1)) {
+      const std::string spelled = name + ", " + flag;
+      message.replace(at, name.size(), spelled);
+      at += spelled.size() - 1;
+    }
+  }
+  return message;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace mlei::cli;
@@ -33,7 +57,7 @@ int main(int argc, char** argv) {
     app.exit(e);
     return kUsage;
   } catch (const mlei::InputError& e) {
-    std::fprintf(stderr, "mlei: error: %s\n", e.what());
+    std::fprintf(stderr, "mlei: error: %s\n", with_flags(e.what()).c_str());
     return kUsage;
   } catch (const mlei::Interrupted& e) {
     std::fprintf(stderr, "mlei: interrupted: %s\n", e.what());

@@ -177,7 +177,8 @@ TEST(ArmCli, BadUsageExitsWithTwo) {
 // numbers updates the constant, and the README's tables with it.
 TEST(ArmExperiment, PinnedTraceOfTheReproducibleBuild) {
 #ifndef MLEI_PINNED_ARITHMETIC
-  GTEST_SKIP() << "built with -march=" << MLEI_ARCH_NAME << ", whose results depend on the CPU";
+  GTEST_SKIP() << "pinned for the default build (-march=x86-64-v3, no sanitizers); this one: -march="
+               << MLEI_ARCH_NAME;
 #else
   ArmExperimentOptions o = small_options();
   Fnv1a hash;

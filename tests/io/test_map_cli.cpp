@@ -89,3 +89,12 @@ TEST_F(MapCli, BadInputExitsWithCode2AndNamesTheFile) {
   EXPECT_FALSE(fs::exists(path("out.xyz")));
   EXPECT_EQ(run_mlei("map info " + path("missing.bin")).code, 2);
 }
+
+// The library's error names the options field; the command line adds the flag that sets it.
+TEST_F(MapCli, AnUndecidableLayoutNamesTheFlagThatDecidesIt) {
+  std::ofstream(path("unit.dat")) << "0.1 0.2 0.3 0.4\n0.2 0.3 0.4 0.5\n";
+  CliResult r = run_mlei("map info " + path("unit.dat"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("every value is in [0, 1]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("SferesImportOptions::descriptor_dims, --descriptor-dims"), std::string::npos) << r.out;
+}

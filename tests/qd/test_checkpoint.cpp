@@ -95,10 +95,10 @@ TEST(Checkpoint, ResumeRefusesAnotherTaskOrOptions) {
     }
   };
   refused("arm dofs=5 bins=10", o, 99, 4, "task 'arm dofs=4 bins=10'");
-  refused(cp.task, o, 98, 4, "--seed 99");
+  refused(cp.task, o, 98, 4, "seed 99");
   MapElitesOptions other = o;
   other.batch = 11;
-  refused(cp.task, other, 99, 4, "--batch 10");
+  refused(cp.task, other, 99, 4, "batches of 10");
   other = o;
   other.variation.rate = 0.1;
   refused(cp.task, other, 99, 4, "mutation");

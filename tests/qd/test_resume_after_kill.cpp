@@ -87,7 +87,7 @@ TEST(ResumeAfterKill, EqualsUninterruptedRun) {
   wrong[10] = "12";
   for (const char* a : {"--checkpoint", ckpt.c_str(), "--resume"}) wrong.push_back(a);
   EXPECT_EQ(run(wrong, dir / "wrong.log"), 2);
-  EXPECT_NE(read(dir / "wrong.log").find("--seed 11"), std::string::npos) << read(dir / "wrong.log");
+  EXPECT_NE(read(dir / "wrong.log").find("seed 11"), std::string::npos) << read(dir / "wrong.log");
   fs::remove_all(dir);
 }
 

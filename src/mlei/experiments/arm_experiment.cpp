@@ -67,9 +67,9 @@ const ArmVariant& find_arm_variant(const std::string& name) {
 }
 
 void ArmExperimentOptions::validate() const {
-  require(replicates >= 1, "arm: --replicates must be at least 1");
-  require(initial_samples >= 1, "arm: --initial must be at least 1");
-  require(iterations >= 0, "arm: --iterations must be >= 0");
+  require(replicates >= 1, "arm: ArmExperimentOptions::replicates must be at least 1");
+  require(initial_samples >= 1, "arm: ArmExperimentOptions::initial_samples must be at least 1");
+  require(iterations >= 0, "arm: ArmExperimentOptions::iterations must be >= 0");
   require(!variants.empty(), "arm: no variant to run");
   for (const std::string& v : variants) find_arm_variant(v);
   require(std::isfinite(constant_prior), "arm: the constant prior must be finite");
@@ -77,7 +77,7 @@ void ArmExperimentOptions::validate() const {
   for (int e : test_episodes)
     require(e >= 1 && e <= episodes(),
             "arm: test episode " + std::to_string(e) + " is outside 1.." + std::to_string(episodes()));
-  require(threads >= 0, "arm: --threads must be >= 0");
+  require(threads >= 0, "arm: ArmExperimentOptions::threads must be >= 0");
 }
 
 std::vector<int> ArmExperimentOptions::effective_test_episodes() const {

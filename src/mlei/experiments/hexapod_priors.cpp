@@ -50,7 +50,7 @@ std::optional<qd::GridArchive> load_cached(const std::filesystem::path& path, co
   std::ifstream in(record_path);
   if (!in)
     throw InputError(path.string() + " has no " + record_path.filename().string() +
-                     " beside it, so how it was built is unknown; delete it or use another --maps folder");
+                     " beside it, so how it was built is unknown; delete it or use another maps folder");
   nlohmann::json record;
   try {
     record = nlohmann::json::parse(in);
@@ -59,7 +59,7 @@ std::optional<qd::GridArchive> load_cached(const std::filesystem::path& path, co
   }
   if (record != expected)
     throw InputError(path.string() + " was built with other settings (" + record.dump() + ", asked " + expected.dump() +
-                     "); delete it or use another --maps folder");
+                     "); delete it or use another maps folder");
   qd::GridArchive map = io::load_map(path);
   if (map.genome_size() != kGenomeSize || !(map.shape() == prior_map_grid()))
     throw InputError(path.string() + " is not a 6-D body-orientation map of 54-parameter gaits");

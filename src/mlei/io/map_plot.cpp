@@ -48,7 +48,7 @@ NestedGridLayout::NestedGridLayout(std::vector<int> bins, int cell_px) : bins_(s
     extent_y_[static_cast<std::size_t>(l)] = ny * inner_y + (ny - 1) * g;
     if (extent_x_[static_cast<std::size_t>(l)] > kMaxPixels || extent_y_[static_cast<std::size_t>(l)] > kMaxPixels)
       throw InputError("plot: the map is too large to draw (more than " + std::to_string(kMaxPixels) +
-                       " pixels across); use a smaller --cell-px");
+                       " pixels across); use smaller cells (MapPlotOptions::cell_px)");
   }
   width_ = static_cast<int>(extent_x_.back());
   height_ = static_cast<int>(extent_y_.back());

@@ -55,7 +55,7 @@ int infer_descriptor_dims(const Table& t, const std::string& source, std::string
         outside.push_back(c);
         break;
       }
-  auto hint = std::string("; pass the descriptor dimension (--descriptor-dims, SferesImportOptions::descriptor_dims)");
+  auto hint = std::string("; give the descriptor dimension (SferesImportOptions::descriptor_dims)");
   if (outside.empty())
     throw InputError(source + ": cannot tell which column is the reward: every value is in [0, 1]" + hint);
   if (outside.size() > 1) {

@@ -190,15 +190,15 @@ void check_resumable(const Checkpoint& cp, const std::string& source, const std:
   const MapElites::State& s = cp.state;
   auto refuse = [&](const std::string& what) {
     throw InputError("cannot resume from " + source + ": " + what +
-                     " (resume with the options of the original run, or start a new run without --resume)");
+                     " (resume with the options of the original run, or start a new run)");
   };
   if (cp.task != task) refuse("it was made for task '" + cp.task + "', this run is '" + task + "'");
-  if (s.seed != seed) refuse("it was made with --seed " + std::to_string(s.seed) + ", not " + std::to_string(seed));
+  if (s.seed != seed) refuse("it was made with seed " + std::to_string(s.seed) + ", not " + std::to_string(seed));
   const MapElitesOptions& o = s.options;
   if (o.initial != options.initial)
-    refuse("it was made with --initial " + std::to_string(o.initial) + ", not " + std::to_string(options.initial));
+    refuse("it was made with an initial batch of " + std::to_string(o.initial) + ", not " + std::to_string(options.initial));
   if (o.batch != options.batch)
-    refuse("it was made with --batch " + std::to_string(o.batch) + ", not " + std::to_string(options.batch));
+    refuse("it was made with batches of " + std::to_string(o.batch) + ", not " + std::to_string(options.batch));
   if (!(o.variation == options.variation)) refuse("it was made with other mutation options");
   if (!(s.archive.shape() == shape) || s.archive.genome_size() != genome_size)
     refuse("its archive has another grid or genome size than the task");

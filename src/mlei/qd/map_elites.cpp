@@ -7,8 +7,8 @@
 namespace mlei::qd {
 
 void MapElitesOptions::validate() const {
-  require(initial >= 1, "MAP-Elites: the initial batch needs at least 1 genome (--initial)");
-  require(batch >= 1, "MAP-Elites: batches need at least 1 genome (--batch)");
+  require(initial >= 1, "MAP-Elites: the initial batch needs at least 1 genome (MapElitesOptions::initial)");
+  require(batch >= 1, "MAP-Elites: batches need at least 1 genome (MapElitesOptions::batch)");
   variation.validate();
 }
 

@@ -96,7 +96,7 @@ void trim_stats_file(const std::filesystem::path& path, std::uint64_t batches) {
 
 RunSummary run_map_elites(MapElites& me, const BatchEvaluator& evaluate, const RunOptions& options,
                           double elapsed_before) {
-  require(options.checkpoint_every >= 1, "--checkpoint-every must be at least 1");
+  require(options.checkpoint_every >= 1, "MAP-Elites run: RunOptions::checkpoint_every must be at least 1");
   require(std::isfinite(options.qd_offset), "QD-score offset must be finite");
   const Clock::time_point start = Clock::now();
   auto elapsed = [&] { return elapsed_before + std::chrono::duration<double>(Clock::now() - start).count(); };
