@@ -13,7 +13,7 @@ using namespace mlei::gp;
 
 namespace {
 GaussianProcess make_gp(KernelType type, int dim, int n, std::uint64_t seed, double noise = 1e-3) {
-  GaussianProcess gp(Kernel(type, dim), std::make_shared<prior::ConstantPrior>(0.3), noise);
+  GaussianProcess gp(Kernel(type, dim), noise);
   Rng rng(seed);
   for (int i = 0; i < n; ++i) {
     Vector x = rng.uniform(Vector::Zero(dim), Vector::Ones(dim));
@@ -74,7 +74,7 @@ TEST(Fit, RpropIncreasesTheLikelihood) {
 
 TEST(Fit, FittingTheNoiseFindsTheNoiseLevel) {
   // Data with noise of variance 0.04 around a smooth function: the fitted noise is of that order.
-  GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 1), std::make_shared<prior::ZeroPrior>(), 1e-5);
+  GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 1), 1e-5);
   Rng rng(3);
   for (int i = 0; i < 80; ++i) {
     Vector x = Vector::Constant(1, rng.uniform());
@@ -89,7 +89,7 @@ TEST(Fit, FittingTheNoiseFindsTheNoiseLevel) {
 
 TEST(Fit, SharedHyperparametersMaximiseTheSum) {
   GaussianProcess a = make_gp(KernelType::SquaredExponentialArd, 2, 10, 8);
-  GaussianProcess b(a.kernel(), std::make_shared<prior::ZeroPrior>(), a.noise_variance());
+  GaussianProcess b(a.kernel(), a.noise_variance());
   for (int i = 0; i < a.size(); ++i) b.add(a.points().col(i), a.rewards()[i], 0.0);
   double before = a.log_likelihood() + b.log_likelihood();
   fit_shared_hyperparameters({&a, &b});
@@ -98,7 +98,7 @@ TEST(Fit, SharedHyperparametersMaximiseTheSum) {
 }
 
 TEST(Fit, EmptyAndSingleObservationGps) {
-  GaussianProcess empty(Kernel(KernelType::SquaredExponentialArd, 2), std::make_shared<prior::ZeroPrior>(), 1e-5);
+  GaussianProcess empty(Kernel(KernelType::SquaredExponentialArd, 2), 1e-5);
   EXPECT_EQ(fit_hyperparameters(empty).iterations, 0);
   GaussianProcess one = make_gp(KernelType::SquaredExponentialArd, 2, 1, 1);
   fit_hyperparameters(one);
@@ -107,7 +107,7 @@ TEST(Fit, EmptyAndSingleObservationGps) {
 }
 
 TEST(Fit, LikelihoodGradientWithPriorVariancesMatchesFiniteDifferences) {
-  GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 2), std::make_shared<prior::ZeroPrior>(), 1e-3);
+  GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 2), 1e-3);
   Rng rng(21);
   for (int i = 0; i < 8; ++i) {
     Vector x = rng.uniform(Vector::Zero(2), Vector::Ones(2));
@@ -195,7 +195,7 @@ TEST(Fit, RestartFromInitialValuesKeepsTheLikelierOfBothStarts) {
 // Shared hyper-parameters over GPs with different prior variances: the objective is the sum of
 // their separate likelihoods.
 TEST(Fit, SharedFitWithDifferentPriorVariances) {
-  GaussianProcess a(Kernel(KernelType::SquaredExponentialArd, 1), std::make_shared<prior::ZeroPrior>(), 1e-4);
+  GaussianProcess a(Kernel(KernelType::SquaredExponentialArd, 1), 1e-4);
   GaussianProcess b = a;
   for (int i = 0; i < 7; ++i) {
     const Vector x = Vector::Constant(1, 0.15 * i);

@@ -5,6 +5,7 @@
 
 #include "mlei/acquisition/expected_improvement.hpp"
 #include "mlei/core/error.hpp"
+#include "mlei/prior/prior.hpp"
 #include "mlei/search/box_search.hpp"
 
 using namespace mlei;
@@ -15,7 +16,7 @@ TEST(BoxSearch, FindsTheEiMaximumOfA1dGpAndRespectsBounds) {
   auto prior = std::make_shared<prior::FunctionPrior>("slope", [](const Vector& x) { return 0.3 * x[0]; });
   gp::Kernel k(gp::KernelType::SquaredExponentialArd, 1);
   k.set_log_params((Vector(2) << std::log(0.15), 0.0).finished());
-  gp::GaussianProcess gp(k, prior, 1e-5);
+  gp::GaussianProcess gp(k, 1e-5);
   Box space(Vector::Constant(1, -2.0), Vector::Constant(1, 2.0));
   for (double u : {0.1, 0.35, 0.6, 0.9}) {
     Vector uu = Vector::Constant(1, u);
@@ -29,7 +30,7 @@ TEST(BoxSearch, FindsTheEiMaximumOfA1dGpAndRespectsBounds) {
     best_grid =
         std::max(best_grid, acquisition::log_expected_improvement(p.mean, std::sqrt(p.variance), gp.best_reward()));
   }
-  BoxSearchResult r = maximize_box({&gp}, space, {{0}, {0}}, {}, {}, 7, 1);
+  BoxSearchResult r = maximize_box({&gp}, {prior}, space, {{0}, {0}}, {}, {}, 7, 1);
   EXPECT_GE(r.u[0], 0.0);
   EXPECT_LE(r.u[0], 1.0);
   EXPECT_NEAR(r.best.acquisition, best_grid, 1e-4 * std::abs(best_grid));
@@ -39,15 +40,15 @@ TEST(BoxSearch, FindsTheEiMaximumOfA1dGpAndRespectsBounds) {
 TEST(BoxSearch, PicksThePriorWithTheBestWeightedScore) {
   gp::Kernel k(gp::KernelType::SquaredExponentialArd, 2);
   auto zero = std::make_shared<prior::ZeroPrior>();
-  gp::GaussianProcess a(k, zero, 1e-5), b(k, zero, 1e-5);
+  gp::GaussianProcess a(k, 1e-5), b(k, 1e-5);
   Vector x = Vector::Constant(2, 0.5);
   a.add(x, 1.0, 0.0);
   b.add(x, 1.0, 0.0);
   Box space = Box::unit(2);
   // Same models: the weight alone decides.
-  BoxSearchResult r = maximize_box({&a, &b}, space, {{0, 1}, {-5.0, -1.0}}, {}, {}, 1, 2);
+  BoxSearchResult r = maximize_box({&a, &b}, {zero, zero}, space, {{0, 1}, {-5.0, -1.0}}, {}, {}, 1, 2);
   EXPECT_EQ(r.best.prior, 1);
-  BoxSearchResult again = maximize_box({&a, &b}, space, {{0, 1}, {-5.0, -1.0}}, {}, {}, 1, 1);
+  BoxSearchResult again = maximize_box({&a, &b}, {zero, zero}, space, {{0, 1}, {-5.0, -1.0}}, {}, {}, 1, 1);
   EXPECT_EQ(again.u, r.u);
 }
 
@@ -57,7 +58,7 @@ TEST(BoxSearch, RandomCandidatesAreSeededAndScoreTheirBest) {
   auto prior = std::make_shared<prior::ZeroPrior>();
   gp::Kernel k(gp::KernelType::SquaredExponentialArd, 3);
   k.set_log_params((Vector(4) << -1.5, -1.5, -1.5, 0.0).finished());
-  gp::GaussianProcess gp(k, prior, 1e-5);
+  gp::GaussianProcess gp(k, 1e-5);
   const Vector best = Vector::Constant(3, 0.3);
   gp.add(best, 1.0, 0.0);
   gp.add(Vector::Constant(3, 0.8), -1.0, 0.0);
@@ -65,30 +66,30 @@ TEST(BoxSearch, RandomCandidatesAreSeededAndScoreTheirBest) {
   o.strategy = BoxStrategy::kRandomCandidates;
   o.random_candidates = 300;
   const Box space = Box::unit(3);
-  const BoxSearchResult a = maximize_box({&gp}, space, {{0}, {0}}, {}, o, 11, 1);
-  const BoxSearchResult b = maximize_box({&gp}, space, {{0}, {0}}, {}, o, 11, 2);
+  const BoxSearchResult a = maximize_box({&gp}, {prior}, space, {{0}, {0}}, {}, o, 11, 1);
+  const BoxSearchResult b = maximize_box({&gp}, {prior}, space, {{0}, {0}}, {}, o, 11, 2);
   EXPECT_EQ(a.u, b.u);
-  EXPECT_NE(maximize_box({&gp}, space, {{0}, {0}}, {}, o, 12, 1).u, a.u);
+  EXPECT_NE(maximize_box({&gp}, {prior}, space, {{0}, {0}}, {}, o, 12, 1).u, a.u);
   EXPECT_TRUE((a.u.array() >= 0).all() && (a.u.array() <= 1).all());
   const gp::Prediction p = gp.predict(a.u, 0.0);
   EXPECT_NEAR(a.best.acquisition, acquisition::log_expected_improvement(p.mean, std::sqrt(p.variance), 1.0), 1e-12);
   // It cannot beat the exact search, and the exact one finds more than a few random points.
-  const BoxSearchResult exact = maximize_box({&gp}, space, {{0}, {0}}, {}, {}, 11, 1);
+  const BoxSearchResult exact = maximize_box({&gp}, {prior}, space, {{0}, {0}}, {}, {}, 11, 1);
   EXPECT_GE(exact.best.acquisition, a.best.acquisition - 1e-12);
   // Local candidates sit around the best observation: with a prior that is poor everywhere
   // else, EI is highest next to it, and one uniform point cannot compete with 200 local ones.
   auto bowl = std::make_shared<prior::FunctionPrior>(
       "bowl", [best](const Vector& u) { return -10 * (u - best).squaredNorm(); });
-  gp::GaussianProcess g2(k, bowl, 1e-5);
+  gp::GaussianProcess g2(k, 1e-5);
   g2.add(best, 0.0, 0.0);
   o.random_candidates = 1;
   o.local_candidates = 200;
   o.local_scale = 0.01;
-  const BoxSearchResult local = maximize_box({&g2}, space, {{0}, {0}}, {}, o, 11, 1);
+  const BoxSearchResult local = maximize_box({&g2}, {bowl}, space, {{0}, {0}}, {}, o, 11, 1);
   EXPECT_LT((local.u - best).cwiseAbs().maxCoeff(), 0.06);
   EXPECT_EQ(parse_box_strategy("random"), BoxStrategy::kRandomCandidates);
   EXPECT_EQ(to_string(parse_box_strategy("direct-bobyqa")), "direct-bobyqa");
   EXPECT_THROW(parse_box_strategy("cmaes"), InputError);
   o.local_scale = 0;
-  EXPECT_THROW(maximize_box({&gp}, space, {{0}, {0}}, {}, o, 11, 1), InputError);
+  EXPECT_THROW(maximize_box({&gp}, {prior}, space, {{0}, {0}}, {}, o, 11, 1), InputError);
 }

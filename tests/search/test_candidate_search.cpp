@@ -35,7 +35,7 @@ Problem make_problem(int dim, int n_candidates, int n_priors, int n_obs, std::ui
     gp::Kernel k(gp::KernelType::SquaredExponentialArd, dim);
     Vector lp = Vector::Constant(dim + 1, -0.5 + 0.1 * p);
     k.set_log_params(lp);
-    pb.gps.emplace_back(k, std::make_shared<prior::ZeroPrior>(), 1e-5, scaling);
+    pb.gps.emplace_back(k, 1e-5, scaling);
   }
   for (int j = 0; j < n_obs; ++j) {
     int i = static_cast<int>(rng.index(n_candidates));

@@ -119,7 +119,7 @@ void Optimizer::make_models() {
   options_.validate(static_cast<int>(priors_.size()));
   for (const auto& p : priors_) {
     require(p != nullptr, "BO: a prior is null");
-    gps_.emplace_back(gp::Kernel(options_.kernel, space_.dim()), p, options_.noise_variance, options_.prior_scaling);
+    gps_.emplace_back(gp::Kernel(options_.kernel, space_.dim()), options_.noise_variance, options_.prior_scaling);
     fits_.push_back(options_.fit);
     gps_.back().set_hyperparameters(gp::initial_log_params(space_.dim(), options_.fit), options_.noise_variance);
   }
@@ -223,8 +223,9 @@ Suggestion Optimizer::ask() {
       s.x = candidate_x_.col(r.candidate);
     } else {
       std::uint64_t seed = derive_seed(options_.seed, {kSearch, static_cast<std::uint64_t>(observations())});
-      search::BoxSearchResult b = search::maximize_box(model_pointers(), space_, choice, options_.acquisition,
-                                                       options_.box_search, seed, options_.threads);
+      search::BoxSearchResult b = search::maximize_box(model_pointers(), priors_, space_, choice,
+                                                       options_.acquisition, options_.box_search, seed,
+                                                       options_.threads);
       r = b.best;
       s.x = space_.from_unit(b.u).cwiseMax(space_.lower()).cwiseMin(space_.upper());
     }

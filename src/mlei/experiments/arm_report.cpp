@@ -5,15 +5,14 @@
 #include <sstream>
 
 #include "mlei/core/atomic_file.hpp"
+#include "mlei/core/csv.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/experiments/statistics.hpp"
-#include "mlei/io/csv.hpp"
 
 namespace mlei::experiments {
 
 namespace {
 
-using io::CsvWriter;
 
 std::string fmt(const char* f, double v) {
   char buf[64];

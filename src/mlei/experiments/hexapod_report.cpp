@@ -6,13 +6,12 @@
 #include <sstream>
 
 #include "mlei/core/atomic_file.hpp"
+#include "mlei/core/csv.hpp"
 #include "mlei/experiments/statistics.hpp"
-#include "mlei/io/csv.hpp"
 
 namespace mlei::experiments {
 namespace {
 
-using io::CsvWriter;
 
 // The best distance after `trial` trials, one value per replicate of `variant`.
 std::vector<double> best_after(const AdaptationResults& res, const std::string& variant, int trial) {

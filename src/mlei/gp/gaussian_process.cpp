@@ -29,13 +29,8 @@ double cholesky_with_jitter(const Matrix& K, Matrix& L) {
   throw NumericalError("GP: kernel matrix is not positive definite even with jitter " + std::to_string(jitter / 10));
 }
 
-GaussianProcess::GaussianProcess(Kernel kernel, prior::PriorPtr prior, double noise_variance, PriorScaling scaling)
-    : kernel_(std::move(kernel)),
-      prior_(std::move(prior)),
-      noise_(noise_variance),
-      scaling_(scaling),
-      X_(kernel_.dim(), 0) {
-  require(prior_ != nullptr, "GP: no prior given");
+GaussianProcess::GaussianProcess(Kernel kernel, double noise_variance, PriorScaling scaling)
+    : kernel_(std::move(kernel)), noise_(noise_variance), scaling_(scaling), X_(kernel_.dim(), 0) {
   require(std::isfinite(noise_variance) && noise_variance >= 0, "GP: noise variance must be finite and >= 0");
   require(std::isfinite(scaling.scale_std) && scaling.scale_std >= 0 && std::isfinite(scaling.offset_std) &&
               scaling.offset_std >= 0,
@@ -60,9 +55,9 @@ void GaussianProcess::add(const Vector& u, double reward, double prior_value, do
           "GP: point has " + std::to_string(u.size()) + " dimensions, expected " + std::to_string(dim()));
   require(u.allFinite(), "GP: point has a non-finite coordinate");
   require(std::isfinite(reward), "GP: reward is not finite (" + std::to_string(reward) + ")");
-  require(std::isfinite(prior_value), "GP: prior '" + prior_->name() + "' gave a non-finite value");
+  require(std::isfinite(prior_value), "GP: the prior's value is not finite");
   require(std::isfinite(prior_variance) && prior_variance >= 0,
-          "GP: prior '" + prior_->name() + "' gave a variance that is negative or not finite");
+          "GP: the prior's variance is negative or not finite");
   // The data change only once the factorisation has succeeded, so a failure leaves the GP as it was.
   const Eigen::Index n = size();
   auto grown = [n](const Vector& v, double last) {

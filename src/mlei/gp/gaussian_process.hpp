@@ -13,13 +13,14 @@
 // to its scale and offset (a map of flat ground, 1.5 m too optimistic on stairs but ranking the
 // gaits well) then stays likely, and one failure lowers the whole prior, not just one cell.
 //
-// Inputs are points of the unit cube (the bo layer maps the search space there); the prior is
-// called with the caller's own coordinates, given alongside.
+// Inputs are points of the unit cube (the bo layer maps the search space there). The GP does not
+// hold the prior: the caller (bo::Optimizer, which owns the priors) gives the prior's value, and
+// its uncertainty, with each observation and prediction point, in whatever coordinates the prior
+// takes and from whatever table it keeps (a finite candidate set looks them up once).
 #include <vector>
 
 #include "mlei/core/types.hpp"
 #include "mlei/gp/kernel.hpp"
-#include "mlei/prior/prior.hpp"
 
 namespace mlei::gp {
 
@@ -43,13 +44,11 @@ class GaussianProcess {
  public:
   /// `noise_variance` is sigma_n^2 added to the diagonal. The paper's value 1e-5 is what its
   /// code (Limbo) adds to the diagonal.
-  GaussianProcess(Kernel kernel, prior::PriorPtr prior, double noise_variance = 1e-5, PriorScaling scaling = {});
+  GaussianProcess(Kernel kernel, double noise_variance = 1e-5, PriorScaling scaling = {});
 
   int dim() const { return kernel_.dim(); }
   int size() const { return static_cast<int>(y_.size()); }
   const Kernel& kernel() const { return kernel_; }
-  const prior::Prior& prior() const { return *prior_; }
-  const prior::PriorPtr& prior_ptr() const { return prior_; }
   double noise_variance() const { return noise_; }
   const PriorScaling& prior_scaling() const { return scaling_; }
 
@@ -100,7 +99,6 @@ class GaussianProcess {
   Matrix noisy_gram() const;
 
   Kernel kernel_;
-  prior::PriorPtr prior_;
   double noise_;
   PriorScaling scaling_;
   double jitter_ = 0;

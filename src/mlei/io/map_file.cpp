@@ -7,8 +7,8 @@
 
 #include "mlei/core/atomic_file.hpp"
 #include "mlei/core/error.hpp"
-#include "mlei/io/map_binary_layout.hpp"
-#include "mlei/io/map_readers.hpp"
+#include "mlei/qd/archive_codec.hpp"
+#include "mlei/qd/archive_layout.hpp"
 
 namespace mlei::io {
 
@@ -31,10 +31,22 @@ std::optional<MapFormat> format_from_extension(const std::filesystem::path& path
 }
 
 std::optional<MapFormat> format_from_content(std::string_view head) {
-  if (head.substr(0, binary_layout::kMagic.size()) == binary_layout::kMagic) return MapFormat::Binary;
+  if (head.substr(0, qd::archive_layout::kMagic.size()) == qd::archive_layout::kMagic) return MapFormat::Binary;
   constexpr std::string_view text_magic = "mlei-map-text";
   if (head.substr(0, text_magic.size()) == text_magic) return MapFormat::Text;
   return std::nullopt;
+}
+
+void write_map_binary(std::ostream& out, const qd::GridArchive& archive) {
+  const std::string bytes = qd::encode_archive(archive);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+qd::GridArchive read_map_binary(std::istream& in, const std::string& source_name, const MapReadOptions& options) {
+  std::ostringstream all;
+  all << in.rdbuf();
+  if (in.bad()) throw Error("cannot read " + source_name);
+  return qd::decode_archive(all.str(), source_name, options.max_cells);
 }
 
 void save_map(const std::filesystem::path& path, const qd::GridArchive& archive, MapFormat format) {
@@ -68,7 +80,7 @@ qd::GridArchive read_map(std::string_view content, const std::string& source_nam
   r = MapReadReport{};
   r.format = format;
   if (format == MapFormat::Binary) {
-    qd::GridArchive archive = detail::read_map_binary_bytes(content, source_name, options);
+    qd::GridArchive archive = qd::decode_archive(content, source_name, options.max_cells);
     r.descriptor_dims = archive.dims();
     r.genome_size = archive.genome_size();
     return archive;

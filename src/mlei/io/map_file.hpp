@@ -13,6 +13,7 @@
 #include <string>
 #include <string_view>
 
+#include "mlei/qd/archive_codec.hpp"
 #include "mlei/qd/grid_archive.hpp"
 
 namespace mlei::io {
@@ -45,10 +46,8 @@ struct SferesImportOptions {
 };
 
 struct MapReadOptions {
-  /// Grids with more cells are refused. The archive stores every cell (about 56 bytes each even when
-  /// empty), so a corrupt or hostile size field must not make the reader allocate gigabytes:
-  /// 2^25 cells is about 1.9 GB.
-  std::size_t max_cells = std::size_t{1} << 25;
+  /// Grids with more cells are refused before they are allocated (qd/archive_codec.hpp says why).
+  std::size_t max_cells = qd::kDefaultMaxCells;
   SferesImportOptions sferes;
 };
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "mlei/core/error.hpp"
-#include "mlei/io/grid_limits.hpp"
+#include "mlei/qd/grid_limits.hpp"
 #include "mlei/io/map_file.hpp"
 #include "mlei/io/text_numbers.hpp"
 
@@ -65,7 +65,7 @@ TextHeader read_header(LineReader& lines, const MapReadOptions& options) {
   expect_count(v, dims, lines.pos(), "bins");
   std::vector<long long> bins;
   for (auto t : v) bins.push_back(static_cast<long long>(detail::parse_count(t, lines.pos(), "bin count", 1ull << 40)));
-  std::size_t cells = detail::checked_cells(bins, options.max_cells, lines.pos().str());
+  std::size_t cells = qd::checked_cells(bins, options.max_cells, lines.pos().str());
   h.shape.bins.assign(bins.begin(), bins.end());
 
   for (std::string_view key : {"lower", "upper"}) {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "mlei/core/error.hpp"
-#include "mlei/io/grid_limits.hpp"
+#include "mlei/qd/grid_limits.hpp"
 #include "mlei/io/map_file.hpp"
 #include "mlei/io/text_numbers.hpp"
 
@@ -99,7 +99,7 @@ qd::GridArchive read_sferes_archive(std::istream& in, const std::string& source_
     throw InputError(source_name + ": lines have " + std::to_string(t.width) + " values, too few for " +
                      std::to_string(dims) + " descriptor values, a reward and at least one gene");
   int genome_size = static_cast<int>(t.width) - dims - 1;
-  detail::checked_cells(std::vector<long long>(static_cast<std::size_t>(dims), o.bins), options.max_cells,
+  qd::checked_cells(std::vector<long long>(static_cast<std::size_t>(dims), o.bins), options.max_cells,
                         source_name + ": " + std::to_string(dims) + " dimensions of " + std::to_string(o.bins) + " bins");
   qd::GridShape shape{std::vector<int>(static_cast<std::size_t>(dims), o.bins), Vector::Constant(dims, o.lower),
                       Vector::Constant(dims, o.upper), o.binning};

@@ -8,7 +8,7 @@
 #include "mlei/core/atomic_file.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/core/hash.hpp"
-#include "mlei/io/map_file.hpp"
+#include "mlei/qd/archive_codec.hpp"
 
 namespace mlei::qd {
 namespace {
@@ -122,9 +122,7 @@ std::string serialize_checkpoint(const Checkpoint& cp) {
   write_counters(w, s.counters);
   w.u64(cp.budget);
   w.f64(cp.elapsed_seconds);
-  std::ostringstream archive;
-  io::write_map_binary(archive, s.archive);
-  w.str(archive.str());
+  w.str(encode_archive(s.archive));
 
   std::string payload = std::move(w.bytes());
   Writer file;
@@ -161,9 +159,9 @@ Checkpoint parse_checkpoint(const std::string& bytes, const std::string& source)
   Counters counters = read_counters(r);
   std::uint64_t budget = r.u64();
   double elapsed = r.f64();
-  std::istringstream archive(r.str("the archive"));
+  const std::string archive = r.str("the archive");
   if (!r.at_end()) r.fail("unexpected bytes after the archive");
-  GridArchive a = io::read_map_binary(archive, source + " (archive)");
+  GridArchive a = decode_archive(archive, source + " (archive)");
   try {
     options.validate();
   } catch (const InputError& e) {

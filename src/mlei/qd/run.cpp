@@ -7,9 +7,9 @@
 #include <sstream>
 
 #include "mlei/core/atomic_file.hpp"
+#include "mlei/core/csv.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/core/progress.hpp"
-#include "mlei/io/csv.hpp"
 #include "mlei/qd/checkpoint.hpp"
 
 namespace mlei::qd {
@@ -69,9 +69,9 @@ std::vector<std::string> stats_row(const BatchStats& s) {
   auto n = [](auto v) { return std::to_string(v); };
   return {n(s.batch.batch),  n(s.evaluations),  n(s.batch.alive),
           n(s.batch.dead),   n(s.batch.failed), n(s.batch.added),
-          n(s.batch.improved), n(s.cells_filled), io::CsvWriter::number(s.coverage),
-          io::CsvWriter::number(s.qd_score), io::CsvWriter::number(s.best_reward),
-          io::CsvWriter::number(s.elapsed_seconds)};
+          n(s.batch.improved), n(s.cells_filled), CsvWriter::number(s.coverage),
+          CsvWriter::number(s.qd_score), CsvWriter::number(s.best_reward),
+          CsvWriter::number(s.elapsed_seconds)};
 }
 
 void trim_stats_file(const std::filesystem::path& path, std::uint64_t batches) {

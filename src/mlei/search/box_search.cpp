@@ -19,13 +19,14 @@ constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 // so an NLopt failure (roundoff, forced stop) never loses the progress made.
 struct Objective {
   const gp::GaussianProcess* gp;
+  const prior::Prior* prior;
   const Box* space;
   const AcquisitionSpec* acq;
   double best_value = kNegInf;
   Vector best_u;
 
   double operator()(const Vector& u) {
-    double prior_value = gp->prior()(space->from_unit(u));
+    double prior_value = (*prior)(space->from_unit(u));
     gp::Prediction pr = gp->predict(u, prior_value);
     double sigma = std::sqrt(pr.variance);
     double v = acq->kind == AcquisitionKind::Ucb
@@ -65,10 +66,10 @@ void run_nlopt(nlopt::algorithm algorithm, Objective& objective, Vector start, i
   }
 }
 
-BoxSearchResult search_one(const gp::GaussianProcess& gp, const Box& space, const AcquisitionSpec& acq,
-                           const BoxSearchOptions& o, Rng& rng) {
+BoxSearchResult search_one(const gp::GaussianProcess& gp, const prior::Prior& prior, const Box& space,
+                           const AcquisitionSpec& acq, const BoxSearchOptions& o, Rng& rng) {
   const int d = gp.dim();
-  Objective objective{&gp, &space, &acq, kNegInf, Vector()};
+  Objective objective{&gp, &prior, &space, &acq, kNegInf, Vector()};
   run_nlopt(nlopt::GN_DIRECT_L, objective, Vector::Constant(d, 0.5), o.global_evaluations);
   std::vector<Vector> starts;
   if (objective.best_u.size() > 0) starts.push_back(objective.best_u);
@@ -88,7 +89,8 @@ BoxSearchResult search_one(const gp::GaussianProcess& gp, const Box& space, cons
 }
 
 // The best of one shared set of random points, for every prior of the choice.
-BoxSearchResult random_search(const std::vector<const gp::GaussianProcess*>& gps, const Box& space,
+BoxSearchResult random_search(const std::vector<const gp::GaussianProcess*>& gps,
+                              const std::vector<prior::PriorPtr>& priors, const Box& space,
                               const acquisition::PriorChoice& choice, const AcquisitionSpec& acq,
                               const BoxSearchOptions& o, std::uint64_t seed, int threads) {
   const int d = space.dim();
@@ -112,9 +114,10 @@ BoxSearchResult random_search(const std::vector<const gp::GaussianProcess*>& gps
   const std::size_t m = choice.priors.size();
   std::vector<BoxSearchResult> results(m);
   parallel_for(m, threads, [&](std::size_t c) {
-    const gp::GaussianProcess& gp = *gps[static_cast<std::size_t>(choice.priors[c])];
+    const auto p = static_cast<std::size_t>(choice.priors[c]);
+    const gp::GaussianProcess& gp = *gps[p];
     Vector mean, variance;
-    gp.predict(U, gp.prior().evaluate(X), mean, variance);
+    gp.predict(U, priors[p]->evaluate(X), mean, variance);
     BoxSearchResult& r = results[c];
     r.best.prior = choice.priors[c];
     r.best.acquisition = kNegInf;
@@ -148,9 +151,12 @@ std::string to_string(BoxStrategy strategy) {
   return strategy == BoxStrategy::kDirectBobyqa ? "direct-bobyqa" : "random";
 }
 
-BoxSearchResult maximize_box(const std::vector<const gp::GaussianProcess*>& gps, const Box& space,
+BoxSearchResult maximize_box(const std::vector<const gp::GaussianProcess*>& gps,
+                             const std::vector<prior::PriorPtr>& priors, const Box& space,
                              const acquisition::PriorChoice& choice, const AcquisitionSpec& acq,
                              const BoxSearchOptions& options, std::uint64_t seed, int threads) {
+  require(priors.size() == gps.size(), "box search: one prior per GP is needed");
+  for (const auto& p : priors) require(p != nullptr, "box search: a prior is null");
   require(!choice.priors.empty(), "box search: no prior to search");
   require(options.global_evaluations > 0 && options.local_evaluations > 0 && options.local_restarts >= 0 &&
               options.random_candidates > 0 && options.local_candidates >= 0 && options.local_scale > 0,
@@ -158,7 +164,7 @@ BoxSearchResult maximize_box(const std::vector<const gp::GaussianProcess*>& gps,
   for (int p : choice.priors)
     require(p >= 0 && p < static_cast<int>(gps.size()), "box search: prior index out of range");
   if (options.strategy == BoxStrategy::kRandomCandidates)
-    return random_search(gps, space, choice, acq, options, seed, threads);
+    return random_search(gps, priors, space, choice, acq, options, seed, threads);
   const std::size_t m = choice.priors.size();
   std::vector<BoxSearchResult> results(m);
   parallel_for(m, threads, [&](std::size_t c) {
@@ -166,7 +172,7 @@ BoxSearchResult maximize_box(const std::vector<const gp::GaussianProcess*>& gps,
     require(p >= 0 && p < static_cast<int>(gps.size()), "box search: prior index out of range");
     require(gps[p]->dim() == space.dim(), "box search: GP and space dimensions differ");
     Rng rng(seed, {static_cast<std::uint64_t>(p)});
-    results[c] = search_one(*gps[p], space, acq, options, rng);
+    results[c] = search_one(*gps[p], *priors[static_cast<std::size_t>(p)], space, acq, options, rng);
     results[c].best.prior = p;
     results[c].best.score = choice.log_weights[c] + results[c].best.acquisition;
   });

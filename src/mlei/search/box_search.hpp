@@ -10,6 +10,7 @@
 #include "mlei/acquisition/prior_selection.hpp"
 #include "mlei/core/box.hpp"
 #include "mlei/gp/gaussian_process.hpp"
+#include "mlei/prior/prior.hpp"
 #include "mlei/search/acquisition_spec.hpp"
 
 namespace mlei::search {
@@ -47,8 +48,9 @@ struct BoxSearchResult {
   Vector u;  ///< the maximiser in the unit cube
 };
 
-/// gps[p] is the GP of prior p; `space` maps unit-cube points to the priors' coordinates.
-BoxSearchResult maximize_box(const std::vector<const gp::GaussianProcess*>& gps, const Box& space,
+/// gps[p] is the GP of priors[p]; `space` maps unit-cube points to the priors' coordinates.
+BoxSearchResult maximize_box(const std::vector<const gp::GaussianProcess*>& gps,
+                             const std::vector<prior::PriorPtr>& priors, const Box& space,
                              const acquisition::PriorChoice& choice, const AcquisitionSpec& acquisition,
                              const BoxSearchOptions& options, std::uint64_t seed, int threads);
 

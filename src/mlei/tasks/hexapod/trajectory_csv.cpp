@@ -1,15 +1,14 @@
 #include "mlei/tasks/hexapod/trajectory_csv.hpp"
 
 #include "mlei/core/atomic_file.hpp"
-#include "mlei/io/csv.hpp"
+#include "mlei/core/csv.hpp"
 
 namespace mlei::hexapod {
 
 void write_trajectory_csv(std::ostream& out, const Trajectory& trajectory) {
   std::vector<std::string> header{"t", "x", "y", "z", "roll", "pitch", "yaw"};
   for (int leg = 0; leg < 6; ++leg) header.push_back("contact" + std::to_string(leg));
-  io::CsvWriter csv(out, header);
-  using io::CsvWriter;
+  CsvWriter csv(out, header);
   for (const TrajectoryPoint& p : trajectory) {
     std::vector<std::string> row{CsvWriter::number(p.t),    CsvWriter::number(p.x),     CsvWriter::number(p.y),
                                  CsvWriter::number(p.z),    CsvWriter::number(p.roll),  CsvWriter::number(p.pitch),

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace mlei::io {
+namespace mlei {
 
 class CsvWriter {
  public:
@@ -22,4 +22,4 @@ class CsvWriter {
   std::size_t columns_;
 };
 
-}  // namespace mlei::io
+}  // namespace mlei

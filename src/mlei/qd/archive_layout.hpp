@@ -1,10 +1,11 @@
 #pragma once
-// Offsets and limits of the binary map format, version 1 (docs/map-format.md has the table).
+// Offsets and limits of the binary archive encoding (the .bin map format), version 1
+// (docs/map-format.md has the table).
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
 
-namespace mlei::io::binary_layout {
+namespace mlei::qd::archive_layout {
 
 inline constexpr std::string_view kMagic{"\x89MLEIMAP", 8};
 inline constexpr std::uint32_t kVersion = 1;
@@ -19,4 +20,4 @@ inline constexpr std::uint32_t kMaxGenome = std::uint32_t{1} << 24;
 inline constexpr std::size_t header_size(std::size_t dims) { return kFixedHeader + 20 * dims; }
 inline constexpr std::size_t elite_size(std::size_t dims, std::size_t genome) { return 8 + 8 * (dims + 1 + genome); }
 
-}  // namespace mlei::io::binary_layout
+}  // namespace mlei::qd::archive_layout

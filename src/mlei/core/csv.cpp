@@ -1,11 +1,11 @@
-#include "mlei/io/csv.hpp"
+#include "mlei/core/csv.hpp"
 
 #include <charconv>
 #include <cmath>
 
 #include "mlei/core/error.hpp"
 
-namespace mlei::io {
+namespace mlei {
 
 CsvWriter::CsvWriter(std::ostream& out, std::vector<std::string> header) : out_(out), columns_(header.size()) {
   require(columns_ > 0, "csv: the header needs at least one column");
@@ -41,4 +41,4 @@ std::string CsvWriter::number(double value) {
   return std::string(buf, end);
 }
 
-}  // namespace mlei::io
+}  // namespace mlei

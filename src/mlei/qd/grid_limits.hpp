@@ -1,12 +1,13 @@
 #pragma once
-// Size checks shared by the map readers, done before the archive allocates its cells.
+// Size checks shared by the archive decoder and the map readers, done before an archive allocates
+// its cells.
 #include <cstddef>
 #include <string>
 #include <vector>
 
 #include "mlei/core/error.hpp"
 
-namespace mlei::io::detail {
+namespace mlei::qd {
 
 /// The number of cells of `bins`; throws InputError("<where>: ...") if a count is below 1 or the
 /// product exceeds max_cells (checked without overflow).
@@ -19,10 +20,10 @@ inline std::size_t checked_cells(const std::vector<long long>& bins, std::size_t
     auto b = static_cast<unsigned long long>(bins[d]);
     if (b > max_cells || cells > max_cells / b)
       throw InputError(where + ": the grid has more than " + std::to_string(max_cells) +
-                       " cells (MapReadOptions::max_cells); refusing to allocate it");
+                       " cells, the limit given (max_cells); refusing to allocate it");
     cells *= static_cast<std::size_t>(b);
   }
   return cells;
 }
 
-}  // namespace mlei::io::detail
+}  // namespace mlei::qd

@@ -1,32 +1,26 @@
-// The mlei binary map format, version 1 (docs/map-format.md): little-endian integers, doubles as
-// their IEEE-754 bit patterns, and a CRC-32 of everything before it, so a file written on any
-// machine reads back bit-identical on any other.
+#include "mlei/qd/archive_codec.hpp"
+
 #include <zlib.h>
 
 #include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <istream>
-#include <sstream>
 #include <limits>
-#include <ostream>
 #include <string>
 #include <vector>
 
 #include "mlei/core/error.hpp"
-#include "mlei/io/grid_limits.hpp"
-#include "mlei/io/map_binary_layout.hpp"
-#include "mlei/io/map_file.hpp"
-#include "mlei/io/map_readers.hpp"
+#include "mlei/qd/archive_layout.hpp"
+#include "mlei/qd/grid_limits.hpp"
 
-namespace mlei::io {
+namespace mlei::qd {
 
 static_assert(std::numeric_limits<double>::is_iec559, "the binary map format stores IEEE-754 doubles");
 
 namespace {
 
-using namespace binary_layout;
+using namespace archive_layout;
 
 class Encoder {
  public:
@@ -100,14 +94,13 @@ std::uint32_t crc32_of(std::string_view bytes) {
 
 struct Header {
   std::uint32_t dims = 0, genome_size = 0;
-  qd::Binning binning = qd::Binning::Floor;
+  Binning binning = Binning::Floor;
   std::uint64_t elites = 0;
-  qd::GridShape shape;
+  GridShape shape;
   std::size_t cells = 0;
 };
 
-Header read_header(std::string_view bytes, const Decoder& dec, const std::string& source,
-                   const MapReadOptions& options) {
+Header read_header(std::string_view bytes, const Decoder& dec, const std::string& source, std::size_t max_cells) {
   if (bytes.empty()) throw InputError(source + ": empty file, not a map");
   if (bytes.size() < kMagic.size() || bytes.substr(0, kMagic.size()) != kMagic)
     dec.fail(0, "not an mlei binary map (the file does not start with the magic bytes \\x89MLEIMAP)");
@@ -124,7 +117,7 @@ Header read_header(std::string_view bytes, const Decoder& dec, const std::string
                           std::to_string(kMaxDims) + "]");
   std::uint32_t binning = dec.u32(kBinningAt);
   if (binning > 1) dec.fail(kBinningAt, "unknown binning code " + std::to_string(binning) + " (0 floor, 1 round)");
-  h.binning = binning == 0 ? qd::Binning::Floor : qd::Binning::Round;
+  h.binning = binning == 0 ? Binning::Floor : Binning::Round;
   h.genome_size = dec.u32(kGenomeAt);
   if (h.genome_size < 1 || h.genome_size > kMaxGenome)
     dec.fail(kGenomeAt, "genome size " + std::to_string(h.genome_size) + " is not in [1, " +
@@ -136,7 +129,7 @@ Header read_header(std::string_view bytes, const Decoder& dec, const std::string
                                std::to_string(h.dims) + "-D header " + std::to_string(header));
   std::vector<long long> bins(h.dims);
   for (std::uint32_t d = 0; d < h.dims; ++d) bins[d] = dec.u32(kFixedHeader + 4 * d);
-  h.cells = detail::checked_cells(bins, options.max_cells, source + ": byte " + std::to_string(kFixedHeader));
+  h.cells = checked_cells(bins, max_cells, source + ": byte " + std::to_string(kFixedHeader));
   h.shape.bins.assign(bins.begin(), bins.end());
   h.shape.lower.resize(h.dims);
   h.shape.upper.resize(h.dims);
@@ -153,7 +146,7 @@ Header read_header(std::string_view bytes, const Decoder& dec, const std::string
   return h;
 }
 
-void read_elites(const Decoder& dec, const Header& h, qd::GridArchive& archive) {
+void read_elites(const Decoder& dec, const Header& h, GridArchive& archive) {
   std::size_t at = header_size(h.dims), stride = elite_size(h.dims, h.genome_size);
   Vector descriptor(h.dims), genome(h.genome_size);
   for (std::uint64_t e = 0; e < h.elites; ++e, at += stride) {
@@ -178,8 +171,8 @@ void read_elites(const Decoder& dec, const Header& h, qd::GridArchive& archive) 
 
 }  // namespace
 
-void write_map_binary(std::ostream& out, const qd::GridArchive& archive) {
-  const qd::GridShape& s = archive.shape();
+std::string encode_archive(const GridArchive& archive) {
+  const GridShape& s = archive.shape();
   Encoder enc;
   enc.reserve(header_size(static_cast<std::size_t>(s.dims())) +
               archive.size() * elite_size(static_cast<std::size_t>(s.dims()), static_cast<std::size_t>(archive.genome_size())) +
@@ -187,27 +180,25 @@ void write_map_binary(std::ostream& out, const qd::GridArchive& archive) {
   enc.raw(kMagic);
   enc.u32(kVersion);
   enc.u32(static_cast<std::uint32_t>(s.dims()));
-  enc.u32(s.binning == qd::Binning::Floor ? 0 : 1);
+  enc.u32(s.binning == Binning::Floor ? 0 : 1);
   enc.u32(static_cast<std::uint32_t>(archive.genome_size()));
   enc.u64(archive.size());
   for (int b : s.bins) enc.u32(static_cast<std::uint32_t>(b));
   for (int d = 0; d < s.dims(); ++d) enc.f64(s.lower[d]);
   for (int d = 0; d < s.dims(); ++d) enc.f64(s.upper[d]);
-  for (const qd::Elite* e : archive.elites()) {
+  for (const Elite* e : archive.elites()) {
     enc.u64(e->cell);
     for (double v : e->descriptor) enc.f64(v);
     enc.f64(e->reward);
     for (double v : e->genome) enc.f64(v);
   }
   enc.u32(crc32_of(enc.bytes()));
-  out.write(enc.bytes().data(), static_cast<std::streamsize>(enc.bytes().size()));
+  return std::move(enc.bytes());
 }
 
-namespace detail {
-qd::GridArchive read_map_binary_bytes(std::string_view bytes, const std::string& source,
-                                      const MapReadOptions& options) {
+GridArchive decode_archive(std::string_view bytes, const std::string& source, std::size_t max_cells) {
   Decoder dec(bytes, source);
-  Header h = read_header(bytes, dec, source, options);
+  Header h = read_header(bytes, dec, source, max_cells);
   std::uint64_t expected =
       header_size(h.dims) + h.elites * elite_size(h.dims, h.genome_size) + kChecksumSize;  // < 2^63: sizes are capped
   if (bytes.size() < expected)
@@ -221,17 +212,9 @@ qd::GridArchive read_map_binary_bytes(std::string_view bytes, const std::string&
   if (stored != computed)
     dec.fail(crc_at, "checksum mismatch (stored " + std::to_string(stored) + ", computed " + std::to_string(computed) +
                          "): the file is corrupt");
-  qd::GridArchive archive(h.shape, static_cast<int>(h.genome_size));
+  GridArchive archive(h.shape, static_cast<int>(h.genome_size));
   read_elites(dec, h, archive);
   return archive;
 }
-}  // namespace detail
 
-qd::GridArchive read_map_binary(std::istream& in, const std::string& source_name, const MapReadOptions& options) {
-  std::ostringstream all;
-  all << in.rdbuf();
-  if (in.bad()) throw Error("cannot read " + source_name);
-  return detail::read_map_binary_bytes(all.str(), source_name, options);
-}
-
-}  // namespace mlei::io
+}  // namespace mlei::qd
