@@ -154,7 +154,7 @@ TEST(Optimizer, RefusesBadInputAndKeepsItsState) {
   bad.fixed_prior = 7;
   EXPECT_THROW(Optimizer(Box::unit(2), bump_priors(centres), bad), InputError);
   Options ucb;
-  ucb.acquisition.kind = search::AcquisitionKind::Ucb;
+  ucb.acquisition.kind = acquisition::AcquisitionKind::Ucb;
   EXPECT_THROW(Optimizer(Box::unit(2), bump_priors(centres), ucb), InputError);
   EXPECT_THROW(Optimizer(Box::unit(2), {}, Options{}), InputError);
   EXPECT_THROW(Optimizer(Box::unit(2), Matrix::Constant(2, 3, 2.0), bump_priors(centres), Options{}), InputError);

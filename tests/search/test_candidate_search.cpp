@@ -92,8 +92,8 @@ TEST(CandidateSearch, EmptyGpUsesThePrior) {
   Problem pb = make_problem(2, 200, 2, 0, 1);
   CandidateSearch search(pb.U, pb.values);
   // No data: best = -inf, so EI is infinite everywhere... the mean decides through UCB instead.
-  AcquisitionSpec ucb;
-  ucb.kind = AcquisitionKind::Ucb;
+  acquisition::AcquisitionSpec ucb;
+  ucb.kind = acquisition::AcquisitionKind::Ucb;
   SearchResult r = search.maximize(pb.ptrs(), {{1}, {0}}, ucb, search.known(), 2);
   Eigen::Index argmax;
   pb.values.col(1).maxCoeff(&argmax);

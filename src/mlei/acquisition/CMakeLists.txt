@@ -1,1 +1,1 @@
-target_sources(mlei PRIVATE expected_improvement.cpp prior_selection.cpp)
+target_sources(mlei PRIVATE acquisition.cpp expected_improvement.cpp prior_selection.cpp)

@@ -56,7 +56,7 @@ void Options::validate(int num_priors) const {
     require(fixed_prior >= 0 && fixed_prior < num_priors, "BO: fixed prior " + std::to_string(fixed_prior) +
                                                               " is not one of the " + std::to_string(num_priors) +
                                                               " priors");
-  require(!(selection == acquisition::PriorSelection::Mlei && acquisition.kind == search::AcquisitionKind::Ucb),
+  require(!(selection == acquisition::PriorSelection::Mlei && acquisition.kind == acquisition::AcquisitionKind::Ucb),
           "BO: MLEI multiplies EI by the likelihood; it cannot be used with UCB");
   require(threads >= 0, "BO: threads must be >= 0");
   require(std::isfinite(likelihood_weight) && likelihood_weight >= 0, "BO: likelihood_weight must be finite and >= 0");

@@ -19,13 +19,13 @@
 #include <string>
 #include <vector>
 
+#include "mlei/acquisition/acquisition.hpp"
 #include "mlei/acquisition/prior_selection.hpp"
 #include "mlei/bo/trace.hpp"
 #include "mlei/core/box.hpp"
 #include "mlei/gp/fit.hpp"
 #include "mlei/gp/gaussian_process.hpp"
 #include "mlei/prior/prior.hpp"
-#include "mlei/search/acquisition_spec.hpp"
 #include "mlei/search/box_search.hpp"
 #include "mlei/search/candidate_search.hpp"
 
@@ -71,7 +71,7 @@ struct Options {
   std::vector<int> likelihood_groups;
   /// The prior of PriorSelection::Fixed.
   int fixed_prior = 0;
-  search::AcquisitionSpec acquisition;
+  acquisition::AcquisitionSpec acquisition;
   gp::KernelType kernel = gp::KernelType::SquaredExponentialArd;
   /// sigma_n^2 added to the kernel matrix's diagonal (the paper's code adds 1e-5).
   double noise_variance = 1e-5;

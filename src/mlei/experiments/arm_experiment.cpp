@@ -49,10 +49,10 @@ bo::Options arm_bo_options(Protocol protocol) {
 
 const std::vector<ArmVariant>& arm_variants() {
   static const std::vector<ArmVariant> variants = {
-      {"ei-zero", "EI, null prior"},
-      {"ei-constant", "EI, constant prior"},
-      {"ei-random", "EI, random prior"},
-      {"mlei", "MLEI"},
+      {"ei-zero", "EI, null prior", ArmVariant::Priors::kZero, acquisition::PriorSelection::Fixed},
+      {"ei-constant", "EI, constant prior", ArmVariant::Priors::kConstant, acquisition::PriorSelection::Fixed},
+      {"ei-random", "EI, random prior", ArmVariant::Priors::kPapersTen, acquisition::PriorSelection::Random},
+      {"mlei", "MLEI", ArmVariant::Priors::kPapersTen, acquisition::PriorSelection::Mlei},
   };
   return variants;
 }
@@ -96,13 +96,15 @@ struct VariantConfig {
   acquisition::PriorSelection selection;
 };
 
-VariantConfig configure(const std::string& variant, const ArmSetup& setup, const ArmExperimentOptions& o) {
-  using acquisition::PriorSelection;
-  if (variant == "ei-zero") return {{std::make_shared<prior::ZeroPrior>()}, PriorSelection::Fixed};
-  if (variant == "ei-constant")
-    return {{std::make_shared<prior::ConstantPrior>(o.constant_prior)}, PriorSelection::Fixed};
-  if (variant == "ei-random") return {setup.priors(), PriorSelection::Random};
-  return {setup.priors(), PriorSelection::Mlei};
+VariantConfig configure(const std::string& name, const ArmSetup& setup, const ArmExperimentOptions& o) {
+  const ArmVariant& variant = find_arm_variant(name);
+  switch (variant.priors) {
+    case ArmVariant::Priors::kZero: return {{std::make_shared<prior::ZeroPrior>()}, variant.selection};
+    case ArmVariant::Priors::kConstant:
+      return {{std::make_shared<prior::ConstantPrior>(o.constant_prior)}, variant.selection};
+    case ArmVariant::Priors::kPapersTen: break;
+  }
+  return {setup.priors(), variant.selection};
 }
 
 }  // namespace

@@ -32,8 +32,12 @@ struct ArmSetup {
 };
 
 struct ArmVariant {
+  /// The priors a variant's optimiser gets.
+  enum class Priors { kZero, kConstant, kPapersTen };
   std::string name;         ///< e.g. "mlei"
   std::string description;  ///< for tables and legends
+  Priors priors;
+  acquisition::PriorSelection selection;
 };
 
 /// The paper's four variants, in the order of Fig. 3: ei-zero, ei-constant, ei-random, mlei.

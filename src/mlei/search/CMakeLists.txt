@@ -1,1 +1,1 @@
-target_sources(mlei PRIVATE acquisition_spec.cpp candidate_search.cpp box_search.cpp)
+target_sources(mlei PRIVATE candidate_search.cpp box_search.cpp)

@@ -4,7 +4,6 @@
 #include <limits>
 #include <nlopt.hpp>
 
-#include "mlei/acquisition/expected_improvement.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/core/parallel.hpp"
 #include "mlei/core/random.hpp"
@@ -21,7 +20,7 @@ struct Objective {
   const gp::GaussianProcess* gp;
   const prior::Prior* prior;
   const Box* space;
-  const AcquisitionSpec* acq;
+  const acquisition::AcquisitionSpec* acq;
   double best_value = kNegInf;
   Vector best_u;
 
@@ -29,9 +28,7 @@ struct Objective {
     double prior_value = (*prior)(space->from_unit(u));
     gp::Prediction pr = gp->predict(u, prior_value);
     double sigma = std::sqrt(pr.variance);
-    double v = acq->kind == AcquisitionKind::Ucb
-                   ? acquisition::upper_confidence_bound(pr.mean, sigma, acq->ucb_kappa)
-                   : acquisition::log_expected_improvement(pr.mean, sigma, gp->best_reward(), acq->ei_jitter);
+    double v = acquisition::acquisition_value(*acq, pr.mean, sigma, gp->best_reward());
     if (v > best_value || best_u.size() == 0) {
       best_value = v;
       best_u = u;
@@ -67,7 +64,7 @@ void run_nlopt(nlopt::algorithm algorithm, Objective& objective, Vector start, i
 }
 
 BoxSearchResult search_one(const gp::GaussianProcess& gp, const prior::Prior& prior, const Box& space,
-                           const AcquisitionSpec& acq, const BoxSearchOptions& o, Rng& rng) {
+                           const acquisition::AcquisitionSpec& acq, const BoxSearchOptions& o, Rng& rng) {
   const int d = gp.dim();
   Objective objective{&gp, &prior, &space, &acq, kNegInf, Vector()};
   run_nlopt(nlopt::GN_DIRECT_L, objective, Vector::Constant(d, 0.5), o.global_evaluations);
@@ -91,7 +88,7 @@ BoxSearchResult search_one(const gp::GaussianProcess& gp, const prior::Prior& pr
 // The best of one shared set of random points, for every prior of the choice.
 BoxSearchResult random_search(const std::vector<const gp::GaussianProcess*>& gps,
                               const std::vector<prior::PriorPtr>& priors, const Box& space,
-                              const acquisition::PriorChoice& choice, const AcquisitionSpec& acq,
+                              const acquisition::PriorChoice& choice, const acquisition::AcquisitionSpec& acq,
                               const BoxSearchOptions& o, std::uint64_t seed, int threads) {
   const int d = space.dim();
   Rng rng(seed, {0x72616e64ull /* "rand" */});
@@ -123,9 +120,7 @@ BoxSearchResult random_search(const std::vector<const gp::GaussianProcess*>& gps
     r.best.acquisition = kNegInf;
     for (int i = 0; i < count; ++i) {
       const double sigma = std::sqrt(variance[i]);
-      const double v = acq.kind == AcquisitionKind::Ucb
-                           ? acquisition::upper_confidence_bound(mean[i], sigma, acq.ucb_kappa)
-                           : acquisition::log_expected_improvement(mean[i], sigma, gp.best_reward(), acq.ei_jitter);
+      const double v = acquisition::acquisition_value(acq, mean[i], sigma, gp.best_reward());
       if (v > r.best.acquisition || r.u.size() == 0) {
         r.best.acquisition = v;
         r.u = U.col(i);
@@ -153,7 +148,7 @@ std::string to_string(BoxStrategy strategy) {
 
 BoxSearchResult maximize_box(const std::vector<const gp::GaussianProcess*>& gps,
                              const std::vector<prior::PriorPtr>& priors, const Box& space,
-                             const acquisition::PriorChoice& choice, const AcquisitionSpec& acq,
+                             const acquisition::PriorChoice& choice, const acquisition::AcquisitionSpec& acq,
                              const BoxSearchOptions& options, std::uint64_t seed, int threads) {
   require(priors.size() == gps.size(), "box search: one prior per GP is needed");
   for (const auto& p : priors) require(p != nullptr, "box search: a prior is null");

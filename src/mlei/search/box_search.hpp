@@ -7,11 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "mlei/acquisition/acquisition.hpp"
 #include "mlei/acquisition/prior_selection.hpp"
 #include "mlei/core/box.hpp"
 #include "mlei/gp/gaussian_process.hpp"
 #include "mlei/prior/prior.hpp"
-#include "mlei/search/acquisition_spec.hpp"
+#include "mlei/search/search_result.hpp"
 
 namespace mlei::search {
 
@@ -51,7 +52,7 @@ struct BoxSearchResult {
 /// gps[p] is the GP of priors[p]; `space` maps unit-cube points to the priors' coordinates.
 BoxSearchResult maximize_box(const std::vector<const gp::GaussianProcess*>& gps,
                              const std::vector<prior::PriorPtr>& priors, const Box& space,
-                             const acquisition::PriorChoice& choice, const AcquisitionSpec& acquisition,
+                             const acquisition::PriorChoice& choice, const acquisition::AcquisitionSpec& acq,
                              const BoxSearchOptions& options, std::uint64_t seed, int threads);
 
 }  // namespace mlei::search

@@ -94,7 +94,7 @@ CandidateSearch::CandidateSearch(Matrix U, Matrix prior_values, CandidateMask kn
 }
 
 SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProcess*>& gps,
-                                       const acquisition::PriorChoice& choice, const AcquisitionSpec& acq,
+                                       const acquisition::PriorChoice& choice, const acquisition::AcquisitionSpec& acq,
                                        const CandidateMask& offered, int threads) const {
   require(!choice.priors.empty(), "candidate search: no prior to search");
   require(static_cast<Eigen::Index>(gps.size()) == prior_values_.cols(),
@@ -130,7 +130,7 @@ SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProce
     const Eigen::Index n = gp.size();
     Best& best = local[task];
     best.position = c;
-    if (acq.kind == AcquisitionKind::Ei && w + f.log_ei_bound < threshold.load(std::memory_order_relaxed)) return;
+    if (acq.kind == acquisition::AcquisitionKind::Ei && w + f.log_ei_bound < threshold.load(std::memory_order_relaxed)) return;
     const auto offers = offered.col(p).segment(start, len);
     if (!offers.any()) return;
 
@@ -157,7 +157,7 @@ SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProce
       sigma = prior_var.sqrt();
     }
 
-    if (acq.kind == AcquisitionKind::Ucb) {
+    if (acq.kind == acquisition::AcquisitionKind::Ucb) {
       const Eigen::ArrayXd ucb = offers.select(mean + acq.ucb_kappa * sigma, kNegInf);
       Eigen::Index i = 0;
       while (!offers[i]) ++i;

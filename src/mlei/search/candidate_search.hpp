@@ -13,10 +13,11 @@
 // and a candidate already evaluated with a prior is withdrawn from it (bo::RepeatRule).
 #include <vector>
 
+#include "mlei/acquisition/acquisition.hpp"
 #include "mlei/acquisition/prior_selection.hpp"
 #include "mlei/core/types.hpp"
 #include "mlei/gp/gaussian_process.hpp"
-#include "mlei/search/acquisition_spec.hpp"
+#include "mlei/search/search_result.hpp"
 
 namespace mlei::search {
 
@@ -39,7 +40,7 @@ class CandidateSearch {
   /// known()) says which candidates each prior may propose now. The result's candidate is -1 when
   /// no prior of the choice offers any candidate.
   SearchResult maximize(const std::vector<const gp::GaussianProcess*>& gps, const acquisition::PriorChoice& choice,
-                        const AcquisitionSpec& acquisition, const CandidateMask& offered, int threads) const;
+                        const acquisition::AcquisitionSpec& acq, const CandidateMask& offered, int threads) const;
 
  private:
   Matrix U_;

@@ -4,7 +4,7 @@
 //   UCB: mu_p(x) + kappa sigma_p(x)   (single-prior selections only)
 #include <string>
 
-namespace mlei::search {
+namespace mlei::acquisition {
 
 enum class AcquisitionKind { Ei, Ucb };
 
@@ -19,12 +19,8 @@ struct AcquisitionSpec {
   double ucb_kappa = 2.0;
 };
 
-/// The point an inner optimiser found.
-struct SearchResult {
-  int prior = -1;               ///< index of the prior (into the list of all priors)
-  long candidate = -1;          ///< index in the candidate set, or -1 for a continuous search
-  double score = 0;             ///< w_p + log EI (or the UCB value)
-  double acquisition = 0;       ///< log EI (or UCB) without the weight
-};
+/// The acquisition of a Gaussian prediction N(mean, sigma^2) when the best observation is `best`:
+/// log EI, or the UCB value (without any prior weight).
+double acquisition_value(const AcquisitionSpec& spec, double mean, double sigma, double best);
 
-}  // namespace mlei::search
+}  // namespace mlei::acquisition
