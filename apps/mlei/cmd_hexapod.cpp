@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "mlei/core/error.hpp"
+#include "mlei/io/text_numbers.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
 #include "mlei/tasks/hexapod/render.hpp"
 #include "mlei/tasks/hexapod/trajectory_csv.hpp"
@@ -28,21 +29,7 @@ struct HexapodRunArgs {
 };
 
 std::vector<double> parse_numbers(const std::string& text, const std::string& where) {
-  std::vector<double> values;
-  std::istringstream in(text);
-  std::string token;
-  while (in >> token) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(token, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != token.size()) throw InputError(where + ": '" + token + "' is not a number");
-    values.push_back(v);
-  }
-  return values;
+  return io::detail::parse_finite_numbers(text, where, "number");
 }
 
 // A file of one gait (just its parameters), or with --line K the K-th line of a file such as a

@@ -5,6 +5,7 @@
 #include "map_test_util.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/io/map_file.hpp"
+#include "mlei/io/text_numbers.hpp"
 
 using namespace mlei;
 using mlei::io::testing::bit_identical;
@@ -128,4 +129,23 @@ TEST(MapText, EveryTruncationIsAnErrorOrAShorterValidMap) {
       EXPECT_EQ(e.rfind("m.txt", 0), 0u) << e;
     }
   }
+}
+
+TEST(TextNumbers, ParseFiniteNumbersAcrossLinesAndNamesTheBadOne) {
+  using io::detail::parse_finite_numbers;
+  EXPECT_EQ(parse_finite_numbers(" 0.5\t-1e-3\n+2 \r\n3\n", "gait.txt", "number"),
+            (std::vector<double>{0.5, -1e-3, 2, 3}));
+  EXPECT_TRUE(parse_finite_numbers("  \n ", "x", "number").empty());
+  auto message = [](const std::string& text) {
+    try {
+      parse_finite_numbers(text, "--params", "number");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("0.5 abc"), "--params: number 2, 'abc', is not a number");
+  EXPECT_EQ(message("nan"), "--params: number 1, 'nan', is not finite");
+  EXPECT_EQ(message("1 2\n1e999"), "--params: number 3, '1e999', is out of the range of a double");
+  EXPECT_EQ(message("0.5,0.2"), "--params: number 1, '0.5,0.2', is not a number");
 }

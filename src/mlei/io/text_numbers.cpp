@@ -17,6 +17,17 @@ std::string quoted(std::string_view token) {
     if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
   return "'" + s + (token.size() > 40 ? "...'" : "'");
 }
+
+// The token as a finite double in `value`; nullptr, or why it is not one.
+const char* finite_or_why(std::string_view token, double& value) {
+  std::string_view t = token;
+  if (!t.empty() && t.front() == '+') t.remove_prefix(1);  // from_chars refuses a leading '+'
+  auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+  if (ec == std::errc::result_out_of_range) return "is out of the range of a double";
+  if (ec != std::errc() || end != t.data() + t.size() || t.empty()) return "is not a number";
+  if (!std::isfinite(value)) return "is not finite";
+  return nullptr;
+}
 }  // namespace
 
 std::vector<std::string_view> split_tokens(std::string_view line) {
@@ -33,16 +44,27 @@ std::vector<std::string_view> split_tokens(std::string_view line) {
 
 double parse_finite(std::string_view token, const TextPos& pos, std::string_view what) {
   double value = 0;
-  std::string_view t = token;
-  if (!t.empty() && t.front() == '+') t.remove_prefix(1);  // from_chars refuses a leading '+'
-  auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
-  if (ec == std::errc::result_out_of_range)
-    throw InputError(pos.str() + ": " + std::string(what) + " " + quoted(token) + " is out of the range of a double");
-  if (ec != std::errc() || end != t.data() + t.size() || t.empty())
-    throw InputError(pos.str() + ": " + std::string(what) + " " + quoted(token) + " is not a number");
-  if (!std::isfinite(value))
-    throw InputError(pos.str() + ": " + std::string(what) + " " + quoted(token) + " is not finite");
+  if (const char* why = finite_or_why(token, value))
+    throw InputError(pos.str() + ": " + std::string(what) + " " + quoted(token) + " " + why);
   return value;
+}
+
+std::vector<double> parse_finite_numbers(std::string_view text, const std::string& where, std::string_view what) {
+  std::vector<double> values;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && (is_space(text[i]) || text[i] == '\n')) ++i;
+    const std::size_t start = i;
+    while (i < text.size() && !is_space(text[i]) && text[i] != '\n') ++i;
+    if (i == start) break;
+    const std::string_view token = text.substr(start, i - start);
+    double value = 0;
+    if (const char* why = finite_or_why(token, value))
+      throw InputError(where + ": " + std::string(what) + " " + std::to_string(values.size() + 1) + ", " +
+                       quoted(token) + ", " + why);
+    values.push_back(value);
+  }
+  return values;
 }
 
 unsigned long long parse_count(std::string_view token, const TextPos& pos, std::string_view what,

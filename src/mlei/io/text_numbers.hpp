@@ -20,6 +20,9 @@ struct TextPos {
 std::vector<std::string_view> split_tokens(std::string_view line);
 /// A finite double; throws InputError("FILE:LINE: <what> ...") otherwise.
 double parse_finite(std::string_view token, const TextPos& pos, std::string_view what);
+/// The finite numbers of a text separated by any whitespace, newlines included; throws
+/// InputError("<where>: <what> K, '<token>', is not a number") for the K-th that is not one.
+std::vector<double> parse_finite_numbers(std::string_view text, const std::string& where, std::string_view what);
 /// A non-negative integer that fits in `max`; throws InputError otherwise.
 unsigned long long parse_count(std::string_view token, const TextPos& pos, std::string_view what,
                                unsigned long long max);
