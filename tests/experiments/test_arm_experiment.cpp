@@ -195,6 +195,6 @@ TEST(ArmExperiment, PinnedTraceOfTheReproducibleBuild) {
         hash.add(e.log_likelihoods.data(), sizeof(double) * e.log_likelihoods.size());
       }
   }
-  EXPECT_EQ(hash.value(), 0x43a3adda0e79586eULL) << std::hex << "trace hash 0x" << hash.value();
+  EXPECT_EQ(hash.value(), 0x3c5eeb7b56d1affeULL) << std::hex << "trace hash 0x" << hash.value();
 #endif
 }

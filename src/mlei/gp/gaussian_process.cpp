@@ -122,6 +122,7 @@ void GaussianProcess::refactorize() {
   if (size() == 0) {
     L_.resize(0, 0);
     alpha_.resize(0);
+    factors_.resize(0, 1);
     jitter_ = 0;
     return;
   }
@@ -138,6 +139,10 @@ Matrix GaussianProcess::noisy_gram() const {
 void GaussianProcess::solve_alpha() {
   alpha_ = L_.triangularView<Eigen::Lower>().solve(r_);
   L_.triangularView<Eigen::Lower>().transpose().solveInPlace(alpha_);
+  const Eigen::Index n = size();
+  factors_.resize(n, n + 1);
+  factors_.leftCols(n) = L_.triangularView<Eigen::Lower>().solve(Matrix::Identity(n, n)).transpose();
+  factors_.col(n) = alpha_;
 }
 
 Prediction GaussianProcess::predict(const Vector& u, double prior_value) const {
@@ -152,19 +157,35 @@ Prediction GaussianProcess::predict(const Vector& u, double prior_value) const {
 void GaussianProcess::predict(const Matrix& U, const Vector& prior_values, Vector& mean, Vector& variance) const {
   require(U.rows() == dim(),
           "GP: prediction points have " + std::to_string(U.rows()) + " dimensions, expected " + std::to_string(dim()));
-  require(prior_values.size() == U.cols(), "GP: one prior value per prediction point is needed");
-  Vector prior_var(U.cols());
-  for (Eigen::Index i = 0; i < U.cols(); ++i) prior_var[i] = prior_variance(prior_values[i]);
-  if (size() == 0) {
-    mean = prior_values;
-    variance = prior_var;
-    return;
+  Eigen::ArrayXd m, v;
+  predict_rows(U.transpose(), prior_values, m, v);
+  mean = m.matrix();
+  variance = v.matrix();
+}
+
+void GaussianProcess::predict_rows(const Eigen::Ref<const Matrix>& Pt, const Eigen::Ref<const Vector>& prior_values,
+                                   Eigen::ArrayXd& mean, Eigen::ArrayXd& variance) const {
+  require(Pt.cols() == dim(),
+          "GP: prediction points have " + std::to_string(Pt.cols()) + " dimensions, expected " + std::to_string(dim()));
+  require(prior_values.size() == Pt.rows(), "GP: one prior value per prediction point is needed");
+  const Eigen::Index n = size();
+  const double sa2 = scaling_.scale_std * scaling_.scale_std, sb2 = scaling_.offset_std * scaling_.offset_std;
+  mean = prior_values.array();
+  variance = Eigen::ArrayXd::Constant(Pt.rows(), kernel_.signal_variance());
+  if (scaling_.active()) variance += sa2 * prior_values.array().square() + sb2;
+  if (n == 0) return;
+  // Scratch per thread: the searches call this for every block of candidates of every prior.
+  thread_local Matrix K, M;
+  kernel_.cross_rows(Pt, X_, K);  // m x n
+  if (scaling_.active()) {        // + s_a^2 p p_i + s_b^2
+    K.noalias() += (sa2 * prior_values) * p_.transpose();
+    K.array() += sb2;
   }
-  Matrix Ks = kernel_.cross(X_, U);  // n x m
-  if (scaling_.active()) Ks += scaling_cross(prior_values);
-  mean = prior_values + Ks.transpose() * alpha_;
-  L_.triangularView<Eigen::Lower>().solveInPlace(Ks);
-  variance = (prior_var.array() - Ks.colwise().squaredNorm().transpose().array()).max(0.0).matrix();
+  M.noalias() = K * factors_;  // m x (n + 1)
+  mean += M.col(n).array();
+  Eigen::ArrayXd explained = M.col(0).array().square();
+  for (Eigen::Index i = 1; i < n; ++i) explained += M.col(i).array().square();
+  variance = (variance - explained).max(0.0);
 }
 
 double GaussianProcess::log_likelihood() const {

@@ -63,6 +63,12 @@ class GaussianProcess {
   Prediction predict(const Vector& u, double prior_value) const;
   /// Means and variances at the columns of U (d x m), prior values given per column.
   void predict(const Matrix& U, const Vector& prior_values, Vector& mean, Vector& variance) const;
+  /// The batched posterior every prediction goes through: means and variances at m points given
+  /// as rows (Pt: m x d, column-major, so that each coordinate is a contiguous vector and the
+  /// kernel vectorises along the points), with the prior's values there. The hot loop of the
+  /// exhaustive candidate search.
+  void predict_rows(const Eigen::Ref<const Matrix>& Pt, const Eigen::Ref<const Vector>& prior_values,
+                    Eigen::ArrayXd& mean, Eigen::ArrayXd& variance) const;
 
   /// log p(y | X, P) (eq. 6 in log form). 0 for an empty GP.
   double log_likelihood() const;
@@ -88,6 +94,10 @@ class GaussianProcess {
   /// Cholesky factor L of K (+ jitter), lower triangular, and alpha = K^-1 r.
   const Matrix& cholesky() const { return L_; }
   const Vector& alpha() const { return alpha_; }
+  /// [L^-T, alpha] (n x (n + 1)), kept with the factorisation: for the cross-covariances C (m x n)
+  /// of m points, the last column of C [L^-T, alpha] is k^T K^-1 r (the means' correction) and the
+  /// squared norms of the rows of the others are k^T K^-1 k (the variances' reduction).
+  const Matrix& posterior_factors() const { return factors_; }
   /// Jitter added to the diagonal on top of the noise by the last factorisation (0 normally).
   double jitter() const { return jitter_; }
   /// Best observed reward (the M_t of EI); -inf for an empty GP.
@@ -104,7 +114,7 @@ class GaussianProcess {
   double jitter_ = 0;
   Matrix X_;  // d x n
   Vector y_, r_, p_, extra_, alpha_;
-  Matrix L_;
+  Matrix L_, factors_;
 };
 
 /// Cholesky factor of K with a bounded jitter escalation: if K is not positive definite,

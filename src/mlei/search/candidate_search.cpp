@@ -35,12 +35,8 @@ void raise_to(std::atomic<double>& target, double value) {
   }
 }
 
-// What a prior's GP contributes to every block: [L^-1; alpha^T] and its best observation.
-struct PosteriorFactors {
-  Matrix At;  // n x (n + 1): [L^-T, alpha]
-  double sf2 = 1;
-  gp::PriorScaling scaling;
-  Vector observed_prior;  // the prior at the observations (for the scaling's covariance)
+// What every block of a prior needs beyond its GP: the best observation and a bound of log EI.
+struct PriorBound {
   double best = kNegInf;
   // Bound of log EI over every candidate: mu <= max prior + k_max |alpha|_1 since |k_i| <= k_max
   // (sf^2, plus the scaling's s_a^2 |p| |p_i| + s_b^2), and sigma^2 <= sf^2 + s_a^2 p^2 + s_b^2.
@@ -48,22 +44,15 @@ struct PosteriorFactors {
   double log_ei_bound = std::numeric_limits<double>::infinity();
 };
 
-PosteriorFactors factors_of(const gp::GaussianProcess& gp, double max_prior, double max_abs_prior, double xi) {
-  PosteriorFactors f;
-  const Eigen::Index n = gp.size();
-  f.sf2 = gp.kernel().signal_variance();
-  f.scaling = gp.prior_scaling();
-  f.observed_prior = gp.prior_values();
+PriorBound bound_of(const gp::GaussianProcess& gp, double max_prior, double max_abs_prior, double xi) {
+  PriorBound f;
+  const double sf2 = gp.kernel().signal_variance();
+  const gp::PriorScaling& scaling = gp.prior_scaling();
   f.best = gp.best_reward();
-  f.At.resize(n, n + 1);
-  if (n > 0) {
-    f.At.leftCols(n) = gp.cholesky().triangularView<Eigen::Lower>().solve(Matrix::Identity(n, n)).transpose();
-    f.At.col(n) = gp.alpha();
-  }
-  const double max_abs_observed = n > 0 ? f.observed_prior.cwiseAbs().maxCoeff() : 0.0;
-  const double k_max = f.sf2 + f.scaling.covariance(max_abs_prior, max_abs_observed);
+  const double max_abs_observed = gp.size() > 0 ? gp.prior_values().cwiseAbs().maxCoeff() : 0.0;
+  const double k_max = sf2 + scaling.covariance(max_abs_prior, max_abs_observed);
   const double max_mean = max_prior + k_max * gp.alpha().lpNorm<1>();
-  const double max_sigma = std::sqrt(f.sf2 + f.scaling.covariance(max_abs_prior, max_abs_prior));
+  const double max_sigma = std::sqrt(sf2 + scaling.covariance(max_abs_prior, max_abs_prior));
   f.log_ei_bound = std::log(std::max(max_mean - xi - f.best, 0.0) + 0.3989422804014327 * max_sigma);
   f.log_ei_bound += 1e-9 * (1.0 + std::abs(f.log_ei_bound));
   return f;
@@ -102,12 +91,12 @@ SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProce
   require(offered.rows() == known_.rows() && offered.cols() == known_.cols(),
           "candidate search: the mask of offered candidates must be candidates x priors");
   const int positions = static_cast<int>(choice.priors.size());
-  std::vector<PosteriorFactors> factors(positions);
+  std::vector<PriorBound> bounds(positions);
   for (int c = 0; c < positions; ++c) {
     int p = choice.priors[c];
     require(p >= 0 && p < static_cast<int>(gps.size()), "candidate search: prior index out of range");
-    factors[c] = factors_of(*gps[p], prior_max_[static_cast<std::size_t>(p)],
-                            prior_abs_max_[static_cast<std::size_t>(p)], acq.ei_jitter);
+    bounds[c] = bound_of(*gps[p], prior_max_[static_cast<std::size_t>(p)], prior_abs_max_[static_cast<std::size_t>(p)],
+                         acq.ei_jitter);
   }
   const long N = size();
   const long blocks = (N + kBlock - 1) / kBlock;
@@ -125,37 +114,17 @@ SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProce
     const long len = std::min(kBlock, N - start);
     const int p = choice.priors[c];
     const gp::GaussianProcess& gp = *gps[p];
-    const PosteriorFactors& f = factors[c];
+    const PriorBound& f = bounds[c];
     const double w = choice.log_weights[c];
-    const Eigen::Index n = gp.size();
     Best& best = local[task];
     best.position = c;
     if (acq.kind == acquisition::AcquisitionKind::Ei && w + f.log_ei_bound < threshold.load(std::memory_order_relaxed)) return;
     const auto offers = offered.col(p).segment(start, len);
     if (!offers.any()) return;
 
-    const auto prior = prior_values_.col(p).segment(start, len);
-    Eigen::ArrayXd mean = prior.array();
-    Eigen::ArrayXd prior_var = Eigen::ArrayXd::Constant(len, f.sf2);
-    if (f.scaling.active())
-      prior_var += f.scaling.scale_std * f.scaling.scale_std * prior.array().square() +
-                   f.scaling.offset_std * f.scaling.offset_std;
-    Eigen::ArrayXd sigma;
-    if (n > 0) {
-      thread_local Matrix K, M;
-      gp.kernel().cross_rows(Ut_.middleRows(start, len), gp.points(), K);  // len x n
-      if (f.scaling.active()) {                                            // + s_a^2 p p_i + s_b^2
-        K.noalias() += (f.scaling.scale_std * f.scaling.scale_std * prior) * f.observed_prior.transpose();
-        K.array() += f.scaling.offset_std * f.scaling.offset_std;
-      }
-      M.noalias() = K * f.At;  // len x (n + 1)
-      mean += M.col(n).array();
-      Eigen::ArrayXd explained = M.col(0).array().square();
-      for (Eigen::Index i = 1; i < n; ++i) explained += M.col(i).array().square();
-      sigma = (prior_var - explained).max(0.0).sqrt();
-    } else {
-      sigma = prior_var.sqrt();
-    }
+    Eigen::ArrayXd mean, sigma;
+    gp.predict_rows(Ut_.middleRows(start, len), prior_values_.col(p).segment(start, len), mean, sigma);
+    sigma = sigma.sqrt();
 
     if (acq.kind == acquisition::AcquisitionKind::Ucb) {
       const Eigen::ArrayXd ucb = offers.select(mean + acq.ucb_kappa * sigma, kNegInf);
