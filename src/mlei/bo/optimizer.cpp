@@ -269,20 +269,11 @@ void Optimizer::tell(const Vector& x, double reward) {
   if (asked) withdraw(*pending_);
 
   TraceEntry e;
-  e.iteration = observations() + 1;
+  if (asked) static_cast<Suggestion&>(e) = *pending_;
   e.x = x;
+  e.iteration = observations() + 1;
   e.reward = reward;
   e.best_reward = trace_.empty() ? reward : std::max(trace_.back().best_reward, reward);
-  if (asked) {
-    e.prior = pending_->prior;
-    e.candidate = pending_->candidate;
-    e.acquisition = pending_->acquisition;
-    e.score = pending_->score;
-    e.log_likelihoods = pending_->log_likelihoods;
-    e.random = pending_->random;
-    e.repeat = pending_->repeat;
-    e.ask_seconds = pending_->seconds;
-  }
   trace_.push_back(std::move(e));
   pending_.reset();
   fitted_ = false;

@@ -96,18 +96,6 @@ struct Options {
   void validate(int num_priors) const;
 };
 
-struct Suggestion {
-  Vector x;                ///< the point to evaluate, in the space's own units
-  int prior = -1;          ///< the prior whose acquisition chose x; -1 for a random initial trial
-  long candidate = -1;     ///< index in the candidate set (finite searches), else -1
-  double acquisition = 0;  ///< log EI (or UCB) of x under that prior; the prior's value for a prior-best first trial
-  double score = 0;        ///< acquisition + the prior's log weight (MLEI: w x its log-likelihood, or its group's)
-  std::vector<double> log_likelihoods;  ///< every prior's log-likelihood (empty for random trials)
-  bool random = false;
-  bool repeat = false;  ///< every new pair was exhausted: an evaluated one was proposed again
-  double seconds = 0;   ///< wall time of ask()
-};
-
 class Optimizer {
  public:
   /// Continuous search over `space`.

@@ -49,7 +49,7 @@ void write_episodes(std::ostream& out, const ArmResults& res) {
                                    e.prior >= 0 ? run.prior_names[static_cast<std::size_t>(e.prior)] : "",
                                    e.random ? "" : CsvWriter::number(e.acquisition),
                                    e.random ? "" : CsvWriter::number(e.score),
-                                   CsvWriter::number(e.ask_seconds)};
+                                   CsvWriter::number(e.seconds)};
       for (int j = 0; j < dofs; ++j) row.push_back(CsvWriter::number(e.x[j]));
       row.push_back(CsvWriter::number(end.x()));
       row.push_back(CsvWriter::number(end.y()));
