@@ -36,11 +36,11 @@ io::MapReadOptions read_options(const MapArgs& a) {
   io::MapReadOptions o;
   if (a.descriptor_dims < 0) throw InputError("--descriptor-dims must be 0 (infer) or positive");
   if (a.bins < 1) throw InputError("--bins must be at least 1");
-  if (a.binning != "round" && a.binning != "floor") throw InputError("--binning must be 'round' or 'floor'");
+
   if (a.range.size() != 2 || !(a.range[0] < a.range[1])) throw InputError("--range needs two numbers LOW HIGH, LOW < HIGH");
   o.sferes.descriptor_dims = a.descriptor_dims;
   o.sferes.bins = a.bins;
-  o.sferes.binning = a.binning == "round" ? qd::Binning::Round : qd::Binning::Floor;
+  o.sferes.binning = parse_binning(a.binning, "--binning");
   o.sferes.lower = a.range[0];
   o.sferes.upper = a.range[1];
   return o;
@@ -63,7 +63,7 @@ void info(const MapArgs& a) {
   std::printf("file: %s\n", a.input.c_str());
   std::printf("format: %s\n", std::string(io::format_name(report.format)).c_str());
   std::printf("dims: %d\n", s.dims);
-  std::printf("bins: %s (%s binning)\n", join(s.bins).c_str(), s.binning == qd::Binning::Round ? "round" : "floor");
+  std::printf("bins: %s (%s binning)\n", join(s.bins).c_str(), to_string(s.binning).c_str());
   std::string lower, upper;
   for (int d = 0; d < s.dims; ++d) {
     lower += (d ? " " : "") + num(archive.shape().lower[d]);

@@ -43,12 +43,7 @@ qd::MapElitesOptions algorithm_options(const MapElitesArgs& a) {
   qd::MapElitesOptions o;
   o.initial = a.initial;
   o.batch = a.batch;
-  if (a.mutation == "grid")
-    o.variation.kind = qd::MutationKind::Grid;
-  else if (a.mutation == "polynomial")
-    o.variation.kind = qd::MutationKind::Polynomial;
-  else
-    throw InputError("--mutation: unknown operator '" + a.mutation + "' (choose grid or polynomial)");
+  o.variation.kind = qd::parse_mutation_kind(a.mutation, "--mutation");
   o.variation.rate = a.rate;
   o.variation.eta = a.eta;
   o.variation.grid_steps = a.grid_steps;

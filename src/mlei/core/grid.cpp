@@ -8,6 +8,14 @@
 
 namespace mlei {
 
+std::string to_string(Binning binning) { return binning == Binning::Floor ? "floor" : "round"; }
+
+Binning parse_binning(const std::string& name, const std::string& what) {
+  if (name == "floor") return Binning::Floor;
+  if (name == "round") return Binning::Round;
+  throw InputError(what + ": binning '" + name + "' is unknown (expected floor or round)");
+}
+
 GridShape GridShape::uniform(int dims, int bins, Binning binning) {
   require(dims > 0, "grid: needs at least one dimension");
   return GridShape{std::vector<int>(dims, bins), Vector::Zero(dims), Vector::Ones(dims), binning};

@@ -2,6 +2,7 @@
 // A regular grid over a box of descriptor space: which cell a descriptor falls in, and the
 // centre of each cell. Shared by the behavior-performance map priors and the MAP-Elites archive.
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "mlei/core/types.hpp"
@@ -18,6 +19,10 @@ enum class Binning {
   /// one elite per point of {0, 0.25, ..., 1}^6.
   Round,
 };
+
+/// "floor" / "round", and back (throws InputError on anything else, naming `what`).
+std::string to_string(Binning binning);
+Binning parse_binning(const std::string& name, const std::string& what = "binning");
 
 struct GridShape {
   std::vector<int> bins;  ///< bins per dimension

@@ -28,7 +28,7 @@ nlohmann::json build_record(const Situation& situation, const PriorMapOptions& o
           {"seed", o.seed},
           {"initial", me.initial},
           {"batch", me.batch},
-          {"mutation", me.variation.kind == qd::MutationKind::Grid ? "grid" : "polynomial"},
+          {"mutation", to_string(me.variation.kind)},
           {"mutation_rate", me.variation.rate},
           {"grid_steps", me.variation.grid_steps},
           {"eta", me.variation.eta},
@@ -36,7 +36,7 @@ nlohmann::json build_record(const Situation& situation, const PriorMapOptions& o
           {"descriptor", "body-orientation"},
           // The robot of the paper's code (issue 8): a map built before these is refused.
           {"knee2_signal", "plus-zero"},
-          {"orientation_binning", "round"},
+          {"orientation_binning", "round"},  // the descriptor's round(5 p) bins, not a GridShape binning
           {"stairs", "five-steps-plateau"},
           {"max_distance", 3.0},
           {"turned_over_reward", hexapod::kTurnedOverReward}};

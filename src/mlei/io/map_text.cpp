@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "mlei/core/error.hpp"
-#include "mlei/qd/grid_limits.hpp"
 #include "mlei/io/map_file.hpp"
 #include "mlei/io/text_numbers.hpp"
+#include "mlei/qd/grid_limits.hpp"
 
 namespace mlei::io {
 
@@ -82,9 +82,7 @@ TextHeader read_header(LineReader& lines, const MapReadOptions& options) {
 
   v = header_values(lines, line, "binning");
   expect_count(v, 1, lines.pos(), "binning");
-  if (v[0] == "floor") h.shape.binning = qd::Binning::Floor;
-  else if (v[0] == "round") h.shape.binning = qd::Binning::Round;
-  else throw InputError(lines.pos().str() + ": binning must be 'floor' or 'round'");
+  h.shape.binning = parse_binning(std::string(v[0]), lines.pos().str());
 
   v = header_values(lines, line, "genome_size");
   expect_count(v, 1, lines.pos(), "genome_size");
@@ -113,7 +111,7 @@ void write_map_text(std::ostream& out, const qd::GridArchive& archive) {
   out << '\n';
   row("lower", s.lower);
   row("upper", s.upper);
-  out << "binning: " << (s.binning == qd::Binning::Floor ? "floor" : "round") << '\n';
+  out << "binning: " << to_string(s.binning) << '\n';
   out << "genome_size: " << archive.genome_size() << '\n';
   out << "elites: " << archive.size() << '\n';
   out << "# cell, descriptor (" << s.dims() << "), reward, genome (" << archive.genome_size() << ")\n";

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "mlei/core/error.hpp"
-#include "mlei/qd/grid_limits.hpp"
 #include "mlei/io/map_file.hpp"
 #include "mlei/io/text_numbers.hpp"
+#include "mlei/qd/grid_limits.hpp"
 
 namespace mlei::io {
 

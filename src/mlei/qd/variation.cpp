@@ -30,6 +30,14 @@ double polynomial_step(double y, double eta, Rng& rng) {
 
 }  // namespace
 
+std::string to_string(MutationKind kind) { return kind == MutationKind::Grid ? "grid" : "polynomial"; }
+
+MutationKind parse_mutation_kind(const std::string& name, const std::string& what) {
+  if (name == "grid") return MutationKind::Grid;
+  if (name == "polynomial") return MutationKind::Polynomial;
+  throw InputError(what + ": mutation operator '" + name + "' is unknown (choose grid or polynomial)");
+}
+
 void VariationOptions::validate() const {
   require(std::isfinite(rate) && rate >= 0 && rate <= 1, "mutation rate must be in [0, 1], got " + std::to_string(rate));
   require(grid_steps >= 1, "mutation grid steps must be at least 1, got " + std::to_string(grid_steps));

@@ -1,6 +1,8 @@
 #pragma once
 // Variation operators of MAP-Elites: random genomes and mutations of an elite's genome.
 // Genomes live in [0, 1]^n; the task maps them to its own parameters.
+#include <string>
+
 #include "mlei/core/random.hpp"
 #include "mlei/core/types.hpp"
 
@@ -18,6 +20,10 @@ enum class MutationKind {
   /// continuous (random genomes are uniform in [0, 1]^n).
   Polynomial,
 };
+
+/// "grid" / "polynomial", and back (throws InputError on anything else, naming `what`).
+std::string to_string(MutationKind kind);
+MutationKind parse_mutation_kind(const std::string& name, const std::string& what = "mutation");
 
 struct VariationOptions {
   MutationKind kind = MutationKind::Grid;
