@@ -28,3 +28,9 @@ TEST(Random, UniformInBox) {
     EXPECT_LT(x[1], 11);
   }
 }
+
+TEST(Random, StreamTagsAreTheBytesOfTheirName) {
+  static_assert(stream_tag("maps") == 0x6d617073ull);
+  static_assert(stream_tag("rand") == 0x72616e64ull);
+  EXPECT_NE(stream_tag("mapsa"), stream_tag("maps"));
+}

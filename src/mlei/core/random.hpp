@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <random>
+#include <string_view>
 
 #include "mlei/core/types.hpp"
 
@@ -11,6 +12,14 @@ namespace mlei {
 
 /// Mixes a seed with a path of stream identifiers (SplitMix64 finaliser at each step).
 std::uint64_t derive_seed(std::uint64_t seed, std::initializer_list<std::uint64_t> path);
+
+/// A readable tag for a random stream, for derive_seed paths: the bytes of a short name, e.g.
+/// stream_tag("maps") = 0x6d617073. Names of up to 8 characters give distinct tags.
+constexpr std::uint64_t stream_tag(std::string_view name) {
+  std::uint64_t tag = 0;
+  for (char c : name) tag = (tag << 8) | static_cast<unsigned char>(c);
+  return tag;
+}
 
 class Rng {
  public:

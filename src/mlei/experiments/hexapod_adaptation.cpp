@@ -238,7 +238,7 @@ AdaptationResults run_adaptation(const AdaptationOptions& o,
   // Each replicate's maps, drawn once and shared by its variants (common random numbers).
   std::vector<std::vector<std::vector<MapRef>>> drawn(static_cast<std::size_t>(o.replicates));
   for (int r = 0; r < o.replicates; ++r) {
-    Rng rng(o.seed, {0x6d617073ull /* "maps" */, static_cast<std::uint64_t>(r)});
+    Rng rng(o.seed, {stream_tag("maps"), static_cast<std::uint64_t>(r)});
     for (const Situation& s : c.priors) {
       const auto& all = maps.at(s.name());
       std::vector<MapRef> chosen;

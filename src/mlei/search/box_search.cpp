@@ -91,7 +91,7 @@ BoxSearchResult random_search(const std::vector<const gp::GaussianProcess*>& gps
                               const acquisition::PriorChoice& choice, const acquisition::AcquisitionSpec& acq,
                               const BoxSearchOptions& o, std::uint64_t seed, int threads) {
   const int d = space.dim();
-  Rng rng(seed, {0x72616e64ull /* "rand" */});
+  Rng rng(seed, {stream_tag("rand")});
   const gp::GaussianProcess& any = *gps[static_cast<std::size_t>(choice.priors.front())];
   const int local = any.size() > 0 ? o.local_candidates : 0;
   const int count = o.random_candidates + local;

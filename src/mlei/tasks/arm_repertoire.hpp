@@ -1,7 +1,7 @@
 #pragma once
 // The arm repertoire, the classic MAP-Elites benchmark (Cully et al.; the pyribs tutorial): a
 // planar arm whose behavior is where its end effector ends up and whose quality is how smooth
-// the posture is. It is the task of `mlei map-elites --task arm` until the hexapod is wired.
+// the posture is: `mlei map-elites --task arm`, a task that runs in seconds beside the hexapod.
 #include <string>
 
 #include "mlei/core/grid.hpp"
