@@ -45,8 +45,7 @@ void run_adapt(AdaptArgs a, bool variants_given) {
   o.bo.signal_scale = a.signal_scale ? bo::parse_signal_scale(*a.signal_scale) : preset.signal_scale;
   o.bo.fit.restart_from_initial = a.fit_restart.value_or(preset.fit.restart_from_initial);
   o.adaptation_case = experiments::paper_case(a.case_id);
-  if (!variants_given && o.adaptation_case.right_prior < 0)
-    o.variants.erase(std::remove(o.variants.begin(), o.variants.end(), "ei-right"), o.variants.end());
+  if (!variants_given) o.variants = experiments::default_variants(o.adaptation_case);
   o.progress = !a.quiet;
   o.validate();
   a.maps.progress = !a.quiet;

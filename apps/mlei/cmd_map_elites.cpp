@@ -55,11 +55,7 @@ void check_paths(const MapElitesArgs& a) {
   if (!io::format_from_extension(a.out))
     throw InputError("--out " + a.out + ": unknown map format; use .bin (binary), .txt (text) or .dat (Sferes2)");
   if (a.resume && a.checkpoint.empty()) throw InputError("--resume needs --checkpoint FILE (the run to continue)");
-  if (a.resume && !fs::exists(a.checkpoint))
-    throw InputError("--resume: checkpoint " + a.checkpoint + " does not exist");
-  if (!a.resume && !a.checkpoint.empty() && fs::exists(a.checkpoint))
-    throw InputError("--checkpoint " + a.checkpoint +
-                     " already exists: pass --resume to continue that run, or remove the file to start over");
+  if (!a.checkpoint.empty()) qd::check_checkpoint_file(a.checkpoint, a.resume);
 }
 
 qd::MapElites start_or_resume(const MapElitesArgs& a, const MapElitesTask& task, const qd::MapElitesOptions& options,

@@ -311,3 +311,15 @@ TEST(HexapodReport, SummaryOfHandMadeRuns) {
   EXPECT_EQ(s.mlei_choices.at("flat"), 3);
   EXPECT_NE(format_summary(res, s).find("MLEI higher"), std::string::npos);
 }
+
+// ei-right needs a prior situation that corresponds to the target: cases B, D and F have none.
+TEST(HexapodCases, DefaultVariantsLeaveOutEiRightWhereNoPriorIsRight) {
+  for (const AdaptationCase& c : paper_cases()) {
+    const std::vector<std::string> v = default_variants(c);
+    const bool has_right = std::find(v.begin(), v.end(), "ei-right") != v.end();
+    EXPECT_EQ(has_right, c.right_prior >= 0) << c.id;
+    EXPECT_EQ(v.size(), has_right ? 4u : 3u) << c.id;
+    EXPECT_EQ(v.back(), "mlei") << c.id;
+  }
+  EXPECT_EQ(default_variants(paper_case("B")), (std::vector<std::string>{"ei-flat", "ei-random", "mlei"}));
+}

@@ -1,5 +1,6 @@
 // Checkpoint files: exact round trip, and every kind of damage gives an error naming the file.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -116,4 +117,26 @@ TEST(Checkpoint, TrimStatsKeepsRowsBeforeTheCheckpoint) {
   std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(all, "batch,x\n0,a\n1,b\n2,c\n");
   fs::remove(path);
+}
+
+TEST(Checkpoint, FileRulesOfARun) {
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("mlei_ck_rules_" + std::to_string(::getpid()) + ".ckpt");
+  std::filesystem::remove(path);
+  EXPECT_NO_THROW(check_checkpoint_file(path, false));  // a new run, a new file
+  try {
+    check_checkpoint_file(path, true);
+    ADD_FAILURE() << "resuming a missing checkpoint must fail";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("does not exist"), std::string::npos) << e.what();
+  }
+  std::ofstream(path) << "progress";
+  EXPECT_NO_THROW(check_checkpoint_file(path, true));
+  try {
+    check_checkpoint_file(path, false);
+    ADD_FAILURE() << "a new run must not overwrite a checkpoint";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("already exists"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
 }

@@ -198,6 +198,11 @@ const AdaptationCase& paper_case(const std::string& id) {
   throw InputError("unknown hexapod case '" + id + "' (choose A, B, C, D, E or F: the panels of the paper's Fig. 4)");
 }
 
+std::vector<std::string> default_variants(const AdaptationCase& adaptation_case) {
+  if (adaptation_case.right_prior < 0) return {"ei-flat", "ei-random", "mlei"};
+  return {"ei-flat", "ei-random", "ei-right", "mlei"};
+}
+
 void AdaptationOptions::validate() const {
   const AdaptationCase& c = adaptation_case;
   require(!c.priors.empty(), "hexapod adaptation: the case has no prior situation");

@@ -40,6 +40,9 @@ struct AdaptationCase {
 const std::vector<AdaptationCase>& paper_cases();
 /// By id ("A".."F", case-insensitive); throws InputError listing the ids.
 const AdaptationCase& paper_case(const std::string& id);
+/// The variants a case runs when none are asked for: ei-flat, ei-random, mlei, and ei-right where
+/// the case has a right prior.
+std::vector<std::string> default_variants(const AdaptationCase& adaptation_case);
 
 /// The cells a map may propose.
 enum class CellSet {

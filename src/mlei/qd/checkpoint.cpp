@@ -183,6 +183,14 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   return parse_checkpoint(content.str(), path.string());
 }
 
+void check_checkpoint_file(const std::filesystem::path& path, bool resume) {
+  const bool exists = std::filesystem::exists(path);
+  if (resume && !exists) throw InputError("checkpoint " + path.string() + " does not exist: there is no run to resume");
+  if (!resume && exists)
+    throw InputError("checkpoint " + path.string() +
+                     " already exists: resume that run, or remove the file to start over");
+}
+
 void check_resumable(const Checkpoint& cp, const std::string& source, const std::string& task,
                      const MapElitesOptions& options, std::uint64_t seed, const GridShape& shape, int genome_size) {
   const MapElites::State& s = cp.state;
