@@ -10,12 +10,12 @@ out=build/fuzz
 mkdir -p "$out/seeds" "$out/corpus"
 
 CXX="${CLANG_CXX:-clang++}"
-srcs=(fuzz/fuzz_map_readers.cpp src/mlei/io/text_numbers.cpp src/mlei/io/map_binary.cpp src/mlei/io/map_text.cpp
+srcs=(fuzz/fuzz_map_readers.cpp src/mlei/io/text_numbers.cpp src/mlei/qd/archive_codec.cpp src/mlei/io/map_text.cpp
       src/mlei/io/sferes_archive.cpp src/mlei/io/map_file.cpp src/mlei/qd/grid_archive.cpp src/mlei/core/grid.cpp
       src/mlei/core/atomic_file.cpp)
 # Rebuild only when a source changed.
-if [ ! -x "$out/fuzz_map_readers" ] || [ -n "$(find "${srcs[@]}" src/mlei/io src/mlei/qd/grid_archive.hpp \
-     src/mlei/core/grid.hpp -newer "$out/fuzz_map_readers" 2>/dev/null)" ]; then
+if [ ! -x "$out/fuzz_map_readers" ] || [ -n "$(find "${srcs[@]}" src/mlei/io src/mlei/qd src/mlei/core \
+     -newer "$out/fuzz_map_readers" 2>/dev/null)" ]; then
   echo "fuzz: building $out/fuzz_map_readers with $CXX"
   "$CXX" -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
     -I src -I /usr/include/eigen3 "${srcs[@]}" -lz -o "$out/fuzz_map_readers"
