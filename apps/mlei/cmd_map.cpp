@@ -36,7 +36,6 @@ io::MapReadOptions read_options(const MapArgs& a) {
   io::MapReadOptions o;
   if (a.descriptor_dims < 0) throw InputError("--descriptor-dims must be 0 (infer) or positive");
   if (a.bins < 1) throw InputError("--bins must be at least 1");
-
   if (a.range.size() != 2 || !(a.range[0] < a.range[1])) throw InputError("--range needs two numbers LOW HIGH, LOW < HIGH");
   o.sferes.descriptor_dims = a.descriptor_dims;
   o.sferes.bins = a.bins;

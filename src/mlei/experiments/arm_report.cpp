@@ -13,7 +13,6 @@ namespace mlei::experiments {
 
 namespace {
 
-
 std::string fmt(const char* f, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, f, v);

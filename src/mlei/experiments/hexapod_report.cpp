@@ -12,7 +12,6 @@
 namespace mlei::experiments {
 namespace {
 
-
 // The best distance after `trial` trials, one value per replicate of `variant`.
 std::vector<double> best_after(const AdaptationResults& res, const std::string& variant, int trial) {
   std::vector<double> v;

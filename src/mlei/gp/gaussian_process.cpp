@@ -146,17 +146,12 @@ void GaussianProcess::solve_alpha() {
 }
 
 Prediction GaussianProcess::predict(const Vector& u, double prior_value) const {
-  Vector mean, var;
-  Matrix U = u;
-  Vector p(1);
-  p[0] = prior_value;
-  predict(U, p, mean, var);
-  return {mean[0], var[0]};
+  Eigen::ArrayXd mean, variance;
+  predict_rows(u.transpose(), Eigen::Map<const Vector>(&prior_value, 1), mean, variance);
+  return {mean[0], variance[0]};
 }
 
 void GaussianProcess::predict(const Matrix& U, const Vector& prior_values, Vector& mean, Vector& variance) const {
-  require(U.rows() == dim(),
-          "GP: prediction points have " + std::to_string(U.rows()) + " dimensions, expected " + std::to_string(dim()));
   Eigen::ArrayXd m, v;
   predict_rows(U.transpose(), prior_values, m, v);
   mean = m.matrix();
@@ -165,9 +160,12 @@ void GaussianProcess::predict(const Matrix& U, const Vector& prior_values, Vecto
 
 void GaussianProcess::predict_rows(const Eigen::Ref<const Matrix>& Pt, const Eigen::Ref<const Vector>& prior_values,
                                    Eigen::ArrayXd& mean, Eigen::ArrayXd& variance) const {
-  require(Pt.cols() == dim(),
-          "GP: prediction points have " + std::to_string(Pt.cols()) + " dimensions, expected " + std::to_string(dim()));
-  require(prior_values.size() == Pt.rows(), "GP: one prior value per prediction point is needed");
+  // Checked without building the messages: this runs for every block of a search and every point
+  // an NLopt search evaluates.
+  if (Pt.cols() != dim())
+    throw InputError("GP: prediction points have " + std::to_string(Pt.cols()) + " dimensions, expected " +
+                     std::to_string(dim()));
+  if (prior_values.size() != Pt.rows()) throw InputError("GP: one prior value per prediction point is needed");
   const Eigen::Index n = size();
   const double sa2 = scaling_.scale_std * scaling_.scale_std, sb2 = scaling_.offset_std * scaling_.offset_std;
   mean = prior_values.array();

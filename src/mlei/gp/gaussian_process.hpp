@@ -94,10 +94,6 @@ class GaussianProcess {
   /// Cholesky factor L of K (+ jitter), lower triangular, and alpha = K^-1 r.
   const Matrix& cholesky() const { return L_; }
   const Vector& alpha() const { return alpha_; }
-  /// [L^-T, alpha] (n x (n + 1)), kept with the factorisation: for the cross-covariances C (m x n)
-  /// of m points, the last column of C [L^-T, alpha] is k^T K^-1 r (the means' correction) and the
-  /// squared norms of the rows of the others are k^T K^-1 k (the variances' reduction).
-  const Matrix& posterior_factors() const { return factors_; }
   /// Jitter added to the diagonal on top of the noise by the last factorisation (0 normally).
   double jitter() const { return jitter_; }
   /// Best observed reward (the M_t of EI); -inf for an empty GP.
@@ -114,7 +110,11 @@ class GaussianProcess {
   double jitter_ = 0;
   Matrix X_;  // d x n
   Vector y_, r_, p_, extra_, alpha_;
-  Matrix L_, factors_;
+  Matrix L_;
+  // [L^-T, alpha] (n x (n + 1)), kept with the factorisation: for the cross-covariances C (m x n)
+  // of m points, the last column of C [L^-T, alpha] is k^T K^-1 r (the means' correction) and the
+  // squared norms of the rows of the others are k^T K^-1 k (the variances' reduction).
+  Matrix factors_;
 };
 
 /// Cholesky factor of K with a bounded jitter escalation: if K is not positive definite,

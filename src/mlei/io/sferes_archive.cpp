@@ -100,7 +100,7 @@ qd::GridArchive read_sferes_archive(std::istream& in, const std::string& source_
                      std::to_string(dims) + " descriptor values, a reward and at least one gene");
   int genome_size = static_cast<int>(t.width) - dims - 1;
   qd::checked_cells(std::vector<long long>(static_cast<std::size_t>(dims), o.bins), options.max_cells,
-                        source_name + ": " + std::to_string(dims) + " dimensions of " + std::to_string(o.bins) + " bins");
+                    source_name + ": " + std::to_string(dims) + " dimensions of " + std::to_string(o.bins) + " bins");
   qd::GridShape shape{std::vector<int>(static_cast<std::size_t>(dims), o.bins), Vector::Constant(dims, o.lower),
                       Vector::Constant(dims, o.upper), o.binning};
   qd::GridArchive archive(shape, genome_size);

@@ -202,7 +202,8 @@ void check_resumable(const Checkpoint& cp, const std::string& source, const std:
   if (s.seed != seed) refuse("it was made with seed " + std::to_string(s.seed) + ", not " + std::to_string(seed));
   const MapElitesOptions& o = s.options;
   if (o.initial != options.initial)
-    refuse("it was made with an initial batch of " + std::to_string(o.initial) + ", not " + std::to_string(options.initial));
+    refuse("it was made with an initial batch of " + std::to_string(o.initial) + ", not " +
+           std::to_string(options.initial));
   if (o.batch != options.batch)
     refuse("it was made with batches of " + std::to_string(o.batch) + ", not " + std::to_string(options.batch));
   if (!(o.variation == options.variation)) refuse("it was made with other mutation options");

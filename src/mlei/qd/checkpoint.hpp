@@ -28,13 +28,13 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& check
 /// Throws InputError naming the file if it is missing, not a checkpoint, of another version,
 /// truncated or corrupt (checksum mismatch).
 Checkpoint read_checkpoint(const std::filesystem::path& path);
+/// The same, from memory (`source` names it in errors).
+Checkpoint parse_checkpoint(const std::string& bytes, const std::string& source);
+std::string serialize_checkpoint(const Checkpoint& checkpoint);
 
 /// The rules of the checkpoint file of a run: to resume, it must exist; a new run must not
 /// overwrite one (it holds an earlier run's progress). Throws InputError saying which.
 void check_checkpoint_file(const std::filesystem::path& path, bool resume);
-/// The same, from memory (`source` names it in errors).
-Checkpoint parse_checkpoint(const std::string& bytes, const std::string& source);
-std::string serialize_checkpoint(const Checkpoint& checkpoint);
 
 /// Throws InputError, naming the checkpoint and what differs, unless the checkpoint was made
 /// for the same task, options, seed and grid as the run about to resume it.

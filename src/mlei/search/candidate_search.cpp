@@ -118,11 +118,12 @@ SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProce
     const double w = choice.log_weights[c];
     Best& best = local[task];
     best.position = c;
-    if (acq.kind == acquisition::AcquisitionKind::Ei && w + f.log_ei_bound < threshold.load(std::memory_order_relaxed)) return;
+    if (acq.kind == acquisition::AcquisitionKind::Ei && w + f.log_ei_bound < threshold.load(std::memory_order_relaxed))
+      return;
     const auto offers = offered.col(p).segment(start, len);
     if (!offers.any()) return;
 
-    Eigen::ArrayXd mean, sigma;
+    Eigen::ArrayXd mean, sigma;  // sigma holds the variance until its square root is taken in place
     gp.predict_rows(Ut_.middleRows(start, len), prior_values_.col(p).segment(start, len), mean, sigma);
     sigma = sigma.sqrt();
 

@@ -7,8 +7,10 @@
 namespace mlei::tasks {
 
 void ArmRepertoireOptions::validate() const {
-  require(dofs >= 1 && dofs <= 1000, "arm repertoire: the number of joints (dofs) must be in [1, 1000], got " + std::to_string(dofs));
-  require(bins >= 1 && bins <= 10000, "arm repertoire: the bins per axis (bins) must be in [1, 10000], got " + std::to_string(bins));
+  require(dofs >= 1 && dofs <= 1000,
+          "arm repertoire: the number of joints (dofs) must be in [1, 1000], got " + std::to_string(dofs));
+  require(bins >= 1 && bins <= 10000,
+          "arm repertoire: the bins per axis (bins) must be in [1, 10000], got " + std::to_string(bins));
 }
 
 ArmRepertoire::ArmRepertoire(ArmRepertoireOptions options)
