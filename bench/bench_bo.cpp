@@ -56,7 +56,7 @@ HexapodSizedProblem make_problem(bool fit) {
   }
   pb.values.resize(N, 35);
   for (int p = 0; p < 35; ++p) pb.values.col(p) = priors[p]->evaluate(pb.U);
-  for (int p = 0; p < 35; ++p) pb.gps.emplace_back(gp::Kernel(gp::KernelType::SquaredExponentialArd, 6));
+  for (int p = 0; p < 35; ++p) pb.gps.emplace_back(gp::Kernel(gp::KernelType::kSquaredExponentialArd, 6));
   for (int t = 0; t < 10; ++t) {
     Eigen::Index i = static_cast<Eigen::Index>(rng.index(static_cast<std::size_t>(N)));
     double y = 0.8 * std::exp(-3.0 * (pb.U.col(i) - Vector::Constant(6, 0.4)).squaredNorm()) + 0.05 * rng.normal();
@@ -122,7 +122,7 @@ void BM_KernelCrossRows(benchmark::State& state) {
   Rng rng(7);
   Matrix X(6, 10);
   for (Eigen::Index i = 0; i < X.cols(); ++i) X.col(i) = rng.uniform(Vector::Zero(6), Vector::Ones(6));
-  gp::Kernel kernel(gp::KernelType::SquaredExponentialArd, 6);
+  gp::Kernel kernel(gp::KernelType::kSquaredExponentialArd, 6);
   Vector theta = Vector::Zero(7);
   theta.head(6).setConstant(std::log(state.range(0) == 1 ? 0.02 : 1.0));
   kernel.set_log_params(theta);

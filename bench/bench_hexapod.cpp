@@ -7,7 +7,7 @@
 #include "mlei/tasks/hexapod/controller.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
 
-using namespace mlei::hexapod;
+using namespace mlei::tasks::hexapod;
 
 namespace {
 

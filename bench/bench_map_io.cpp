@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "mlei/io/map_file.hpp"
-#include "mlei/io/map_plot.hpp"
 
 namespace {
 
@@ -18,8 +17,8 @@ const mlei::qd::GridArchive& fixture() {
 
 std::string encoded(mlei::io::MapFormat f) {
   std::ostringstream out;
-  if (f == mlei::io::MapFormat::Binary) mlei::io::write_map_binary(out, fixture());
-  else if (f == mlei::io::MapFormat::Text) mlei::io::write_map_text(out, fixture());
+  if (f == mlei::io::MapFormat::kBinary) mlei::io::write_map_binary(out, fixture());
+  else if (f == mlei::io::MapFormat::kText) mlei::io::write_map_text(out, fixture());
   else mlei::io::write_sferes_archive(out, fixture());
   return out.str();
 }
@@ -38,13 +37,8 @@ void BM_Write(benchmark::State& state) {
   state.SetLabel(std::string(mlei::io::format_name(f)));
 }
 
-void BM_Render(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(mlei::io::encode_png(mlei::io::render_map(fixture())).size());
-}
-
 }  // namespace
 
 BENCHMARK(BM_Read)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Write)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -33,7 +33,7 @@ struct Args {
   int best = 50, others = 50;
   double duration = 10;
   int threads = 0;
-  hexapod::ModelOptions candidate, reference;
+  tasks::hexapod::ModelOptions candidate, reference;
 };
 
 std::vector<Vector> sample_gaits(const Args& a) {
@@ -52,20 +52,20 @@ std::vector<Vector> sample_gaits(const Args& a) {
 
 struct Replay {
   std::vector<double> distance, seconds;
-  std::vector<hexapod::EpisodeResult> episodes;
+  std::vector<tasks::hexapod::EpisodeResult> episodes;
   double tripod = 0;
 
   bool alive(std::size_t i) const { return episodes[i].alive; }
   // Episodes MuJoCo could not integrate: the step is too large for the gait.
   long unstable() const {
     return std::count_if(episodes.begin(), episodes.end(),
-                         [](const auto& e) { return e.end == hexapod::EpisodeEnd::kUnstable; });
+                         [](const auto& e) { return e.end == tasks::hexapod::EpisodeEnd::kUnstable; });
   }
 };
 
-Replay replay(const Args& a, const std::vector<Vector>& gaits, const hexapod::ModelOptions& model) {
-  const auto scenario = hexapod::Scenario::parse(a.env, "none", "36", model);
-  hexapod::EpisodeOptions episode;
+Replay replay(const Args& a, const std::vector<Vector>& gaits, const tasks::hexapod::ModelOptions& model) {
+  const auto scenario = tasks::hexapod::Scenario::parse(a.env, "none", "36", model);
+  tasks::hexapod::EpisodeOptions episode;
   episode.duration = a.duration;
   Replay r;
   r.distance.resize(gaits.size());
@@ -73,15 +73,15 @@ Replay replay(const Args& a, const std::vector<Vector>& gaits, const hexapod::Mo
   r.episodes.resize(gaits.size());
   parallel_for(gaits.size(), a.threads, [&](std::size_t i) {
     const auto start = std::chrono::steady_clock::now();
-    r.episodes[i] = hexapod::simulate(scenario, gaits[i], episode);
+    r.episodes[i] = tasks::hexapod::simulate(scenario, gaits[i], episode);
     r.seconds[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     r.distance[i] = r.episodes[i].distance;  // also for a dead robot: where it got to
   });
-  r.tripod = hexapod::simulate(scenario, hexapod::tripod_gait_36(), episode).distance;
+  r.tripod = tasks::hexapod::simulate(scenario, tasks::hexapod::tripod_gait_36(), episode).distance;
   return r;
 }
 
-void add_physics(CLI::App& app, hexapod::ModelOptions& o, const std::string& prefix) {
+void add_physics(CLI::App& app, tasks::hexapod::ModelOptions& o, const std::string& prefix) {
   app.add_option("--" + prefix + "dt", o.time_step, "time step (s)")->capture_default_str();
   app.add_option("--" + prefix + "solver", o.solver, "PGS, Newton or CG")->capture_default_str();
   app.add_option("--" + prefix + "iterations", o.solver_iterations, "constraint solver iterations")

@@ -4,11 +4,14 @@ include(GoogleTest)
 # Tests read real data from the read-only shared folder beside the checkout.
 get_filename_component(MLEI_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
 
+set(MLEI_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
 # mlei_add_test(NAME SOURCES ... LIBS ... [LABELS ...])
 function(mlei_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main mlei_warnings)
+  target_include_directories(${name} PRIVATE ${MLEI_TESTS_DIR})  # run_mlei.hpp
   target_compile_definitions(${name} PRIVATE MLEI_SHARED_DIR="${MLEI_SHARED_DIR}"
                                              MLEI_BINARY_DIR="${PROJECT_BINARY_DIR}")
   set(props TIMEOUT 600)

@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "figures.hpp"
 #include "mlei/core/error.hpp"
+#include "mlei/core/progress.hpp"
 #include "mlei/experiments/arm_report.hpp"
 
 namespace mlei::cli {
@@ -42,7 +43,7 @@ void run_arm(const ArmArgs& a) {
   o.bo.box_search.local_candidates = a.local_candidates.value_or(preset.box_search.local_candidates);
   o.bo.box_search.local_scale = a.local_scale.value_or(preset.box_search.local_scale);
   o.bo.kernel = gp::parse_kernel_type(a.kernel);
-  o.progress = !a.quiet;
+  if (!a.quiet) o.progress = stderr_progress_bar();
   o.validate();
   std::filesystem::path out(a.out);
   if (!a.quiet)

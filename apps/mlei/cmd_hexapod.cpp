@@ -24,8 +24,8 @@ struct HexapodRunArgs {
   std::string env = "flat", damage = "none", ctrl = "54";
   double duration = 10.0;
   std::string trajectory, render;
-  hexapod::ModelOptions model;
-  hexapod::RenderOptions camera;
+  tasks::hexapod::ModelOptions model;
+  tasks::hexapod::RenderOptions camera;
 };
 
 std::vector<double> parse_numbers(const std::string& text, const std::string& where) {
@@ -64,27 +64,27 @@ void run(const HexapodRunArgs& a) {
   if (a.params_text.empty() == a.params_file.empty())
     throw InputError("give the gait with exactly one of --params or --params-file");
   if (a.line != 0 && a.params_file.empty()) throw InputError("--line needs --params-file");
-  hexapod::ModelOptions model = a.model;
-  const hexapod::Scenario scenario = hexapod::Scenario::parse(a.env, a.damage, a.ctrl, model);
+  tasks::hexapod::ModelOptions model = a.model;
+  const tasks::hexapod::Scenario scenario = tasks::hexapod::Scenario::parse(a.env, a.damage, a.ctrl, model);
   const std::vector<double> values = a.params_file.empty()
                                          ? parse_numbers(a.params_text, "--params")
                                          : read_params_file(a.params_file, a.line, scenario.parameter_count());
   const Vector params = Eigen::Map<const Vector>(values.data(), static_cast<Eigen::Index>(values.size()));
-  hexapod::EpisodeOptions options;
+  tasks::hexapod::EpisodeOptions options;
   options.duration = a.duration;
   options.record_trajectory = !a.trajectory.empty();
-  const hexapod::EpisodeResult r = a.render.empty()
-                                       ? hexapod::simulate(scenario, params, options)
-                                       : hexapod::simulate_and_render(scenario, params, options, a.camera, a.render);
+  const tasks::hexapod::EpisodeResult r = a.render.empty()
+                                       ? tasks::hexapod::simulate(scenario, params, options)
+                                       : tasks::hexapod::simulate_and_render(scenario, params, options, a.camera, a.render);
   std::printf("scenario: %s\n", scenario.name().c_str());
   std::printf("reward: %.6g\n", r.reward);
   std::printf("alive: %s\n", r.alive ? "true" : "false");
-  std::printf("end: %s after %.3g s (distance %.6g m)\n", std::string(hexapod::episode_end_name(r.end)).c_str(), r.time,
+  std::printf("end: %s after %.3g s (distance %.6g m)\n", std::string(tasks::hexapod::episode_end_name(r.end)).c_str(), r.time,
               r.distance);
   std::printf("orientation: %s\n", join(r.orientation).c_str());
   std::printf("duty_cycle: %s\n", join(r.duty_cycle).c_str());
   if (r.trajectory) {
-    hexapod::write_trajectory_csv(a.trajectory, *r.trajectory);
+    tasks::hexapod::write_trajectory_csv(a.trajectory, *r.trajectory);
     std::printf("trajectory: %s (%zu rows)\n", a.trajectory.c_str(), r.trajectory->size());
   }
   if (!a.render.empty()) std::printf("render: %s\n", a.render.c_str());

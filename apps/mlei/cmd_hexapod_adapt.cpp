@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "figures.hpp"
 #include "mlei/core/error.hpp"
+#include "mlei/core/progress.hpp"
 #include "mlei/experiments/hexapod_report.hpp"
 
 namespace mlei::cli {
@@ -46,9 +47,9 @@ void run_adapt(AdaptArgs a, bool variants_given) {
   o.bo.fit.restart_from_initial = a.fit_restart.value_or(preset.fit.restart_from_initial);
   o.adaptation_case = experiments::paper_case(a.case_id);
   if (!variants_given) o.variants = experiments::default_variants(o.adaptation_case);
-  o.progress = !a.quiet;
+  if (!a.quiet) o.progress = stderr_progress_bar();
   o.validate();
-  a.maps.progress = !a.quiet;
+  if (!a.quiet) a.maps.progress = stderr_progress_bar();
   a.maps.threads = o.threads;
   a.maps.validate();
   const std::filesystem::path out = a.out.empty() ? "results/hexapod_" + o.adaptation_case.id : a.out;
@@ -73,17 +74,19 @@ void run_adapt(AdaptArgs a, bool variants_given) {
 void add_hexapod_adapt_command(CLI::App& hexapod) {
   auto args = std::make_shared<AdaptArgs>();
   AdaptArgs& a = *args;
-  std::string cases;
-  for (const experiments::AdaptationCase& c : experiments::paper_cases())
+  std::string cases, with_right;
+  for (const experiments::AdaptationCase& c : experiments::paper_cases()) {
     cases += "  " + c.id + "  " + c.description + "\n";
+    if (c.right_prior >= 0) with_right += (with_right.empty() ? "" : ", ") + c.id;
+  }
   CLI::App* cmd = hexapod.add_subcommand(
       "adapt",
       "The hexapod adaptation experiments of the paper (section IV-B, Fig. 4): the robot, in a situation\n"
       "it has no map for, runs Bayesian optimisation over the cells of behavior-performance maps built\n"
       "by MAP-Elites in other situations. Cases (--case):\n" +
           cases +
-          "Variants: ei-flat (IT&E: one flat-ground map), ei-random (a random map each trial), ei-right (one\n"
-          "map of the actual stairs or damage: cases A, C, E) and mlei. Missing maps are built first and\n"
+          "Variants: see --variants (ei-right only in cases " + with_right +
+          "). Missing maps are built first and\n"
           "cached in --maps (MAP-Elites, --map-evaluations each: at the default budget 1.3-4.5 minutes per\n"
           "map on the 2-core test machines, so 1.3-4.5 hours for the 60 maps of case A;\n"
           "--maps-per-situation 5 --map-evaluations 4000 takes 6-18 minutes); writes trials.csv, a summary\n"
@@ -132,9 +135,10 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
   cmd->add_option("--maps-per-replicate", a.options.maps_per_replicate,
                   "Maps each replicate draws per prior situation (the paper: 5)")
       ->capture_default_str();
-  auto* variants = cmd->add_option("--variants", a.options.variants,
-                                   "Variants: ei-flat ei-random ei-right mlei (default: those the case allows)")
-                       ->delimiter(',');
+  std::string variants_help = "Variants to run, comma-separated (default: those the case allows):";
+  for (const experiments::AdaptationVariant& v : experiments::adaptation_variants())
+    variants_help += "\n  " + v.name + std::string(11 - std::min<std::size_t>(10, v.name.size()), ' ') + v.description;
+  auto* variants = cmd->add_option("--variants", a.options.variants, variants_help)->delimiter(',');
   cmd->add_option("--test-iterations", a.options.test_iterations,
                   "Trials after which MLEI is compared with each baseline")
       ->delimiter(',')

@@ -1,14 +1,17 @@
 // `mlei map info | convert | plot`: look at, convert and draw behavior-performance maps in any of
 // the formats of docs/map-format.md (mlei binary, mlei text, Sferes2 archive_*.dat).
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
+#include "figures.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/io/map_file.hpp"
-#include "mlei/io/map_plot.hpp"
 #include "mlei/io/map_summary.hpp"
 #include "mlei/io/text_numbers.hpp"
 
@@ -16,11 +19,10 @@ namespace mlei::cli {
 namespace {
 
 struct MapArgs {
-  std::string input, output, png;
+  std::string input, output, figure;
   int descriptor_dims = 0, bins = 5;
   std::string binning = "round";
   std::vector<double> range{0.0, 1.0};
-  int cell_px = 0;
   std::vector<double> scale;
 };
 
@@ -47,7 +49,7 @@ io::MapReadOptions read_options(const MapArgs& a) {
 
 qd::GridArchive load(const MapArgs& a, io::MapReadReport& report) {
   qd::GridArchive archive = io::load_map(a.input, read_options(a), &report);
-  if (report.format == io::MapFormat::Sferes)
+  if (report.format == io::MapFormat::kSferes)
     std::printf("sferes import: %zu lines, descriptor dims %d (%s), genome size %d, %zu lines merged into already "
                 "filled cells (the better kept)\n",
                 report.lines, report.descriptor_dims, report.descriptor_dims_rule.c_str(), report.genome_size,
@@ -93,26 +95,33 @@ void convert(const MapArgs& a) {
   io::save_map(a.output, archive, *out_format);
   std::printf("wrote %s: %s format, %zu elites in %zu cells\n", a.output.c_str(),
               std::string(io::format_name(*out_format)).c_str(), archive.size(), archive.cells());
-  if (*out_format == io::MapFormat::Sferes)
+  if (*out_format == io::MapFormat::kSferes)
     std::printf("note: a Sferes archive keeps no grid shape; read it back with the same --bins, --binning, --range\n");
 }
 
+// The map goes to python/plot_map.py as a temporary text map, so the script reads one format
+// whatever the input was (the import options apply here).
 void plot(const MapArgs& a) {
-  if (a.png.empty()) throw InputError("--out is required: the PNG file to write");
-  if (a.cell_px < 0) throw InputError("--cell-px must be positive (0 picks a size)");
-  io::MapPlotOptions o;
-  o.cell_px = a.cell_px;
-  if (!a.scale.empty()) {
-    if (a.scale.size() != 2 || !(a.scale[0] < a.scale[1])) throw InputError("--scale needs two numbers MIN MAX, MIN < MAX");
-    o.reward_min = a.scale[0];
-    o.reward_max = a.scale[1];
-  }
+  if (!a.scale.empty() && (a.scale.size() != 2 || !(a.scale[0] < a.scale[1])))
+    throw InputError("--scale needs two numbers MIN MAX, MIN < MAX");
   io::MapReadReport report;
-  qd::GridArchive archive = load(a, report);
-  o.title = std::filesystem::path(a.input).filename().string() + " (" + std::to_string(archive.dims()) + "-D, " +
-            std::to_string(archive.size()) + " ELITES)";
-  io::plot_map(a.png, archive, o);
-  std::printf("wrote %s\n", a.png.c_str());
+  const qd::GridArchive archive = load(a, report);
+  const std::filesystem::path text =
+      std::filesystem::temp_directory_path() / ("mlei-plot-" + std::to_string(::getpid()) + ".txt");
+  io::save_map(text, archive, io::MapFormat::kText);
+  std::vector<std::string> args{text.string(), a.figure, "--title",
+                                std::filesystem::path(a.input).filename().string() + " (" +
+                                    std::to_string(archive.dims()) + "-D, " + std::to_string(archive.size()) +
+                                    " elites)"};
+  if (!a.scale.empty()) args.insert(args.end(), {"--scale", num(a.scale[0]), num(a.scale[1])});
+  const PythonRun run = run_python("plot_map.py", args);
+  std::error_code ignored;
+  std::filesystem::remove(text, ignored);
+  if (run.exit_code != 0)
+    throw Error("the map could not be drawn (plot_map.py exited with " + std::to_string(run.exit_code) +
+                "): it needs python3 with matplotlib and numpy (Debian: python3-matplotlib). The command was: " +
+                run.command);
+  std::printf("wrote %s\n", a.figure.c_str());
 }
 
 void add_import_options(CLI::App* cmd, MapArgs& a) {
@@ -155,12 +164,12 @@ void add_map_command(CLI::App& app) {
 
   auto* plot_cmd = map->add_subcommand(
       "plot",
-      "Draw a PNG heat-map of a map's rewards. Dimensions are nested 2-D grids (Cully et al. 2015): dims 0, 1\n"
-      "place a cell in a small grid, dims 2, 3 the small grid in a block, dims 4, 5 the block. Empty cells are grey.");
+      "Draw a heat-map of a map's rewards with matplotlib (python/plot_map.py). Dimensions are nested 2-D grids\n"
+      "(Cully et al. 2015): dims 0, 1 place a cell in a small grid, dims 2, 3 the small grid in a block, dims 4, 5\n"
+      "the block. Empty cells are grey.");
   plot_cmd->add_option("FILE", args->input, "The map file")->required();
-  plot_cmd->add_option("--out", args->png, "The PNG file to write")->required();
-  plot_cmd->add_option("--cell-px", args->cell_px, "Pixels per cell (0 = fit the map in about 720 x 720)")
-      ->capture_default_str();
+  plot_cmd->add_option("--out", args->figure, "The figure to write; its extension picks the format: .png, .svg, .pdf")
+      ->required();
   plot_cmd->add_option("--scale", args->scale, "Colour scale MIN MAX (default: the map's lowest and highest reward)")
       ->expected(2);
   add_import_options(plot_cmd, *args);

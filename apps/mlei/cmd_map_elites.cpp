@@ -12,6 +12,7 @@
 #include "mlei/core/error.hpp"
 #include "mlei/core/interrupt.hpp"
 #include "mlei/core/parallel.hpp"
+#include "mlei/core/progress.hpp"
 #include "mlei/io/map_file.hpp"
 #include "mlei/qd/checkpoint.hpp"
 #include "mlei/qd/local_evaluation.hpp"
@@ -109,7 +110,7 @@ void run(const MapElitesArgs& a) {
     ro.stats = a.stats;
     ro.qd_offset = task.qd_offset;
     ro.task = task.description;
-    ro.progress = !a.quiet;
+    if (!a.quiet) ro.progress = stderr_progress_bar();
     // Over MPI the ranks get the signals too and stop on their own; graceful stops are local.
     std::optional<InterruptGuard> guard;
     if (!a.mpi) {

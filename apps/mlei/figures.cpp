@@ -1,5 +1,7 @@
 #include "figures.hpp"
 
+#include <sys/wait.h>
+
 #include <cstdio>
 #include <cstdlib>
 
@@ -20,16 +22,24 @@ std::filesystem::path python_dir() {
   return std::filesystem::path(MLEI_SOURCE_DIR) / "python";
 }
 
+PythonRun run_python(const std::string& script, const std::vector<std::string>& args) {
+  PythonRun run;
+  run.command = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  run.command += " " + quote((python_dir() / script).string());
+  for (const std::string& a : args) run.command += " " + quote(a);
+  std::fflush(stdout);  // keep our lines before the script's
+  const int status = std::system(run.command.c_str());
+  run.exit_code = status == -1 ? -1 : (WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
+  return run;
+}
+
 void draw_figures(const std::string& script, const std::filesystem::path& dir, const std::vector<std::string>& names) {
-  std::filesystem::path path = python_dir() / script;
-  // Debian's python3 has python3-matplotlib; a python3 of another installation may not.
-  std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  std::string cmd = python + " " + quote(path.string()) + " " + quote(dir.string());
-  int rc = std::system(cmd.c_str());
-  if (rc != 0) {
-    std::fprintf(stderr, "warning: the figures could not be drawn (%s exited with %d); the results are kept.\n"
+  const PythonRun run = run_python(script, {dir.string()});
+  if (run.exit_code != 0) {
+    std::fprintf(stderr,
+                 "warning: the figures could not be drawn (%s exited with %d); the results are kept.\n"
                  "         Install python3-matplotlib and run: %s\n",
-                 script.c_str(), rc, cmd.c_str());
+                 script.c_str(), run.exit_code, run.command.c_str());
     return;
   }
   std::string list;

@@ -1,10 +1,20 @@
 #pragma once
-// Figures are drawn by the matplotlib scripts of python/ from the CSV files a job wrote.
+// Every figure is drawn by a matplotlib script of python/ (one plotting path, PNG and SVG): the
+// experiments' figures from the CSV files a job wrote, the map heat-map from a text map.
 #include <filesystem>
 #include <string>
 #include <vector>
 
 namespace mlei::cli {
+
+struct PythonRun {
+  int exit_code = 0;
+  std::string command;  ///< as a shell would run it, for the user to rerun by hand
+};
+
+/// Runs python/<script> with these arguments (Debian's /usr/bin/python3 where it exists: it has
+/// python3-matplotlib; a python3 of another installation may not).
+PythonRun run_python(const std::string& script, const std::vector<std::string>& args);
 
 /// Runs python/<script> on `dir`; prints where the figures are, or a warning with the command
 /// to run by hand if python3 or matplotlib is missing (the results are kept either way).

@@ -15,7 +15,6 @@ namespace {
 std::string with_flags(std::string message) {
   static const std::pair<const char*, const char*> kFlags[] = {
       {"SferesImportOptions::descriptor_dims", "--descriptor-dims"},
-      {"MapPlotOptions::cell_px", "--cell-px"},
   };
   for (const auto& [field, flag] : kFlags) {
     const std::string name(field);

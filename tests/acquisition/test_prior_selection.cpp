@@ -10,21 +10,21 @@ using namespace mlei::acquisition;
 
 TEST(PriorSelection, MleiWeighsEveryPriorByItsLikelihood) {
   Rng rng(1);
-  PriorChoice c = choose_priors(PriorSelection::Mlei, {-3, -1, -2}, 0, rng);
+  PriorChoice c = choose_priors(PriorSelection::kMlei, {-3, -1, -2}, 0, rng);
   EXPECT_EQ(c.priors, (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(c.log_weights, (std::vector<double>{-3, -1, -2}));
 }
 
 TEST(PriorSelection, FixedAndRandom) {
   Rng rng(1);
-  PriorChoice f = choose_priors(PriorSelection::Fixed, {-3, -1, -2}, 2, rng);
+  PriorChoice f = choose_priors(PriorSelection::kFixed, {-3, -1, -2}, 2, rng);
   EXPECT_EQ(f.priors, std::vector<int>{2});
   EXPECT_EQ(f.log_weights, std::vector<double>{0.0});
   std::set<int> seen;
-  for (int i = 0; i < 200; ++i) seen.insert(choose_priors(PriorSelection::Random, {0, 0, 0, 0}, 0, rng).priors[0]);
+  for (int i = 0; i < 200; ++i) seen.insert(choose_priors(PriorSelection::kRandom, {0, 0, 0, 0}, 0, rng).priors[0]);
   EXPECT_EQ(seen.size(), 4u);
-  EXPECT_THROW(choose_priors(PriorSelection::Fixed, {0, 0}, 2, rng), InputError);
-  EXPECT_THROW(choose_priors(PriorSelection::Mlei, {}, 0, rng), InputError);
+  EXPECT_THROW(choose_priors(PriorSelection::kFixed, {0, 0}, 2, rng), InputError);
+  EXPECT_THROW(choose_priors(PriorSelection::kMlei, {}, 0, rng), InputError);
   EXPECT_THROW(parse_prior_selection("best"), InputError);
 }
 

@@ -85,7 +85,7 @@ TEST(Optimizer, DeterministicForASeedWhateverTheThreads) {
     Options o;
     o.seed = seed;
     o.threads = threads;
-    o.selection = acquisition::PriorSelection::Random;
+    o.selection = acquisition::PriorSelection::kRandom;
     Optimizer opt =
         finite ? Optimizer(Box::unit(2), grid_candidates(21), priors, o) : Optimizer(Box::unit(2), priors, o);
     opt.run(objective, 7);
@@ -108,7 +108,7 @@ TEST(Optimizer, TraceRecordsEveryIteration) {
   std::vector<Vector> centres = three_centres();
   Options o;
   o.initial_samples = 2;
-  o.selection = acquisition::PriorSelection::Fixed;
+  o.selection = acquisition::PriorSelection::kFixed;
   o.fixed_prior = 2;
   Optimizer opt(Box::unit(2), bump_priors(centres), o);
   opt.run([](const Vector& x) { return x.sum(); }, 5);
@@ -150,11 +150,11 @@ TEST(Optimizer, RefusesBadInputAndKeepsItsState) {
   EXPECT_EQ(opt.model(0).size(), 1);
 
   Options bad;
-  bad.selection = acquisition::PriorSelection::Fixed;
+  bad.selection = acquisition::PriorSelection::kFixed;
   bad.fixed_prior = 7;
   EXPECT_THROW(Optimizer(Box::unit(2), bump_priors(centres), bad), InputError);
   Options ucb;
-  ucb.acquisition.kind = acquisition::AcquisitionKind::Ucb;
+  ucb.acquisition.kind = acquisition::AcquisitionKind::kUcb;
   EXPECT_THROW(Optimizer(Box::unit(2), bump_priors(centres), ucb), InputError);
   EXPECT_THROW(Optimizer(Box::unit(2), {}, Options{}), InputError);
   EXPECT_THROW(Optimizer(Box::unit(2), Matrix::Constant(2, 3, 2.0), bump_priors(centres), Options{}), InputError);
@@ -190,7 +190,7 @@ TEST(Optimizer, PriorBestFirstTrialWithoutRandomSamples) {
   EXPECT_TRUE(first.x.isApprox(centres[2]));
   EXPECT_DOUBLE_EQ(first.acquisition, 0.5);  // the prior's value there
 
-  o.selection = acquisition::PriorSelection::Fixed;
+  o.selection = acquisition::PriorSelection::kFixed;
   o.fixed_prior = 1;
   Optimizer fixed(Box::unit(2), grid_candidates(41), priors, o);
   first = fixed.ask();

@@ -8,6 +8,7 @@
 #include "mlei/core/error.hpp"
 #include "mlei/core/hash.hpp"
 #include "mlei/experiments/arm_report.hpp"
+#include "run_mlei.hpp"
 
 using namespace mlei;
 using namespace mlei::experiments;
@@ -19,7 +20,6 @@ ArmExperimentOptions small_options() {
   o.replicates = 3;
   o.iterations = 3;
   o.test_episodes = {2, 6};
-  o.progress = false;
   o.bo.box_search.global_evaluations = 200;
   o.bo.box_search.local_evaluations = 50;
   o.bo.fit.iterations = 50;
@@ -33,11 +33,7 @@ std::string read_all(const fs::path& p) {
   return s.str();
 }
 
-int run_cli(const std::string& args) {
-  std::string cmd = std::string(MLEI_BINARY_DIR) + "/mlei " + args + " >/dev/null 2>&1";
-  int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
+int run_cli(const std::string& args) { return test::run_mlei(args).code; }
 }  // namespace
 
 TEST(ArmSetup, ThePapersTenPriors) {
@@ -92,7 +88,7 @@ TEST(ArmExperiment, SummaryIsConsistentWithTheRuns) {
     EXPECT_EQ(s.median[v][5], last[1]);
   }
   ASSERT_EQ(s.tests.size(), 3u * 2u);  // 3 baselines x 2 test episodes
-  for (const ArmTest& t : s.tests) {
+  for (const VariantTest& t : s.tests) {
     EXPECT_GE(t.p_value, 0.0);
     EXPECT_LE(t.p_value, 1.0);
   }

@@ -14,6 +14,7 @@
 #include "mlei/core/random.hpp"
 #include "mlei/experiments/hexapod_report.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
+#include "run_mlei.hpp"
 
 using namespace mlei;
 using namespace mlei::experiments;
@@ -47,7 +48,6 @@ AdaptationOptions small_options(const std::string& case_id) {
   o.iterations = 3;
   o.maps_per_replicate = 2;
   o.test_iterations = {3};
-  o.progress = false;
   o.bo.fit.iterations = 50;
   return o;
 }
@@ -160,7 +160,7 @@ TEST(HexapodAdaptation, VariantsUseTheirMapsAndRunsAreDeterministic) {
   o.threads = 2;
   const AdaptationResults two = run_adaptation(o, maps);
   ASSERT_EQ(one.runs.size(), 8u);
-  const hexapod::Scenario target(hexapod::Environment::kHardStairs, {}, hexapod::ControllerKind::k54);
+  const tasks::hexapod::Scenario target(tasks::hexapod::Environment::kHardStairs, {}, tasks::hexapod::ControllerKind::k54);
   for (std::size_t i = 0; i < one.runs.size(); ++i) {
     const AdaptationRun& r = one.runs[i];
     ASSERT_EQ(r.trials.size(), 3u);
@@ -171,7 +171,7 @@ TEST(HexapodAdaptation, VariantsUseTheirMapsAndRunsAreDeterministic) {
       ASSERT_NE(elite, nullptr) << "a trial ran an empty cell";
       EXPECT_EQ(e.predicted, elite->reward);
       if (t == 0) {
-        EXPECT_EQ(e.reward, hexapod::evaluate(target, elite->genome).reward);  // the gait that ran
+        EXPECT_EQ(e.reward, tasks::hexapod::evaluate(target, elite->genome).reward);  // the gait that ran
       }
       best = std::max(best, e.reward);
       EXPECT_EQ(e.best, best);
@@ -221,7 +221,6 @@ TEST(HexapodPriorMaps, CachedMapsAreReusedAndOtherSettingsRefused) {
   o.evaluations = 40;
   o.map_elites.initial = 20;
   o.map_elites.batch = 20;
-  o.progress = false;
   const Situation flat;
   const std::vector<qd::GridArchive> built = prior_maps(flat, o, dir);
   ASSERT_EQ(built.size(), 2u);
@@ -250,33 +249,24 @@ TEST(HexapodPriorMaps, CachedMapsAreReusedAndOtherSettingsRefused) {
 
 TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
   const auto dir = fresh_dir("test_hexapod_adapt_cli");
-  const std::string mlei = std::string(MLEI_BINARY_DIR) + "/mlei";
   const std::string common =
-      " --maps " + (dir / "maps").string() + " --out " + (dir / "out").string() + " --no-plots --quiet >/dev/null 2>&1";
+      " --maps " + (dir / "maps").string() + " --out " + (dir / "out").string() + " --no-plots --quiet";
   const std::string tiny =
       " --maps-per-situation 1 --map-evaluations 20 --maps-per-replicate 1 --replicates 2"
       " --iterations 2 --test-iterations 2";
-  EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --case B" + tiny + common).c_str())), 0);
+  auto adapt = [&](const std::string& args) { return test::run_mlei("hexapod adapt " + args + common).code; };
+  EXPECT_EQ(adapt("--case B" + tiny), 0);
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "summary.txt"));
   EXPECT_TRUE(std::filesystem::exists(dir / "maps" / "hard_stairs-none-0.bin"));
-  auto setup = [&] {
-    std::ifstream in(dir / "out" / "setup.json");
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  };
+  auto setup = [&] { return test::read_text(dir / "out" / "setup.json"); };
   EXPECT_NE(setup().find("\"pool_situations\": true"), std::string::npos);  // the mlei protocol's preset
-  EXPECT_EQ(
-      WEXITSTATUS(std::system((mlei + " hexapod adapt --case B --protocol paper --cells own" + tiny + common).c_str())),
-      0);
+  EXPECT_EQ(adapt("--case B --protocol paper --cells own" + tiny), 0);
   EXPECT_NE(setup().find("\"pool_situations\": false"), std::string::npos);
-  EXPECT_EQ(WEXITSTATUS(std::system(
-                (mlei + " hexapod adapt --case B --protocol paper --cells own --pool-situations true" + tiny + common)
-                    .c_str())),
-            0);
+  EXPECT_EQ(adapt("--case B --protocol paper --cells own --pool-situations true" + tiny), 0);
   EXPECT_NE(setup().find("\"pool_situations\": true"), std::string::npos);  // a flag overrides the preset
-  EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --case Q" + common).c_str())), 2);
-  EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --case B --variants ei-right" + tiny + common).c_str())),
-            2);
-  EXPECT_EQ(WEXITSTATUS(std::system((mlei + " hexapod adapt --iterations 0" + common).c_str())), 2);
+  EXPECT_EQ(adapt("--case Q"), 2);
+  EXPECT_EQ(adapt("--case B --variants ei-right" + tiny), 2);
+  EXPECT_EQ(adapt("--iterations 0"), 2);
 }
 
 // The summary on hand-made runs: quartiles of the best distances, and a test whose direction is
@@ -307,7 +297,7 @@ TEST(HexapodReport, SummaryOfHandMadeRuns) {
   ASSERT_EQ(s.tests.size(), 1u);
   EXPECT_EQ(s.tests[0].u, 9.0);
   EXPECT_NEAR(s.tests[0].p_value, 0.1, 1e-12);
-  EXPECT_TRUE(s.tests[0].mlei_higher);
+  EXPECT_TRUE(s.tests[0].reference_larger);
   EXPECT_EQ(s.mlei_choices.at("flat"), 3);
   EXPECT_NE(format_summary(res, s).find("MLEI higher"), std::string::npos);
 }

@@ -57,11 +57,11 @@ TEST_P(LikelihoodGradient, MatchesCentralFiniteDifferences) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Kernels, LikelihoodGradient,
-                         ::testing::Values(KernelType::SquaredExponentialArd, KernelType::Matern52Ard),
+                         ::testing::Values(KernelType::kSquaredExponentialArd, KernelType::kMatern52Ard),
                          [](const ::testing::TestParamInfo<KernelType>& info) { return to_string(info.param); });
 
 TEST(Fit, RpropIncreasesTheLikelihood) {
-  for (KernelType t : {KernelType::SquaredExponentialArd, KernelType::Matern52Ard}) {
+  for (KernelType t : {KernelType::kSquaredExponentialArd, KernelType::kMatern52Ard}) {
     GaussianProcess gp = make_gp(t, 2, 15, 5);
     double before = gp.log_likelihood();
     FitSummary s = fit_hyperparameters(gp);
@@ -74,7 +74,7 @@ TEST(Fit, RpropIncreasesTheLikelihood) {
 
 TEST(Fit, FittingTheNoiseFindsTheNoiseLevel) {
   // Data with noise of variance 0.04 around a smooth function: the fitted noise is of that order.
-  GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 1), 1e-5);
+  GaussianProcess gp(Kernel(KernelType::kSquaredExponentialArd, 1), 1e-5);
   Rng rng(3);
   for (int i = 0; i < 80; ++i) {
     Vector x = Vector::Constant(1, rng.uniform());
@@ -88,7 +88,7 @@ TEST(Fit, FittingTheNoiseFindsTheNoiseLevel) {
 }
 
 TEST(Fit, SharedHyperparametersMaximiseTheSum) {
-  GaussianProcess a = make_gp(KernelType::SquaredExponentialArd, 2, 10, 8);
+  GaussianProcess a = make_gp(KernelType::kSquaredExponentialArd, 2, 10, 8);
   GaussianProcess b(a.kernel(), a.noise_variance());
   for (int i = 0; i < a.size(); ++i) b.add(a.points().col(i), a.rewards()[i], 0.0);
   double before = a.log_likelihood() + b.log_likelihood();
@@ -98,16 +98,16 @@ TEST(Fit, SharedHyperparametersMaximiseTheSum) {
 }
 
 TEST(Fit, EmptyAndSingleObservationGps) {
-  GaussianProcess empty(Kernel(KernelType::SquaredExponentialArd, 2), 1e-5);
+  GaussianProcess empty(Kernel(KernelType::kSquaredExponentialArd, 2), 1e-5);
   EXPECT_EQ(fit_hyperparameters(empty).iterations, 0);
-  GaussianProcess one = make_gp(KernelType::SquaredExponentialArd, 2, 1, 1);
+  GaussianProcess one = make_gp(KernelType::kSquaredExponentialArd, 2, 1, 1);
   fit_hyperparameters(one);
   EXPECT_TRUE(std::isfinite(one.log_likelihood()));
   EXPECT_TRUE(one.kernel().log_params().allFinite());
 }
 
 TEST(Fit, LikelihoodGradientWithPriorVariancesMatchesFiniteDifferences) {
-  GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 2), 1e-3);
+  GaussianProcess gp(Kernel(KernelType::kSquaredExponentialArd, 2), 1e-3);
   Rng rng(21);
   for (int i = 0; i < 8; ++i) {
     Vector x = rng.uniform(Vector::Zero(2), Vector::Ones(2));
@@ -131,14 +131,14 @@ TEST(Fit, LikelihoodGradientWithPriorVariancesMatchesFiniteDifferences) {
 
 // The paper's code fits the length scales only: sigma_f stays at 1.
 TEST(Fit, FixedSignalVarianceStaysWhereItIs) {
-  GaussianProcess gp = make_gp(KernelType::SquaredExponentialArd, 2, 12, 4);
+  GaussianProcess gp = make_gp(KernelType::kSquaredExponentialArd, 2, 12, 4);
   FitOptions o;
   o.fit_signal_variance = false;
   const FitSummary s = fit_hyperparameters(gp, o);
   EXPECT_EQ(gp.kernel().log_params()[2], 0.0);
   EXPECT_GT(s.final_log_likelihood, s.initial_log_likelihood);
   // Fitting it too finds a likelier model.
-  GaussianProcess free = make_gp(KernelType::SquaredExponentialArd, 2, 12, 4);
+  GaussianProcess free = make_gp(KernelType::kSquaredExponentialArd, 2, 12, 4);
   EXPECT_GT(fit_hyperparameters(free).final_log_likelihood, s.final_log_likelihood);
   EXPECT_NE(free.kernel().log_params()[2], 0.0);
 }
@@ -154,7 +154,7 @@ TEST(Fit, InitialValuesAndWarmStarts) {
   o.initial_length_scale = 0;
   EXPECT_THROW(initial_log_params(3, o), InputError);
   // A cold start with no iteration lands on the initial values; a warm one stays where it was.
-  GaussianProcess gp = make_gp(KernelType::SquaredExponentialArd, 2, 6, 9);
+  GaussianProcess gp = make_gp(KernelType::kSquaredExponentialArd, 2, 6, 9);
   Vector theta(3);
   theta << 0.4, -0.2, 0.1;
   gp.set_hyperparameters(theta, gp.noise_variance());
@@ -171,7 +171,7 @@ TEST(Fit, InitialValuesAndWarmStarts) {
 // With restart_from_initial, the fit runs RPROP from the warm start and from the initial values,
 // and keeps the likelier of the two results.
 TEST(Fit, RestartFromInitialValuesKeepsTheLikelierOfBothStarts) {
-  GaussianProcess gp = make_gp(KernelType::SquaredExponentialArd, 2, 10, 12);
+  GaussianProcess gp = make_gp(KernelType::kSquaredExponentialArd, 2, 10, 12);
   Vector far(3);
   far << 5.0, -5.0, 0.0;  // a poor start: one length scale huge, the other tiny
   gp.set_hyperparameters(far, gp.noise_variance());
@@ -195,7 +195,7 @@ TEST(Fit, RestartFromInitialValuesKeepsTheLikelierOfBothStarts) {
 // Shared hyper-parameters over GPs with different prior variances: the objective is the sum of
 // their separate likelihoods.
 TEST(Fit, SharedFitWithDifferentPriorVariances) {
-  GaussianProcess a(Kernel(KernelType::SquaredExponentialArd, 1), 1e-4);
+  GaussianProcess a(Kernel(KernelType::kSquaredExponentialArd, 1), 1e-4);
   GaussianProcess b = a;
   for (int i = 0; i < 7; ++i) {
     const Vector x = Vector::Constant(1, 0.15 * i);
@@ -205,8 +205,8 @@ TEST(Fit, SharedFitWithDifferentPriorVariances) {
   FitOptions o;
   o.iterations = 0;
   fit_shared_hyperparameters({&a, &b}, o);
-  MarginalLikelihood fa(KernelType::SquaredExponentialArd, a.points(), a.residuals(), 1e-4, false);
-  MarginalLikelihood fb(KernelType::SquaredExponentialArd, b.points(), b.residuals(), 1e-4, false,
+  MarginalLikelihood fa(KernelType::kSquaredExponentialArd, a.points(), a.residuals(), 1e-4, false);
+  MarginalLikelihood fb(KernelType::kSquaredExponentialArd, b.points(), b.residuals(), 1e-4, false,
                         b.extra_covariance());
   const Vector theta = Vector::Zero(2);
   EXPECT_NEAR(a.log_likelihood() + b.log_likelihood(), fa.evaluate(theta, nullptr) + fb.evaluate(theta, nullptr),

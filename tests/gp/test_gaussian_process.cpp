@@ -18,7 +18,7 @@ Vector v1(double a) { return Vector::Constant(1, a); }
 // 2x2 inverse, independent of the Cholesky code.
 TEST(GaussianProcess, PosteriorMatchesClosedFormWithTwoPoints) {
   const double s = 0.01, c = 0.5;
-  GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 1), s);
+  GaussianProcess gp(Kernel(KernelType::kSquaredExponentialArd, 1), s);
   gp.add(v1(0.2), 1.0, c);
   gp.add(v1(0.7), -0.5, c);
   auto k = [](double a, double b) { return std::exp(-0.5 * (a - b) * (a - b)); };
@@ -36,7 +36,7 @@ TEST(GaussianProcess, PosteriorMatchesClosedFormWithTwoPoints) {
 }
 
 TEST(GaussianProcess, SingleObservation) {
-  GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 2), 1e-5);
+  GaussianProcess gp(Kernel(KernelType::kSquaredExponentialArd, 2), 1e-5);
   Vector x = Vector::Constant(2, 0.5);
   gp.add(x, 3.0, 0.0);
   Prediction at = gp.predict(x, 0.0);
@@ -50,7 +50,7 @@ TEST(GaussianProcess, SingleObservation) {
 }
 
 TEST(GaussianProcess, PriorIsTheMeanWithoutData) {
-  GaussianProcess gp(Kernel(KernelType::Matern52Ard, 1), 1e-5);
+  GaussianProcess gp(Kernel(KernelType::kMatern52Ard, 1), 1e-5);
   Prediction p = gp.predict(v1(0.3), -7);
   EXPECT_EQ(p.mean, -7);
   EXPECT_EQ(p.variance, 1);
@@ -59,7 +59,7 @@ TEST(GaussianProcess, PriorIsTheMeanWithoutData) {
 
 TEST(GaussianProcess, IncrementalCholeskyEqualsFullFactorisation) {
   Matrix X = Matrix::Random(4, 12).array() * 0.5 + 0.5;
-  GaussianProcess inc(Kernel(KernelType::SquaredExponentialArd, 4), 1e-4);
+  GaussianProcess inc(Kernel(KernelType::kSquaredExponentialArd, 4), 1e-4);
   for (int i = 0; i < 12; ++i) inc.add(X.col(i), std::sin(3 * X(0, i)) + X(1, i), 0.0);
   GaussianProcess full = inc;
   full.set_hyperparameters(full.kernel().log_params(), full.noise_variance());  // refactorises
@@ -68,7 +68,7 @@ TEST(GaussianProcess, IncrementalCholeskyEqualsFullFactorisation) {
 }
 
 TEST(GaussianProcess, BatchedPredictionMatchesSingle) {
-  GaussianProcess gp(Kernel(KernelType::Matern52Ard, 3), 1e-5);
+  GaussianProcess gp(Kernel(KernelType::kMatern52Ard, 3), 1e-5);
   Matrix X = Matrix::Random(3, 6);
   for (int i = 0; i < 6; ++i) gp.add(X.col(i), X(0, i) * X(1, i), 0.1 * i);
   Matrix U = Matrix::Random(3, 20);
@@ -83,7 +83,7 @@ TEST(GaussianProcess, BatchedPredictionMatchesSingle) {
 
 TEST(GaussianProcess, DuplicatePointsStayFinite) {
   // Zero noise and the same point three times: K is singular, the jitter escalation copes.
-  GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 2), 0.0);
+  GaussianProcess gp(Kernel(KernelType::kSquaredExponentialArd, 2), 0.0);
   Vector x = Vector::Constant(2, 0.3);
   gp.add(x, 1.0, 0.0);
   gp.add(x, 1.2, 0.0);
@@ -97,7 +97,7 @@ TEST(GaussianProcess, DuplicatePointsStayFinite) {
 
 TEST(GaussianProcess, HugeAndTinyRewardsAndHighDimensions) {
   for (double scale : {1e-9, 1e9}) {
-    GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 50), 1e-5);
+    GaussianProcess gp(Kernel(KernelType::kSquaredExponentialArd, 50), 1e-5);
     Matrix X = Matrix::Random(50, 8);
     for (int i = 0; i < 8; ++i) gp.add(X.col(i), scale * (i - 4), 0.0);
     Prediction p = gp.predict(X.col(2), 0.0);
@@ -108,7 +108,7 @@ TEST(GaussianProcess, HugeAndTinyRewardsAndHighDimensions) {
 }
 
 TEST(GaussianProcess, RefusesBadObservations) {
-  GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 2), 1e-5);
+  GaussianProcess gp(Kernel(KernelType::kSquaredExponentialArd, 2), 1e-5);
   EXPECT_THROW(gp.add(Vector::Zero(3), 1.0, 0.0), InputError);
   EXPECT_THROW(gp.add(Vector::Zero(2), NAN, 0.0), InputError);
   EXPECT_THROW(gp.add(Vector::Zero(2), INFINITY, 0.0), InputError);
@@ -120,7 +120,7 @@ TEST(GaussianProcess, RefusesBadObservations) {
 // the same closed form as above with a different diagonal term for that point.
 TEST(GaussianProcess, PriorVarianceActsAsPerObservationNoise) {
   const double s = 0.01, c = 0.5, v = 0.3;
-  GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 1), s);
+  GaussianProcess gp(Kernel(KernelType::kSquaredExponentialArd, 1), s);
   gp.add(v1(0.2), 1.0, c);
   gp.add(v1(0.7), -0.5, c, v);
   EXPECT_EQ(gp.extra_variances()[0], 0.0);
@@ -151,7 +151,7 @@ TEST(GaussianProcess, PriorScalingIsTheBasisFunctionGp) {
   const PriorScaling scaling{0.7, 0.4};
   const double noise = 1e-3;
   auto P = [](double x) { return 2.0 * x - 0.5; };
-  GaussianProcess gp(Kernel(KernelType::SquaredExponentialArd, 1), noise, scaling);
+  GaussianProcess gp(Kernel(KernelType::kSquaredExponentialArd, 1), noise, scaling);
   const std::vector<double> xs{0.1, 0.45, 0.8}, ys{-0.9, 0.6, 0.2};
   for (std::size_t i = 0; i < xs.size(); ++i) gp.add(v1(xs[i]), ys[i], P(xs[i]));
   auto k = [&](double a, double b) { return std::exp(-0.5 * (a - b) * (a - b)) + 0.49 * P(a) * P(b) + 0.16; };
@@ -171,11 +171,11 @@ TEST(GaussianProcess, PriorScalingIsTheBasisFunctionGp) {
   const double ll = -0.5 * r.dot(Kinv * r) - 0.5 * std::log(K.determinant()) - 1.5 * std::log(2 * M_PI);
   EXPECT_NEAR(gp.log_likelihood(), ll, 1e-10);
   // Without data: the prior and its widened variance.
-  GaussianProcess empty(Kernel(KernelType::SquaredExponentialArd, 1), noise, scaling);
+  GaussianProcess empty(Kernel(KernelType::kSquaredExponentialArd, 1), noise, scaling);
   EXPECT_NEAR(empty.predict(v1(0.3), 2.0).variance, 1 + 0.49 * 4 + 0.16, 1e-12);
   // A prior wrong by a constant offset is likelier with the offset integrated out.
-  GaussianProcess exact(Kernel(KernelType::SquaredExponentialArd, 1), noise);
-  GaussianProcess offset(Kernel(KernelType::SquaredExponentialArd, 1), noise, PriorScaling{0, 2.0});
+  GaussianProcess exact(Kernel(KernelType::kSquaredExponentialArd, 1), noise);
+  GaussianProcess offset(Kernel(KernelType::kSquaredExponentialArd, 1), noise, PriorScaling{0, 2.0});
   for (double xi : {0.0, 6.0, 12.0}) {  // far apart: independent under the kernel alone
     exact.add(v1(xi), -1.5, 0.0);
     offset.add(v1(xi), -1.5, 0.0);
@@ -184,6 +184,6 @@ TEST(GaussianProcess, PriorScalingIsTheBasisFunctionGp) {
   // Far from every point: the learnt offset (-1.5 x 12 / 13 with s_b^2 = 4), not the prior's 0.
   EXPECT_NEAR(offset.predict(v1(30.0), 0.0).mean, -1.5 * 12 / 13, 1e-3);
   EXPECT_NEAR(exact.predict(v1(30.0), 0.0).mean, 0.0, 1e-12);
-  EXPECT_THROW(GaussianProcess(Kernel(KernelType::SquaredExponentialArd, 1), noise, PriorScaling{-1, 0}),
+  EXPECT_THROW(GaussianProcess(Kernel(KernelType::kSquaredExponentialArd, 1), noise, PriorScaling{-1, 0}),
                InputError);
 }

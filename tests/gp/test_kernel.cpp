@@ -9,7 +9,7 @@ using namespace mlei;
 using namespace mlei::gp;
 
 TEST(Kernel, SquaredExponentialClosedForm) {
-  Kernel k(KernelType::SquaredExponentialArd, 2);
+  Kernel k(KernelType::kSquaredExponentialArd, 2);
   Vector p(3);
   p << std::log(0.5), std::log(2.0), std::log(1.5);  // l = (0.5, 2), sf = 1.5
   k.set_log_params(p);
@@ -22,7 +22,7 @@ TEST(Kernel, SquaredExponentialClosedForm) {
 }
 
 TEST(Kernel, Matern52ClosedForm) {
-  Kernel k(KernelType::Matern52Ard, 1);
+  Kernel k(KernelType::kMatern52Ard, 1);
   Vector a(1), b(1);
   a << 0.0;
   b << 0.7;
@@ -31,7 +31,7 @@ TEST(Kernel, Matern52ClosedForm) {
 }
 
 TEST(Kernel, CrossMatchesPointwise) {
-  for (KernelType t : {KernelType::SquaredExponentialArd, KernelType::Matern52Ard}) {
+  for (KernelType t : {KernelType::kSquaredExponentialArd, KernelType::kMatern52Ard}) {
     Kernel k(t, 3);
     Vector p(4);
     p << -0.3, 0.2, 0.5, 0.1;
@@ -44,7 +44,7 @@ TEST(Kernel, CrossMatchesPointwise) {
 }
 
 TEST(Kernel, CrossRowsIsTheTransposedCross) {
-  for (KernelType t : {KernelType::SquaredExponentialArd, KernelType::Matern52Ard}) {
+  for (KernelType t : {KernelType::kSquaredExponentialArd, KernelType::kMatern52Ard}) {
     Kernel k(t, 3);
     Vector p(4);
     p << 0.4, -0.2, 0.1, -0.3;
@@ -59,8 +59,8 @@ TEST(Kernel, CrossRowsIsTheTransposedCross) {
 // never a subnormal number (the slow path of Intel CPUs), and 0 only where the closed form is below
 // 1e-95.
 TEST(Kernel, FarCorrelationsAreExactZerosNotSubnormals) {
-  for (KernelType t : {KernelType::SquaredExponentialArd, KernelType::Matern52Ard}) {
-    const bool se = t == KernelType::SquaredExponentialArd;
+  for (KernelType t : {KernelType::kSquaredExponentialArd, KernelType::kMatern52Ard}) {
+    const bool se = t == KernelType::kSquaredExponentialArd;
     Eigen::ArrayXd r2 = Eigen::ArrayXd::LinSpaced(20001, 0.0, 2e5), d;
     const Eigen::ArrayXd given = r2;
     correlations_inplace(t, r2, &d);
@@ -86,11 +86,11 @@ TEST(Kernel, FarCorrelationsAreExactZerosNotSubnormals) {
 }
 
 TEST(Kernel, RejectsBadParameters) {
-  Kernel k(KernelType::SquaredExponentialArd, 2);
+  Kernel k(KernelType::kSquaredExponentialArd, 2);
   EXPECT_THROW(k.set_log_params(Vector::Zero(2)), InputError);
   Vector p = Vector::Zero(3);
   p[0] = NAN;
   EXPECT_THROW(k.set_log_params(p), InputError);
   EXPECT_THROW(parse_kernel_type("rbf2"), InputError);
-  EXPECT_EQ(parse_kernel_type("matern52"), KernelType::Matern52Ard);
+  EXPECT_EQ(parse_kernel_type("matern52"), KernelType::kMatern52Ard);
 }

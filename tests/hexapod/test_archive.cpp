@@ -13,7 +13,7 @@
 #include "mlei/experiments/statistics.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
 
-using namespace mlei::hexapod;
+using namespace mlei::tasks::hexapod;
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include "mlei/tasks/hexapod/damage.hpp"
 #include "mlei/tasks/hexapod/environment.hpp"
 
-using namespace mlei::hexapod;
+using namespace mlei::tasks::hexapod;
 constexpr double kPi = std::numbers::pi;
 
 namespace {

@@ -11,7 +11,7 @@
 #include "mlei/core/error.hpp"
 #include "mlei/tasks/hexapod/world.hpp"
 
-using namespace mlei::hexapod;
+using namespace mlei::tasks::hexapod;
 constexpr double kPi = std::numbers::pi;
 
 namespace {

@@ -9,7 +9,7 @@
 
 #include "mlei/tasks/hexapod/render.hpp"
 
-using namespace mlei::hexapod;
+using namespace mlei::tasks::hexapod;
 
 TEST(HexapodRender, WritesAnAnimatedGif) {
   ModelOptions small;

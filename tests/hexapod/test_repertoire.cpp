@@ -5,7 +5,7 @@
 #include "mlei/core/error.hpp"
 #include "mlei/tasks/hexapod/repertoire.hpp"
 
-using namespace mlei::hexapod;
+using namespace mlei::tasks::hexapod;
 
 namespace {
 
@@ -50,7 +50,7 @@ TEST(HexapodRepertoire, GridsAndNames) {
     d[5] = k / 5.0;
     EXPECT_EQ(orientation.cell_of(d), static_cast<std::size_t>(k));
   }
-  EXPECT_EQ(descriptor_grid(DescriptorKind::kDutyCycle).binning, mlei::Binning::Round);
+  EXPECT_EQ(descriptor_grid(DescriptorKind::kDutyCycle).binning, mlei::Binning::kRound);
   EXPECT_EQ(parse_descriptor("duty-cycle"), DescriptorKind::kDutyCycle);
   EXPECT_EQ(descriptor_name(parse_descriptor("body-orientation")), "body-orientation");
   EXPECT_THROW(parse_descriptor("speed"), mlei::InputError);

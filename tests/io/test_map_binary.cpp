@@ -57,7 +57,7 @@ std::string error_of(const std::string& bytes, const io::MapReadOptions& o = {})
 }  // namespace
 
 TEST(MapBinary, RoundTripsBitIdentical) {
-  for (auto binning : {qd::Binning::Floor, qd::Binning::Round}) {
+  for (auto binning : {qd::Binning::kFloor, qd::Binning::kRound}) {
     qd::GridArchive a = sample_archive(3, 4, 5, binning, 7);
     std::string bytes = to_binary(a);
     qd::GridArchive b = from_binary(bytes);
@@ -102,19 +102,19 @@ TEST(MapBinary, LayoutIsLittleEndianAsDocumented) {
 TEST(MapBinary, EmptyInputIsAnError) { EXPECT_NE(error_of("").find("m.bin: empty file"), std::string::npos); }
 
 TEST(MapBinary, WrongMagicIsAnError) {
-  std::string b = to_binary(sample_archive(2, 3, 2, qd::Binning::Floor, 1));
+  std::string b = to_binary(sample_archive(2, 3, 2, qd::Binning::kFloor, 1));
   b[1] = 'X';
   EXPECT_NE(error_of(b).find("m.bin: byte 0: not an mlei binary map"), std::string::npos);
 }
 
 TEST(MapBinary, WrongVersionIsAnError) {
-  std::string b = to_binary(sample_archive(2, 3, 2, qd::Binning::Floor, 1));
+  std::string b = to_binary(sample_archive(2, 3, 2, qd::Binning::kFloor, 1));
   put_le32(b, 8, 2);
   EXPECT_NE(error_of(b).find("byte 8: unsupported format version 2"), std::string::npos);
 }
 
 TEST(MapBinary, EveryTruncationIsAnError) {
-  std::string b = to_binary(sample_archive(2, 3, 2, qd::Binning::Round, 3));
+  std::string b = to_binary(sample_archive(2, 3, 2, qd::Binning::kRound, 3));
   for (std::size_t n = 1; n < b.size(); ++n) {
     std::string e = error_of(b.substr(0, n));
     EXPECT_NE(e.find("m.bin: byte"), std::string::npos) << n << ": " << e;
@@ -123,12 +123,12 @@ TEST(MapBinary, EveryTruncationIsAnError) {
 }
 
 TEST(MapBinary, TrailingBytesAreAnError) {
-  std::string b = to_binary(sample_archive(2, 3, 2, qd::Binning::Round, 3)) + "x";
+  std::string b = to_binary(sample_archive(2, 3, 2, qd::Binning::kRound, 3)) + "x";
   EXPECT_NE(error_of(b).find("unexpected data after the checksum"), std::string::npos);
 }
 
 TEST(MapBinary, EveryFlippedBitIsDetected) {
-  std::string good = to_binary(sample_archive(2, 2, 1, qd::Binning::Floor, 5, 6));
+  std::string good = to_binary(sample_archive(2, 2, 1, qd::Binning::kFloor, 5, 6));
   for (std::size_t i = 0; i < good.size(); ++i)
     for (int bit = 0; bit < 8; ++bit) {
       std::string b = good;
@@ -138,13 +138,13 @@ TEST(MapBinary, EveryFlippedBitIsDetected) {
 }
 
 TEST(MapBinary, BadChecksumNamesItsOffset) {
-  std::string b = to_binary(sample_archive(2, 3, 2, qd::Binning::Floor, 1));
+  std::string b = to_binary(sample_archive(2, 3, 2, qd::Binning::kFloor, 1));
   b[60] = static_cast<char>(b[60] ^ 0x10);  // inside the first elite
   EXPECT_NE(error_of(b).find("byte " + std::to_string(b.size() - 4) + ": checksum mismatch"), std::string::npos);
 }
 
 TEST(MapBinary, AbsurdSizesAreRefusedBeforeAllocating) {
-  std::string b = to_binary(sample_archive(2, 3, 2, qd::Binning::Floor, 1));
+  std::string b = to_binary(sample_archive(2, 3, 2, qd::Binning::kFloor, 1));
   std::string huge_bins = b;
   put_le32(huge_bins, 32, 0xffffffffu);
   put_le32(huge_bins, 36, 0xffffffffu);

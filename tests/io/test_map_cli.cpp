@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include "mlei/io/map_file.hpp"
+#include "run_mlei.hpp"
 
 namespace fs = std::filesystem;
 
@@ -16,20 +18,8 @@ namespace {
 
 const std::string kFixture = std::string(MLEI_SHARED_DIR) + "/fixtures/ite_nature2015_archive0.dat";
 
-struct CliResult {
-  int code;
-  std::string out;
-};
-
-CliResult run_mlei(const std::string& args) {
-  std::string cmd = std::string(MLEI_BINARY_DIR) + "/mlei " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using mlei::test::CliResult;
+using mlei::test::run_mlei;
 
 class MapCli : public ::testing::Test {
  protected:
@@ -66,13 +56,19 @@ TEST_F(MapCli, ConvertsThroughEveryFormatAndBack) {
   EXPECT_EQ(floor.out.find("0 lines merged"), std::string::npos) << floor.out;
 }
 
-TEST_F(MapCli, PlotWritesAPng) {
-  CliResult r = run_mlei("map plot " + kFixture + " --out " + path("map.png"));
-  ASSERT_EQ(r.code, 0) << r.out;
-  std::ifstream in(path("map.png"), std::ios::binary);
-  std::string head(8, '\0');
-  in.read(head.data(), 8);
-  EXPECT_EQ(head, std::string("\x89PNG\r\n\x1a\n", 8));
+// The heat-map is drawn by python/plot_map.py (tests/python has its layout and colour tests).
+TEST_F(MapCli, PlotWritesPngAndSvg) {
+  for (const auto& [name, magic] : {std::pair<std::string, std::string>{"map.png", "\x89PNG\r\n\x1a\n"},
+                                    {"map.svg", "<?xml"}}) {
+    CliResult r = run_mlei("map plot " + kFixture + " --out " + path(name) + " --scale 0 2.5");
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::ifstream in(path(name), std::ios::binary);
+    std::string head(magic.size(), '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    EXPECT_EQ(head, magic) << name;
+  }
+  EXPECT_EQ(run_mlei("map plot " + kFixture + " --out " + path("x.png") + " --scale 2 1").code, 2);
+  EXPECT_FALSE(fs::exists(path("x.png")));
 }
 
 TEST_F(MapCli, BadInputExitsWithCode2AndNamesTheFile) {

@@ -35,9 +35,9 @@ std::string load_error(const fs::path& p) {
 
 TEST(MapFile, SavesByExtensionAndLoadsBack) {
   fs::path dir = temp_dir("ext");
-  qd::GridArchive a = io::testing::sample_archive(2, 5, 3, qd::Binning::Round, 2);
+  qd::GridArchive a = io::testing::sample_archive(2, 5, 3, qd::Binning::kRound, 2);
   // Sferes files keep no shape: give it one the importer's defaults reproduce.
-  qd::GridArchive sferes_like(qd::GridShape::uniform(2, 5, qd::Binning::Round), 3);
+  qd::GridArchive sferes_like(qd::GridShape::uniform(2, 5, qd::Binning::kRound), 3);
   for (const qd::Elite* e : a.elites()) {
     Vector d = e->descriptor;
     d[0] = 0.5;  // into [0, 1]
@@ -48,8 +48,8 @@ TEST(MapFile, SavesByExtensionAndLoadsBack) {
     io::MapFormat format;
     const qd::GridArchive* archive;
   };
-  for (const Case& c : {Case{"m.bin", io::MapFormat::Binary, &a}, Case{"m.txt", io::MapFormat::Text, &a},
-                        Case{"m.map", io::MapFormat::Text, &a}, Case{"archive_1.dat", io::MapFormat::Sferes, &sferes_like}}) {
+  for (const Case& c : {Case{"m.bin", io::MapFormat::kBinary, &a}, Case{"m.txt", io::MapFormat::kText, &a},
+                        Case{"m.map", io::MapFormat::kText, &a}, Case{"archive_1.dat", io::MapFormat::kSferes, &sferes_like}}) {
     fs::path p = dir / c.name;
     io::save_map(p, *c.archive);
     io::MapReadReport report;
@@ -64,27 +64,27 @@ TEST(MapFile, SavesByExtensionAndLoadsBack) {
 
 TEST(MapFile, ContentWinsOverTheExtension) {
   fs::path dir = temp_dir("magic");
-  qd::GridArchive a = io::testing::sample_archive(3, 2, 2, qd::Binning::Floor, 4);
-  io::save_map(dir / "really_binary.dat", a, io::MapFormat::Binary);
-  io::save_map(dir / "really_text.bin", a, io::MapFormat::Text);
+  qd::GridArchive a = io::testing::sample_archive(3, 2, 2, qd::Binning::kFloor, 4);
+  io::save_map(dir / "really_binary.dat", a, io::MapFormat::kBinary);
+  io::save_map(dir / "really_text.bin", a, io::MapFormat::kText);
   io::MapReadReport r;
   EXPECT_TRUE(io::load_map(dir / "really_binary.dat", {}, &r) == a);
-  EXPECT_EQ(r.format, io::MapFormat::Binary);
+  EXPECT_EQ(r.format, io::MapFormat::kBinary);
   EXPECT_TRUE(io::load_map(dir / "really_text.bin", {}, &r) == a);
-  EXPECT_EQ(r.format, io::MapFormat::Text);
+  EXPECT_EQ(r.format, io::MapFormat::kText);
   // No magic and a .bin name: the binary reader says why.
   write(dir / "junk.bin", "hello");
   EXPECT_NE(load_error(dir / "junk.bin").find("junk.bin: byte 0: not an mlei binary map"), std::string::npos);
   // No magic, no known extension: read as a Sferes archive.
   write(dir / "noext", "0.5 3 0.5\n");
   EXPECT_EQ(io::load_map(dir / "noext", {}, &r).size(), 1u);
-  EXPECT_EQ(r.format, io::MapFormat::Sferes);
+  EXPECT_EQ(r.format, io::MapFormat::kSferes);
   fs::remove_all(dir);
 }
 
 TEST(MapFile, BadPathsAndNamesAreInputErrors) {
   fs::path dir = temp_dir("bad");
-  qd::GridArchive a = io::testing::sample_archive(1, 3, 1, qd::Binning::Floor, 1);
+  qd::GridArchive a = io::testing::sample_archive(1, 3, 1, qd::Binning::kFloor, 1);
   EXPECT_THROW(io::save_map(dir / "m.png", a), InputError);
   EXPECT_NE(load_error(dir / "missing.bin").find("cannot open map file"), std::string::npos);
   write(dir / "empty.txt", "");
@@ -93,9 +93,9 @@ TEST(MapFile, BadPathsAndNamesAreInputErrors) {
 }
 
 TEST(MapFile, FormatNamesAndExtensions) {
-  EXPECT_EQ(io::format_from_extension("a/b.BIN"), io::MapFormat::Binary);
-  EXPECT_EQ(io::format_from_extension("x.map"), io::MapFormat::Text);
-  EXPECT_EQ(io::format_from_extension("archive_1000.dat"), io::MapFormat::Sferes);
+  EXPECT_EQ(io::format_from_extension("a/b.BIN"), io::MapFormat::kBinary);
+  EXPECT_EQ(io::format_from_extension("x.map"), io::MapFormat::kText);
+  EXPECT_EQ(io::format_from_extension("archive_1000.dat"), io::MapFormat::kSferes);
   EXPECT_EQ(io::format_from_extension("x.csv"), std::nullopt);
-  EXPECT_EQ(io::format_name(io::MapFormat::Sferes), "sferes");
+  EXPECT_EQ(io::format_name(io::MapFormat::kSferes), "sferes");
 }

@@ -54,7 +54,7 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 }  // namespace
 
 TEST(MapText, RoundTripsBitIdentical) {
-  for (auto binning : {qd::Binning::Floor, qd::Binning::Round}) {
+  for (auto binning : {qd::Binning::kFloor, qd::Binning::kRound}) {
     qd::GridArchive a = sample_archive(4, 3, 3, binning, 11, 60);
     std::string text = to_text(a);
     qd::GridArchive b = from_text(text);
@@ -64,7 +64,7 @@ TEST(MapText, RoundTripsBitIdentical) {
 }
 
 TEST(MapText, WritesTheDocumentedLayout) {
-  qd::GridShape shape{{2, 3}, Vector::Zero(2), Vector::Ones(2), qd::Binning::Round};
+  qd::GridShape shape{{2, 3}, Vector::Zero(2), Vector::Ones(2), qd::Binning::kRound};
   qd::GridArchive a(shape, 2);
   Vector d(2), g(2);
   d << 0.9, 1.0;

@@ -34,7 +34,7 @@ std::string error_of(const std::string& text, io::MapReadOptions o = {}) {
 TEST(SferesArchive, ImportsTheIteFixtureWithoutBeingToldItsSizes) {
   io::MapReadReport report;
   qd::GridArchive a = io::load_map(kFixture, {}, &report);
-  EXPECT_EQ(report.format, io::MapFormat::Sferes);
+  EXPECT_EQ(report.format, io::MapFormat::kSferes);
   EXPECT_EQ(report.lines, 13161u);
   EXPECT_EQ(report.merged, 0u);  // Round binning gives each line its own cell
   EXPECT_EQ(report.descriptor_dims, 6);
@@ -44,7 +44,7 @@ TEST(SferesArchive, ImportsTheIteFixtureWithoutBeingToldItsSizes) {
   EXPECT_EQ(a.dims(), 6);
   EXPECT_EQ(a.genome_size(), 36);
   EXPECT_EQ(a.cells(), 15625u);
-  EXPECT_EQ(a.shape().binning, qd::Binning::Round);
+  EXPECT_EQ(a.shape().binning, qd::Binning::kRound);
   double lo = 1e9, hi = -1e9, gmin = 1e9, gmax = -1e9;
   for (const qd::Elite* e : a.elites()) {
     lo = std::min(lo, e->reward);
@@ -69,7 +69,7 @@ TEST(SferesArchive, ImportsTheIteFixtureWithoutBeingToldItsSizes) {
 
 TEST(SferesArchive, FloorBinningMergesCollidingLines) {
   io::MapReadOptions o;
-  o.sferes.binning = qd::Binning::Floor;
+  o.sferes.binning = qd::Binning::kFloor;
   io::MapReadReport report;
   qd::GridArchive a = io::load_map(kFixture, o, &report);
   EXPECT_GT(report.merged, 0u);

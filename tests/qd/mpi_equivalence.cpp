@@ -33,7 +33,6 @@ int main() {
   options.batch = 64;
   RunOptions ro;
   ro.evaluations = 3000;
-  ro.progress = false;
   auto fresh = [&] { return MapElites(GridArchive(arm.grid(), arm.genome_size()), options, 2024); };
 
   MapElites local = fresh();

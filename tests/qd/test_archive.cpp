@@ -27,12 +27,12 @@ TEST(GridArchive, HexapodShapeHas15625Cells) {
 TEST(GridArchive, KeepsOneElitePerCellTheBetterOne) {
   GridArchive a(GridShape::uniform(2, 4), 1);
   Vector g1 = Vector::Constant(1, 0.1), g2 = Vector::Constant(1, 0.2), g3 = Vector::Constant(1, 0.3);
-  EXPECT_EQ(a.insert(v2(0.1, 0.1), 1.0, g1), Insertion::New);
-  EXPECT_EQ(a.insert(v2(0.2, 0.05), 0.5, g2), Insertion::Rejected);  // same cell (0, 0), worse
-  EXPECT_EQ(a.insert(v2(0.2, 0.05), 1.0, g2), Insertion::Rejected);  // a tie keeps the incumbent
+  EXPECT_EQ(a.insert(v2(0.1, 0.1), 1.0, g1), Insertion::kNew);
+  EXPECT_EQ(a.insert(v2(0.2, 0.05), 0.5, g2), Insertion::kRejected);  // same cell (0, 0), worse
+  EXPECT_EQ(a.insert(v2(0.2, 0.05), 1.0, g2), Insertion::kRejected);  // a tie keeps the incumbent
   EXPECT_EQ(a.size(), 1u);
   EXPECT_EQ(a.at(0)->genome, g1);
-  EXPECT_EQ(a.insert(v2(0.05, 0.2), 2.0, g3), Insertion::Improved);
+  EXPECT_EQ(a.insert(v2(0.05, 0.2), 2.0, g3), Insertion::kImproved);
   EXPECT_EQ(a.size(), 1u);
   EXPECT_EQ(a.at(0)->genome, g3);
   EXPECT_DOUBLE_EQ(a.at(0)->reward, 2.0);

@@ -22,7 +22,7 @@ Checkpoint sample() {
   MapElitesOptions o;
   o.initial = 30;
   o.batch = 10;
-  o.variation.kind = MutationKind::Polynomial;
+  o.variation.kind = MutationKind::kPolynomial;
   o.variation.eta = 7.5;
   MapElites me(GridArchive(arm.grid(), arm.genome_size()), o, 99);
   Evaluator eval = [&](const Vector& g) -> EvaluationResult {
@@ -31,7 +31,6 @@ Checkpoint sample() {
   };
   RunOptions ro;
   ro.evaluations = 200;
-  ro.progress = false;
   run_map_elites(me, [&](const std::vector<Vector>& g) { return evaluate_batch(g, eval, 1); }, ro);
   return Checkpoint{me.state(), arm.describe(), 200, 12.5};
 }

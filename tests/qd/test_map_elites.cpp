@@ -44,7 +44,7 @@ TEST(MapElites, DefaultsAreThePapers) {
   MapElitesOptions o;
   EXPECT_EQ(o.initial, 200u);
   EXPECT_EQ(o.batch, 200u);
-  EXPECT_EQ(o.variation.kind, MutationKind::Grid);
+  EXPECT_EQ(o.variation.kind, MutationKind::kGrid);
   EXPECT_EQ(o.variation.rate, 0.05);
   EXPECT_EQ(o.variation.grid_steps, 20);
 }
@@ -147,7 +147,6 @@ TEST(MapElites, RunIsDeterminedBySeedWhateverTheThreads) {
   Evaluator eval = [&](const Vector& g) { return arm.evaluate(g); };
   RunOptions ro;
   ro.evaluations = 3000;
-  ro.progress = false;
   auto run = [&](int threads, std::uint64_t seed) {
     MapElites me(GridArchive(arm.grid(), arm.genome_size()), small_options(), seed);
     run_map_elites(me, [&](const std::vector<Vector>& g) { return evaluate_batch(g, eval, threads); }, ro);
@@ -172,7 +171,6 @@ TEST(MapElites, ImprovesOverRandomSearch) {
   Evaluator eval = [&](const Vector& g) { return arm.evaluate(g); };
   auto batch = [&](const std::vector<Vector>& g) { return evaluate_batch(g, eval, 1); };
   RunOptions ro;
-  ro.progress = false;
   ro.evaluations = 200;
   run_map_elites(me, batch, ro);
   double score_random = me.archive().qd_score(tasks::ArmRepertoire::reward_lower_bound());
@@ -188,7 +186,6 @@ TEST(MapElites, ResumingFromStateEqualsUninterrupted) {
   Evaluator eval = [&](const Vector& g) { return arm.evaluate(g); };
   auto batch = [&](const std::vector<Vector>& g) { return evaluate_batch(g, eval, 2); };
   RunOptions ro;
-  ro.progress = false;
   ro.evaluations = 2000;
   MapElites whole(GridArchive(arm.grid(), arm.genome_size()), small_options(), 5);
   run_map_elites(whole, batch, ro);

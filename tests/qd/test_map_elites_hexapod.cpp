@@ -24,7 +24,7 @@ TEST(MapElitesHexapod, BodyOrientationMapOnOneAndTwoThreads) {
   EXPECT_TRUE(maps[0] == maps[1]);
   EXPECT_EQ(map.cells(), 15625u);
   EXPECT_EQ(map.genome_size(), 54);
-  EXPECT_EQ(map.shape().binning, Binning::Floor);
+  EXPECT_EQ(map.shape().binning, Binning::kFloor);
   ASSERT_GT(map.size(), 0u);
   for (const qd::Elite* e : map.elites())
     for (double v : e->descriptor) {

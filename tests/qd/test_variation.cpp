@@ -70,7 +70,7 @@ TEST(Variation, RateZeroAndOne) {
 
 TEST(Variation, PolynomialMutationStaysInBoundsAndIsLocal) {
   VariationOptions o;
-  o.kind = MutationKind::Polynomial;
+  o.kind = MutationKind::kPolynomial;
   o.rate = 1;
   o.eta = 20;
   Rng rng(4);
@@ -90,7 +90,7 @@ TEST(Variation, PolynomialMutationStaysInBoundsAndIsLocal) {
 
 TEST(Variation, PolynomialRateIsPerGene) {
   VariationOptions o;
-  o.kind = MutationKind::Polynomial;
+  o.kind = MutationKind::kPolynomial;
   Rng rng(5);
   Vector parent = Vector::Constant(100000, 0.5);
   Vector c = mutate(parent, o, rng);

@@ -14,7 +14,7 @@ using namespace mlei::search;
 TEST(BoxSearch, FindsTheEiMaximumOfA1dGpAndRespectsBounds) {
   // GP on [0, 1] with observations; compare with a fine grid scan of EI.
   auto prior = std::make_shared<prior::FunctionPrior>("slope", [](const Vector& x) { return 0.3 * x[0]; });
-  gp::Kernel k(gp::KernelType::SquaredExponentialArd, 1);
+  gp::Kernel k(gp::KernelType::kSquaredExponentialArd, 1);
   k.set_log_params((Vector(2) << std::log(0.15), 0.0).finished());
   gp::GaussianProcess gp(k, 1e-5);
   Box space(Vector::Constant(1, -2.0), Vector::Constant(1, 2.0));
@@ -38,7 +38,7 @@ TEST(BoxSearch, FindsTheEiMaximumOfA1dGpAndRespectsBounds) {
 }
 
 TEST(BoxSearch, PicksThePriorWithTheBestWeightedScore) {
-  gp::Kernel k(gp::KernelType::SquaredExponentialArd, 2);
+  gp::Kernel k(gp::KernelType::kSquaredExponentialArd, 2);
   auto zero = std::make_shared<prior::ZeroPrior>();
   gp::GaussianProcess a(k, 1e-5), b(k, 1e-5);
   Vector x = Vector::Constant(2, 0.5);
@@ -56,7 +56,7 @@ TEST(BoxSearch, PicksThePriorWithTheBestWeightedScore) {
 // observation), the same for a seed whatever the threads, never the exact maximiser's sliver.
 TEST(BoxSearch, RandomCandidatesAreSeededAndScoreTheirBest) {
   auto prior = std::make_shared<prior::ZeroPrior>();
-  gp::Kernel k(gp::KernelType::SquaredExponentialArd, 3);
+  gp::Kernel k(gp::KernelType::kSquaredExponentialArd, 3);
   k.set_log_params((Vector(4) << -1.5, -1.5, -1.5, 0.0).finished());
   gp::GaussianProcess gp(k, 1e-5);
   const Vector best = Vector::Constant(3, 0.3);

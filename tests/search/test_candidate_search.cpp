@@ -32,7 +32,7 @@ Problem make_problem(int dim, int n_candidates, int n_priors, int n_obs, std::ui
   for (int p = 0; p < n_priors; ++p)
     for (int i = 0; i < n_candidates; ++i) pb.values(i, p) = std::sin((p + 1) * pb.U(0, i)) - 0.2 * p;
   for (int p = 0; p < n_priors; ++p) {
-    gp::Kernel k(gp::KernelType::SquaredExponentialArd, dim);
+    gp::Kernel k(gp::KernelType::kSquaredExponentialArd, dim);
     Vector lp = Vector::Constant(dim + 1, -0.5 + 0.1 * p);
     k.set_log_params(lp);
     pb.gps.emplace_back(k, 1e-5, scaling);
@@ -93,7 +93,7 @@ TEST(CandidateSearch, EmptyGpUsesThePrior) {
   CandidateSearch search(pb.U, pb.values);
   // No data: best = -inf, so EI is infinite everywhere... the mean decides through UCB instead.
   acquisition::AcquisitionSpec ucb;
-  ucb.kind = acquisition::AcquisitionKind::Ucb;
+  ucb.kind = acquisition::AcquisitionKind::kUcb;
   SearchResult r = search.maximize(pb.ptrs(), {{1}, {0}}, ucb, search.known(), 2);
   Eigen::Index argmax;
   pb.values.col(1).maxCoeff(&argmax);

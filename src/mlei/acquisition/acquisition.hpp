@@ -6,14 +6,14 @@
 
 namespace mlei::acquisition {
 
-enum class AcquisitionKind { Ei, Ucb };
+enum class AcquisitionKind { kEi, kUcb };
 
 /// "ei" / "ucb"; throws InputError on anything else.
 AcquisitionKind parse_acquisition(const std::string& name);
 std::string to_string(AcquisitionKind kind);
 
 struct AcquisitionSpec {
-  AcquisitionKind kind = AcquisitionKind::Ei;
+  AcquisitionKind kind = AcquisitionKind::kEi;
   /// EI's exploration jitter xi (the paper uses 0).
   double ei_jitter = 0.0;
   double ucb_kappa = 2.0;

@@ -7,17 +7,17 @@
 namespace mlei::acquisition {
 
 PriorSelection parse_prior_selection(const std::string& name) {
-  if (name == "mlei") return PriorSelection::Mlei;
-  if (name == "fixed") return PriorSelection::Fixed;
-  if (name == "random") return PriorSelection::Random;
+  if (name == "mlei") return PriorSelection::kMlei;
+  if (name == "fixed") return PriorSelection::kFixed;
+  if (name == "random") return PriorSelection::kRandom;
   throw InputError("unknown prior selection '" + name + "' (expected mlei, fixed or random)");
 }
 
 std::string to_string(PriorSelection s) {
   switch (s) {
-    case PriorSelection::Mlei: return "mlei";
-    case PriorSelection::Fixed: return "fixed";
-    case PriorSelection::Random: return "random";
+    case PriorSelection::kMlei: return "mlei";
+    case PriorSelection::kFixed: return "fixed";
+    case PriorSelection::kRandom: return "random";
   }
   return "?";
 }
@@ -38,19 +38,19 @@ PriorChoice choose_priors(PriorSelection selection, const std::vector<double>& l
   require(m > 0, "prior selection: no prior given");
   PriorChoice choice;
   switch (selection) {
-    case PriorSelection::Mlei:
+    case PriorSelection::kMlei:
       for (int p = 0; p < m; ++p) {
         choice.priors.push_back(p);
         choice.log_weights.push_back(log_likelihoods[p]);
       }
       break;
-    case PriorSelection::Fixed:
+    case PriorSelection::kFixed:
       require(fixed_prior >= 0 && fixed_prior < m, "prior selection: fixed prior " + std::to_string(fixed_prior) +
                                                        " is not one of the " + std::to_string(m) + " priors");
       choice.priors = {fixed_prior};
       choice.log_weights = {0.0};
       break;
-    case PriorSelection::Random:
+    case PriorSelection::kRandom:
       choice.priors = {static_cast<int>(rng.index(static_cast<std::size_t>(m)))};
       choice.log_weights = {0.0};
       break;

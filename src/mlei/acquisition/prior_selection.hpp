@@ -11,7 +11,7 @@
 
 namespace mlei::acquisition {
 
-enum class PriorSelection { Mlei, Fixed, Random };
+enum class PriorSelection { kMlei, kFixed, kRandom };
 
 /// "mlei" / "fixed" / "random"; throws InputError on anything else.
 PriorSelection parse_prior_selection(const std::string& name);

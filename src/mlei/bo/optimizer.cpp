@@ -52,11 +52,11 @@ void Options::validate(int num_priors) const {
           "BO: prior_scaling's scale_std and offset_std must be finite and >= 0");
   require(fit.iterations >= 0, "BO: fit iterations must be >= 0");
   gp::initial_log_params(1, fit);  // throws on bad initial hyper-parameters
-  if (selection == acquisition::PriorSelection::Fixed)
+  if (selection == acquisition::PriorSelection::kFixed)
     require(fixed_prior >= 0 && fixed_prior < num_priors, "BO: fixed prior " + std::to_string(fixed_prior) +
                                                               " is not one of the " + std::to_string(num_priors) +
                                                               " priors");
-  require(!(selection == acquisition::PriorSelection::Mlei && acquisition.kind == acquisition::AcquisitionKind::Ucb),
+  require(!(selection == acquisition::PriorSelection::kMlei && acquisition.kind == acquisition::AcquisitionKind::kUcb),
           "BO: MLEI multiplies EI by the likelihood; it cannot be used with UCB");
   require(threads >= 0, "BO: threads must be >= 0");
   require(std::isfinite(likelihood_weight) && likelihood_weight >= 0, "BO: likelihood_weight must be finite and >= 0");

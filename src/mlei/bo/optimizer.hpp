@@ -60,7 +60,7 @@ struct Options {
   /// the first trial is the candidate the priors predict best, as in Intelligent Trial & Error
   /// and the paper's hexapod experiments.
   int initial_samples = 3;
-  acquisition::PriorSelection selection = acquisition::PriorSelection::Mlei;
+  acquisition::PriorSelection selection = acquisition::PriorSelection::kMlei;
   /// MLEI maximises log EI + likelihood_weight x log-likelihood: 1 is the paper's EI x likelihood;
   /// below 1 the likelihood counts for less against EI (0: the most optimistic prior wins).
   double likelihood_weight = 1.0;
@@ -69,10 +69,10 @@ struct Options {
   /// and every prior of a group is weighted by the sum of its group's log-likelihoods
   /// (acquisition::pool_log_likelihoods), so one map's failure counts against its siblings.
   std::vector<int> likelihood_groups;
-  /// The prior of PriorSelection::Fixed.
+  /// The prior of PriorSelection::kFixed.
   int fixed_prior = 0;
   acquisition::AcquisitionSpec acquisition;
-  gp::KernelType kernel = gp::KernelType::SquaredExponentialArd;
+  gp::KernelType kernel = gp::KernelType::kSquaredExponentialArd;
   /// sigma_n^2 added to the kernel matrix's diagonal (the paper's code adds 1e-5).
   double noise_variance = 1e-5;
   /// Each prior's scale and offset integrated out (gp::PriorScaling; off in the paper).

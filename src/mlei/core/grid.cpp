@@ -8,11 +8,11 @@
 
 namespace mlei {
 
-std::string to_string(Binning binning) { return binning == Binning::Floor ? "floor" : "round"; }
+std::string to_string(Binning binning) { return binning == Binning::kFloor ? "floor" : "round"; }
 
 Binning parse_binning(const std::string& name, const std::string& what) {
-  if (name == "floor") return Binning::Floor;
-  if (name == "round") return Binning::Round;
+  if (name == "floor") return Binning::kFloor;
+  if (name == "round") return Binning::kRound;
   throw InputError(what + ": binning '" + name + "' is unknown (expected floor or round)");
 }
 
@@ -50,7 +50,7 @@ std::size_t GridShape::cell_of(const Vector& descriptor) const {
     require(std::isfinite(descriptor[d]), "grid: descriptor value " + std::to_string(d) + " is not finite");
     int n = bins[d];
     double v = (descriptor[d] - lower[d]) / (upper[d] - lower[d]);
-    double raw = binning == Binning::Floor ? std::floor(v * n) : std::round(v * (n - 1));
+    double raw = binning == Binning::kFloor ? std::floor(v * n) : std::round(v * (n - 1));
     int bin = static_cast<int>(std::clamp(raw, 0.0, static_cast<double>(n - 1)));
     cell = cell * static_cast<std::size_t>(n) + static_cast<std::size_t>(bin);
   }
@@ -82,7 +82,7 @@ Vector GridShape::cell_center(std::size_t cell) const {
   Vector c(dims());
   for (int d = 0; d < dims(); ++d) {
     int n = bins[d];
-    double v = binning == Binning::Floor ? (b[d] + 0.5) / n : (n == 1 ? 0.5 : double(b[d]) / (n - 1));
+    double v = binning == Binning::kFloor ? (b[d] + 0.5) / n : (n == 1 ? 0.5 : double(b[d]) / (n - 1));
     c[d] = lower[d] + v * (upper[d] - lower[d]);
   }
   return c;

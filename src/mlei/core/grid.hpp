@@ -13,11 +13,11 @@ namespace mlei {
 enum class Binning {
   /// bin = min(floor(v n), n - 1): cells are the intervals [k/n, (k+1)/n). The paper's body
   /// orientation descriptor ({0, 0.2, ..., 0.8} with 5 bins) is binned this way.
-  Floor,
+  kFloor,
   /// bin = round(v (n - 1)): cells are centred on the grid points k/(n-1). The Sferes2 MAP-Elites
   /// of Intelligent Trial & Error (Nature 2015) bins this way: its duty-cycle map of 5 bins has
   /// one elite per point of {0, 0.25, ..., 1}^6.
-  Round,
+  kRound,
 };
 
 /// "floor" / "round", and back (throws InputError on anything else, naming `what`).
@@ -27,10 +27,10 @@ Binning parse_binning(const std::string& name, const std::string& what = "binnin
 struct GridShape {
   std::vector<int> bins;  ///< bins per dimension
   Vector lower, upper;    ///< descriptor range per dimension
-  Binning binning = Binning::Floor;
+  Binning binning = Binning::kFloor;
 
   /// `dims` dimensions of `bins` bins each over [0, 1].
-  static GridShape uniform(int dims, int bins, Binning binning = Binning::Floor);
+  static GridShape uniform(int dims, int bins, Binning binning = Binning::kFloor);
   int dims() const { return static_cast<int>(bins.size()); }
   std::size_t cells() const;
   /// Throws InputError if the shape is empty, a dimension has fewer than 1 bin, or a range is bad.
@@ -42,7 +42,7 @@ struct GridShape {
   /// Per-dimension bin indices of a cell.
   std::vector<int> bin_indices(std::size_t cell) const;
   std::size_t cell_from_bins(const std::vector<int>& bins) const;
-  /// The descriptor at the centre of a cell (the grid point for Binning::Round).
+  /// The descriptor at the centre of a cell (the grid point for Binning::kRound).
   Vector cell_center(std::size_t cell) const;
   /// All cell centres as the columns of a dims x cells matrix.
   Matrix cell_centers() const;

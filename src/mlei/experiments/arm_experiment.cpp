@@ -1,20 +1,22 @@
 #include "mlei/experiments/arm_experiment.hpp"
 
-#include <chrono>
 #include <cmath>
 
 #include "mlei/core/error.hpp"
-#include "mlei/core/parallel.hpp"
-#include "mlei/core/progress.hpp"
 #include "mlei/core/random.hpp"
+#include "mlei/experiments/comparison.hpp"
 
 namespace mlei::experiments {
+
+// The random stream of the five drawn prior targets. A number, not a stream_tag name: it is the
+// value the published tables were drawn with, and another would move the targets.
+constexpr std::uint64_t kPriorTargetsStream = 0xA4;
 
 ArmSetup ArmSetup::paper(std::uint64_t targets_seed) {
   ArmSetup s;
   s.targets_seed = targets_seed;
   s.prior_targets = {{3.6, 3.3}, {2.0, 2.0}, {0.0, 0.0}, {-3.0, -3.0}};
-  Rng rng(targets_seed, {0xA4});
+  Rng rng(targets_seed, {kPriorTargetsStream});
   for (int i = 0; i < 5; ++i) s.prior_targets.emplace_back(rng.uniform(-3, 3), rng.uniform(-3, 3));
   return s;
 }
@@ -49,22 +51,15 @@ bo::Options arm_bo_options(Protocol protocol) {
 
 const std::vector<ArmVariant>& arm_variants() {
   static const std::vector<ArmVariant> variants = {
-      {"ei-zero", "EI, null prior", ArmVariant::Priors::kZero, acquisition::PriorSelection::Fixed},
-      {"ei-constant", "EI, constant prior", ArmVariant::Priors::kConstant, acquisition::PriorSelection::Fixed},
-      {"ei-random", "EI, random prior", ArmVariant::Priors::kPapersTen, acquisition::PriorSelection::Random},
-      {"mlei", "MLEI", ArmVariant::Priors::kPapersTen, acquisition::PriorSelection::Mlei},
+      {"ei-zero", "EI, null prior", ArmVariant::Priors::kZero, acquisition::PriorSelection::kFixed},
+      {"ei-constant", "EI, constant prior", ArmVariant::Priors::kConstant, acquisition::PriorSelection::kFixed},
+      {"ei-random", "EI, random prior", ArmVariant::Priors::kPapersTen, acquisition::PriorSelection::kRandom},
+      {"mlei", "MLEI", ArmVariant::Priors::kPapersTen, acquisition::PriorSelection::kMlei},
   };
   return variants;
 }
 
-const ArmVariant& find_arm_variant(const std::string& name) {
-  std::string known;
-  for (const ArmVariant& v : arm_variants()) {
-    if (v.name == name) return v;
-    known += (known.empty() ? "" : ", ") + v.name;
-  }
-  throw InputError("unknown arm variant '" + name + "' (known: " + known + ")");
-}
+const ArmVariant& find_arm_variant(const std::string& name) { return find_variant(arm_variants(), name, "arm"); }
 
 void ArmExperimentOptions::validate() const {
   require(replicates >= 1, "arm: ArmExperimentOptions::replicates must be at least 1");
@@ -115,17 +110,10 @@ ArmResults run_arm_experiment(const ArmExperimentOptions& o) {
   results.setup = ArmSetup::paper(o.targets_seed);
   results.options = o;
   const ArmSetup& setup = results.setup;
-  const std::size_t V = o.variants.size(), R = static_cast<std::size_t>(o.replicates);
-  results.runs.resize(V * R);
-  ProgressBar progress("arm", V * R * static_cast<std::size_t>(o.episodes()), o.progress);
-  auto start = std::chrono::steady_clock::now();
-
-  // Replicates run in parallel, each optimiser on one thread: the work is embarrassingly
-  // parallel and every run stays deterministic.
-  parallel_for(V * R, o.threads, [&](std::size_t job) {
-    const std::string& variant = o.variants[job / R];
-    const int replicate = static_cast<int>(job % R);
-    VariantConfig config = configure(variant, setup, o);
+  // Each optimiser runs on one thread: the replicates are embarrassingly parallel.
+  auto run_one = [&](std::size_t variant, int replicate, Progress& progress) {
+    const std::string& name = o.variants[variant];
+    VariantConfig config = configure(name, setup, o);
     bo::Options bo = o.bo;
     bo.initial_samples = o.initial_samples;
     bo.selection = config.selection;
@@ -133,8 +121,8 @@ ArmResults run_arm_experiment(const ArmExperimentOptions& o) {
     bo.threads = 1;
     bo.seed = derive_seed(o.seed, {static_cast<std::uint64_t>(replicate)});
     bo::Optimizer opt(setup.arm.joint_box(), config.priors, bo);
-    ArmRun& run = results.runs[job];
-    run.variant = variant;
+    ArmRun run;
+    run.variant = name;
     run.replicate = replicate;
     for (const auto& p : config.priors) run.prior_names.push_back(p->name());
     for (int e = 0; e < o.episodes(); ++e) {
@@ -143,9 +131,12 @@ ArmResults run_arm_experiment(const ArmExperimentOptions& o) {
       progress.advance();
     }
     run.trace = opt.trace();
-  });
-  progress.finish();
-  results.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return run;
+  };
+  ReplicateRuns<ArmRun> runs =
+      run_replicates<ArmRun>("arm", o.variants.size(), o.replicates, o.episodes(), o.threads, o.progress, run_one);
+  results.runs = std::move(runs.runs);
+  results.seconds = runs.seconds;
   return results;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mlei/bo/optimizer.hpp"
+#include "mlei/core/progress.hpp"
 #include "mlei/experiments/protocol.hpp"
 #include "mlei/prior/prior.hpp"
 #include "mlei/tasks/arm.hpp"
@@ -62,7 +63,8 @@ struct ArmExperimentOptions {
   /// points of comparison) where the run is that long, and the last episode.
   std::vector<int> test_episodes;
   int threads = 0;
-  bool progress = true;
+  /// Where the run reports its episodes (none by default; the CLI draws a bar).
+  ProgressSink progress;
   /// Which preset `bo` came from (recorded in setup.json; the settings themselves are in `bo`).
   Protocol protocol = Protocol::kMlei;
   /// BO settings shared by every variant (selection and priors are set per variant).

@@ -1,5 +1,6 @@
 #include "mlei/experiments/arm_report.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -7,7 +8,6 @@
 #include "mlei/core/atomic_file.hpp"
 #include "mlei/core/csv.hpp"
 #include "mlei/core/error.hpp"
-#include "mlei/experiments/statistics.hpp"
 
 namespace mlei::experiments {
 
@@ -17,12 +17,6 @@ std::string fmt(const char* f, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, f, v);
   return buf;
-}
-
-std::vector<double> column(const std::vector<std::vector<double>>& per_replicate, int episode) {
-  std::vector<double> out;
-  for (const auto& r : per_replicate) out.push_back(r[static_cast<std::size_t>(episode - 1)]);
-  return out;
 }
 
 void write_episodes(std::ostream& out, const ArmResults& res) {
@@ -59,14 +53,6 @@ void write_episodes(std::ostream& out, const ArmResults& res) {
   }
 }
 
-void write_summary_csv(std::ostream& out, const ArmSummary& s) {
-  CsvWriter csv(out, {"variant", "episode", "median_best_distance", "q25_best_distance", "q75_best_distance"});
-  for (std::size_t v = 0; v < s.variants.size(); ++v)
-    for (std::size_t e = 0; e < s.median[v].size(); ++e)
-      csv.row({s.variants[v], std::to_string(e + 1), CsvWriter::number(s.median[v][e]), CsvWriter::number(s.q25[v][e]),
-               CsvWriter::number(s.q75[v][e])});
-}
-
 nlohmann::json setup_json(const ArmResults& res, const ArmSummary& s) {
   nlohmann::json j;
   const ArmExperimentOptions& o = res.options;
@@ -96,10 +82,7 @@ nlohmann::json setup_json(const ArmResults& res, const ArmSummary& s) {
                         {"episodes_to_reach", s.episodes_to_reach[v]},
                         {"fraction_reached", s.fraction_reached[v]}});
   j["variants"] = variants;
-  nlohmann::json tests = nlohmann::json::array();
-  for (const ArmTest& t : s.tests)
-    tests.push_back({{"baseline", t.baseline}, {"episode", t.episode}, {"u", t.u}, {"p_value", t.p_value}});
-  j["tests"] = tests;
+  j["tests"] = tests_json(s.tests, "episode");
   j["seconds"] = res.seconds;
   return j;
 }
@@ -127,39 +110,17 @@ void write_solution(std::ostream& out, const ArmResults& res) {
 }  // namespace
 
 ArmSummary summarize(const ArmResults& res) {
+  const BestCurves best = res.best_distances();
   ArmSummary s;
-  s.variants = res.options.variants;
-  const auto best = res.best_distances();
+  static_cast<Comparison&>(s) = compare_variants(res.options.variants, best, res.options.effective_test_episodes());
   const int E = res.options.episodes();
   for (std::size_t v = 0; v < s.variants.size(); ++v) {
-    std::vector<double> med, lo, hi;
-    int reach = -1;
-    for (int e = 1; e <= E; ++e) {
-      std::vector<double> c = column(best[v], e);
-      med.push_back(quantile(c, 0.5));
-      lo.push_back(quantile(c, 0.25));
-      hi.push_back(quantile(c, 0.75));
-      if (reach < 0 && med.back() < res.options.reach_threshold) reach = e;
-    }
-    std::vector<double> last = column(best[v], E);
-    double reached = 0;
-    for (double d : last) reached += d < res.options.reach_threshold ? 1 : 0;
-    s.median.push_back(med);
-    s.q25.push_back(lo);
-    s.q75.push_back(hi);
-    s.episodes_to_reach.push_back(reach);
-    s.fraction_reached.push_back(reached / static_cast<double>(last.size()));
-  }
-  auto mlei = std::find(s.variants.begin(), s.variants.end(), "mlei");
-  if (mlei != s.variants.end()) {
-    std::size_t m = static_cast<std::size_t>(mlei - s.variants.begin());
-    for (std::size_t v = 0; v < s.variants.size(); ++v) {
-      if (v == m) continue;
-      for (int e : res.options.effective_test_episodes()) {
-        MannWhitneyResult t = mann_whitney_u(column(best[m], e), column(best[v], e));
-        s.tests.push_back({s.variants[v], e, t.u, t.p_value});
-      }
-    }
+    const auto first = std::find_if(s.median[v].begin(), s.median[v].end(),
+                                    [&](double d) { return d < res.options.reach_threshold; });
+    s.episodes_to_reach.push_back(first == s.median[v].end() ? -1 : static_cast<int>(first - s.median[v].begin()) + 1);
+    const std::vector<double> last = at_step(best[v], E);
+    const auto reached = std::count_if(last.begin(), last.end(), [&](double d) { return d < res.options.reach_threshold; });
+    s.fraction_reached.push_back(static_cast<double>(reached) / static_cast<double>(last.size()));
   }
   return s;
 }
@@ -197,9 +158,10 @@ std::string format_summary(const ArmResults& res, const ArmSummary& s) {
   }
   if (!s.tests.empty()) {
     out << "\nTwo-sided Mann-Whitney U, MLEI against each baseline (best distance):\n";
-    for (const ArmTest& t : s.tests) {
-      std::snprintf(buf, sizeof buf, "  vs %-20s episode %2d: U = %6.1f, p = %.3g\n",
-                    find_arm_variant(t.baseline).description.c_str(), t.episode, t.u, t.p_value);
+    for (const VariantTest& t : s.tests) {
+      std::snprintf(buf, sizeof buf, "  vs %-20s episode %2d: U = %6.1f, p = %-9.3g (MLEI %s)\n",
+                    find_arm_variant(t.baseline).description.c_str(), t.step, t.u, t.p_value,
+                    t.reference_larger ? "farther" : "closer or equal");
       out << buf;
     }
   }
@@ -210,7 +172,8 @@ std::string format_summary(const ArmResults& res, const ArmSummary& s) {
 void write_arm_results(const ArmResults& res, const ArmSummary& s, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   write_file_atomically(dir / "episodes.csv", [&](std::ostream& o) { write_episodes(o, res); });
-  write_file_atomically(dir / "summary.csv", [&](std::ostream& o) { write_summary_csv(o, s); });
+  write_file_atomically(dir / "summary.csv",
+                        [&](std::ostream& o) { write_curves_csv(o, s, "episode", "best_distance"); });
   write_file_atomically(dir / "summary.txt", format_summary(res, s));
   write_file_atomically(dir / "setup.json", setup_json(res, s).dump(2) + "\n");
   write_file_atomically(dir / "solution.csv", [&](std::ostream& o) { write_solution(o, res); });

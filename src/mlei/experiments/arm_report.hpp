@@ -15,26 +15,17 @@
 #include <vector>
 
 #include "mlei/experiments/arm_experiment.hpp"
+#include "mlei/experiments/comparison.hpp"
 
 namespace mlei::experiments {
 
-struct ArmTest {
-  std::string baseline;
-  int episode = 0;
-  double u = 0, p_value = 1;
-};
-
-struct ArmSummary {
-  std::vector<std::string> variants;
-  /// [variant][episode - 1]
-  std::vector<std::vector<double>> median, q25, q75;
+/// The variants' best distances (Comparison, over episodes; MLEI is the reference), and how
+/// fast each reaches the target.
+struct ArmSummary : Comparison {
   /// First episode whose median best distance is under the threshold; -1 if none.
   std::vector<int> episodes_to_reach;
   /// Fraction of replicates under the threshold at the last episode.
   std::vector<double> fraction_reached;
-  /// MLEI against each other variant at each test episode (two-sided Mann-Whitney U on the best
-  /// distances); empty if MLEI was not run.
-  std::vector<ArmTest> tests;
 };
 
 ArmSummary summarize(const ArmResults& results);

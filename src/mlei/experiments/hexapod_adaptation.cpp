@@ -8,19 +8,16 @@
 #include <memory>
 
 #include "mlei/core/error.hpp"
-#include "mlei/core/parallel.hpp"
-#include "mlei/core/progress.hpp"
 #include "mlei/core/random.hpp"
+#include "mlei/experiments/comparison.hpp"
 #include "mlei/prior/map_prior.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
 
 namespace mlei::experiments {
 namespace {
 
-const std::vector<std::string> kVariants{"ei-flat", "ei-random", "ei-right", "mlei"};
-
-Situation at(hexapod::Environment env, const char* damage = "none") {
-  return Situation{env, hexapod::parse_damage(damage)};
+Situation at(tasks::hexapod::Environment env, const char* damage = "none") {
+  return Situation{env, tasks::hexapod::parse_damage(damage)};
 }
 
 // One map of the replicate, known by its situation and its index among that situation's maps.
@@ -69,25 +66,25 @@ prior::PriorPtr map_prior(const MapRef& m, double variance_scale) {
 }
 
 AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, int replicate,
-                      const std::vector<std::vector<MapRef>>& drawn, const hexapod::Scenario& target,
-                      ProgressBar& progress) {
+                      const std::vector<std::vector<MapRef>>& drawn, const tasks::hexapod::Scenario& target,
+                      Progress& progress) {
   const AdaptationCase& c = o.adaptation_case;
   std::vector<MapRef> maps;
   bo::Options bo = o.bo;
   bo.initial_samples = 0;
   bo.threads = 1;
   bo.seed = derive_seed(o.seed, {static_cast<std::uint64_t>(replicate)});
-  if (variant == "ei-flat" || variant == "ei-right") {
-    const int situation = variant == "ei-flat" ? 0 : c.right_prior;
-    maps.push_back(drawn[static_cast<std::size_t>(situation)].front());
-    bo.selection = acquisition::PriorSelection::Fixed;
-    bo.fixed_prior = 0;
-  } else {
+  const AdaptationVariant& v = find_adaptation_variant(variant);
+  bo.selection = v.selection;
+  bo.fixed_prior = 0;
+  if (v.maps == AdaptationVariant::Maps::kAll) {
     maps = all_maps(drawn);
-    bo.selection = variant == "mlei" ? acquisition::PriorSelection::Mlei : acquisition::PriorSelection::Random;
-    if (variant == "mlei" && o.pool_situations)  // only MLEI weighs its maps
+    if (v.selection == acquisition::PriorSelection::kMlei && o.pool_situations)  // only MLEI weighs its maps
       for (std::size_t s = 0; s < drawn.size(); ++s)
         bo.likelihood_groups.insert(bo.likelihood_groups.end(), drawn[s].size(), static_cast<int>(s));
+  } else {
+    const int situation = v.maps == AdaptationVariant::Maps::kFlat ? 0 : c.right_prior;
+    maps.push_back(drawn[static_cast<std::size_t>(situation)].front());
   }
   // Own cells: the union of the variant's maps (each map proposes only those it fills). The
   // intersection: the cells of all the replicate's maps, whatever the variant (the paper's code).
@@ -120,7 +117,7 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
     trial.map = m.index;
     trial.cell = cell;
     trial.predicted = elite->reward;
-    trial.reward = hexapod::evaluate(target, elite->genome).reward;
+    trial.reward = tasks::hexapod::evaluate(target, elite->genome).reward;
     trial.log_likelihood = s.log_likelihoods.at(static_cast<std::size_t>(s.prior));
     trial.seconds = s.seconds;
     trial.repeat = s.repeat;
@@ -134,6 +131,23 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
 }
 
 }  // namespace
+
+const std::vector<AdaptationVariant>& adaptation_variants() {
+  using acquisition::PriorSelection;
+  using Maps = AdaptationVariant::Maps;
+  static const std::vector<AdaptationVariant> variants = {
+      {"ei-flat", "EI, one map of the intact robot on flat ground (IT&E)", Maps::kFlat, PriorSelection::kFixed},
+      {"ei-random", "EI, a map drawn at random among the replicate's at every trial", Maps::kAll,
+       PriorSelection::kRandom},
+      {"ei-right", "EI, one map of the actual stairs or damage", Maps::kRight, PriorSelection::kFixed},
+      {"mlei", "MLEI over all the replicate's maps", Maps::kAll, PriorSelection::kMlei},
+  };
+  return variants;
+}
+
+const AdaptationVariant& find_adaptation_variant(const std::string& name) {
+  return find_variant(adaptation_variants(), name, "hexapod adaptation");
+}
 
 CellSet parse_cell_set(const std::string& name) {
   if (name == "own") return CellSet::kOwn;
@@ -161,7 +175,7 @@ CellSet adaptation_cells(Protocol protocol) {
 }
 
 const std::vector<AdaptationCase>& paper_cases() {
-  using hexapod::Environment;
+  using tasks::hexapod::Environment;
   static const std::vector<AdaptationCase> cases = [] {
     const std::vector<Situation> terrains{at(Environment::kFlat), at(Environment::kEasyStairs),
                                           at(Environment::kMediumStairs), at(Environment::kHardStairs)};
@@ -212,9 +226,7 @@ void AdaptationOptions::validate() const {
           "hexapod adaptation: the ei-right prior situation is not one of the case's");
   require(!variants.empty(), "hexapod adaptation: no variant to run");
   for (const std::string& v : variants) {
-    require(std::find(kVariants.begin(), kVariants.end(), v) != kVariants.end(),
-            "hexapod adaptation: unknown variant '" + v + "' (choose ei-flat, ei-random, ei-right, mlei)");
-    require(v != "ei-right" || c.right_prior >= 0,
+    require(find_adaptation_variant(v).maps != AdaptationVariant::Maps::kRight || c.right_prior >= 0,
             "hexapod adaptation: ei-right needs maps of the actual stairs or damage of " + c.target.name() +
                 ", and case " + c.id + " has none among its priors");
   }
@@ -252,25 +264,21 @@ AdaptationResults run_adaptation(const AdaptationOptions& o,
       drawn[static_cast<std::size_t>(r)].push_back(std::move(chosen));
     }
   }
-  const hexapod::Scenario target(c.target.env, c.target.damage, hexapod::ControllerKind::k54);
+  const tasks::hexapod::Scenario target(c.target.env, c.target.damage, tasks::hexapod::ControllerKind::k54);
   AdaptationResults results;
   for (const Situation& s : c.priors) {
     double cells = 0;
     for (const qd::GridArchive& m : maps.at(s.name())) cells += static_cast<double>(m.size());
     results.map_cells[s.name()] = cells / static_cast<double>(maps.at(s.name()).size());
   }
-  const std::size_t V = o.variants.size(), R = static_cast<std::size_t>(o.replicates);
   results.options = o;
-  results.runs.resize(V * R);
-  ProgressBar progress("hexapod " + c.id, V * R * static_cast<std::size_t>(o.iterations), o.progress);
-  const auto start = std::chrono::steady_clock::now();
-  parallel_for(V * R, o.threads, [&](std::size_t job) {
-    const int replicate = static_cast<int>(job % R);
-    results.runs[job] =
-        run_one(o, o.variants[job / R], replicate, drawn[static_cast<std::size_t>(replicate)], target, progress);
-  });
-  progress.finish();
-  results.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  auto run = [&](std::size_t variant, int replicate, Progress& progress) {
+    return run_one(o, o.variants[variant], replicate, drawn[static_cast<std::size_t>(replicate)], target, progress);
+  };
+  ReplicateRuns<AdaptationRun> runs = run_replicates<AdaptationRun>(
+      "hexapod " + c.id, o.variants.size(), o.replicates, o.iterations, o.threads, o.progress, run);
+  results.runs = std::move(runs.runs);
+  results.seconds = runs.seconds;
   return results;
 }
 

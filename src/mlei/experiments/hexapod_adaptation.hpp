@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "mlei/bo/optimizer.hpp"
+#include "mlei/core/progress.hpp"
 #include "mlei/experiments/hexapod_priors.hpp"
 #include "mlei/experiments/protocol.hpp"
 #include "mlei/qd/grid_archive.hpp"
@@ -40,6 +41,24 @@ struct AdaptationCase {
 const std::vector<AdaptationCase>& paper_cases();
 /// By id ("A".."F", case-insensitive); throws InputError listing the ids.
 const AdaptationCase& paper_case(const std::string& id);
+/// What a variant of the adaptation experiment searches and how it picks a map.
+struct AdaptationVariant {
+  enum class Maps {
+    kFlat,   ///< one map of the intact robot on flat ground (Intelligent Trial & Error)
+    kRight,  ///< one map of the case's right prior situation
+    kAll,    ///< all the replicate's maps
+  };
+  std::string name;         ///< e.g. "mlei"
+  std::string description;  ///< for tables and the help
+  Maps maps;
+  acquisition::PriorSelection selection;
+};
+
+/// ei-flat, ei-random, ei-right, mlei (the header comment says what each does).
+const std::vector<AdaptationVariant>& adaptation_variants();
+/// Throws InputError for an unknown name, listing the known ones.
+const AdaptationVariant& find_adaptation_variant(const std::string& name);
+
 /// The variants a case runs when none are asked for: ei-flat, ei-random, mlei, and ei-right where
 /// the case has a right prior.
 std::vector<std::string> default_variants(const AdaptationCase& adaptation_case);
@@ -72,7 +91,8 @@ struct AdaptationOptions {
   std::vector<int> test_iterations{5, 10};  ///< where MLEI is compared with each baseline
   std::uint64_t seed = 1;
   int threads = 0;  ///< replicates run in parallel; results do not depend on it
-  bool progress = true;
+  /// Where the run reports its trials (none by default; the CLI draws a bar).
+  ProgressSink progress;
   /// Which preset the settings below came from (recorded in setup.json).
   Protocol protocol = Protocol::kMlei;
   CellSet cells = adaptation_cells(Protocol::kMlei);

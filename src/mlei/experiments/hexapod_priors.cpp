@@ -39,7 +39,7 @@ nlohmann::json build_record(const Situation& situation, const PriorMapOptions& o
           {"orientation_binning", "round"},  // the descriptor's round(5 p) bins, not a GridShape binning
           {"stairs", "five-steps-plateau"},
           {"max_distance", 3.0},
-          {"turned_over_reward", hexapod::kTurnedOverReward}};
+          {"turned_over_reward", tasks::hexapod::kTurnedOverReward}};
 }
 
 // The cached map at `path`, or nothing if it is not there yet; a map built differently is an error.
@@ -69,12 +69,12 @@ std::optional<qd::GridArchive> load_cached(const std::filesystem::path& path, co
 }  // namespace
 
 std::string Situation::name() const {
-  const std::string env_name(hexapod::environment_name(env));
-  return damage.intact() ? env_name : env_name + "/" + hexapod::damage_name(damage);
+  const std::string env_name(tasks::hexapod::environment_name(env));
+  return damage.intact() ? env_name : env_name + "/" + tasks::hexapod::damage_name(damage);
 }
 
 std::string Situation::file_stem() const {
-  return std::string(hexapod::environment_name(env)) + "-" + hexapod::damage_name(damage);
+  return std::string(tasks::hexapod::environment_name(env)) + "-" + tasks::hexapod::damage_name(damage);
 }
 
 bool Situation::operator==(const Situation& other) const { return env == other.env && damage == other.damage; }
@@ -82,8 +82,8 @@ bool Situation::operator==(const Situation& other) const { return env == other.e
 Situation parse_situation(const std::string& text) {
   const std::size_t slash = text.find('/');
   Situation s;
-  s.env = hexapod::parse_environment(text.substr(0, slash));
-  if (slash != std::string::npos) s.damage = hexapod::parse_damage(text.substr(slash + 1));
+  s.env = tasks::hexapod::parse_environment(text.substr(0, slash));
+  if (slash != std::string::npos) s.damage = tasks::hexapod::parse_damage(text.substr(slash + 1));
   return s;
 }
 
@@ -94,13 +94,13 @@ void PriorMapOptions::validate() const {
   map_elites.validate();
 }
 
-GridShape prior_map_grid() { return hexapod::descriptor_grid(hexapod::DescriptorKind::kBodyOrientation); }
+GridShape prior_map_grid() { return tasks::hexapod::descriptor_grid(tasks::hexapod::DescriptorKind::kBodyOrientation); }
 
 qd::GridArchive build_prior_map(const Situation& situation, const PriorMapOptions& o, int index) {
   o.validate();
   auto scenario =
-      std::make_shared<const hexapod::Scenario>(situation.env, situation.damage, hexapod::ControllerKind::k54);
-  const qd::Evaluator evaluate = hexapod::make_evaluator(scenario, hexapod::DescriptorKind::kBodyOrientation);
+      std::make_shared<const tasks::hexapod::Scenario>(situation.env, situation.damage, tasks::hexapod::ControllerKind::k54);
+  const qd::Evaluator evaluate = tasks::hexapod::make_evaluator(scenario, tasks::hexapod::DescriptorKind::kBodyOrientation);
   // Seeded by a hash of the situation's name, so a situation's maps are the same whatever
   // experiment asks for them and in whatever order. Its basis is FNV's with the last decimal digit
   // missing, as it was first written: kept, so that maps built before are built again the same.
@@ -109,7 +109,7 @@ qd::GridArchive build_prior_map(const Situation& situation, const PriorMapOption
   qd::MapElites me(qd::GridArchive(prior_map_grid(), kGenomeSize), o.map_elites, seed);
   qd::RunOptions run;
   run.evaluations = o.evaluations;
-  run.qd_offset = hexapod::kRewardLowerBound;
+  run.qd_offset = tasks::hexapod::kRewardLowerBound;
   run.task = "hexapod " + scenario->name();
   run.progress = o.progress;
   qd::run_map_elites(
@@ -129,10 +129,10 @@ std::vector<qd::GridArchive> prior_maps(const Situation& situation, const PriorM
       maps.push_back(std::move(*cached));
       continue;
     }
-    if (o.progress)
-      std::fprintf(stderr, "building prior map %d/%d of %s (%llu evaluations)\n", k + 1, o.maps_per_situation,
-                   situation.name().c_str(), static_cast<unsigned long long>(o.evaluations));
-    qd::GridArchive map = build_prior_map(situation, o, k);
+    PriorMapOptions labelled = o;
+    labelled.progress = relabel(o.progress, "prior map " + std::to_string(k + 1) + "/" +
+                                                std::to_string(o.maps_per_situation) + " of " + situation.name());
+    qd::GridArchive map = build_prior_map(situation, labelled, k);
     require(!map.empty(), "prior map " + path.string() + ": MAP-Elites found no gait that stays alive");
     // The map first, then its record: a map without a record is never trusted (see load_cached).
     io::save_map(path, map);

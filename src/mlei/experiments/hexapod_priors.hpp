@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "mlei/core/progress.hpp"
 #include "mlei/qd/grid_archive.hpp"
 #include "mlei/qd/map_elites.hpp"
 #include "mlei/tasks/hexapod/scenario.hpp"
@@ -19,8 +20,8 @@ namespace mlei::experiments {
 
 /// Where the robot is and what is broken, e.g. "hard_stairs" or "flat/remove:1".
 struct Situation {
-  hexapod::Environment env = hexapod::Environment::kFlat;
-  hexapod::Damage damage;
+  tasks::hexapod::Environment env = tasks::hexapod::Environment::kFlat;
+  tasks::hexapod::Damage damage;
 
   /// "<env>" for the intact robot, else "<env>/<damage spec>".
   std::string name() const;
@@ -29,7 +30,7 @@ struct Situation {
   bool operator==(const Situation& other) const;
 };
 
-/// Parses "<env>" or "<env>/<damage spec>" (hexapod::parse_environment, parse_damage); throws
+/// Parses "<env>" or "<env>/<damage spec>" (tasks::hexapod::parse_environment, parse_damage); throws
 /// InputError naming the bad part.
 Situation parse_situation(const std::string& text);
 
@@ -42,7 +43,8 @@ struct PriorMapOptions {
   qd::MapElitesOptions map_elites;  ///< 200 initial genomes, batches of 200, grid mutation
   std::uint64_t seed = 1;           ///< map k of a situation uses a stream derived from (seed, situation, k)
   int threads = 0;                  ///< 0 = all cores; the maps do not depend on it
-  bool progress = true;
+  /// Where each map's MAP-Elites run reports, labelled "prior map k/n of <situation>" (none by default).
+  ProgressSink progress;
 
   /// Throws InputError naming the first bad field.
   void validate() const;

@@ -7,18 +7,11 @@
 
 #include "mlei/core/atomic_file.hpp"
 #include "mlei/core/csv.hpp"
+#include "mlei/core/error.hpp"
 #include "mlei/experiments/statistics.hpp"
 
 namespace mlei::experiments {
 namespace {
-
-// The best distance after `trial` trials, one value per replicate of `variant`.
-std::vector<double> best_after(const AdaptationResults& res, const std::string& variant, int trial) {
-  std::vector<double> v;
-  for (const AdaptationRun& r : res.runs)
-    if (r.variant == variant) v.push_back(r.trials[static_cast<std::size_t>(trial - 1)].best);
-  return v;
-}
 
 void write_trials_csv(std::ostream& out, const AdaptationResults& res) {
   CsvWriter csv(out, {"variant", "replicate", "trial", "situation", "map", "cell", "predicted", "distance",
@@ -33,26 +26,11 @@ void write_trials_csv(std::ostream& out, const AdaptationResults& res) {
     }
 }
 
-void write_summary_csv(std::ostream& out, const AdaptationSummary& s) {
-  CsvWriter csv(out, {"variant", "trial", "median_best_distance", "q25_best_distance", "q75_best_distance"});
-  for (std::size_t v = 0; v < s.variants.size(); ++v)
-    for (std::size_t t = 0; t < s.median[v].size(); ++t)
-      csv.row({s.variants[v], std::to_string(t + 1), CsvWriter::number(s.median[v][t]), CsvWriter::number(s.q25[v][t]),
-               CsvWriter::number(s.q75[v][t])});
-}
-
 nlohmann::json setup_json(const AdaptationResults& res, const AdaptationSummary& s) {
   const AdaptationOptions& o = res.options;
   const AdaptationCase& c = o.adaptation_case;
   nlohmann::json priors = nlohmann::json::array();
   for (const Situation& p : c.priors) priors.push_back(p.name());
-  nlohmann::json tests = nlohmann::json::array();
-  for (const AdaptationTest& t : s.tests)
-    tests.push_back({{"baseline", t.baseline},
-                     {"iteration", t.iteration},
-                     {"u", t.u},
-                     {"p_value", t.p_value},
-                     {"mlei_higher", t.mlei_higher}});
   return {{"case", c.id},
           {"description", c.description},
           {"target", c.target.name()},
@@ -69,7 +47,7 @@ nlohmann::json setup_json(const AdaptationResults& res, const AdaptationSummary&
             {"imputation_variance_scale", o.imputation_variance_scale},
             {"pool_situations", o.pool_situations},
             {"bo", bo_settings_json(o.bo)}}},
-          {"tests", tests},
+          {"tests", tests_json(s.tests, "iteration")},
           {"map_cells", res.map_cells},
           {"seconds", res.seconds}};
 }
@@ -77,35 +55,20 @@ nlohmann::json setup_json(const AdaptationResults& res, const AdaptationSummary&
 }  // namespace
 
 AdaptationSummary summarize(const AdaptationResults& res) {
+  const std::vector<std::string>& variants = res.options.variants;
+  const std::size_t R = static_cast<std::size_t>(res.options.replicates);
+  require(res.runs.size() == variants.size() * R, "hexapod report: the results do not hold every (variant, replicate) run");
+  BestCurves best(variants.size());
+  for (std::size_t job = 0; job < res.runs.size(); ++job) {
+    std::vector<double> curve;
+    for (const AdaptationTrial& t : res.runs[job].trials) curve.push_back(t.best);
+    best[job / R].push_back(curve);
+  }
   AdaptationSummary s;
-  s.variants = res.options.variants;
-  const int T = res.options.iterations;
-  for (const std::string& v : s.variants) {
-    std::vector<double> med, lo, hi;
-    for (int t = 1; t <= T; ++t) {
-      const std::vector<double> b = best_after(res, v, t);
-      med.push_back(quantile(b, 0.5));
-      lo.push_back(quantile(b, 0.25));
-      hi.push_back(quantile(b, 0.75));
-    }
-    s.median.push_back(med);
-    s.q25.push_back(lo);
-    s.q75.push_back(hi);
-  }
-  const bool has_mlei = std::find(s.variants.begin(), s.variants.end(), "mlei") != s.variants.end();
-  if (has_mlei) {
-    for (int t : res.options.test_iterations)
-      for (const std::string& v : s.variants) {
-        if (v == "mlei") continue;
-        const std::vector<double> mlei = best_after(res, "mlei", t), other = best_after(res, v, t);
-        const MannWhitneyResult m = mann_whitney_u(mlei, other);
-        const double null_mean = static_cast<double>(mlei.size() * other.size()) / 2.0;
-        s.tests.push_back({v, t, m.u, m.p_value, m.u > null_mean});
-      }
-    for (const AdaptationRun& r : res.runs)
-      if (r.variant == "mlei")
-        for (const AdaptationTrial& e : r.trials) ++s.mlei_choices[e.situation];
-  }
+  static_cast<Comparison&>(s) = compare_variants(variants, best, res.options.test_iterations);
+  for (const AdaptationRun& r : res.runs)
+    if (r.variant == "mlei")
+      for (const AdaptationTrial& e : r.trials) ++s.mlei_choices[e.situation];
   return s;
 }
 
@@ -134,9 +97,9 @@ std::string format_summary(const AdaptationResults& res, const AdaptationSummary
   }
   if (!s.tests.empty()) {
     out << "MLEI against each baseline (two-sided Mann-Whitney U on the best distances):\n";
-    for (const AdaptationTest& t : s.tests) {
+    for (const VariantTest& t : s.tests) {
       std::snprintf(line, sizeof line, "  vs %-10s trial %2d: U = %6.1f, p = %-9.3g (MLEI %s)\n", t.baseline.c_str(),
-                    t.iteration, t.u, t.p_value, t.mlei_higher ? "higher" : "lower or equal");
+                    t.step, t.u, t.p_value, t.reference_larger ? "higher" : "lower or equal");
       out << line;
     }
     out << "MLEI's trials by prior situation:";
@@ -172,7 +135,8 @@ void write_adaptation_results(const AdaptationResults& res, const AdaptationSumm
                               const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   write_file_atomically(dir / "trials.csv", [&](std::ostream& out) { write_trials_csv(out, res); });
-  write_file_atomically(dir / "summary.csv", [&](std::ostream& out) { write_summary_csv(out, s); });
+  write_file_atomically(dir / "summary.csv",
+                        [&](std::ostream& out) { write_curves_csv(out, s, "trial", "best_distance"); });
   write_file_atomically(dir / "summary.txt", format_summary(res, s));
   write_file_atomically(dir / "setup.json", setup_json(res, s).dump(2) + "\n");
 }

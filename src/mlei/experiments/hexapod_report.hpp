@@ -16,25 +16,14 @@
 #include <string>
 #include <vector>
 
+#include "mlei/experiments/comparison.hpp"
 #include "mlei/experiments/hexapod_adaptation.hpp"
 
 namespace mlei::experiments {
 
-struct AdaptationTest {
-  std::string baseline;
-  int iteration = 0;
-  double u = 0, p_value = 1;
-  /// U above its null mean: MLEI's best distances tend to be the larger (p alone has no sign).
-  bool mlei_higher = false;
-};
-
-struct AdaptationSummary {
-  std::vector<std::string> variants;
-  /// [variant][trial - 1], over the replicates: the best distance so far.
-  std::vector<std::vector<double>> median, q25, q75;
-  /// MLEI against each other variant at each test iteration (two-sided Mann-Whitney U on the
-  /// best distances); empty if MLEI was not run.
-  std::vector<AdaptationTest> tests;
+/// The variants' best distances (Comparison, over trials; MLEI is the reference), and MLEI's
+/// choices.
+struct AdaptationSummary : Comparison {
   /// How often MLEI ran a gait from each prior situation, over all its trials.
   std::map<std::string, int> mlei_choices;
 };

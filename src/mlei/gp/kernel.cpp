@@ -20,13 +20,13 @@ constexpr double kNegligible = 1e-95;
 }  // namespace
 
 KernelType parse_kernel_type(const std::string& name) {
-  if (name == "se" || name == "squared-exponential") return KernelType::SquaredExponentialArd;
-  if (name == "matern52" || name == "matern-5/2") return KernelType::Matern52Ard;
+  if (name == "se" || name == "squared-exponential") return KernelType::kSquaredExponentialArd;
+  if (name == "matern52" || name == "matern-5/2") return KernelType::kMatern52Ard;
   throw InputError("unknown kernel '" + name + "' (expected se or matern52)");
 }
 
 std::string to_string(KernelType type) {
-  return type == KernelType::SquaredExponentialArd ? "se" : "matern52";
+  return type == KernelType::kSquaredExponentialArd ? "se" : "matern52";
 }
 
 Kernel::Kernel(KernelType type, int dim) : type_(type), dim_(dim), log_params_(Vector::Zero(dim + 1)) {
@@ -41,7 +41,7 @@ void Kernel::set_log_params(const Vector& p) {
 }
 
 void correlations_inplace(KernelType type, Eigen::Ref<Eigen::ArrayXd> values, Eigen::ArrayXd* derivative) {
-  if (type == KernelType::SquaredExponentialArd) {
+  if (type == KernelType::kSquaredExponentialArd) {
     values = (-0.5 * values).max(-kMaxExponent).exp();
   } else {
     const Eigen::ArrayXd t = (kSqrt5 * values.sqrt()).min(kMaxExponent);
@@ -54,7 +54,7 @@ void correlations_inplace(KernelType type, Eigen::Ref<Eigen::ArrayXd> values, Ei
   const Eigen::Index n = values.size();
   for (Eigen::Index i = 0; i < n; ++i) v[i] = v[i] < kNegligible ? 0.0 : v[i];
   if (!derivative) return;
-  if (type == KernelType::SquaredExponentialArd) {
+  if (type == KernelType::kSquaredExponentialArd) {
     *derivative = values;
   } else {
     double* dv = derivative->data();

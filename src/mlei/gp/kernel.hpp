@@ -10,7 +10,7 @@
 
 namespace mlei::gp {
 
-enum class KernelType { SquaredExponentialArd, Matern52Ard };
+enum class KernelType { kSquaredExponentialArd, kMatern52Ard };
 
 /// "se" / "matern52" (throws InputError on anything else), and back.
 KernelType parse_kernel_type(const std::string& name);

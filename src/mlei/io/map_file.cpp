@@ -14,9 +14,9 @@ namespace mlei::io {
 
 std::string_view format_name(MapFormat format) {
   switch (format) {
-    case MapFormat::Binary: return "binary";
-    case MapFormat::Text: return "text";
-    case MapFormat::Sferes: return "sferes";
+    case MapFormat::kBinary: return "binary";
+    case MapFormat::kText: return "text";
+    case MapFormat::kSferes: return "sferes";
   }
   return "unknown";
 }
@@ -24,16 +24,16 @@ std::string_view format_name(MapFormat format) {
 std::optional<MapFormat> format_from_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".bin") return MapFormat::Binary;
-  if (ext == ".txt" || ext == ".map") return MapFormat::Text;
-  if (ext == ".dat") return MapFormat::Sferes;
+  if (ext == ".bin") return MapFormat::kBinary;
+  if (ext == ".txt" || ext == ".map") return MapFormat::kText;
+  if (ext == ".dat") return MapFormat::kSferes;
   return std::nullopt;
 }
 
 std::optional<MapFormat> format_from_content(std::string_view head) {
-  if (head.substr(0, qd::archive_layout::kMagic.size()) == qd::archive_layout::kMagic) return MapFormat::Binary;
+  if (head.substr(0, qd::archive_layout::kMagic.size()) == qd::archive_layout::kMagic) return MapFormat::kBinary;
   constexpr std::string_view text_magic = "mlei-map-text";
-  if (head.substr(0, text_magic.size()) == text_magic) return MapFormat::Text;
+  if (head.substr(0, text_magic.size()) == text_magic) return MapFormat::kText;
   return std::nullopt;
 }
 
@@ -51,13 +51,13 @@ qd::GridArchive read_map_binary(std::istream& in, const std::string& source_name
 
 void save_map(const std::filesystem::path& path, const qd::GridArchive& archive, MapFormat format) {
   switch (format) {
-    case MapFormat::Binary:
+    case MapFormat::kBinary:
       write_file_atomically(path, [&](std::ostream& out) { write_map_binary(out, archive); }, true);
       return;
-    case MapFormat::Text:
+    case MapFormat::kText:
       write_file_atomically(path, [&](std::ostream& out) { write_map_text(out, archive); });
       return;
-    case MapFormat::Sferes:
+    case MapFormat::kSferes:
       write_file_atomically(path, [&](std::ostream& out) { write_sferes_archive(out, archive); });
       return;
   }
@@ -74,19 +74,19 @@ void save_map(const std::filesystem::path& path, const qd::GridArchive& archive)
 qd::GridArchive read_map(std::string_view content, const std::string& source_name,
                          std::optional<MapFormat> format_hint, const MapReadOptions& options, MapReadReport* report) {
   if (content.empty()) throw InputError(source_name + ": empty file, not a map");
-  MapFormat format = format_from_content(content).value_or(format_hint.value_or(MapFormat::Sferes));
+  MapFormat format = format_from_content(content).value_or(format_hint.value_or(MapFormat::kSferes));
   MapReadReport local;
   MapReadReport& r = report ? *report : local;
   r = MapReadReport{};
   r.format = format;
-  if (format == MapFormat::Binary) {
+  if (format == MapFormat::kBinary) {
     qd::GridArchive archive = qd::decode_archive(content, source_name, options.max_cells);
     r.descriptor_dims = archive.dims();
     r.genome_size = archive.genome_size();
     return archive;
   }
   std::istringstream in{std::string(content)};
-  if (format == MapFormat::Text) return read_map_text(in, source_name, options, &r);
+  if (format == MapFormat::kText) return read_map_text(in, source_name, options, &r);
   return read_sferes_archive(in, source_name, options, &r);
 }
 

@@ -19,9 +19,9 @@
 namespace mlei::io {
 
 enum class MapFormat {
-  Binary,  ///< mlei binary map (.bin): exact, checksummed, portable
-  Text,    ///< mlei text map (.txt, .map): exact, human-readable
-  Sferes,  ///< Sferes2 archive_*.dat (.dat): descriptor, reward, genome per line; no grid shape
+  kBinary,  ///< mlei binary map (.bin): exact, checksummed, portable
+  kText,    ///< mlei text map (.txt, .map): exact, human-readable
+  kSferes,  ///< Sferes2 archive_*.dat (.dat): descriptor, reward, genome per line; no grid shape
 };
 
 /// "binary", "text", "sferes".
@@ -34,13 +34,13 @@ std::optional<MapFormat> format_from_content(std::string_view head);
 
 /// How to build the grid for a Sferes2 archive, which stores no grid shape. The defaults are those of
 /// the Intelligent Trial & Error map (Cully et al., Nature 2015): 5 bins per dimension over [0, 1],
-/// Binning::Round (bin = round(4 v)), which puts each of the fixture's 13161 elites in its own cell.
+/// Binning::kRound (bin = round(4 v)), which puts each of the fixture's 13161 elites in its own cell.
 struct SferesImportOptions {
   /// Number of descriptor columns at the start of each line; 0 infers it (see docs/map-format.md:
   /// the reward is the only column with a value outside [0, 1]).
   int descriptor_dims = 0;
   int bins = 5;                              ///< bins along every dimension
-  qd::Binning binning = qd::Binning::Round;  ///< how a descriptor value picks its bin
+  qd::Binning binning = qd::Binning::kRound;  ///< how a descriptor value picks its bin
   double lower = 0.0;                        ///< descriptor range, every dimension
   double upper = 1.0;
 };
@@ -53,7 +53,7 @@ struct MapReadOptions {
 
 /// What a reader found beside the archive.
 struct MapReadReport {
-  MapFormat format = MapFormat::Binary;
+  MapFormat format = MapFormat::kBinary;
   std::size_t lines = 0;   ///< elite lines read (text and Sferes formats)
   std::size_t merged = 0;  ///< Sferes lines that fell in an already filled cell (the better one is kept)
   int descriptor_dims = 0;

@@ -15,7 +15,7 @@ struct MapSummary {
   double coverage = 0;
   int dims = 0, genome_size = 0;
   std::vector<int> bins;
-  qd::Binning binning = qd::Binning::Floor;
+  qd::Binning binning = qd::Binning::kFloor;
   /// Set when the map has at least one elite.
   std::optional<double> best_reward;
   std::size_t best_cell = 0;

@@ -157,7 +157,7 @@ qd::GridArchive read_map_text(std::istream& in, const std::string& source_name, 
     throw InputError(lines.pos().str() + ": more elite lines than the " + std::to_string(h.elites) +
                      " its header announces");
   if (report) {
-    report->format = MapFormat::Text;
+    report->format = MapFormat::kText;
     report->lines = h.elites;
     report->descriptor_dims = dims;
     report->genome_size = h.genome_size;

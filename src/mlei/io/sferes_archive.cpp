@@ -116,10 +116,10 @@ qd::GridArchive read_sferes_archive(std::istream& in, const std::string& source_
                          detail::shortest(o.upper) + "]");
     }
     for (int g = 0; g < genome_size; ++g) genome[g] = t.at(r, static_cast<std::size_t>(dims + 1 + g));
-    if (archive.insert(descriptor, t.at(r, static_cast<std::size_t>(dims)), genome) != qd::Insertion::New) ++merged;
+    if (archive.insert(descriptor, t.at(r, static_cast<std::size_t>(dims)), genome) != qd::Insertion::kNew) ++merged;
   }
   if (report) {
-    report->format = MapFormat::Sferes;
+    report->format = MapFormat::kSferes;
     report->lines = t.rows();
     report->merged = merged;
     report->descriptor_dims = dims;

@@ -94,7 +94,7 @@ std::uint32_t crc32_of(std::string_view bytes) {
 
 struct Header {
   std::uint32_t dims = 0, genome_size = 0;
-  Binning binning = Binning::Floor;
+  Binning binning = Binning::kFloor;
   std::uint64_t elites = 0;
   GridShape shape;
   std::size_t cells = 0;
@@ -117,7 +117,7 @@ Header read_header(std::string_view bytes, const Decoder& dec, const std::string
                           std::to_string(kMaxDims) + "]");
   std::uint32_t binning = dec.u32(kBinningAt);
   if (binning > 1) dec.fail(kBinningAt, "unknown binning code " + std::to_string(binning) + " (0 floor, 1 round)");
-  h.binning = binning == 0 ? Binning::Floor : Binning::Round;
+  h.binning = binning == 0 ? Binning::kFloor : Binning::kRound;
   h.genome_size = dec.u32(kGenomeAt);
   if (h.genome_size < 1 || h.genome_size > kMaxGenome)
     dec.fail(kGenomeAt, "genome size " + std::to_string(h.genome_size) + " is not in [1, " +
@@ -180,7 +180,7 @@ std::string encode_archive(const GridArchive& archive) {
   enc.raw(kMagic);
   enc.u32(kVersion);
   enc.u32(static_cast<std::uint32_t>(s.dims()));
-  enc.u32(s.binning == Binning::Floor ? 0 : 1);
+  enc.u32(s.binning == Binning::kFloor ? 0 : 1);
   enc.u32(static_cast<std::uint32_t>(archive.genome_size()));
   enc.u64(archive.size());
   for (int b : s.bins) enc.u32(static_cast<std::uint32_t>(b));

@@ -79,7 +79,7 @@ MapElitesOptions read_options(Reader& r) {
   o.initial = r.u64();
   o.batch = r.u64();
   std::uint64_t kind = r.u64();
-  if (kind > static_cast<std::uint64_t>(MutationKind::Polynomial)) r.fail("unknown mutation kind");
+  if (kind > static_cast<std::uint64_t>(MutationKind::kPolynomial)) r.fail("unknown mutation kind");
   o.variation.kind = static_cast<MutationKind>(kind);
   o.variation.rate = r.f64();
   std::uint64_t steps = r.u64();

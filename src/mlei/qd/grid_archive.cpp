@@ -20,8 +20,8 @@ Insertion GridArchive::insert(const Vector& descriptor, double reward, const Vec
   require(std::isfinite(reward), "archive: reward is not finite");
   std::size_t cell = cell_of(descriptor);
   std::optional<Elite>& slot = cells_[cell];
-  if (slot && !(reward > slot->reward)) return Insertion::Rejected;
-  Insertion result = slot ? Insertion::Improved : Insertion::New;
+  if (slot && !(reward > slot->reward)) return Insertion::kRejected;
+  Insertion result = slot ? Insertion::kImproved : Insertion::kNew;
   if (!slot) ++occupied_;
   slot = Elite{cell, descriptor, reward, genome};
   return result;

@@ -21,7 +21,7 @@ struct Elite {
   Vector genome;
 };
 
-enum class Insertion { New, Improved, Rejected };
+enum class Insertion { kNew, kImproved, kRejected };
 
 class GridArchive {
  public:
@@ -41,7 +41,7 @@ class GridArchive {
   /// Per-dimension bin indices of a cell (row-major, the last dimension varies fastest).
   std::vector<int> bin_indices(std::size_t cell) const { return shape_.bin_indices(cell); }
   std::size_t cell_from_bins(const std::vector<int>& bins) const { return shape_.cell_from_bins(bins); }
-  /// The descriptor at the centre of a cell (the grid point for Binning::Round).
+  /// The descriptor at the centre of a cell (the grid point for Binning::kRound).
   Vector cell_center(std::size_t cell) const { return shape_.cell_center(cell); }
 
   /// Keeps the genome if its cell is empty or it beats the cell's elite (strictly higher reward).

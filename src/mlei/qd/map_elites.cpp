@@ -45,7 +45,7 @@ const std::vector<Vector>& MapElites::ask(std::size_t max_size) {
   // Batch 0 is random even over a pre-filled archive: the paper's run starts with G random policies.
   std::vector<const Elite*> parents;
   if (state_.batches > 0) parents = state_.archive.elites();
-  Rng rng(state_.seed, {0x6d6170ULL, state_.batches});
+  Rng rng(state_.seed, {stream_tag("map"), state_.batches});
   asked_.clear();
   asked_.reserve(n);
   for (std::size_t i = 0; i < n; ++i) asked_.push_back(make_genome(parents, rng));
@@ -84,8 +84,8 @@ BatchSummary MapElites::tell(const std::vector<EvaluationResult>& results) {
     } else {
       ++s.alive;
       Insertion ins = state_.archive.insert(r.descriptor, r.reward, asked_[i]);
-      s.added += ins == Insertion::New;
-      s.improved += ins == Insertion::Improved;
+      s.added += ins == Insertion::kNew;
+      s.improved += ins == Insertion::kImproved;
     }
   }
   c.evaluations += s.size;

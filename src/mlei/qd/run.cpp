@@ -103,7 +103,7 @@ RunSummary run_map_elites(MapElites& me, const BatchEvaluator& evaluate, const R
   StatsLog log(options.stats, me.batches() == 0);
   std::uint64_t done_before = me.counters().evaluations;
   std::uint64_t todo = options.evaluations > done_before ? options.evaluations - done_before : 0;
-  ProgressBar bar("MAP-Elites", todo, options.progress);
+  Progress bar("MAP-Elites", todo, options.progress);
 
   auto save = [&] {
     if (options.checkpoint.empty()) return;

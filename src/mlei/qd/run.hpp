@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "mlei/core/progress.hpp"
 #include "mlei/qd/map_elites.hpp"
 
 namespace mlei::qd {
@@ -30,7 +31,8 @@ struct RunOptions {
   double qd_offset = 0;
   /// Stored in the checkpoint; a resume for another task is refused.
   std::string task;
-  bool progress = true;
+  /// Where the run reports its evaluations, labelled "MAP-Elites" (none by default).
+  ProgressSink progress;
   /// Polled after every batch: true stops the run there (after a checkpoint), e.g.
   /// mlei::interrupt_requested on SIGINT / SIGTERM. Empty: never.
   std::function<bool()> stop_requested;

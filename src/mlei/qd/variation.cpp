@@ -30,11 +30,11 @@ double polynomial_step(double y, double eta, Rng& rng) {
 
 }  // namespace
 
-std::string to_string(MutationKind kind) { return kind == MutationKind::Grid ? "grid" : "polynomial"; }
+std::string to_string(MutationKind kind) { return kind == MutationKind::kGrid ? "grid" : "polynomial"; }
 
 MutationKind parse_mutation_kind(const std::string& name, const std::string& what) {
-  if (name == "grid") return MutationKind::Grid;
-  if (name == "polynomial") return MutationKind::Polynomial;
+  if (name == "grid") return MutationKind::kGrid;
+  if (name == "polynomial") return MutationKind::kPolynomial;
   throw InputError(what + ": mutation operator '" + name + "' is unknown (choose grid or polynomial)");
 }
 
@@ -55,7 +55,7 @@ bool on_grid(double v, int steps) {
 Vector random_genome(int size, const VariationOptions& options, Rng& rng) {
   Vector g(size);
   for (int i = 0; i < size; ++i)
-    g[i] = options.kind == MutationKind::Grid ? grid_value(random_grid_index(options.grid_steps, rng), options.grid_steps)
+    g[i] = options.kind == MutationKind::kGrid ? grid_value(random_grid_index(options.grid_steps, rng), options.grid_steps)
                                               : rng.uniform();
   return g;
 }
@@ -64,7 +64,7 @@ Vector mutate(const Vector& parent, const VariationOptions& options, Rng& rng) {
   Vector child = parent;
   for (Eigen::Index i = 0; i < child.size(); ++i) {
     if (!(rng.uniform() < options.rate)) continue;
-    child[i] = options.kind == MutationKind::Grid
+    child[i] = options.kind == MutationKind::kGrid
                    ? grid_value(random_grid_index(options.grid_steps, rng), options.grid_steps)
                    : polynomial_step(std::clamp(child[i], 0.0, 1.0), options.eta, rng);
   }

@@ -14,11 +14,11 @@ enum class MutationKind {
   /// gene is mutated independently with probability `rate`; a mutated gene gets a value drawn
   /// uniformly among all grid_steps + 1 values, which may be its current value, so a gene
   /// actually changes with probability rate * grid_steps / (grid_steps + 1) (4.76 % by default).
-  Grid,
+  kGrid,
   /// Bounded polynomial mutation (Deb & Agrawal): each gene, with probability `rate`, moves by
   /// a polynomially distributed step of index `eta` that never leaves [0, 1]. Genomes are
   /// continuous (random genomes are uniform in [0, 1]^n).
-  Polynomial,
+  kPolynomial,
 };
 
 /// "grid" / "polynomial", and back (throws InputError on anything else, naming `what`).
@@ -26,7 +26,7 @@ std::string to_string(MutationKind kind);
 MutationKind parse_mutation_kind(const std::string& name, const std::string& what = "mutation");
 
 struct VariationOptions {
-  MutationKind kind = MutationKind::Grid;
+  MutationKind kind = MutationKind::kGrid;
   /// Per-gene mutation probability.
   double rate = 0.05;
   /// Grid mutation: genes take the values k / grid_steps, k = 0..grid_steps.

@@ -118,7 +118,7 @@ SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProce
     const double w = choice.log_weights[c];
     Best& best = local[task];
     best.position = c;
-    if (acq.kind == acquisition::AcquisitionKind::Ei && w + f.log_ei_bound < threshold.load(std::memory_order_relaxed))
+    if (acq.kind == acquisition::AcquisitionKind::kEi && w + f.log_ei_bound < threshold.load(std::memory_order_relaxed))
       return;
     const auto offers = offered.col(p).segment(start, len);
     if (!offers.any()) return;
@@ -127,7 +127,7 @@ SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProce
     gp.predict_rows(Ut_.middleRows(start, len), prior_values_.col(p).segment(start, len), mean, sigma);
     sigma = sigma.sqrt();
 
-    if (acq.kind == acquisition::AcquisitionKind::Ucb) {
+    if (acq.kind == acquisition::AcquisitionKind::kUcb) {
       const Eigen::ArrayXd ucb = offers.select(mean + acq.ucb_kappa * sigma, kNegInf);
       Eigen::Index i = 0;
       while (!offers[i]) ++i;

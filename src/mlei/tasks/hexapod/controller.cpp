@@ -6,7 +6,7 @@
 
 #include "mlei/core/error.hpp"
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -117,4 +117,4 @@ Vector tripod_gait_36() {
   return p;
 }
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

@@ -8,7 +8,7 @@
 
 #include "mlei/core/types.hpp"
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 
 inline constexpr int kLegs = 6;
 inline constexpr int kJointsPerLeg = 3;
@@ -67,4 +67,4 @@ void validate_parameters(ControllerKind kind, const Vector& params);
 /// The reference gait of the tests and benchmarks.
 Vector tripod_gait_36();
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

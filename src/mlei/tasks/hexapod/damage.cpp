@@ -2,7 +2,7 @@
 
 #include "mlei/core/error.hpp"
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 namespace {
 
 std::string_view trim(std::string_view s) {
@@ -69,4 +69,4 @@ std::string damage_name(const Damage& damage) {
   return out.empty() ? "none" : out;
 }
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

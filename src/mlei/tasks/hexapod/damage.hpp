@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 
 struct Damage {
   std::array<bool, 6> removed{};    ///< leg i has no joints and no bodies
@@ -26,4 +26,4 @@ Damage parse_damage(std::string_view spec);
 /// The canonical spec ("none" or e.g. "remove:1,shorten:3"); parse_damage reads it back.
 std::string damage_name(const Damage& damage);
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

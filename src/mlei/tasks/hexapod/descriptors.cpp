@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 
 RollPitchYaw relative_rpy(const double q0[4], const double q[4]) {
   // r = conj(q0) * q
@@ -55,4 +55,4 @@ Vector OrientationDescriptor::value() const {
   return p;
 }
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

@@ -5,7 +5,7 @@
 
 #include "mlei/core/types.hpp"
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 
 /// Torso angles (rad) of a rotation, intrinsic z-y-x (yaw, then pitch, then roll).
 struct RollPitchYaw {
@@ -40,4 +40,4 @@ class OrientationDescriptor {
   int samples_ = 0;
 };
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

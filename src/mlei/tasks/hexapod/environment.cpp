@@ -2,7 +2,7 @@
 
 #include "mlei/core/error.hpp"
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 
 Environment parse_environment(std::string_view name) {
   std::string n(name);
@@ -60,4 +60,4 @@ std::vector<StepBox> stair_boxes(Environment env) {
   return boxes;
 }
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

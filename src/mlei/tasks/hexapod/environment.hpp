@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 
 enum class Environment { kFlat, kEasyStairs, kMediumStairs, kHardStairs };
 
@@ -39,4 +39,4 @@ inline constexpr double kStairsStartX = 0.5;
 /// ends (3.3 m for the easy stairs, 3.1 m for the medium and hard ones).
 std::vector<StepBox> stair_boxes(Environment env);
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

@@ -8,7 +8,7 @@
 #include "mlei/tasks/hexapod/descriptors.hpp"
 #include "mlei/tasks/hexapod/world.hpp"
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 namespace {
 
 // The commanded position of each servo follows the controller's target the way the reference's
@@ -180,4 +180,4 @@ EpisodeResult simulate(const Scenario& scenario, const Vector& params, const Epi
 
 EpisodeResult evaluate(const Scenario& scenario, const Vector& params) { return simulate(scenario, params); }
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

@@ -15,7 +15,7 @@
 struct mjModel_;
 struct mjData_;
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 
 /// The torso pose and foot contacts at one simulation step.
 struct TrajectoryPoint {
@@ -87,4 +87,4 @@ EpisodeResult simulate(const Scenario& scenario, const Vector& params, const Epi
 /// The entry point for MAP-Elites and Bayesian optimisation: simulate() with default options.
 EpisodeResult evaluate(const Scenario& scenario, const Vector& params);
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

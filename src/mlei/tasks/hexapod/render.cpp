@@ -11,7 +11,7 @@
 #include "mlei/core/error.hpp"
 #include "mlei/tasks/hexapod/world.hpp"
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 namespace {
 
 // A fixed palette (6 red x 7 green x 6 blue levels) keeps frames small and the output
@@ -179,4 +179,4 @@ EpisodeResult simulate_and_render(const Scenario& scenario, const Vector& params
   return result;
 }
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

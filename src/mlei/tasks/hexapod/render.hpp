@@ -5,7 +5,7 @@
 
 #include "mlei/tasks/hexapod/episode.hpp"
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 
 struct RenderOptions {
   double fps = 20;          ///< frames per second of simulated time (GIF delays are in 1/100 s)
@@ -23,4 +23,4 @@ struct RenderOptions {
 EpisodeResult simulate_and_render(const Scenario& scenario, const Vector& params, const EpisodeOptions& options,
                                   const RenderOptions& render, const std::filesystem::path& gif);
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

@@ -2,7 +2,7 @@
 
 #include "mlei/core/error.hpp"
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 
 DescriptorKind parse_descriptor(std::string_view name) {
   if (name == "body-orientation") return DescriptorKind::kBodyOrientation;
@@ -15,7 +15,7 @@ std::string_view descriptor_name(DescriptorKind kind) {
 }
 
 GridShape descriptor_grid(DescriptorKind kind) {
-  return GridShape::uniform(6, 5, kind == DescriptorKind::kBodyOrientation ? Binning::Floor : Binning::Round);
+  return GridShape::uniform(6, 5, kind == DescriptorKind::kBodyOrientation ? Binning::kFloor : Binning::kRound);
 }
 
 qd::EvaluationResult to_evaluation(const EpisodeResult& episode, DescriptorKind kind) {
@@ -31,4 +31,4 @@ qd::Evaluator make_evaluator(std::shared_ptr<const Scenario> scenario, Descripto
   return [scenario, kind](const Vector& genome) { return to_evaluation(evaluate(*scenario, genome), kind); };
 }
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

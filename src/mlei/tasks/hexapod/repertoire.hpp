@@ -11,7 +11,7 @@
 #include "mlei/tasks/hexapod/episode.hpp"
 #include "mlei/tasks/hexapod/scenario.hpp"
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 
 enum class DescriptorKind {
   kBodyOrientation,  ///< the paper's 6-D body orientation, values {0, 0.2, ..., 0.8}
@@ -39,4 +39,4 @@ qd::EvaluationResult to_evaluation(const EpisodeResult& episode, DescriptorKind 
 /// Evaluates genomes (gaits) in a scenario; thread-safe.
 qd::Evaluator make_evaluator(std::shared_ptr<const Scenario> scenario, DescriptorKind kind);
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

@@ -7,7 +7,7 @@
 
 #include "mlei/core/error.hpp"
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -162,4 +162,4 @@ std::string robot_mjcf(Environment env, const Damage& damage, const ModelOptions
   return o.str();
 }
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

@@ -7,7 +7,7 @@
 #include "mlei/tasks/hexapod/damage.hpp"
 #include "mlei/tasks/hexapod/environment.hpp"
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 
 /// Physics and servo settings. The defaults are the measured speed/fidelity choice documented in
 /// docs/hexapod.md: a soft torque-limited position servo, stable at dt = 0.015 with Euler.
@@ -77,4 +77,4 @@ std::string foot_geom_name(int leg);
 /// The complete MJCF document (robot, terrain, actuators, options).
 std::string robot_mjcf(Environment env, const Damage& damage, const ModelOptions& options);
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

@@ -2,7 +2,7 @@
 
 #include "mlei/tasks/hexapod/world.hpp"
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 
 Scenario::Scenario(Environment env, const Damage& damage, ControllerKind controller, const ModelOptions& options)
     : env_(env), damage_(damage), controller_(controller), world_(std::make_shared<const World>(env, damage, options)) {}
@@ -23,4 +23,4 @@ Scenario Scenario::with_controller(ControllerKind controller) const {
   return s;
 }
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

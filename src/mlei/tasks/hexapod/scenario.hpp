@@ -11,7 +11,7 @@
 #include "mlei/tasks/hexapod/environment.hpp"
 #include "mlei/tasks/hexapod/robot_model.hpp"
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 
 class World;
 
@@ -41,4 +41,4 @@ class Scenario {
   std::shared_ptr<const World> world_;
 };
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

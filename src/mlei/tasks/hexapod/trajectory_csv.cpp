@@ -3,7 +3,7 @@
 #include "mlei/core/atomic_file.hpp"
 #include "mlei/core/csv.hpp"
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 
 void write_trajectory_csv(std::ostream& out, const Trajectory& trajectory) {
   std::vector<std::string> header{"t", "x", "y", "z", "roll", "pitch", "yaw"};
@@ -22,4 +22,4 @@ void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& t
   write_file_atomically(path, [&](std::ostream& out) { write_trajectory_csv(out, trajectory); });
 }
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

@@ -6,10 +6,10 @@
 
 #include "mlei/tasks/hexapod/episode.hpp"
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 
 void write_trajectory_csv(std::ostream& out, const Trajectory& trajectory);
 /// Written atomically; throws Error naming the path if it cannot be written.
 void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& trajectory);
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

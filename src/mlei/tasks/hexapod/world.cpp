@@ -6,7 +6,7 @@
 
 #include "mlei/core/error.hpp"
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 namespace {
 
 // MuJoCo 2.2's XML parser keeps global parser state, so compilations are serialised; episodes
@@ -93,4 +93,4 @@ double World::terrain_height(double x, double y) const {
   return h;
 }
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

@@ -13,7 +13,7 @@
 #include "mlei/tasks/hexapod/environment.hpp"
 #include "mlei/tasks/hexapod/robot_model.hpp"
 
-namespace mlei::hexapod {
+namespace mlei::tasks::hexapod {
 
 /// Owns an mjData; the deleter frees it.
 struct DataDeleter {
@@ -64,4 +64,4 @@ class World {
   std::vector<StepBox> steps_;
 };
 
-}  // namespace mlei::hexapod
+}  // namespace mlei::tasks::hexapod

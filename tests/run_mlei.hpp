@@ -1,5 +1,6 @@
 #pragma once
-// Runs the `mlei` binary of this build as a child process (tests of the command line).
+// Runs the `mlei` binary of this build as a child process, without a shell: the one way the tests
+// of the command line start it.
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -44,6 +45,29 @@ inline std::string read_text(const std::filesystem::path& p) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+struct CliResult {
+  int code;         ///< exit code, -1 if killed by a signal
+  std::string out;  ///< stdout and stderr, interleaved as written
+};
+
+/// Runs `mlei args...` to the end and keeps what it printed.
+inline CliResult run_mlei(const std::vector<std::string>& args) {
+  static int calls = 0;
+  const std::filesystem::path log = std::filesystem::temp_directory_path() /
+                                    ("mlei_cli_" + std::to_string(getpid()) + "_" + std::to_string(++calls) + ".log");
+  CliResult r{run_mlei(args, log), read_text(log)};
+  std::filesystem::remove(log);
+  return r;
+}
+
+/// The same with the arguments in one string, split at spaces (no quoting: for paths without spaces).
+inline CliResult run_mlei(const std::string& args) {
+  std::vector<std::string> split;
+  std::istringstream in(args);
+  for (std::string a; in >> a;) split.push_back(a);
+  return run_mlei(split);
 }
 
 /// A fresh empty folder for one test.

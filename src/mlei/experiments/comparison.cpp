@@ -1,0 +1,74 @@
+#include "mlei/experiments/comparison.hpp"
+
+#include <algorithm>
+
+#include "mlei/core/csv.hpp"
+#include "mlei/core/error.hpp"
+#include "mlei/experiments/statistics.hpp"
+
+namespace mlei::experiments {
+
+std::vector<double> at_step(const std::vector<std::vector<double>>& replicates, int step) {
+  std::vector<double> out;
+  for (const std::vector<double>& curve : replicates) out.push_back(curve.at(static_cast<std::size_t>(step - 1)));
+  return out;
+}
+
+Comparison compare_variants(const std::vector<std::string>& variants, const BestCurves& best,
+                            const std::vector<int>& test_steps, const std::string& reference) {
+  require(best.size() == variants.size(), "comparison: one set of curves per variant is needed");
+  require(!best.empty() && !best.front().empty(), "comparison: no replicate to compare");
+  const std::size_t steps = best.front().front().size();
+  for (const auto& replicates : best)
+    for (const std::vector<double>& curve : replicates)
+      require(curve.size() == steps, "comparison: the replicates' curves differ in length");
+  for (int s : test_steps)
+    require(s >= 1 && static_cast<std::size_t>(s) <= steps,
+            "comparison: test step " + std::to_string(s) + " is outside 1.." + std::to_string(steps));
+
+  Comparison c;
+  c.variants = variants;
+  for (const auto& replicates : best) {
+    std::vector<double> med, lo, hi;
+    for (std::size_t s = 1; s <= steps; ++s) {
+      const std::vector<double> v = at_step(replicates, static_cast<int>(s));
+      med.push_back(quantile(v, 0.5));
+      lo.push_back(quantile(v, 0.25));
+      hi.push_back(quantile(v, 0.75));
+    }
+    c.median.push_back(med);
+    c.q25.push_back(lo);
+    c.q75.push_back(hi);
+  }
+  const auto ref = std::find(variants.begin(), variants.end(), reference);
+  if (ref == variants.end()) return c;
+  const std::size_t r = static_cast<std::size_t>(ref - variants.begin());
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    if (v == r) continue;
+    for (int s : test_steps) {
+      const std::vector<double> x = at_step(best[r], s), y = at_step(best[v], s);
+      const MannWhitneyResult m = mann_whitney_u(x, y);
+      const double null_mean = static_cast<double>(x.size() * y.size()) / 2.0;
+      c.tests.push_back({variants[v], s, m.u, m.p_value, m.u > null_mean});
+    }
+  }
+  return c;
+}
+
+nlohmann::json tests_json(const std::vector<VariantTest>& tests, const std::string& step) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const VariantTest& t : tests)
+    out.push_back(
+        {{"baseline", t.baseline}, {step, t.step}, {"u", t.u}, {"p_value", t.p_value}, {"mlei_higher", t.reference_larger}});
+  return out;
+}
+
+void write_curves_csv(std::ostream& out, const Comparison& c, const std::string& step, const std::string& value) {
+  CsvWriter csv(out, {"variant", step, "median_" + value, "q25_" + value, "q75_" + value});
+  for (std::size_t v = 0; v < c.variants.size(); ++v)
+    for (std::size_t s = 0; s < c.median[v].size(); ++s)
+      csv.row({c.variants[v], std::to_string(s + 1), CsvWriter::number(c.median[v][s]), CsvWriter::number(c.q25[v][s]),
+               CsvWriter::number(c.q75[v][s])});
+}
+
+}  // namespace mlei::experiments

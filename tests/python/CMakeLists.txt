@@ -1,0 +1,12 @@
+# The figure scripts of python/, with the standard library's unittest. Debian's python3 first: it
+# has python3-matplotlib and python3-numpy (scripts/setup.sh installs them).
+find_program(MLEI_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT MLEI_SYSTEM_PYTHON)
+  find_program(MLEI_SYSTEM_PYTHON python3)
+endif()
+if(MLEI_SYSTEM_PYTHON)
+  add_test(NAME python.plot_map COMMAND ${MLEI_SYSTEM_PYTHON} -m unittest -v test_plot_map
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(python.plot_map PROPERTIES ENVIRONMENT "MLEI_PYTHON_DIR=${PROJECT_SOURCE_DIR}/python"
+                                                  LABELS no-sanitize TIMEOUT 300)
+endif()
