@@ -20,12 +20,12 @@ using mlei::qd::GridArchive;
 
 void check_round_trip(const GridArchive& a, MapFormat format, const MapReadOptions& options) {
   std::ostringstream out;
-  if (format == MapFormat::Binary) mlei::io::write_map_binary(out, a);
-  else if (format == MapFormat::Text) mlei::io::write_map_text(out, a);
+  if (format == MapFormat::kBinary) mlei::io::write_map_binary(out, a);
+  else if (format == MapFormat::kText) mlei::io::write_map_text(out, a);
   else mlei::io::write_sferes_archive(out, a);
-  if (format == MapFormat::Sferes && a.empty()) return;  // an empty Sferes file is (rightly) an error
+  if (format == MapFormat::kSferes && a.empty()) return;  // an empty Sferes file is (rightly) an error
   GridArchive b = mlei::io::read_map(out.str(), "round-trip", format, options);
-  if (format == MapFormat::Sferes) {
+  if (format == MapFormat::kSferes) {
     // The Sferes file keeps no shape: compare what it keeps.
     if (b.size() != a.size()) std::abort();
     return;
@@ -36,8 +36,8 @@ void check_round_trip(const GridArchive& a, MapFormat format, const MapReadOptio
 void read_with(std::string_view data, MapFormat format, const MapReadOptions& options) {
   try {
     std::istringstream in{std::string(data)};
-    GridArchive a = format == MapFormat::Binary ? mlei::io::read_map_binary(in, "fuzz", options)
-                    : format == MapFormat::Text ? mlei::io::read_map_text(in, "fuzz", options)
+    GridArchive a = format == MapFormat::kBinary ? mlei::io::read_map_binary(in, "fuzz", options)
+                    : format == MapFormat::kText ? mlei::io::read_map_text(in, "fuzz", options)
                                                 : mlei::io::read_sferes_archive(in, "fuzz", options);
     check_round_trip(a, format, options);
   } catch (const mlei::InputError&) {
@@ -50,13 +50,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string_view bytes(reinterpret_cast<const char*>(data), size);
   MapReadOptions options;
   options.max_cells = 1u << 16;  // keeps every accepted grid small enough for the fuzzer's memory limit
-  read_with(bytes, MapFormat::Binary, options);
-  read_with(bytes, MapFormat::Text, options);
-  read_with(bytes, MapFormat::Sferes, options);
+  read_with(bytes, MapFormat::kBinary, options);
+  read_with(bytes, MapFormat::kText, options);
+  read_with(bytes, MapFormat::kSferes, options);
   MapReadOptions given = options;
   given.sferes.descriptor_dims = 2;
-  given.sferes.binning = mlei::qd::Binning::Floor;
-  read_with(bytes, MapFormat::Sferes, given);
+  given.sferes.binning = mlei::qd::Binning::kFloor;
+  read_with(bytes, MapFormat::kSferes, given);
   try {
     mlei::io::read_map(bytes, "fuzz", std::nullopt, options);
   } catch (const mlei::InputError&) {
