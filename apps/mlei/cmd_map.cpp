@@ -20,8 +20,9 @@ namespace {
 
 struct MapArgs {
   std::string input, output, figure;
-  int descriptor_dims = 0, bins = 5;
+  int descriptor_dims = 0, reward_column = 0, bins = 5;
   std::string binning = "round";
+  bool allow_merges = false;
   std::vector<double> range{0.0, 1.0};
   std::vector<double> scale;
 };
@@ -36,10 +37,9 @@ std::string join(const std::vector<int>& v) {
 
 io::MapReadOptions read_options(const MapArgs& a) {
   io::MapReadOptions o;
-  if (a.descriptor_dims < 0) throw InputError("--descriptor-dims must be 0 (infer) or positive");
-  if (a.bins < 1) throw InputError("--bins must be at least 1");
-  if (a.range.size() != 2 || !(a.range[0] < a.range[1])) throw InputError("--range needs two numbers LOW HIGH, LOW < HIGH");
   o.sferes.descriptor_dims = a.descriptor_dims;
+  o.sferes.reward_column = a.reward_column;
+  if (a.allow_merges) o.sferes.max_merged_fraction = 1.0;
   o.sferes.bins = a.bins;
   o.sferes.binning = parse_binning(a.binning, "--binning");
   o.sferes.lower = a.range[0];
@@ -50,10 +50,10 @@ io::MapReadOptions read_options(const MapArgs& a) {
 qd::GridArchive load(const MapArgs& a, io::MapReadReport& report) {
   qd::GridArchive archive = io::load_map(a.input, read_options(a), &report);
   if (report.format == io::MapFormat::kSferes)
-    std::printf("sferes import: %zu lines, descriptor dims %d (%s), genome size %d, %zu lines merged into already "
-                "filled cells (the better kept)\n",
-                report.lines, report.descriptor_dims, report.descriptor_dims_rule.c_str(), report.genome_size,
-                report.merged);
+    std::printf("sferes import: %zu lines, reward column %d, descriptor dims %d (%s), genome size %d, %zu lines "
+                "merged into already filled cells (the better kept)\n",
+                report.lines, report.reward_column, report.descriptor_dims, report.layout_rule.c_str(),
+                report.genome_size, report.merged);
   return archive;
 }
 
@@ -126,10 +126,20 @@ void plot(const MapArgs& a) {
 
 void add_import_options(CLI::App* cmd, MapArgs& a) {
   cmd->add_option("--descriptor-dims", a.descriptor_dims,
-                  "Sferes .dat input only: how many leading columns are the descriptor (0 = infer: the reward is\n"
-                  "the one column with values outside [0, 1])")
+                  "Sferes .dat input only: how many columns are the descriptor (0 = infer: see --reward-column)")
+      ->check(at_least(0))
       ->capture_default_str();
-  cmd->add_option("--bins", a.bins, "Sferes .dat input only: bins per descriptor dimension")->capture_default_str();
+  cmd->add_option("--reward-column", a.reward_column,
+                  "Sferes .dat input only: 1-based column of the reward: 1 for fitness-first lines (then give\n"
+                  "--descriptor-dims), D+1 after a D-D descriptor; 0 = detect: the one column with values outside [0, 1]")
+      ->check(at_least(0))
+      ->capture_default_str();
+  cmd->add_flag("--allow-merges", a.allow_merges,
+                "Sferes .dat input only: accept a file where over 1 % of the lines fall into already filled cells\n"
+                "(the sign of a wrong layout or grid; e.g. a CVT archive forced onto a grid); the better elite is kept");
+  cmd->add_option("--bins", a.bins, "Sferes .dat input only: bins per descriptor dimension")
+      ->check(at_least(1))
+      ->capture_default_str();
   cmd->add_option("--binning", a.binning,
                   "Sferes .dat input only: round (bin = round(v (bins-1)), Sferes2/ITE) or floor (bin = floor(v bins))")
       ->capture_default_str();

@@ -15,6 +15,8 @@ namespace {
 std::string with_flags(std::string message) {
   static const std::pair<const char*, const char*> kFlags[] = {
       {"SferesImportOptions::descriptor_dims", "--descriptor-dims"},
+      {"SferesImportOptions::reward_column", "--reward-column"},
+      {"SferesImportOptions::max_merged_fraction", "--allow-merges"},
   };
   for (const auto& [field, flag] : kFlags) {
     const std::string name(field);

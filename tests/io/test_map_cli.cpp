@@ -51,8 +51,13 @@ TEST_F(MapCli, ConvertsThroughEveryFormatAndBack) {
   EXPECT_TRUE(mlei::io::load_map(path("m.bin")) == original);
   EXPECT_TRUE(mlei::io::load_map(path("m.txt")) == original);
   EXPECT_TRUE(mlei::io::load_map(path("m.dat")) == original);
+  // Floor binning does not fit this archive: its collisions are refused, then accepted when allowed.
   CliResult floor = run_mlei("map convert " + kFixture + " " + path("f.bin") + " --binning floor --bins 5");
-  ASSERT_EQ(floor.code, 0);
+  EXPECT_EQ(floor.code, 2);
+  EXPECT_NE(floor.out.find("--allow-merges"), std::string::npos) << floor.out;
+  EXPECT_FALSE(fs::exists(path("f.bin")));
+  floor = run_mlei("map convert " + kFixture + " " + path("f.bin") + " --binning floor --bins 5 --allow-merges");
+  ASSERT_EQ(floor.code, 0) << floor.out;
   EXPECT_EQ(floor.out.find("0 lines merged"), std::string::npos) << floor.out;
 }
 
@@ -92,5 +97,12 @@ TEST_F(MapCli, AnUndecidableLayoutNamesTheFlagThatDecidesIt) {
   CliResult r = run_mlei("map info " + path("unit.dat"));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("every value is in [0, 1]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("SferesImportOptions::reward_column, --reward-column"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("SferesImportOptions::descriptor_dims, --descriptor-dims"), std::string::npos) << r.out;
+  // Fitness first: the reward is detected in column 1, the descriptor's size is given.
+  std::ofstream(path("ff.dat")) << "-3 0.1 0.2 0.5\n-1 0.9 0.8 0.5\n";
+  r = run_mlei("map info " + path("ff.dat") + " --descriptor-dims 2");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("reward column 1, descriptor dims 2 (detected"), std::string::npos) << r.out;
+  EXPECT_EQ(run_mlei("map info " + path("ff.dat") + " --reward-column -1").code, 2);
 }

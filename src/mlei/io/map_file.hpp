@@ -35,14 +35,24 @@ std::optional<MapFormat> format_from_content(std::string_view head);
 /// How to build the grid for a Sferes2 archive, which stores no grid shape. The defaults are those of
 /// the Intelligent Trial & Error map (Cully et al., Nature 2015): 5 bins per dimension over [0, 1],
 /// Binning::kRound (bin = round(4 v)), which puts each of the fixture's 13161 elites in its own cell.
+/// A Sferes line is "descriptor... reward genome..." (grid MAP-Elites, Nature 2015) or "reward
+/// descriptor... genome..." (fitness first, as Sferes2's CVT archives); docs/map-format.md.
 struct SferesImportOptions {
-  /// Number of descriptor columns at the start of each line; 0 infers it (see docs/map-format.md:
-  /// the reward is the only column with a value outside [0, 1]).
+  /// Number of descriptor columns; 0 infers it (see reward_column).
   int descriptor_dims = 0;
-  int bins = 5;                              ///< bins along every dimension
+  /// 1-based column of the reward: 1 for fitness first, descriptor_dims + 1 for descriptor first;
+  /// 0 detects it: the only column with a value outside [0, 1] (Sferes2 keeps the descriptor and the
+  /// genes in [0, 1]). A fitness-first file needs descriptor_dims: its descriptor and genome columns
+  /// cannot be told apart by their values.
+  int reward_column = 0;
+  int bins = 5;                               ///< bins along every dimension
   qd::Binning binning = qd::Binning::kRound;  ///< how a descriptor value picks its bin
-  double lower = 0.0;                        ///< descriptor range, every dimension
+  double lower = 0.0;                         ///< descriptor range, every dimension
   double upper = 1.0;
+  /// A Sferes grid archive has one line per cell, so lines that fall into an already filled cell
+  /// mean a wrong layout, grid or range: more than this fraction of them is refused (1 allows any,
+  /// e.g. to force a CVT archive onto a grid; the better elite of a cell is kept).
+  double max_merged_fraction = 0.01;
 };
 
 struct MapReadOptions {
@@ -58,8 +68,9 @@ struct MapReadReport {
   std::size_t merged = 0;  ///< Sferes lines that fell in an already filled cell (the better one is kept)
   int descriptor_dims = 0;
   int genome_size = 0;
-  /// How the Sferes descriptor dimension was chosen ("given", or the inference rule that fired).
-  std::string descriptor_dims_rule;
+  int reward_column = 0;  ///< Sferes: 1-based
+  /// How the Sferes layout was chosen ("given", or the detection rule that fired).
+  std::string layout_rule;
 };
 
 // Binary format --------------------------------------------------------------------------------

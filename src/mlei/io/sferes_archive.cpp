@@ -1,6 +1,7 @@
 // Sferes2 MAP-Elites archive_*.dat files: one elite per line, "descriptor... reward genome...",
 // whitespace-separated, with no header. The sizes are not stored, so the reader infers where the
 // descriptor ends (docs/map-format.md, "Sferes2 import").
+#include <cstdio>
 #include <istream>
 #include <ostream>
 #include <string>
@@ -45,9 +46,18 @@ Table read_table(std::istream& in, const std::string& source) {
   return table;
 }
 
-/// The reward column: the only one with a value outside [0, 1], since Sferes2 keeps both the
-/// descriptor and the genome in [0, 1] and the reward is unbounded.
-int infer_descriptor_dims(const Table& t, const std::string& source, std::string& rule) {
+// Where the reward, the descriptor and the genes are in a line (0-based columns).
+struct Layout {
+  int reward = 0, first_descriptor = 0, dims = 0, first_gene = 0;
+  std::string rule;
+};
+
+Layout descriptor_first(int dims, std::string rule) { return {dims, 0, dims, dims + 1, std::move(rule)}; }
+Layout fitness_first(int dims, std::string rule) { return {0, 1, dims, dims + 1, std::move(rule)}; }
+
+// The columns with a value outside [0, 1]: Sferes2 keeps the descriptor and the genome in [0, 1]
+// and the reward is unbounded, so a single such column is the reward.
+std::vector<std::size_t> unbounded_columns(const Table& t) {
   std::vector<std::size_t> outside;
   for (std::size_t c = 0; c < t.width; ++c)
     for (std::size_t r = 0; r < t.rows(); ++r)
@@ -55,22 +65,62 @@ int infer_descriptor_dims(const Table& t, const std::string& source, std::string
         outside.push_back(c);
         break;
       }
-  auto hint = std::string("; give the descriptor dimension (SferesImportOptions::descriptor_dims)");
-  if (outside.empty())
-    throw InputError(source + ": cannot tell which column is the reward: every value is in [0, 1]" + hint);
-  if (outside.size() > 1) {
-    std::string cols;
-    for (std::size_t c : outside) cols += (cols.empty() ? "" : ", ") + std::to_string(c + 1);
-    throw InputError(source + ": cannot tell which column is the reward: columns " + cols +
-                     " all have values outside [0, 1]" + hint);
+  return outside;
+}
+
+std::string column_list(const std::vector<std::size_t>& columns) {
+  std::string out;
+  for (std::size_t c : columns) out += (out.empty() ? "" : ", ") + std::to_string(c + 1);
+  return out;
+}
+
+Layout given_reward_column(const SferesImportOptions& o, const std::string& source) {
+  const int dims = o.descriptor_dims;
+  if (o.reward_column == 1) {
+    if (dims == 0)
+      throw InputError(source + ": the reward is column 1 (fitness first); how many descriptor columns follow it "
+                                "cannot be told from the values: give SferesImportOptions::descriptor_dims");
+    return fitness_first(dims, "given: reward in column 1, then the descriptor");
   }
-  std::size_t c = outside[0];
-  if (c == 0 || c + 1 == t.width)
-    throw InputError(source + ": column " + std::to_string(c + 1) +
-                     " is the only one outside [0, 1], but the reward needs descriptor columns before it and genes "
-                     "after it" + hint);
-  rule = "inferred: column " + std::to_string(c + 1) + " is the only one with values outside [0, 1], so it is the reward";
-  return static_cast<int>(c);
+  if (dims != 0 && dims != o.reward_column - 1)
+    throw InputError(source + ": SferesImportOptions::reward_column " + std::to_string(o.reward_column) +
+                     " and descriptor_dims " + std::to_string(dims) +
+                     " disagree: the reward comes first (column 1) or right after the descriptor (column " +
+                     std::to_string(dims + 1) + ")");
+  return descriptor_first(o.reward_column - 1, "given: descriptor, then the reward in column " +
+                                                   std::to_string(o.reward_column));
+}
+
+Layout detect_layout(const Table& t, const SferesImportOptions& o, const std::string& source) {
+  if (o.reward_column > 0) return given_reward_column(o, source);
+  const std::vector<std::size_t> outside = unbounded_columns(t);
+  const int dims = o.descriptor_dims;
+  const std::string hint = "; give SferesImportOptions::reward_column (and SferesImportOptions::descriptor_dims)";
+  if (outside.size() == 1) {
+    const std::size_t c = outside[0];
+    const std::string why = "column " + std::to_string(c + 1) + " is the only one with values outside [0, 1]";
+    if (dims > 0 && c == static_cast<std::size_t>(dims)) return descriptor_first(dims, "given (" + why + ")");
+    if (c == 0) {
+      if (dims == 0)
+        throw InputError(source + ": " + why + ", so the reward comes first (fitness first); how many descriptor "
+                                  "columns follow it cannot be told from the values: give "
+                                  "SferesImportOptions::descriptor_dims");
+      return fitness_first(dims, "detected: " + why + ", so the reward comes first, then the descriptor");
+    }
+    if (dims > 0)
+      throw InputError(source + ": descriptor_dims " + std::to_string(dims) + " puts the reward in column " +
+                       std::to_string(dims + 1) + ", but " + why + hint);
+    if (c + 1 == t.width)
+      throw InputError(source + ": " + why + ", but the reward needs descriptor columns before it or genes after it" +
+                       hint);
+    return descriptor_first(static_cast<int>(c), "detected: " + why + ", so it is the reward");
+  }
+  // Nothing to detect from: a given dimension keeps the classic layout.
+  if (dims > 0) return descriptor_first(dims, "given: descriptor, then the reward in column " + std::to_string(dims + 1));
+  throw InputError(source + ": cannot tell which column is the reward: " +
+                   (outside.empty() ? std::string("every value is in [0, 1]")
+                                    : "columns " + column_list(outside) + " all have values outside [0, 1]") +
+                   hint);
 }
 
 }  // namespace
@@ -89,16 +139,18 @@ qd::GridArchive read_sferes_archive(std::istream& in, const std::string& source_
                                     MapReadReport* report) {
   const SferesImportOptions& o = options.sferes;
   if (o.descriptor_dims < 0) throw InputError("sferes import: descriptor_dims must be 0 (infer) or positive");
+  if (o.reward_column < 0) throw InputError("sferes import: reward_column must be 0 (detect) or positive");
   if (o.bins < 1) throw InputError("sferes import: bins must be at least 1");
   if (!(o.lower < o.upper)) throw InputError("sferes import: the descriptor range [lower, upper] is empty");
-  Table t = read_table(in, source_name);
-  std::string rule = "given";
-  int dims = o.descriptor_dims;
-  if (dims == 0) dims = infer_descriptor_dims(t, source_name, rule);
+  if (!(o.max_merged_fraction >= 0 && o.max_merged_fraction <= 1))
+    throw InputError("sferes import: max_merged_fraction must be in [0, 1]");
+  const Table t = read_table(in, source_name);
+  const Layout layout = detect_layout(t, o, source_name);
+  const int dims = layout.dims;
   if (static_cast<std::size_t>(dims) + 2 > t.width)
     throw InputError(source_name + ": lines have " + std::to_string(t.width) + " values, too few for " +
                      std::to_string(dims) + " descriptor values, a reward and at least one gene");
-  int genome_size = static_cast<int>(t.width) - dims - 1;
+  const int genome_size = static_cast<int>(t.width) - dims - 1;
   qd::checked_cells(std::vector<long long>(static_cast<std::size_t>(dims), o.bins), options.max_cells,
                     source_name + ": " + std::to_string(dims) + " dimensions of " + std::to_string(o.bins) + " bins");
   qd::GridShape shape{std::vector<int>(static_cast<std::size_t>(dims), o.bins), Vector::Constant(dims, o.lower),
@@ -108,15 +160,27 @@ qd::GridArchive read_sferes_archive(std::istream& in, const std::string& source_
   std::size_t merged = 0;
   for (std::size_t r = 0; r < t.rows(); ++r) {
     for (int d = 0; d < dims; ++d) {
-      descriptor[d] = t.at(r, static_cast<std::size_t>(d));
+      const std::size_t column = static_cast<std::size_t>(layout.first_descriptor + d);
+      descriptor[d] = t.at(r, column);
       if (descriptor[d] < o.lower || descriptor[d] > o.upper)
         throw InputError(source_name + ":" + std::to_string(t.lines[r]) + ": descriptor value " +
-                         detail::shortest(descriptor[d]) + " (column " + std::to_string(d + 1) +
+                         detail::shortest(descriptor[d]) + " (column " + std::to_string(column + 1) +
                          ") is outside the descriptor range [" + detail::shortest(o.lower) + ", " +
                          detail::shortest(o.upper) + "]");
     }
-    for (int g = 0; g < genome_size; ++g) genome[g] = t.at(r, static_cast<std::size_t>(dims + 1 + g));
-    if (archive.insert(descriptor, t.at(r, static_cast<std::size_t>(dims)), genome) != qd::Insertion::kNew) ++merged;
+    for (int g = 0; g < genome_size; ++g) genome[g] = t.at(r, static_cast<std::size_t>(layout.first_gene + g));
+    if (archive.insert(descriptor, t.at(r, static_cast<std::size_t>(layout.reward)), genome) != qd::Insertion::kNew)
+      ++merged;
+  }
+  if (static_cast<double>(merged) > o.max_merged_fraction * static_cast<double>(t.rows())) {
+    char share[32];
+    std::snprintf(share, sizeof share, "%.1f %%", 100.0 * static_cast<double>(merged) / static_cast<double>(t.rows()));
+    throw InputError(source_name + ": " + std::to_string(merged) + " of " + std::to_string(t.rows()) + " lines (" +
+                     share + ") fall into a cell another line already filled, in a grid of " + std::to_string(dims) +
+                     " dimensions of " + std::to_string(o.bins) + " bins (layout " + layout.rule +
+                     "). A grid archive has one line per cell: the layout, the bins, the binning or the range do not "
+                     "match the file. Give the right ones, or accept the merges (SferesImportOptions::"
+                     "max_merged_fraction; the better elite of a cell is kept)");
   }
   if (report) {
     report->format = MapFormat::kSferes;
@@ -124,7 +188,8 @@ qd::GridArchive read_sferes_archive(std::istream& in, const std::string& source_
     report->merged = merged;
     report->descriptor_dims = dims;
     report->genome_size = genome_size;
-    report->descriptor_dims_rule = rule;
+    report->reward_column = layout.reward + 1;
+    report->layout_rule = layout.rule;
   }
   return archive;
 }
