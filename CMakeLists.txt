@@ -98,18 +98,32 @@ if(MLEI_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-# Installation: find_package(mlei) --------------------------------------------
-set(MLEI_INSTALL_TARGETS mlei mlei_qd mlei_tasks mlei_experiments mlei_warnings mlei_arch)
+# Installation: find_package(mlei [COMPONENTS hexapod experiments mpi]) --------
+# The installed targets have the names of the in-tree aliases (mlei::mlei, mlei::qd, ...). The
+# core (mlei, qd, tasks) needs only Eigen, NLopt, TBB and zlib; the components that need MuJoCo
+# or MPI have export sets of their own, loaded only when asked for (cmake/mleiConfig.cmake.in).
+set_target_properties(mlei_qd PROPERTIES EXPORT_NAME qd)
+set_target_properties(mlei_tasks PROPERTIES EXPORT_NAME tasks)
+set_target_properties(mlei_experiments PROPERTIES EXPORT_NAME experiments)
+install(TARGETS mlei mlei_qd mlei_tasks mlei_warnings mlei_arch EXPORT mleiTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT mleiTargets NAMESPACE mlei:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mlei)
+set(MLEI_COMPONENTS experiments)
+install(TARGETS mlei_experiments EXPORT mleiExperimentsTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT mleiExperimentsTargets NAMESPACE mlei:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mlei)
 if(MLEI_WITH_HEXAPOD)
-  list(APPEND MLEI_INSTALL_TARGETS mlei_hexapod)
+  list(APPEND MLEI_COMPONENTS hexapod)
+  set_target_properties(mlei_hexapod PROPERTIES EXPORT_NAME hexapod)
+  install(TARGETS mlei_hexapod EXPORT mleiHexapodTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT mleiHexapodTargets NAMESPACE mlei:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mlei)
 endif()
 if(MLEI_WITH_MPI)
-  list(APPEND MLEI_INSTALL_TARGETS mlei_qd_mpi)
+  list(APPEND MLEI_COMPONENTS mpi)
+  set_target_properties(mlei_qd_mpi PROPERTIES EXPORT_NAME qd_mpi)
+  install(TARGETS mlei_qd_mpi EXPORT mleiMpiTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT mleiMpiTargets NAMESPACE mlei:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mlei)
 endif()
-install(TARGETS ${MLEI_INSTALL_TARGETS} EXPORT mleiTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY src/mlei DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
-install(EXPORT mleiTargets NAMESPACE mlei:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mlei)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/mleiConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/mleiConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mlei)
