@@ -11,6 +11,7 @@
 #include "mlei/core/random.hpp"
 #include "mlei/experiments/comparison.hpp"
 #include "mlei/prior/map_prior.hpp"
+#include "mlei/qd/map_priors.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
 
 namespace mlei::experiments {
@@ -39,16 +40,10 @@ std::vector<int> draw_maps(int n, int k, Rng& rng) {
   return all;
 }
 
-// The cells filled in every map (all = true) or in at least one.
-std::vector<std::size_t> filled_cells(const std::vector<MapRef>& maps, bool all) {
-  std::vector<std::size_t> cells;
-  const qd::GridArchive& first = *maps.front().map;
-  for (std::size_t c = 0; c < first.cells(); ++c) {
-    auto filled = [c](const MapRef& m) { return m.map->at(c) != nullptr; };
-    if (all ? std::all_of(maps.begin(), maps.end(), filled) : std::any_of(maps.begin(), maps.end(), filled))
-      cells.push_back(c);
-  }
-  return cells;
+std::vector<std::size_t> filled_cells(const std::vector<MapRef>& maps, qd::CellsFilled which) {
+  std::vector<const qd::GridArchive*> archives;
+  for (const MapRef& m : maps) archives.push_back(m.map);
+  return qd::filled_cells(archives, which);
 }
 
 std::vector<MapRef> all_maps(const std::vector<std::vector<MapRef>>& drawn) {
@@ -59,10 +54,7 @@ std::vector<MapRef> all_maps(const std::vector<std::vector<MapRef>>& drawn) {
 
 // A map's empty cells are imputed from its nearest filled ones (MapPrior), never a constant.
 prior::PriorPtr map_prior(const MapRef& m, double variance_scale) {
-  Vector values = Vector::Constant(static_cast<Eigen::Index>(m.map->cells()), std::numeric_limits<double>::quiet_NaN());
-  for (const qd::Elite* e : m.map->elites()) values[static_cast<Eigen::Index>(e->cell)] = e->reward;
-  return std::make_shared<prior::MapPrior>(m.situation + "#" + std::to_string(m.index), m.map->shape(), values,
-                                           prior::EmptyCells::nearest(variance_scale));
+  return qd::archive_prior(*m.map, m.situation + "#" + std::to_string(m.index), prior::EmptyCells::nearest(variance_scale));
 }
 
 AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, int replicate,
@@ -89,13 +81,12 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
   // Own cells: the union of the variant's maps (each map proposes only those it fills). The
   // intersection: the cells of all the replicate's maps, whatever the variant (the paper's code).
   const std::vector<std::size_t> cells =
-      o.cells == CellSet::kOwn ? filled_cells(maps, false) : filled_cells(all_maps(drawn), true);
+      o.cells == CellSet::kOwn ? filled_cells(maps, qd::CellsFilled::kInAny)
+                               : filled_cells(all_maps(drawn), qd::CellsFilled::kInAll);
   require(!cells.empty(), "hexapod adaptation: the maps of replicate " + std::to_string(replicate) +
                               " share no filled cell; build the maps with more evaluations or use the own cells");
   const GridShape& grid = maps.front().map->shape();
-  Matrix candidates(grid.dims(), static_cast<Eigen::Index>(cells.size()));
-  for (std::size_t i = 0; i < cells.size(); ++i)
-    candidates.col(static_cast<Eigen::Index>(i)) = grid.cell_center(cells[i]);
+  const Matrix candidates = qd::cell_centers(grid, cells);
   std::vector<prior::PriorPtr> priors;
   for (const MapRef& m : maps) priors.push_back(map_prior(m, o.imputation_variance_scale));
 

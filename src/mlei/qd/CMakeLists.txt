@@ -1,7 +1,7 @@
 # qd layer: MAP-Elites; sources are added to mlei_qd.
 find_package(ZLIB REQUIRED)
 target_sources(mlei_qd PRIVATE grid_archive.cpp archive_codec.cpp variation.cpp map_elites.cpp local_evaluation.cpp
-                               checkpoint.cpp run.cpp)
+                               checkpoint.cpp run.cpp map_priors.cpp)
 target_link_libraries(mlei_qd PRIVATE ZLIB::ZLIB)
 
 # mlei_qd_mpi: MAP-Elites batches evaluated over MPI ranks (rank 0 owns the archive).
