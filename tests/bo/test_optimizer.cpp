@@ -369,6 +369,7 @@ TEST(Optimizer, SignalScaleFromThePriorsSpread) {
   Options o;
   o.initial_samples = 0;
   o.signal_scale = SignalScale::kPriorSpread;
+  o.reward_unit = RewardUnit::kAbsolute;  // the spreads below are in rewards
   o.fit.initial_signal_std = 2.0;
   o.fit.fit_signal_variance = false;
   Optimizer opt(Box::unit(1), line_centres(4), {a, b}, o);
@@ -385,4 +386,56 @@ TEST(Optimizer, SignalScaleFromThePriorsSpread) {
   EXPECT_EQ(parse_signal_scale("prior-spread"), SignalScale::kPriorSpread);
   EXPECT_EQ(to_string(SignalScale::kAbsolute), "absolute");
   EXPECT_THROW(parse_signal_scale("relative"), InputError);
+}
+
+namespace {
+// Four maps over a 6 x 6 grid and the true reward, all multiplied by `scale`; MLEI runs 8 trials.
+std::vector<std::pair<int, long>> scaled_run(double scale, RewardUnit unit, std::vector<double>* log_likelihoods) {
+  const GridShape grid = GridShape::uniform(2, 6);
+  const Matrix centres = grid.cell_centers();
+  auto bump = [&](double cx, double cy, double height) {
+    Vector v(centres.cols());
+    for (Eigen::Index i = 0; i < centres.cols(); ++i)
+      v[i] = scale * height * std::exp(-8.0 * (std::pow(centres(0, i) - cx, 2) + std::pow(centres(1, i) - cy, 2)));
+    return v;
+  };
+  std::vector<prior::PriorPtr> priors;
+  const double maps[4][3] = {{0.2, 0.2, 1.0}, {0.8, 0.3, 0.9}, {0.7, 0.7, 1.1}, {0.3, 0.8, 0.8}};
+  for (int k = 0; k < 4; ++k)
+    priors.push_back(std::make_shared<prior::MapPrior>("m" + std::to_string(k), grid,
+                                                       bump(maps[k][0], maps[k][1], maps[k][2])));
+  const Vector truth = bump(0.75, 0.65, 0.7);
+  Options o;
+  o.initial_samples = 0;
+  o.reward_unit = unit;
+  o.fit.iterations = 60;
+  Optimizer opt(Box::unit(2), centres, priors, o);
+  std::vector<std::pair<int, long>> trials;
+  for (int t = 0; t < 8; ++t) {
+    const Suggestion s = opt.ask();
+    trials.emplace_back(s.prior, s.candidate);
+    if (log_likelihoods) log_likelihoods->insert(log_likelihoods->end(), s.log_likelihoods.begin(), s.log_likelihoods.end());
+    opt.tell(s.x, truth[s.candidate]);
+  }
+  return trials;
+}
+}  // namespace
+
+// Multiplying every reward and prior by c changes nothing in the prior-spread unit: the same maps
+// and cells, and the same log-likelihoods (they are in that unit). In absolute units the noise
+// variance (1e-5) swamps rewards a thousand times smaller, and BO does something else.
+TEST(Optimizer, ThePriorSpreadUnitMakesBoIndependentOfTheRewardsUnit) {
+  std::vector<double> ll_one, ll_small, ll_large;
+  const auto one = scaled_run(1.0, RewardUnit::kPriorSpread, &ll_one);
+  EXPECT_EQ(scaled_run(1e-3, RewardUnit::kPriorSpread, &ll_small), one);
+  EXPECT_EQ(scaled_run(1e3, RewardUnit::kPriorSpread, &ll_large), one);
+  ASSERT_EQ(ll_small.size(), ll_one.size());
+  for (std::size_t i = 0; i < ll_one.size(); ++i) {
+    EXPECT_NEAR(ll_small[i], ll_one[i], 1e-6 * (1 + std::abs(ll_one[i])));
+    EXPECT_NEAR(ll_large[i], ll_one[i], 1e-6 * (1 + std::abs(ll_one[i])));
+  }
+  EXPECT_NE(scaled_run(1e-3, RewardUnit::kAbsolute, nullptr), scaled_run(1.0, RewardUnit::kAbsolute, nullptr));
+  EXPECT_EQ(parse_reward_unit("prior-spread"), RewardUnit::kPriorSpread);
+  EXPECT_EQ(to_string(RewardUnit::kAbsolute), "absolute");
+  EXPECT_THROW(parse_reward_unit("metres"), InputError);
 }

@@ -43,6 +43,14 @@ SignalScale parse_signal_scale(const std::string& name) {
 
 std::string to_string(SignalScale scale) { return scale == SignalScale::kAbsolute ? "absolute" : "prior-spread"; }
 
+RewardUnit parse_reward_unit(const std::string& name) {
+  if (name == "absolute") return RewardUnit::kAbsolute;
+  if (name == "prior-spread") return RewardUnit::kPriorSpread;
+  throw InputError("unknown reward unit '" + name + "' (expected absolute or prior-spread)");
+}
+
+std::string to_string(RewardUnit unit) { return unit == RewardUnit::kAbsolute ? "absolute" : "prior-spread"; }
+
 void Options::validate(int num_priors) const {
   require(num_priors > 0, "BO: at least one prior is needed (use a zero prior for plain BO)");
   require(initial_samples >= 0, "BO: initial_samples must be >= 0");
@@ -101,6 +109,17 @@ Optimizer::Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> 
   for (Eigen::Index p = 0; p < P; ++p)
     require(known.col(p).any(), "BO: prior '" + priors_[static_cast<std::size_t>(p)]->name() +
                                     "' knows none of the candidates (a map fills none of their cells)");
+  if (options_.reward_unit == RewardUnit::kPriorSpread) {
+    // One unit for all priors: a unit per prior would shift their log-likelihoods by different
+    // amounts (n log unit) and so change MLEI's choice.
+    double n = 0, sum = 0, sum2 = 0;
+    for (Eigen::Index p = 0; p < P; ++p)
+      for (Eigen::Index i = 0; i < N; ++i)
+        if (known(i, p)) n += 1, sum += values(i, p), sum2 += values(i, p) * values(i, p);
+    const double spread = std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n)));
+    if (spread > 0 && std::isfinite(spread)) unit_ = spread;
+    values /= unit_;
+  }
   if (options_.signal_scale == SignalScale::kPriorSpread) {
     for (Eigen::Index p = 0; p < P; ++p) {
       double n = 0, sum = 0, sum2 = 0;
@@ -178,8 +197,8 @@ Suggestion Optimizer::prior_best_suggestion() const {
   }
   require(s.candidate >= 0, "BO: the chosen prior offers no candidate");
   s.x = candidate_x_.col(s.candidate);
-  s.acquisition = best;
-  s.score = best;
+  s.acquisition = best * unit_;  // the prior's prediction, in rewards
+  s.score = s.acquisition;
   return s;
 }
 
@@ -247,6 +266,7 @@ void Optimizer::tell(const Vector& x, double reward) {
   require(std::isfinite(reward), "BO: the reward of episode " + std::to_string(observations() + 1) +
                                      " is not finite (" + std::to_string(reward) + "); rewards must be numbers");
   // Evaluate every prior before touching any GP, so a failing prior leaves the state unchanged.
+  // The values are in the models' unit (the candidate set's are already).
   const bool asked = pending_ && pending_->x == x;
   std::vector<prior::PriorValue> prior_values(priors_.size());
   for (std::size_t p = 0; p < priors_.size(); ++p) {
@@ -255,16 +275,18 @@ void Optimizer::tell(const Vector& x, double reward) {
       prior_values[p] = {candidates_->prior_values()(pending_->candidate, j), 0.0, true};
     } else {
       prior_values[p] = priors_[p]->value_at(x);
+      require(std::isfinite(prior_values[p].value) && std::isfinite(prior_values[p].variance) &&
+                  prior_values[p].variance >= 0,
+              "BO: prior '" + priors_[p]->name() + "' is not finite at the point");
+      prior_values[p].value /= unit_;
+      prior_values[p].variance /= unit_ * unit_;
     }
-    require(std::isfinite(prior_values[p].value) && std::isfinite(prior_values[p].variance) &&
-                prior_values[p].variance >= 0,
-            "BO: prior '" + priors_[p]->name() + "' is not finite at the point");
   }
   // All GPs or none: a GP that fails to add the point is rolled back with the others.
   Vector u = space_.to_unit(x);
   std::vector<gp::GaussianProcess> updated = gps_;
   for (std::size_t p = 0; p < updated.size(); ++p)
-    updated[p].add(u, reward, prior_values[p].value, prior_values[p].variance);
+    updated[p].add(u, reward / unit_, prior_values[p].value, prior_values[p].variance);
   gps_.swap(updated);
   if (asked) withdraw(*pending_);
 

@@ -55,6 +55,19 @@ enum class SignalScale {
 SignalScale parse_signal_scale(const std::string& name);
 std::string to_string(SignalScale scale);
 
+/// The unit the models see rewards and priors in.
+enum class RewardUnit {
+  kAbsolute,     ///< as given (the paper's code): the noise variance, sigma_f and their bounds are in
+                 ///< reward units, so scaling the rewards changes what BO does
+  kPriorSpread,  ///< divided by the spread (standard deviation) of all the priors' values over the
+                 ///< candidates they know, one unit for every prior: multiplying rewards and priors
+                 ///< by any c > 0 then leaves every suggestion the same. Finite candidate sets only;
+                 ///< a continuous search (its priors' spread is unknown) and flat priors keep kAbsolute
+};
+/// "absolute" / "prior-spread"; throws InputError on anything else.
+RewardUnit parse_reward_unit(const std::string& name);
+std::string to_string(RewardUnit unit);
+
 struct Options {
   /// Random trials before BO starts (the arm experiment's 3). 0 (finite candidate sets only):
   /// the first trial is the candidate the priors predict best, as in Intelligent Trial & Error
@@ -73,7 +86,10 @@ struct Options {
   int fixed_prior = 0;
   acquisition::AcquisitionSpec acquisition;
   gp::KernelType kernel = gp::KernelType::kSquaredExponentialArd;
-  /// sigma_n^2 added to the kernel matrix's diagonal (the paper's code adds 1e-5).
+  /// The unit of rewards and priors inside the models (and so of noise_variance, sigma_f, the prior
+  /// scaling and ei_jitter): see RewardUnit. The experiments' presets use kAbsolute, as the paper.
+  RewardUnit reward_unit = RewardUnit::kPriorSpread;
+  /// sigma_n^2 added to the kernel matrix's diagonal (the paper's code adds 1e-5), in reward_unit^2.
   double noise_variance = 1e-5;
   /// Each prior's scale and offset integrated out (gp::PriorScaling; off in the paper).
   gp::PriorScaling prior_scaling;
@@ -123,7 +139,11 @@ class Optimizer {
   const Options& options() const { return options_; }
   const std::vector<prior::PriorPtr>& priors() const { return priors_; }
   /// The GP of prior p, with the hyper-parameters of the last ask().
+  /// Its data, predictions and log-likelihood are in reward_unit() (so are a suggestion's
+  /// acquisition, score and log-likelihoods, except the first trial's prior prediction).
   const gp::GaussianProcess& model(int p) const { return gps_.at(static_cast<std::size_t>(p)); }
+  /// What one unit of the models is in rewards (1 with RewardUnit::kAbsolute).
+  double reward_unit() const { return unit_; }
   bool finite() const { return candidates_.has_value(); }
 
  private:
@@ -138,6 +158,7 @@ class Optimizer {
   Box space_;
   std::vector<prior::PriorPtr> priors_;
   Options options_;
+  double unit_ = 1.0;
   std::vector<gp::GaussianProcess> gps_;
   std::vector<gp::FitOptions> fits_;  // per GP: the fit options with that GP's initial sigma_f
   std::optional<search::CandidateSearch> candidates_;

@@ -36,6 +36,7 @@ bo::Options arm_bo_options(Protocol protocol) {
   bo::Options o;
   o.fit.fit_signal_variance = false;  // sigma_f^2 = 1, as Limbo's SquaredExpARD in the paper's code
   o.fit.warm_start = true;
+  o.reward_unit = bo::RewardUnit::kAbsolute;  // metres (a continuous search has no other unit)
   if (protocol == Protocol::kMlei) {
     // Measured in the README's arm table: the exact EI maximiser keeps proposing new postures on
     // the level set of a prior's optimum; the best of random points (uniform, and around the best

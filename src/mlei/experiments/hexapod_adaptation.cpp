@@ -156,6 +156,8 @@ bo::Options adaptation_bo_options(Protocol protocol) {
   // scale of one bin is 0.2 here.
   o.fit.initial_length_scale = 0.2;
   o.fit.restart_from_initial = protocol == Protocol::kMlei;
+  // Rewards in metres, as the paper's code: the published tables were measured so.
+  o.reward_unit = bo::RewardUnit::kAbsolute;
   return o;
 }
 

@@ -26,6 +26,7 @@ nlohmann::json bo_settings_json(const bo::Options& o) {
           {"initial_length_scale", o.fit.initial_length_scale},
           {"initial_signal_std", o.fit.initial_signal_std},
           {"signal_scale", bo::to_string(o.signal_scale)},
+          {"reward_unit", bo::to_string(o.reward_unit)},
           {"repeats", bo::to_string(o.repeats)},
           {"likelihood_weight", o.likelihood_weight},
           {"box_search", search::to_string(o.box_search.strategy)},
