@@ -22,6 +22,7 @@ void check_round_trip(const GridArchive& a, MapFormat format, const MapReadOptio
   std::ostringstream out;
   if (format == MapFormat::kBinary) mlei::io::write_map_binary(out, a);
   else if (format == MapFormat::kText) mlei::io::write_map_text(out, a);
+  else if (format == MapFormat::kPyribsCsv) mlei::io::write_pyribs_csv(out, a);
   else mlei::io::write_sferes_archive(out, a);
   if (format == MapFormat::kSferes && a.empty()) return;  // an empty Sferes file is (rightly) an error
   GridArchive b = mlei::io::read_map(out.str(), "round-trip", format, options);
@@ -38,7 +39,8 @@ void read_with(std::string_view data, MapFormat format, const MapReadOptions& op
     std::istringstream in{std::string(data)};
     GridArchive a = format == MapFormat::kBinary ? mlei::io::read_map_binary(in, "fuzz", options)
                     : format == MapFormat::kText ? mlei::io::read_map_text(in, "fuzz", options)
-                                                : mlei::io::read_sferes_archive(in, "fuzz", options);
+                    : format == MapFormat::kPyribsCsv ? mlei::io::read_pyribs_csv(in, "fuzz", options)
+                                                      : mlei::io::read_sferes_archive(in, "fuzz", options);
     check_round_trip(a, format, options);
   } catch (const mlei::InputError&) {
   }
@@ -53,9 +55,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   read_with(bytes, MapFormat::kBinary, options);
   read_with(bytes, MapFormat::kText, options);
   read_with(bytes, MapFormat::kSferes, options);
+  read_with(bytes, MapFormat::kPyribsCsv, options);
   MapReadOptions given = options;
-  given.sferes.descriptor_dims = 2;
-  given.sferes.binning = mlei::qd::Binning::kFloor;
+  given.archive.descriptor_dims = 2;
+  given.archive.binning = mlei::qd::Binning::kFloor;
   read_with(bytes, MapFormat::kSferes, given);
   try {
     mlei::io::read_map(bytes, "fuzz", std::nullopt, options);

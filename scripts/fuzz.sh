@@ -12,7 +12,7 @@ mkdir -p "$out/seeds" "$out/corpus"
 CXX="${CLANG_CXX:-clang++}"
 srcs=(fuzz/fuzz_map_readers.cpp src/mlei/io/text_numbers.cpp src/mlei/qd/archive_codec.cpp src/mlei/io/map_text.cpp
       src/mlei/io/sferes_archive.cpp src/mlei/io/map_file.cpp src/mlei/qd/grid_archive.cpp src/mlei/core/grid.cpp
-      src/mlei/core/atomic_file.cpp)
+      src/mlei/core/atomic_file.cpp src/mlei/io/pyribs_csv.cpp)
 # Rebuild only when a source changed.
 if [ ! -x "$out/fuzz_map_readers" ] || [ -n "$(find "${srcs[@]}" src/mlei/io src/mlei/qd src/mlei/core \
      -newer "$out/fuzz_map_readers" 2>/dev/null)" ]; then
@@ -36,6 +36,7 @@ elites: 2
 0 0.1 0 1.5 1 0
 MAP
 printf '0.9 1 -2.5 0.25 0.75\n0.1 0 1.5 1 0\n0.11 0.02 3 0.5 0.5\n' > "$out/seeds/small.dat"
+printf ',index,objective,measures_0,measures_1,solution_0\n0,24,1.5,0.9,1,0.25\n1,0,-2,0.1,0,1\n' > "$out/seeds/small.csv"
 python3 - "$out/seeds/small.bin" <<'PY'
 import struct, sys, zlib
 dims, bins, genome = 2, [2, 3], 2

@@ -37,23 +37,23 @@ std::string join(const std::vector<int>& v) {
 
 io::MapReadOptions read_options(const MapArgs& a) {
   io::MapReadOptions o;
-  o.sferes.descriptor_dims = a.descriptor_dims;
-  o.sferes.reward_column = a.reward_column;
-  if (a.allow_merges) o.sferes.max_merged_fraction = 1.0;
-  o.sferes.bins = a.bins;
-  o.sferes.binning = parse_binning(a.binning, "--binning");
-  o.sferes.lower = a.range[0];
-  o.sferes.upper = a.range[1];
+  o.archive.descriptor_dims = a.descriptor_dims;
+  o.archive.reward_column = a.reward_column;
+  if (a.allow_merges) o.archive.max_merged_fraction = 1.0;
+  o.archive.bins = a.bins;
+  o.archive.binning = parse_binning(a.binning, "--binning");
+  o.archive.lower = a.range[0];
+  o.archive.upper = a.range[1];
   return o;
 }
 
 qd::GridArchive load(const MapArgs& a, io::MapReadReport& report) {
   qd::GridArchive archive = io::load_map(a.input, read_options(a), &report);
-  if (report.format == io::MapFormat::kSferes)
-    std::printf("sferes import: %zu lines, reward column %d, descriptor dims %d (%s), genome size %d, %zu lines "
+  if (report.format == io::MapFormat::kSferes || report.format == io::MapFormat::kPyribsCsv)
+    std::printf("%s import: %zu lines, reward column %d, descriptor dims %d (%s), genome size %d, %zu lines "
                 "merged into already filled cells (the better kept)\n",
-                report.lines, report.reward_column, report.descriptor_dims, report.layout_rule.c_str(),
-                report.genome_size, report.merged);
+                std::string(io::format_name(report.format)).c_str(), report.lines, report.reward_column,
+                report.descriptor_dims, report.layout_rule.c_str(), report.genome_size, report.merged);
   return archive;
 }
 
@@ -89,14 +89,16 @@ void info(const MapArgs& a) {
 void convert(const MapArgs& a) {
   std::optional<io::MapFormat> out_format = io::format_from_extension(a.output);
   if (!out_format)
-    throw InputError("OUT '" + a.output + "': unknown map extension (use .bin, .txt or .map, or .dat for Sferes2)");
+    throw InputError("OUT '" + a.output +
+                     "': unknown map extension (use .bin, .txt or .map, .dat for Sferes2, .csv for pyribs)");
   io::MapReadReport report;
   qd::GridArchive archive = load(a, report);
   io::save_map(a.output, archive, *out_format);
   std::printf("wrote %s: %s format, %zu elites in %zu cells\n", a.output.c_str(),
               std::string(io::format_name(*out_format)).c_str(), archive.size(), archive.cells());
-  if (*out_format == io::MapFormat::kSferes)
-    std::printf("note: a Sferes archive keeps no grid shape; read it back with the same --bins, --binning, --range\n");
+  if (*out_format == io::MapFormat::kSferes || *out_format == io::MapFormat::kPyribsCsv)
+    std::printf("note: a %s file keeps no grid shape; read it back with the same --bins, --binning, --range\n",
+                std::string(io::format_name(*out_format)).c_str());
 }
 
 // The map goes to python/plot_map.py as a temporary text map, so the script reads one format
@@ -135,15 +137,16 @@ void add_import_options(CLI::App* cmd, MapArgs& a) {
       ->check(at_least(0))
       ->capture_default_str();
   cmd->add_flag("--allow-merges", a.allow_merges,
-                "Sferes .dat input only: accept a file where over 1 % of the lines fall into already filled cells\n"
+                "Sferes .dat and pyribs .csv input only: accept a file where over 1 % of the lines fall into already filled cells\n"
                 "(the sign of a wrong layout or grid; e.g. a CVT archive forced onto a grid); the better elite is kept");
-  cmd->add_option("--bins", a.bins, "Sferes .dat input only: bins per descriptor dimension")
+  cmd->add_option("--bins", a.bins, "Sferes .dat and pyribs .csv input only: bins per descriptor dimension")
       ->check(at_least(1))
       ->capture_default_str();
   cmd->add_option("--binning", a.binning,
-                  "Sferes .dat input only: round (bin = round(v (bins-1)), Sferes2/ITE) or floor (bin = floor(v bins))")
+                  "Sferes .dat and pyribs .csv input only: round (bin = round(v (bins-1)), Sferes2/ITE) or floor\n"
+                  "(bin = floor(v bins), pyribs)")
       ->capture_default_str();
-  cmd->add_option("--range", a.range, "Sferes .dat input only: descriptor range LOW HIGH of every dimension")
+  cmd->add_option("--range", a.range, "Sferes .dat and pyribs .csv input only: descriptor range LOW HIGH of every dimension")
       ->expected(2)
       ->capture_default_str();
 }
@@ -154,7 +157,7 @@ void add_map_command(CLI::App& app) {
   auto* map = app.add_subcommand(
       "map",
       "Behavior-performance maps (MAP-Elites archives): print a summary, convert between formats, draw them.\n"
-      "Formats (docs/map-format.md): .bin mlei binary, .txt/.map mlei text, .dat Sferes2 archive_*.dat;\n"
+      "Formats (docs/map-format.md): .bin mlei binary, .txt/.map mlei text, .dat Sferes2 archive_*.dat, .csv pyribs;\n"
       "an input's format is recognised from its content, else its extension.");
   map->require_subcommand(1);
   auto args = std::make_shared<MapArgs>();
@@ -166,7 +169,7 @@ void add_map_command(CLI::App& app) {
   info_cmd->callback([args] { info(*args); });
 
   auto* convert_cmd = map->add_subcommand(
-      "convert", "Convert a map to the format given by OUT's extension (.bin, .txt/.map or .dat); written atomically");
+      "convert", "Convert a map to the format given by OUT's extension (.bin, .txt/.map, .dat or .csv); written atomically");
   convert_cmd->add_option("IN", args->input, "The map to read")->required();
   convert_cmd->add_option("OUT", args->output, "The map to write")->required();
   add_import_options(convert_cmd, *args);

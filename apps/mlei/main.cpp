@@ -14,9 +14,9 @@ namespace {
 // command line is told the flag that sets the field as well.
 std::string with_flags(std::string message) {
   static const std::pair<const char*, const char*> kFlags[] = {
-      {"SferesImportOptions::descriptor_dims", "--descriptor-dims"},
-      {"SferesImportOptions::reward_column", "--reward-column"},
-      {"SferesImportOptions::max_merged_fraction", "--allow-merges"},
+      {"ArchiveImportOptions::descriptor_dims", "--descriptor-dims"},
+      {"ArchiveImportOptions::reward_column", "--reward-column"},
+      {"ArchiveImportOptions::max_merged_fraction", "--allow-merges"},
   };
   for (const auto& [field, flag] : kFlags) {
     const std::string name(field);

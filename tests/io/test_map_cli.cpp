@@ -47,7 +47,12 @@ TEST_F(MapCli, ConvertsThroughEveryFormatAndBack) {
   ASSERT_EQ(run_mlei("map convert " + kFixture + " " + path("m.bin")).code, 0);
   ASSERT_EQ(run_mlei("map convert " + path("m.bin") + " " + path("m.txt")).code, 0);
   ASSERT_EQ(run_mlei("map convert " + path("m.txt") + " " + path("m.dat")).code, 0);
+  ASSERT_EQ(run_mlei("map convert " + path("m.dat") + " " + path("m.csv")).code, 0);
+  const CliResult back = run_mlei("map convert " + path("m.csv") + " " + path("back.bin"));
+  ASSERT_EQ(back.code, 0) << back.out;
+  EXPECT_NE(back.out.find("pyribs-csv import: 13161 lines"), std::string::npos) << back.out;
   mlei::qd::GridArchive original = mlei::io::load_map(kFixture);
+  EXPECT_TRUE(mlei::io::load_map(path("back.bin")) == original);
   EXPECT_TRUE(mlei::io::load_map(path("m.bin")) == original);
   EXPECT_TRUE(mlei::io::load_map(path("m.txt")) == original);
   EXPECT_TRUE(mlei::io::load_map(path("m.dat")) == original);
@@ -97,8 +102,8 @@ TEST_F(MapCli, AnUndecidableLayoutNamesTheFlagThatDecidesIt) {
   CliResult r = run_mlei("map info " + path("unit.dat"));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("every value is in [0, 1]"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("SferesImportOptions::reward_column, --reward-column"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("SferesImportOptions::descriptor_dims, --descriptor-dims"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ArchiveImportOptions::reward_column, --reward-column"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ArchiveImportOptions::descriptor_dims, --descriptor-dims"), std::string::npos) << r.out;
   // Fitness first: the reward is detected in column 1, the descriptor's size is given.
   std::ofstream(path("ff.dat")) << "-3 0.1 0.2 0.5\n-1 0.9 0.8 0.5\n";
   r = run_mlei("map info " + path("ff.dat") + " --descriptor-dims 2");

@@ -73,16 +73,16 @@ TEST(SferesArchive, ImportsTheIteFixtureWithoutBeingToldItsSizes) {
 // are refused unless allowed.
 TEST(SferesArchive, FloorBinningMergesCollidingLinesOnlyWhenAllowed) {
   io::MapReadOptions o;
-  o.sferes.binning = qd::Binning::kFloor;
+  o.archive.binning = qd::Binning::kFloor;
   try {
     io::load_map(kFixture, o);
     FAIL() << "a floor-binned read of a round-binned archive was accepted";
   } catch (const InputError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("lines ("), std::string::npos) << what;
-    EXPECT_NE(what.find("SferesImportOptions::max_merged_fraction"), std::string::npos) << what;
+    EXPECT_NE(what.find("ArchiveImportOptions::max_merged_fraction"), std::string::npos) << what;
   }
-  o.sferes.max_merged_fraction = 1.0;
+  o.archive.max_merged_fraction = 1.0;
   io::MapReadReport report;
   qd::GridArchive a = io::load_map(kFixture, o, &report);
   EXPECT_GT(report.merged, 132u);  // over 1 % of the 13161 lines
@@ -102,7 +102,7 @@ TEST(SferesArchive, ExportThenImportRoundTrips) {
 TEST(SferesArchive, KeepsTheBetterOfTwoLinesInOneCell) {
   io::MapReadReport report;
   io::MapReadOptions o;
-  o.sferes.max_merged_fraction = 1.0;
+  o.archive.max_merged_fraction = 1.0;
   qd::GridArchive a = from_sferes("0.1 0.2 3.5 0.5 0.5\n0.11 0.19 4.5 0.25 0.75\n0.12 0.2 1.5 0 0\n", o, &report);
   EXPECT_EQ(report.merged, 2u);
   ASSERT_EQ(a.size(), 1u);
@@ -115,14 +115,14 @@ TEST(SferesArchive, ExplicitDescriptorDimsOverridesTheInference) {
   std::string text = "0.1 0.9 0.5 0.5 0.5\n0.9 0.1 0.4 0.5 0.5\n";
   EXPECT_NE(error_of(text).find("every value is in [0, 1]"), std::string::npos);
   io::MapReadOptions o;
-  o.sferes.descriptor_dims = 2;
+  o.archive.descriptor_dims = 2;
   io::MapReadReport report;
   qd::GridArchive a = from_sferes(text, o, &report);
   EXPECT_EQ(a.dims(), 2);
   EXPECT_EQ(a.genome_size(), 2);
   EXPECT_EQ(report.layout_rule.rfind("given", 0), 0u) << report.layout_rule;
   EXPECT_EQ(report.reward_column, 3);
-  o.sferes.descriptor_dims = 4;  // leaves no gene
+  o.archive.descriptor_dims = 4;  // leaves no gene
   EXPECT_NE(error_of(text, o).find("too few"), std::string::npos);
 }
 
@@ -150,14 +150,14 @@ TEST(SferesArchive, FitnessFirstLinesGiveTheSameMap) {
   // Detected: column 1 is the only one outside [0, 1]; the descriptor's size must be given.
   const std::string undecided = error_of(text);
   EXPECT_NE(undecided.find("the reward comes first"), std::string::npos) << undecided;
-  EXPECT_NE(undecided.find("SferesImportOptions::descriptor_dims"), std::string::npos) << undecided;
+  EXPECT_NE(undecided.find("ArchiveImportOptions::descriptor_dims"), std::string::npos) << undecided;
   io::MapReadOptions o;
-  o.sferes.descriptor_dims = 6;
+  o.archive.descriptor_dims = 6;
   io::MapReadReport report;
   EXPECT_TRUE(io::testing::bit_identical(from_sferes(text, o, &report), expected));
   EXPECT_EQ(report.reward_column, 1);
   EXPECT_NE(report.layout_rule.find("detected"), std::string::npos) << report.layout_rule;
-  o.sferes.reward_column = 1;  // or said outright
+  o.archive.reward_column = 1;  // or said outright
   EXPECT_TRUE(io::testing::bit_identical(from_sferes(text, o, &report), expected));
   EXPECT_EQ(report.layout_rule.rfind("given", 0), 0u) << report.layout_rule;
 }
@@ -169,11 +169,11 @@ TEST(SferesArchive, FitnessFirstLinesGiveTheSameMap) {
 TEST(SferesArchive, AWideRangeDoesNotTurnTheFitnessIntoADescriptor) {
   const std::string text = "-150 0.1 0.9 0.5 0.5\n-20 0.9 0.1 0.4 0.5\n-75 0.5 0.5 0.3 0.2\n";
   io::MapReadOptions o;
-  o.sferes.descriptor_dims = 2;
-  o.sferes.lower = -200;
-  o.sferes.upper = 1;
+  o.archive.descriptor_dims = 2;
+  o.archive.lower = -200;
+  o.archive.upper = 1;
   EXPECT_NE(error_of(text, o).find("2 of 3 lines"), std::string::npos);
-  o.sferes.lower = 0;
+  o.archive.lower = 0;
   io::MapReadReport report;
   const qd::GridArchive a = from_sferes(text, o, &report);
   EXPECT_EQ(report.reward_column, 1);
@@ -186,7 +186,7 @@ TEST(SferesArchive, AWideRangeDoesNotTurnTheFitnessIntoADescriptor) {
 
 TEST(SferesArchive, ADescriptorSizeThatContradictsTheFileIsRefused) {
   io::MapReadOptions o;
-  o.sferes.descriptor_dims = 3;  // the fixture's reward is column 7, after 6 descriptor values
+  o.archive.descriptor_dims = 3;  // the fixture's reward is column 7, after 6 descriptor values
   std::ifstream in(kFixture);
   std::stringstream text;
   text << in.rdbuf();
@@ -194,8 +194,8 @@ TEST(SferesArchive, ADescriptorSizeThatContradictsTheFileIsRefused) {
   EXPECT_NE(what.find("descriptor_dims 3 puts the reward in column 4, but column 7 is the only one"),
             std::string::npos)
       << what;
-  o.sferes.descriptor_dims = 2;
-  o.sferes.reward_column = 7;
+  o.archive.descriptor_dims = 2;
+  o.archive.reward_column = 7;
   EXPECT_NE(error_of(text.str(), o).find("disagree"), std::string::npos);
 }
 
@@ -204,11 +204,11 @@ TEST(SferesArchive, ManyCollisionsAreRefusedWithTheirCount) {
   std::ostringstream text;
   for (int i = 0; i < 100; ++i) text << (i % 10) / 10.0 << ' ' << (i / 10) / 10.0 << ' ' << 2.0 + i << " 0.5\n";
   io::MapReadOptions o;
-  o.sferes.bins = 2;
+  o.archive.bins = 2;
   const std::string what = error_of(text.str(), o);
   EXPECT_NE(what.find("96 of 100 lines (96.0 %)"), std::string::npos) << what;
-  o.sferes.bins = 10;
-  o.sferes.binning = qd::Binning::kFloor;
+  o.archive.bins = 10;
+  o.archive.binning = qd::Binning::kFloor;
   EXPECT_EQ(from_sferes(text.str(), o).size(), 100u);
 }
 
@@ -222,9 +222,9 @@ TEST(SferesArchive, MalformedFilesNameTheLine) {
   EXPECT_NE(error_of("0.1 2\n").find("a.dat:1: 2 values"), std::string::npos);
   EXPECT_NE(error_of("0.1 2 3\n").find("columns 2, 3"), std::string::npos);
   io::MapReadOptions o;
-  o.sferes.descriptor_dims = 1;
+  o.archive.descriptor_dims = 1;
   EXPECT_NE(error_of("0.1 2 0.5\n1.5 3 0.5\n", o).find("a.dat:2: descriptor value 1.5"), std::string::npos);
-  o.sferes.descriptor_dims = 20;
+  o.archive.descriptor_dims = 20;
   std::string wide;
   for (int i = 0; i < 22; ++i) wide += "0.5 ";
   EXPECT_NE(error_of(wide, o).find("refusing to allocate"), std::string::npos);

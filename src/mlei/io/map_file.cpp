@@ -17,6 +17,7 @@ std::string_view format_name(MapFormat format) {
     case MapFormat::kBinary: return "binary";
     case MapFormat::kText: return "text";
     case MapFormat::kSferes: return "sferes";
+    case MapFormat::kPyribsCsv: return "pyribs-csv";
   }
   return "unknown";
 }
@@ -27,6 +28,7 @@ std::optional<MapFormat> format_from_extension(const std::filesystem::path& path
   if (ext == ".bin") return MapFormat::kBinary;
   if (ext == ".txt" || ext == ".map") return MapFormat::kText;
   if (ext == ".dat") return MapFormat::kSferes;
+  if (ext == ".csv") return MapFormat::kPyribsCsv;
   return std::nullopt;
 }
 
@@ -34,6 +36,7 @@ std::optional<MapFormat> format_from_content(std::string_view head) {
   if (head.substr(0, qd::archive_layout::kMagic.size()) == qd::archive_layout::kMagic) return MapFormat::kBinary;
   constexpr std::string_view text_magic = "mlei-map-text";
   if (head.substr(0, text_magic.size()) == text_magic) return MapFormat::kText;
+  if (looks_like_pyribs_csv(head)) return MapFormat::kPyribsCsv;
   return std::nullopt;
 }
 
@@ -60,6 +63,9 @@ void save_map(const std::filesystem::path& path, const qd::GridArchive& archive,
     case MapFormat::kSferes:
       write_file_atomically(path, [&](std::ostream& out) { write_sferes_archive(out, archive); });
       return;
+    case MapFormat::kPyribsCsv:
+      write_file_atomically(path, [&](std::ostream& out) { write_pyribs_csv(out, archive); });
+      return;
   }
 }
 
@@ -67,7 +73,7 @@ void save_map(const std::filesystem::path& path, const qd::GridArchive& archive)
   std::optional<MapFormat> format = format_from_extension(path);
   if (!format)
     throw InputError(path.string() + ": unknown map extension '" + path.extension().string() +
-                     "' (use .bin for the binary format, .txt or .map for text, .dat for Sferes2)");
+                     "' (use .bin for the binary format, .txt or .map for text, .dat for Sferes2, .csv for pyribs)");
   save_map(path, archive, *format);
 }
 
@@ -87,6 +93,7 @@ qd::GridArchive read_map(std::string_view content, const std::string& source_nam
   }
   std::istringstream in{std::string(content)};
   if (format == MapFormat::kText) return read_map_text(in, source_name, options, &r);
+  if (format == MapFormat::kPyribsCsv) return read_pyribs_csv(in, source_name, options, &r);
   return read_sferes_archive(in, source_name, options, &r);
 }
 

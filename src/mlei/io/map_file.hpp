@@ -22,9 +22,10 @@ enum class MapFormat {
   kBinary,  ///< mlei binary map (.bin): exact, checksummed, portable
   kText,    ///< mlei text map (.txt, .map): exact, human-readable
   kSferes,  ///< Sferes2 archive_*.dat (.dat): descriptor, reward, genome per line; no grid shape
+  kPyribsCsv,  ///< pyribs' archive data frame as CSV (.csv): index, objective, measures_*, solution_*; no grid shape
 };
 
-/// "binary", "text", "sferes".
+/// "binary", "text", "sferes", "pyribs-csv".
 std::string_view format_name(MapFormat format);
 /// The format for a file name: .bin binary, .txt/.map text, .dat Sferes; nullopt otherwise.
 std::optional<MapFormat> format_from_extension(const std::filesystem::path& path);
@@ -37,7 +38,7 @@ std::optional<MapFormat> format_from_content(std::string_view head);
 /// Binning::kRound (bin = round(4 v)), which puts each of the fixture's 13161 elites in its own cell.
 /// A Sferes line is "descriptor... reward genome..." (grid MAP-Elites, Nature 2015) or "reward
 /// descriptor... genome..." (fitness first, as Sferes2's CVT archives); docs/map-format.md.
-struct SferesImportOptions {
+struct ArchiveImportOptions {
   /// Number of descriptor columns; 0 infers it (see reward_column).
   int descriptor_dims = 0;
   /// 1-based column of the reward: 1 for fitness first, descriptor_dims + 1 for descriptor first;
@@ -58,7 +59,7 @@ struct SferesImportOptions {
 struct MapReadOptions {
   /// Grids with more cells are refused before they are allocated (qd/archive_codec.hpp says why).
   std::size_t max_cells = qd::kDefaultMaxCells;
-  SferesImportOptions sferes;
+  ArchiveImportOptions archive;
 };
 
 /// What a reader found beside the archive.
@@ -86,10 +87,21 @@ qd::GridArchive read_map_text(std::istream& in, const std::string& source_name, 
 
 // Sferes2 archive_*.dat ------------------------------------------------------------------------
 /// One line per elite: descriptor, reward, genome, with shortest round-trip numbers. The grid shape
-/// is not stored: reading it back needs the same SferesImportOptions.
+/// is not stored: reading it back needs the same ArchiveImportOptions.
 void write_sferes_archive(std::ostream& out, const qd::GridArchive& archive);
 qd::GridArchive read_sferes_archive(std::istream& in, const std::string& source_name,
                                     const MapReadOptions& options = {}, MapReadReport* report = nullptr);
+
+// pyribs CSV ----------------------------------------------------------------------------------
+/// A header "index,objective,measures_0..,solution_0.." then one elite per line, shortest
+/// round-trip numbers; the index is the cell (pyribs' own order: the last dimension fastest).
+void write_pyribs_csv(std::ostream& out, const qd::GridArchive& archive);
+/// Reads the columns index (checked against the grid when present), objective, measures_K and
+/// solution_K, in any order; other columns are ignored. The grid comes from options.archive.
+qd::GridArchive read_pyribs_csv(std::istream& in, const std::string& source_name, const MapReadOptions& options = {},
+                                MapReadReport* report = nullptr);
+/// Whether the first line is a header with the columns objective and measures_0.
+bool looks_like_pyribs_csv(std::string_view head);
 
 // Files ----------------------------------------------------------------------------------------
 /// Writes atomically (a crash never leaves a half file); the format comes from the extension

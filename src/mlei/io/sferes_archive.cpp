@@ -74,16 +74,16 @@ std::string column_list(const std::vector<std::size_t>& columns) {
   return out;
 }
 
-Layout given_reward_column(const SferesImportOptions& o, const std::string& source) {
+Layout given_reward_column(const ArchiveImportOptions& o, const std::string& source) {
   const int dims = o.descriptor_dims;
   if (o.reward_column == 1) {
     if (dims == 0)
       throw InputError(source + ": the reward is column 1 (fitness first); how many descriptor columns follow it "
-                                "cannot be told from the values: give SferesImportOptions::descriptor_dims");
+                                "cannot be told from the values: give ArchiveImportOptions::descriptor_dims");
     return fitness_first(dims, "given: reward in column 1, then the descriptor");
   }
   if (dims != 0 && dims != o.reward_column - 1)
-    throw InputError(source + ": SferesImportOptions::reward_column " + std::to_string(o.reward_column) +
+    throw InputError(source + ": ArchiveImportOptions::reward_column " + std::to_string(o.reward_column) +
                      " and descriptor_dims " + std::to_string(dims) +
                      " disagree: the reward comes first (column 1) or right after the descriptor (column " +
                      std::to_string(dims + 1) + ")");
@@ -91,11 +91,11 @@ Layout given_reward_column(const SferesImportOptions& o, const std::string& sour
                                                    std::to_string(o.reward_column));
 }
 
-Layout detect_layout(const Table& t, const SferesImportOptions& o, const std::string& source) {
+Layout detect_layout(const Table& t, const ArchiveImportOptions& o, const std::string& source) {
   if (o.reward_column > 0) return given_reward_column(o, source);
   const std::vector<std::size_t> outside = unbounded_columns(t);
   const int dims = o.descriptor_dims;
-  const std::string hint = "; give SferesImportOptions::reward_column (and SferesImportOptions::descriptor_dims)";
+  const std::string hint = "; give ArchiveImportOptions::reward_column (and ArchiveImportOptions::descriptor_dims)";
   if (outside.size() == 1) {
     const std::size_t c = outside[0];
     const std::string why = "column " + std::to_string(c + 1) + " is the only one with values outside [0, 1]";
@@ -104,7 +104,7 @@ Layout detect_layout(const Table& t, const SferesImportOptions& o, const std::st
       if (dims == 0)
         throw InputError(source + ": " + why + ", so the reward comes first (fitness first); how many descriptor "
                                   "columns follow it cannot be told from the values: give "
-                                  "SferesImportOptions::descriptor_dims");
+                                  "ArchiveImportOptions::descriptor_dims");
       return fitness_first(dims, "detected: " + why + ", so the reward comes first, then the descriptor");
     }
     if (dims > 0)
@@ -137,7 +137,7 @@ void write_sferes_archive(std::ostream& out, const qd::GridArchive& archive) {
 
 qd::GridArchive read_sferes_archive(std::istream& in, const std::string& source_name, const MapReadOptions& options,
                                     MapReadReport* report) {
-  const SferesImportOptions& o = options.sferes;
+  const ArchiveImportOptions& o = options.archive;
   if (o.descriptor_dims < 0) throw InputError("sferes import: descriptor_dims must be 0 (infer) or positive");
   if (o.reward_column < 0) throw InputError("sferes import: reward_column must be 0 (detect) or positive");
   if (o.bins < 1) throw InputError("sferes import: bins must be at least 1");
@@ -179,7 +179,7 @@ qd::GridArchive read_sferes_archive(std::istream& in, const std::string& source_
                      share + ") fall into a cell another line already filled, in a grid of " + std::to_string(dims) +
                      " dimensions of " + std::to_string(o.bins) + " bins (layout " + layout.rule +
                      "). A grid archive has one line per cell: the layout, the bins, the binning or the range do not "
-                     "match the file. Give the right ones, or accept the merges (SferesImportOptions::"
+                     "match the file. Give the right ones, or accept the merges (ArchiveImportOptions::"
                      "max_merged_fraction; the better elite of a cell is kept)");
   }
   if (report) {
