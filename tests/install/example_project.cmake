@@ -20,6 +20,19 @@ if(NOT last_output MATCHES "best reward")
   message(FATAL_ERROR "ask_tell printed no best reward:\n${last_output}")
 endif()
 
+# MLEI over maps read from files: the Sferes fixture, and the same map as a pyribs CSV.
+set(fixture ${SOURCE_DIR}/../shared/fixtures/ite_nature2015_archive0.dat)
+if(EXISTS ${fixture})
+  run("configure examples/map_priors" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/map_priors
+      -B ${WORK_DIR}/map_priors -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix})
+  run("build examples/map_priors" ${CMAKE_COMMAND} --build ${WORK_DIR}/map_priors)
+  run("convert the fixture to pyribs CSV" ${BUILD_DIR}/mlei map convert ${fixture} ${WORK_DIR}/nature.csv)
+  run("run examples/map_priors" ${WORK_DIR}/map_priors/map_priors ${fixture} ${WORK_DIR}/nature.csv)
+  if(NOT last_output MATCHES "best reward [0-9.]+ over 13161 cells of 2 maps")
+    message(FATAL_ERROR "map_priors did not run MLEI over both maps:\n${last_output}")
+  endif()
+endif()
+
 # Components: each loads its targets, and the core loads none of theirs.
 function(check_components name components expected absent)
   run("find_package(mlei COMPONENTS ${components})" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install/components

@@ -48,9 +48,11 @@ std::vector<std::size_t> vector_columns(const std::vector<std::string_view>& hea
   }
   for (std::string_view h : header)
     if (h.substr(0, prefix.size()) == prefix && h.size() > prefix.size() &&
-        std::all_of(h.begin() + static_cast<long>(prefix.size()), h.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+        std::all_of(h.begin() + static_cast<long>(prefix.size()), h.end(),
+                    [](char c) { return c >= '0' && c <= '9'; }) &&
         std::stoul(std::string(h.substr(prefix.size()))) >= columns.size())
-      throw InputError(source + ":1: column '" + std::string(h) + "' without " + prefix + std::to_string(columns.size()));
+      throw InputError(source + ":1: column '" + std::string(h) + "' without " + prefix +
+                       std::to_string(columns.size()));
   if (columns.empty()) throw InputError(source + ":1: no column " + prefix + "0: not a pyribs archive CSV");
   return columns;
 }

@@ -10,7 +10,8 @@ namespace mlei::qd {
 
 prior::PriorPtr archive_prior(const GridArchive& archive, std::string name, prior::EmptyCells empty) {
   require(!archive.empty(), "map prior '" + name + "': the archive has no elite");
-  Vector values = Vector::Constant(static_cast<Eigen::Index>(archive.cells()), std::numeric_limits<double>::quiet_NaN());
+  Vector values =
+      Vector::Constant(static_cast<Eigen::Index>(archive.cells()), std::numeric_limits<double>::quiet_NaN());
   for (const Elite* e : archive.elites()) values[static_cast<Eigen::Index>(e->cell)] = e->reward;
   return std::make_shared<prior::MapPrior>(std::move(name), archive.shape(), values, empty);
 }

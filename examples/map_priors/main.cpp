@@ -1,0 +1,57 @@
+// MLEI over behavior-performance maps read from files (any format mlei reads: .bin, .txt, a
+// Sferes2 archive_*.dat, a pyribs .csv), one prior per map, as a robot would adapt with them.
+//
+//   map_priors MAP_FILE...
+//
+// The "robot" here is a stand-in: the first map's rewards, lowered by 30 % in the cells of one
+// half of its first descriptor dimension (a damage that those gaits suffer from). With a real
+// robot, run the elite's genome instead and tell the measured reward.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "mlei/bo/optimizer.hpp"
+#include "mlei/io/map_file.hpp"
+#include "mlei/qd/map_priors.hpp"
+
+int main(int argc, char** argv) {
+  using namespace mlei;
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s MAP_FILE...\n", argv[0]);
+    return 2;
+  }
+  try {
+    std::vector<qd::GridArchive> maps;
+    for (int i = 1; i < argc; ++i) maps.push_back(io::load_map(argv[i]));
+    std::vector<const qd::GridArchive*> archives;
+    std::vector<prior::PriorPtr> priors;
+    for (std::size_t k = 0; k < maps.size(); ++k) {
+      archives.push_back(&maps[k]);
+      priors.push_back(qd::archive_prior(maps[k], argv[k + 1]));
+    }
+    const std::vector<std::size_t> cells = qd::filled_cells(archives, qd::CellsFilled::kInAny);
+    const GridShape& grid = maps.front().shape();
+    bo::Options options;  // MLEI; the first trial is the cell the maps predict best
+    options.initial_samples = 0;
+    bo::Optimizer optimizer(Box::unit(grid.dims()), qd::cell_centers(grid, cells), priors, options);
+
+    auto robot = [&](std::size_t cell) {
+      const double base = priors.front()->value_at(grid.cell_center(cell)).value;
+      return grid.bin_indices(cell)[0] < grid.bins[0] / 2 ? 0.7 * base : base;
+    };
+    for (int trial = 1; trial <= 10; ++trial) {
+      const bo::Suggestion s = optimizer.ask();
+      const std::size_t cell = cells[static_cast<std::size_t>(s.candidate)];
+      const double reward = robot(cell);  // run maps[s.prior].at(cell)->genome on the robot
+      optimizer.tell(s.x, reward);
+      std::printf("trial %2d: map %s, cell %zu, reward %.3f\n", trial,
+                  priors[static_cast<std::size_t>(s.prior)]->name().c_str(), cell, reward);
+    }
+    std::printf("best reward %.3f over %zu cells of %zu maps\n", optimizer.best_reward(), cells.size(), maps.size());
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "map_priors: %s\n", e.what());
+    return 2;
+  }
+}
