@@ -1,7 +1,10 @@
 // MLEI over behavior-performance maps read from files (any format mlei reads: .bin, .txt, a
 // Sferes2 archive_*.dat, a pyribs .csv), one prior per map, as a robot would adapt with them.
 //
-//   map_priors MAP_FILE...
+//   map_priors [--descriptor-dims D] MAP_FILE...
+//
+// --descriptor-dims is for fitness-first Sferes archives ("fitness d0 .. d(D-1) genes"), whose
+// descriptor size cannot be told from the values (docs/map-format.md); the reward column is found.
 //
 // The "robot" here is a stand-in: the first map's rewards, lowered by 30 % in the cells of one
 // half of its first descriptor dimension (a damage that those gaits suffer from). With a real
@@ -17,18 +20,27 @@
 
 int main(int argc, char** argv) {
   using namespace mlei;
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: %s MAP_FILE...\n", argv[0]);
+  io::MapReadOptions read;
+  std::vector<std::string> files;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--descriptor-dims" && i + 1 < argc)
+      read.archive.descriptor_dims = std::stoi(argv[++i]);
+    else
+      files.push_back(arg);
+  }
+  if (files.empty()) {
+    std::fprintf(stderr, "usage: %s [--descriptor-dims D] MAP_FILE...\n", argv[0]);
     return 2;
   }
   try {
     std::vector<qd::GridArchive> maps;
-    for (int i = 1; i < argc; ++i) maps.push_back(io::load_map(argv[i]));
+    for (const std::string& f : files) maps.push_back(io::load_map(f, read));
     std::vector<const qd::GridArchive*> archives;
     std::vector<prior::PriorPtr> priors;
     for (std::size_t k = 0; k < maps.size(); ++k) {
       archives.push_back(&maps[k]);
-      priors.push_back(qd::archive_prior(maps[k], argv[k + 1]));
+      priors.push_back(qd::archive_prior(maps[k], files[k]));
     }
     const std::vector<std::size_t> cells = qd::filled_cells(archives, qd::CellsFilled::kInAny);
     const GridShape& grid = maps.front().shape();

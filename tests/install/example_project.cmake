@@ -32,6 +32,30 @@ if(EXISTS ${fixture})
     message(FATAL_ERROR "map_priors did not run MLEI over both maps:\n${last_output}")
   endif()
 endif()
+# Two fitness-first Sferes archives ("fitness d0 d1 genes", as Sferes2's CVT repertoires write),
+# 2-D on the default 5-bin grid, one of whose maps is the robot.
+if(EXISTS ${WORK_DIR}/map_priors/map_priors)
+  set(left "")
+  set(right "")
+  set(at 0 0.25 0.5 0.75 1)  # the centres of the 5 round bins
+  foreach(i RANGE 0 4)
+    foreach(j RANGE 0 4)
+      list(GET at ${i} x)
+      list(GET at ${j} y)
+      math(EXPR l "100 * (${i} + ${j})")
+      math(EXPR r "100 * (8 - ${i} - ${j})")
+      string(APPEND left "${l}.5 ${x} ${y} 0.5 0.25\n")
+      string(APPEND right "${r}.5 ${x} ${y} 0.5 0.75\n")
+    endforeach()
+  endforeach()
+  file(WRITE ${WORK_DIR}/left.dat "${left}")
+  file(WRITE ${WORK_DIR}/right.dat "${right}")
+  run("run examples/map_priors on fitness-first archives" ${WORK_DIR}/map_priors/map_priors --descriptor-dims 2
+      ${WORK_DIR}/left.dat ${WORK_DIR}/right.dat)
+  if(NOT last_output MATCHES "best reward [0-9.]+ over 25 cells of 2 maps")
+    message(FATAL_ERROR "map_priors did not read the fitness-first archives:\n${last_output}")
+  endif()
+endif()
 
 # Components: each loads its targets, and the core loads none of theirs.
 function(check_components name components expected absent)
