@@ -82,6 +82,11 @@ add_library(mlei_experiments)
 add_library(mlei::experiments ALIAS mlei_experiments)
 target_link_libraries(mlei_experiments PUBLIC mlei mlei_tasks mlei_qd PRIVATE mlei_warnings)
 
+# mlei_session: a crash-safe BO session over JSON lines, for a robot in any language (`mlei session`).
+add_library(mlei_session)
+add_library(mlei::session ALIAS mlei_session)
+target_link_libraries(mlei_session PUBLIC mlei_qd PRIVATE mlei_warnings)
+
 add_subdirectory(src/mlei)
 if(MLEI_WITH_HEXAPOD)
   target_link_libraries(mlei_experiments PUBLIC mlei_hexapod)
@@ -100,12 +105,13 @@ endif()
 
 # Installation: find_package(mlei [COMPONENTS hexapod experiments mpi]) --------
 # The installed targets have the names of the in-tree aliases (mlei::mlei, mlei::qd, ...). The
-# core (mlei, qd, tasks) needs only Eigen, NLopt, TBB and zlib; the components that need MuJoCo
+# core (mlei, qd, tasks, session) needs only Eigen, NLopt, TBB and zlib; the components that need MuJoCo
 # or MPI have export sets of their own, loaded only when asked for (cmake/mleiConfig.cmake.in).
 set_target_properties(mlei_qd PROPERTIES EXPORT_NAME qd)
 set_target_properties(mlei_tasks PROPERTIES EXPORT_NAME tasks)
 set_target_properties(mlei_experiments PROPERTIES EXPORT_NAME experiments)
-install(TARGETS mlei mlei_qd mlei_tasks mlei_warnings mlei_arch EXPORT mleiTargets
+set_target_properties(mlei_session PROPERTIES EXPORT_NAME session)
+install(TARGETS mlei mlei_qd mlei_tasks mlei_session mlei_warnings mlei_arch EXPORT mleiTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT mleiTargets NAMESPACE mlei:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mlei)
 set(MLEI_COMPONENTS experiments)

@@ -2,7 +2,7 @@
 add_executable(mlei_cli main.cpp)
 target_sources(mlei_cli PRIVATE bo_flags.cpp cmd_arm.cpp figures.cpp)
 target_sources(mlei_cli PRIVATE cmd_hexapod.cpp cmd_hexapod_adapt.cpp)
-target_sources(mlei_cli PRIVATE cmd_map.cpp)
+target_sources(mlei_cli PRIVATE cmd_map.cpp cmd_session.cpp)
 target_sources(mlei_cli PRIVATE cmd_map_elites.cpp map_elites_task.cpp)
 if(TARGET mlei_hexapod)
   target_sources(mlei_cli PRIVATE map_elites_hexapod.cpp)
@@ -16,7 +16,7 @@ else()
   target_sources(mlei_cli PRIVATE map_elites_no_mpi.cpp)
 endif()
 set_target_properties(mlei_cli PROPERTIES OUTPUT_NAME mlei RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(mlei_cli PRIVATE mlei_experiments mlei_warnings)
+target_link_libraries(mlei_cli PRIVATE mlei_experiments mlei_session mlei_warnings)
 target_compile_definitions(mlei_cli PRIVATE MLEI_VERSION="${PROJECT_VERSION}"
                                             MLEI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                             MLEI_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/mlei")

@@ -33,6 +33,9 @@ void add_map_command(CLI::App& app);
 /// `mlei map-elites`: build a behavior-performance map with MAP-Elites (cmd_map_elites.cpp).
 void add_map_elites_command(CLI::App& app);
 
+/// `mlei session`: a crash-safe BO session over JSON lines on stdin/stdout (cmd_session.cpp).
+void add_session_command(CLI::App& app);
+
 /// `mlei hexapod run`: one episode of the hexapod simulator (cmd_hexapod.cpp).
 void add_hexapod_command(CLI::App& app);
 

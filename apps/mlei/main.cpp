@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   add_arm_command(app);
   add_hexapod_command(app);
   add_map_command(app);
+  add_session_command(app);
   add_map_elites_command(app);
   try {
     app.parse(argc, argv);

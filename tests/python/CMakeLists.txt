@@ -10,3 +10,9 @@ if(MLEI_SYSTEM_PYTHON)
   set_tests_properties(python.plot_map PROPERTIES ENVIRONMENT "MLEI_PYTHON_DIR=${PROJECT_SOURCE_DIR}/python"
                                                   LABELS no-sanitize TIMEOUT 300)
 endif()
+if(MLEI_SYSTEM_PYTHON AND TARGET mlei_cli AND MLEI_WITH_HEXAPOD)
+  add_test(NAME python.session_client COMMAND ${MLEI_SYSTEM_PYTHON} -m unittest -v test_session_client
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(python.session_client PROPERTIES ENVIRONMENT "MLEI_BINARY=$<TARGET_FILE:mlei_cli>"
+                                                        LABELS no-sanitize TIMEOUT 300)
+endif()

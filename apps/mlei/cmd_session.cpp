@@ -1,0 +1,102 @@
+// `mlei session`: BO for a robot driven from any language, one JSON request per line on stdin and
+// one response per line on stdout; the state lives in a folder and survives crashes
+// (session/session.hpp, docs/session.md).
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "mlei/core/error.hpp"
+#include "mlei/session/session.hpp"
+
+namespace mlei::cli {
+namespace {
+
+struct SessionArgs {
+  std::string dir;
+  bool resume = false;
+  std::vector<std::string> maps;
+  std::vector<double> lower, upper;
+  session::SessionConfig config;
+};
+
+void run_session(const SessionArgs& a, const std::vector<const CLI::Option*>& config_flags) {
+  session::Session s = [&] {
+    if (!a.resume) {
+      session::SessionConfig c = a.config;
+      for (const std::string& m : a.maps) c.maps.emplace_back(m);
+      c.lower = Eigen::Map<const Vector>(a.lower.data(), static_cast<Eigen::Index>(a.lower.size()));
+      c.upper = Eigen::Map<const Vector>(a.upper.data(), static_cast<Eigen::Index>(a.upper.size()));
+      return session::Session::create(a.dir, c);
+    }
+    for (const CLI::Option* o : config_flags)
+      if (o->count() > 0)
+        throw InputError(o->get_name() + " is not for --resume: a session keeps the options it started with");
+    return session::Session::resume(a.dir);
+  }();
+  // Responses are flushed one by one: the client waits for each.
+  std::ios::sync_with_stdio(false);
+  for (std::string line; std::getline(std::cin, line);) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    std::cout << s.handle(line) << '\n' << std::flush;
+  }
+}
+
+}  // namespace
+
+void add_session_command(CLI::App& app) {
+  auto a = std::make_shared<SessionArgs>();
+  auto* cmd = app.add_subcommand(
+      "session",
+      "Bayesian optimisation for a robot (or any evaluator) in any language: one JSON request per line on\n"
+      "stdin, one JSON response per line on stdout. Every accepted tell is on disk (DIR/journal.jsonl,\n"
+      "fsync'ed) before its response, so a session killed at any point and resumed with --resume gives\n"
+      "the same trials as one never interrupted. docs/session.md has the protocol; an exchange over two\n"
+      "maps (-> request, <- response):\n"
+      "  $ mlei session --dir run1 --maps intact.bin damaged.bin\n"
+      "  -> {\"op\": \"ask\"}\n"
+      "  <- "
+      "{\"cell\":4162,\"genome\":[...],\"id\":1,\"ok\":true,\"predicted\":2.13,\"prior\":\"intact.bin\",...,\"x\":[...]"
+      "}\n"
+      "  -> {\"op\": \"tell\", \"id\": 1, \"reward\": 0.82}\n"
+      "  <- {\"best\":0.82,\"id\":1,\"ok\":true}\n"
+      "  -> {\"op\": \"tell\", \"id\": 2, \"reward\": NaN}\n"
+      "  <- {\"error\":\"the reward must be a finite number (NaN and Infinity are not JSON numbers)\",\"ok\":false}\n"
+      "  -> {\"op\": \"status\"}      (the trials so far)      -> {\"op\": \"best\"}      (the best trial)\n"
+      "  $ mlei session --dir run1 --resume      (after a crash: the same state, the pending trial again)");
+  cmd->add_option("--dir", a->dir, "The session's folder (its configuration and journal)")->required();
+  cmd->add_flag("--resume", a->resume, "Continue the session in --dir (replaying its journal)");
+  std::vector<const CLI::Option*> config_flags;
+  config_flags.push_back(cmd->add_option("--maps", a->maps,
+                                         "Map files (any format mlei reads): one prior per map; the trials are their "
+                                         "cells, with the gait to run"));
+  config_flags.push_back(cmd->add_option("--descriptor-dims", a->config.descriptor_dims,
+                                         "Fitness-first Sferes maps: the descriptor's size (docs/map-format.md)")
+                             ->check(at_least(0)));
+  config_flags.push_back(
+      cmd->add_option("--lower", a->lower, "Without maps: the box's lower bounds, one per dimension")->delimiter(','));
+  config_flags.push_back(
+      cmd->add_option("--upper", a->upper, "Without maps: the box's upper bounds, one per dimension")->delimiter(','));
+  config_flags.push_back(
+      cmd->add_option("--prior", a->config.prior, "Without maps: zero or constant")->capture_default_str());
+  config_flags.push_back(cmd->add_option("--constant-prior", a->config.constant_prior, "The constant prior's value")
+                             ->capture_default_str());
+  config_flags.push_back(cmd->add_option("--selection", a->config.selection,
+                                         "How a trial's prior is chosen: mlei, random or fixed (--fixed-prior)")
+                             ->capture_default_str());
+  config_flags.push_back(
+      cmd->add_option("--fixed-prior", a->config.fixed_prior, "The prior of --selection fixed (0-based)")
+          ->check(at_least(0))
+          ->capture_default_str());
+  config_flags.push_back(cmd->add_option("--initial-samples", a->config.initial_samples,
+                                         "Random trials first (-1: none over maps, 3 in a box)")
+                             ->check(at_least(-1))
+                             ->capture_default_str());
+  config_flags.push_back(cmd->add_option("--kernel", a->config.kernel, "se or matern52")->capture_default_str());
+  config_flags.push_back(cmd->add_option("--seed", a->config.seed, "Seed")->capture_default_str());
+  cmd->callback([a, config_flags] { run_session(*a, config_flags); });
+}
+
+}  // namespace mlei::cli

@@ -1,0 +1,364 @@
+#include "mlei/session/session.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+
+#include "mlei/bo/optimizer.hpp"
+#include "mlei/core/atomic_file.hpp"
+#include "mlei/core/error.hpp"
+#include "mlei/core/hash.hpp"
+#include "mlei/io/map_file.hpp"
+#include "mlei/qd/map_priors.hpp"
+
+namespace mlei::session {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kConfigFile = "session.json";
+constexpr const char* kJournalFile = "journal.jsonl";
+
+std::vector<double> to_vector(const Vector& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+Vector from_json_vector(const json& j, const std::string& what) {
+  require(j.is_array(), what + " must be an array of numbers");
+  Vector v(static_cast<Eigen::Index>(j.size()));
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    require(j[i].is_number(), what + " must be an array of numbers");
+    v[static_cast<Eigen::Index>(i)] = j[i].get<double>();
+  }
+  return v;
+}
+
+std::string file_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  require(static_cast<bool>(in), "session: cannot open map file " + path.string());
+  std::ostringstream all;
+  all << in.rdbuf();
+  return all.str();
+}
+
+json config_json(const SessionConfig& c) {
+  json maps = json::array();
+  for (const auto& m : c.maps) maps.push_back({{"path", m.string()}, {"fnv1a", fnv1a(file_bytes(m))}});
+  return {{"format", "mlei-session 1"},
+          {"maps", maps},
+          {"descriptor_dims", c.descriptor_dims},
+          {"lower", to_vector(c.lower)},
+          {"upper", to_vector(c.upper)},
+          {"prior", c.prior},
+          {"constant_prior", c.constant_prior},
+          {"selection", c.selection},
+          {"fixed_prior", c.fixed_prior},
+          {"initial_samples", c.initial_samples},
+          {"kernel", c.kernel},
+          {"seed", c.seed}};
+}
+
+SessionConfig config_from_json(const json& j, const std::filesystem::path& file) {
+  require(j.value("format", "") == "mlei-session 1", file.string() + ": not an mlei session (format 1)");
+  SessionConfig c;
+  for (const json& m : j.at("maps")) {
+    const std::filesystem::path path = m.at("path").get<std::string>();
+    require(fnv1a(file_bytes(path)) == m.at("fnv1a").get<std::uint64_t>(),
+            "session: map file " + path.string() + " changed since the session started");
+    c.maps.push_back(path);
+  }
+  c.descriptor_dims = j.at("descriptor_dims").get<int>();
+  c.lower = from_json_vector(j.at("lower"), "lower");
+  c.upper = from_json_vector(j.at("upper"), "upper");
+  c.prior = j.at("prior").get<std::string>();
+  c.constant_prior = j.at("constant_prior").get<double>();
+  c.selection = j.at("selection").get<std::string>();
+  c.fixed_prior = j.at("fixed_prior").get<int>();
+  c.initial_samples = j.at("initial_samples").get<int>();
+  c.kernel = j.at("kernel").get<std::string>();
+  c.seed = j.at("seed").get<std::uint64_t>();
+  return c;
+}
+
+// Appends a line and waits until it is on disk: a tell is acknowledged only after this.
+void append_durably(const std::filesystem::path& path, const std::string& line) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw Error("session: cannot open " + path.string() + ": " + std::strerror(errno));
+  const std::string data = line + "\n";
+  std::size_t done = 0;
+  while (done < data.size()) {
+    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      ::close(fd);
+      throw Error("session: cannot write " + path.string() + ": " + std::strerror(errno));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  const bool synced = ::fsync(fd) == 0;
+  ::close(fd);
+  if (!synced) throw Error("session: cannot flush " + path.string() + " to disk: " + std::strerror(errno));
+}
+
+struct JournalEntry {
+  int id;
+  Vector x;
+  double reward;
+};
+
+// The journal's entries; a last line cut by a crash (no newline, or not JSON) is dropped from
+// the file, since its tell was never acknowledged.
+std::vector<JournalEntry> read_journal(const std::filesystem::path& path) {
+  std::vector<JournalEntry> entries;
+  if (!std::filesystem::exists(path)) return entries;
+  const std::string text = file_bytes(path);
+  std::size_t start = 0, kept = 0;
+  int line_number = 0;
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    ++line_number;
+    const bool last = end == std::string::npos || end + 1 >= text.size();
+    const std::string line = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    json j = json::parse(line, nullptr, false);
+    if (end == std::string::npos || j.is_discarded()) {
+      require(last, path.string() + ":" + std::to_string(line_number) + ": not a journal entry");
+      break;  // cut by a crash
+    }
+    require(j.is_object() && j.contains("id") && j.contains("x") && j.contains("reward"),
+            path.string() + ":" + std::to_string(line_number) + ": not a journal entry");
+    entries.push_back({j.at("id").get<int>(), from_json_vector(j.at("x"), "x"), j.at("reward").get<double>()});
+    require(entries.back().id == static_cast<int>(entries.size()),
+            path.string() + ":" + std::to_string(line_number) + ": trial ids out of order");
+    kept = end + 1;
+    start = end + 1;
+  }
+  if (kept < text.size()) write_file_atomically(path, std::string_view(text).substr(0, kept));
+  return entries;
+}
+
+}  // namespace
+
+void SessionConfig::validate() const {
+  if (maps.empty()) {
+    require(lower.size() > 0 && lower.size() == upper.size(),
+            "session: a box needs lower and upper bounds of the same, non-zero size (or give maps)");
+    Box check(lower, upper);
+    require(prior == "zero" || prior == "constant", "session: unknown prior '" + prior + "' (zero or constant)");
+    require(std::isfinite(constant_prior), "session: the constant prior must be finite");
+  } else {
+    require(lower.size() == 0 && upper.size() == 0, "session: give maps or a box, not both");
+  }
+  require(descriptor_dims >= 0, "session: descriptor_dims must be >= 0");
+  acquisition::parse_prior_selection(selection);
+  gp::parse_kernel_type(kernel);
+  require(initial_samples >= -1, "session: initial_samples must be >= 0 (or -1 for the default)");
+  require(fixed_prior >= 0, "session: fixed_prior must be >= 0");
+}
+
+struct Session::State {
+  std::filesystem::path dir;
+  SessionConfig config;
+  std::vector<qd::GridArchive> maps;
+  std::vector<std::size_t> cells;  // the candidates, over maps
+  std::vector<prior::PriorPtr> priors;
+  std::optional<bo::Optimizer> optimizer;
+  std::optional<bo::Suggestion> pending;
+
+  int told() const { return optimizer->observations(); }
+  std::filesystem::path journal() const { return dir / kJournalFile; }
+
+  void build() {
+    config.validate();
+    bo::Options o;
+    o.selection = acquisition::parse_prior_selection(config.selection);
+    o.fixed_prior = config.fixed_prior;
+    o.kernel = gp::parse_kernel_type(config.kernel);
+    o.seed = config.seed;
+    if (config.maps.empty()) {
+      priors.push_back(config.prior == "zero" ? prior::PriorPtr(std::make_shared<prior::ZeroPrior>())
+                                              : std::make_shared<prior::ConstantPrior>(config.constant_prior));
+      o.initial_samples = config.initial_samples < 0 ? 3 : config.initial_samples;
+      o.validate(static_cast<int>(priors.size()));
+      optimizer.emplace(Box(config.lower, config.upper), priors, o);
+      return;
+    }
+    io::MapReadOptions read;
+    read.archive.descriptor_dims = config.descriptor_dims;
+    std::vector<const qd::GridArchive*> archives;
+    for (const auto& path : config.maps) maps.push_back(io::load_map(path, read));
+    for (std::size_t k = 0; k < maps.size(); ++k) {
+      archives.push_back(&maps[k]);
+      priors.push_back(qd::archive_prior(maps[k], config.maps[k].filename().string()));
+    }
+    cells = qd::filled_cells(archives, qd::CellsFilled::kInAny);
+    const GridShape& grid = maps.front().shape();
+    o.initial_samples = config.initial_samples < 0 ? 0 : config.initial_samples;
+    o.validate(static_cast<int>(priors.size()));
+    optimizer.emplace(Box(grid.lower, grid.upper), qd::cell_centers(grid, cells), priors, o);
+  }
+
+  const bo::Suggestion& ensure_pending() {
+    if (!pending) pending = optimizer->ask();
+    return *pending;
+  }
+
+  json trial_json(const bo::Suggestion& s, int id, std::optional<double> reward) const {
+    json t = {{"id", id}, {"x", to_vector(s.x)}, {"random", s.random}};
+    t["prior"] = s.prior >= 0 ? json(priors[static_cast<std::size_t>(s.prior)]->name()) : json(nullptr);
+    t["prior_index"] = s.prior;
+    if (!maps.empty() && s.candidate >= 0) {
+      const std::size_t cell = cells[static_cast<std::size_t>(s.candidate)];
+      t["cell"] = cell;
+      // The gait to run: the chosen map's elite, or the first map that fills the cell (random trials).
+      const qd::Elite* elite = s.prior >= 0 ? maps[static_cast<std::size_t>(s.prior)].at(cell) : nullptr;
+      for (std::size_t k = 0; !elite && k < maps.size(); ++k) elite = maps[k].at(cell);
+      if (elite) {
+        t["genome"] = to_vector(elite->genome);
+        t["predicted"] = elite->reward;
+      }
+      t["repeat"] = s.repeat;
+    }
+    if (reward) t["reward"] = *reward;
+    return t;
+  }
+
+  json ask() {
+    json r = trial_json(ensure_pending(), told() + 1, std::nullopt);
+    r["ok"] = true;
+    return r;
+  }
+
+  json tell(const json& req) {
+    require(req.contains("id") && req["id"].is_number_integer(), "tell needs an integer \"id\"");
+    require(req.contains("reward"), "tell needs a \"reward\"");
+    require(req["reward"].is_number(), "the reward must be a finite number, not " + req["reward"].dump());
+    const int id = req["id"].get<int>();
+    const double reward = req["reward"].get<double>();
+    require(std::isfinite(reward), "the reward must be a finite number");
+    if (id >= 1 && id <= told()) {  // a tell repeated after a lost response: the same one is accepted again
+      const double before = optimizer->trace()[static_cast<std::size_t>(id - 1)].reward;
+      require(before == reward,
+              "trial " + std::to_string(id) + " was told already, with reward " + json(before).dump());
+      return {{"ok", true}, {"id", id}, {"duplicate", true}};
+    }
+    require(id == told() + 1,
+            "trial " + std::to_string(id) + " was never asked (the next trial is " + std::to_string(told() + 1) + ")");
+    const bo::Suggestion& s = ensure_pending();
+    bo::Optimizer updated = *optimizer;  // all or nothing: the journal and the model move together
+    updated.tell(s.x, reward);
+    append_durably(journal(), json({{"id", id}, {"x", to_vector(s.x)}, {"reward", reward}}).dump());
+    optimizer = std::move(updated);
+    pending.reset();
+    return {{"ok", true}, {"id", id}, {"best", optimizer->best_reward()}};
+  }
+
+  json status() const {
+    json trace = json::array();
+    int id = 0;
+    for (const bo::TraceEntry& e : optimizer->trace()) trace.push_back(trial_json(e, ++id, e.reward));
+    return {{"ok", true},
+            {"trials", told()},
+            {"pending", pending ? json(told() + 1) : json(nullptr)},
+            {"priors", priors.size()},
+            {"trace", trace}};
+  }
+
+  json best() const {
+    require(told() > 0, "no trial has been told yet");
+    const bo::Trace& trace = optimizer->trace();
+    std::size_t b = 0;
+    for (std::size_t i = 1; i < trace.size(); ++i)
+      if (trace[i].reward > trace[b].reward) b = i;
+    json r = trial_json(trace[b], static_cast<int>(b) + 1, trace[b].reward);
+    r["ok"] = true;
+    return r;
+  }
+
+  void replay() {
+    for (const JournalEntry& e : read_journal(journal())) {
+      const bo::Suggestion& s = ensure_pending();
+      require(s.x.size() == e.x.size() && s.x == e.x,
+              journal().string() + ": trial " + std::to_string(e.id) +
+                  " is not what this session proposes (were its maps or options changed?)");
+      optimizer->tell(s.x, e.reward);
+      pending.reset();
+    }
+  }
+};
+
+Session::Session(std::unique_ptr<State> state) : state_(std::move(state)) {}
+Session::Session(Session&&) noexcept = default;
+Session& Session::operator=(Session&&) noexcept = default;
+Session::~Session() = default;
+
+Session Session::create(const std::filesystem::path& dir, const SessionConfig& config) {
+  config.validate();
+  require(!std::filesystem::exists(dir / kConfigFile),
+          "session: " + dir.string() + " holds a session already (continue it with resume)");
+  auto state = std::make_unique<State>();
+  state->dir = dir;
+  state->config = config;
+  for (auto& m : state->config.maps) m = std::filesystem::absolute(m);
+  state->build();
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir / kConfigFile, config_json(state->config).dump(2) + "\n");
+  return Session(std::move(state));
+}
+
+Session Session::resume(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / kConfigFile;
+  require(std::filesystem::exists(file),
+          "session: no session in " + dir.string() + " (" + file.string() + " is missing)");
+  const json j = json::parse(file_bytes(file), nullptr, false);
+  require(!j.is_discarded(), file.string() + ": not JSON");
+  auto state = std::make_unique<State>();
+  state->dir = dir;
+  try {
+    state->config = config_from_json(j, file);
+  } catch (const json::exception& e) {
+    throw InputError(file.string() + ": " + e.what());
+  }
+  state->build();
+  state->replay();
+  return Session(std::move(state));
+}
+
+std::string Session::handle(std::string_view request) {
+  json response;
+  try {
+    const json req = json::parse(request, nullptr, false);
+    if (req.is_discarded()) {
+      const bool nan =
+          request.find("NaN") != std::string_view::npos || request.find("Infinity") != std::string_view::npos;
+      throw InputError(nan ? "the reward must be a finite number (NaN and Infinity are not JSON numbers)"
+                           : "malformed JSON: " + std::string(request.substr(0, 80)));
+    }
+    require(req.is_object() && req.contains("op") && req["op"].is_string(),
+            "a request is a JSON object with \"op\": ask, tell, status or best");
+    const std::string op = req["op"].get<std::string>();
+    if (op == "ask")
+      response = state_->ask();
+    else if (op == "tell")
+      response = state_->tell(req);
+    else if (op == "status")
+      response = state_->status();
+    else if (op == "best")
+      response = state_->best();
+    else
+      throw InputError("unknown op '" + op + "' (ask, tell, status or best)");
+  } catch (const std::exception& e) {
+    response = {{"ok", false}, {"error", e.what()}};
+  }
+  return response.dump();
+}
+
+int Session::trials() const { return state_->told(); }
+const SessionConfig& Session::config() const { return state_->config; }
+
+}  // namespace mlei::session

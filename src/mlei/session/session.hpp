@@ -1,0 +1,71 @@
+#pragma once
+// A BO session that survives crashes, for a robot driven from any language (`mlei session`,
+// docs/session.md). Requests and responses are JSON objects, one per line:
+//   {"op": "ask"}                          -> the next trial: id, x, prior (and, over maps, cell and genome)
+//   {"op": "tell", "id": 3, "reward": 1.2} -> accepted once it is on disk
+//   {"op": "status"} / {"op": "best"}      -> the trials so far / the best one
+// Every response has "ok": true, or "ok": false and "error". A bad request never ends the session.
+//
+// The folder holds session.json (the configuration) and journal.jsonl (one line per accepted
+// tell, fsync'ed before the response). Resuming replays the journal through the same optimiser,
+// which is deterministic for its seed, so a session killed at any point and resumed gives exactly
+// the trials of an uninterrupted one; the trial pending at the crash is proposed again.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mlei/core/types.hpp"
+
+namespace mlei::session {
+
+struct SessionConfig {
+  /// Map files (any format mlei reads): one prior per map, the candidates are the cells they fill.
+  /// Empty: a continuous box, lower..upper.
+  std::vector<std::filesystem::path> maps;
+  /// Fitness-first Sferes maps need their descriptor size (io::ArchiveImportOptions).
+  int descriptor_dims = 0;
+  Vector lower, upper;
+  /// The box's prior: "zero" or "constant" (of value constant_prior).
+  std::string prior = "zero";
+  double constant_prior = 0;
+  std::string selection = "mlei";  ///< mlei, random or fixed (acquisition::PriorSelection)
+  int fixed_prior = 0;
+  /// Random trials first; -1: none over maps (the first trial is the maps' best cell), 3 in a box.
+  int initial_samples = -1;
+  std::string kernel = "se";
+  std::uint64_t seed = 1;
+
+  /// Throws InputError naming the first bad field.
+  void validate() const;
+};
+
+class Session {
+ public:
+  /// Starts a session in `dir` (created if needed); refuses a folder that holds one already.
+  static Session create(const std::filesystem::path& dir, const SessionConfig& config);
+  /// Continues the session of `dir`: its configuration, then its journal replayed. A last journal
+  /// line cut by a crash was never acknowledged and is dropped; any other bad line is an error.
+  static Session resume(const std::filesystem::path& dir);
+
+  Session(Session&&) noexcept;
+  Session& operator=(Session&&) noexcept;
+  ~Session();
+
+  /// One request line in, one response line out (JSON, without the newline). Never throws for a
+  /// bad request: the error is the response.
+  std::string handle(std::string_view request);
+
+  /// Trials told so far.
+  int trials() const;
+  const SessionConfig& config() const;
+
+ private:
+  struct State;
+  explicit Session(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace mlei::session

@@ -1,0 +1,269 @@
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "mlei/core/error.hpp"
+#include "mlei/io/map_file.hpp"
+#include "mlei/session/session.hpp"
+#include "run_mlei.hpp"
+
+using namespace mlei;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+json call(session::Session& s, const json& request) { return json::parse(s.handle(request.dump())); }
+
+// The robot: a smooth function of the trial's point.
+double robot(const json& trial) {
+  double r = 0;
+  for (const json& v : trial.at("x")) r -= (v.get<double>() - 0.3) * (v.get<double>() - 0.3);
+  return r;
+}
+
+session::SessionConfig box_config() {
+  session::SessionConfig c;
+  c.lower = Vector::Zero(2);
+  c.upper = Vector::Ones(2);
+  c.seed = 7;
+  return c;
+}
+
+// Two 2-D maps of 5 x 5 cells, written as text maps in `dir`.
+session::SessionConfig maps_config(const fs::path& dir) {
+  session::SessionConfig c;
+  for (int k = 0; k < 2; ++k) {
+    qd::GridArchive a(GridShape::uniform(2, 5), 3);
+    for (int i = 0; i < 5; ++i)
+      for (int j = 0; j < 5; ++j) {
+        Vector d(2);
+        d << (i + 0.5) / 5, (j + 0.5) / 5;
+        const double reward = k == 0 ? -std::pow(d[0] - 0.3, 2) - std::pow(d[1] - 0.3, 2) : d[0] + d[1];
+        a.insert(d, reward, Vector::Constant(3, 0.1 * k + 0.01 * i));
+      }
+    const fs::path file = dir / ("map" + std::to_string(k) + ".txt");
+    io::save_map(file, a);
+    c.maps.push_back(file);
+  }
+  return c;
+}
+
+// Runs `trials` tells; returns the trace of the status.
+json run_to(session::Session& s, int trials) {
+  while (s.trials() < trials) {
+    const json trial = call(s, {{"op", "ask"}});
+    EXPECT_TRUE(trial.at("ok").get<bool>()) << trial.dump();
+    const json told = call(s, {{"op", "tell"}, {"id", trial.at("id")}, {"reward", robot(trial)}});
+    EXPECT_TRUE(told.at("ok").get<bool>()) << told.dump();
+  }
+  return call(s, {{"op", "status"}}).at("trace");
+}
+
+}  // namespace
+
+TEST(Session, AnExchangeAndItsErrors) {
+  const fs::path dir = test::fresh_dir("mlei_session_exchange");
+  session::Session s = session::Session::create(dir / "s", box_config());
+  const json first = call(s, {{"op", "ask"}});
+  ASSERT_TRUE(first.at("ok").get<bool>());
+  EXPECT_EQ(first.at("id"), 1);
+  EXPECT_EQ(call(s, {{"op", "ask"}}), first);            // asked again: the same trial
+  EXPECT_EQ(call(s, {{"op", "best"}}).at("ok"), false);  // nothing told yet
+  const json told = call(s, {{"op", "tell"}, {"id", 1}, {"reward", 0.5}});
+  EXPECT_EQ(told.at("ok"), true);
+  EXPECT_EQ(told.at("best"), 0.5);
+  EXPECT_EQ(call(s, {{"op", "tell"}, {"id", 1}, {"reward", 0.5}}).at("duplicate"), true);  // a lost response
+  auto error_of = [&](const std::string& request) {
+    const json r = json::parse(s.handle(request));
+    EXPECT_EQ(r.at("ok"), false) << request;
+    return r.value("error", "");
+  };
+  EXPECT_NE(error_of(R"({"op":"tell","id":1,"reward":0.7})").find("told already"), std::string::npos);
+  EXPECT_NE(error_of(R"({"op":"tell","id":5,"reward":1})").find("never asked (the next trial is 2)"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"op":"tell","id":2,"reward":NaN})").find("finite number"), std::string::npos);
+  EXPECT_NE(error_of(R"({"op":"tell","id":2,"reward":"high"})").find("finite number"), std::string::npos);
+  EXPECT_NE(error_of(R"({"op":"tell","id":2})").find("needs a \"reward\""), std::string::npos);
+  EXPECT_NE(error_of(R"({"op":"tell","reward":1})").find("integer \"id\""), std::string::npos);
+  EXPECT_NE(error_of(R"({"op":"fly"})").find("unknown op 'fly'"), std::string::npos);
+  EXPECT_NE(error_of(R"([1, 2])").find("\"op\""), std::string::npos);
+  EXPECT_NE(error_of("{oops").find("malformed JSON"), std::string::npos);
+  EXPECT_EQ(s.trials(), 1);  // none of it changed the session
+  const json status = call(s, {{"op", "status"}});
+  EXPECT_EQ(status.at("trials"), 1);
+  ASSERT_EQ(status.at("trace").size(), 1u);
+  EXPECT_EQ(status.at("trace")[0].at("reward"), 0.5);
+  EXPECT_EQ(call(s, {{"op", "best"}}).at("id"), 1);
+  // A tell of the next trial without asking first is the pending trial's.
+  EXPECT_EQ(call(s, {{"op", "tell"}, {"id", 2}, {"reward", 0.1}}).at("ok"), true);
+  EXPECT_THROW(session::Session::create(dir / "s", box_config()), InputError);  // a session is there
+}
+
+TEST(Session, OverMapsATrialIsACellAndItsGait) {
+  const fs::path dir = test::fresh_dir("mlei_session_maps");
+  session::Session s = session::Session::create(dir / "s", maps_config(dir));
+  const json first = call(s, {{"op", "ask"}});
+  ASSERT_TRUE(first.at("ok").get<bool>()) << first.dump();
+  EXPECT_EQ(first.at("random"), false);  // no random trial over maps: the maps' best cell
+  EXPECT_EQ(first.at("prior"), "map1.txt");
+  EXPECT_EQ(first.at("cell"), 24);
+  EXPECT_EQ(first.at("genome").size(), 3u);
+  EXPECT_DOUBLE_EQ(first.at("genome")[0].get<double>(), 0.1 + 0.04);
+  EXPECT_DOUBLE_EQ(first.at("predicted").get<double>(), 1.8);
+}
+
+// Killed after any number of tells, between an ask and its tell or not, and resumed: the same
+// trials as a session never interrupted.
+TEST(Session, ResumedAfterAnyTellGivesTheUninterruptedTrials) {
+  const fs::path dir = test::fresh_dir("mlei_session_resume");
+  for (const bool maps : {false, true}) {
+    const session::SessionConfig config = maps ? maps_config(dir) : box_config();
+    const fs::path whole = dir / (maps ? "whole_maps" : "whole_box");
+    json expected;
+    {
+      session::Session s = session::Session::create(whole, config);
+      expected = run_to(s, 6);
+    }
+    for (int kill_at = 0; kill_at <= 6; ++kill_at) {
+      const fs::path d = dir / ((maps ? "maps_" : "box_") + std::to_string(kill_at));
+      {
+        session::Session s = session::Session::create(d, config);
+        run_to(s, kill_at);
+        if (kill_at % 2) call(s, {{"op", "ask"}});  // killed with a trial pending
+      }
+      session::Session resumed = session::Session::resume(d);
+      EXPECT_EQ(resumed.trials(), kill_at);
+      EXPECT_EQ(run_to(resumed, 6), expected) << "killed after " << kill_at << " tells, maps " << maps;
+    }
+  }
+}
+
+TEST(Session, ACutLastJournalLineIsDroppedAndAChangedMapRefused) {
+  const fs::path dir = test::fresh_dir("mlei_session_journal");
+  const session::SessionConfig config = maps_config(dir);
+  {
+    session::Session s = session::Session::create(dir / "s", config);
+    run_to(s, 3);
+  }
+  std::ofstream(dir / "s" / "journal.jsonl", std::ios::app) << R"({"id":4,"x":[0.1,)";  // the crash cut it
+  session::Session resumed = session::Session::resume(dir / "s");
+  EXPECT_EQ(resumed.trials(), 3);
+  EXPECT_EQ(test::read_text(dir / "s" / "journal.jsonl").back(), '\n');
+  std::ofstream(dir / "s" / "journal.jsonl", std::ios::app) << "garbage\n{\"id\":4,\"x\":[0.5,0.5],\"reward\":1}\n";
+  EXPECT_THROW(session::Session::resume(dir / "s"), InputError);  // not at the end: corrupt, not cut
+  std::ofstream(config.maps[0], std::ios::app) << "# edited\n";
+  try {
+    session::Session::resume(dir / "s");
+    FAIL() << "a changed map was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("changed since the session started"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(session::Session::resume(dir / "nothing"), InputError);
+}
+
+namespace {
+// `mlei session` as a child process with its stdin and stdout piped to the test.
+class SessionProcess {
+ public:
+  explicit SessionProcess(const std::vector<std::string>& args) {
+    int in[2], out[2];
+    if (pipe(in) != 0 || pipe(out) != 0) throw std::runtime_error("pipe");
+    pid_ = fork();
+    if (pid_ == 0) {
+      dup2(in[0], 0);
+      dup2(out[1], 1);
+      close(in[1]);
+      close(out[0]);
+      std::vector<char*> argv{const_cast<char*>(test::kMlei.c_str())};
+      for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      execv(test::kMlei.c_str(), argv.data());
+      _exit(127);
+    }
+    close(in[0]);
+    close(out[1]);
+    to_ = fdopen(in[1], "w");
+    from_ = fdopen(out[0], "r");
+  }
+  ~SessionProcess() {
+    if (to_) fclose(to_);
+    if (from_) fclose(from_);
+    if (pid_ > 0) waitpid(pid_, nullptr, 0);
+  }
+  json call(const json& request) {
+    std::fprintf(to_, "%s\n", request.dump().c_str());
+    std::fflush(to_);
+    std::string line;
+    for (int c; (c = std::fgetc(from_)) != EOF && c != '\n';) line += static_cast<char>(c);
+    return json::parse(line);
+  }
+  void kill_now() {
+    ::kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  FILE* to_ = nullptr;
+  FILE* from_ = nullptr;
+};
+
+json drive(SessionProcess& p, int trials, int stop_after, bool* stopped) {
+  for (int told = 0; told < trials;) {
+    const json trial = p.call({{"op", "ask"}});
+    if (stopped && told == stop_after) {  // SIGKILL with a trial asked and not told
+      p.kill_now();
+      *stopped = true;
+      return {};
+    }
+    told = p.call({{"op", "tell"}, {"id", trial.at("id")}, {"reward", robot(trial)}}).at("id").get<int>();
+  }
+  return p.call({{"op", "status"}}).at("trace");
+}
+}  // namespace
+
+// The real process killed with SIGKILL at random points, then resumed with --resume.
+TEST(SessionCli, KilledAtRandomPointsAndResumedGivesTheUninterruptedTrace) {
+  const fs::path dir = test::fresh_dir("mlei_session_cli");
+  const std::vector<std::string> box{"--lower", "0,0", "--upper", "1,1", "--seed", "3"};
+  auto args = [&](const fs::path& d) {
+    std::vector<std::string> a{"session", "--dir", d.string()};
+    a.insert(a.end(), box.begin(), box.end());
+    return a;
+  };
+  json expected;
+  {
+    SessionProcess p(args(dir / "whole"));
+    expected = drive(p, 5, -1, nullptr);
+  }
+  ASSERT_EQ(expected.size(), 5u);
+  std::mt19937 rng(2026);
+  for (int run = 0; run < 3; ++run) {
+    const fs::path d = dir / ("killed" + std::to_string(run));
+    bool stopped = false;
+    {
+      SessionProcess p(args(d));
+      drive(p, 5, static_cast<int>(rng() % 5), &stopped);
+    }
+    ASSERT_TRUE(stopped);
+    SessionProcess resumed({"session", "--dir", d.string(), "--resume"});
+    EXPECT_EQ(drive(resumed, 5, -1, nullptr), expected) << "run " << run;
+  }
+  // Options belong to the session: --resume with one is refused, and so is a folder without a session.
+  const test::CliResult refused =
+      test::run_mlei(std::vector<std::string>{"session", "--dir", (dir / "whole").string(), "--resume", "--seed", "4"});
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.out.find("--seed is not for --resume"), std::string::npos) << refused.out;
+  EXPECT_EQ(test::run_mlei(std::vector<std::string>{"session", "--dir", (dir / "none").string(), "--resume"}).code, 2);
+}
