@@ -61,12 +61,10 @@ def read_text_map(path):
 
 
 def bin_indices(cell, bins):
-    """Bin indices of a cell index, the last dimension varying fastest (GridShape's order)."""
-    out = [0] * len(bins)
-    for d in reversed(range(len(bins))):
-        out[d] = cell % bins[d]
-        cell //= bins[d]
-    return out
+    """Bin indices of a cell index, the last dimension varying fastest (GridShape's order); of an
+    array of cell indices, one array per dimension."""
+    index = np.unravel_index(cell, bins)
+    return [int(i) for i in index] if np.isscalar(cell) else np.array(index)
 
 
 class NestedLayout:
@@ -100,7 +98,8 @@ class NestedLayout:
         return self.extent[level - 1][0] + self.gap(level), self.extent[level - 1][1] + self.gap(level)
 
     def origin(self, bin_index):
-        """Lower-left corner (x, y) of the cell with these bin indices."""
+        """Lower-left corner (x, y) of the cell with these bin indices (or arrays of corners, given
+        one array of indices per dimension)."""
         x = y = 0
         for level in range(self.levels):
             step_w, step_h = self.steps(level)
@@ -122,14 +121,7 @@ def render(bins, rewards, scale=None):
         raise ValueError("the colour scale's minimum exceeds its maximum")
     # Every cell's bin indices, origin and colour at once (a loop over cells takes seconds on 5^6).
     cells = int(np.prod(bins))
-    index = np.array(np.unravel_index(np.arange(cells), bins))  # C order: the last dimension fastest
-    x = np.zeros(cells, dtype=int)
-    y = np.zeros(cells, dtype=int)
-    for level in range(layout.levels):
-        step_w, step_h = layout.steps(level)
-        x += index[2 * level] * step_w
-        if 2 * level + 1 < len(bins):
-            y += index[2 * level + 1] * step_h
+    x, y = layout.origin(bin_indices(np.arange(cells), bins))
     colours = np.tile(np.array(EMPTY_RGB), (cells, 1))
     filled = np.fromiter(rewards.keys(), dtype=int, count=len(rewards))
     if filled.size:

@@ -12,7 +12,7 @@ mkdir -p "$out/seeds" "$out/corpus"
 CXX="${CLANG_CXX:-clang++}"
 srcs=(fuzz/fuzz_map_readers.cpp src/mlei/io/text_numbers.cpp src/mlei/qd/archive_codec.cpp src/mlei/io/map_text.cpp
       src/mlei/io/sferes_archive.cpp src/mlei/io/map_file.cpp src/mlei/qd/grid_archive.cpp src/mlei/core/grid.cpp
-      src/mlei/core/atomic_file.cpp src/mlei/io/pyribs_csv.cpp)
+      src/mlei/core/atomic_file.cpp src/mlei/io/pyribs_csv.cpp src/mlei/io/archive_import.cpp)
 # Rebuild only when a source changed.
 if [ ! -x "$out/fuzz_map_readers" ] || [ -n "$(find "${srcs[@]}" src/mlei/io src/mlei/qd src/mlei/core \
      -newer "$out/fuzz_map_readers" 2>/dev/null)" ]; then

@@ -14,6 +14,15 @@ namespace mlei::bo {
 namespace {
 // Stream identifiers for derive_seed, so each use of randomness has its own stream.
 enum Stream : std::uint64_t { kInitial = 1, kSelection = 2, kSearch = 3 };
+
+// The population standard deviation of the values `known` marks in columns [first, first + count).
+double known_spread(const Matrix& values, const search::CandidateMask& known, Eigen::Index first, Eigen::Index count) {
+  double n = 0, sum = 0, sum2 = 0;
+  for (Eigen::Index p = first; p < first + count; ++p)
+    for (Eigen::Index i = 0; i < values.rows(); ++i)
+      if (known(i, p)) n += 1, sum += values(i, p), sum2 += values(i, p) * values(i, p);
+  return std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n)));
+}
 }  // namespace
 
 RepeatRule parse_repeat_rule(const std::string& name) {
@@ -112,20 +121,13 @@ Optimizer::Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> 
   if (options_.reward_unit == RewardUnit::kPriorSpread) {
     // One unit for all priors: a unit per prior would shift their log-likelihoods by different
     // amounts (n log unit) and so change MLEI's choice.
-    double n = 0, sum = 0, sum2 = 0;
-    for (Eigen::Index p = 0; p < P; ++p)
-      for (Eigen::Index i = 0; i < N; ++i)
-        if (known(i, p)) n += 1, sum += values(i, p), sum2 += values(i, p) * values(i, p);
-    const double spread = std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n)));
+    const double spread = known_spread(values, known, 0, P);
     if (spread > 0 && std::isfinite(spread)) unit_ = spread;
     values /= unit_;
   }
   if (options_.signal_scale == SignalScale::kPriorSpread) {
     for (Eigen::Index p = 0; p < P; ++p) {
-      double n = 0, sum = 0, sum2 = 0;
-      for (Eigen::Index i = 0; i < N; ++i)
-        if (known(i, p)) n += 1, sum += values(i, p), sum2 += values(i, p) * values(i, p);
-      const double spread = std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n)));
+      const double spread = known_spread(values, known, p, 1);
       if (spread > 0) set_signal_std(static_cast<std::size_t>(p), options_.fit.initial_signal_std * spread);
     }
   }

@@ -4,7 +4,6 @@
 // (pandas' unnamed row index, threshold, metadata) is ignored. The grid is not stored: it comes
 // from ArchiveImportOptions, as for Sferes files (docs/map-format.md, "pyribs CSV").
 #include <algorithm>
-#include <cstdio>
 #include <istream>
 #include <optional>
 #include <ostream>
@@ -12,9 +11,9 @@
 #include <vector>
 
 #include "mlei/core/error.hpp"
+#include "mlei/io/archive_import.hpp"
 #include "mlei/io/map_file.hpp"
 #include "mlei/io/text_numbers.hpp"
-#include "mlei/qd/grid_limits.hpp"
 
 namespace mlei::io {
 
@@ -82,20 +81,10 @@ void write_pyribs_csv(std::ostream& out, const qd::GridArchive& archive) {
 qd::GridArchive read_pyribs_csv(std::istream& in, const std::string& source, const MapReadOptions& options,
                                 MapReadReport* report) {
   const ArchiveImportOptions& o = options.archive;
-  if (o.bins < 1) throw InputError("pyribs import: bins must be at least 1");
-  if (!(o.lower < o.upper)) throw InputError("pyribs import: the descriptor range [lower, upper] is empty");
-  if (!(o.max_merged_fraction >= 0 && o.max_merged_fraction <= 1))
-    throw InputError("pyribs import: max_merged_fraction must be in [0, 1]");
+  detail::check_grid_options(o, "pyribs");
+  detail::LineReader reader(in, source);
   std::string line;
-  std::size_t line_number = 0;
-  auto next_line = [&] {
-    while (std::getline(in, line)) {
-      ++line_number;
-      if (line.find_first_not_of(" \t\r") != std::string::npos) return true;
-    }
-    return false;
-  };
-  if (!next_line()) throw InputError(source + ": empty file, not a pyribs archive CSV");
+  if (!reader.next(line)) throw InputError(source + ": empty file, not a pyribs archive CSV");
   const std::string header_line = line;
   const std::vector<std::string_view> header = split_commas(header_line);
   const auto objective = std::find(header.begin(), header.end(), "objective");
@@ -108,15 +97,12 @@ qd::GridArchive read_pyribs_csv(std::istream& in, const std::string& source, con
       index_it == header.end() ? std::nullopt : std::optional<std::size_t>(index_it - header.begin());
 
   const int dims = static_cast<int>(measures.size()), genome_size = static_cast<int>(solution.size());
-  qd::checked_cells(std::vector<long long>(static_cast<std::size_t>(dims), o.bins), options.max_cells,
-                    source + ": " + std::to_string(dims) + " dimensions of " + std::to_string(o.bins) + " bins");
-  qd::GridShape shape{std::vector<int>(static_cast<std::size_t>(dims), o.bins), Vector::Constant(dims, o.lower),
-                      Vector::Constant(dims, o.upper), o.binning};
-  qd::GridArchive archive(shape, genome_size);
+  qd::GridArchive archive = detail::grid_archive(options, dims, genome_size, source);
   Vector descriptor(dims), genome(genome_size);
   std::size_t rows = 0, merged = 0;
-  while (next_line()) {
-    const detail::TextPos pos{source, line_number};
+  constexpr const char* kLayout = "the header's objective, measures_*, solution_* columns";
+  while (reader.next(line)) {
+    const detail::TextPos pos = reader.pos();
     const std::vector<std::string_view> fields = split_commas(line);
     if (fields.size() != header.size())
       throw InputError(pos.str() + ": " + std::to_string(fields.size()) + " fields, the header has " +
@@ -144,10 +130,7 @@ qd::GridArchive read_pyribs_csv(std::istream& in, const std::string& source, con
     ++rows;
   }
   if (rows == 0) throw InputError(source + ": no elite line after the header");
-  if (static_cast<double>(merged) > o.max_merged_fraction * static_cast<double>(rows))
-    throw InputError(source + ": " + std::to_string(merged) + " of " + std::to_string(rows) +
-                     " elites fall into a cell another one already filled: the grid (bins, binning, range) does not "
-                     "match the archive's (ArchiveImportOptions::max_merged_fraction accepts them)");
+  detail::check_merges(merged, rows, archive, o, source, "elites", kLayout);
   if (report) {
     report->format = MapFormat::kPyribsCsv;
     report->lines = rows;
@@ -155,7 +138,7 @@ qd::GridArchive read_pyribs_csv(std::istream& in, const std::string& source, con
     report->descriptor_dims = dims;
     report->genome_size = genome_size;
     report->reward_column = static_cast<int>(reward_column) + 1;
-    report->layout_rule = "the header's objective, measures_*, solution_* columns";
+    report->layout_rule = kLayout;
   }
   return archive;
 }

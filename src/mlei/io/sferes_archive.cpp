@@ -1,16 +1,15 @@
 // Sferes2 MAP-Elites archive_*.dat files: one elite per line, "descriptor... reward genome...",
 // whitespace-separated, with no header. The sizes are not stored, so the reader infers where the
 // descriptor ends (docs/map-format.md, "Sferes2 import").
-#include <cstdio>
 #include <istream>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "mlei/core/error.hpp"
+#include "mlei/io/archive_import.hpp"
 #include "mlei/io/map_file.hpp"
 #include "mlei/io/text_numbers.hpp"
-#include "mlei/qd/grid_limits.hpp"
 
 namespace mlei::io {
 
@@ -140,10 +139,7 @@ qd::GridArchive read_sferes_archive(std::istream& in, const std::string& source_
   const ArchiveImportOptions& o = options.archive;
   if (o.descriptor_dims < 0) throw InputError("sferes import: descriptor_dims must be 0 (infer) or positive");
   if (o.reward_column < 0) throw InputError("sferes import: reward_column must be 0 (detect) or positive");
-  if (o.bins < 1) throw InputError("sferes import: bins must be at least 1");
-  if (!(o.lower < o.upper)) throw InputError("sferes import: the descriptor range [lower, upper] is empty");
-  if (!(o.max_merged_fraction >= 0 && o.max_merged_fraction <= 1))
-    throw InputError("sferes import: max_merged_fraction must be in [0, 1]");
+  detail::check_grid_options(o, "sferes");
   const Table t = read_table(in, source_name);
   const Layout layout = detect_layout(t, o, source_name);
   const int dims = layout.dims;
@@ -151,11 +147,7 @@ qd::GridArchive read_sferes_archive(std::istream& in, const std::string& source_
     throw InputError(source_name + ": lines have " + std::to_string(t.width) + " values, too few for " +
                      std::to_string(dims) + " descriptor values, a reward and at least one gene");
   const int genome_size = static_cast<int>(t.width) - dims - 1;
-  qd::checked_cells(std::vector<long long>(static_cast<std::size_t>(dims), o.bins), options.max_cells,
-                    source_name + ": " + std::to_string(dims) + " dimensions of " + std::to_string(o.bins) + " bins");
-  qd::GridShape shape{std::vector<int>(static_cast<std::size_t>(dims), o.bins), Vector::Constant(dims, o.lower),
-                      Vector::Constant(dims, o.upper), o.binning};
-  qd::GridArchive archive(shape, genome_size);
+  qd::GridArchive archive = detail::grid_archive(options, dims, genome_size, source_name);
   Vector descriptor(dims), genome(genome_size);
   std::size_t merged = 0;
   for (std::size_t r = 0; r < t.rows(); ++r) {
@@ -172,16 +164,7 @@ qd::GridArchive read_sferes_archive(std::istream& in, const std::string& source_
     if (archive.insert(descriptor, t.at(r, static_cast<std::size_t>(layout.reward)), genome) != qd::Insertion::kNew)
       ++merged;
   }
-  if (static_cast<double>(merged) > o.max_merged_fraction * static_cast<double>(t.rows())) {
-    char share[32];
-    std::snprintf(share, sizeof share, "%.1f %%", 100.0 * static_cast<double>(merged) / static_cast<double>(t.rows()));
-    throw InputError(source_name + ": " + std::to_string(merged) + " of " + std::to_string(t.rows()) + " lines (" +
-                     share + ") fall into a cell another line already filled, in a grid of " + std::to_string(dims) +
-                     " dimensions of " + std::to_string(o.bins) + " bins (layout " + layout.rule +
-                     "). A grid archive has one line per cell: the layout, the bins, the binning or the range do not "
-                     "match the file. Give the right ones, or accept the merges (ArchiveImportOptions::"
-                     "max_merged_fraction; the better elite of a cell is kept)");
-  }
+  detail::check_merges(merged, t.rows(), archive, o, source_name, "lines", layout.rule);
   if (report) {
     report->format = MapFormat::kSferes;
     report->lines = t.rows();

@@ -47,9 +47,10 @@ std::string file_bytes(const std::filesystem::path& path) {
   return all.str();
 }
 
-json config_json(const SessionConfig& c) {
+// `map_hashes`: the FNV-1a of each map file, as read when the session was built.
+json config_json(const SessionConfig& c, const std::vector<std::uint64_t>& map_hashes) {
   json maps = json::array();
-  for (const auto& m : c.maps) maps.push_back({{"path", m.string()}, {"fnv1a", fnv1a(file_bytes(m))}});
+  for (std::size_t k = 0; k < c.maps.size(); ++k) maps.push_back({{"path", c.maps[k].string()}, {"fnv1a", map_hashes[k]}});
   return {{"format", "mlei-session 1"},
           {"maps", maps},
           {"descriptor_dims", c.descriptor_dims},
@@ -64,14 +65,13 @@ json config_json(const SessionConfig& c) {
           {"seed", c.seed}};
 }
 
-SessionConfig config_from_json(const json& j, const std::filesystem::path& file) {
+// The configuration, and in `map_hashes` the hash each map file had when the session started.
+SessionConfig config_from_json(const json& j, const std::filesystem::path& file, std::vector<std::uint64_t>& map_hashes) {
   require(j.value("format", "") == "mlei-session 1", file.string() + ": not an mlei session (format 1)");
   SessionConfig c;
   for (const json& m : j.at("maps")) {
-    const std::filesystem::path path = m.at("path").get<std::string>();
-    require(fnv1a(file_bytes(path)) == m.at("fnv1a").get<std::uint64_t>(),
-            "session: map file " + path.string() + " changed since the session started");
-    c.maps.push_back(path);
+    c.maps.emplace_back(m.at("path").get<std::string>());
+    map_hashes.push_back(m.at("fnv1a").get<std::uint64_t>());
   }
   c.descriptor_dims = j.at("descriptor_dims").get<int>();
   c.lower = from_json_vector(j.at("lower"), "lower");
@@ -165,6 +165,7 @@ struct Session::State {
   std::filesystem::path dir;
   SessionConfig config;
   std::vector<qd::GridArchive> maps;
+  std::vector<std::uint64_t> map_hashes;  // FNV-1a of each map file, as read by build()
   std::vector<std::size_t> cells;  // the candidates, over maps
   std::vector<prior::PriorPtr> priors;
   std::optional<bo::Optimizer> optimizer;
@@ -173,7 +174,8 @@ struct Session::State {
   int told() const { return optimizer->observations(); }
   std::filesystem::path journal() const { return dir / kJournalFile; }
 
-  void build() {
+  /// `started_with`: the maps' hashes when the session started (resume), or empty (create).
+  void build(const std::vector<std::uint64_t>& started_with = {}) {
     config.validate();
     bo::Options o;
     o.selection = acquisition::parse_prior_selection(config.selection);
@@ -191,7 +193,13 @@ struct Session::State {
     io::MapReadOptions read;
     read.archive.descriptor_dims = config.descriptor_dims;
     std::vector<const qd::GridArchive*> archives;
-    for (const auto& path : config.maps) maps.push_back(io::load_map(path, read));
+    for (const auto& path : config.maps) {  // each file read once: for its hash and its map
+      const std::string bytes = file_bytes(path);
+      map_hashes.push_back(fnv1a(bytes));
+      require(started_with.empty() || map_hashes.back() == started_with[map_hashes.size() - 1],
+              "session: map file " + path.string() + " changed since the session started");
+      maps.push_back(io::read_map(bytes, path.string(), io::format_from_extension(path), read));
+    }
     for (std::size_t k = 0; k < maps.size(); ++k) {
       archives.push_back(&maps[k]);
       priors.push_back(qd::archive_prior(maps[k], config.maps[k].filename().string()));
@@ -307,7 +315,7 @@ Session Session::create(const std::filesystem::path& dir, const SessionConfig& c
   for (auto& m : state->config.maps) m = std::filesystem::absolute(m);
   state->build();
   std::filesystem::create_directories(dir);
-  write_file_atomically(dir / kConfigFile, config_json(state->config).dump(2) + "\n");
+  write_file_atomically(dir / kConfigFile, config_json(state->config, state->map_hashes).dump(2) + "\n");
   return Session(std::move(state));
 }
 
@@ -319,12 +327,13 @@ Session Session::resume(const std::filesystem::path& dir) {
   require(!j.is_discarded(), file.string() + ": not JSON");
   auto state = std::make_unique<State>();
   state->dir = dir;
+  std::vector<std::uint64_t> started_with;
   try {
-    state->config = config_from_json(j, file);
+    state->config = config_from_json(j, file, started_with);
   } catch (const json::exception& e) {
     throw InputError(file.string() + ": " + e.what());
   }
-  state->build();
+  state->build(started_with);
   state->replay();
   return Session(std::move(state));
 }
