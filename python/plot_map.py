@@ -125,7 +125,8 @@ def render(bins, rewards, scale=None):
     colours = np.tile(np.array(EMPTY_RGB), (cells, 1))
     filled = np.fromiter(rewards.keys(), dtype=int, count=len(rewards))
     if filled.size:
-        t = (np.fromiter(rewards.values(), dtype=float, count=len(rewards)) - lo) / (hi - lo) if hi > lo else 0.5
+        r = np.fromiter(rewards.values(), dtype=float, count=len(rewards))
+        t = (r - lo) / (hi - lo) if hi > lo else np.full(r.size, 0.5)  # one reward: the middle colour
         colours[filled] = matplotlib.colormaps["viridis"](np.clip(t, 0.0, 1.0))[..., :3]
     image = np.ones((layout.height, layout.width, 3))
     top = layout.height - y - layout.cell_h

@@ -62,6 +62,11 @@ class Render(unittest.TestCase):
             expected = viridis(rewards[cell] / 2.0)[:3] if cell in rewards else plot_map.EMPTY_RGB
             np.testing.assert_allclose(block.reshape(-1, 3), np.tile(expected, (4, 1)), err_msg=f"cell {cell}")
 
+    def test_a_single_reward_takes_the_middle_colour(self):
+        image, scale, layout = plot_map.render([2, 3, 4], {0: 1.0})  # also: an odd dimension, runs across
+        self.assertEqual(scale, (1.0, 1.0))
+        np.testing.assert_allclose(image[-1, 0], matplotlib.colormaps["viridis"](0.5)[:3])
+
     def test_given_scale_clips(self):
         image, scale, _ = plot_map.render([1, 2], {0: -5.0, 1: 5.0}, scale=(0.0, 1.0))
         viridis = matplotlib.colormaps["viridis"]
