@@ -81,6 +81,10 @@ TEST(PyribsCsv, MalformedFilesNameTheLine) {
   EXPECT_NE(error_of("index,measures_0,solution_0\n0,0.1,0.5\n", o).find("no column 'objective'"), std::string::npos);
   EXPECT_NE(error_of("objective,measures_0,measures_2,solution_0\n1,0.1,0.2,0.5\n", o).find("without measures_1"),
             std::string::npos);
+  // A column number too long for any integer (the fuzzer's find) is a column without its predecessors.
+  EXPECT_NE(error_of("objective,measures_0,solution_0" + std::string(70, '3') + "\n1,0.1,0.5\n", o)
+                .find("without solution_0"),
+            std::string::npos);
   EXPECT_NE(error_of("objective,measures_0\n1,0.1\n", o).find("no column solution_0"), std::string::npos);
   EXPECT_NE(error_of("objective,measures_0,solution_0\n1,0.1\n", o).find("a.csv:2: 2 fields, the header has 3"),
             std::string::npos);

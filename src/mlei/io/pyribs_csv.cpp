@@ -5,6 +5,7 @@
 // from ArchiveImportOptions, as for Sferes files (docs/map-format.md, "pyribs CSV").
 #include <algorithm>
 #include <istream>
+#include <limits>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -35,6 +36,20 @@ std::vector<std::string_view> split_commas(std::string_view line) {
   return out;
 }
 
+// The k of a column named "<prefix>k", or nothing when the rest of the name is not a number. A
+// number too long for size_t saturates (it is then larger than any column count), where stoul
+// would throw out_of_range on a header the fuzzer wrote.
+std::optional<std::size_t> column_number(std::string_view name, const std::string& prefix) {
+  if (name.size() <= prefix.size() || name.substr(0, prefix.size()) != prefix) return std::nullopt;
+  constexpr std::size_t kSaturated = std::numeric_limits<std::size_t>::max() / 10;
+  std::size_t k = 0;
+  for (const char c : name.substr(prefix.size())) {
+    if (c < '0' || c > '9') return std::nullopt;
+    k = k >= kSaturated ? kSaturated : 10 * k + static_cast<std::size_t>(c - '0');
+  }
+  return k;
+}
+
 // Columns "<prefix>0", "<prefix>1", ... in the header, in index order; every one from 0 must be there.
 std::vector<std::size_t> vector_columns(const std::vector<std::string_view>& header, const std::string& prefix,
                                         const std::string& source) {
@@ -46,10 +61,7 @@ std::vector<std::size_t> vector_columns(const std::vector<std::string_view>& hea
     columns.push_back(static_cast<std::size_t>(it - header.begin()));
   }
   for (std::string_view h : header)
-    if (h.substr(0, prefix.size()) == prefix && h.size() > prefix.size() &&
-        std::all_of(h.begin() + static_cast<long>(prefix.size()), h.end(),
-                    [](char c) { return c >= '0' && c <= '9'; }) &&
-        std::stoul(std::string(h.substr(prefix.size()))) >= columns.size())
+    if (const std::optional<std::size_t> k = column_number(h, prefix); k && *k >= columns.size())
       throw InputError(source + ":1: column '" + std::string(h) + "' without " + prefix +
                        std::to_string(columns.size()));
   if (columns.empty()) throw InputError(source + ":1: no column " + prefix + "0: not a pyribs archive CSV");
