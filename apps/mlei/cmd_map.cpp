@@ -19,7 +19,7 @@ namespace mlei::cli {
 namespace {
 
 struct MapArgs {
-  std::string input, output, figure;
+  std::string input, output, figure, centroids;
   int descriptor_dims = 0, reward_column = 0, bins = 5;
   std::string binning = "round";
   bool allow_merges = false;
@@ -44,6 +44,7 @@ io::MapReadOptions read_options(const MapArgs& a) {
   o.archive.binning = parse_binning(a.binning, "--binning");
   o.archive.lower = a.range[0];
   o.archive.upper = a.range[1];
+  if (!a.centroids.empty()) o.archive.centroids = io::load_centroids(a.centroids);
   return o;
 }
 
@@ -64,7 +65,8 @@ void info(const MapArgs& a) {
   std::printf("file: %s\n", a.input.c_str());
   std::printf("format: %s\n", std::string(io::format_name(report.format)).c_str());
   std::printf("dims: %d\n", s.dims);
-  std::printf("bins: %s (%s binning)\n", join(s.bins).c_str(), to_string(s.binning).c_str());
+  if (s.cvt) std::printf("cells: CVT of %zu centroids\n", s.cells);
+  else std::printf("bins: %s (%s binning)\n", join(s.bins).c_str(), to_string(s.binning).c_str());
   std::string lower, upper;
   for (int d = 0; d < s.dims; ++d) {
     lower += (d ? " " : "") + num(archive.shape().lower[d]);
@@ -79,8 +81,14 @@ void info(const MapArgs& a) {
     std::printf("best reward: none (empty map)\n");
     return;
   }
-  std::printf("best reward: %s in cell %zu (bins %s)\n", num(*s.best_reward).c_str(), s.best_cell,
-              join(s.best_bins).c_str());
+  std::string center;
+  for (double v : s.best_center) center += (center.empty() ? "" : " ") + num(v);
+  if (s.cvt)
+    std::printf("best reward: %s in cell %zu (centroid %s)\n", num(*s.best_reward).c_str(), s.best_cell,
+                center.c_str());
+  else
+    std::printf("best reward: %s in cell %zu (bins %s)\n", num(*s.best_reward).c_str(), s.best_cell,
+                join(s.best_bins).c_str());
   const auto& q = *s.reward_quantiles;
   std::printf("reward quantiles: min %s, 25%% %s, median %s, 75%% %s, max %s\n", num(q[0]).c_str(), num(q[1]).c_str(),
               num(q[2]).c_str(), num(q[3]).c_str(), num(q[4]).c_str());
@@ -96,9 +104,18 @@ void convert(const MapArgs& a) {
   io::save_map(a.output, archive, *out_format);
   std::printf("wrote %s: %s format, %zu elites in %zu cells\n", a.output.c_str(),
               std::string(io::format_name(*out_format)).c_str(), archive.size(), archive.cells());
-  if (*out_format == io::MapFormat::kSferes || *out_format == io::MapFormat::kPyribsCsv)
+  const bool keeps_no_cells = *out_format == io::MapFormat::kSferes || *out_format == io::MapFormat::kPyribsCsv;
+  if (keeps_no_cells && archive.shape().is_cvt()) {
+    // The centroids go next to it, so the file reads back (and pymap_elites or pyribs can use them).
+    const std::filesystem::path centroids = std::filesystem::path(a.output).replace_extension(".centroids.dat");
+    io::save_centroids(centroids, archive.shape().centroids);
+    std::printf("wrote %s: the %zu centroids; a %s file keeps no cells: read it back with --centroids %s\n",
+                centroids.string().c_str(), archive.cells(), std::string(io::format_name(*out_format)).c_str(),
+                centroids.string().c_str());
+  } else if (keeps_no_cells) {
     std::printf("note: a %s file keeps no grid shape; read it back with the same --bins, --binning, --range\n",
                 std::string(io::format_name(*out_format)).c_str());
+  }
 }
 
 // The map goes to python/plot_map.py as a temporary text map, so the script reads one format
@@ -149,6 +166,11 @@ void add_import_options(CLI::App* cmd, MapArgs& a) {
   cmd->add_option("--range", a.range, "Sferes .dat and pyribs .csv input only: descriptor range LOW HIGH of every dimension")
       ->expected(2)
       ->capture_default_str();
+  cmd->add_option("--centroids", a.centroids,
+                  "Sferes .dat and pyribs .csv input only: a CVT archive's centroids file (K lines of D numbers,\n"
+                  "pymap_elites' centroids_K_D.dat): the cells are these centroids, --bins and --binning unused.\n"
+                  "pymap_elites' 'fitness centroid descriptor genome' lines are recognised")
+      ->check(CLI::ExistingFile);
 }
 
 }  // namespace
@@ -163,7 +185,8 @@ void add_map_command(CLI::App& app) {
   auto args = std::make_shared<MapArgs>();
 
   auto* info_cmd = map->add_subcommand(
-      "info", "Print a map's format, dimensions, bins, genome size, coverage, best elite and reward quantiles");
+      "info", "Print a map's format, dimensions, cells (bins or CVT centroids), genome size, coverage, best elite and\n"
+              "reward quantiles");
   info_cmd->add_option("FILE", args->input, "The map file")->required();
   add_import_options(info_cmd, *args);
   info_cmd->callback([args] { info(*args); });
@@ -179,7 +202,8 @@ void add_map_command(CLI::App& app) {
       "plot",
       "Draw a heat-map of a map's rewards with matplotlib (python/plot_map.py). Dimensions are nested 2-D grids\n"
       "(Cully et al. 2015): dims 0, 1 place a cell in a small grid, dims 2, 3 the small grid in a block, dims 4, 5\n"
-      "the block. Empty cells are grey.");
+      "the block. A CVT map is drawn as its Voronoi cells (2-D), or its centroids seen along dims 0 and 1.\n"
+      "Empty cells are grey.");
   plot_cmd->add_option("FILE", args->input, "The map file")->required();
   plot_cmd->add_option("--out", args->figure, "The figure to write; its extension picks the format: .png, .svg, .pdf")
       ->required();

@@ -109,8 +109,11 @@ TEST(MapBinary, WrongMagicIsAnError) {
 
 TEST(MapBinary, WrongVersionIsAnError) {
   std::string b = to_binary(sample_archive(2, 3, 2, qd::Binning::kFloor, 1));
+  put_le32(b, 8, 3);
+  EXPECT_NE(error_of(b).find("byte 8: unsupported format version 3"), std::string::npos);
+  // Version 2 is a CVT, whose binning field must say so.
   put_le32(b, 8, 2);
-  EXPECT_NE(error_of(b).find("byte 8: unsupported format version 2"), std::string::npos);
+  EXPECT_NE(error_of(b).find("byte 16: binning code 0 in a version 2 (CVT) map"), std::string::npos);
 }
 
 TEST(MapBinary, EveryTruncationIsAnError) {
@@ -187,7 +190,7 @@ TEST(MapBinary, NanAndInconsistentElitesAreErrors) {
   std::string outside = good;
   put_le64(outside, 52, 7);
   reseal(outside);
-  EXPECT_NE(error_of(outside).find("cell 7 is outside the grid"), std::string::npos);
+  EXPECT_NE(error_of(outside).find("cell 7 is outside the map of 2 cells"), std::string::npos);
 
   std::string bad_range = good;
   put_le64(bad_range, 44, 0);  // upper = 0 = lower

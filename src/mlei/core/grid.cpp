@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "mlei/core/error.hpp"
@@ -18,25 +19,53 @@ Binning parse_binning(const std::string& name, const std::string& what) {
 
 GridShape GridShape::uniform(int dims, int bins, Binning binning) {
   require(dims > 0, "grid: needs at least one dimension");
-  return GridShape{std::vector<int>(dims, bins), Vector::Zero(dims), Vector::Ones(dims), binning};
+  return GridShape{std::vector<int>(dims, bins), Vector::Zero(dims), Vector::Ones(dims), binning, {}};
+}
+
+GridShape GridShape::cvt(Matrix centroids, Vector lower, Vector upper) {
+  GridShape shape;
+  shape.centroids = std::move(centroids);
+  shape.lower = std::move(lower);
+  shape.upper = std::move(upper);
+  shape.validate();
+  return shape;
+}
+
+bool GridShape::operator==(const GridShape& o) const {
+  const bool same_centroids = centroids.rows() == o.centroids.rows() && centroids.cols() == o.centroids.cols() &&
+                              centroids == o.centroids;
+  return bins == o.bins && binning == o.binning && lower.size() == o.lower.size() && lower == o.lower &&
+         upper.size() == o.upper.size() && upper == o.upper && same_centroids;
 }
 
 std::size_t GridShape::cells() const {
+  if (is_cvt()) return static_cast<std::size_t>(centroids.cols());
   std::size_t n = 1;
   for (int b : bins) n *= static_cast<std::size_t>(b);
   return n;
 }
 
 void GridShape::validate() const {
-  require(!bins.empty(), "grid: needs at least one dimension");
+  require(dims() > 0, "grid: needs at least one dimension");
   require(lower.size() == dims() && upper.size() == dims(),
           "grid: descriptor range has " + std::to_string(lower.size()) + " dimensions, the grid " +
               std::to_string(dims()));
+  for (int d = 0; d < dims(); ++d)
+    require(std::isfinite(lower[d]) && std::isfinite(upper[d]) && lower[d] < upper[d],
+            "grid: descriptor range of dimension " + std::to_string(d) + " is empty or not finite");
+  if (is_cvt()) {
+    require(bins.empty(), "grid: a CVT has centroids, not bins");
+    require(static_cast<double>(centroids.cols()) <= 1e9, "grid: more than 1e9 centroids");
+    for (Eigen::Index k = 0; k < centroids.cols(); ++k)
+      for (int d = 0; d < dims(); ++d)
+        require(std::isfinite(centroids(d, k)) && centroids(d, k) >= lower[d] && centroids(d, k) <= upper[d],
+                "grid: centroid " + std::to_string(k) + " is not finite or outside the descriptor range in dimension " +
+                    std::to_string(d));
+    return;
+  }
   double total = 1;
   for (int d = 0; d < dims(); ++d) {
     require(bins[d] >= 1, "grid: dimension " + std::to_string(d) + " needs at least one bin");
-    require(std::isfinite(lower[d]) && std::isfinite(upper[d]) && lower[d] < upper[d],
-            "grid: descriptor range of dimension " + std::to_string(d) + " is empty or not finite");
     total *= bins[d];
   }
   require(total <= 1e9, "grid: more than 1e9 cells");
@@ -45,9 +74,11 @@ void GridShape::validate() const {
 std::size_t GridShape::cell_of(const Vector& descriptor) const {
   require(descriptor.size() == dims(), "grid: descriptor has " + std::to_string(descriptor.size()) +
                                            " dimensions, the grid " + std::to_string(dims()));
+  for (int d = 0; d < dims(); ++d)
+    require(std::isfinite(descriptor[d]), "grid: descriptor value " + std::to_string(d) + " is not finite");
+  if (is_cvt()) return nearest_centroid(descriptor);
   std::size_t cell = 0;
   for (int d = 0; d < dims(); ++d) {
-    require(std::isfinite(descriptor[d]), "grid: descriptor value " + std::to_string(d) + " is not finite");
     int n = bins[d];
     double v = (descriptor[d] - lower[d]) / (upper[d] - lower[d]);
     double raw = binning == Binning::kFloor ? std::floor(v * n) : std::round(v * (n - 1));
@@ -57,7 +88,33 @@ std::size_t GridShape::cell_of(const Vector& descriptor) const {
   return cell;
 }
 
+// A plain scan in a fixed order: the same cell on every machine, and at the sizes of CVT maps (up
+// to some 10^4 centroids) a few microseconds, small beside an evaluation.
+std::size_t GridShape::nearest_centroid(const Vector& descriptor) const {
+  const Eigen::Index dims = centroids.rows();
+  Vector scale(dims), x(dims);
+  for (Eigen::Index d = 0; d < dims; ++d) {
+    scale[d] = 1.0 / (upper[d] - lower[d]);
+    x[d] = std::clamp(descriptor[d], lower[d], upper[d]);
+  }
+  std::size_t best = 0;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (Eigen::Index k = 0; k < centroids.cols(); ++k) {
+    double d2 = 0;
+    for (Eigen::Index d = 0; d < dims; ++d) {
+      const double diff = (centroids(d, k) - x[d]) * scale[d];
+      d2 += diff * diff;
+    }
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = static_cast<std::size_t>(k);
+    }
+  }
+  return best;
+}
+
 std::vector<int> GridShape::bin_indices(std::size_t cell) const {
+  require(!is_cvt(), "grid: a CVT map has no bins (its cells are centroids)");
   require(cell < cells(), "grid: cell " + std::to_string(cell) + " is out of range");
   std::vector<int> out(dims());
   for (int d = dims() - 1; d >= 0; --d) {
@@ -68,6 +125,7 @@ std::vector<int> GridShape::bin_indices(std::size_t cell) const {
 }
 
 std::size_t GridShape::cell_from_bins(const std::vector<int>& b) const {
+  require(!is_cvt(), "grid: a CVT map has no bins (its cells are centroids)");
   require(static_cast<int>(b.size()) == dims(), "grid: wrong number of bin indices");
   std::size_t cell = 0;
   for (int d = 0; d < dims(); ++d) {
@@ -78,6 +136,10 @@ std::size_t GridShape::cell_from_bins(const std::vector<int>& b) const {
 }
 
 Vector GridShape::cell_center(std::size_t cell) const {
+  if (is_cvt()) {
+    require(cell < cells(), "grid: cell " + std::to_string(cell) + " is out of range");
+    return centroids.col(static_cast<Eigen::Index>(cell));
+  }
   std::vector<int> b = bin_indices(cell);
   Vector c(dims());
   for (int d = 0; d < dims(); ++d) {
@@ -86,6 +148,17 @@ Vector GridShape::cell_center(std::size_t cell) const {
     c[d] = lower[d] + v * (upper[d] - lower[d]);
   }
   return c;
+}
+
+Vector GridShape::cell_coordinates(std::size_t cell) const {
+  if (!is_cvt()) {
+    const std::vector<int> b = bin_indices(cell);
+    Vector out(dims());
+    for (int d = 0; d < dims(); ++d) out[d] = b[static_cast<std::size_t>(d)];
+    return out;
+  }
+  const double cells_per_side = std::pow(static_cast<double>(cells()), 1.0 / dims());
+  return ((cell_center(cell) - lower).array() / (upper - lower).array() * cells_per_side).matrix();
 }
 
 Matrix GridShape::cell_centers() const {

@@ -1,6 +1,8 @@
 #pragma once
-// A regular grid over a box of descriptor space: which cell a descriptor falls in, and the
-// centre of each cell. Shared by the behavior-performance map priors and the MAP-Elites archive.
+// The cells of a box of descriptor space: which cell a descriptor falls in, and the centre of each
+// cell. Shared by the behavior-performance map priors and the MAP-Elites archive. The cells are a
+// regular grid (bins per dimension), or the Voronoi cells of a set of centroids (CVT-MAP-Elites,
+// Vassiliades et al. 2018): the cell of a descriptor is then its nearest centroid.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -25,31 +27,44 @@ std::string to_string(Binning binning);
 Binning parse_binning(const std::string& name, const std::string& what = "binning");
 
 struct GridShape {
-  std::vector<int> bins;  ///< bins per dimension
+  std::vector<int> bins;  ///< bins per dimension (a regular grid; empty for a CVT)
   Vector lower, upper;    ///< descriptor range per dimension
   Binning binning = Binning::kFloor;
+  /// A CVT: dims x K centroids in descriptor units, one column per cell. The nearest one (Euclidean
+  /// distance in the range-normalised space, ties to the lower index) is a descriptor's cell; bins
+  /// and binning are unused.
+  Matrix centroids;
 
   /// `dims` dimensions of `bins` bins each over [0, 1].
   static GridShape uniform(int dims, int bins, Binning binning = Binning::kFloor);
-  int dims() const { return static_cast<int>(bins.size()); }
+  /// The Voronoi cells of `centroids` (dims x K) over [lower, upper].
+  static GridShape cvt(Matrix centroids, Vector lower, Vector upper);
+  bool is_cvt() const { return centroids.size() > 0; }
+  int dims() const { return is_cvt() ? static_cast<int>(centroids.rows()) : static_cast<int>(bins.size()); }
   std::size_t cells() const;
-  /// Throws InputError if the shape is empty, a dimension has fewer than 1 bin, or a range is bad.
+  /// Throws InputError if the shape is empty, a dimension has fewer than 1 bin, a range is bad, or
+  /// a centroid is outside the range or not finite.
   void validate() const;
 
-  /// The cell of a descriptor (row-major, the last dimension varies fastest). Values outside the
-  /// range are clamped to the border cells. Throws InputError on a wrong dimension or a NaN.
+  /// The cell of a descriptor (grid: row-major, the last dimension varies fastest). Values outside
+  /// the range are clamped to it. Throws InputError on a wrong dimension or a NaN.
   std::size_t cell_of(const Vector& descriptor) const;
-  /// Per-dimension bin indices of a cell.
+  /// Per-dimension bin indices of a cell. Throws InputError for a CVT, which has no bins.
   std::vector<int> bin_indices(std::size_t cell) const;
   std::size_t cell_from_bins(const std::vector<int>& bins) const;
-  /// The descriptor at the centre of a cell (the grid point for Binning::kRound).
+  /// The descriptor at the centre of a cell (the grid point for Binning::kRound; the centroid of a CVT).
   Vector cell_center(std::size_t cell) const;
   /// All cell centres as the columns of a dims x cells matrix.
   Matrix cell_centers() const;
+  /// Where a cell is, in units of one cell: its bin indices on a grid; on a CVT of K cells, its
+  /// range-normalised centroid times K^(1/dims), the side of a cell of a regular grid of K cells.
+  /// Distances between cells (MapPrior's empty-cell rule) use these.
+  Vector cell_coordinates(std::size_t cell) const;
 
-  bool operator==(const GridShape& o) const {
-    return bins == o.bins && binning == o.binning && lower == o.lower && upper == o.upper;
-  }
+  bool operator==(const GridShape& o) const;
+
+ private:
+  std::size_t nearest_centroid(const Vector& descriptor) const;
 };
 
 }  // namespace mlei

@@ -10,13 +10,17 @@
 
 namespace mlei::io::detail {
 
-/// Throws InputError("<format> import: ...") for bins < 1, an empty range or a max_merged_fraction
-/// outside [0, 1].
+/// Throws InputError("<format> import: ...") for bins < 1, an empty range, a max_merged_fraction
+/// outside [0, 1] or a centroid outside the range.
 void check_grid_options(const ArchiveImportOptions& options, std::string_view format);
 
-/// The empty archive of `dims` dimensions the options describe; a grid of more than max_cells
-/// cells is refused, naming `source`.
+/// The empty archive of `dims` dimensions the options describe (a grid, or a CVT when they have
+/// centroids, which must then have `dims` dimensions); more than max_cells cells are refused, naming
+/// `source`.
 qd::GridArchive grid_archive(const MapReadOptions& options, int dims, int genome_size, const std::string& source);
+
+/// "a grid of D dimensions of B bins (round binning)" or "a CVT of K centroids", for messages.
+std::string cells_description(const qd::GridArchive& archive);
 
 /// Throws InputError when more than max_merged_fraction of the `rows` elites fell into a cell
 /// already filled, naming the count, the grid and the `layout` the reader used.

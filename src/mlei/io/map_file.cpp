@@ -9,6 +9,7 @@
 #include "mlei/core/error.hpp"
 #include "mlei/qd/archive_codec.hpp"
 #include "mlei/qd/archive_layout.hpp"
+#include "mlei/io/text_numbers.hpp"
 
 namespace mlei::io {
 
@@ -95,6 +96,44 @@ qd::GridArchive read_map(std::string_view content, const std::string& source_nam
   if (format == MapFormat::kText) return read_map_text(in, source_name, options, &r);
   if (format == MapFormat::kPyribsCsv) return read_pyribs_csv(in, source_name, options, &r);
   return read_sferes_archive(in, source_name, options, &r);
+}
+
+Matrix read_centroids(std::istream& in, const std::string& source_name) {
+  detail::LineReader lines(in, source_name);
+  std::vector<double> values;
+  std::size_t dims = 0, count = 0;
+  std::string line;
+  while (lines.next(line)) {
+    const std::vector<std::string_view> t = detail::split_tokens(line);
+    if (dims == 0) dims = t.size();
+    if (t.size() != dims)
+      throw InputError(lines.pos().str() + ": " + std::to_string(t.size()) + " values, the first centroid has " +
+                       std::to_string(dims));
+    if (dims > qd::archive_layout::kMaxDims)
+      throw InputError(lines.pos().str() + ": " + std::to_string(dims) + " values, a centroid has at most " +
+                       std::to_string(qd::archive_layout::kMaxDims));
+    for (std::string_view v : t) values.push_back(detail::parse_finite(v, lines.pos(), "centroid value"));
+    ++count;
+  }
+  if (count == 0) throw InputError(source_name + ": empty file, no centroid lines");
+  return Eigen::Map<const Matrix>(values.data(), static_cast<Eigen::Index>(dims), static_cast<Eigen::Index>(count));
+}
+
+Matrix load_centroids(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot open centroids file " + path.string());
+  return read_centroids(in, path.string());
+}
+
+void write_centroids(std::ostream& out, const Matrix& centroids) {
+  for (Eigen::Index k = 0; k < centroids.cols(); ++k) {
+    for (Eigen::Index d = 0; d < centroids.rows(); ++d) out << (d ? " " : "") << detail::shortest(centroids(d, k));
+    out << '\n';
+  }
+}
+
+void save_centroids(const std::filesystem::path& path, const Matrix& centroids) {
+  write_file_atomically(path, [&](std::ostream& out) { write_centroids(out, centroids); });
 }
 
 qd::GridArchive load_map(const std::filesystem::path& path, const MapReadOptions& options, MapReadReport* report) {

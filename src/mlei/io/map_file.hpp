@@ -1,7 +1,7 @@
 #pragma once
-// Behavior-performance map files: the mlei binary format, the mlei text format, and the Sferes2
-// `archive_*.dat` text files of the original Intelligent Trial & Error experiments. The formats are
-// documented byte by byte in docs/map-format.md.
+// Behavior-performance map files: the mlei binary format, the mlei text format, the Sferes2
+// `archive_*.dat` text files of the original Intelligent Trial & Error experiments (and of CVT-MAP-
+// Elites, with a centroids file) and pyribs' CSV. The formats are documented in docs/map-format.md.
 //
 // Every reader throws mlei::InputError naming the source, and the line (text formats) or the byte
 // offset (binary format), for any malformed input; none of them crashes or allocates more than the
@@ -54,6 +54,12 @@ struct ArchiveImportOptions {
   /// mean a wrong layout, grid or range: more than this fraction of them is refused (1 allows any,
   /// e.g. to force a CVT archive onto a grid; the better elite of a cell is kept).
   double max_merged_fraction = 0.01;
+  /// A CVT archive (CVT-MAP-Elites: pymap_elites, Sferes2's cvt_map_elites, pyribs' CVTArchive):
+  /// its centroids, dims x K in descriptor units (read_centroids reads the centroids file). The cells
+  /// are then their Voronoi cells and bins/binning are unused; descriptor_dims is their dimension.
+  /// A Sferes-style line may then also be pymap_elites' "fitness centroid... descriptor... genome...",
+  /// detected when the columns after the fitness are a centroid on every line.
+  Matrix centroids;
 };
 
 struct MapReadOptions {
@@ -102,6 +108,16 @@ qd::GridArchive read_pyribs_csv(std::istream& in, const std::string& source_name
                                 MapReadReport* report = nullptr);
 /// Whether the first line is a header with the columns objective and measures_0.
 bool looks_like_pyribs_csv(std::string_view head);
+
+// CVT centroids -------------------------------------------------------------------------------
+/// K lines of D whitespace-separated numbers, centroid k on line k (pymap_elites' centroids_K_D.dat,
+/// numpy.savetxt of pyribs' archive.centroids): a D x K matrix. Throws InputError naming the line for
+/// an empty file, lines of different lengths, anything that is not a finite number.
+Matrix read_centroids(std::istream& in, const std::string& source_name);
+Matrix load_centroids(const std::filesystem::path& path);
+/// One centroid per line, shortest round-trip numbers (what read_centroids reads); written atomically.
+void write_centroids(std::ostream& out, const Matrix& centroids);
+void save_centroids(const std::filesystem::path& path, const Matrix& centroids);
 
 // Files ----------------------------------------------------------------------------------------
 /// Writes atomically (a crash never leaves a half file); the format comes from the extension

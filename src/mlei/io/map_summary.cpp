@@ -26,10 +26,12 @@ MapSummary summarize(const qd::GridArchive& archive) {
   s.genome_size = archive.genome_size();
   s.bins = archive.shape().bins;
   s.binning = archive.shape().binning;
+  s.cvt = archive.shape().is_cvt();
   if (const qd::Elite* best = archive.best()) {
     s.best_reward = best->reward;
     s.best_cell = best->cell;
-    s.best_bins = archive.bin_indices(best->cell);
+    if (!s.cvt) s.best_bins = archive.bin_indices(best->cell);
+    s.best_center = archive.cell_center(best->cell);
     std::vector<double> rewards;
     rewards.reserve(archive.size());
     for (const qd::Elite* e : archive.elites()) rewards.push_back(e->reward);

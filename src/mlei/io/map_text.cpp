@@ -15,7 +15,7 @@ namespace mlei::io {
 namespace {
 
 constexpr std::string_view kTextMagic = "mlei-map-text";
-constexpr unsigned kTextVersion = 1;
+constexpr unsigned kGridVersion = 1, kCvtVersion = 2;
 constexpr unsigned long long kMaxDims = 64, kMaxGenome = 1ull << 24;
 
 using detail::LineReader;
@@ -45,31 +45,10 @@ struct TextHeader {
   unsigned long long elites = 0;
 };
 
-TextHeader read_header(LineReader& lines, const MapReadOptions& options) {
-  std::string line;
-  if (!lines.next(line)) throw InputError(lines.pos().source + ": empty file, not a map");
-  std::vector<std::string_view> magic = detail::split_tokens(line);
-  if (magic.size() != 2 || magic[0] != kTextMagic)
-    throw InputError(lines.pos().str() + ": not an mlei text map (the first line must be '" +
-                     std::string(kTextMagic) + " " + std::to_string(kTextVersion) + "')");
-  if (detail::parse_count(magic[1], lines.pos(), "format version", 1u << 30) != kTextVersion)
-    throw InputError(lines.pos().str() + ": unsupported text map version " + std::string(magic[1]) +
-                     " (this reader knows version " + std::to_string(kTextVersion) + ")");
-  TextHeader h;
-  auto v = header_values(lines, line, "dims");
-  expect_count(v, 1, lines.pos(), "dims");
-  auto dims = static_cast<std::size_t>(detail::parse_count(v[0], lines.pos(), "dims", kMaxDims));
-  if (dims == 0) throw InputError(lines.pos().str() + ": dims must be at least 1");
-
-  v = header_values(lines, line, "bins");
-  expect_count(v, dims, lines.pos(), "bins");
-  std::vector<long long> bins;
-  for (auto t : v) bins.push_back(static_cast<long long>(detail::parse_count(t, lines.pos(), "bin count", 1ull << 40)));
-  std::size_t cells = qd::checked_cells(bins, options.max_cells, lines.pos().str());
-  h.shape.bins.assign(bins.begin(), bins.end());
-
+// "lower:" and "upper:", then checks that the range is not empty.
+void read_range(LineReader& lines, std::string& line, std::size_t dims, TextHeader& h) {
   for (std::string_view key : {"lower", "upper"}) {
-    v = header_values(lines, line, key);
+    std::vector<std::string_view> v = header_values(lines, line, key);
     expect_count(v, dims, lines.pos(), key);
     Vector& bound = key == "lower" ? h.shape.lower : h.shape.upper;
     bound.resize(static_cast<Eigen::Index>(dims));
@@ -79,10 +58,68 @@ TextHeader read_header(LineReader& lines, const MapReadOptions& options) {
   for (std::size_t d = 0; d < dims; ++d)
     if (!(h.shape.lower[static_cast<Eigen::Index>(d)] < h.shape.upper[static_cast<Eigen::Index>(d)]))
       throw InputError(lines.pos().str() + ": descriptor range of dimension " + std::to_string(d) + " is empty");
+}
 
-  v = header_values(lines, line, "binning");
-  expect_count(v, 1, lines.pos(), "binning");
-  h.shape.binning = parse_binning(std::string(v[0]), lines.pos().str());
+// K lines of `dims` numbers after the header, each inside the range. They are collected as they
+// are read: a header's K alone must not allocate (a 20-byte file may announce 2^25 centroids).
+void read_centroids(LineReader& lines, std::string& line, std::size_t dims, std::size_t k, TextHeader& h) {
+  std::vector<double> values;
+  for (std::size_t c = 0; c < k; ++c) {
+    if (!lines.next(line))
+      throw InputError(lines.pos().str() + ": the file ends after " + std::to_string(c) + " centroids, its header announces " +
+                       std::to_string(k));
+    const std::vector<std::string_view> t = detail::split_tokens(line);
+    if (t.size() != dims)
+      throw InputError(lines.pos().str() + ": " + std::to_string(t.size()) + " values, a centroid line has " +
+                       std::to_string(dims));
+    for (std::size_t d = 0; d < dims; ++d) {
+      const auto di = static_cast<Eigen::Index>(d);
+      const double v = detail::parse_finite(t[d], lines.pos(), "centroid value");
+      if (v < h.shape.lower[di] || v > h.shape.upper[di])
+        throw InputError(lines.pos().str() + ": centroid " + std::to_string(c) +
+                         " is outside the descriptor range in dimension " + std::to_string(d));
+      values.push_back(v);
+    }
+  }
+  h.shape.centroids = Eigen::Map<const Matrix>(values.data(), static_cast<Eigen::Index>(dims), static_cast<Eigen::Index>(k));
+}
+
+TextHeader read_header(LineReader& lines, const MapReadOptions& options) {
+  std::string line;
+  if (!lines.next(line)) throw InputError(lines.pos().source + ": empty file, not a map");
+  std::vector<std::string_view> magic = detail::split_tokens(line);
+  if (magic.size() != 2 || magic[0] != kTextMagic)
+    throw InputError(lines.pos().str() + ": not an mlei text map (the first line must be '" +
+                     std::string(kTextMagic) + " 1' or, for a CVT map, '" + std::string(kTextMagic) + " 2')");
+  const unsigned long long version = detail::parse_count(magic[1], lines.pos(), "format version", 1u << 30);
+  if (version != kGridVersion && version != kCvtVersion)
+    throw InputError(lines.pos().str() + ": unsupported text map version " + std::string(magic[1]) +
+                     " (this reader knows versions 1, a grid, and 2, a CVT)");
+  TextHeader h;
+  auto v = header_values(lines, line, "dims");
+  expect_count(v, 1, lines.pos(), "dims");
+  auto dims = static_cast<std::size_t>(detail::parse_count(v[0], lines.pos(), "dims", kMaxDims));
+  if (dims == 0) throw InputError(lines.pos().str() + ": dims must be at least 1");
+
+  std::size_t cells = 0;
+  if (version == kGridVersion) {
+    v = header_values(lines, line, "bins");
+    expect_count(v, dims, lines.pos(), "bins");
+    std::vector<long long> bins;
+    for (auto t : v) bins.push_back(static_cast<long long>(detail::parse_count(t, lines.pos(), "bin count", 1ull << 40)));
+    cells = qd::checked_cells(bins, options.max_cells, lines.pos().str());
+    h.shape.bins.assign(bins.begin(), bins.end());
+    read_range(lines, line, dims, h);
+    v = header_values(lines, line, "binning");
+    expect_count(v, 1, lines.pos(), "binning");
+    h.shape.binning = parse_binning(std::string(v[0]), lines.pos().str());
+  } else {
+    v = header_values(lines, line, "centroids");
+    expect_count(v, 1, lines.pos(), "centroids");
+    cells = static_cast<std::size_t>(detail::parse_count(v[0], lines.pos(), "centroid count", options.max_cells));
+    if (cells == 0) throw InputError(lines.pos().str() + ": a CVT map needs at least 1 centroid");
+    read_range(lines, line, dims, h);
+  }
 
   v = header_values(lines, line, "genome_size");
   expect_count(v, 1, lines.pos(), "genome_size");
@@ -92,6 +129,7 @@ TextHeader read_header(LineReader& lines, const MapReadOptions& options) {
   v = header_values(lines, line, "elites");
   expect_count(v, 1, lines.pos(), "elites");
   h.elites = detail::parse_count(v[0], lines.pos(), "elites", cells);
+  if (version == kCvtVersion) read_centroids(lines, line, dims, cells, h);
   return h;
 }
 
@@ -104,16 +142,24 @@ void write_map_text(std::ostream& out, const qd::GridArchive& archive) {
     for (auto x : values) out << ' ' << detail::shortest(static_cast<double>(x));
     out << '\n';
   };
-  out << kTextMagic << ' ' << kTextVersion << '\n';
+  out << kTextMagic << ' ' << (s.is_cvt() ? kCvtVersion : kGridVersion) << '\n';
   out << "dims: " << s.dims() << '\n';
-  out << "bins:";
-  for (int b : s.bins) out << ' ' << b;
-  out << '\n';
+  if (s.is_cvt()) {
+    out << "centroids: " << archive.cells() << '\n';
+  } else {
+    out << "bins:";
+    for (int b : s.bins) out << ' ' << b;
+    out << '\n';
+  }
   row("lower", s.lower);
   row("upper", s.upper);
-  out << "binning: " << to_string(s.binning) << '\n';
+  if (!s.is_cvt()) out << "binning: " << to_string(s.binning) << '\n';
   out << "genome_size: " << archive.genome_size() << '\n';
   out << "elites: " << archive.size() << '\n';
+  if (s.is_cvt()) {
+    out << "# centroids (" << archive.cells() << " lines of " << s.dims() << " values)\n";
+    write_centroids(out, s.centroids);
+  }
   out << "# cell, descriptor (" << s.dims() << "), reward, genome (" << archive.genome_size() << ")\n";
   for (const qd::Elite* e : archive.elites()) {
     out << e->cell;

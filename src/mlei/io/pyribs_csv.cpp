@@ -133,10 +133,9 @@ qd::GridArchive read_pyribs_csv(std::istream& in, const std::string& source, con
       const unsigned long long index = detail::parse_count(fields[*index_column], pos, "index", archive.cells() - 1);
       if (index != archive.cell_of(descriptor))
         throw InputError(pos.str() + ": index " + std::to_string(index) + " but the measures fall in cell " +
-                         std::to_string(archive.cell_of(descriptor)) + " of a grid of " + std::to_string(dims) +
-                         " dimensions of " + std::to_string(o.bins) + " bins (" + to_string(o.binning) +
-                         " binning): give the archive's grid (ArchiveImportOptions::bins, binning, lower, upper; "
-                         "pyribs' GridArchive bins by floor)");
+                         std::to_string(archive.cell_of(descriptor)) + " of " + detail::cells_description(archive) +
+                         ": give the archive's cells (ArchiveImportOptions::bins, binning, lower, upper, or the "
+                         "centroids of a CVTArchive; pyribs' GridArchive bins by floor)");
     }
     if (archive.insert(descriptor, reward, genome) != qd::Insertion::kNew) ++merged;
     ++rows;

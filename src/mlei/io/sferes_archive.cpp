@@ -1,7 +1,10 @@
-// Sferes2 MAP-Elites archive_*.dat files: one elite per line, "descriptor... reward genome...",
+// Sferes2 MAP-Elites archive_*.dat files: one elite per line, "descriptor... reward genome..."
+// (or fitness first; with centroids, pymap_elites' "fitness centroid descriptor genome"),
 // whitespace-separated, with no header. The sizes are not stored, so the reader infers where the
 // descriptor ends (docs/map-format.md, "Sferes2 import").
 #include <istream>
+#include <map>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -45,10 +48,12 @@ Table read_table(std::istream& in, const std::string& source) {
   return table;
 }
 
-// Where the reward, the descriptor and the genes are in a line (0-based columns).
+// Where the reward, the descriptor and the genes are in a line (0-based columns); pymap_elites
+// also writes the elite's centroid (first_centroid >= 0).
 struct Layout {
   int reward = 0, first_descriptor = 0, dims = 0, first_gene = 0;
   std::string rule;
+  int first_centroid = -1;
 };
 
 Layout descriptor_first(int dims, std::string rule) { return {dims, 0, dims, dims + 1, std::move(rule)}; }
@@ -122,6 +127,37 @@ Layout detect_layout(const Table& t, const ArchiveImportOptions& o, const std::s
                    hint);
 }
 
+// Centroid index by its exact coordinates: pymap_elites writes an elite's centroid with the same
+// digits as the centroids file, so the columns after its fitness match one exactly.
+using CentroidIndex = std::map<std::vector<double>, std::size_t>;
+
+CentroidIndex index_centroids(const Matrix& centroids) {
+  CentroidIndex index;
+  for (Eigen::Index k = 0; k < centroids.cols(); ++k)
+    index.emplace(std::vector<double>(centroids.col(k).begin(), centroids.col(k).end()), static_cast<std::size_t>(k));
+  return index;
+}
+
+std::optional<std::size_t> centroid_at(const Table& t, std::size_t row, int first, int dims, const CentroidIndex& index) {
+  std::vector<double> key(static_cast<std::size_t>(dims));
+  for (int d = 0; d < dims; ++d) key[static_cast<std::size_t>(d)] = t.at(row, static_cast<std::size_t>(first + d));
+  const auto it = index.find(key);
+  return it == index.end() ? std::nullopt : std::optional<std::size_t>(it->second);
+}
+
+// pymap_elites' "fitness centroid... descriptor... genome...": the columns after the fitness are a
+// centroid on every line.
+std::optional<Layout> pymap_elites_layout(const Table& t, const ArchiveImportOptions& o, const CentroidIndex& index) {
+  const int dims = static_cast<int>(o.centroids.rows());
+  if (o.reward_column > 1 || t.width < static_cast<std::size_t>(2 * dims + 2)) return std::nullopt;
+  for (std::size_t r = 0; r < t.rows(); ++r)
+    if (!centroid_at(t, r, 1, dims, index)) return std::nullopt;
+  return Layout{0, 1 + dims, dims, 1 + 2 * dims,
+                "detected: columns 2.." + std::to_string(dims + 1) +
+                    " are a centroid on every line (pymap_elites: fitness, centroid, descriptor, genome)",
+                1};
+}
+
 }  // namespace
 
 void write_sferes_archive(std::ostream& out, const qd::GridArchive& archive) {
@@ -141,12 +177,17 @@ qd::GridArchive read_sferes_archive(std::istream& in, const std::string& source_
   if (o.reward_column < 0) throw InputError("sferes import: reward_column must be 0 (detect) or positive");
   detail::check_grid_options(o, "sferes");
   const Table t = read_table(in, source_name);
-  const Layout layout = detect_layout(t, o, source_name);
+  const bool cvt = o.centroids.size() > 0;
+  ArchiveImportOptions given = o;  // a CVT archive's descriptor has its centroids' dimension
+  if (cvt && given.descriptor_dims == 0) given.descriptor_dims = static_cast<int>(o.centroids.rows());
+  const CentroidIndex centroids = cvt ? index_centroids(o.centroids) : CentroidIndex{};
+  const std::optional<Layout> pymap = cvt ? pymap_elites_layout(t, given, centroids) : std::nullopt;
+  const Layout layout = pymap ? *pymap : detect_layout(t, given, source_name);
   const int dims = layout.dims;
-  if (static_cast<std::size_t>(dims) + 2 > t.width)
+  if (static_cast<std::size_t>(layout.first_gene) + 1 > t.width)
     throw InputError(source_name + ": lines have " + std::to_string(t.width) + " values, too few for " +
                      std::to_string(dims) + " descriptor values, a reward and at least one gene");
-  const int genome_size = static_cast<int>(t.width) - dims - 1;
+  const int genome_size = static_cast<int>(t.width) - layout.first_gene;
   qd::GridArchive archive = detail::grid_archive(options, dims, genome_size, source_name);
   Vector descriptor(dims), genome(genome_size);
   std::size_t merged = 0;
@@ -159,6 +200,13 @@ qd::GridArchive read_sferes_archive(std::istream& in, const std::string& source_
                          detail::shortest(descriptor[d]) + " (column " + std::to_string(column + 1) +
                          ") is outside the descriptor range [" + detail::shortest(o.lower) + ", " +
                          detail::shortest(o.upper) + "]");
+    }
+    if (layout.first_centroid >= 0) {
+      const std::size_t stated = *centroid_at(t, r, layout.first_centroid, dims, centroids);
+      if (const std::size_t own = archive.cell_of(descriptor); own != stated)
+        throw InputError(source_name + ":" + std::to_string(t.lines[r]) + ": the line's centroid is centroid " +
+                         std::to_string(stated) + ", but its descriptor's nearest is centroid " + std::to_string(own) +
+                         ": the centroids do not belong to this archive");
     }
     for (int g = 0; g < genome_size; ++g) genome[g] = t.at(r, static_cast<std::size_t>(layout.first_gene + g));
     if (archive.insert(descriptor, t.at(r, static_cast<std::size_t>(layout.reward)), genome) != qd::Insertion::kNew)

@@ -25,11 +25,13 @@ void MapPrior::check() {
     require(!std::isinf(values_[i]), "map prior '" + name_ + "': cell " + std::to_string(i) + " is infinite");
     if (std::isnan(values_[i])) continue;
     filled_.push_back(static_cast<std::size_t>(i));
-    for (int b : grid_.bin_indices(static_cast<std::size_t>(i))) filled_bins_.push_back(b);
     sum += values_[i];
     sum2 += values_[i] * values_[i];
   }
   require(!filled_.empty(), "map prior '" + name_ + "': the map has no filled cell");
+  filled_coordinates_.resize(grid_.dims(), static_cast<Eigen::Index>(filled_.size()));
+  for (std::size_t j = 0; j < filled_.size(); ++j)
+    filled_coordinates_.col(static_cast<Eigen::Index>(j)) = grid_.cell_coordinates(filled_[j]);
   const double n = static_cast<double>(filled_.size());
   reward_variance_ = std::max(0.0, sum2 / n - (sum / n) * (sum / n));
 }
@@ -45,27 +47,23 @@ PriorValue MapPrior::cell_value(std::size_t cell) const {
 }
 
 PriorValue MapPrior::nearest(std::size_t cell) const {
-  const std::vector<int> at = grid_.bin_indices(cell);
-  long best = std::numeric_limits<long>::max();
-  double sum = 0;
+  const Vector at = grid_.cell_coordinates(cell);
+  double best = std::numeric_limits<double>::infinity(), sum = 0;
   int count = 0;
-  const std::size_t dims = at.size();
   for (std::size_t j = 0; j < filled_.size(); ++j) {
-    const int* b = filled_bins_.data() + j * dims;
-    long d2 = 0;
-    for (std::size_t k = 0; k < dims; ++k) d2 += static_cast<long>(b[k] - at[k]) * (b[k] - at[k]);
-    const std::size_t f = filled_[j];
+    // On a grid the coordinates are bin indices, so d2 is an exact integer and ties are exact.
+    const double d2 = (filled_coordinates_.col(static_cast<Eigen::Index>(j)) - at).squaredNorm();
     if (d2 < best) {
       best = d2;
       sum = 0;
       count = 0;
     }
     if (d2 == best) {
-      sum += values_[static_cast<Eigen::Index>(f)];
+      sum += values_[static_cast<Eigen::Index>(filled_[j])];
       ++count;
     }
   }
-  return {sum / count, empty_.variance_scale * reward_variance_ * (1.0 - std::exp(-static_cast<double>(best))), false};
+  return {sum / count, empty_.variance_scale * reward_variance_ * (1.0 - std::exp(-best)), false};
 }
 
 }  // namespace mlei::prior

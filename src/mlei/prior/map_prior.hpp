@@ -6,7 +6,7 @@
 // search never offers that cell for this map, and the value the likelihood needs there (the cell
 // was run with another map's gait) comes from the map's empty-cell rule:
 //   - Nearest (the default): the mean of the filled cells nearest to it (Euclidean distance in
-//     cells, i.e. in bin indices), with the variance k s^2 (1 - exp(-d^2)), where d is that
+//     cells: in bin indices on a grid, GridShape::cell_coordinates on a CVT), with the variance k s^2 (1 - exp(-d^2)), where d is that
 //     distance and s^2 the variance of the map's rewards: with k = 1, what a GP over the map with
 //     unit length scale (one cell) knows at distance d from one filled cell. One cell away that is
 //     63 % of s^2, so an imputed value counts for less, and a sparse map does not look likely for
@@ -64,7 +64,7 @@ class MapPrior final : public Prior {
   EmptyCells empty_;
   double reward_variance_ = 0;
   std::vector<std::size_t> filled_;  // the filled cells, increasing
-  std::vector<int> filled_bins_;     // their bin indices, dims() per cell
+  Matrix filled_coordinates_;        // theirs (GridShape::cell_coordinates), one column per cell
 };
 
 }  // namespace mlei::prior

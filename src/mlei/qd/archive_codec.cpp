@@ -94,11 +94,65 @@ std::uint32_t crc32_of(std::string_view bytes) {
 
 struct Header {
   std::uint32_t dims = 0, genome_size = 0;
-  Binning binning = Binning::kFloor;
   std::uint64_t elites = 0;
   GridShape shape;
   std::size_t cells = 0;
+  std::size_t size = 0;  // bytes before the elites
 };
+
+// lower and upper at `at` (grid: after the bins; CVT: after K).
+void read_range(const Decoder& dec, Header& h, std::size_t at) {
+  h.shape.lower.resize(h.dims);
+  h.shape.upper.resize(h.dims);
+  for (std::uint32_t d = 0; d < h.dims; ++d) {
+    std::size_t lo = at + 8 * d, hi = lo + 8 * h.dims;
+    h.shape.lower[d] = dec.finite(lo, "lower bound of dimension", d);
+    h.shape.upper[d] = dec.finite(hi, "upper bound of dimension", d);
+    if (!(h.shape.lower[d] < h.shape.upper[d]))
+      dec.fail(lo, "descriptor range of dimension " + std::to_string(d) + " is empty");
+  }
+}
+
+void read_grid(std::string_view bytes, const Decoder& dec, Header& h, std::uint32_t binning, const std::string& source,
+               std::size_t max_cells) {
+  h.size = header_size(h.dims);
+  if (bytes.size() < h.size)
+    dec.fail(bytes.size(), "truncated header: the file has " + std::to_string(bytes.size()) + " bytes, a " +
+                               std::to_string(h.dims) + "-D header " + std::to_string(h.size));
+  std::vector<long long> bins(h.dims);
+  for (std::uint32_t d = 0; d < h.dims; ++d) bins[d] = dec.u32(kFixedHeader + 4 * d);
+  h.cells = checked_cells(bins, max_cells, source + ": byte " + std::to_string(kFixedHeader));
+  h.shape.bins.assign(bins.begin(), bins.end());
+  h.shape.binning = binning == 0 ? Binning::kFloor : Binning::kRound;
+  read_range(dec, h, kFixedHeader + 4 * h.dims);
+}
+
+void read_cvt(std::string_view bytes, const Decoder& dec, Header& h, std::size_t max_cells) {
+  if (bytes.size() < kFixedHeader + 8)
+    dec.fail(bytes.size(), "truncated header: the file ends before the centroid count");
+  const std::uint64_t k = dec.u64(kFixedHeader);
+  if (k < 1 || k > max_cells)
+    dec.fail(kFixedHeader, std::to_string(k) + " centroids: a CVT map needs 1 to " + std::to_string(max_cells) +
+                               " (max_cells)");
+  h.cells = static_cast<std::size_t>(k);
+  // k <= max_cells and dims <= 64 keep this far below 2^64; checked against the file before allocating.
+  h.size = cvt_header_size(h.dims, h.cells);
+  if (bytes.size() < h.size)
+    dec.fail(bytes.size(), "truncated header: the file has " + std::to_string(bytes.size()) + " bytes, a " +
+                               std::to_string(h.dims) + "-D header of " + std::to_string(k) + " centroids " +
+                               std::to_string(h.size));
+  read_range(dec, h, kFixedHeader + 8);
+  h.shape.centroids.resize(h.dims, static_cast<Eigen::Index>(k));
+  std::size_t at = kFixedHeader + 8 + 16 * h.dims;
+  for (std::uint64_t c = 0; c < k; ++c)
+    for (std::uint32_t d = 0; d < h.dims; ++d, at += 8) {
+      const double v = dec.finite(at, "centroid value", static_cast<long long>(c));
+      if (v < h.shape.lower[d] || v > h.shape.upper[d])
+        dec.fail(at, "centroid " + std::to_string(c) + " is outside the descriptor range in dimension " +
+                         std::to_string(d));
+      h.shape.centroids(d, static_cast<Eigen::Index>(c)) = v;
+    }
+}
 
 Header read_header(std::string_view bytes, const Decoder& dec, const std::string& source, std::size_t max_cells) {
   if (bytes.empty()) throw InputError(source + ": empty file, not a map");
@@ -108,51 +162,39 @@ Header read_header(std::string_view bytes, const Decoder& dec, const std::string
     dec.fail(bytes.size(), "truncated header: the file has " + std::to_string(bytes.size()) + " bytes, the header " +
                                std::to_string(kFixedHeader) + " at least");
   Header h;
-  if (std::uint32_t v = dec.u32(kVersionAt); v != kVersion)
-    dec.fail(kVersionAt, "unsupported format version " + std::to_string(v) + " (this reader knows version " +
-                             std::to_string(kVersion) + ")");
+  const std::uint32_t version = dec.u32(kVersionAt);
+  if (version != kGridVersion && version != kCvtVersion)
+    dec.fail(kVersionAt, "unsupported format version " + std::to_string(version) +
+                             " (this reader knows versions 1, a grid, and 2, a CVT)");
   h.dims = dec.u32(kDimsAt);
   if (h.dims < 1 || h.dims > kMaxDims)
     dec.fail(kDimsAt, "descriptor dimension " + std::to_string(h.dims) + " is not in [1, " +
                           std::to_string(kMaxDims) + "]");
-  std::uint32_t binning = dec.u32(kBinningAt);
-  if (binning > 1) dec.fail(kBinningAt, "unknown binning code " + std::to_string(binning) + " (0 floor, 1 round)");
-  h.binning = binning == 0 ? Binning::kFloor : Binning::kRound;
+  const std::uint32_t binning = dec.u32(kBinningAt);
+  if (version == kGridVersion && binning > 1)
+    dec.fail(kBinningAt, "unknown binning code " + std::to_string(binning) + " (0 floor, 1 round)");
+  if (version == kCvtVersion && binning != kCvtCode)
+    dec.fail(kBinningAt, "binning code " + std::to_string(binning) + " in a version 2 (CVT) map, which has code " +
+                             std::to_string(kCvtCode));
   h.genome_size = dec.u32(kGenomeAt);
   if (h.genome_size < 1 || h.genome_size > kMaxGenome)
     dec.fail(kGenomeAt, "genome size " + std::to_string(h.genome_size) + " is not in [1, " +
                             std::to_string(kMaxGenome) + "]");
   h.elites = dec.u64(kElitesAt);
-  std::size_t header = header_size(h.dims);
-  if (bytes.size() < header)
-    dec.fail(bytes.size(), "truncated header: the file has " + std::to_string(bytes.size()) + " bytes, a " +
-                               std::to_string(h.dims) + "-D header " + std::to_string(header));
-  std::vector<long long> bins(h.dims);
-  for (std::uint32_t d = 0; d < h.dims; ++d) bins[d] = dec.u32(kFixedHeader + 4 * d);
-  h.cells = checked_cells(bins, max_cells, source + ": byte " + std::to_string(kFixedHeader));
-  h.shape.bins.assign(bins.begin(), bins.end());
-  h.shape.lower.resize(h.dims);
-  h.shape.upper.resize(h.dims);
-  for (std::uint32_t d = 0; d < h.dims; ++d) {
-    std::size_t lo = kFixedHeader + 4 * h.dims + 8 * d, hi = lo + 8 * h.dims;
-    h.shape.lower[d] = dec.finite(lo, "lower bound of dimension", d);
-    h.shape.upper[d] = dec.finite(hi, "upper bound of dimension", d);
-    if (!(h.shape.lower[d] < h.shape.upper[d]))
-      dec.fail(lo, "descriptor range of dimension " + std::to_string(d) + " is empty");
-  }
-  h.shape.binning = h.binning;
+  if (version == kGridVersion) read_grid(bytes, dec, h, binning, source, max_cells);
+  else read_cvt(bytes, dec, h, max_cells);
   if (h.elites > h.cells)
-    dec.fail(kElitesAt, std::to_string(h.elites) + " elites for a grid of " + std::to_string(h.cells) + " cells");
+    dec.fail(kElitesAt, std::to_string(h.elites) + " elites for a map of " + std::to_string(h.cells) + " cells");
   return h;
 }
 
 void read_elites(const Decoder& dec, const Header& h, GridArchive& archive) {
-  std::size_t at = header_size(h.dims), stride = elite_size(h.dims, h.genome_size);
+  std::size_t at = h.size, stride = elite_size(h.dims, h.genome_size);
   Vector descriptor(h.dims), genome(h.genome_size);
   for (std::uint64_t e = 0; e < h.elites; ++e, at += stride) {
     std::uint64_t cell = dec.u64(at);
     if (cell >= h.cells)
-      dec.fail(at, "elite " + std::to_string(e) + ": cell " + std::to_string(cell) + " is outside the grid of " +
+      dec.fail(at, "elite " + std::to_string(e) + ": cell " + std::to_string(cell) + " is outside the map of " +
                        std::to_string(h.cells) + " cells");
     std::size_t p = at + 8;
     for (std::uint32_t d = 0; d < h.dims; ++d, p += 8)
@@ -174,18 +216,24 @@ void read_elites(const Decoder& dec, const Header& h, GridArchive& archive) {
 std::string encode_archive(const GridArchive& archive) {
   const GridShape& s = archive.shape();
   Encoder enc;
-  enc.reserve(header_size(static_cast<std::size_t>(s.dims())) +
+  const std::size_t dims = static_cast<std::size_t>(s.dims());
+  enc.reserve((s.is_cvt() ? cvt_header_size(dims, archive.cells()) : header_size(dims)) +
               archive.size() * elite_size(static_cast<std::size_t>(s.dims()), static_cast<std::size_t>(archive.genome_size())) +
               kChecksumSize);
   enc.raw(kMagic);
-  enc.u32(kVersion);
+  enc.u32(s.is_cvt() ? kCvtVersion : kGridVersion);
   enc.u32(static_cast<std::uint32_t>(s.dims()));
-  enc.u32(s.binning == Binning::kFloor ? 0 : 1);
+  enc.u32(s.is_cvt() ? kCvtCode : s.binning == Binning::kFloor ? 0 : 1);
   enc.u32(static_cast<std::uint32_t>(archive.genome_size()));
   enc.u64(archive.size());
-  for (int b : s.bins) enc.u32(static_cast<std::uint32_t>(b));
+  if (s.is_cvt()) enc.u64(archive.cells());
+  else
+    for (int b : s.bins) enc.u32(static_cast<std::uint32_t>(b));
   for (int d = 0; d < s.dims(); ++d) enc.f64(s.lower[d]);
   for (int d = 0; d < s.dims(); ++d) enc.f64(s.upper[d]);
+  if (s.is_cvt())
+    for (Eigen::Index c = 0; c < s.centroids.cols(); ++c)
+      for (Eigen::Index d = 0; d < s.centroids.rows(); ++d) enc.f64(s.centroids(d, c));
   for (const Elite* e : archive.elites()) {
     enc.u64(e->cell);
     for (double v : e->descriptor) enc.f64(v);
@@ -200,7 +248,7 @@ GridArchive decode_archive(std::string_view bytes, const std::string& source, st
   Decoder dec(bytes, source);
   Header h = read_header(bytes, dec, source, max_cells);
   std::uint64_t expected =
-      header_size(h.dims) + h.elites * elite_size(h.dims, h.genome_size) + kChecksumSize;  // < 2^63: sizes are capped
+      h.size + h.elites * elite_size(h.dims, h.genome_size) + kChecksumSize;  // < 2^63: sizes are capped
   if (bytes.size() < expected)
     dec.fail(bytes.size(), "truncated: the file has " + std::to_string(bytes.size()) + " bytes, its header announces " +
                                std::to_string(h.elites) + " elites, " + std::to_string(expected) + " bytes");

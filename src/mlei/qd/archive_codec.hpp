@@ -1,5 +1,5 @@
 #pragma once
-// The binary encoding of a grid archive, version 1 (docs/map-format.md): little-endian integers,
+// The binary encoding of an archive, version 1 for a grid and 2 for a CVT (docs/map-format.md): little-endian integers,
 // doubles as their IEEE-754 bit patterns and a CRC-32 of everything before it, so bytes written on
 // any machine decode bit-identical on any other. It is the .bin map format (io/map_file.hpp) and
 // the archive part of a MAP-Elites checkpoint (qd/checkpoint.hpp).
