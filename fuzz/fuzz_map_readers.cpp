@@ -25,7 +25,14 @@ void check_round_trip(const GridArchive& a, MapFormat format, const MapReadOptio
   else if (format == MapFormat::kPyribsCsv) mlei::io::write_pyribs_csv(out, a);
   else mlei::io::write_sferes_archive(out, a);
   if (format == MapFormat::kSferes && a.empty()) return;  // an empty Sferes file is (rightly) an error
-  GridArchive b = mlei::io::read_map(out.str(), "round-trip", format, options);
+  // Written Sferes lines are "descriptor reward genome" (the layout the CVT read may have detected
+  // otherwise): they read back with descriptor-first defaults, the reward after the descriptor.
+  MapReadOptions back = options;
+  if (format == MapFormat::kSferes && a.shape().is_cvt()) {
+    back.archive.descriptor_dims = a.dims();
+    back.archive.reward_column = a.dims() + 1;
+  }
+  GridArchive b = mlei::io::read_map(out.str(), "round-trip", format, back);
   if (format == MapFormat::kSferes) {
     // The Sferes file keeps no shape: compare what it keeps.
     if (b.size() != a.size()) std::abort();
@@ -60,6 +67,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   given.archive.descriptor_dims = 2;
   given.archive.binning = mlei::qd::Binning::kFloor;
   read_with(bytes, MapFormat::kSferes, given);
+  // A CVT archive (pymap_elites or Sferes2 lines, pyribs CSV) on three 2-D centroids, and the
+  // centroids reader itself.
+  MapReadOptions cvt = options;
+  cvt.archive.centroids = mlei::Matrix(2, 3);
+  cvt.archive.centroids << 0.2, 0.8, 0.5, 0.3, 0.25, 0.9;
+  read_with(bytes, MapFormat::kSferes, cvt);
+  read_with(bytes, MapFormat::kPyribsCsv, cvt);
+  try {
+    std::istringstream in{std::string(bytes)};
+    mlei::io::read_centroids(in, "fuzz");
+  } catch (const mlei::InputError&) {
+  }
   try {
     mlei::io::read_map(bytes, "fuzz", std::nullopt, options);
   } catch (const mlei::InputError&) {

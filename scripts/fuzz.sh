@@ -35,6 +35,20 @@ elites: 2
 5 0.9 1 -2.5 0.25 0.75
 0 0.1 0 1.5 1 0
 MAP
+cat > "$out/seeds/cvt.txt" <<'MAP'
+mlei-map-text 2
+dims: 2
+centroids: 3
+lower: 0 0
+upper: 1 1
+genome_size: 2
+elites: 1
+0.2 0.3
+0.8 0.25
+0.5 0.9
+2 0.45 0.8 1.5 0.1 0.2
+MAP
+printf -- '-1.25 0.2 0.3 0.21 0.33 0.1 0.2\n3.5 0.5 0.9 0.45 0.8 0.9 0.8\n' > "$out/seeds/pymap.dat"
 printf '0.9 1 -2.5 0.25 0.75\n0.1 0 1.5 1 0\n0.11 0.02 3 0.5 0.5\n' > "$out/seeds/small.dat"
 printf ',index,objective,measures_0,measures_1,solution_0\n0,24,1.5,0.9,1,0.25\n1,0,-2,0.1,0,1\n' > "$out/seeds/small.csv"
 python3 - "$out/seeds/small.bin" <<'PY'

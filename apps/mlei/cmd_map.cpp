@@ -51,10 +51,11 @@ io::MapReadOptions read_options(const MapArgs& a) {
 qd::GridArchive load(const MapArgs& a, io::MapReadReport& report) {
   qd::GridArchive archive = io::load_map(a.input, read_options(a), &report);
   if (report.format == io::MapFormat::kSferes || report.format == io::MapFormat::kPyribsCsv)
-    std::printf("%s import: %zu lines, reward column %d, descriptor dims %d (%s), genome size %d, %zu lines "
-                "merged into already filled cells (the better kept)\n",
-                std::string(io::format_name(report.format)).c_str(), report.lines, report.reward_column,
-                report.descriptor_dims, report.layout_rule.c_str(), report.genome_size, report.merged);
+    std::printf(
+        "%s import: %zu lines, reward column %d, descriptor dims %d (%s), genome size %d, %zu lines "
+        "merged into already filled cells (the better kept)\n",
+        std::string(io::format_name(report.format)).c_str(), report.lines, report.reward_column, report.descriptor_dims,
+        report.layout_rule.c_str(), report.genome_size, report.merged);
   return archive;
 }
 
@@ -65,8 +66,10 @@ void info(const MapArgs& a) {
   std::printf("file: %s\n", a.input.c_str());
   std::printf("format: %s\n", std::string(io::format_name(report.format)).c_str());
   std::printf("dims: %d\n", s.dims);
-  if (s.cvt) std::printf("cells: CVT of %zu centroids\n", s.cells);
-  else std::printf("bins: %s (%s binning)\n", join(s.bins).c_str(), to_string(s.binning).c_str());
+  if (s.cvt)
+    std::printf("cells: CVT of %zu centroids\n", s.cells);
+  else
+    std::printf("bins: %s (%s binning)\n", join(s.bins).c_str(), to_string(s.binning).c_str());
   std::string lower, upper;
   for (int d = 0; d < s.dims; ++d) {
     lower += (d ? " " : "") + num(archive.shape().lower[d]);
@@ -137,9 +140,9 @@ void plot(const MapArgs& a) {
   std::error_code ignored;
   std::filesystem::remove(text, ignored);
   if (run.exit_code != 0)
-    throw Error("the map could not be drawn (plot_map.py exited with " + std::to_string(run.exit_code) +
-                "): it needs python3 with matplotlib and numpy (Debian: python3-matplotlib). The command was: " +
-                run.command);
+    throw Error(
+        "the map could not be drawn (plot_map.py exited with " + std::to_string(run.exit_code) +
+        "): it needs python3 with matplotlib and numpy (Debian: python3-matplotlib). The command was: " + run.command);
   std::printf("wrote %s\n", a.figure.c_str());
 }
 
@@ -148,14 +151,17 @@ void add_import_options(CLI::App* cmd, MapArgs& a) {
                   "Sferes .dat input only: how many columns are the descriptor (0 = infer: see --reward-column)")
       ->check(at_least(0))
       ->capture_default_str();
-  cmd->add_option("--reward-column", a.reward_column,
-                  "Sferes .dat input only: 1-based column of the reward: 1 for fitness-first lines (then give\n"
-                  "--descriptor-dims), D+1 after a D-D descriptor; 0 = detect: the one column with values outside [0, 1]")
+  cmd->add_option(
+         "--reward-column", a.reward_column,
+         "Sferes .dat input only: 1-based column of the reward: 1 for fitness-first lines (then give\n"
+         "--descriptor-dims), D+1 after a D-D descriptor; 0 = detect: the one column with values outside [0, 1]")
       ->check(at_least(0))
       ->capture_default_str();
-  cmd->add_flag("--allow-merges", a.allow_merges,
-                "Sferes .dat and pyribs .csv input only: accept a file where over 1 % of the lines fall into already filled cells\n"
-                "(the sign of a wrong layout or grid; e.g. a CVT archive forced onto a grid); the better elite is kept");
+  cmd->add_flag(
+      "--allow-merges", a.allow_merges,
+      "Sferes .dat and pyribs .csv input only: accept a file where over 1 % of the lines fall into already filled "
+      "cells\n"
+      "(the sign of a wrong layout or grid; e.g. a CVT archive forced onto a grid); the better elite is kept");
   cmd->add_option("--bins", a.bins, "Sferes .dat and pyribs .csv input only: bins per descriptor dimension")
       ->check(at_least(1))
       ->capture_default_str();
@@ -163,7 +169,8 @@ void add_import_options(CLI::App* cmd, MapArgs& a) {
                   "Sferes .dat and pyribs .csv input only: round (bin = round(v (bins-1)), Sferes2/ITE) or floor\n"
                   "(bin = floor(v bins), pyribs)")
       ->capture_default_str();
-  cmd->add_option("--range", a.range, "Sferes .dat and pyribs .csv input only: descriptor range LOW HIGH of every dimension")
+  cmd->add_option("--range", a.range,
+                  "Sferes .dat and pyribs .csv input only: descriptor range LOW HIGH of every dimension")
       ->expected(2)
       ->capture_default_str();
   cmd->add_option("--centroids", a.centroids,
@@ -185,14 +192,16 @@ void add_map_command(CLI::App& app) {
   auto args = std::make_shared<MapArgs>();
 
   auto* info_cmd = map->add_subcommand(
-      "info", "Print a map's format, dimensions, cells (bins or CVT centroids), genome size, coverage, best elite and\n"
-              "reward quantiles");
+      "info",
+      "Print a map's format, dimensions, cells (bins or CVT centroids), genome size, coverage, best elite and\n"
+      "reward quantiles");
   info_cmd->add_option("FILE", args->input, "The map file")->required();
   add_import_options(info_cmd, *args);
   info_cmd->callback([args] { info(*args); });
 
   auto* convert_cmd = map->add_subcommand(
-      "convert", "Convert a map to the format given by OUT's extension (.bin, .txt/.map, .dat or .csv); written atomically");
+      "convert",
+      "Convert a map to the format given by OUT's extension (.bin, .txt/.map, .dat or .csv); written atomically");
   convert_cmd->add_option("IN", args->input, "The map to read")->required();
   convert_cmd->add_option("OUT", args->output, "The map to write")->required();
   add_import_options(convert_cmd, *args);

@@ -32,8 +32,8 @@ GridShape GridShape::cvt(Matrix centroids, Vector lower, Vector upper) {
 }
 
 bool GridShape::operator==(const GridShape& o) const {
-  const bool same_centroids = centroids.rows() == o.centroids.rows() && centroids.cols() == o.centroids.cols() &&
-                              centroids == o.centroids;
+  const bool same_centroids =
+      centroids.rows() == o.centroids.rows() && centroids.cols() == o.centroids.cols() && centroids == o.centroids;
   return bins == o.bins && binning == o.binning && lower.size() == o.lower.size() && lower == o.lower &&
          upper.size() == o.upper.size() && upper == o.upper && same_centroids;
 }
@@ -47,9 +47,9 @@ std::size_t GridShape::cells() const {
 
 void GridShape::validate() const {
   require(dims() > 0, "grid: needs at least one dimension");
-  require(lower.size() == dims() && upper.size() == dims(),
-          "grid: descriptor range has " + std::to_string(lower.size()) + " dimensions, the grid " +
-              std::to_string(dims()));
+  require(
+      lower.size() == dims() && upper.size() == dims(),
+      "grid: descriptor range has " + std::to_string(lower.size()) + " dimensions, the grid " + std::to_string(dims()));
   for (int d = 0; d < dims(); ++d)
     require(std::isfinite(lower[d]) && std::isfinite(upper[d]) && lower[d] < upper[d],
             "grid: descriptor range of dimension " + std::to_string(d) + " is empty or not finite");

@@ -44,8 +44,11 @@ qd::GridArchive grid_archive(const MapReadOptions& options, int dims, int genome
   }
   qd::checked_cells(std::vector<long long>(static_cast<std::size_t>(dims), o.bins), options.max_cells,
                     source + ": " + std::to_string(dims) + " dimensions of " + std::to_string(o.bins) + " bins");
-  qd::GridShape shape{std::vector<int>(static_cast<std::size_t>(dims), o.bins), Vector::Constant(dims, o.lower),
-                      Vector::Constant(dims, o.upper), o.binning, {}};
+  qd::GridShape shape{std::vector<int>(static_cast<std::size_t>(dims), o.bins),
+                      Vector::Constant(dims, o.lower),
+                      Vector::Constant(dims, o.upper),
+                      o.binning,
+                      {}};
   return qd::GridArchive(shape, genome_size);
 }
 

@@ -7,18 +7,22 @@
 
 #include "mlei/core/atomic_file.hpp"
 #include "mlei/core/error.hpp"
+#include "mlei/io/text_numbers.hpp"
 #include "mlei/qd/archive_codec.hpp"
 #include "mlei/qd/archive_layout.hpp"
-#include "mlei/io/text_numbers.hpp"
 
 namespace mlei::io {
 
 std::string_view format_name(MapFormat format) {
   switch (format) {
-    case MapFormat::kBinary: return "binary";
-    case MapFormat::kText: return "text";
-    case MapFormat::kSferes: return "sferes";
-    case MapFormat::kPyribsCsv: return "pyribs-csv";
+    case MapFormat::kBinary:
+      return "binary";
+    case MapFormat::kText:
+      return "text";
+    case MapFormat::kSferes:
+      return "sferes";
+    case MapFormat::kPyribsCsv:
+      return "pyribs-csv";
   }
   return "unknown";
 }
@@ -56,7 +60,8 @@ qd::GridArchive read_map_binary(std::istream& in, const std::string& source_name
 void save_map(const std::filesystem::path& path, const qd::GridArchive& archive, MapFormat format) {
   switch (format) {
     case MapFormat::kBinary:
-      write_file_atomically(path, [&](std::ostream& out) { write_map_binary(out, archive); }, true);
+      write_file_atomically(
+          path, [&](std::ostream& out) { write_map_binary(out, archive); }, true);
       return;
     case MapFormat::kText:
       write_file_atomically(path, [&](std::ostream& out) { write_map_text(out, archive); });
@@ -78,8 +83,8 @@ void save_map(const std::filesystem::path& path, const qd::GridArchive& archive)
   save_map(path, archive, *format);
 }
 
-qd::GridArchive read_map(std::string_view content, const std::string& source_name,
-                         std::optional<MapFormat> format_hint, const MapReadOptions& options, MapReadReport* report) {
+qd::GridArchive read_map(std::string_view content, const std::string& source_name, std::optional<MapFormat> format_hint,
+                         const MapReadOptions& options, MapReadReport* report) {
   if (content.empty()) throw InputError(source_name + ": empty file, not a map");
   MapFormat format = format_from_content(content).value_or(format_hint.value_or(MapFormat::kSferes));
   MapReadReport local;

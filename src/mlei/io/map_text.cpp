@@ -66,8 +66,8 @@ void read_centroids(LineReader& lines, std::string& line, std::size_t dims, std:
   std::vector<double> values;
   for (std::size_t c = 0; c < k; ++c) {
     if (!lines.next(line))
-      throw InputError(lines.pos().str() + ": the file ends after " + std::to_string(c) + " centroids, its header announces " +
-                       std::to_string(k));
+      throw InputError(lines.pos().str() + ": the file ends after " + std::to_string(c) +
+                       " centroids, its header announces " + std::to_string(k));
     const std::vector<std::string_view> t = detail::split_tokens(line);
     if (t.size() != dims)
       throw InputError(lines.pos().str() + ": " + std::to_string(t.size()) + " values, a centroid line has " +
@@ -81,7 +81,8 @@ void read_centroids(LineReader& lines, std::string& line, std::size_t dims, std:
       values.push_back(v);
     }
   }
-  h.shape.centroids = Eigen::Map<const Matrix>(values.data(), static_cast<Eigen::Index>(dims), static_cast<Eigen::Index>(k));
+  h.shape.centroids =
+      Eigen::Map<const Matrix>(values.data(), static_cast<Eigen::Index>(dims), static_cast<Eigen::Index>(k));
 }
 
 TextHeader read_header(LineReader& lines, const MapReadOptions& options) {
@@ -89,8 +90,8 @@ TextHeader read_header(LineReader& lines, const MapReadOptions& options) {
   if (!lines.next(line)) throw InputError(lines.pos().source + ": empty file, not a map");
   std::vector<std::string_view> magic = detail::split_tokens(line);
   if (magic.size() != 2 || magic[0] != kTextMagic)
-    throw InputError(lines.pos().str() + ": not an mlei text map (the first line must be '" +
-                     std::string(kTextMagic) + " 1' or, for a CVT map, '" + std::string(kTextMagic) + " 2')");
+    throw InputError(lines.pos().str() + ": not an mlei text map (the first line must be '" + std::string(kTextMagic) +
+                     " 1' or, for a CVT map, '" + std::string(kTextMagic) + " 2')");
   const unsigned long long version = detail::parse_count(magic[1], lines.pos(), "format version", 1u << 30);
   if (version != kGridVersion && version != kCvtVersion)
     throw InputError(lines.pos().str() + ": unsupported text map version " + std::string(magic[1]) +
@@ -106,7 +107,8 @@ TextHeader read_header(LineReader& lines, const MapReadOptions& options) {
     v = header_values(lines, line, "bins");
     expect_count(v, dims, lines.pos(), "bins");
     std::vector<long long> bins;
-    for (auto t : v) bins.push_back(static_cast<long long>(detail::parse_count(t, lines.pos(), "bin count", 1ull << 40)));
+    for (auto t : v)
+      bins.push_back(static_cast<long long>(detail::parse_count(t, lines.pos(), "bin count", 1ull << 40)));
     cells = qd::checked_cells(bins, options.max_cells, lines.pos().str());
     h.shape.bins.assign(bins.begin(), bins.end());
     read_range(lines, line, dims, h);
@@ -181,8 +183,8 @@ qd::GridArchive read_map_text(std::istream& in, const std::string& source_name, 
   std::string line;
   for (unsigned long long e = 0; e < h.elites; ++e) {
     if (!lines.next(line))
-      throw InputError(lines.pos().str() + ": the file ends after " + std::to_string(e) + " elites, its header announces " +
-                       std::to_string(h.elites));
+      throw InputError(lines.pos().str() + ": the file ends after " + std::to_string(e) +
+                       " elites, its header announces " + std::to_string(h.elites));
     std::vector<std::string_view> t = detail::split_tokens(line);
     TextPos pos = lines.pos();
     if (t.size() != width)

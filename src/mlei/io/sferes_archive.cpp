@@ -20,8 +20,8 @@ namespace {
 
 struct Table {
   std::size_t width = 0;
-  std::vector<double> values;       // row-major, `width` per row
-  std::vector<std::size_t> lines;   // file line of each row
+  std::vector<double> values;      // row-major, `width` per row
+  std::vector<std::size_t> lines;  // file line of each row
   std::size_t rows() const { return lines.size(); }
   double at(std::size_t r, std::size_t c) const { return values[r * width + c]; }
 };
@@ -82,8 +82,9 @@ Layout given_reward_column(const ArchiveImportOptions& o, const std::string& sou
   const int dims = o.descriptor_dims;
   if (o.reward_column == 1) {
     if (dims == 0)
-      throw InputError(source + ": the reward is column 1 (fitness first); how many descriptor columns follow it "
-                                "cannot be told from the values: give ArchiveImportOptions::descriptor_dims");
+      throw InputError(source +
+                       ": the reward is column 1 (fitness first); how many descriptor columns follow it "
+                       "cannot be told from the values: give ArchiveImportOptions::descriptor_dims");
     return fitness_first(dims, "given: reward in column 1, then the descriptor");
   }
   if (dims != 0 && dims != o.reward_column - 1)
@@ -91,8 +92,8 @@ Layout given_reward_column(const ArchiveImportOptions& o, const std::string& sou
                      " and descriptor_dims " + std::to_string(dims) +
                      " disagree: the reward comes first (column 1) or right after the descriptor (column " +
                      std::to_string(dims + 1) + ")");
-  return descriptor_first(o.reward_column - 1, "given: descriptor, then the reward in column " +
-                                                   std::to_string(o.reward_column));
+  return descriptor_first(o.reward_column - 1,
+                          "given: descriptor, then the reward in column " + std::to_string(o.reward_column));
 }
 
 Layout detect_layout(const Table& t, const ArchiveImportOptions& o, const std::string& source) {
@@ -106,9 +107,10 @@ Layout detect_layout(const Table& t, const ArchiveImportOptions& o, const std::s
     if (dims > 0 && c == static_cast<std::size_t>(dims)) return descriptor_first(dims, "given (" + why + ")");
     if (c == 0) {
       if (dims == 0)
-        throw InputError(source + ": " + why + ", so the reward comes first (fitness first); how many descriptor "
-                                  "columns follow it cannot be told from the values: give "
-                                  "ArchiveImportOptions::descriptor_dims");
+        throw InputError(source + ": " + why +
+                         ", so the reward comes first (fitness first); how many descriptor "
+                         "columns follow it cannot be told from the values: give "
+                         "ArchiveImportOptions::descriptor_dims");
       return fitness_first(dims, "detected: " + why + ", so the reward comes first, then the descriptor");
     }
     if (dims > 0)
@@ -120,7 +122,8 @@ Layout detect_layout(const Table& t, const ArchiveImportOptions& o, const std::s
     return descriptor_first(static_cast<int>(c), "detected: " + why + ", so it is the reward");
   }
   // Nothing to detect from: a given dimension keeps the classic layout.
-  if (dims > 0) return descriptor_first(dims, "given: descriptor, then the reward in column " + std::to_string(dims + 1));
+  if (dims > 0)
+    return descriptor_first(dims, "given: descriptor, then the reward in column " + std::to_string(dims + 1));
   throw InputError(source + ": cannot tell which column is the reward: " +
                    (outside.empty() ? std::string("every value is in [0, 1]")
                                     : "columns " + column_list(outside) + " all have values outside [0, 1]") +
@@ -138,7 +141,8 @@ CentroidIndex index_centroids(const Matrix& centroids) {
   return index;
 }
 
-std::optional<std::size_t> centroid_at(const Table& t, std::size_t row, int first, int dims, const CentroidIndex& index) {
+std::optional<std::size_t> centroid_at(const Table& t, std::size_t row, int first, int dims,
+                                       const CentroidIndex& index) {
   std::vector<double> key(static_cast<std::size_t>(dims));
   for (int d = 0; d < dims; ++d) key[static_cast<std::size_t>(d)] = t.at(row, static_cast<std::size_t>(first + d));
   const auto it = index.find(key);
@@ -152,7 +156,10 @@ std::optional<Layout> pymap_elites_layout(const Table& t, const ArchiveImportOpt
   if (o.reward_column > 1 || t.width < static_cast<std::size_t>(2 * dims + 2)) return std::nullopt;
   for (std::size_t r = 0; r < t.rows(); ++r)
     if (!centroid_at(t, r, 1, dims, index)) return std::nullopt;
-  return Layout{0, 1 + dims, dims, 1 + 2 * dims,
+  return Layout{0,
+                1 + dims,
+                dims,
+                1 + 2 * dims,
                 "detected: columns 2.." + std::to_string(dims + 1) +
                     " are a centroid on every line (pymap_elites: fitness, centroid, descriptor, genome)",
                 1};

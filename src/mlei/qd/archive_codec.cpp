@@ -132,8 +132,8 @@ void read_cvt(std::string_view bytes, const Decoder& dec, Header& h, std::size_t
     dec.fail(bytes.size(), "truncated header: the file ends before the centroid count");
   const std::uint64_t k = dec.u64(kFixedHeader);
   if (k < 1 || k > max_cells)
-    dec.fail(kFixedHeader, std::to_string(k) + " centroids: a CVT map needs 1 to " + std::to_string(max_cells) +
-                               " (max_cells)");
+    dec.fail(kFixedHeader,
+             std::to_string(k) + " centroids: a CVT map needs 1 to " + std::to_string(max_cells) + " (max_cells)");
   h.cells = static_cast<std::size_t>(k);
   // k <= max_cells and dims <= 64 keep this far below 2^64; checked against the file before allocating.
   h.size = cvt_header_size(h.dims, h.cells);
@@ -148,8 +148,8 @@ void read_cvt(std::string_view bytes, const Decoder& dec, Header& h, std::size_t
     for (std::uint32_t d = 0; d < h.dims; ++d, at += 8) {
       const double v = dec.finite(at, "centroid value", static_cast<long long>(c));
       if (v < h.shape.lower[d] || v > h.shape.upper[d])
-        dec.fail(at, "centroid " + std::to_string(c) + " is outside the descriptor range in dimension " +
-                         std::to_string(d));
+        dec.fail(
+            at, "centroid " + std::to_string(c) + " is outside the descriptor range in dimension " + std::to_string(d));
       h.shape.centroids(d, static_cast<Eigen::Index>(c)) = v;
     }
 }
@@ -168,8 +168,8 @@ Header read_header(std::string_view bytes, const Decoder& dec, const std::string
                              " (this reader knows versions 1, a grid, and 2, a CVT)");
   h.dims = dec.u32(kDimsAt);
   if (h.dims < 1 || h.dims > kMaxDims)
-    dec.fail(kDimsAt, "descriptor dimension " + std::to_string(h.dims) + " is not in [1, " +
-                          std::to_string(kMaxDims) + "]");
+    dec.fail(kDimsAt,
+             "descriptor dimension " + std::to_string(h.dims) + " is not in [1, " + std::to_string(kMaxDims) + "]");
   const std::uint32_t binning = dec.u32(kBinningAt);
   if (version == kGridVersion && binning > 1)
     dec.fail(kBinningAt, "unknown binning code " + std::to_string(binning) + " (0 floor, 1 round)");
@@ -178,11 +178,13 @@ Header read_header(std::string_view bytes, const Decoder& dec, const std::string
                              std::to_string(kCvtCode));
   h.genome_size = dec.u32(kGenomeAt);
   if (h.genome_size < 1 || h.genome_size > kMaxGenome)
-    dec.fail(kGenomeAt, "genome size " + std::to_string(h.genome_size) + " is not in [1, " +
-                            std::to_string(kMaxGenome) + "]");
+    dec.fail(kGenomeAt,
+             "genome size " + std::to_string(h.genome_size) + " is not in [1, " + std::to_string(kMaxGenome) + "]");
   h.elites = dec.u64(kElitesAt);
-  if (version == kGridVersion) read_grid(bytes, dec, h, binning, source, max_cells);
-  else read_cvt(bytes, dec, h, max_cells);
+  if (version == kGridVersion)
+    read_grid(bytes, dec, h, binning, source, max_cells);
+  else
+    read_cvt(bytes, dec, h, max_cells);
   if (h.elites > h.cells)
     dec.fail(kElitesAt, std::to_string(h.elites) + " elites for a map of " + std::to_string(h.cells) + " cells");
   return h;
@@ -206,7 +208,8 @@ void read_elites(const Decoder& dec, const Header& h, GridArchive& archive) {
     if (std::size_t own = archive.cell_of(descriptor); own != cell)
       dec.fail(at, "elite " + std::to_string(e) + ": its descriptor falls in cell " + std::to_string(own) +
                        ", not in the stored cell " + std::to_string(cell));
-    if (archive.at(cell)) dec.fail(at, "elite " + std::to_string(e) + ": cell " + std::to_string(cell) + " appears twice");
+    if (archive.at(cell))
+      dec.fail(at, "elite " + std::to_string(e) + ": cell " + std::to_string(cell) + " appears twice");
     archive.insert(descriptor, reward, genome);
   }
 }
@@ -218,7 +221,8 @@ std::string encode_archive(const GridArchive& archive) {
   Encoder enc;
   const std::size_t dims = static_cast<std::size_t>(s.dims());
   enc.reserve((s.is_cvt() ? cvt_header_size(dims, archive.cells()) : header_size(dims)) +
-              archive.size() * elite_size(static_cast<std::size_t>(s.dims()), static_cast<std::size_t>(archive.genome_size())) +
+              archive.size() *
+                  elite_size(static_cast<std::size_t>(s.dims()), static_cast<std::size_t>(archive.genome_size())) +
               kChecksumSize);
   enc.raw(kMagic);
   enc.u32(s.is_cvt() ? kCvtVersion : kGridVersion);
@@ -226,7 +230,8 @@ std::string encode_archive(const GridArchive& archive) {
   enc.u32(s.is_cvt() ? kCvtCode : s.binning == Binning::kFloor ? 0 : 1);
   enc.u32(static_cast<std::uint32_t>(archive.genome_size()));
   enc.u64(archive.size());
-  if (s.is_cvt()) enc.u64(archive.cells());
+  if (s.is_cvt())
+    enc.u64(archive.cells());
   else
     for (int b : s.bins) enc.u32(static_cast<std::uint32_t>(b));
   for (int d = 0; d < s.dims(); ++d) enc.f64(s.lower[d]);
