@@ -67,7 +67,7 @@ void info(const MapArgs& a) {
   std::printf("format: %s\n", std::string(io::format_name(report.format)).c_str());
   std::printf("dims: %d\n", s.dims);
   if (s.cvt)
-    std::printf("cells: CVT of %zu centroids\n", s.cells);
+    std::printf("centroids: %zu (a CVT: the cell of a descriptor is its nearest centroid)\n", s.cells);
   else
     std::printf("bins: %s (%s binning)\n", join(s.bins).c_str(), to_string(s.binning).c_str());
   std::string lower, upper;

@@ -17,6 +17,7 @@ std::string with_flags(std::string message) {
       {"ArchiveImportOptions::descriptor_dims", "--descriptor-dims"},
       {"ArchiveImportOptions::reward_column", "--reward-column"},
       {"ArchiveImportOptions::max_merged_fraction", "--allow-merges"},
+      {"ArchiveImportOptions::centroids", "--centroids"},
   };
   for (const auto& [field, flag] : kFlags) {
     const std::string name(field);

@@ -111,3 +111,37 @@ TEST_F(MapCli, AnUndecidableLayoutNamesTheFlagThatDecidesIt) {
   EXPECT_NE(r.out.find("reward column 1, descriptor dims 2 (detected"), std::string::npos) << r.out;
   EXPECT_EQ(run_mlei("map info " + path("ff.dat") + " --reward-column -1").code, 2);
 }
+
+// A pymap_elites run's two files: centroids_K_D.dat and archive_N.dat ("fitness centroid desc genome").
+TEST_F(MapCli, APymapElitesArchiveWithItsCentroidsGoesThroughEveryFormat) {
+  {
+    std::ofstream c(path("centroids_3_2.dat")), a(path("archive_100.dat"));
+    c << "0.2 0.3 \n0.8 0.25 \n0.5 0.9 \n";
+    a << "-1.25 0.2 0.3 0.21 0.33 0.1 0.2 0.3 \n3.5 0.5 0.9 0.45 0.8 0.9 0.8 0.7 \n";
+  }
+  const std::string centroids = " --centroids " + path("centroids_3_2.dat");
+  CliResult info = run_mlei("map info " + path("archive_100.dat") + centroids);
+  ASSERT_EQ(info.code, 0) << info.out;
+  for (const char* line : {"(pymap_elites: fitness, centroid, descriptor, genome)", "centroids: 3 (a CVT",
+                           "filled cells: 2", "best reward: 3.5 in cell 2 (centroid 0.5 0.9)"})
+    EXPECT_NE(info.out.find(line), std::string::npos) << line << "\n" << info.out;
+
+  CliResult without = run_mlei("map info " + path("archive_100.dat"));
+  EXPECT_EQ(without.code, 2);
+  EXPECT_NE(without.out.find("its centroids file: ArchiveImportOptions::centroids, --centroids"), std::string::npos)
+      << without.out;
+
+  ASSERT_EQ(run_mlei("map convert " + path("archive_100.dat") + " " + path("m.bin") + centroids).code, 0);
+  ASSERT_EQ(run_mlei("map convert " + path("m.bin") + " " + path("m.txt")).code, 0);
+  CliResult to_dat = run_mlei("map convert " + path("m.txt") + " " + path("m.dat"));
+  ASSERT_EQ(to_dat.code, 0) << to_dat.out;
+  EXPECT_NE(to_dat.out.find("read it back with --centroids " + path("m.centroids.dat")), std::string::npos)
+      << to_dat.out;
+  ASSERT_EQ(run_mlei("map convert " + path("m.dat") + " " + path("back.bin") + " --centroids " +
+                     path("m.centroids.dat"))
+                .code,
+            0);
+  EXPECT_TRUE(mlei::io::load_map(path("back.bin")) == mlei::io::load_map(path("m.bin")));
+  EXPECT_EQ(run_mlei("map plot " + path("m.bin") + " --out " + path("m.svg")).code, 0);
+  EXPECT_TRUE(fs::file_size(path("m.svg")) > 0);
+}

@@ -110,7 +110,8 @@ Layout detect_layout(const Table& t, const ArchiveImportOptions& o, const std::s
         throw InputError(source + ": " + why +
                          ", so the reward comes first (fitness first); how many descriptor "
                          "columns follow it cannot be told from the values: give "
-                         "ArchiveImportOptions::descriptor_dims");
+                         "ArchiveImportOptions::descriptor_dims (or, for a CVT-MAP-Elites archive, its centroids "
+                         "file: ArchiveImportOptions::centroids)");
       return fitness_first(dims, "detected: " + why + ", so the reward comes first, then the descriptor");
     }
     if (dims > 0)
