@@ -1,10 +1,12 @@
 // MAP-Elites costs: archive insertion, the overhead of ask + tell per evaluation (everything but
-// the evaluation itself), and batch evaluation throughput on 1 and 2 threads.
+// the evaluation itself), batch evaluation throughput on 1 and 2 threads, and the k-means of the
+// centroids of a CVT archive.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
 #include "mlei/core/random.hpp"
+#include "mlei/qd/cvt.hpp"
 #include "mlei/qd/local_evaluation.hpp"
 #include "mlei/qd/map_elites.hpp"
 
@@ -80,6 +82,25 @@ void BM_EvaluateBatch1ms(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 200);
 }
 BENCHMARK(BM_EvaluateBatch1ms)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+
+// The centroids of a CVT of 1000 cells (k-means on the default 25 000 samples, all cores) in the
+// unit box of 2 and 6 dimensions; counters: the Lloyd iterations done and whether they converged.
+void BM_CvtCentroids1000(benchmark::State& state) {
+  const int dims = static_cast<int>(state.range(0));
+  CvtSummary summary;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(cvt_centroids(1000, Vector::Zero(dims), Vector::Ones(dims), CvtOptions{}, 1, &summary));
+  state.counters["iterations"] = summary.iterations;
+  state.counters["converged"] = summary.converged ? 1 : 0;
+}
+BENCHMARK(BM_CvtCentroids1000)
+    ->Arg(2)
+    ->Arg(6)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace
 

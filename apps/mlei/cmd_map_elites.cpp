@@ -13,8 +13,10 @@
 #include "mlei/core/interrupt.hpp"
 #include "mlei/core/parallel.hpp"
 #include "mlei/core/progress.hpp"
+#include "mlei/core/random.hpp"
 #include "mlei/io/map_file.hpp"
 #include "mlei/qd/checkpoint.hpp"
+#include "mlei/qd/cvt.hpp"
 #include "mlei/qd/local_evaluation.hpp"
 #include "mlei/qd/run.hpp"
 
@@ -35,6 +37,8 @@ struct MapElitesArgs {
   std::string mutation = "grid";
   double rate = 0.05, eta = 15;
   int grid_steps = 20;
+  std::size_t cvt = 0;  ///< 0: the task's grid
+  std::size_t cvt_samples = qd::CvtOptions{}.samples;
   bool mpi = false;
   std::size_t mpi_chunk = 0;
   bool quiet = false;
@@ -52,6 +56,41 @@ qd::MapElitesOptions algorithm_options(const MapElitesArgs& a) {
   return o;
 }
 
+qd::CvtOptions cvt_options(const MapElitesArgs& a) {
+  qd::CvtOptions o;
+  o.samples = a.cvt_samples;
+  o.threads = a.threads;
+  return o;
+}
+
+void check_cvt_args(const MapElitesArgs& a) {
+  if (a.cvt == 0) return;
+  require(a.cvt_samples >= a.cvt, "--cvt-samples (" + std::to_string(a.cvt_samples) +
+                                      ") must be at least the number of cells, --cvt (" + std::to_string(a.cvt) + ")");
+  require(a.cvt_samples <= 1000000000, "--cvt-samples must be at most 1e9");
+}
+
+// --cvt K: the task description names the CVT, so that a resume with another K (or other samples)
+// is refused as another task.
+void describe_cvt(const MapElitesArgs& a, MapElitesTask& task) {
+  if (a.cvt > 0) task.description += " cvt=" + std::to_string(a.cvt) + " cvt_samples=" + std::to_string(a.cvt_samples);
+}
+
+// --cvt K: the task's descriptor box cut into the Voronoi cells of K k-means centroids, from a
+// stream of --seed of their own.
+void use_cvt(const MapElitesArgs& a, MapElitesTask& task) {
+  if (a.cvt == 0) return;
+  const auto start = std::chrono::steady_clock::now();
+  qd::CvtSummary summary;
+  Matrix centroids = qd::cvt_centroids(a.cvt, task.grid.lower, task.grid.upper, cvt_options(a),
+                                       derive_seed(a.seed, {stream_tag("cvt_map")}), &summary);
+  task.grid = GridShape::cvt(std::move(centroids), task.grid.lower, task.grid.upper);
+  if (!a.quiet)
+    std::fprintf(stderr, "CVT of %zu cells: k-means on %zu samples, %d iterations (%s) in %.2f s\n", a.cvt,
+                 a.cvt_samples, summary.iterations, summary.converged ? "converged" : "iteration limit",
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
 void check_paths(const MapElitesArgs& a) {
   if (!io::format_from_extension(a.out))
     throw InputError("--out " + a.out + ": unknown map format; use .bin (binary), .txt (text) or .dat (Sferes2)");
@@ -59,10 +98,16 @@ void check_paths(const MapElitesArgs& a) {
   if (!a.checkpoint.empty()) qd::check_checkpoint_file(a.checkpoint, a.resume);
 }
 
-qd::MapElites start_or_resume(const MapElitesArgs& a, const MapElitesTask& task, const qd::MapElitesOptions& options,
+qd::MapElites start_or_resume(const MapElitesArgs& a, MapElitesTask& task, const qd::MapElitesOptions& options,
                               double& elapsed_before) {
-  if (!a.resume) return qd::MapElites(qd::GridArchive(task.grid, task.genome_size), options, a.seed);
+  if (!a.resume) {
+    use_cvt(a, task);
+    return qd::MapElites(qd::GridArchive(task.grid, task.genome_size), options, a.seed);
+  }
   qd::Checkpoint cp = qd::read_checkpoint(a.checkpoint);
+  // The centroids again (the same for the seed), to check the checkpoint's; not for a checkpoint of
+  // another task, which check_resumable refuses at once.
+  if (cp.task == task.description) use_cvt(a, task);
   qd::check_resumable(cp, a.checkpoint, task.description, options, a.seed, task.grid, task.genome_size);
   qd::trim_stats_file(a.stats, cp.state.batches);
   elapsed_before = cp.elapsed_seconds;
@@ -97,8 +142,10 @@ void run(const MapElitesArgs& a) {
   require(a.threads >= 0, "--threads must be 0 (all cores) or positive");
   require(a.evaluations >= 1, "--evaluations must be at least 1");
   require(a.checkpoint_every >= 1, "--checkpoint-every must be at least 1");
+  check_cvt_args(a);
   qd::MapElitesOptions options = algorithm_options(a);
   MapElitesTask task = make_map_elites_task(a.task);
+  describe_cvt(a, task);
   auto root = [&](const qd::BatchEvaluator& evaluate, int workers) {
     check_paths(a);
     double elapsed_before = 0;
@@ -144,12 +191,14 @@ void add_map_elites_command(CLI::App& app) {
       "map-elites",
       "Build a behavior-performance map with MAP-Elites (the priors of the paper, section IV-B-3).\n"
       "Starts with --initial random genomes, then evaluates batches of --batch mutants of elites\n"
-      "chosen uniformly, keeping in each cell of the descriptor grid the best genome found.\n"
+      "chosen uniformly, keeping in each cell of the descriptor grid the best genome found. With\n"
+      "--cvt K the cells are the Voronoi cells of K centroids of the descriptor box (CVT-MAP-Elites).\n"
       "The run depends only on --seed and the options (not on --threads or MPI ranks).\n\n"
       "Examples:\n"
       "  mlei map-elites --task arm --evaluations 100000 --out arm.bin --stats arm.csv\n"
       "  mlei map-elites --task hexapod --env flat --damage none --evaluations 20000000 \\\n"
       "      --out flat.bin --checkpoint flat.ckpt --checkpoint-every 50    # kill it, then add --resume\n"
+      "  mlei map-elites --task hexapod --cvt 10000 --evaluations 1000000 --out cvt.bin   # CVT-MAP-Elites\n"
       "  mpirun -np 64 --hostfile hosts mlei map-elites --mpi --task hexapod ... (docs/map-elites.md)");
   cmd->add_option("--task", args->task.task, "What to illuminate: arm (planar arm repertoire) or hexapod")
       ->capture_default_str();
@@ -202,6 +251,16 @@ void add_map_elites_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--descriptor", args->task.descriptor,
                   "Hexapod task: body-orientation (the paper's, 6 x 5 bins) or duty-cycle")
+      ->capture_default_str();
+  cmd->add_option("--cvt", args->cvt,
+                  "Cells: 0 = the task's grid; K = the Voronoi cells of K centroids of the task's descriptor box "
+                  "(CVT-MAP-Elites), by k-means on --cvt-samples uniform samples drawn from --seed (as pymap_elites "
+                  "and pyribs' CVTArchive); --arm-bins is then unused")
+      ->check(at_least(0))
+      ->capture_default_str();
+  cmd->add_option("--cvt-samples", args->cvt_samples,
+                  "CVT: uniform samples of the descriptor box clustered by k-means (at least --cvt)")
+      ->check(at_least(1))
       ->capture_default_str();
   cmd->add_flag("--mpi", args->mpi,
                 "Distribute evaluations over MPI ranks (start with mpirun): rank 0 runs MAP-Elites, the others "

@@ -1,14 +1,16 @@
 // MLEI over behavior-performance maps read from files (any format mlei reads: .bin, .txt, a
 // Sferes2 archive_*.dat, a pyribs .csv), one prior per map, as a robot would adapt with them.
 //
-//   map_priors [--descriptor-dims D] MAP_FILE...
+//   map_priors [--descriptor-dims D] [--centroids FILE] MAP_FILE...
 //
 // --descriptor-dims is for fitness-first Sferes archives ("fitness d0 .. d(D-1) genes"), whose
 // descriptor size cannot be told from the values (docs/map-format.md); the reward column is found.
+// --centroids is for CVT-MAP-Elites archives (e.g. pymap_elites' archive_N.dat with its
+// centroids_K_D.dat): the cells are the centroids, the same for every map.
 //
-// The "robot" here is a stand-in: the first map's rewards, lowered by 30 % in the cells of one
-// half of its first descriptor dimension (a damage that those gaits suffer from). With a real
-// robot, run the elite's genome instead and tell the measured reward.
+// The "robot" here is a stand-in: the first map's rewards, lowered by 30 % in the cells whose
+// centre lies in the lower half of the first descriptor dimension (a damage that those gaits suffer
+// from). With a real robot, run the elite's genome instead and tell the measured reward.
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -22,18 +24,22 @@ int main(int argc, char** argv) {
   using namespace mlei;
   io::MapReadOptions read;
   std::vector<std::string> files;
+  std::string centroids;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--descriptor-dims" && i + 1 < argc)
       read.archive.descriptor_dims = std::stoi(argv[++i]);
+    else if (arg == "--centroids" && i + 1 < argc)
+      centroids = argv[++i];
     else
       files.push_back(arg);
   }
   if (files.empty()) {
-    std::fprintf(stderr, "usage: %s [--descriptor-dims D] MAP_FILE...\n", argv[0]);
+    std::fprintf(stderr, "usage: %s [--descriptor-dims D] [--centroids FILE] MAP_FILE...\n", argv[0]);
     return 2;
   }
   try {
+    if (!centroids.empty()) read.archive.centroids = io::load_centroids(centroids);
     std::vector<qd::GridArchive> maps;
     for (const std::string& f : files) maps.push_back(io::load_map(f, read));
     std::vector<const qd::GridArchive*> archives;
@@ -49,8 +55,9 @@ int main(int argc, char** argv) {
     bo::Optimizer optimizer(Box::unit(grid.dims()), qd::cell_centers(grid, cells), priors, options);
 
     auto robot = [&](std::size_t cell) {
-      const double base = priors.front()->value_at(grid.cell_center(cell)).value;
-      return grid.bin_indices(cell)[0] < grid.bins[0] / 2 ? 0.7 * base : base;
+      const Vector center = grid.cell_center(cell);
+      const double base = priors.front()->value_at(center).value;
+      return center[0] < 0.5 * (grid.lower[0] + grid.upper[0]) ? 0.7 * base : base;
     };
     for (int trial = 1; trial <= 10; ++trial) {
       const bo::Suggestion s = optimizer.ask();
@@ -60,7 +67,8 @@ int main(int argc, char** argv) {
       std::printf("trial %2d: map %s, cell %zu, reward %.3f\n", trial,
                   priors[static_cast<std::size_t>(s.prior)]->name().c_str(), cell, reward);
     }
-    std::printf("best reward %.3f over %zu cells of %zu maps\n", optimizer.best_reward(), cells.size(), maps.size());
+    std::printf("best reward %.3f over %zu %s of %zu maps\n", optimizer.best_reward(), cells.size(),
+                grid.is_cvt() ? "CVT cells" : "cells", maps.size());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "map_priors: %s\n", e.what());

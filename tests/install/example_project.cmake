@@ -57,6 +57,34 @@ if(EXISTS ${WORK_DIR}/map_priors/map_priors)
   endif()
 endif()
 
+# Two pymap_elites CVT archives ("fitness centroid desc genome") over one centroids file, 6 of
+# them, not on any grid; the maps disagree on which side is good.
+if(EXISTS ${WORK_DIR}/map_priors/map_priors)
+  set(centroids "0.1 0.2\n0.4 0.1\n0.8 0.3\n0.2 0.7\n0.6 0.6\n0.9 0.9\n")
+  file(WRITE ${WORK_DIR}/centroids_6_2.dat "${centroids}")
+  string(REPLACE "\n" ";" lines "${centroids}")
+  set(west "")
+  set(east "")
+  set(k 0)
+  foreach(c IN LISTS lines)
+    if(c STREQUAL "")
+      continue()
+    endif()
+    math(EXPR w "10 * (6 - ${k})")
+    math(EXPR e "10 * ${k}")
+    string(APPEND west "${w}.5 ${c} ${c} 0.5 0.25\n")
+    string(APPEND east "${e}.5 ${c} ${c} 0.5 0.75\n")
+    math(EXPR k "${k} + 1")
+  endforeach()
+  file(WRITE ${WORK_DIR}/archive_west.dat "${west}")
+  file(WRITE ${WORK_DIR}/archive_east.dat "${east}")
+  run("run examples/map_priors on pymap_elites CVT archives" ${WORK_DIR}/map_priors/map_priors --centroids
+      ${WORK_DIR}/centroids_6_2.dat ${WORK_DIR}/archive_west.dat ${WORK_DIR}/archive_east.dat)
+  if(NOT last_output MATCHES "best reward [0-9.]+ over 6 CVT cells of 2 maps")
+    message(FATAL_ERROR "map_priors did not read the CVT archives:\n${last_output}")
+  endif()
+endif()
+
 # Components: each loads its targets, and the core loads none of theirs.
 function(check_components name components expected absent)
   run("find_package(mlei COMPONENTS ${components})" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install/components

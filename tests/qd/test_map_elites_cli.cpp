@@ -40,6 +40,10 @@ TEST(MapElitesCli, BadOptionsAreUsageErrorsNamingTheOption) {
       {{"--out", out, "--arm-dofs", "0"}, "--arm-dofs"},
       {{"--out", out, "--checkpoint-every", "0"}, "--checkpoint-every"},
       {{"--out", out, "--evaluations", "0"}, "--evaluations"},
+      {{"--out", out, "--cvt", "-1"}, "--cvt"},
+      {{"--out", out, "--cvt", "many"}, "--cvt"},
+      {{"--out", out, "--cvt", "100", "--cvt-samples", "50"}, "--cvt-samples"},
+      {{"--out", out, "--cvt-samples", "0"}, "--cvt-samples"},
   };
   for (const Case& c : cases) {
     Outcome o = mlei_run(dir, c.args);
@@ -70,5 +74,43 @@ TEST(MapElitesCli, WritesMapStatsAndCheckpointAndRefusesToOverwriteACheckpoint) 
   Outcome again = mlei_run(dir, args);
   EXPECT_EQ(again.code, 2);
   EXPECT_NE(again.log.find("already exists"), std::string::npos) << again.log;
+  fs::remove_all(dir);
+}
+
+// --cvt K: the arm's end-effector box cut into K Voronoi cells; a resume needs the same K and
+// ends with the map of the uninterrupted run.
+TEST(MapElitesCli, CvtBuildsAMapOfKCellsAndResumesOnlyWithTheSameK) {
+  fs::path dir = test::fresh_dir("mlei_me_cli_cvt");
+  const std::string out = (dir / "m.bin").string(), ck = (dir / "ck.bin").string();
+  auto args = [&](const std::string& evaluations, const std::string& cvt, const std::string& map) {
+    // clang-format off
+    return std::vector<std::string>{"--evaluations", evaluations, "--batch", "100", "--cvt", cvt,
+                                    "--cvt-samples", "5000", "--seed", "3", "--out", map, "--quiet"};
+    // clang-format on
+  };
+  Outcome whole = mlei_run(dir, args("800", "50", out));
+  ASSERT_EQ(whole.code, 0) << whole.log;
+  qd::GridArchive map = io::load_map(out);
+  EXPECT_TRUE(map.shape().is_cvt());
+  EXPECT_EQ(map.cells(), 50u);
+  EXPECT_EQ(map.dims(), 2);
+  EXPECT_GT(map.size(), 10u);
+  EXPECT_NE(whole.log.find("of 50 (coverage"), std::string::npos) << whole.log;
+
+  const std::string part = (dir / "part.bin").string();
+  std::vector<std::string> first = args("400", "50", part);
+  first.insert(first.end(), {"--checkpoint", ck});
+  Outcome o = mlei_run(dir, first);
+  ASSERT_EQ(o.code, 0) << o.log;
+  std::vector<std::string> other_k = args("800", "40", part);
+  other_k.insert(other_k.end(), {"--checkpoint", ck, "--resume"});
+  Outcome refused = mlei_run(dir, other_k);
+  EXPECT_EQ(refused.code, 2) << refused.log;
+  EXPECT_NE(refused.log.find("cvt=50"), std::string::npos) << refused.log;
+  std::vector<std::string> same_k = args("800", "50", part);
+  same_k.insert(same_k.end(), {"--checkpoint", ck, "--resume"});
+  Outcome resumed = mlei_run(dir, same_k);
+  ASSERT_EQ(resumed.code, 0) << resumed.log;
+  EXPECT_EQ(test::read_text(part), test::read_text(out));
   fs::remove_all(dir);
 }

@@ -1,8 +1,12 @@
 # qd layer: MAP-Elites; sources are added to mlei_qd.
 find_package(ZLIB REQUIRED)
 target_sources(mlei_qd PRIVATE grid_archive.cpp archive_codec.cpp variation.cpp map_elites.cpp local_evaluation.cpp
-                               checkpoint.cpp run.cpp map_priors.cpp)
+                               checkpoint.cpp run.cpp map_priors.cpp cvt.cpp)
 target_link_libraries(mlei_qd PRIVATE ZLIB::ZLIB)
+# CVT centroids are the same bits for a seed with every instruction set (MLEI_ARCH, native, other
+# CPUs): no fused multiply-adds, which GCC and Clang otherwise make of a * b + c where FMA exists.
+set_source_files_properties(cvt.cpp TARGET_DIRECTORY mlei_qd PROPERTIES
+                            COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>")
 
 # mlei_qd_mpi: MAP-Elites batches evaluated over MPI ranks (rank 0 owns the archive).
 if(MLEI_WITH_MPI)
