@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "figures.hpp"
+#include "import_flags.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/io/map_file.hpp"
 #include "mlei/io/map_summary.hpp"
@@ -19,11 +20,8 @@ namespace mlei::cli {
 namespace {
 
 struct MapArgs {
-  std::string input, output, figure, centroids;
-  int descriptor_dims = 0, reward_column = 0, bins = 5;
-  std::string binning = "round";
-  bool allow_merges = false;
-  std::vector<double> range{0.0, 1.0};
+  std::string input, output, figure;
+  ImportFlags import;
   std::vector<double> scale;
 };
 
@@ -37,14 +35,8 @@ std::string join(const std::vector<int>& v) {
 
 io::MapReadOptions read_options(const MapArgs& a) {
   io::MapReadOptions o;
-  o.archive.descriptor_dims = a.descriptor_dims;
-  o.archive.reward_column = a.reward_column;
-  if (a.allow_merges) o.archive.max_merged_fraction = 1.0;
-  o.archive.bins = a.bins;
-  o.archive.binning = parse_binning(a.binning, "--binning");
-  o.archive.lower = a.range[0];
-  o.archive.upper = a.range[1];
-  if (!a.centroids.empty()) o.archive.centroids = io::load_centroids(a.centroids);
+  o.archive = import_options(a.import);
+  if (!a.import.centroids.empty()) o.archive.centroids = io::load_centroids(a.import.centroids);
   return o;
 }
 
@@ -146,40 +138,6 @@ void plot(const MapArgs& a) {
   std::printf("wrote %s\n", a.figure.c_str());
 }
 
-void add_import_options(CLI::App* cmd, MapArgs& a) {
-  cmd->add_option("--descriptor-dims", a.descriptor_dims,
-                  "Sferes .dat input only: how many columns are the descriptor (0 = infer: see --reward-column)")
-      ->check(at_least(0))
-      ->capture_default_str();
-  cmd->add_option(
-         "--reward-column", a.reward_column,
-         "Sferes .dat input only: 1-based column of the reward: 1 for fitness-first lines (then give\n"
-         "--descriptor-dims), D+1 after a D-D descriptor; 0 = detect: the one column with values outside [0, 1]")
-      ->check(at_least(0))
-      ->capture_default_str();
-  cmd->add_flag(
-      "--allow-merges", a.allow_merges,
-      "Sferes .dat and pyribs .csv input only: accept a file where over 1 % of the lines fall into already filled "
-      "cells\n"
-      "(the sign of a wrong layout or grid; e.g. a CVT archive forced onto a grid); the better elite is kept");
-  cmd->add_option("--bins", a.bins, "Sferes .dat and pyribs .csv input only: bins per descriptor dimension")
-      ->check(at_least(1))
-      ->capture_default_str();
-  cmd->add_option("--binning", a.binning,
-                  "Sferes .dat and pyribs .csv input only: round (bin = round(v (bins-1)), Sferes2/ITE) or floor\n"
-                  "(bin = floor(v bins), pyribs)")
-      ->capture_default_str();
-  cmd->add_option("--range", a.range,
-                  "Sferes .dat and pyribs .csv input only: descriptor range LOW HIGH of every dimension")
-      ->expected(2)
-      ->capture_default_str();
-  cmd->add_option("--centroids", a.centroids,
-                  "Sferes .dat and pyribs .csv input only: a CVT archive's centroids file (K lines of D numbers,\n"
-                  "pymap_elites' centroids_K_D.dat): the cells are these centroids, --bins and --binning unused.\n"
-                  "pymap_elites' 'fitness centroid descriptor genome' lines are recognised")
-      ->check(CLI::ExistingFile);
-}
-
 }  // namespace
 
 void add_map_command(CLI::App& app) {
@@ -196,7 +154,7 @@ void add_map_command(CLI::App& app) {
       "Print a map's format, dimensions, cells (bins or CVT centroids), genome size, coverage, best elite and\n"
       "reward quantiles");
   info_cmd->add_option("FILE", args->input, "The map file")->required();
-  add_import_options(info_cmd, *args);
+  add_import_flags(info_cmd, args->import);
   info_cmd->callback([args] { info(*args); });
 
   auto* convert_cmd = map->add_subcommand(
@@ -204,7 +162,7 @@ void add_map_command(CLI::App& app) {
       "Convert a map to the format given by OUT's extension (.bin, .txt/.map, .dat or .csv); written atomically");
   convert_cmd->add_option("IN", args->input, "The map to read")->required();
   convert_cmd->add_option("OUT", args->output, "The map to write")->required();
-  add_import_options(convert_cmd, *args);
+  add_import_flags(convert_cmd, args->import);
   convert_cmd->callback([args] { convert(*args); });
 
   auto* plot_cmd = map->add_subcommand(
@@ -218,7 +176,7 @@ void add_map_command(CLI::App& app) {
       ->required();
   plot_cmd->add_option("--scale", args->scale, "Colour scale MIN MAX (default: the map's lowest and highest reward)")
       ->expected(2);
-  add_import_options(plot_cmd, *args);
+  add_import_flags(plot_cmd, args->import);
   plot_cmd->callback([args] { plot(*args); });
 }
 

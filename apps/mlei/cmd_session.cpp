@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "import_flags.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/session/session.hpp"
 
@@ -19,6 +20,7 @@ struct SessionArgs {
   bool resume = false;
   std::vector<std::string> maps;
   std::vector<double> lower, upper;
+  ImportFlags import;
   session::SessionConfig config;
 };
 
@@ -27,6 +29,8 @@ void run_session(const SessionArgs& a, const std::vector<const CLI::Option*>& co
     if (!a.resume) {
       session::SessionConfig c = a.config;
       for (const std::string& m : a.maps) c.maps.emplace_back(m);
+      c.import = import_options(a.import);
+      c.centroids = a.import.centroids;
       c.lower = Eigen::Map<const Vector>(a.lower.data(), static_cast<Eigen::Index>(a.lower.size()));
       c.upper = Eigen::Map<const Vector>(a.upper.data(), static_cast<Eigen::Index>(a.upper.size()));
       return session::Session::create(a.dir, c);
@@ -72,9 +76,7 @@ void add_session_command(CLI::App& app) {
   config_flags.push_back(cmd->add_option("--maps", a->maps,
                                          "Map files (any format mlei reads): one prior per map; the trials are their "
                                          "cells, with the gait to run"));
-  config_flags.push_back(cmd->add_option("--descriptor-dims", a->config.descriptor_dims,
-                                         "Fitness-first Sferes maps: the descriptor's size (docs/map-format.md)")
-                             ->check(at_least(0)));
+  for (const CLI::Option* o : add_import_flags(cmd, a->import)) config_flags.push_back(o);
   config_flags.push_back(
       cmd->add_option("--lower", a->lower, "Without maps: the box's lower bounds, one per dimension")->delimiter(','));
   config_flags.push_back(

@@ -171,6 +171,42 @@ TEST(Session, ACutLastJournalLineIsDroppedAndAChangedMapRefused) {
   EXPECT_THROW(session::Session::resume(dir / "nothing"), InputError);
 }
 
+// A pymap_elites CVT archive (fitness centroid desc genome) with its centroids file: the session
+// reads it with the centroids, keeps their path and hash, and refuses to resume once they change.
+TEST(Session, OverACvtArchiveWithItsCentroidsFile) {
+  const fs::path dir = test::fresh_dir("mlei_session_cvt");
+  std::ofstream(dir / "centroids_4_2.dat") << "0.2 0.2\n0.8 0.2\n0.2 0.8\n0.8 0.8\n";
+  std::ofstream(dir / "archive_100.dat") << "-0.5 0.2 0.2 0.25 0.15 0.1 0.2\n"
+                                           "2.5 0.8 0.8 0.75 0.9 0.3 0.4\n"
+                                           "1.5 0.2 0.8 0.1 0.7 0.5 0.6\n";
+  session::SessionConfig config;
+  config.maps = {dir / "archive_100.dat"};
+  config.centroids = dir / "centroids_4_2.dat";
+  {
+    session::Session s = session::Session::create(dir / "s", config);
+    const json first = call(s, {{"op", "ask"}});
+    ASSERT_TRUE(first.at("ok").get<bool>()) << first.dump();
+    EXPECT_EQ(first.at("cell"), 3);  // the best elite's centroid
+    EXPECT_EQ(first.at("x"), json::array({0.8, 0.8}));
+    EXPECT_EQ(first.at("genome"), json::array({0.3, 0.4}));
+    EXPECT_TRUE(call(s, {{"op", "tell"}, {"id", 1}, {"reward", 2.0}}).at("ok").get<bool>());
+  }
+  const json saved = json::parse(test::read_text(dir / "s" / "session.json"));
+  EXPECT_EQ(saved.at("centroids").at("path"), fs::absolute(config.centroids).string());
+  EXPECT_EQ(session::Session::resume(dir / "s").trials(), 1);
+  std::ofstream(config.centroids, std::ios::app) << "0.5 0.5\n";
+  try {
+    session::Session::resume(dir / "s");
+    FAIL() << "changed centroids were accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("centroids file"), std::string::npos) << e.what();
+  }
+  config.maps.clear();
+  config.lower = Vector::Zero(2);
+  config.upper = Vector::Ones(2);
+  EXPECT_THROW(session::Session::create(dir / "box", config), InputError);
+}
+
 namespace {
 // `mlei session` as a child process with its stdin and stdout piped to the test.
 class SessionProcess {

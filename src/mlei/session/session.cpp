@@ -47,13 +47,36 @@ std::string file_bytes(const std::filesystem::path& path) {
   return all.str();
 }
 
-// `map_hashes`: the FNV-1a of each map file, as read when the session was built.
-json config_json(const SessionConfig& c, const std::vector<std::uint64_t>& map_hashes) {
+json import_json(const io::ArchiveImportOptions& o) {
+  return {{"descriptor_dims", o.descriptor_dims}, {"reward_column", o.reward_column},
+          {"bins", o.bins},                       {"binning", to_string(o.binning)},
+          {"lower", o.lower},                     {"upper", o.upper},
+          {"max_merged_fraction", o.max_merged_fraction}};
+}
+
+io::ArchiveImportOptions import_from_json(const json& j) {
+  io::ArchiveImportOptions o;
+  o.descriptor_dims = j.at("descriptor_dims").get<int>();
+  o.reward_column = j.at("reward_column").get<int>();
+  o.bins = j.at("bins").get<int>();
+  o.binning = parse_binning(j.at("binning").get<std::string>(), "session: import binning");
+  o.lower = j.at("lower").get<double>();
+  o.upper = j.at("upper").get<double>();
+  o.max_merged_fraction = j.at("max_merged_fraction").get<double>();
+  return o;
+}
+
+// `hashes`: the FNV-1a of each map file, then of the centroids file if any, as read when the
+// session was built.
+json config_json(const SessionConfig& c, const std::vector<std::uint64_t>& hashes) {
   json maps = json::array();
-  for (std::size_t k = 0; k < c.maps.size(); ++k) maps.push_back({{"path", c.maps[k].string()}, {"fnv1a", map_hashes[k]}});
+  for (std::size_t k = 0; k < c.maps.size(); ++k) maps.push_back({{"path", c.maps[k].string()}, {"fnv1a", hashes[k]}});
+  json centroids = nullptr;
+  if (!c.centroids.empty()) centroids = {{"path", c.centroids.string()}, {"fnv1a", hashes.back()}};
   return {{"format", "mlei-session 1"},
           {"maps", maps},
-          {"descriptor_dims", c.descriptor_dims},
+          {"import", import_json(c.import)},
+          {"centroids", centroids},
           {"lower", to_vector(c.lower)},
           {"upper", to_vector(c.upper)},
           {"prior", c.prior},
@@ -65,7 +88,8 @@ json config_json(const SessionConfig& c, const std::vector<std::uint64_t>& map_h
           {"seed", c.seed}};
 }
 
-// The configuration, and in `map_hashes` the hash each map file had when the session started.
+// The configuration, and in `map_hashes` the hash each map file (then the centroids file) had when
+// the session started.
 SessionConfig config_from_json(const json& j, const std::filesystem::path& file, std::vector<std::uint64_t>& map_hashes) {
   require(j.value("format", "") == "mlei-session 1", file.string() + ": not an mlei session (format 1)");
   SessionConfig c;
@@ -73,7 +97,13 @@ SessionConfig config_from_json(const json& j, const std::filesystem::path& file,
     c.maps.emplace_back(m.at("path").get<std::string>());
     map_hashes.push_back(m.at("fnv1a").get<std::uint64_t>());
   }
-  c.descriptor_dims = j.at("descriptor_dims").get<int>();
+  // Sessions started before the import options were stored kept only descriptor_dims.
+  if (j.contains("import")) c.import = import_from_json(j.at("import"));
+  else c.import.descriptor_dims = j.at("descriptor_dims").get<int>();
+  if (j.contains("centroids") && !j.at("centroids").is_null()) {
+    c.centroids = j.at("centroids").at("path").get<std::string>();
+    map_hashes.push_back(j.at("centroids").at("fnv1a").get<std::uint64_t>());
+  }
   c.lower = from_json_vector(j.at("lower"), "lower");
   c.upper = from_json_vector(j.at("upper"), "upper");
   c.prior = j.at("prior").get<std::string>();
@@ -154,7 +184,9 @@ void SessionConfig::validate() const {
   } else {
     require(lower.size() == 0 && upper.size() == 0, "session: give maps or a box, not both");
   }
-  require(descriptor_dims >= 0, "session: descriptor_dims must be >= 0");
+  require(import.descriptor_dims >= 0, "session: import.descriptor_dims must be >= 0");
+  require(import.reward_column >= 0, "session: import.reward_column must be >= 0");
+  require(centroids.empty() || !maps.empty(), "session: centroids are for maps; a box has none");
   acquisition::parse_prior_selection(selection);
   gp::parse_kernel_type(kernel);
   require(initial_samples >= -1, "session: initial_samples must be >= 0 (or -1 for the default)");
@@ -165,7 +197,7 @@ struct Session::State {
   std::filesystem::path dir;
   SessionConfig config;
   std::vector<qd::GridArchive> maps;
-  std::vector<std::uint64_t> map_hashes;  // FNV-1a of each map file, as read by build()
+  std::vector<std::uint64_t> map_hashes;  // FNV-1a of each map file, then of the centroids file, as read by build()
   std::vector<std::size_t> cells;  // the candidates, over maps
   std::vector<prior::PriorPtr> priors;
   std::optional<bo::Optimizer> optimizer;
@@ -191,15 +223,24 @@ struct Session::State {
       return;
     }
     io::MapReadOptions read;
-    read.archive.descriptor_dims = config.descriptor_dims;
-    std::vector<const qd::GridArchive*> archives;
-    for (const auto& path : config.maps) {  // each file read once: for its hash and its map
-      const std::string bytes = file_bytes(path);
+    read.archive = config.import;
+    // Each file is read once, for its hash and its content, and must be the file the session started with.
+    auto read_checked = [&](const std::filesystem::path& path, const char* what) {
+      std::string bytes = file_bytes(path);
       map_hashes.push_back(fnv1a(bytes));
       require(started_with.empty() || map_hashes.back() == started_with[map_hashes.size() - 1],
-              "session: map file " + path.string() + " changed since the session started");
-      maps.push_back(io::read_map(bytes, path.string(), io::format_from_extension(path), read));
+              std::string("session: ") + what + " file " + path.string() + " changed since the session started");
+      return bytes;
+    };
+    std::vector<std::string> contents;
+    for (const auto& path : config.maps) contents.push_back(read_checked(path, "map"));
+    if (!config.centroids.empty()) {
+      std::istringstream in(read_checked(config.centroids, "centroids"));
+      read.archive.centroids = io::read_centroids(in, config.centroids.string());
     }
+    for (std::size_t k = 0; k < config.maps.size(); ++k)
+      maps.push_back(io::read_map(contents[k], config.maps[k].string(), io::format_from_extension(config.maps[k]), read));
+    std::vector<const qd::GridArchive*> archives;
     for (std::size_t k = 0; k < maps.size(); ++k) {
       archives.push_back(&maps[k]);
       priors.push_back(qd::archive_prior(maps[k], config.maps[k].filename().string()));
@@ -313,6 +354,7 @@ Session Session::create(const std::filesystem::path& dir, const SessionConfig& c
   state->dir = dir;
   state->config = config;
   for (auto& m : state->config.maps) m = std::filesystem::absolute(m);
+  if (!state->config.centroids.empty()) state->config.centroids = std::filesystem::absolute(state->config.centroids);
   state->build();
   std::filesystem::create_directories(dir);
   write_file_atomically(dir / kConfigFile, config_json(state->config, state->map_hashes).dump(2) + "\n");

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "mlei/core/types.hpp"
+#include "mlei/io/map_file.hpp"
 
 namespace mlei::session {
 
@@ -25,8 +26,11 @@ struct SessionConfig {
   /// Map files (any format mlei reads): one prior per map, the candidates are the cells they fill.
   /// Empty: a continuous box, lower..upper.
   std::vector<std::filesystem::path> maps;
-  /// Fitness-first Sferes maps need their descriptor size (io::ArchiveImportOptions).
-  int descriptor_dims = 0;
+  /// How maps that store no cells (Sferes .dat, pyribs .csv) are read: their layout, grid and range
+  /// (io::ArchiveImportOptions; its centroids are ignored here, see `centroids`).
+  io::ArchiveImportOptions import;
+  /// A CVT archive's centroids file (io::load_centroids), for such maps; empty: none.
+  std::filesystem::path centroids;
   Vector lower, upper;
   /// The box's prior: "zero" or "constant" (of value constant_prior).
   std::string prior = "zero";
