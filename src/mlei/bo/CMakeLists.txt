@@ -1,1 +1,1 @@
-target_sources(mlei PRIVATE optimizer.cpp)
+target_sources(mlei PRIVATE optimizer.cpp options_json.cpp)

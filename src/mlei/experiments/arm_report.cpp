@@ -1,3 +1,4 @@
+#include "mlei/bo/options_json.hpp"
 #include "mlei/experiments/arm_report.hpp"
 
 #include <algorithm>
@@ -74,7 +75,7 @@ nlohmann::json setup_json(const ArmResults& res, const ArmSummary& s) {
                   {"constant_prior", o.constant_prior},
                   {"reach_threshold", o.reach_threshold},
                   {"protocol", to_string(o.protocol)},
-                  {"bo", bo_settings_json(o.bo)}};
+                  {"bo", bo::options_to_json(o.bo)}};
   nlohmann::json variants = nlohmann::json::array();
   for (std::size_t v = 0; v < s.variants.size(); ++v)
     variants.push_back({{"name", s.variants[v]},

@@ -1,3 +1,4 @@
+#include "mlei/bo/options_json.hpp"
 #include "mlei/experiments/hexapod_report.hpp"
 
 #include <algorithm>
@@ -46,7 +47,7 @@ nlohmann::json setup_json(const AdaptationResults& res, const AdaptationSummary&
             {"cells", to_string(o.cells)},
             {"imputation_variance_scale", o.imputation_variance_scale},
             {"pool_situations", o.pool_situations},
-            {"bo", bo_settings_json(o.bo)}}},
+            {"bo", bo::options_to_json(o.bo)}}},
           {"tests", tests_json(s.tests, "iteration")},
           {"map_cells", res.map_cells},
           {"seconds", res.seconds}};

@@ -8,7 +8,6 @@
 //          docs/hexapod-experiments.md have the numbers for both, side by side).
 // Both never re-propose an evaluated (prior, candidate) pair (a defect of the paper's code, not a
 // setting), unless asked (bo::RepeatRule::kAllow).
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "mlei/bo/optimizer.hpp"
@@ -21,7 +20,5 @@ enum class Protocol { kPaper, kMlei };
 Protocol parse_protocol(const std::string& name);
 std::string to_string(Protocol protocol);
 
-/// Every BO setting a protocol or a flag can change, for the setup.json of a run.
-nlohmann::json bo_settings_json(const bo::Options& options);
 
 }  // namespace mlei::experiments
