@@ -2,8 +2,10 @@
 // one response per line on stdout; the state lives in a folder and survives crashes
 // (session/session.hpp, docs/session.md).
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -20,9 +22,28 @@ struct SessionArgs {
   bool resume = false;
   std::vector<std::string> maps;
   std::vector<double> lower, upper;
+  std::string bo_config;  ///< a JSON file of bo::Options fields
   ImportFlags import;
   session::SessionConfig config;
 };
+
+// The --bo-config file: a JSON object of bo::Options fields. A field that has its own flag may be
+// set one way only, so a session never depends on which of the two won.
+nlohmann::json read_bo_config(const std::string& path, const std::vector<const CLI::Option*>& flags) {
+  std::ifstream in(path);
+  if (!in) throw InputError("--bo-config: cannot open " + path);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object())
+    throw InputError("--bo-config " + path + ": not a JSON object of BO options (docs/session.md)");
+  for (const CLI::Option* o : flags) {
+    std::string key = o->get_name().substr(2);  // "--fixed-prior" -> "fixed_prior"
+    for (char& c : key)
+      if (c == '-') c = '_';
+    if (o->count() > 0 && j.contains(key))
+      throw InputError("--bo-config " + path + " sets '" + key + "' and so does " + o->get_name() + ": give it once");
+  }
+  return j;
+}
 
 void run_session(const SessionArgs& a, const std::vector<const CLI::Option*>& config_flags) {
   session::Session s = [&] {
@@ -31,6 +52,7 @@ void run_session(const SessionArgs& a, const std::vector<const CLI::Option*>& co
       for (const std::string& m : a.maps) c.maps.emplace_back(m);
       c.import = import_options(a.import);
       c.centroids = a.import.centroids;
+      if (!a.bo_config.empty()) c.bo = read_bo_config(a.bo_config, config_flags);
       c.lower = Eigen::Map<const Vector>(a.lower.data(), static_cast<Eigen::Index>(a.lower.size()));
       c.upper = Eigen::Map<const Vector>(a.upper.data(), static_cast<Eigen::Index>(a.upper.size()));
       return session::Session::create(a.dir, c);
@@ -98,6 +120,11 @@ void add_session_command(CLI::App& app) {
                              ->capture_default_str());
   config_flags.push_back(cmd->add_option("--kernel", a->config.kernel, "se or matern52")->capture_default_str());
   config_flags.push_back(cmd->add_option("--seed", a->config.seed, "Seed")->capture_default_str());
+  config_flags.push_back(
+      cmd->add_option("--bo-config", a->bo_config,
+                      "A JSON file of any other BO options (bo::Options fields, e.g. {\"likelihood_groups\": [0, 0, 1],\n"
+                      "\"warm_start\": true}; docs/session.md lists the keys); kept in DIR/session.json")
+          ->check(CLI::ExistingFile));
   cmd->callback([a, config_flags] { run_session(*a, config_flags); });
 }
 

@@ -207,6 +207,31 @@ TEST(Session, OverACvtArchiveWithItsCentroidsFile) {
   EXPECT_THROW(session::Session::create(dir / "box", config), InputError);
 }
 
+// Any bo::Options field through the session's "bo" configuration, kept for the resume; a bad one
+// is refused when the session starts.
+TEST(Session, BoOptionsFromItsConfigurationAreKeptAndChecked) {
+  const fs::path dir = test::fresh_dir("mlei_session_bo");
+  session::SessionConfig config = maps_config(dir);
+  config.bo = {{"likelihood_groups", {0, 0}}, {"warm_start", true}, {"fit_signal_variance", false}};
+  json expected;
+  {
+    session::Session s = session::Session::create(dir / "s", config);
+    expected = run_to(s, 4);
+  }
+  EXPECT_EQ(json::parse(test::read_text(dir / "s" / "session.json")).at("bo"), config.bo);
+  session::Session resumed = session::Session::resume(dir / "s");
+  EXPECT_EQ(call(resumed, {{"op", "status"}}).at("trace"), expected);
+  config.bo = {{"likelihood_groups", {0}}};  // one group for two maps
+  EXPECT_THROW(session::Session::create(dir / "bad", config), InputError);
+  config.bo = {{"warm_strat", true}};
+  try {
+    session::Session::create(dir / "bad2", config);
+    FAIL() << "an unknown BO option was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown option 'warm_strat'"), std::string::npos) << e.what();
+  }
+}
+
 namespace {
 // `mlei session` as a child process with its stdin and stdout piped to the test.
 class SessionProcess {

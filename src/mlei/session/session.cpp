@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "mlei/bo/optimizer.hpp"
+#include "mlei/bo/options_json.hpp"
 #include "mlei/core/atomic_file.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/core/hash.hpp"
@@ -85,7 +86,8 @@ json config_json(const SessionConfig& c, const std::vector<std::uint64_t>& hashe
           {"fixed_prior", c.fixed_prior},
           {"initial_samples", c.initial_samples},
           {"kernel", c.kernel},
-          {"seed", c.seed}};
+          {"seed", c.seed},
+          {"bo", c.bo}};
 }
 
 // The configuration, and in `map_hashes` the hash each map file (then the centroids file) had when
@@ -113,6 +115,7 @@ SessionConfig config_from_json(const json& j, const std::filesystem::path& file,
   c.initial_samples = j.at("initial_samples").get<int>();
   c.kernel = j.at("kernel").get<std::string>();
   c.seed = j.at("seed").get<std::uint64_t>();
+  c.bo = j.value("bo", json::object());
   return c;
 }
 
@@ -191,6 +194,7 @@ void SessionConfig::validate() const {
   gp::parse_kernel_type(kernel);
   require(initial_samples >= -1, "session: initial_samples must be >= 0 (or -1 for the default)");
   require(fixed_prior >= 0, "session: fixed_prior must be >= 0");
+  bo::options_from_json(bo);  // an unknown key or a bad value names itself
 }
 
 struct Session::State {
@@ -214,10 +218,12 @@ struct Session::State {
     o.fixed_prior = config.fixed_prior;
     o.kernel = gp::parse_kernel_type(config.kernel);
     o.seed = config.seed;
+    const json& extra = config.bo;
     if (config.maps.empty()) {
       priors.push_back(config.prior == "zero" ? prior::PriorPtr(std::make_shared<prior::ZeroPrior>())
                                               : std::make_shared<prior::ConstantPrior>(config.constant_prior));
       o.initial_samples = config.initial_samples < 0 ? 3 : config.initial_samples;
+      o = bo::options_from_json(extra, o);
       o.validate(static_cast<int>(priors.size()));
       optimizer.emplace(Box(config.lower, config.upper), priors, o);
       return;
@@ -248,6 +254,7 @@ struct Session::State {
     cells = qd::filled_cells(archives, qd::CellsFilled::kInAny);
     const GridShape& grid = maps.front().shape();
     o.initial_samples = config.initial_samples < 0 ? 0 : config.initial_samples;
+    o = bo::options_from_json(extra, o);
     o.validate(static_cast<int>(priors.size()));
     optimizer.emplace(Box(grid.lower, grid.upper), qd::cell_centers(grid, cells), priors, o);
   }

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -41,6 +42,9 @@ struct SessionConfig {
   int initial_samples = -1;
   std::string kernel = "se";
   std::uint64_t seed = 1;
+  /// Any other bo::Options fields, as bo::options_from_json reads them (e.g. {"likelihood_groups":
+  /// [0, 0, 1], "warm_start": true}); applied after the fields above, so its keys win.
+  nlohmann::json bo = nlohmann::json::object();
 
   /// Throws InputError naming the first bad field.
   void validate() const;
