@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "mlei/core/error.hpp"
 #include "mlei/io/text_numbers.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
+#include "mlei/tasks/hexapod/reality.hpp"
 #include "mlei/tasks/hexapod/render.hpp"
 #include "mlei/tasks/hexapod/trajectory_csv.hpp"
 
@@ -24,9 +26,32 @@ struct HexapodRunArgs {
   std::string env = "flat", damage = "none", ctrl = "54";
   double duration = 10.0;
   std::string trajectory, render;
-  tasks::hexapod::ModelOptions model;
+  tasks::hexapod::ModelOptions model;  ///< the solver and the render size; the physics come from the reality
   tasks::hexapod::RenderOptions camera;
+  std::string reality = "simulator";
+  /// Factors of the reality, each overriding the preset's when given.
+  std::optional<double> dt, servo_kp, force_limit, speed_limit, friction, torso_mass_scale, leg_mass_scale;
 };
+
+// The physics of the episode: the --reality preset, then each factor given on the command line.
+tasks::hexapod::ModelOptions episode_model(const HexapodRunArgs& a) {
+  tasks::hexapod::ModelOptions m = tasks::hexapod::reality_model(a.reality);
+  m.solver = a.model.solver;
+  m.solver_iterations = a.model.solver_iterations;
+  m.render_width = a.model.render_width;
+  m.render_height = a.model.render_height;
+  auto set = [](double& field, const std::optional<double>& given) {
+    if (given) field = *given;
+  };
+  set(m.time_step, a.dt);
+  set(m.servo_kp, a.servo_kp);
+  set(m.servo_force_limit, a.force_limit);
+  set(m.speed_limit, a.speed_limit);
+  set(m.friction, a.friction);
+  set(m.torso_mass_scale, a.torso_mass_scale);
+  set(m.leg_mass_scale, a.leg_mass_scale);
+  return m;
+}
 
 std::vector<double> parse_numbers(const std::string& text, const std::string& where) {
   return io::detail::parse_finite_numbers(text, where, "number");
@@ -64,7 +89,7 @@ void run(const HexapodRunArgs& a) {
   if (a.params_text.empty() == a.params_file.empty())
     throw InputError("give the gait with exactly one of --params or --params-file");
   if (a.line != 0 && a.params_file.empty()) throw InputError("--line needs --params-file");
-  tasks::hexapod::ModelOptions model = a.model;
+  const tasks::hexapod::ModelOptions model = episode_model(a);
   const tasks::hexapod::Scenario scenario = tasks::hexapod::Scenario::parse(a.env, a.damage, a.ctrl, model);
   const std::vector<double> values = a.params_file.empty()
                                          ? parse_numbers(a.params_text, "--params")
@@ -77,6 +102,7 @@ void run(const HexapodRunArgs& a) {
                                        ? tasks::hexapod::simulate(scenario, params, options)
                                        : tasks::hexapod::simulate_and_render(scenario, params, options, a.camera, a.render);
   std::printf("scenario: %s\n", scenario.name().c_str());
+  std::printf("physics: %s\n", tasks::hexapod::describe_reality(model).c_str());
   std::printf("reward: %.6g\n", r.reward);
   std::printf("alive: %s\n", r.alive ? "true" : "false");
   std::printf("end: %s after %.3g s (distance %.6g m)\n", std::string(tasks::hexapod::episode_end_name(r.end)).c_str(), r.time,
@@ -125,10 +151,21 @@ void add_hexapod_command(CLI::App& app) {
   run_cmd->add_option("--height", args->model.render_height, "GIF height in pixels")->capture_default_str();
   run_cmd->add_option("--azimuth", args->camera.azimuth, "Camera azimuth in degrees (90: left side, 180: behind)")
       ->capture_default_str();
-  run_cmd->add_option("--dt", args->model.time_step,
-                      "Physics time step in seconds (the default 0.015 is DART's reference step; 0.002 for a\n"
-                      "fidelity check)")
+  run_cmd->add_option("--reality", args->reality,
+                      "The physics: simulator (the one the maps are built in) or default (a reality that differs\n"
+                      "from it as a real robot would: dt 0.002, a stiffer servo, 15 % less torque and speed,\n"
+                      "friction 0.7, a heavier torso and legs; docs/hexapod-experiments.md). The flags below\n"
+                      "override its factors")
       ->capture_default_str();
+  run_cmd->add_option("--dt", args->dt,
+                      "Physics time step in seconds (the simulator's 0.015 is DART's reference step; 0.002 for a\n"
+                      "fidelity check)");
+  run_cmd->add_option("--servo-kp", args->servo_kp, "Servo stiffness, N m / rad (simulator: 10)");
+  run_cmd->add_option("--force-limit", args->force_limit, "Servo torque limit, N m (simulator: 5)");
+  run_cmd->add_option("--speed-limit", args->speed_limit, "Servo speed limit, rad/s (simulator: 7)");
+  run_cmd->add_option("--friction", args->friction, "Sliding friction of the feet (simulator: 1)");
+  run_cmd->add_option("--torso-mass-scale", args->torso_mass_scale, "The torso's mass relative to the model's (1)");
+  run_cmd->add_option("--leg-mass-scale", args->leg_mass_scale, "The legs' masses relative to the model's (1)");
   run_cmd->add_option("--solver", args->model.solver, "MuJoCo constraint solver: PGS, Newton or CG")
       ->capture_default_str();
   run_cmd->add_option("--solver-iterations", args->model.solver_iterations, "Constraint solver iterations per step")

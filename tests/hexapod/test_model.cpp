@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "mlei/core/error.hpp"
+#include "mlei/tasks/hexapod/reality.hpp"
 #include "mlei/tasks/hexapod/world.hpp"
 
 using namespace mlei::tasks::hexapod;
@@ -198,5 +199,26 @@ TEST(HexapodModel, RefusesBadOptions) {
   EXPECT_THROW(World(Environment::kFlat, {}, o), mlei::InputError);
   o = {};
   o.solver = "Gauss";
+  EXPECT_THROW(World(Environment::kFlat, {}, o), mlei::InputError);
+}
+
+// The realities: "simulator" is the map simulator exactly; "default" changes the documented
+// factors, among them the masses, which reach the compiled model.
+TEST(HexapodModel, RealitiesAndTheirMasses) {
+  const ModelOptions sim = reality_model("simulator");
+  EXPECT_EQ(robot_mjcf(Environment::kFlat, {}, sim), robot_mjcf(Environment::kFlat, {}, ModelOptions{}));
+  EXPECT_EQ(describe_reality(sim), "the map simulator");
+  const ModelOptions real = reality_model("default");
+  EXPECT_EQ(describe_reality(real),
+            "dt 0.002, servo_kp 20, servo_force_limit 4.25, speed_limit 5.95, friction 0.7, torso_mass_scale 1.1, "
+            "leg_mass_scale 1.05");
+  const World w(Environment::kFlat, {}, real);
+  const mjModel* m = &w.model();
+  EXPECT_NEAR(m->body_mass[w.torso_body()], 1.1 * 1.031, 1e-12);
+  EXPECT_NEAR(m->body_mass[mj_name2id(m, mjOBJ_BODY, leg_body_name(0, 1).c_str())], 1.05 * 0.184, 1e-12);
+  EXPECT_NEAR(m->opt.timestep, 0.002, 1e-15);
+  EXPECT_THROW(reality_model("mars"), mlei::InputError);
+  ModelOptions o;
+  o.leg_mass_scale = 0;
   EXPECT_THROW(World(Environment::kFlat, {}, o), mlei::InputError);
 }

@@ -1,4 +1,3 @@
-#include "mlei/bo/options_json.hpp"
 #include "mlei/experiments/hexapod_report.hpp"
 
 #include <algorithm>
@@ -6,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "mlei/bo/options_json.hpp"
 #include "mlei/core/atomic_file.hpp"
 #include "mlei/core/csv.hpp"
 #include "mlei/core/error.hpp"

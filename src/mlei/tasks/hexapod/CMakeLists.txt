@@ -6,7 +6,7 @@ find_library(MLEI_GIF_LIBRARY gif REQUIRED)
 
 add_library(mlei_hexapod
   controller.cpp damage.cpp environment.cpp robot_model.cpp world.cpp scenario.cpp
-  descriptors.cpp episode.cpp repertoire.cpp trajectory_csv.cpp render.cpp)
+  descriptors.cpp episode.cpp repertoire.cpp trajectory_csv.cpp render.cpp reality.cpp)
 add_library(mlei::hexapod ALIAS mlei_hexapod)
 target_link_libraries(mlei_hexapod PUBLIC mlei mujoco::mujoco
                                    PRIVATE mlei_qd

@@ -12,24 +12,25 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-void write_leg(std::ostream& o, int leg, bool shortened) {
+void write_leg(std::ostream& o, int leg, bool shortened, double mass_scale) {
   const auto& h = dims::kHips[leg];
   // The leg frame's +x points outward along the leg's rest direction, so the same local knee axis
   // (-y) lifts the femur on both sides (the mirrored axis of hexapod.md, seen in world frame).
   const double outward_yaw = (h.left ? kPi / 2 : -kPi / 2) + h.rest_yaw;
   const double tibia = dims::kTibiaFootOffset * (shortened ? kShortenedTibiaFactor : 1.0);
-  const double tibia_mass = dims::kTibiaMass * (shortened ? kShortenedTibiaFactor : 1.0);
+  const double tibia_mass = mass_scale * dims::kTibiaMass * (shortened ? kShortenedTibiaFactor : 1.0);
   const std::string range1 = std::to_string(-kPi / 2) + " " + std::to_string(kPi / 2);
   const std::string range2 = std::to_string(-kPi / 4) + " " + std::to_string(kPi / 4);
   o << "    <body name=\"" << leg_body_name(leg, 0) << "\" pos=\"" << h.x << " " << h.y << " 0\" euler=\"0 0 "
     << outward_yaw << "\">\n"
     << "      <joint name=\"" << joint_name(leg, 0) << "\" axis=\"0 0 1\" range=\"" << range1 << "\"/>\n"
     << "      <geom type=\"box\" pos=\"" << dims::kCoxaLength / 2 << " 0 0\" size=\"" << dims::kCoxaLength / 2 << " "
-    << dims::kCoxaThick / 2 << " " << dims::kCoxaThick / 2 << "\" mass=\"" << dims::kCoxaMass << "\"/>\n"
+    << dims::kCoxaThick / 2 << " " << dims::kCoxaThick / 2 << "\" mass=\"" << mass_scale * dims::kCoxaMass << "\"/>\n"
     << "      <body name=\"" << leg_body_name(leg, 1) << "\" pos=\"" << dims::kCoxaLength << " 0 0\">\n"
     << "        <joint name=\"" << joint_name(leg, 1) << "\" axis=\"0 -1 0\" range=\"" << range2 << "\"/>\n"
     << "        <geom type=\"box\" pos=\"" << dims::kFemurLength / 2 << " 0 0\" size=\"" << dims::kFemurLength / 2
-    << " " << dims::kFemurThick / 2 << " " << dims::kFemurThick / 2 << "\" mass=\"" << dims::kFemurMass << "\"/>\n"
+    << " " << dims::kFemurThick / 2 << " " << dims::kFemurThick / 2 << "\" mass=\"" << mass_scale * dims::kFemurMass
+    << "\"/>\n"
     << "        <body name=\"" << leg_body_name(leg, 2) << "\" pos=\"" << dims::kFemurLength << " 0 0\">\n"
     << "          <joint name=\"" << joint_name(leg, 2) << "\" axis=\"0 -1 0\" range=\"" << range2 << "\"/>\n"
     << "          <geom type=\"capsule\" fromto=\"0 0 0 0 0 " << -tibia << "\" size=\"" << dims::kTibiaRadius
@@ -99,6 +100,8 @@ void ModelOptions::validate() const {
   positive(reference_gain, "reference_gain");
   positive(speed_limit, "speed_limit");
   positive(friction, "friction");
+  positive(torso_mass_scale, "torso_mass_scale");
+  positive(leg_mass_scale, "leg_mass_scale");
   positive(solver_tolerance, "solver_tolerance");
   positive(contact_time_constant, "contact_time_constant");
   require(std::isfinite(joint_armature) && joint_armature >= 0, "hexapod model option joint_armature must be >= 0");
@@ -151,9 +154,9 @@ std::string robot_mjcf(Environment env, const Damage& damage, const ModelOptions
   o << "    <body name=\"torso\" pos=\"0 0 " << opt.start_height << "\">\n"
     << "    <freejoint name=\"root\"/>\n"
     << "    <geom name=\"torso\" type=\"box\" size=\"" << dims::kTorsoLength / 2 << " " << dims::kTorsoWidth / 2 << " "
-    << dims::kTorsoHeight / 2 << "\" mass=\"" << dims::kTorsoMass << "\" rgba=\"0.2 0.45 0.8 1\"/>\n";
+    << dims::kTorsoHeight / 2 << "\" mass=\"" << opt.torso_mass_scale * dims::kTorsoMass << "\" rgba=\"0.2 0.45 0.8 1\"/>\n";
   for (int leg = 0; leg < 6; ++leg) {
-    if (!damage.removed[leg]) write_leg(o, leg, damage.shortened[leg]);
+    if (!damage.removed[leg]) write_leg(o, leg, damage.shortened[leg], opt.leg_mass_scale);
   }
   o << "    </body>\n  </worldbody>\n";
   write_contact_pairs(o, env, damage, opt);

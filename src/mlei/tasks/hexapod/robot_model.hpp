@@ -28,6 +28,9 @@ struct ModelOptions {
   double reference_gain = 21.0;   ///< 1/s
   double speed_limit = 7.0;       ///< rad/s
   double friction = 1.0;          ///< sliding friction of feet on ground and stairs
+  /// The torso's and the legs' masses relative to hexapod.md's (a reality with a battery or cables
+  /// the model lacks, tasks/hexapod/reality.hpp).
+  double torso_mass_scale = 1.0, leg_mass_scale = 1.0;
   /// Contact softness (MuJoCo solref time constant, s): 2 steps of the default dt, the stiffest
   /// contact it resolves. MuJoCo silently uses 2 dt for anything smaller (a stiffer contact makes a
   /// standing robot chatter and creep), so a finer dt with this same value simulates the same
