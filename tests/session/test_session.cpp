@@ -1,6 +1,4 @@
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -13,6 +11,7 @@
 
 #include "mlei/core/error.hpp"
 #include "mlei/io/map_file.hpp"
+#include "mlei/session/client.hpp"
 #include "mlei/session/session.hpp"
 #include "run_mlei.hpp"
 
@@ -234,57 +233,13 @@ TEST(Session, BoOptionsFromItsConfigurationAreKeptAndChecked) {
 
 namespace {
 // `mlei session` as a child process with its stdin and stdout piped to the test.
-class SessionProcess {
- public:
-  explicit SessionProcess(const std::vector<std::string>& args) {
-    int in[2], out[2];
-    if (pipe(in) != 0 || pipe(out) != 0) throw std::runtime_error("pipe");
-    pid_ = fork();
-    if (pid_ == 0) {
-      dup2(in[0], 0);
-      dup2(out[1], 1);
-      close(in[1]);
-      close(out[0]);
-      std::vector<char*> argv{const_cast<char*>(test::kMlei.c_str())};
-      for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-      argv.push_back(nullptr);
-      execv(test::kMlei.c_str(), argv.data());
-      _exit(127);
-    }
-    close(in[0]);
-    close(out[1]);
-    to_ = fdopen(in[1], "w");
-    from_ = fdopen(out[0], "r");
-  }
-  ~SessionProcess() {
-    if (to_) fclose(to_);
-    if (from_) fclose(from_);
-    if (pid_ > 0) waitpid(pid_, nullptr, 0);
-  }
-  json call(const json& request) {
-    std::fprintf(to_, "%s\n", request.dump().c_str());
-    std::fflush(to_);
-    std::string line;
-    for (int c; (c = std::fgetc(from_)) != EOF && c != '\n';) line += static_cast<char>(c);
-    return json::parse(line);
-  }
-  void kill_now() {
-    ::kill(pid_, SIGKILL);
-    waitpid(pid_, nullptr, 0);
-    pid_ = -1;
-  }
+using session::SessionClient;
 
- private:
-  pid_t pid_ = -1;
-  FILE* to_ = nullptr;
-  FILE* from_ = nullptr;
-};
-
-json drive(SessionProcess& p, int trials, int stop_after, bool* stopped) {
+json drive(SessionClient& p, int trials, int stop_after, bool* stopped) {
   for (int told = 0; told < trials;) {
     const json trial = p.call({{"op", "ask"}});
     if (stopped && told == stop_after) {  // SIGKILL with a trial asked and not told
-      p.kill_now();
+      p.kill();
       *stopped = true;
       return {};
     }
@@ -299,13 +254,13 @@ TEST(SessionCli, KilledAtRandomPointsAndResumedGivesTheUninterruptedTrace) {
   const fs::path dir = test::fresh_dir("mlei_session_cli");
   const std::vector<std::string> box{"--lower", "0,0", "--upper", "1,1", "--seed", "3"};
   auto args = [&](const fs::path& d) {
-    std::vector<std::string> a{"session", "--dir", d.string()};
+    std::vector<std::string> a{"--dir", d.string()};
     a.insert(a.end(), box.begin(), box.end());
     return a;
   };
   json expected;
   {
-    SessionProcess p(args(dir / "whole"));
+    SessionClient p(test::kMlei, args(dir / "whole"));
     expected = drive(p, 5, -1, nullptr);
   }
   ASSERT_EQ(expected.size(), 5u);
@@ -314,11 +269,11 @@ TEST(SessionCli, KilledAtRandomPointsAndResumedGivesTheUninterruptedTrace) {
     const fs::path d = dir / ("killed" + std::to_string(run));
     bool stopped = false;
     {
-      SessionProcess p(args(d));
+      SessionClient p(test::kMlei, args(d));
       drive(p, 5, static_cast<int>(rng() % 5), &stopped);
     }
     ASSERT_TRUE(stopped);
-    SessionProcess resumed({"session", "--dir", d.string(), "--resume"});
+    SessionClient resumed(test::kMlei, {"--dir", d.string(), "--resume"});
     EXPECT_EQ(drive(resumed, 5, -1, nullptr), expected) << "run " << run;
   }
   // Options belong to the session: --resume with one is refused, and so is a folder without a session.

@@ -1,0 +1,99 @@
+#include "mlei/session/client.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+
+#include "mlei/core/error.hpp"
+
+extern char** environ;
+
+namespace mlei::session {
+
+namespace {
+
+// Both ends close on exec: the child gets its own ends by dup2, which clears the flag, and no
+// other session's child inherits them (a leaked write end would keep a session's stdin open).
+void cloexec_pipe(int fds[2]) {
+  if (::pipe2(fds, O_CLOEXEC) != 0) throw Error(std::string("session client: pipe: ") + std::strerror(errno));
+}
+
+}  // namespace
+
+SessionClient::SessionClient(const std::filesystem::path& executable, const std::vector<std::string>& args,
+                             const std::filesystem::path& stderr_file) {
+  // A request written to a session that died would raise SIGPIPE and end this process; ignored, the
+  // write fails and call() says so.
+  static const bool sigpipe_ignored = std::signal(SIGPIPE, SIG_IGN) != SIG_ERR;
+  (void)sigpipe_ignored;
+  int in[2], out[2];
+  cloexec_pipe(in);
+  cloexec_pipe(out);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, in[0], 0);
+  posix_spawn_file_actions_adddup2(&actions, out[1], 1);
+  if (!stderr_file.empty())
+    posix_spawn_file_actions_addopen(&actions, 2, stderr_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  std::vector<std::string> argv_text{executable.string(), "session"};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const int rc = posix_spawn(&pid_, executable.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(in[0]);
+  ::close(out[1]);
+  if (rc != 0) {
+    ::close(in[1]);
+    ::close(out[0]);
+    pid_ = -1;
+    throw Error("session client: cannot start " + executable.string() + ": " + std::strerror(rc));
+  }
+  to_ = ::fdopen(in[1], "w");
+  from_ = ::fdopen(out[0], "r");
+}
+
+SessionClient::~SessionClient() { finish(); }
+
+nlohmann::json SessionClient::call(const nlohmann::json& request) {
+  if (pid_ < 0) throw Error("session client: the session has ended");
+  const std::string line = request.dump() + "\n";
+  if (std::fwrite(line.data(), 1, line.size(), to_) != line.size() || std::fflush(to_) != 0)
+    throw Error("session client: the session does not read its requests (did it exit?)");
+  std::string response;
+  for (int c; (c = std::fgetc(from_)) != EOF && c != '\n';) response += static_cast<char>(c);
+  nlohmann::json j = nlohmann::json::parse(response, nullptr, false);
+  if (j.is_discarded() || !j.is_object())
+    throw Error("session client: the session answered '" + response + "' to " + request.dump() +
+                " (it exited? its stderr says why)");
+  return j;
+}
+
+void SessionClient::kill() {
+  if (pid_ < 0) return;
+  ::kill(pid_, SIGKILL);
+  finish();
+}
+
+int SessionClient::finish() {
+  if (to_) std::fclose(to_);
+  to_ = nullptr;
+  int status = 0;
+  if (pid_ > 0) {
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+    pid_ = -1;
+  }
+  if (from_) std::fclose(from_);
+  from_ = nullptr;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+}  // namespace mlei::session
