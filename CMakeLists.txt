@@ -80,7 +80,7 @@ target_link_libraries(mlei_tasks PUBLIC mlei PRIVATE mlei_warnings)
 # mlei_experiments: the paper's protocols, statistics and reports.
 add_library(mlei_experiments)
 add_library(mlei::experiments ALIAS mlei_experiments)
-target_link_libraries(mlei_experiments PUBLIC mlei mlei_tasks mlei_qd PRIVATE mlei_warnings)
+target_link_libraries(mlei_experiments PUBLIC mlei mlei_tasks mlei_qd PRIVATE mlei_session mlei_warnings)
 
 # mlei_session: a crash-safe BO session over JSON lines, for a robot in any language (`mlei session`).
 add_library(mlei_session)

@@ -172,6 +172,7 @@ void add_hexapod_command(CLI::App& app) {
       ->capture_default_str();
   run_cmd->callback([args] { run(*args); });
   add_hexapod_adapt_command(*hex);
+  add_hexapod_reality_commands(*hex);
 }
 
 }  // namespace mlei::cli

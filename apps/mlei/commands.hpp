@@ -42,4 +42,7 @@ void add_hexapod_command(CLI::App& app);
 /// `mlei hexapod adapt`: the paper's hexapod adaptation experiments (cmd_hexapod_adapt.cpp).
 void add_hexapod_adapt_command(CLI::App& hexapod);
 
+/// `mlei hexapod reality-check | reality-gap`: the simulated reality gap (cmd_hexapod_reality.cpp).
+void add_hexapod_reality_commands(CLI::App& hexapod);
+
 }  // namespace mlei::cli

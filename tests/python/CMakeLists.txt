@@ -9,6 +9,10 @@ if(MLEI_SYSTEM_PYTHON)
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(python.plot_map PROPERTIES ENVIRONMENT "MLEI_PYTHON_DIR=${PROJECT_SOURCE_DIR}/python"
                                                   LABELS no-sanitize TIMEOUT 300)
+  add_test(NAME python.plot_reality_gap COMMAND ${MLEI_SYSTEM_PYTHON} -m unittest -v test_plot_reality_gap
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(python.plot_reality_gap PROPERTIES ENVIRONMENT "MLEI_PYTHON_DIR=${PROJECT_SOURCE_DIR}/python"
+                                                          LABELS no-sanitize TIMEOUT 300)
 endif()
 if(MLEI_SYSTEM_PYTHON AND TARGET mlei_cli AND MLEI_WITH_HEXAPOD)
   add_test(NAME python.session_client COMMAND ${MLEI_SYSTEM_PYTHON} -m unittest -v test_session_client

@@ -28,18 +28,6 @@ struct MapRef {
   int index;
 };
 
-// Draws `k` distinct map indices out of `n` (a partial Fisher-Yates shuffle).
-std::vector<int> draw_maps(int n, int k, Rng& rng) {
-  std::vector<int> all(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) all[static_cast<std::size_t>(i)] = i;
-  for (int i = 0; i < k; ++i) {
-    const std::size_t j = static_cast<std::size_t>(i) + rng.index(static_cast<std::size_t>(n - i));
-    std::swap(all[static_cast<std::size_t>(i)], all[j]);
-  }
-  all.resize(static_cast<std::size_t>(k));
-  return all;
-}
-
 std::vector<std::size_t> filled_cells(const std::vector<MapRef>& maps, qd::CellsFilled which) {
   std::vector<const qd::GridArchive*> archives;
   for (const MapRef& m : maps) archives.push_back(m.map);
@@ -252,7 +240,7 @@ AdaptationResults run_adaptation(const AdaptationOptions& o,
     for (const Situation& s : c.priors) {
       const auto& all = maps.at(s.name());
       std::vector<MapRef> chosen;
-      for (int k : draw_maps(static_cast<int>(all.size()), o.maps_per_replicate, rng))
+      for (int k : draw_map_indices(static_cast<int>(all.size()), o.maps_per_replicate, rng))
         chosen.push_back(MapRef{&all[static_cast<std::size_t>(k)], s.name(), k});
       drawn[static_cast<std::size_t>(r)].push_back(std::move(chosen));
     }

@@ -117,13 +117,29 @@ qd::GridArchive build_prior_map(const Situation& situation, const PriorMapOption
   return me.archive();
 }
 
+std::filesystem::path prior_map_path(const std::filesystem::path& dir, const Situation& situation, int k) {
+  return dir / (situation.file_stem() + "-" + std::to_string(k) + ".bin");
+}
+
+std::vector<int> draw_map_indices(int n, int k, Rng& rng) {
+  require(k >= 0 && k <= n, "draw_map_indices: cannot draw " + std::to_string(k) + " of " + std::to_string(n));
+  std::vector<int> all(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) all[static_cast<std::size_t>(i)] = i;
+  for (int i = 0; i < k; ++i) {
+    const std::size_t j = static_cast<std::size_t>(i) + rng.index(static_cast<std::size_t>(n - i));
+    std::swap(all[static_cast<std::size_t>(i)], all[j]);
+  }
+  all.resize(static_cast<std::size_t>(k));
+  return all;
+}
+
 std::vector<qd::GridArchive> prior_maps(const Situation& situation, const PriorMapOptions& o,
                                         const std::filesystem::path& dir) {
   o.validate();
   std::filesystem::create_directories(dir);
   std::vector<qd::GridArchive> maps;
   for (int k = 0; k < o.maps_per_situation; ++k) {
-    const std::filesystem::path path = dir / (situation.file_stem() + "-" + std::to_string(k) + ".bin");
+    const std::filesystem::path path = prior_map_path(dir, situation, k);
     const nlohmann::json record = build_record(situation, o, k);
     if (auto cached = load_cached(path, record)) {
       maps.push_back(std::move(*cached));

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mlei/core/progress.hpp"
+#include "mlei/core/random.hpp"
 #include "mlei/qd/grid_archive.hpp"
 #include "mlei/qd/map_elites.hpp"
 #include "mlei/tasks/hexapod/scenario.hpp"
@@ -58,6 +59,13 @@ GridShape prior_map_grid();
 /// InputError naming the file, never silently mixed in.
 std::vector<qd::GridArchive> prior_maps(const Situation& situation, const PriorMapOptions& options,
                                         const std::filesystem::path& dir);
+
+/// Where prior_maps keeps map k of a situation: <dir>/<file_stem>-<k>.bin.
+std::filesystem::path prior_map_path(const std::filesystem::path& dir, const Situation& situation, int k);
+
+/// `k` distinct indices out of 0..n-1, in the order drawn (a partial Fisher-Yates shuffle): the maps
+/// a replicate draws from a situation's n.
+std::vector<int> draw_map_indices(int n, int k, Rng& rng);
 
 /// Builds one map (no cache): MAP-Elites on the situation's simulator.
 qd::GridArchive build_prior_map(const Situation& situation, const PriorMapOptions& options, int index);

@@ -1,0 +1,155 @@
+// `mlei hexapod reality-check` (how far a reality is from the map simulator, on a map's gaits) and
+// `mlei hexapod reality-gap` (the paper's experiment 3 through `mlei session`; experiments/reality_gap.hpp).
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "figures.hpp"
+#include "mlei/core/atomic_file.hpp"
+#include "mlei/core/csv.hpp"
+#include "mlei/core/error.hpp"
+#include "mlei/experiments/reality_gap.hpp"
+#include "mlei/io/map_file.hpp"
+#include "mlei/tasks/hexapod/reality.hpp"
+
+namespace mlei::cli {
+namespace {
+
+namespace hexapod = tasks::hexapod;
+
+// The executable the replicates' sessions run: this one.
+std::filesystem::path this_executable() { return std::filesystem::read_symlink("/proc/self/exe"); }
+
+struct CheckArgs {
+  std::string map, env = "flat", damage = "none", ctrl = "54", reality = "default", out;
+  experiments::GapOptions gap;
+  bool quiet = false;
+};
+
+void check(CheckArgs& a) {
+  const qd::GridArchive map = io::load_map(a.map);
+  const hexapod::Scenario simulator = hexapod::Scenario::parse(a.env, a.damage, a.ctrl);
+  const hexapod::Scenario reality = hexapod::Scenario::parse(a.env, a.damage, a.ctrl, hexapod::reality_model(a.reality));
+  if (map.genome_size() != static_cast<int>(simulator.parameter_count()))
+    throw InputError(a.map + ": genomes of " + std::to_string(map.genome_size()) + " values, the --ctrl " + a.ctrl +
+                     " controller has " + std::to_string(simulator.parameter_count()));
+  if (!a.quiet) a.gap.progress = stderr_progress_bar();
+  const experiments::GapMeasurement g = experiments::measure_reality_gap(map, simulator, reality, a.gap);
+  std::printf("reality '%s': %s\n", a.reality.c_str(), hexapod::describe_reality(hexapod::reality_model(a.reality)).c_str());
+  std::printf("%zu gaits of %s (%s, %s, %s controller), %.1f s\n", g.simulator.size(), a.map.c_str(), a.env.c_str(),
+              a.damage.c_str(), a.ctrl.c_str(), g.seconds);
+  std::printf("Spearman rho between the two: %.3f\n", g.spearman);
+  std::printf("median distance: %.3f m in the simulator, %.3f m in the reality; median loss %.3f m\n",
+              g.median_simulator, g.median_reality, g.median_loss);
+  std::printf("fell only in the reality: %zu\n", g.fell);
+  if (!a.out.empty()) {
+    write_file_atomically(a.out, [&](std::ostream& f) {
+      CsvWriter csv(f, {"cell", "simulator", "reality"});
+      for (std::size_t i = 0; i < g.cells.size(); ++i)
+        csv.row({std::to_string(g.cells[i]), CsvWriter::number(g.simulator[i]), CsvWriter::number(g.reality[i])});
+    });
+    std::printf("wrote %s\n", a.out.c_str());
+  }
+}
+
+struct GapArgs {
+  experiments::RealityGapOptions o;
+  std::string out = "results/hexapod_reality_gap";
+  std::size_t gap_gaits = 200;
+  bool no_plots = false, quiet = false;
+};
+
+void gap(GapArgs& a) {
+  a.o.session_executable = this_executable();
+  a.o.work_dir = std::filesystem::path(a.out) / "sessions";
+  if (!a.quiet) {
+    a.o.progress = stderr_progress_bar();
+    a.o.prior_maps.progress = stderr_progress_bar();
+  }
+  const experiments::RealityGapResults results = experiments::run_reality_gap(a.o);
+  // The gap itself, on the gaits of the first intact map (the maps are built by now).
+  const experiments::Situation intact = experiments::parse_situation("flat");
+  const qd::GridArchive map = io::load_map(experiments::prior_map_path(a.o.maps, intact, 0));
+  experiments::GapOptions g;
+  g.gaits = a.gap_gaits;
+  g.seed = a.o.seed;
+  g.threads = a.o.threads;
+  if (!a.quiet) g.progress = stderr_progress_bar();
+  const experiments::GapMeasurement measured = experiments::measure_reality_gap(
+      map, hexapod::Scenario(), hexapod::Scenario(hexapod::Environment::kFlat, {}, hexapod::ControllerKind::k54,
+                                                  hexapod::reality_model(a.o.reality)),
+      g);
+  experiments::write_reality_gap(results, a.o, measured, a.out);
+  std::printf("%s", experiments::format_reality_gap(results, a.o, measured).c_str());
+  std::printf("wrote %s/{trials.csv, gap.csv, summary.txt, setup.json} in %.0f s\n", a.out.c_str(), results.seconds);
+  if (a.no_plots) return;
+  const PythonRun run = run_python("plot_reality_gap.py", {a.out + "/trials.csv", a.out + "/reality_gap"});
+  if (run.exit_code == 0)
+    std::printf("wrote %s/reality_gap.png and .svg\n", a.out.c_str());
+  else
+    std::fprintf(stderr, "the figure needs python3 with matplotlib (python3-matplotlib): %s\n", run.command.c_str());
+}
+
+}  // namespace
+
+void add_hexapod_reality_commands(CLI::App& hexapod) {
+  auto c = std::make_shared<CheckArgs>();
+  auto* check_cmd = hexapod.add_subcommand(
+      "reality-check",
+      "How far a reality (mlei hexapod run --reality) is from the map simulator: the gaits of a map, each run in\n"
+      "both, compared by Spearman's rank correlation of their distances and by the distance lost.\n"
+      "Example: mlei hexapod reality-check --map ite_nature2015_archive0.dat --ctrl 36 --gaits 500");
+  check_cmd->add_option("--map", c->map, "The map whose gaits are run (any map file)")->required();
+  check_cmd->add_option("--env", c->env, "Terrain")->capture_default_str();
+  check_cmd->add_option("--damage", c->damage, "Damage (as mlei hexapod run)")->capture_default_str();
+  check_cmd->add_option("--ctrl", c->ctrl, "Controller of the map's genomes: 36 or 54")->capture_default_str();
+  check_cmd->add_option("--reality", c->reality, "The reality: default or simulator")->capture_default_str();
+  check_cmd->add_option("--gaits", c->gap.gaits, "Elites drawn from the map (all when it has fewer)")
+      ->check(at_least(2))
+      ->capture_default_str();
+  check_cmd->add_option("--seed", c->gap.seed, "Which elites")->capture_default_str();
+  check_cmd->add_option("--threads", c->gap.threads, "Worker threads (0 = all cores)")->check(at_least(0));
+  check_cmd->add_option("--out", c->out, "Write each gait's distance in both to this CSV file");
+  check_cmd->add_flag("--quiet", c->quiet, "No progress bar");
+  check_cmd->callback([c] { check(*c); });
+
+  auto g = std::make_shared<GapArgs>();
+  auto* gap_cmd = hexapod.add_subcommand(
+      "reality-gap",
+      "The paper's experiment 3 in simulation: priors built in the map simulator (the damage maps of case E: the\n"
+      "intact robot and each leg removed, on flat ground), trials in a reality that differs from it (--reality).\n"
+      "Two robots: the rear left leg removed (a damage among the priors) and shortened (not among them); MLEI over\n"
+      "all the replicate's maps against EI with one map of the intact robot (IT&E). Every replicate is a\n"
+      "`mlei session` driven over pipes as a robot's program would drive it. Missing maps are built first (as\n"
+      "mlei hexapod adapt --case E). Writes trials.csv, gap.csv, summary.txt, setup.json and the figure.");
+  gap_cmd->add_option("--maps", g->o.maps, "Folder of the prior maps (built there when missing)")->capture_default_str();
+  gap_cmd->add_option("--maps-per-situation", g->o.prior_maps.maps_per_situation, "Maps per prior situation")
+      ->check(at_least(1))
+      ->capture_default_str();
+  gap_cmd->add_option("--map-evaluations", g->o.prior_maps.evaluations, "MAP-Elites evaluations per map")
+      ->capture_default_str();
+  gap_cmd->add_option("--map-seed", g->o.prior_maps.seed, "Seed of the maps")->capture_default_str();
+  gap_cmd->add_option("--reality", g->o.reality, "The reality: default or simulator")->capture_default_str();
+  gap_cmd->add_option("--replicates", g->o.replicates, "Replicates per robot and variant")
+      ->check(at_least(1))
+      ->capture_default_str();
+  gap_cmd->add_option("--iterations", g->o.iterations, "Trials per replicate")->check(at_least(1))->capture_default_str();
+  gap_cmd->add_option("--maps-per-replicate", g->o.maps_per_replicate, "Maps each replicate draws per prior situation")
+      ->check(at_least(1))
+      ->capture_default_str();
+  gap_cmd->add_option("--test-iterations", g->o.test_iterations, "Trials after which MLEI is compared with EI")
+      ->capture_default_str();
+  gap_cmd->add_option("--gap-gaits", g->gap_gaits, "Gaits of an intact map on which the gap is measured")
+      ->check(at_least(2))
+      ->capture_default_str();
+  gap_cmd->add_option("--seed", g->o.seed, "Seed of the runs")->capture_default_str();
+  gap_cmd->add_option("--threads", g->o.threads, "Sessions run at once (0 = all cores)")->check(at_least(0));
+  gap_cmd->add_option("--out", g->out, "Output folder")->capture_default_str();
+  gap_cmd->add_flag("--no-plots", g->no_plots, "Do not draw the figure");
+  gap_cmd->add_flag("--quiet", g->quiet, "No progress bars");
+  gap_cmd->callback([g] { gap(*g); });
+}
+
+}  // namespace mlei::cli

@@ -1,0 +1,286 @@
+#include "mlei/experiments/reality_gap.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+#include <fstream>
+#include <limits>
+
+#include "mlei/bo/options_json.hpp"
+#include "mlei/core/atomic_file.hpp"
+#include "mlei/core/csv.hpp"
+#include "mlei/core/error.hpp"
+#include "mlei/core/parallel.hpp"
+#include "mlei/core/random.hpp"
+#include "mlei/experiments/hexapod_adaptation.hpp"
+#include "mlei/experiments/statistics.hpp"
+#include "mlei/session/client.hpp"
+#include "mlei/tasks/hexapod/episode.hpp"
+#include "mlei/tasks/hexapod/reality.hpp"
+
+namespace mlei::experiments {
+
+namespace {
+
+using nlohmann::json;
+namespace hexapod = tasks::hexapod;
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The reward a robot reports for a trial: the distance walked, 0 when it fell (the session's
+// rewards must be finite, and a fall walks nowhere).
+double walked(const hexapod::EpisodeResult& r) { return r.alive ? r.reward : 0.0; }
+
+// The damage maps of experiment 2: the intact robot and each leg removed, on flat ground (case E's
+// priors); the intact robot first.
+const std::vector<Situation>& prior_situations() { return paper_case("E").priors; }
+
+struct Variant {
+  std::string name;
+  bool all_maps;  // MLEI over every drawn map, or EI over one map of the intact robot
+};
+const std::vector<Variant> kVariants = {{"ei-intact", false}, {"mlei", true}};
+
+// The BO of `mlei hexapod adapt --protocol mlei`, for the session: its settings, one thread per
+// session, and MLEI's likelihood pooled over each situation's maps.
+json session_bo(const RealityGapOptions& o, const Variant& v, int replicate) {
+  bo::Options bo = adaptation_bo_options(Protocol::kMlei);
+  bo.initial_samples = 0;
+  bo.threads = 1;
+  bo.seed = derive_seed(o.seed, {stream_tag("reality"), static_cast<std::uint64_t>(replicate)});
+  bo.selection = v.all_maps ? acquisition::PriorSelection::kMlei : acquisition::PriorSelection::kFixed;
+  bo.fixed_prior = 0;
+  if (v.all_maps)
+    for (std::size_t s = 0; s < prior_situations().size(); ++s)
+      bo.likelihood_groups.insert(bo.likelihood_groups.end(), static_cast<std::size_t>(o.maps_per_replicate),
+                                  static_cast<int>(s));
+  return bo::options_to_json(bo);
+}
+
+// One replicate: a session started over the maps, then `iterations` ask / run in the reality / tell.
+RealityRun run_one(const RealityGapOptions& o, const RealityCondition& c, const Variant& v, int replicate,
+                   const std::vector<std::filesystem::path>& maps, const hexapod::Scenario& reality,
+                   Progress& progress) {
+  const std::filesystem::path dir = o.work_dir / c.name / v.name / ("replicate-" + std::to_string(replicate));
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path config = dir / "bo.json";
+  std::ofstream(config) << session_bo(o, v, replicate).dump(2) << "\n";
+  std::vector<std::string> args{"--dir", (dir / "session").string(), "--bo-config", config.string(), "--maps"};
+  for (const auto& m : maps) args.push_back(m.string());
+  session::SessionClient client(o.session_executable, args, dir / "session.log");
+  RealityRun run{c.name, v.name, replicate, {}, {}};
+  double best = -std::numeric_limits<double>::infinity();
+  for (int t = 0; t < o.iterations; ++t) {
+    const json trial = client.call({{"op", "ask"}});
+    require(trial.value("ok", false), "reality gap: the session refused an ask: " + trial.dump());
+    const std::vector<double> genome = trial.at("genome").get<std::vector<double>>();
+    const double reward =
+        walked(hexapod::evaluate(reality, Eigen::Map<const Vector>(genome.data(), static_cast<Eigen::Index>(genome.size()))));
+    const json told = client.call({{"op", "tell"}, {"id", trial.at("id")}, {"reward", reward}});
+    require(told.value("ok", false), "reality gap: the session refused a tell: " + told.dump());
+    best = std::max(best, reward);
+    run.trials.push_back({trial.at("prior").get<std::string>(), trial.at("cell").get<std::size_t>(),
+                          trial.at("predicted").get<double>(), reward});
+    run.best.push_back(best);
+    progress.advance();
+  }
+  require(client.finish() == 0, "reality gap: the session of " + dir.string() + " did not end well (see its log)");
+  return run;
+}
+
+}  // namespace
+
+void GapOptions::validate() const {
+  require(gaits >= 2, "reality gap: gaits must be >= 2");
+  require(threads >= 0, "reality gap: threads must be >= 0");
+}
+
+GapMeasurement measure_reality_gap(const qd::GridArchive& map, const hexapod::Scenario& simulator,
+                                   const hexapod::Scenario& reality, const GapOptions& o) {
+  o.validate();
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<const qd::Elite*> elites = map.elites();
+  require(elites.size() >= 2, "reality gap: the map has fewer than 2 elites");
+  Rng rng(o.seed, {stream_tag("gap")});
+  const std::size_t n = std::min(o.gaits, elites.size());
+  std::vector<int> drawn = draw_map_indices(static_cast<int>(elites.size()), static_cast<int>(n), rng);
+  std::sort(drawn.begin(), drawn.end());
+  GapMeasurement g;
+  g.simulator.resize(n);
+  g.reality.resize(n);
+  std::vector<char> fell(n, 0);
+  Progress progress("gaits in the simulator and the reality", n, o.progress);
+  parallel_for(n, o.threads, [&](std::size_t i) {
+    const Vector& genome = elites[static_cast<std::size_t>(drawn[i])]->genome;
+    const hexapod::EpisodeResult sim = hexapod::evaluate(simulator, genome), real = hexapod::evaluate(reality, genome);
+    g.simulator[i] = walked(sim);
+    g.reality[i] = walked(real);
+    fell[i] = sim.alive && !real.alive;
+    progress.advance();
+  });
+  progress.finish();
+  for (int k : drawn) g.cells.push_back(elites[static_cast<std::size_t>(k)]->cell);
+  g.fell = static_cast<std::size_t>(std::count(fell.begin(), fell.end(), 1));
+  std::vector<double> loss(n);
+  for (std::size_t i = 0; i < n; ++i) loss[i] = g.simulator[i] - g.reality[i];
+  g.spearman = spearman_rho(g.simulator, g.reality);
+  g.median_simulator = quantile(g.simulator, 0.5);
+  g.median_reality = quantile(g.reality, 0.5);
+  g.median_loss = quantile(loss, 0.5);
+  g.seconds = seconds_since(start);
+  return g;
+}
+
+const std::vector<RealityCondition>& reality_conditions() {
+  static const std::vector<RealityCondition> conditions = {
+      {"rear-leg-removed", "rear left leg removed (a damage among the priors)", parse_situation("flat/remove:0"), true},
+      {"rear-leg-shortened", "rear left leg shortened (not among the priors)", parse_situation("flat/shorten:0"),
+       false},
+  };
+  return conditions;
+}
+
+void RealityGapOptions::validate() const {
+  prior_maps.validate();
+  hexapod::reality_model(reality);
+  require(replicates >= 1, "reality gap: replicates must be >= 1");
+  require(iterations >= 1, "reality gap: iterations must be >= 1");
+  require(maps_per_replicate >= 1 && maps_per_replicate <= prior_maps.maps_per_situation,
+          "reality gap: maps_per_replicate must be in 1..prior_maps.maps_per_situation (" +
+              std::to_string(prior_maps.maps_per_situation) + ")");
+  for (int t : test_iterations)
+    require(t >= 1 && t <= iterations,
+            "reality gap: test iteration " + std::to_string(t) + " is outside 1.." + std::to_string(iterations));
+  require(threads >= 0, "reality gap: threads must be >= 0");
+  require(!session_executable.empty(), "reality gap: session_executable (the mlei program) is not set");
+  require(!work_dir.empty(), "reality gap: work_dir is not set");
+}
+
+RealityGapResults run_reality_gap(const RealityGapOptions& o) {
+  o.validate();
+  const auto start = std::chrono::steady_clock::now();
+  for (const Situation& s : prior_situations()) prior_maps(s, o.prior_maps, o.maps);
+  std::filesystem::remove_all(o.work_dir);
+
+  // Each replicate's maps, drawn once and shared by both variants and both conditions; EI runs
+  // the first intact map drawn.
+  const std::size_t R = static_cast<std::size_t>(o.replicates);
+  std::vector<std::vector<std::filesystem::path>> drawn(R);
+  for (std::size_t r = 0; r < R; ++r) {
+    Rng rng(o.seed, {stream_tag("reality_maps"), r});
+    for (const Situation& s : prior_situations())
+      for (int k : draw_map_indices(o.prior_maps.maps_per_situation, o.maps_per_replicate, rng))
+        drawn[r].push_back(std::filesystem::absolute(prior_map_path(o.maps, s, k)));
+  }
+  std::vector<hexapod::Scenario> realities;
+  for (const RealityCondition& c : reality_conditions())
+    realities.emplace_back(c.situation.env, c.situation.damage, hexapod::ControllerKind::k54,
+                           hexapod::reality_model(o.reality));
+
+  RealityGapResults results;
+  for (const Variant& v : kVariants) results.variants.push_back(v.name);
+  const std::size_t C = reality_conditions().size(), V = kVariants.size();
+  const ReplicateRuns<RealityRun> runs = run_replicates<RealityRun>(
+      "reality-gap sessions", C * V, o.replicates, o.iterations, o.threads, o.progress,
+      [&](std::size_t job, int r, Progress& progress) {
+        const Variant& v = kVariants[job % V];
+        const std::vector<std::filesystem::path> maps =
+            v.all_maps ? drawn[static_cast<std::size_t>(r)]
+                       : std::vector<std::filesystem::path>{drawn[static_cast<std::size_t>(r)].front()};
+        return run_one(o, reality_conditions()[job / V], v, r, maps, realities[job / V], progress);
+      });
+  results.runs = runs.runs;
+  for (std::size_t c = 0; c < C; ++c) {
+    BestCurves best(V);
+    for (std::size_t v = 0; v < V; ++v)
+      for (std::size_t r = 0; r < R; ++r) best[v].push_back(results.runs[(c * V + v) * R + r].best);
+    results.comparisons.push_back(compare_variants(results.variants, best, o.test_iterations));
+  }
+  results.seconds = seconds_since(start);
+  return results;
+}
+
+std::string format_reality_gap(const RealityGapResults& results, const RealityGapOptions& o, const GapMeasurement& g) {
+  std::ostringstream out;
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "Reality gap (reality '%s': %s), %d replicates, %d maps per prior situation, %d trials\n\n",
+                o.reality.c_str(), tasks::hexapod::describe_reality(tasks::hexapod::reality_model(o.reality)).c_str(),
+                o.replicates, o.maps_per_replicate, o.iterations);
+  out << line;
+  out << "best distance walked (m), median (quartiles); MLEI against EI, two-sided Mann-Whitney U\n";
+  for (std::size_t c = 0; c < reality_conditions().size(); ++c) {
+    const Comparison& cmp = results.comparisons[c];
+    out << reality_conditions()[c].description << ":\n";
+    for (int t : o.test_iterations) {
+      std::snprintf(line, sizeof line, "  after %2d trials:", t);
+      out << line;
+      for (std::size_t v = 0; v < cmp.variants.size(); ++v) {
+        const std::size_t k = static_cast<std::size_t>(t - 1);
+        std::snprintf(line, sizeof line, "  %s %.3f (%.3f-%.3f)", cmp.variants[v].c_str(), cmp.median[v][k],
+                      cmp.q25[v][k], cmp.q75[v][k]);
+        out << line;
+      }
+      for (const VariantTest& test : cmp.tests)
+        if (test.step == t) {
+          std::snprintf(line, sizeof line, "  p = %.2g (MLEI %s)", test.p_value,
+                        test.reference_larger ? "higher" : "lower or equal");
+          out << line;
+        }
+      out << "\n";
+    }
+  }
+  std::snprintf(line, sizeof line,
+                "\nThe gap on %zu gaits of an intact flat-ground map: Spearman rho %.3f, median distance %.3f m in the "
+                "simulator and %.3f m in the reality (median loss %.3f m), %zu fell only in the reality\n",
+                g.simulator.size(), g.spearman, g.median_simulator, g.median_reality, g.median_loss, g.fell);
+  out << line;
+  return out.str();
+}
+
+void write_reality_gap(const RealityGapResults& results, const RealityGapOptions& o, const GapMeasurement& g,
+                       const std::filesystem::path& out) {
+  std::filesystem::create_directories(out);
+  write_file_atomically(out / "trials.csv", [&](std::ostream& f) {
+    CsvWriter csv(f, {"condition", "variant", "replicate", "trial", "prior", "cell", "predicted", "distance", "best"});
+    for (const RealityRun& r : results.runs)
+      for (std::size_t t = 0; t < r.trials.size(); ++t)
+        csv.row({r.condition, r.variant, std::to_string(r.replicate), std::to_string(t + 1), r.trials[t].prior,
+                 std::to_string(r.trials[t].cell), CsvWriter::number(r.trials[t].predicted),
+                 CsvWriter::number(r.trials[t].reward), CsvWriter::number(r.best[t])});
+  });
+  write_file_atomically(out / "gap.csv", [&](std::ostream& f) {
+    CsvWriter csv(f, {"cell", "simulator", "reality"});
+    for (std::size_t i = 0; i < g.cells.size(); ++i)
+      csv.row({std::to_string(g.cells[i]), CsvWriter::number(g.simulator[i]), CsvWriter::number(g.reality[i])});
+  });
+  write_file_atomically(out / "summary.txt", format_reality_gap(results, o, g));
+  json tests = json::object();
+  for (std::size_t c = 0; c < reality_conditions().size(); ++c)
+    tests[reality_conditions()[c].name] = tests_json(results.comparisons[c].tests, "trial");
+  const json setup = {
+      {"experiment", "reality gap (the paper's experiment 3)"},
+      {"reality", o.reality},
+      {"reality_physics", tasks::hexapod::describe_reality(tasks::hexapod::reality_model(o.reality))},
+      {"conditions", json::array()},
+      {"replicates", o.replicates},
+      {"iterations", o.iterations},
+      {"maps_per_replicate", o.maps_per_replicate},
+      {"maps_per_situation", o.prior_maps.maps_per_situation},
+      {"map_evaluations", o.prior_maps.evaluations},
+      {"seed", o.seed},
+      {"bo", bo::options_to_json(adaptation_bo_options(Protocol::kMlei))},
+      {"tests", tests},
+      {"gap", {{"gaits", g.simulator.size()}, {"spearman", g.spearman}, {"median_loss", g.median_loss},
+               {"median_simulator", g.median_simulator}, {"median_reality", g.median_reality}, {"fell", g.fell}}},
+      {"seconds", results.seconds}};
+  json j = setup;
+  for (const RealityCondition& c : reality_conditions())
+    j["conditions"].push_back({{"name", c.name}, {"situation", c.situation.name()}, {"among_priors", c.among_priors}});
+  write_file_atomically(out / "setup.json", j.dump(2) + "\n");
+}
+
+}  // namespace mlei::experiments

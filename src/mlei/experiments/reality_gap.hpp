@@ -1,0 +1,116 @@
+#pragma once
+// The reality gap, simulated (the paper's experiment 3, section IV-B): the priors are built in the
+// map simulator, the trials run in a "reality" that differs from it (tasks/hexapod/reality.hpp),
+// as on the physical robot. Two parts:
+//   - measure_reality_gap: how far a reality is from the map simulator, on the gaits of a map
+//     (Spearman's rho of their distances in the two, and the distance lost);
+//   - run_reality_gap: the adaptation of experiment 3 with the damage maps of experiment 2 (the
+//     intact robot and each leg removed, on flat ground), for the rear leg removed (a damage among
+//     the priors) and shortened (not among them), MLEI against EI with one map of the intact robot.
+//     Every replicate is a `mlei session` process driven over pipes (session::SessionClient), as a
+//     robot's program drives it, so the experiment runs the real interface end to end.
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "mlei/core/progress.hpp"
+#include "mlei/experiments/comparison.hpp"
+#include "mlei/experiments/hexapod_priors.hpp"
+#include "mlei/qd/grid_archive.hpp"
+#include "mlei/tasks/hexapod/scenario.hpp"
+
+namespace mlei::experiments {
+
+struct GapOptions {
+  std::size_t gaits = 200;  ///< elites drawn from the map (all of them when it has fewer)
+  std::uint64_t seed = 1;   ///< which elites
+  int threads = 0;          ///< 0 = all cores; the result does not depend on it
+  ProgressSink progress;
+
+  /// Throws InputError naming the first bad field.
+  void validate() const;
+};
+
+struct GapMeasurement {
+  std::vector<std::size_t> cells;        ///< the elites' cells, increasing
+  std::vector<double> simulator, reality;  ///< each gait's distance (m) in the two
+  double spearman = 0;                   ///< rank correlation of the two
+  double median_simulator = 0, median_reality = 0;
+  double median_loss = 0;  ///< median of simulator - reality (m)
+  std::size_t fell = 0;    ///< gaits that stay up in the simulator and turn over or fail in reality
+  double seconds = 0;
+};
+
+/// Runs `gaits` elites of `map` (their genomes, with the scenarios' controller) in both scenarios.
+/// Throws InputError when the map has fewer than 2 elites or a genome does not fit the controller.
+GapMeasurement measure_reality_gap(const qd::GridArchive& map, const tasks::hexapod::Scenario& simulator,
+                                   const tasks::hexapod::Scenario& reality, const GapOptions& options);
+
+/// A robot the reality-gap experiment adapts.
+struct RealityCondition {
+  std::string name;  ///< e.g. "rear-leg-removed"
+  std::string description;
+  Situation situation;  ///< on flat ground, in the reality
+  bool among_priors;    ///< whether the priors include this damage
+};
+/// The paper's two: the rear left leg removed (among the priors), shortened (not among them).
+const std::vector<RealityCondition>& reality_conditions();
+
+struct RealityGapOptions {
+  std::filesystem::path maps = "results/hexapod_maps";  ///< the prior maps' cache (hexapod_priors.hpp)
+  PriorMapOptions prior_maps;                           ///< how missing maps are built
+  std::string reality = "default";                      ///< tasks::hexapod::reality_model
+  int replicates = 30;                                  ///< the paper had 5, on the robot
+  int iterations = 10;                                  ///< trials per replicate (the paper's 10)
+  int maps_per_replicate = 5;                           ///< drawn per prior situation (35 maps for MLEI)
+  std::vector<int> test_iterations{5, 10};
+  std::uint64_t seed = 1;
+  int threads = 0;  ///< sessions run at once (0 = all cores); the results do not depend on it
+  /// The `mlei` executable whose `mlei session` the replicates talk to.
+  std::filesystem::path session_executable;
+  /// The sessions' folders (one per replicate, kept for inspection); replaced if it exists.
+  std::filesystem::path work_dir;
+  ProgressSink progress;
+
+  /// Throws InputError naming the first bad field.
+  void validate() const;
+};
+
+/// One trial, as the session proposed it and the reality answered.
+struct RealityTrial {
+  std::string prior;  ///< the map's file name
+  std::size_t cell = 0;
+  double predicted = 0;  ///< the map's distance for the cell
+  double reward = 0;     ///< the distance walked in the reality (0 when it fell)
+};
+
+struct RealityRun {
+  std::string condition, variant;
+  int replicate = 0;
+  std::vector<RealityTrial> trials;
+  std::vector<double> best;  ///< best distance after each trial
+};
+
+struct RealityGapResults {
+  std::vector<std::string> variants;  ///< "ei-intact", "mlei"
+  std::vector<RealityRun> runs;       ///< condition-major, then variant, then replicate
+  /// Per condition (reality_conditions() order): quartiles and MLEI against EI.
+  std::vector<Comparison> comparisons;
+  double seconds = 0;
+};
+
+/// Builds the missing prior maps, then runs every (condition, variant, replicate).
+RealityGapResults run_reality_gap(const RealityGapOptions& options);
+
+/// The table of summary.txt: per condition and test iteration, the median (quartiles) of each
+/// variant's best distance and MLEI's two-sided Mann-Whitney U p-value against EI; then the gap.
+std::string format_reality_gap(const RealityGapResults& results, const RealityGapOptions& options,
+                               const GapMeasurement& gap);
+/// Writes trials.csv (one row per trial), summary.txt, gap.csv (each measured gait in the two) and
+/// setup.json into `out` (created), each atomically.
+void write_reality_gap(const RealityGapResults& results, const RealityGapOptions& options, const GapMeasurement& gap,
+                       const std::filesystem::path& out);
+
+}  // namespace mlei::experiments

@@ -1,0 +1,90 @@
+// The simulated reality gap at a tiny budget: the gap of a reality with itself is none, the
+// experiment runs every replicate through a real `mlei session` (its journal holds the trials),
+// and its results depend only on the seed, not on how many sessions run at once.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "mlei/core/error.hpp"
+#include "mlei/experiments/reality_gap.hpp"
+#include "mlei/tasks/hexapod/reality.hpp"
+#include "run_mlei.hpp"
+
+using namespace mlei;
+namespace fs = std::filesystem;
+
+namespace {
+
+experiments::RealityGapOptions tiny(const fs::path& dir, int threads) {
+  experiments::RealityGapOptions o;
+  o.maps = dir / "maps";
+  o.prior_maps.maps_per_situation = 1;
+  o.prior_maps.evaluations = 400;
+  o.replicates = 2;
+  o.iterations = 3;
+  o.maps_per_replicate = 1;
+  o.test_iterations = {3};
+  o.threads = threads;
+  o.session_executable = test::kMlei;
+  o.work_dir = dir / ("sessions" + std::to_string(threads));
+  return o;
+}
+
+std::size_t lines(const fs::path& file) {
+  std::ifstream in(file);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST(RealityGap, ARealityHasNoGapWithItselfAndTheDefaultOneHasSome) {
+  const fs::path dir = test::fresh_dir("mlei_reality_gap_measure");
+  experiments::PriorMapOptions maps;
+  maps.maps_per_situation = 1;
+  maps.evaluations = 400;
+  const qd::GridArchive map = experiments::prior_maps(experiments::parse_situation("flat"), maps, dir).front();
+  experiments::GapOptions g;
+  g.gaits = 12;
+  const tasks::hexapod::Scenario sim;
+  const experiments::GapMeasurement same = experiments::measure_reality_gap(map, sim, sim, g);
+  EXPECT_EQ(same.simulator, same.reality);
+  EXPECT_DOUBLE_EQ(same.spearman, 1.0);
+  EXPECT_EQ(same.median_loss, 0.0);
+  const tasks::hexapod::Scenario real(tasks::hexapod::Environment::kFlat, {}, tasks::hexapod::ControllerKind::k54,
+                                      tasks::hexapod::reality_model("default"));
+  const experiments::GapMeasurement gap = experiments::measure_reality_gap(map, sim, real, g);
+  EXPECT_EQ(gap.simulator, same.simulator);  // the same gaits, drawn by the seed
+  EXPECT_NE(gap.reality, gap.simulator);
+  EXPECT_LT(gap.spearman, 1.0);
+  g.gaits = 1;
+  EXPECT_THROW(experiments::measure_reality_gap(map, sim, real, g), InputError);
+}
+
+TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
+  const fs::path dir = test::fresh_dir("mlei_reality_gap_run");
+  const experiments::RealityGapResults one = experiments::run_reality_gap(tiny(dir, 1));
+  const experiments::RealityGapResults two = experiments::run_reality_gap(tiny(dir, 2));
+  ASSERT_EQ(one.runs.size(), 2u * 2u * 2u);  // conditions x variants x replicates
+  ASSERT_EQ(one.comparisons.size(), 2u);
+  for (std::size_t i = 0; i < one.runs.size(); ++i) {
+    const experiments::RealityRun &a = one.runs[i], &b = two.runs[i];
+    ASSERT_EQ(a.trials.size(), 3u);
+    EXPECT_EQ(a.best, b.best) << a.condition << " " << a.variant << " " << a.replicate;
+    for (std::size_t t = 0; t < a.trials.size(); ++t) EXPECT_EQ(a.trials[t].cell, b.trials[t].cell);
+    // EI runs one map, the intact robot's; the session's journal holds every trial.
+    if (a.variant == "ei-intact")
+      for (const auto& t : a.trials) EXPECT_EQ(t.prior.rfind("flat-none-", 0), 0u) << t.prior;
+    EXPECT_EQ(lines(dir / "sessions1" / a.condition / a.variant / ("replicate-" + std::to_string(a.replicate)) /
+                    "session" / "journal.jsonl"),
+              3u);
+  }
+  experiments::RealityGapOptions bad = tiny(dir, 1);
+  bad.maps_per_replicate = 2;  // of 1 map per situation
+  EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
+  bad = tiny(dir, 1);
+  bad.reality = "mars";
+  EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
+}

@@ -1,0 +1,52 @@
+"""python/plot_reality_gap.py: the best-so-far arrays it reads from trials.csv, and the figure files."""
+import csv
+import json
+import os
+import sys
+import tempfile
+import unittest
+from pathlib import Path
+
+sys.path.insert(0, os.environ.get("MLEI_PYTHON_DIR", str(Path(__file__).resolve().parents[2] / "python")))
+import plot_reality_gap  # noqa: E402
+
+
+def write_trials(folder, best):
+    """best[(condition, variant)] = list of replicates' best-so-far lists; written as trials.csv."""
+    path = Path(folder) / "trials.csv"
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["condition", "variant", "replicate", "trial", "prior", "cell", "predicted", "distance", "best"])
+        for (cond, var), reps in best.items():
+            for r, curve in enumerate(reps):
+                for t, b in enumerate(curve):
+                    w.writerow([cond, var, r, t + 1, "flat-none-0.bin", 7, 1.0, b, b])
+    return path
+
+
+class PlotRealityGap(unittest.TestCase):
+    def setUp(self):
+        self.best = {(c, v): [[0.1 * (r + 1), 0.2 * (r + 1)] for r in range(3)]
+                     for c in ("rear-leg-removed", "rear-leg-shortened") for v in ("ei-intact", "mlei")}
+
+    def test_reads_one_row_per_replicate_in_trial_order(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = write_trials(d, self.best)
+            with open(path, newline="") as f:
+                arrays = plot_reality_gap.best_by(list(csv.DictReader(f)))
+        self.assertEqual(arrays[("rear-leg-removed", "mlei")].shape, (3, 2))
+        self.assertAlmostEqual(arrays[("rear-leg-removed", "mlei")][2, 1], 0.6)
+
+    def test_writes_png_and_svg_with_the_p_values_of_setup_json(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = write_trials(d, self.best)
+            tests = {c: [{"baseline": "ei-intact", "trial": 2, "p_value": 0.003, "u": 9, "mlei_higher": True}]
+                     for c in ("rear-leg-removed", "rear-leg-shortened")}
+            (Path(d) / "setup.json").write_text(json.dumps({"tests": tests}))
+            self.assertEqual(plot_reality_gap.main(["plot", str(path), str(Path(d) / "fig")]), 0)
+            self.assertGreater((Path(d) / "fig.png").stat().st_size, 1000)
+            self.assertIn("p = 0.003", (Path(d) / "fig.svg").read_text())
+
+
+if __name__ == "__main__":
+    unittest.main()
