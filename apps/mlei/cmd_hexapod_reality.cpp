@@ -44,6 +44,8 @@ void check(CheckArgs& a) {
   std::printf("median distance: %.3f m in the simulator, %.3f m in the reality; median loss %.3f m\n",
               g.median_simulator, g.median_reality, g.median_loss);
   std::printf("fell only in the reality: %zu\n", g.fell);
+  std::printf("the simulator's best tenth keeps %.0f %% of its distance in the reality (median)\n",
+              100 * g.best_tenth_kept);
   if (!a.out.empty()) {
     write_file_atomically(a.out, [&](std::ostream& f) {
       CsvWriter csv(f, {"cell", "simulator", "reality"});

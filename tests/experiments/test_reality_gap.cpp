@@ -53,6 +53,7 @@ TEST(RealityGap, ARealityHasNoGapWithItselfAndTheDefaultOneHasSome) {
   EXPECT_EQ(same.simulator, same.reality);
   EXPECT_DOUBLE_EQ(same.spearman, 1.0);
   EXPECT_EQ(same.median_loss, 0.0);
+  EXPECT_DOUBLE_EQ(same.best_tenth_kept, 1.0);
   const tasks::hexapod::Scenario real(tasks::hexapod::Environment::kFlat, {}, tasks::hexapod::ControllerKind::k54,
                                       tasks::hexapod::reality_model("default"));
   const experiments::GapMeasurement gap = experiments::measure_reality_gap(map, sim, real, g);

@@ -130,6 +130,13 @@ GapMeasurement measure_reality_gap(const qd::GridArchive& map, const hexapod::Sc
   g.median_simulator = quantile(g.simulator, 0.5);
   g.median_reality = quantile(g.reality, 0.5);
   g.median_loss = quantile(loss, 0.5);
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return g.simulator[a] > g.simulator[b]; });
+  std::vector<double> kept;
+  for (std::size_t i = 0; i < std::max<std::size_t>(1, n / 10); ++i)
+    if (g.simulator[order[i]] > 0) kept.push_back(g.reality[order[i]] / g.simulator[order[i]]);
+  g.best_tenth_kept = kept.empty() ? 0.0 : quantile(kept, 0.5);
   g.seconds = seconds_since(start);
   return g;
 }
@@ -235,8 +242,10 @@ std::string format_reality_gap(const RealityGapResults& results, const RealityGa
   }
   std::snprintf(line, sizeof line,
                 "\nThe gap on %zu gaits of an intact flat-ground map: Spearman rho %.3f, median distance %.3f m in the "
-                "simulator and %.3f m in the reality (median loss %.3f m), %zu fell only in the reality\n",
-                g.simulator.size(), g.spearman, g.median_simulator, g.median_reality, g.median_loss, g.fell);
+                "simulator and %.3f m in the reality (median loss %.3f m), %zu fell only in the reality; the simulator's best "
+                "tenth keeps %.0f %% of its distance (median)\n",
+                g.simulator.size(), g.spearman, g.median_simulator, g.median_reality, g.median_loss, g.fell,
+                100 * g.best_tenth_kept);
   out << line;
   return out.str();
 }
@@ -275,7 +284,8 @@ void write_reality_gap(const RealityGapResults& results, const RealityGapOptions
       {"bo", bo::options_to_json(adaptation_bo_options(Protocol::kMlei))},
       {"tests", tests},
       {"gap", {{"gaits", g.simulator.size()}, {"spearman", g.spearman}, {"median_loss", g.median_loss},
-               {"median_simulator", g.median_simulator}, {"median_reality", g.median_reality}, {"fell", g.fell}}},
+               {"median_simulator", g.median_simulator}, {"median_reality", g.median_reality}, {"fell", g.fell},
+               {"best_tenth_kept", g.best_tenth_kept}}},
       {"seconds", results.seconds}};
   json j = setup;
   for (const RealityCondition& c : reality_conditions())

@@ -39,6 +39,9 @@ struct GapMeasurement {
   double spearman = 0;                   ///< rank correlation of the two
   double median_simulator = 0, median_reality = 0;
   double median_loss = 0;  ///< median of simulator - reality (m)
+  /// What the best gaits keep: over the simulator's best tenth (at least one gait), the median of
+  /// reality / simulator distance. The gaits a BO tries first are these, so this is the gap it meets.
+  double best_tenth_kept = 0;
   std::size_t fell = 0;    ///< gaits that stay up in the simulator and turn over or fail in reality
   double seconds = 0;
 };
