@@ -76,8 +76,9 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
     EXPECT_EQ(a.best, b.best) << a.condition << " " << a.variant << " " << a.replicate;
     for (std::size_t t = 0; t < a.trials.size(); ++t) EXPECT_EQ(a.trials[t].cell, b.trials[t].cell);
     // EI runs one map, the intact robot's; the session's journal holds every trial.
-    if (a.variant == "ei-intact")
+    if (a.variant == "ei-intact") {
       for (const auto& t : a.trials) EXPECT_EQ(t.prior.rfind("flat-none-", 0), 0u) << t.prior;
+    }
     EXPECT_EQ(lines(dir / "sessions1" / a.condition / a.variant / ("replicate-" + std::to_string(a.replicate)) /
                     "session" / "journal.jsonl"),
               3u);
