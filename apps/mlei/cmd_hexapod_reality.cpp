@@ -7,8 +7,6 @@
 
 #include "commands.hpp"
 #include "figures.hpp"
-#include "mlei/core/atomic_file.hpp"
-#include "mlei/core/csv.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/experiments/reality_gap.hpp"
 #include "mlei/io/map_file.hpp"
@@ -47,11 +45,7 @@ void check(CheckArgs& a) {
   std::printf("the simulator's best tenth keeps %.0f %% of its distance in the reality (median)\n",
               100 * g.best_tenth_kept);
   if (!a.out.empty()) {
-    write_file_atomically(a.out, [&](std::ostream& f) {
-      CsvWriter csv(f, {"cell", "simulator", "reality"});
-      for (std::size_t i = 0; i < g.cells.size(); ++i)
-        csv.row({std::to_string(g.cells[i]), CsvWriter::number(g.simulator[i]), CsvWriter::number(g.reality[i])});
-    });
+    experiments::write_gap_csv(a.out, g);
     std::printf("wrote %s\n", a.out.c_str());
   }
 }

@@ -88,8 +88,8 @@ std::size_t GridShape::cell_of(const Vector& descriptor) const {
   return cell;
 }
 
-// A plain scan in a fixed order: the same cell on every machine, and at the sizes of CVT maps (up
-// to some 10^4 centroids) a few microseconds, small beside an evaluation.
+// A plain scan in a fixed order: the same cell on every machine. Linear in K (about 2 us at
+// K = 1000, docs/map-elites.md), small beside a hexapod episode.
 std::size_t GridShape::nearest_centroid(const Vector& descriptor) const {
   const Eigen::Index dims = centroids.rows();
   Vector scale(dims), x(dims);

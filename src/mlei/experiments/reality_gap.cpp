@@ -250,6 +250,14 @@ std::string format_reality_gap(const RealityGapResults& results, const RealityGa
   return out.str();
 }
 
+void write_gap_csv(const std::filesystem::path& path, const GapMeasurement& g) {
+  write_file_atomically(path, [&](std::ostream& f) {
+    CsvWriter csv(f, {"cell", "simulator", "reality"});
+    for (std::size_t i = 0; i < g.cells.size(); ++i)
+      csv.row({std::to_string(g.cells[i]), CsvWriter::number(g.simulator[i]), CsvWriter::number(g.reality[i])});
+  });
+}
+
 void write_reality_gap(const RealityGapResults& results, const RealityGapOptions& o, const GapMeasurement& g,
                        const std::filesystem::path& out) {
   std::filesystem::create_directories(out);
@@ -261,16 +269,12 @@ void write_reality_gap(const RealityGapResults& results, const RealityGapOptions
                  std::to_string(r.trials[t].cell), CsvWriter::number(r.trials[t].predicted),
                  CsvWriter::number(r.trials[t].reward), CsvWriter::number(r.best[t])});
   });
-  write_file_atomically(out / "gap.csv", [&](std::ostream& f) {
-    CsvWriter csv(f, {"cell", "simulator", "reality"});
-    for (std::size_t i = 0; i < g.cells.size(); ++i)
-      csv.row({std::to_string(g.cells[i]), CsvWriter::number(g.simulator[i]), CsvWriter::number(g.reality[i])});
-  });
+  write_gap_csv(out / "gap.csv", g);
   write_file_atomically(out / "summary.txt", format_reality_gap(results, o, g));
   json tests = json::object();
   for (std::size_t c = 0; c < reality_conditions().size(); ++c)
     tests[reality_conditions()[c].name] = tests_json(results.comparisons[c].tests, "trial");
-  const json setup = {
+  json setup = {
       {"experiment", "reality gap (the paper's experiment 3)"},
       {"reality", o.reality},
       {"reality_physics", tasks::hexapod::describe_reality(tasks::hexapod::reality_model(o.reality))},
@@ -287,10 +291,9 @@ void write_reality_gap(const RealityGapResults& results, const RealityGapOptions
                {"median_simulator", g.median_simulator}, {"median_reality", g.median_reality}, {"fell", g.fell},
                {"best_tenth_kept", g.best_tenth_kept}}},
       {"seconds", results.seconds}};
-  json j = setup;
   for (const RealityCondition& c : reality_conditions())
-    j["conditions"].push_back({{"name", c.name}, {"situation", c.situation.name()}, {"among_priors", c.among_priors}});
-  write_file_atomically(out / "setup.json", j.dump(2) + "\n");
+    setup["conditions"].push_back({{"name", c.name}, {"situation", c.situation.name()}, {"among_priors", c.among_priors}});
+  write_file_atomically(out / "setup.json", setup.dump(2) + "\n");
 }
 
 }  // namespace mlei::experiments

@@ -111,6 +111,9 @@ RealityGapResults run_reality_gap(const RealityGapOptions& options);
 /// variant's best distance and MLEI's two-sided Mann-Whitney U p-value against EI; then the gap.
 std::string format_reality_gap(const RealityGapResults& results, const RealityGapOptions& options,
                                const GapMeasurement& gap);
+/// One row per measured gait: cell, simulator, reality (distances in m); written atomically.
+void write_gap_csv(const std::filesystem::path& path, const GapMeasurement& gap);
+
 /// Writes trials.csv (one row per trial), summary.txt, gap.csv (each measured gait in the two) and
 /// setup.json into `out` (created), each atomically.
 void write_reality_gap(const RealityGapResults& results, const RealityGapOptions& options, const GapMeasurement& gap,
