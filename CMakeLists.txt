@@ -8,6 +8,10 @@ option(MLEI_BUILD_APPS "Build the mlei command line" ON)
 option(MLEI_WITH_HEXAPOD "Build the MuJoCo hexapod simulator" ON)
 option(MLEI_WITH_MPI "Build distributed MAP-Elites over MPI" ON)
 option(MLEI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The Python package (`import mlei`, python/mlei): AUTO builds it where pybind11-dev and python3-dev
+# are installed (and not under the sanitizers, whose runtime Python does not load); ON requires them.
+set(MLEI_PYTHON AUTO CACHE STRING "Build the Python package: AUTO, ON or OFF")
+set_property(CACHE MLEI_PYTHON PROPERTY STRINGS AUTO ON OFF)
 # The instruction set (-march). Every BO decision depends on the arithmetic (vector width, fused
 # multiply-adds), so the default is a fixed level: the same binaries give the same results, bit
 # for bit, on every CPU that runs them (on x86-64: x86-64-v3, AVX2 + FMA, the CPUs of 2015 on).
@@ -54,6 +58,29 @@ find_package(TBB REQUIRED)
 find_package(Threads REQUIRED)
 find_library(CERF_LIBRARY cerf REQUIRED)
 
+# The Python package links the static libraries into a shared module: they must then be
+# position-independent code (no effect on the arithmetic).
+set(MLEI_BUILD_PYTHON OFF)
+if(MLEI_PYTHON AND NOT MLEI_SANITIZE)
+  # Debian's interpreter first: python3-numpy and python3-pandas are installed for it.
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  if(MLEI_PYTHON STREQUAL "ON")
+    find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+    find_package(pybind11 2.10 CONFIG REQUIRED)
+  else()
+    find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+    find_package(pybind11 2.10 CONFIG QUIET)
+  endif()
+  if(Python_FOUND AND pybind11_FOUND)
+    set(MLEI_BUILD_PYTHON ON)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(STATUS "mlei: no Python package (install pybind11-dev and python3-dev, or set MLEI_PYTHON=OFF)")
+  endif()
+endif()
+
 include(GNUInstallDirs)
 
 # Libraries ------------------------------------------------------------------
@@ -94,6 +121,9 @@ endif()
 
 if(MLEI_BUILD_APPS)
   add_subdirectory(apps/mlei)
+endif()
+if(MLEI_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(MLEI_BUILD_TESTS)
   enable_testing()

@@ -12,7 +12,7 @@ PACKAGES=(
   libmujoco-dev libqhull-dev libosmesa6-dev libgif-dev zlib1g-dev
   libopenmpi-dev openmpi-bin
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
-  python3 python3-matplotlib python3-numpy
+  python3 python3-matplotlib python3-numpy python3-dev pybind11-dev python3-pandas python3-pytest
 )
 
 missing=()

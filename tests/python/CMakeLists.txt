@@ -20,3 +20,17 @@ if(MLEI_SYSTEM_PYTHON AND TARGET mlei_cli AND MLEI_WITH_HEXAPOD)
   set_tests_properties(python.session_client PROPERTIES ENVIRONMENT "MLEI_BINARY=$<TARGET_FILE:mlei_cli>"
                                                         LABELS no-sanitize TIMEOUT 300)
 endif()
+
+# The Python package (python/mlei), with pytest: each file against closed forms and against the
+# C++ library's own results (through the command line) for the same seeds.
+if(TARGET mlei_python AND TARGET mlei_cli)
+  file(GLOB package_tests ${CMAKE_CURRENT_SOURCE_DIR}/package/test_*.py)
+  foreach(test_file ${package_tests})
+    get_filename_component(name ${test_file} NAME_WE)
+    add_test(NAME python.package.${name} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/package)
+    set_tests_properties(python.package.${name} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MLEI_BINARY=$<TARGET_FILE:mlei_cli>;MLEI_SHARED_DIR=${MLEI_SHARED_DIR}"
+      LABELS no-sanitize TIMEOUT 600)
+  endforeach()
+endif()

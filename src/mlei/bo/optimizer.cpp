@@ -109,10 +109,20 @@ Optimizer::Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> 
     const auto j = static_cast<Eigen::Index>(p);
     // Only what the search needs: the values a prior knows. An imputation (a map's empty cell)
     // is computed in tell(), if ever that candidate is run.
+    std::vector<Eigen::Index> rows;
     for (Eigen::Index i = 0; i < N; ++i) {
       known(i, j) = priors_[p]->knows(candidates.col(i));
-      values(i, j) = known(i, j) ? priors_[p]->value_at(candidates.col(i)).value : 0.0;
+      if (known(i, j)) rows.push_back(i);
     }
+    // One batched call (Prior::evaluate) for the values it knows: a prior that computes them in
+    // bulk (a simulator, a Python function) is then called once.
+    Matrix X(candidates.rows(), static_cast<Eigen::Index>(rows.size()));
+    for (std::size_t k = 0; k < rows.size(); ++k) X.col(static_cast<Eigen::Index>(k)) = candidates.col(rows[k]);
+    const Vector v = priors_[p]->evaluate(X);
+    require(v.size() == X.cols(), "BO: prior '" + priors_[p]->name() + "' gave " + std::to_string(v.size()) +
+                                      " values for " + std::to_string(X.cols()) + " candidates");
+    values.col(j).setZero();
+    for (std::size_t k = 0; k < rows.size(); ++k) values(rows[k], j) = v[static_cast<Eigen::Index>(k)];
   });
   require(values.allFinite(), "BO: a prior gave a non-finite value on the candidate set");
   for (Eigen::Index p = 0; p < P; ++p)

@@ -10,7 +10,7 @@ std::uint64_t splitmix64(std::uint64_t z) {
 }
 }  // namespace
 
-std::uint64_t derive_seed(std::uint64_t seed, std::initializer_list<std::uint64_t> path) {
+std::uint64_t derive_seed(std::uint64_t seed, std::span<const std::uint64_t> path) {
   std::uint64_t s = splitmix64(seed);
   for (std::uint64_t id : path) s = splitmix64(s ^ splitmix64(id + 0x632be59bd9b4e019ULL));
   return s;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <random>
+#include <span>
 #include <string_view>
 
 #include "mlei/core/types.hpp"
@@ -11,7 +12,10 @@
 namespace mlei {
 
 /// Mixes a seed with a path of stream identifiers (SplitMix64 finaliser at each step).
-std::uint64_t derive_seed(std::uint64_t seed, std::initializer_list<std::uint64_t> path);
+std::uint64_t derive_seed(std::uint64_t seed, std::span<const std::uint64_t> path);
+inline std::uint64_t derive_seed(std::uint64_t seed, std::initializer_list<std::uint64_t> path) {
+  return derive_seed(seed, std::span<const std::uint64_t>(path.begin(), path.size()));
+}
 
 /// A readable tag for a random stream, for derive_seed paths: the bytes of a short name, e.g.
 /// stream_tag("maps") = 0x6d617073. Names of up to 8 characters give distinct tags.

@@ -1,0 +1,294 @@
+// Priors and the optimiser: mlei.Prior and its kinds, mlei.Optimizer's core, the BO options.
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "bindings.hpp"
+#include "convert.hpp"
+#include "mlei/bo/optimizer.hpp"
+#include "mlei/bo/options_json.hpp"
+#include "mlei/core/error.hpp"
+#include "mlei/prior/map_prior.hpp"
+#include "mlei/qd/map_priors.hpp"
+
+namespace mlei::python {
+namespace {
+
+/// A prior written in Python. Vectorised (the default): f receives an (n, d) array and returns n
+/// values, so a simulator can batch; otherwise f receives one point (a (d,) array) and returns a
+/// number. The library may call it from its worker threads: each call takes the GIL.
+class PythonPrior final : public prior::Prior {
+ public:
+  PythonPrior(py::object f, std::string name, bool vectorized)
+      : f_(std::make_unique<py::object>(std::move(f))), name_(std::move(name)), vectorized_(vectorized) {
+    require(PyCallable_Check(f_->ptr()), "FunctionPrior '" + name_ + "': f is not callable");
+  }
+  ~PythonPrior() override {
+    py::gil_scoped_acquire gil;
+    f_.reset();
+  }
+  double operator()(const Vector& x) const override { return evaluate(Matrix(x))[0]; }
+  Vector evaluate(const Matrix& X) const override {
+    py::gil_scoped_acquire gil;
+    if (vectorized_) return values((*f_)(points_to_numpy(X)), X.cols());
+    Vector out(X.cols());
+    for (Eigen::Index i = 0; i < X.cols(); ++i) out[i] = values((*f_)(to_numpy(X.col(i))), 1)[0];
+    return out;
+  }
+  std::string name() const override { return name_; }
+  bool vectorized() const { return vectorized_; }
+
+ private:
+  Vector values(const py::object& result, Eigen::Index n) const {
+    const Vector v = to_vector(result, "prior '" + name_ + "'", static_cast<long>(n));
+    require_finite(v, "prior '" + name_ + "' returned a non-finite value");
+    return v;
+  }
+  std::unique_ptr<py::object> f_;
+  std::string name_;
+  bool vectorized_;
+};
+
+using PriorHolder = std::shared_ptr<prior::Prior>;
+
+/// An item of Optimizer's `priors`: an mlei.Prior, a callable (a vectorised FunctionPrior) or a number.
+prior::PriorPtr to_prior(const py::handle& item, std::size_t index) {
+  if (py::isinstance<prior::Prior>(item)) return item.cast<PriorHolder>();
+  if (PyCallable_Check(item.ptr())) {
+    const std::string name = py::hasattr(item, "__name__") ? py::str(item.attr("__name__")).cast<std::string>()
+                                                           : "prior " + std::to_string(index);
+    return std::make_shared<PythonPrior>(py::reinterpret_borrow<py::object>(item), name, true);
+  }
+  if (PyFloat_Check(item.ptr()) || PyLong_Check(item.ptr()))
+    return std::make_shared<prior::ConstantPrior>(item.cast<double>());
+  throw InputError("priors[" + std::to_string(index) + "]: expected an mlei.Prior, a callable or a number, got " +
+                   std::string(py::str(py::type::handle_of(item).attr("__name__"))));
+}
+
+bo::Options to_options(const py::dict& options) {
+  return bo::options_from_json(to_json(options, "options"), bo::Options{});
+}
+
+Box to_box(const py::handle& bounds) {
+  const Matrix b = to_points(bounds, "bounds", 2);  // 2 x d: row 0 the lower bounds, row 1 the upper
+  return Box(b.row(0).transpose(), b.row(1).transpose());
+}
+
+class PyOptimizer {
+ public:
+  PyOptimizer(const py::handle& bounds, const py::handle& priors, const py::handle& candidates,
+              const py::dict& options) {
+    Box space = to_box(bounds);
+    std::vector<prior::PriorPtr> list;
+    require(py::isinstance<py::sequence>(priors) && !py::isinstance<py::str>(priors),
+            "priors: expected a list of priors");
+    std::size_t k = 0;
+    for (py::handle item : priors) list.push_back(to_prior(item, k++));
+    bo::Options o = to_options(options);
+    if (candidates.is_none()) {
+      py::gil_scoped_release nogil;
+      opt_ = std::make_unique<bo::Optimizer>(std::move(space), std::move(list), o);
+    } else {
+      Matrix c = to_points(candidates, "candidates", space.dim());
+      py::gil_scoped_release nogil;
+      opt_ = std::make_unique<bo::Optimizer>(std::move(space), std::move(c), std::move(list), o);
+    }
+  }
+  ~PyOptimizer() {
+    // The priors may hold Python objects: release them with the GIL (it is held here).
+    opt_.reset();
+  }
+
+  bo::Suggestion ask() {
+    py::gil_scoped_release nogil;
+    return opt_->ask();
+  }
+  void tell(const py::handle& x, double reward) {
+    const Vector v = to_vector(x, "x", opt_->space().dim());
+    py::gil_scoped_release nogil;
+    opt_->tell(v, reward);
+  }
+  bo::Optimizer& get() { return *opt_; }
+
+ private:
+  std::unique_ptr<bo::Optimizer> opt_;
+};
+
+py::dict trace_columns(const bo::Optimizer& opt) {
+  const bo::Trace& t = opt.trace();
+  const auto n = static_cast<py::ssize_t>(t.size());
+  const auto d = static_cast<py::ssize_t>(opt.space().dim());
+  const auto P = static_cast<py::ssize_t>(opt.priors().size());
+  py::array_t<long> iteration(n), prior(n), candidate(n);
+  py::array_t<double> x({n, d}), reward(n), best(n), acquisition(n), score(n), seconds(n), ll({n, P});
+  py::array_t<bool> random(n), repeat(n);
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const bo::TraceEntry& e = t[static_cast<std::size_t>(i)];
+    iteration.mutable_at(i) = e.iteration;
+    prior.mutable_at(i) = e.prior;
+    candidate.mutable_at(i) = e.candidate;
+    for (py::ssize_t k = 0; k < d; ++k) x.mutable_at(i, k) = e.x[k];
+    reward.mutable_at(i) = e.reward;
+    best.mutable_at(i) = e.best_reward;
+    acquisition.mutable_at(i) = e.acquisition;
+    score.mutable_at(i) = e.score;
+    seconds.mutable_at(i) = e.seconds;
+    random.mutable_at(i) = e.random;
+    repeat.mutable_at(i) = e.repeat;
+    for (py::ssize_t p = 0; p < P; ++p)
+      ll.mutable_at(i, p) = e.log_likelihoods.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                                      : e.log_likelihoods[static_cast<std::size_t>(p)];
+  }
+  py::dict out;
+  out["iteration"] = iteration;
+  out["x"] = x;
+  out["reward"] = reward;
+  out["best_reward"] = best;
+  out["prior"] = prior;
+  out["candidate"] = candidate;
+  out["acquisition"] = acquisition;
+  out["score"] = score;
+  out["random"] = random;
+  out["repeat"] = repeat;
+  out["seconds"] = seconds;
+  out["log_likelihoods"] = ll;
+  return out;
+}
+
+void bind_priors(py::module_& m) {
+  py::class_<prior::Prior, PriorHolder>(m, "Prior",
+                                        "A prior mean of the GP (what a policy's reward is expected to be).")
+      .def(
+          "__call__",
+          [](const prior::Prior& p, const py::handle& X) {
+            const Matrix points = to_points(X, "X");
+            Vector v;
+            {
+              py::gil_scoped_release nogil;
+              v = p.evaluate(points);
+            }
+            return to_numpy(v);
+          },
+          py::arg("X"), "The prior's values at the rows of X (an (n, d) array): n values.")
+      .def_property_readonly("name", &prior::Prior::name)
+      .def("__repr__", [](const prior::Prior& p) { return "<mlei.Prior " + p.name() + ">"; });
+  py::class_<prior::ZeroPrior, prior::Prior, std::shared_ptr<prior::ZeroPrior>>(m, "ZeroPrior", "m(x) = 0: plain BO.")
+      .def(py::init<>());
+  py::class_<prior::ConstantPrior, prior::Prior, std::shared_ptr<prior::ConstantPrior>>(m, "ConstantPrior",
+                                                                                        "m(x) = value.")
+      .def(py::init<double>(), py::arg("value"))
+      .def_property_readonly("value", &prior::ConstantPrior::value);
+  py::class_<PythonPrior, prior::Prior, std::shared_ptr<PythonPrior>>(
+      m, "FunctionPrior",
+      "A prior written in Python. vectorized=True: f(X) receives an (n, d) array and returns n values;\n"
+      "vectorized=False: f(x) receives one point, a (d,) array, and returns a number. A non-finite\n"
+      "value is a ValueError naming the prior.")
+      .def(py::init([](py::object f, std::string name, bool vectorized) {
+             return std::make_shared<PythonPrior>(std::move(f), std::move(name), vectorized);
+           }),
+           py::arg("f"), py::arg("name") = "function", py::arg("vectorized") = true)
+      .def_property_readonly("vectorized", &PythonPrior::vectorized);
+  py::class_<prior::MapPrior, prior::Prior, std::shared_ptr<prior::MapPrior>>(
+      m, "MapPrior",
+      "A behavior-performance map as a prior: the reward stored in the cell of x. Empty cells answer by\n"
+      "empty='nearest' (the mean of the nearest filled cells, with variance variance_scale x s^2 (1 - exp(-d^2)))\n"
+      "or empty='constant' (value, known exactly).")
+      .def(py::init(
+               [](const PyArchive& a, std::string name, const std::string& empty, double variance_scale, double value) {
+                 require(empty == "nearest" || empty == "constant",
+                         "MapPrior: empty must be 'nearest' or 'constant', got '" + empty + "'");
+                 const prior::EmptyCells rule = empty == "nearest" ? prior::EmptyCells::nearest(variance_scale)
+                                                                   : prior::EmptyCells::constant(value);
+                 auto p = qd::archive_prior(*a.archive, std::move(name), rule);
+                 return std::const_pointer_cast<prior::MapPrior>(std::dynamic_pointer_cast<const prior::MapPrior>(p));
+               }),
+           py::arg("archive"), py::arg("name") = "map", py::arg("empty") = "nearest", py::arg("variance_scale") = 1.0,
+           py::arg("value") = 0.0)
+      .def(
+          "value_at",
+          [](const prior::MapPrior& p, const py::handle& x) {
+            const prior::PriorValue v = p.value_at(to_vector(x, "x", p.grid().dims()));
+            return py::make_tuple(v.value, v.variance, v.known);
+          },
+          py::arg("x"), "(value, variance, known) at a descriptor x.")
+      .def_property_readonly("reward_variance", &prior::MapPrior::reward_variance);
+}
+
+void bind_suggestion(py::module_& m) {
+  py::class_<bo::Suggestion>(m, "Suggestion", "What ask() proposes.")
+      .def_property_readonly(
+          "x", [](const bo::Suggestion& s) { return to_numpy(s.x); }, "The point to evaluate, in the space's units.")
+      .def_readonly("prior", &bo::Suggestion::prior, "The prior whose acquisition chose x; -1 for a random trial.")
+      .def_readonly("candidate", &bo::Suggestion::candidate, "Row of the candidate set (finite searches), else -1.")
+      .def_readonly("acquisition", &bo::Suggestion::acquisition, "log EI (or UCB) of x under that prior.")
+      .def_readonly("score", &bo::Suggestion::score, "acquisition + the prior's log weight.")
+      .def_property_readonly(
+          "log_likelihoods",
+          [](const bo::Suggestion& s) {
+            return to_numpy(Eigen::Map<const Vector>(s.log_likelihoods.data(),
+                                                     static_cast<Eigen::Index>(s.log_likelihoods.size())));
+          },
+          "Every prior's log-likelihood (empty for random trials).")
+      .def_readonly("random", &bo::Suggestion::random)
+      .def_readonly("repeat", &bo::Suggestion::repeat,
+                    "Every new (prior, candidate) pair was exhausted: an evaluated one was proposed again.")
+      .def_readonly("seconds", &bo::Suggestion::seconds, "Wall time of ask().")
+      .def("__repr__", [](const bo::Suggestion& s) {
+        std::string x;
+        for (Eigen::Index i = 0; i < s.x.size(); ++i) x += (i ? ", " : "") + std::to_string(s.x[i]);
+        return "Suggestion(x=[" + x + "], prior=" + std::to_string(s.prior) +
+               ", candidate=" + std::to_string(s.candidate) + ", random=" + (s.random ? "True" : "False") + ")";
+      });
+}
+
+}  // namespace
+
+void bind_bo(py::module_& m) {
+  bind_priors(m);
+  bind_suggestion(m);
+  m.def(
+      "default_options", [] { return options_dict(bo::Options{}); }, "Every BO option with its default, as a dict.");
+  m.def("option_keys", &bo::option_keys, "The names of the BO options.");
+  m.def(
+      "check_options", [](const py::dict& options) { return options_dict(to_options(options)); }, py::arg("options"),
+      "The options with the defaults filled in; ValueError naming a bad one.");
+
+  py::class_<PyOptimizer>(m, "Optimizer")
+      .def(py::init<const py::handle&, const py::handle&, const py::handle&, const py::dict&>(), py::arg("bounds"),
+           py::arg("priors"), py::arg("candidates") = py::none(), py::arg("options") = py::dict())
+      .def("ask", &PyOptimizer::ask)
+      .def("tell", &PyOptimizer::tell, py::arg("x"), py::arg("reward"))
+      .def("_trace_columns", [](PyOptimizer& o) { return trace_columns(o.get()); })
+      .def_property_readonly("observations", [](PyOptimizer& o) { return o.get().observations(); })
+      .def_property_readonly("best_reward", [](PyOptimizer& o) { return o.get().best_reward(); })
+      .def_property_readonly("best_x", [](PyOptimizer& o) { return to_numpy(o.get().best_x()); })
+      .def_property_readonly("dim", [](PyOptimizer& o) { return o.get().space().dim(); })
+      .def_property_readonly("finite", [](PyOptimizer& o) { return o.get().finite(); })
+      .def_property_readonly("reward_unit", [](PyOptimizer& o) { return o.get().reward_unit(); })
+      .def_property_readonly("options", [](PyOptimizer& o) { return options_dict(o.get().options()); })
+      .def_property_readonly("prior_names",
+                             [](PyOptimizer& o) {
+                               std::vector<std::string> names;
+                               for (const auto& p : o.get().priors()) names.push_back(p->name());
+                               return names;
+                             })
+      .def_property_readonly("bounds",
+                             [](PyOptimizer& o) {
+                               Matrix b(2, o.get().space().dim());
+                               b.row(0) = o.get().space().lower().transpose();
+                               b.row(1) = o.get().space().upper().transpose();
+                               return points_to_numpy(b);
+                             })
+      .def(
+          "model",
+          [](PyOptimizer& o, int p) {
+            require(p >= 0 && p < static_cast<int>(o.get().priors().size()),
+                    "model: prior " + std::to_string(p) + " does not exist");
+            return o.get().model(p);
+          },
+          py::arg("prior"));
+}
+
+}  // namespace mlei::python

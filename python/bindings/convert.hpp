@@ -1,0 +1,42 @@
+#pragma once
+// NumPy arrays and Python values to and from the library's types. Python's convention is one point
+// per row ((n, d) arrays); the library's is one point per column (d x n): a C-ordered (n, d) array
+// has exactly the bytes of the library's column-major d x n matrix, so points cross without a
+// transpose. Every conversion refuses a wrong shape or a non-number with mlei::InputError (Python:
+// ValueError) naming the argument.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "mlei/bo/optimizer.hpp"
+#include "mlei/core/types.hpp"
+
+namespace mlei::python {
+
+namespace py = pybind11;
+using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+/// A 1-D array of `size` numbers (any size when size < 0); a scalar counts as one number.
+Vector to_vector(const py::handle& value, const std::string& what, long size = -1);
+/// Points as rows: an (n, dim) array (any dim when dim < 0), returned as dim x n. A 1-D array of
+/// dim numbers is one point.
+Matrix to_points(const py::handle& value, const std::string& what, long dim = -1);
+/// Booleans, one per entry.
+std::vector<bool> to_bools(const py::handle& value, const std::string& what, std::size_t size);
+/// Throws InputError naming `what` unless every value is finite.
+void require_finite(const Vector& values, const std::string& what);
+
+py::array_t<double> to_numpy(const Vector& v);
+/// A d x n matrix as an (n, d) array.
+py::array_t<double> points_to_numpy(const Matrix& points);
+
+/// A Python value (None, bool, int, float, str, list, dict, NumPy scalars and 1-D arrays) as JSON.
+nlohmann::json to_json(const py::handle& value, const std::string& what);
+py::object from_json(const nlohmann::json& value);
+/// Every BO option with its value, in the order of bo::option_keys().
+py::dict options_dict(const bo::Options& options);
+
+}  // namespace mlei::python

@@ -1,0 +1,268 @@
+// Maps: mlei.Archive (a MAP-Elites archive, grid or CVT), read_map / write_map for every format, and
+// the centroids files of CVT maps.
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <filesystem>
+
+#include "bindings.hpp"
+#include "convert.hpp"
+#include "mlei/core/error.hpp"
+#include "mlei/io/map_file.hpp"
+#include "mlei/qd/map_priors.hpp"
+
+namespace mlei::python {
+namespace {
+
+std::string insertion_name(qd::Insertion i) {
+  switch (i) {
+    case qd::Insertion::kNew:
+      return "new";
+    case qd::Insertion::kImproved:
+      return "improved";
+    case qd::Insertion::kRejected:
+      return "rejected";
+  }
+  return "rejected";
+}
+
+io::MapFormat parse_format(const std::string& name) {
+  for (io::MapFormat f :
+       {io::MapFormat::kBinary, io::MapFormat::kText, io::MapFormat::kSferes, io::MapFormat::kPyribsCsv})
+    if (name == io::format_name(f)) return f;
+  throw InputError("write_map: unknown format '" + name + "' (known: binary, text, sferes, pyribs-csv)");
+}
+
+Vector range_bound(const py::handle& value, int dims, const std::string& what) {
+  const Vector v = to_vector(value, what);
+  if (v.size() == 1) return Vector::Constant(dims, v[0]);
+  require(v.size() == dims,
+          what + ": expected 1 or " + std::to_string(dims) + " values, got " + std::to_string(v.size()));
+  return v;
+}
+
+py::object elite_dict(const qd::Elite* e) {
+  if (!e) return py::none();
+  py::dict out;
+  out["index"] = e->cell;
+  out["objective"] = e->reward;
+  out["measures"] = to_numpy(e->descriptor);
+  out["solution"] = to_numpy(e->genome);
+  return out;
+}
+
+PyArchive grid_archive(const py::handle& bins, int dims, const py::handle& lower, const py::handle& upper,
+                       const std::string& binning, int genome_size) {
+  std::vector<int> b;
+  if (PyLong_Check(bins.ptr())) {
+    require(dims >= 1, "Archive.grid: give dims (at least 1) with a single bin count");
+    b.assign(static_cast<std::size_t>(dims), bins.cast<int>());
+  } else {
+    b = bins.cast<std::vector<int>>();
+    require(dims == 0 || dims == static_cast<int>(b.size()),
+            "Archive.grid: dims is " + std::to_string(dims) + " but bins has " + std::to_string(b.size()) + " entries");
+  }
+  require(!b.empty(), "Archive.grid: no dimension");
+  const int d = static_cast<int>(b.size());
+  GridShape shape;
+  shape.bins = b;
+  shape.lower = range_bound(lower, d, "lower");
+  shape.upper = range_bound(upper, d, "upper");
+  shape.binning = parse_binning(binning);
+  shape.validate();
+  require(genome_size >= 0, "Archive.grid: genome_size must be at least 0");
+  return {std::make_shared<qd::GridArchive>(shape, genome_size)};
+}
+
+PyArchive cvt_archive(const py::handle& centroids, const py::handle& lower, const py::handle& upper, int genome_size) {
+  Matrix c = to_points(centroids, "centroids");
+  const int d = static_cast<int>(c.rows());
+  GridShape shape = GridShape::cvt(std::move(c), range_bound(lower, d, "lower"), range_bound(upper, d, "upper"));
+  shape.validate();
+  require(genome_size >= 0, "Archive.cvt: genome_size must be at least 0");
+  return {std::make_shared<qd::GridArchive>(shape, genome_size)};
+}
+
+/// The archive's elites as arrays, in increasing cell order (pyribs' ArchiveDataFrame columns).
+py::dict as_arrays(const qd::GridArchive& a) {
+  const std::vector<const qd::Elite*> elites = a.elites();
+  const auto n = static_cast<py::ssize_t>(elites.size());
+  py::array_t<long> index(n);
+  py::array_t<double> objective(n), measures({n, static_cast<py::ssize_t>(a.dims())}),
+      solution({n, static_cast<py::ssize_t>(a.genome_size())});
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const qd::Elite& e = *elites[static_cast<std::size_t>(i)];
+    index.mutable_at(i) = static_cast<long>(e.cell);
+    objective.mutable_at(i) = e.reward;
+    for (int k = 0; k < a.dims(); ++k) measures.mutable_at(i, k) = e.descriptor[k];
+    for (int k = 0; k < a.genome_size(); ++k) solution.mutable_at(i, k) = e.genome[k];
+  }
+  py::dict out;
+  out["index"] = index;
+  out["objective"] = objective;
+  out["measures"] = measures;
+  out["solution"] = solution;
+  return out;
+}
+
+io::MapReadOptions read_options(const py::dict& o) {
+  io::MapReadOptions r;
+  io::ArchiveImportOptions& a = r.archive;
+  for (auto item : o) {
+    const std::string key = py::str(item.first);
+    const py::handle v = item.second;
+    if (key == "bins")
+      a.bins = v.cast<int>();
+    else if (key == "binning")
+      a.binning = parse_binning(v.cast<std::string>(), "binning");
+    else if (key == "lower")
+      a.lower = v.cast<double>();
+    else if (key == "upper")
+      a.upper = v.cast<double>();
+    else if (key == "descriptor_dims")
+      a.descriptor_dims = v.cast<int>();
+    else if (key == "reward_column")
+      a.reward_column = v.cast<int>();
+    else if (key == "max_merged_fraction")
+      a.max_merged_fraction = v.cast<double>();
+    else if (key == "max_cells")
+      r.max_cells = v.cast<std::size_t>();
+    else if (key == "centroids") {
+      if (py::isinstance<py::str>(v) || py::isinstance(v, py::module_::import("pathlib").attr("PurePath")))
+        a.centroids = io::load_centroids(py::str(v).cast<std::string>());
+      else if (!v.is_none())
+        a.centroids = to_points(v, "centroids");
+    } else {
+      throw InputError("read_map: unknown option '" + key +
+                       "' (known: bins, binning, lower, upper, descriptor_dims, reward_column, "
+                       "max_merged_fraction, max_cells, centroids)");
+    }
+  }
+  return r;
+}
+
+py::dict report_dict(const io::MapReadReport& r) {
+  py::dict out;
+  out["format"] = std::string(io::format_name(r.format));
+  out["lines"] = r.lines;
+  out["merged"] = r.merged;
+  out["descriptor_dims"] = r.descriptor_dims;
+  out["genome_size"] = r.genome_size;
+  out["reward_column"] = r.reward_column;
+  out["layout_rule"] = r.layout_rule;
+  return out;
+}
+
+}  // namespace
+
+void bind_maps(py::module_& m) {
+  py::class_<PyArchive>(m, "Archive",
+                        "A MAP-Elites archive (a behavior-performance map): the best genome of each cell of a grid\n"
+                        "or of a CVT over the descriptor space.")
+      .def_static("grid", &grid_archive, py::arg("bins"), py::arg("dims") = 0, py::arg("lower") = 0.0,
+                  py::arg("upper") = 1.0, py::arg("binning") = "floor", py::arg("genome_size") = 0,
+                  "An empty grid: bins per dimension (a list, or one count with dims), the range, the binning\n"
+                  "('floor': intervals; 'round': cells centred on the grid points, as Sferes2).")
+      .def_static("cvt", &cvt_archive, py::arg("centroids"), py::arg("lower") = 0.0, py::arg("upper") = 1.0,
+                  py::arg("genome_size") = 0, "An empty CVT archive: the cells of a (K, d) array of centroids.")
+      .def_property_readonly("dims", [](const PyArchive& a) { return a.archive->dims(); })
+      .def_property_readonly("genome_size", [](const PyArchive& a) { return a.archive->genome_size(); })
+      .def_property_readonly("cells", [](const PyArchive& a) { return a.archive->cells(); })
+      .def_property_readonly("coverage", [](const PyArchive& a) { return a.archive->coverage(); })
+      .def("__len__", [](const PyArchive& a) { return a.archive->size(); })
+      .def_property_readonly("is_cvt", [](const PyArchive& a) { return a.archive->shape().is_cvt(); })
+      .def_property_readonly("bins", [](const PyArchive& a) { return a.archive->shape().bins; })
+      .def_property_readonly("binning", [](const PyArchive& a) { return to_string(a.archive->shape().binning); })
+      .def_property_readonly("lower", [](const PyArchive& a) { return to_numpy(a.archive->shape().lower); })
+      .def_property_readonly("upper", [](const PyArchive& a) { return to_numpy(a.archive->shape().upper); })
+      .def_property_readonly("centroids",
+                             [](const PyArchive& a) -> py::object {
+                               if (!a.archive->shape().is_cvt()) return py::none();
+                               return points_to_numpy(a.archive->shape().centroids);
+                             })
+      .def(
+          "cell_of",
+          [](const PyArchive& a, const py::handle& descriptors) {
+            const Matrix d = to_points(descriptors, "descriptors", a.archive->dims());
+            py::array_t<long> out(d.cols());
+            for (Eigen::Index i = 0; i < d.cols(); ++i)
+              out.mutable_at(i) = static_cast<long>(a.archive->cell_of(d.col(i)));
+            return out;
+          },
+          py::arg("descriptors"), "The cell of each row of an (n, d) array.")
+      .def(
+          "cell_centers", [](const PyArchive& a) { return points_to_numpy(a.archive->shape().cell_centers()); },
+          "The centre of every cell, a (cells, d) array (the candidates of a map prior).")
+      .def(
+          "insert",
+          [](PyArchive& a, const py::handle& descriptor, double reward, const py::handle& genome) {
+            const Vector d = to_vector(descriptor, "descriptor", a.archive->dims());
+            const Vector g = to_vector(genome, "genome", a.archive->genome_size());
+            return insertion_name(a.archive->insert(d, reward, g));
+          },
+          py::arg("descriptor"), py::arg("reward"), py::arg("genome"),
+          "Keeps the genome if its cell is empty or it beats the elite: 'new', 'improved' or 'rejected'.")
+      .def(
+          "at", [](const PyArchive& a, std::size_t cell) { return elite_dict(a.archive->at(cell)); }, py::arg("cell"),
+          "The elite of a cell as a dict (index, objective, measures, solution), or None.")
+      .def("best", [](const PyArchive& a) { return elite_dict(a.archive->best()); })
+      .def(
+          "qd_score", [](const PyArchive& a, double offset) { return a.archive->qd_score(offset); },
+          py::arg("offset") = 0.0)
+      .def(
+          "as_arrays", [](const PyArchive& a) { return as_arrays(*a.archive); },
+          "The elites in increasing cell order: a dict of index (n,), objective (n,), measures (n, d), solution (n, "
+          "g).")
+      .def("copy", [](const PyArchive& a) { return PyArchive{std::make_shared<qd::GridArchive>(*a.archive)}; })
+      .def("__eq__", [](const PyArchive& a, const PyArchive& b) { return *a.archive == *b.archive; })
+      .def("__repr__", [](const PyArchive& a) {
+        return "<mlei.Archive " + std::to_string(a.archive->size()) + " of " + std::to_string(a.archive->cells()) +
+               " cells, " + std::to_string(a.archive->dims()) + "-D" + (a.archive->shape().is_cvt() ? ", CVT" : "") +
+               ">";
+      });
+
+  m.def(
+      "read_map",
+      [](const std::filesystem::path& path, bool with_report, const py::kwargs& options) -> py::object {
+        const io::MapReadOptions o = read_options(options);
+        io::MapReadReport report;
+        PyArchive a;
+        {
+          py::gil_scoped_release nogil;
+          a.archive = std::make_shared<qd::GridArchive>(io::load_map(path, o, &report));
+        }
+        if (with_report) return py::make_tuple(a, report_dict(report));
+        return py::cast(a);
+      },
+      py::arg("path"), py::arg("with_report") = false);
+  m.def(
+      "write_map",
+      [](const std::filesystem::path& path, const PyArchive& a, const std::optional<std::string>& format) {
+        py::gil_scoped_release nogil;
+        if (format)
+          io::save_map(path, *a.archive, parse_format(*format));
+        else
+          io::save_map(path, *a.archive);
+      },
+      py::arg("path"), py::arg("archive"), py::arg("format") = py::none());
+  m.def(
+      "read_centroids", [](const std::filesystem::path& path) { return points_to_numpy(io::load_centroids(path)); },
+      py::arg("path"));
+  m.def(
+      "write_centroids",
+      [](const std::filesystem::path& path, const py::handle& centroids) {
+        io::save_centroids(path, to_points(centroids, "centroids"));
+      },
+      py::arg("path"), py::arg("centroids"));
+  m.def(
+      "filled_cells",
+      [](const std::vector<PyArchive>& maps, bool in_all) {
+        std::vector<const qd::GridArchive*> a;
+        for (const PyArchive& p : maps) a.push_back(p.archive.get());
+        return qd::filled_cells(a, in_all ? qd::CellsFilled::kInAll : qd::CellsFilled::kInAny);
+      },
+      py::arg("maps"), py::arg("in_all") = false,
+      "The cells the maps fill (in any of them, or in all), in increasing order.");
+}
+
+}  // namespace mlei::python

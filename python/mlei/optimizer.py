@@ -1,0 +1,68 @@
+"""mlei.Optimizer: the ask/tell Bayesian optimiser with prior selection (paper Procedure 1)."""
+from __future__ import annotations
+
+from typing import Callable, Sequence
+
+import numpy as np
+
+from . import _mlei
+
+
+class Optimizer(_mlei.Optimizer):
+    """Bayesian optimisation whose GP mean is a prior, choosing among several priors.
+
+    bounds: the search space, a (d, 2) array of (low, high) per dimension (as scipy.optimize).
+    priors: a list of mlei.Prior (ZeroPrior, ConstantPrior, MapPrior, FunctionPrior), Python
+        callables (vectorised: f(X) gets an (n, d) array and returns n values) or numbers (constants).
+    candidates: None for a continuous search over the box, or an (n, d) array: a finite set (e.g. a
+        map's cell centres); each prior then proposes only the candidates it knows.
+    **options: any BO option (mlei.option_keys(); defaults in mlei.default_options()), e.g.
+        selection="mlei" | "random" | "fixed", initial_samples=3, seed=1, kernel="se", threads=0.
+        An unknown option, a value of the wrong type or an invalid one is a ValueError naming it.
+
+    opt.ask() gives an mlei.Suggestion (x, prior, candidate, ...); opt.tell(x, reward) records the
+    reward of any point of the space (NaN or infinite rewards are refused). opt.run(f, n) does both
+    n times; opt.trace is the record as a pandas DataFrame.
+    """
+
+    def __init__(self, bounds, priors: Sequence, candidates=None, **options):
+        super().__init__(bounds, list(priors), candidates, options)
+
+    def run(self, objective: Callable[[np.ndarray], float], budget: int):
+        """ask / objective(x) / tell, `budget` times; returns the trace (a DataFrame). Ctrl-C stops it
+        between trials with everything told so far kept."""
+        if int(budget) != budget or budget < 0:
+            raise ValueError(f"run: budget must be a whole number >= 0, got {budget!r}")
+        for _ in range(int(budget)):
+            s = self.ask()
+            reward = objective(s.x)
+            try:
+                reward = float(reward)
+            except (TypeError, ValueError):
+                raise ValueError(f"run: the objective returned {reward!r}, not a number") from None
+            self.tell(s.x, reward)
+        return self.trace
+
+    @property
+    def trace(self):
+        """One row per observation: iteration, x_0.., reward, best_reward, prior, prior_name,
+        candidate, acquisition, score, random, repeat, seconds, log_likelihood_<k> per prior."""
+        import pandas as pd
+        c = self._trace_columns()
+        names = self.prior_names
+        columns = {"iteration": c["iteration"]}
+        for k in range(c["x"].shape[1]):
+            columns[f"x_{k}"] = c["x"][:, k]
+        for key in ("reward", "best_reward", "prior"):
+            columns[key] = c[key]
+        columns["prior_name"] = [names[p] if p >= 0 else "" for p in c["prior"]]
+        for key in ("candidate", "acquisition", "score", "random", "repeat", "seconds"):
+            columns[key] = c[key]
+        for k in range(c["log_likelihoods"].shape[1]):
+            columns[f"log_likelihood_{k}"] = c["log_likelihoods"][:, k]
+        return pd.DataFrame(columns)
+
+    @property
+    def xs(self) -> np.ndarray:
+        """The observed points, an (n, d) array."""
+        return self._trace_columns()["x"]

@@ -1,0 +1,75 @@
+"""mlei.hexapod: the same episodes as `mlei hexapod run`, the same in batches and threads, the GIL
+released, errors for bad parameters."""
+import threading
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+import pytest
+
+import mlei
+
+pytestmark = pytest.mark.skipif(not mlei.has_hexapod, reason="built without the hexapod")
+
+TRIPOD = np.array([1.0, 0.0, 0.5, 0.25, 0.25, 0.5, 1.0, 0.5, 0.5, 0.25, 0.75, 0.5] * 3)  # 36 values
+
+
+def gaits(n, size, seed=1):
+    return np.random.default_rng(seed).uniform(size=(n, size))
+
+
+@pytest.mark.parametrize("env,damage,ctrl", [("flat", "none", 36), ("easy_stairs", "remove:1", 54)])
+def test_the_same_episode_as_the_command_line(cli, env, damage, ctrl):
+    params = TRIPOD if ctrl == 36 else gaits(1, 54)[0]
+    r = mlei.hexapod.simulate(params, env=env, damage=damage, ctrl=ctrl, duration=3.0)
+    out = cli("hexapod", "run", "--params", " ".join(repr(float(v)) for v in params), "--env", env, "--damage",
+              damage, "--ctrl", ctrl, "--duration", 3)
+    lines = dict(line.split(": ", 1) for line in out.splitlines())
+    assert lines["reward"] == f"{r['reward']:.6g}"
+    assert lines["alive"] == ("true" if r["alive"] else "false")
+    assert lines["end"].startswith(r["end"])
+    assert [float(v) for v in lines["orientation"].split()] == pytest.approx(r["orientation"], abs=1e-6)
+    assert [float(v) for v in lines["duty_cycle"].split()] == pytest.approx(r["duty_cycle"], abs=1e-6)
+
+
+def test_batches_and_threads_give_the_same_bits():
+    P = gaits(6, 54, seed=2)
+    batch = mlei.hexapod.simulate_batch(P, duration=2.0, threads=2)
+    with ThreadPoolExecutor(max_workers=3) as pool:
+        singles = list(pool.map(lambda p: mlei.hexapod.simulate(p, duration=2.0), P))
+    np.testing.assert_array_equal(batch["reward"], [s["reward"] for s in singles])
+    np.testing.assert_array_equal(batch["orientation"], [s["orientation"] for s in singles])
+    assert batch["end"] == [s["end"] for s in singles]
+
+
+def test_simulate_releases_the_gil():
+    ticks = [0]
+    stop = threading.Event()
+
+    def count():
+        while not stop.is_set():
+            ticks[0] += 1
+    t = threading.Thread(target=count)
+    t.start()
+    try:
+        before = ticks[0]
+        mlei.hexapod.simulate(TRIPOD, ctrl=36, duration=3.0)
+        during = ticks[0] - before
+    finally:
+        stop.set()
+        t.join()
+    assert during > 1000
+
+
+def test_trajectory_and_bad_input():
+    r = mlei.hexapod.simulate(TRIPOD, ctrl=36, duration=1.0, trajectory=True)
+    assert set(r["trajectory"]) == {"t", "x", "y", "z", "roll", "pitch", "yaw", "contact"}
+    assert r["trajectory"]["contact"].shape[1] == 6
+    with pytest.raises(ValueError, match="36"):
+        mlei.hexapod.simulate(TRIPOD[:30], ctrl=36)
+    with pytest.raises(ValueError):
+        mlei.hexapod.simulate(np.full(54, 2.0))
+    with pytest.raises(ValueError, match="moon"):
+        mlei.hexapod.simulate(TRIPOD, ctrl=36, env="moon")
+    with pytest.raises(ValueError, match="remove:9"):
+        mlei.hexapod.simulate(TRIPOD, ctrl=36, damage="remove:9")
+    assert mlei.hexapod.parameter_count(36) == 36 and "hard_stairs" in mlei.hexapod.environments()

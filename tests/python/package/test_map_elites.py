@@ -1,0 +1,68 @@
+"""mlei.MapElites: ask/tell in Python gives the map `mlei map-elites` makes, checkpoints resume the
+same run, and bad batches are refused."""
+import numpy as np
+import pytest
+
+import mlei
+
+
+def run(me, rep, evaluations):
+    while me.counters["evaluations"] < evaluations:
+        g = me.ask(max_size=evaluations - me.counters["evaluations"])
+        rewards, descriptors = rep.evaluate(g)
+        me.tell(g, rewards, descriptors)
+    return me.archive
+
+
+def test_the_same_map_as_the_command_line(cli, tmp_path):
+    cli("map-elites", "--task", "arm", "--evaluations", 3000, "--batch", 100, "--initial", 300, "--seed", 7,
+        "--threads", 1, "--out", tmp_path / "cli.bin", "--quiet")
+    rep = mlei.arm.ArmRepertoire()
+    me = mlei.MapElites(rep.archive(), seed=7, initial=300, batch=100)
+    assert run(me, rep, 3000) == mlei.read_map(tmp_path / "cli.bin")
+    assert me.counters["evaluations"] == 3000 and me.batches == 28
+
+
+def test_a_checkpoint_continues_the_same_run(tmp_path):
+    rep = mlei.arm.ArmRepertoire(bins=20)
+    whole = run(mlei.MapElites(rep.archive(), seed=3, batch=50), rep, 1000)
+    me = mlei.MapElites(rep.archive(), seed=3, batch=50)
+    run(me, rep, 400)
+    me.save(tmp_path / "run.ckpt", task=rep.task)
+    resumed = mlei.MapElites.load(tmp_path / "run.ckpt", task=rep.task)
+    assert isinstance(resumed, mlei.MapElites) and resumed.batches == me.batches
+    assert run(resumed, rep, 1000) == whole
+    with pytest.raises(ValueError, match="a checkpoint of task"):
+        mlei.MapElites.load(tmp_path / "run.ckpt", task="hexapod")
+
+
+def test_run_with_a_python_evaluation_and_dead_results(tmp_path):
+    def evaluate(genomes):
+        rewards = -genomes.var(axis=1)
+        alive = genomes[:, 0] > 0.1
+        return rewards, genomes[:, :2], alive
+    me = mlei.MapElites(mlei.Archive.grid(bins=10, dims=2, genome_size=3), seed=1, batch=64)
+    archive = me.run(evaluate, 1000, checkpoint=tmp_path / "c.ckpt")
+    c = me.counters
+    assert c["evaluations"] == 1000 and c["dead"] > 0 and c["alive"] + c["dead"] == 1000
+    assert (archive.as_arrays()["solution"][:, 0] > 0.1).all()
+    assert mlei.MapElites.load(tmp_path / "c.ckpt").archive == archive
+
+
+def test_bad_batches_are_refused():
+    me = mlei.MapElites(mlei.Archive.grid(bins=5, dims=2, genome_size=3), seed=1, initial=10)
+    with pytest.raises(ValueError, match="no batch was asked"):
+        me.tell(np.zeros((10, 3)), np.zeros(10), np.zeros((10, 2)))
+    g = me.ask()
+    with pytest.raises(ValueError, match="not the batch ask"):
+        me.tell(g[::-1], np.zeros(10), np.zeros((10, 2)))
+    with pytest.raises(ValueError, match="rewards: expected 10 values"):
+        me.tell(g, np.zeros(9), np.zeros((10, 2)))
+    with pytest.raises(ValueError, match="descriptors: expected points of 2 values"):
+        me.tell(g, np.zeros(10), np.zeros((10, 3)))
+    with pytest.raises(ValueError, match="mutation"):
+        mlei.MapElites(mlei.Archive.grid(bins=5, dims=2, genome_size=3), mutation="gaussian")
+    rewards = np.zeros(10)
+    rewards[0] = np.nan
+    summary = me.tell(g, rewards, np.full((10, 2), 0.5))
+    assert summary["failed"] == 1 and summary["added"] == 1
