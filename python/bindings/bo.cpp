@@ -251,6 +251,7 @@ void bind_bo(py::module_& m) {
   m.def(
       "default_options", [] { return options_dict(bo::Options{}); }, "Every BO option with its default, as a dict.");
   m.def("option_keys", &bo::option_keys, "The names of the BO options.");
+  m.def("option_help", &bo::option_help, "(name, one-line description) of every BO option.");
   m.def(
       "check_options", [](const py::dict& options) { return options_dict(to_options(options)); }, py::arg("options"),
       "The options with the defaults filled in; ValueError naming a bad one.");

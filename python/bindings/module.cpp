@@ -24,9 +24,13 @@ PYBIND11_MODULE(_mlei, m) {
   // Translators are tried newest first: the general class is registered before the specific ones.
   // Bad input is a ValueError (what NumPy and scikit-learn raise); the others are mlei.Error.
   static py::exception<mlei::Error> error(m, "Error", PyExc_RuntimeError);
+  error.doc() = "Base of mlei's errors other than bad input (NumericalError, Interrupted).";
   static py::exception<mlei::InputError> input_error(m, "InputError", PyExc_ValueError);
+  input_error.doc() = "Bad input: a wrong shape, a NaN reward, an unknown option, a malformed file (a ValueError).";
   static py::exception<mlei::NumericalError> numerical_error(m, "NumericalError", error.ptr());
+  numerical_error.doc() = "A numerical failure that survived the safeguards (a kernel matrix that stays singular).";
   static py::exception<mlei::Interrupted> interrupted(m, "Interrupted", error.ptr());
+  interrupted.doc() = "A long job stopped early at the user's request, after saving its state.";
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

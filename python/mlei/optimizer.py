@@ -1,6 +1,7 @@
 """mlei.Optimizer: the ask/tell Bayesian optimiser with prior selection (paper Procedure 1)."""
 from __future__ import annotations
 
+import inspect
 from typing import Callable, Sequence
 
 import numpy as np
@@ -66,3 +67,19 @@ class Optimizer(_mlei.Optimizer):
     def xs(self) -> np.ndarray:
         """The observed points, an (n, d) array."""
         return self._trace_columns()["x"]
+
+
+def _document_options():
+    """help(mlei.Optimizer) and editors show every option with its default: the signature is built
+    from the library's defaults, so it cannot drift from them."""
+    P = inspect.Parameter
+    params = [P("self", P.POSITIONAL_OR_KEYWORD), P("bounds", P.POSITIONAL_OR_KEYWORD),
+              P("priors", P.POSITIONAL_OR_KEYWORD), P("candidates", P.POSITIONAL_OR_KEYWORD, default=None)]
+    defaults = _mlei.default_options()
+    params += [P(k, P.KEYWORD_ONLY, default=v) for k, v in defaults.items()]
+    Optimizer.__init__.__signature__ = inspect.Signature(params)
+    Optimizer.__doc__ += "\n    Options, with their defaults:\n" + "".join(
+        f"        {k} = {defaults[k]!r}: {text}\n" for k, text in _mlei.option_help())
+
+
+_document_options()

@@ -85,3 +85,13 @@ TEST(OptionsJson, BadConfigurationsNameTheKey) {
             std::string::npos);
   EXPECT_NE(error_of(json::array({1, 2})).find("must be a JSON object"), std::string::npos);
 }
+
+TEST(OptionsJson, EveryKeyHasADescription) {
+  const auto help = bo::option_help();
+  const auto keys = bo::option_keys();
+  ASSERT_EQ(help.size(), keys.size());
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    EXPECT_EQ(help[i].first, keys[i]);
+    EXPECT_GT(help[i].second.size(), 10u) << keys[i];
+  }
+}

@@ -11,6 +11,25 @@ file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 run("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 
+# The Python package as installed (docs/python.md): imported from the prefix's site-packages, from
+# outside the source and build trees, it runs a short MLEI.
+if(WITH_PYTHON)
+  get_filename_component(site ${prefix}/${PYTHON_INSTALL_DIR} DIRECTORY)
+  file(WRITE ${WORK_DIR}/use_mlei.py [=[
+import numpy as np
+import mlei
+print(mlei.__file__)
+opt = mlei.Optimizer([(0, 1)] * 2, [mlei.ZeroPrior(), lambda X: -X.sum(axis=1)], seed=1)
+trace = opt.run(lambda x: -float(np.sum((x - 0.5) ** 2)), 6)
+print("best", trace.best_reward.iloc[-1])
+]=])
+  run("import the installed Python package" ${CMAKE_COMMAND} -E chdir ${WORK_DIR} ${CMAKE_COMMAND} -E env
+      PYTHONPATH=${site} ${PYTHON} ${WORK_DIR}/use_mlei.py)
+  if(NOT last_output MATCHES "^${site}/mlei/__init__.py\nbest -?[0-9.e-]+")
+    message(FATAL_ERROR "the installed Python package did not run from ${site}:\n${last_output}")
+  endif()
+endif()
+
 # The README's example program, built as a user builds it.
 run("configure examples/ask_tell" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/ask_tell -B ${WORK_DIR}/ask_tell
     -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix})

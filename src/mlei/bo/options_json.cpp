@@ -12,14 +12,15 @@ using nlohmann::json;
 
 struct Field {
   const char* key;
+  const char* help;
   std::function<json(const Options&)> get;
   std::function<void(Options&, const json&)> set;
 };
 
 // A field of a JSON type T, read and written as is.
 template <class T, class Member>
-Field plain(const char* key, Member member) {
-  return {key, [member](const Options& o) { return json(member(const_cast<Options&>(o))); },
+Field plain(const char* key, const char* help, Member member) {
+  return {key, help, [member](const Options& o) { return json(member(const_cast<Options&>(o))); },
           [member](Options& o, const json& v) {
             // nlohmann converts 2.5 to the int 2 and -1 to a huge unsigned: refuse both as wrong types.
             if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
@@ -37,58 +38,108 @@ Field plain(const char* key, Member member) {
 
 // An enum field, written with to_string and read with its parser.
 template <class Member, class Parse>
-Field named(const char* key, Member member, Parse parse) {
-  return {key, [member](const Options& o) { return json(to_string(member(const_cast<Options&>(o)))); },
+Field named(const char* key, const char* help, Member member, Parse parse) {
+  return {key, help, [member](const Options& o) { return json(to_string(member(const_cast<Options&>(o)))); },
           [member, parse](Options& o, const json& v) { member(o) = parse(v.get<std::string>()); }};
 }
 
 const std::vector<Field>& fields() {
   static const std::vector<Field> table = {
-      plain<int>("initial_samples", [](Options& o) -> int& { return o.initial_samples; }),
-      named("selection", [](Options& o) -> auto& { return o.selection; },
-            [](const std::string& s) { return acquisition::parse_prior_selection(s); }),
-      plain<double>("likelihood_weight", [](Options& o) -> double& { return o.likelihood_weight; }),
-      plain<std::vector<int>>("likelihood_groups", [](Options& o) -> std::vector<int>& { return o.likelihood_groups; }),
-      plain<int>("fixed_prior", [](Options& o) -> int& { return o.fixed_prior; }),
-      named("acquisition", [](Options& o) -> auto& { return o.acquisition.kind; },
-            [](const std::string& s) { return acquisition::parse_acquisition(s); }),
-      plain<double>("ei_jitter", [](Options& o) -> double& { return o.acquisition.ei_jitter; }),
-      plain<double>("ucb_kappa", [](Options& o) -> double& { return o.acquisition.ucb_kappa; }),
-      named("kernel", [](Options& o) -> auto& { return o.kernel; },
-            [](const std::string& s) { return gp::parse_kernel_type(s); }),
-      named("reward_unit", [](Options& o) -> auto& { return o.reward_unit; },
-            [](const std::string& s) { return parse_reward_unit(s); }),
-      plain<double>("noise_variance", [](Options& o) -> double& { return o.noise_variance; }),
-      plain<double>("prior_scale_std", [](Options& o) -> double& { return o.prior_scaling.scale_std; }),
-      plain<double>("prior_offset_std", [](Options& o) -> double& { return o.prior_scaling.offset_std; }),
-      plain<bool>("fit_hyperparameters", [](Options& o) -> bool& { return o.fit_hyperparameters; }),
-      plain<bool>("share_hyperparameters", [](Options& o) -> bool& { return o.share_hyperparameters; }),
-      plain<int>("fit_iterations", [](Options& o) -> int& { return o.fit.iterations; }),
-      plain<bool>("fit_signal_variance", [](Options& o) -> bool& { return o.fit.fit_signal_variance; }),
-      plain<bool>("fit_noise", [](Options& o) -> bool& { return o.fit.fit_noise; }),
-      plain<bool>("warm_start", [](Options& o) -> bool& { return o.fit.warm_start; }),
-      plain<bool>("restart_from_initial", [](Options& o) -> bool& { return o.fit.restart_from_initial; }),
-      plain<double>("initial_length_scale", [](Options& o) -> double& { return o.fit.initial_length_scale; }),
-      plain<double>("initial_signal_std", [](Options& o) -> double& { return o.fit.initial_signal_std; }),
-      named("signal_scale", [](Options& o) -> auto& { return o.signal_scale; },
-            [](const std::string& s) { return parse_signal_scale(s); }),
-      named("box_search", [](Options& o) -> auto& { return o.box_search.strategy; },
-            [](const std::string& s) { return search::parse_box_strategy(s); }),
-      plain<int>("global_evaluations", [](Options& o) -> int& { return o.box_search.global_evaluations; }),
-      plain<int>("local_restarts", [](Options& o) -> int& { return o.box_search.local_restarts; }),
-      plain<int>("local_evaluations", [](Options& o) -> int& { return o.box_search.local_evaluations; }),
-      plain<int>("random_candidates", [](Options& o) -> int& { return o.box_search.random_candidates; }),
-      plain<int>("local_candidates", [](Options& o) -> int& { return o.box_search.local_candidates; }),
-      plain<double>("local_scale", [](Options& o) -> double& { return o.box_search.local_scale; }),
-      named("repeats", [](Options& o) -> auto& { return o.repeats; },
-            [](const std::string& s) { return parse_repeat_rule(s); }),
-      plain<int>("threads", [](Options& o) -> int& { return o.threads; }),
-      plain<std::uint64_t>("seed", [](Options& o) -> std::uint64_t& { return o.seed; }),
+      plain<int>("initial_samples",
+                 "random trials before BO starts (0, finite candidates only: start from the prior's best)",
+                 [](Options& o) -> int& { return o.initial_samples; }),
+      named(
+          "selection", "prior selection: mlei (EI x likelihood), fixed (fixed_prior), random",
+          [](Options & o) -> auto& { return o.selection; },
+          [](const std::string& s) { return acquisition::parse_prior_selection(s); }),
+      plain<double>("likelihood_weight",
+                    "MLEI maximises log EI + this x log-likelihood (1: the paper's EI x likelihood)",
+                    [](Options& o) -> double& { return o.likelihood_weight; }),
+      plain<std::vector<int>>(
+          "likelihood_groups",
+          "one group index per prior: a prior is weighted by its group's summed log-likelihoods (empty: its own)",
+          [](Options& o) -> std::vector<int>& { return o.likelihood_groups; }),
+      plain<int>("fixed_prior", "the prior of selection=fixed", [](Options& o) -> int& { return o.fixed_prior; }),
+      named(
+          "acquisition", "ei (expected improvement) or ucb (upper confidence bound)", [](Options & o) -> auto& { return o.acquisition.kind; },
+          [](const std::string& s) { return acquisition::parse_acquisition(s); }),
+      plain<double>("ei_jitter", "EI's exploration margin xi, in reward units (reward_unit)",
+                    [](Options& o) -> double& { return o.acquisition.ei_jitter; }),
+      plain<double>("ucb_kappa", "UCB's mean + kappa x standard deviation",
+                    [](Options& o) -> double& { return o.acquisition.ucb_kappa; }),
+      named(
+          "kernel", "se (squared exponential ARD, the paper's) or matern52 (Matern 5/2 ARD)",
+          [](Options & o) -> auto& { return o.kernel; }, [](const std::string& s) { return gp::parse_kernel_type(s); }),
+      named(
+          "reward_unit",
+          "absolute (as given, the paper) or prior-spread (rewards divided by the priors' spread: unit-free)",
+          [](Options & o) -> auto& { return o.reward_unit; },
+          [](const std::string& s) { return parse_reward_unit(s); }),
+      plain<double>("noise_variance", "sigma_n^2 on the kernel diagonal, in reward_unit^2 (the paper: 1e-5)",
+                    [](Options& o) -> double& { return o.noise_variance; }),
+      plain<double>("prior_scale_std",
+                    "s_a: the prior's uncertain scale a ~ N(1, s_a^2), integrated out (0: off, the paper)",
+                    [](Options& o) -> double& { return o.prior_scaling.scale_std; }),
+      plain<double>("prior_offset_std", "s_b: the prior's uncertain offset b ~ N(0, s_b^2), integrated out (0: off)",
+                    [](Options& o) -> double& { return o.prior_scaling.offset_std; }),
+      plain<bool>("fit_hyperparameters",
+                  "fit the GP hyper-parameters at every iteration (RPROP on the log marginal likelihood)",
+                  [](Options& o) -> bool& { return o.fit_hyperparameters; }),
+      plain<bool>("share_hyperparameters", "one set of hyper-parameters for all priors' GPs instead of one each",
+                  [](Options& o) -> bool& { return o.share_hyperparameters; }),
+      plain<int>("fit_iterations", "RPROP iterations per fit (the paper: 300)",
+                 [](Options& o) -> int& { return o.fit.iterations; }),
+      plain<bool>("fit_signal_variance",
+                  "fit sigma_f too (false: sigma_f stays initial_signal_std, as the paper's code)",
+                  [](Options& o) -> bool& { return o.fit.fit_signal_variance; }),
+      plain<bool>("fit_noise", "fit the noise variance too", [](Options& o) -> bool& { return o.fit.fit_noise; }),
+      plain<bool>("warm_start", "start each fit from the previous one (the paper's code)",
+                  [](Options& o) -> bool& { return o.fit.warm_start; }),
+      plain<bool>("restart_from_initial", "with warm_start, also fit from the initial values and keep the likelier",
+                  [](Options& o) -> bool& { return o.fit.restart_from_initial; }),
+      plain<double>("initial_length_scale", "initial length scales, in the unit cube the GP sees (the paper: 1)",
+                    [](Options& o) -> double& { return o.fit.initial_length_scale; }),
+      plain<double>("initial_signal_std", "initial sigma_f (the paper: 1)",
+                    [](Options& o) -> double& { return o.fit.initial_signal_std; }),
+      named(
+          "signal_scale", "sigma_f in absolute units or x the prior's spread over its candidates (prior-spread)",
+          [](Options & o) -> auto& { return o.signal_scale; },
+          [](const std::string& s) { return parse_signal_scale(s); }),
+      named(
+          "box_search", "continuous search: direct-bobyqa (DIRECT-L then BOBYQA) or random (best of random points)",
+          [](Options & o) -> auto& { return o.box_search.strategy; },
+          [](const std::string& s) { return search::parse_box_strategy(s); }),
+      plain<int>("global_evaluations", "direct-bobyqa: DIRECT-L evaluations per prior",
+                 [](Options& o) -> int& { return o.box_search.global_evaluations; }),
+      plain<int>("local_restarts", "direct-bobyqa: BOBYQA starts besides the global optimum",
+                 [](Options& o) -> int& { return o.box_search.local_restarts; }),
+      plain<int>("local_evaluations", "direct-bobyqa: BOBYQA evaluations per start",
+                 [](Options& o) -> int& { return o.box_search.local_evaluations; }),
+      plain<int>("random_candidates", "random: uniform points per step",
+                 [](Options& o) -> int& { return o.box_search.random_candidates; }),
+      plain<int>("local_candidates", "random: further points around the best observation",
+                 [](Options& o) -> int& { return o.box_search.local_candidates; }),
+      plain<double>("local_scale", "random: their standard deviation in the unit cube",
+                    [](Options& o) -> double& { return o.box_search.local_scale; }),
+      named(
+          "repeats",
+          "finite candidates: pair (never re-propose an evaluated (prior, candidate) pair), candidate, allow",
+          [](Options & o) -> auto& { return o.repeats; }, [](const std::string& s) { return parse_repeat_rule(s); }),
+      plain<int>("threads", "worker threads for fits and searches (0: all cores); results do not depend on it",
+                 [](Options& o) -> int& { return o.threads; }),
+      plain<std::uint64_t>("seed", "seed of every random choice: the same seed gives the same trials",
+                           [](Options& o) -> std::uint64_t& { return o.seed; }),
   };
   return table;
 }
 
 }  // namespace
+
+std::vector<std::pair<std::string, std::string>> option_help() {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const Field& f : fields()) out.emplace_back(f.key, f.help);
+  return out;
+}
 
 std::vector<std::string> option_keys() {
   std::vector<std::string> keys;

@@ -4,6 +4,7 @@
 // holds: acquisition, fit, prior scaling, box search) has one key; docs/session.md lists them.
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mlei/bo/optimizer.hpp"
@@ -21,5 +22,8 @@ Options options_from_json(const nlohmann::json& config, Options base = {});
 
 /// The keys options_to_json writes, in its order.
 std::vector<std::string> option_keys();
+
+/// Each key with a one-line description (the comments of Options say more), in the same order.
+std::vector<std::pair<std::string, std::string>> option_help();
 
 }  // namespace mlei::bo

@@ -52,7 +52,7 @@ def test_simulate_releases_the_gil():
     t.start()
     try:
         before = ticks[0]
-        mlei.hexapod.simulate(TRIPOD, ctrl=36, duration=3.0)
+        mlei.hexapod.simulate(np.zeros(54), duration=600.0)  # standing still: one call of about 1 s
         during = ticks[0] - before
     finally:
         stop.set()

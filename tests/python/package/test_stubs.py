@@ -1,0 +1,40 @@
+"""What editors and help() show: the stubs' and the signature's options are the library's, with its
+defaults, and every public function has a docstring."""
+import ast
+import inspect
+from pathlib import Path
+
+import mlei
+
+PACKAGE = Path(mlei.__file__).parent
+
+
+def stub_options():
+    tree = ast.parse((PACKAGE / "optimizer.pyi").read_text())
+    init = next(n for n in ast.walk(tree) if isinstance(n, ast.FunctionDef) and n.name == "__init__")
+    return {a.arg: ast.literal_eval(d) for a, d in zip(init.args.kwonlyargs, init.args.kw_defaults)}
+
+
+def test_the_stub_lists_every_option_with_its_default():
+    defaults = mlei.default_options()
+    stub = stub_options()
+    assert list(stub) == list(defaults)
+    for k, v in defaults.items():
+        assert stub[k] == (tuple(v) if isinstance(v, list) else v), k
+
+
+def test_help_shows_every_option():
+    sig = inspect.signature(mlei.Optimizer.__init__)
+    assert [p for p in sig.parameters][:4] == ["self", "bounds", "priors", "candidates"]
+    assert {k: p.default for k, p in list(sig.parameters.items())[4:]} == mlei.default_options()
+    for key, text in mlei.option_help():
+        assert f"{key} = " in mlei.Optimizer.__doc__ and text in mlei.Optimizer.__doc__
+
+
+def test_public_names_are_documented():
+    for name in mlei.__all__:
+        obj = getattr(mlei, name)
+        if callable(obj):
+            assert (obj.__doc__ or "").strip(), name
+    for f in (mlei.hexapod.simulate, mlei.hexapod.simulate_batch, mlei.MapElites.run, mlei.Optimizer.run):
+        assert f.__doc__.strip()
