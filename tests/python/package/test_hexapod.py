@@ -73,3 +73,15 @@ def test_trajectory_and_bad_input():
     with pytest.raises(ValueError, match="remove:9"):
         mlei.hexapod.simulate(TRIPOD, ctrl=36, damage="remove:9")
     assert mlei.hexapod.parameter_count(36) == 36 and "hard_stairs" in mlei.hexapod.environments()
+
+
+def test_ctrl_c_stops_a_batch():
+    import os
+    import signal
+    import time
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        mlei.hexapod.simulate_batch(np.zeros((2000, 54)), duration=60.0, threads=1)  # about 4 min uninterrupted
+    assert time.monotonic() - start < 60
