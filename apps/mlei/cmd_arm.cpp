@@ -1,5 +1,4 @@
 // `mlei arm`: the planar-arm experiment of the paper (section IV-A, Fig. 3).
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -73,10 +72,10 @@ void add_arm_command(CLI::App& app) {
   cmd->add_option("--replicates", a.options.replicates, "Replicates per variant")
       ->check(at_least(1))
       ->capture_default_str();
-  std::string variants_help = "Variants to run, comma-separated:";
-  for (const experiments::ArmVariant& v : experiments::arm_variants())
-    variants_help += "\n  " + v.name + std::string(13 - std::min<std::size_t>(12, v.name.size()), ' ') + v.description;
-  cmd->add_option("--variants", a.options.variants, variants_help)->delimiter(',')->capture_default_str();
+  cmd->add_option("--variants", a.options.variants,
+                  variants_help("Variants to run, comma-separated:", experiments::arm_variants(), 12))
+      ->delimiter(',')
+      ->capture_default_str();
   cmd->add_option("--initial", a.options.initial_samples, "Random trials before BO starts")
       ->check(at_least(1))
       ->capture_default_str();

@@ -1,5 +1,4 @@
 // `mlei hexapod adapt`: the paper's hexapod adaptation experiments (section IV-B, Fig. 4 A-F).
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -135,10 +134,10 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
   cmd->add_option("--maps-per-replicate", a.options.maps_per_replicate,
                   "Maps each replicate draws per prior situation (the paper: 5)")
       ->capture_default_str();
-  std::string variants_help = "Variants to run, comma-separated (default: those the case allows):";
-  for (const experiments::AdaptationVariant& v : experiments::adaptation_variants())
-    variants_help += "\n  " + v.name + std::string(11 - std::min<std::size_t>(10, v.name.size()), ' ') + v.description;
-  auto* variants = cmd->add_option("--variants", a.options.variants, variants_help)->delimiter(',');
+  auto* variants = cmd->add_option("--variants", a.options.variants,
+                                   variants_help("Variants to run, comma-separated (default: those the case allows):",
+                                                 experiments::adaptation_variants(), 10))
+                       ->delimiter(',');
   cmd->add_option("--test-iterations", a.options.test_iterations,
                   "Trials after which MLEI is compared with each baseline")
       ->delimiter(',')

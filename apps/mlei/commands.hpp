@@ -1,6 +1,9 @@
 #pragma once
 // Each subcommand of `mlei` lives in its own file and registers itself on the root app.
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <string>
+#include <vector>
 
 namespace mlei::cli {
 
@@ -22,6 +25,15 @@ inline CLI::Validator at_least(long long min) {
         return v >= min ? std::string() : "must be at least " + std::to_string(min) + ", got " + value;
       },
       ">=" + std::to_string(min));
+}
+
+/// `intro`, then a line per entry of a variant table: its name in a column `width` wide, then its
+/// description (the help of --variants, read from the table the experiment validates with).
+template <class Variant>
+std::string variants_help(std::string intro, const std::vector<Variant>& table, std::size_t width) {
+  for (const Variant& v : table)
+    intro += "\n  " + v.name + std::string(width + 1 - std::min(width, v.name.size()), ' ') + v.description;
+  return intro;
 }
 
 /// `mlei arm`: the planar-arm experiment of the paper (cmd_arm.cpp).

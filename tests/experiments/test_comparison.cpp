@@ -41,19 +41,29 @@ TEST(Comparison, BadCurvesAreNamed) {
   EXPECT_THROW(compare_variants({"a"}, {{}}, {}), InputError);             // no replicate
 }
 
-TEST(Comparison, RunReplicatesCoversEveryPairInOrderWhateverTheThreads) {
-  for (int threads : {1, 3}) {
-    std::size_t reported = 0;
-    const ReplicateRuns<std::pair<std::size_t, int>> runs = run_replicates<std::pair<std::size_t, int>>(
-        "t", 2, 3, 5, threads, [&](const ProgressEvent& e) { reported = e.done; },
-        [](std::size_t v, int r, Progress& p) {
-          p.advance(5);
-          return std::make_pair(v, r);
-        });
-    ASSERT_EQ(runs.runs.size(), 6u);
-    for (std::size_t job = 0; job < 6; ++job)
-      EXPECT_EQ(runs.runs[job], std::make_pair(job / 3, static_cast<int>(job % 3)));
-    EXPECT_EQ(reported, 30u);
-    EXPECT_GE(runs.seconds, 0.0);
-  }
+// Runs in run_replicates' order become curves per variant, and a run too many is refused.
+TEST(Comparison, BestCurvesOfRunsInReplicateOrder) {
+  const std::vector<int> runs = {1, 2, 3, 4, 5, 6};  // 2 variants x 3 replicates
+  const BestCurves best = best_curves(runs, 2, 3, [](int r) { return std::vector<double>{double(r), 10.0 * r}; });
+  ASSERT_EQ(best.size(), 2u);
+  EXPECT_EQ(best[0], (std::vector<std::vector<double>>{{1, 10}, {2, 20}, {3, 30}}));
+  EXPECT_EQ(best[1][2], (std::vector<double>{6, 60}));
+  EXPECT_THROW(best_curves(runs, 2, 2, [](int r) { return std::vector<double>{double(r)}; }), InputError);
+}
+
+// The table and test lines of hand-made curves, character for character, in two layouts.
+TEST(Comparison, TableAndTestLinesInTheReportsLayouts) {
+  const BestCurves best = {{{0, 0}, {1, 1}, {2, 2}}, {{0, 3}, {1, 4}, {2, 5}}};
+  const Comparison c = compare_variants({"ei-flat", "mlei"}, best, {2});
+  const TableLayout wide{"%-8s", " %12d", " %5.2f (%4.2f-%4.2f)"}, narrow{"%-8s", "  step %-3d", "  %.1f (%.1f-%.1f)"};
+  const auto upper = [](const std::string& v) { return v == "mlei" ? std::string("MLEI") : std::string("EI"); };
+  EXPECT_EQ(
+      quartile_table(c, {1, 2}, "v \\ step", wide, upper),
+      (std::vector<std::string>{"v \\ step            1            2", "EI        1.00 (0.50-1.50)  1.00 (0.50-1.50)",
+                                "MLEI      1.00 (0.50-1.50)  4.00 (3.50-4.50)"}));
+  EXPECT_EQ(quartile_table(c, {2}, "variant", narrow, [](const std::string& v) { return v; }),
+            (std::vector<std::string>{"variant   step 2  ", "ei-flat   1.0 (0.5-1.5)", "mlei      4.0 (3.5-4.5)"}));
+  EXPECT_EQ(quartile_cell(c, 1, 2, "%.2f|%.2f|%.2f"), "4.00|3.50|4.50");
+  EXPECT_EQ(format_tests(c, wide, upper, "step", "higher", "lower or equal"),
+            "  vs EI       step  2: U =    9.0, p = 0.1       (MLEI higher)\n");
 }

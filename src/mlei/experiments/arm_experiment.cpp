@@ -4,7 +4,7 @@
 
 #include "mlei/core/error.hpp"
 #include "mlei/core/random.hpp"
-#include "mlei/experiments/comparison.hpp"
+#include "mlei/experiments/replicates.hpp"
 
 namespace mlei::experiments {
 
@@ -115,12 +115,9 @@ ArmResults run_arm_experiment(const ArmExperimentOptions& o) {
   auto run_one = [&](std::size_t variant, int replicate, Progress& progress) {
     const std::string& name = o.variants[variant];
     VariantConfig config = configure(name, setup, o);
-    bo::Options bo = o.bo;
+    bo::Options bo =
+        run_bo_options(o.bo, config.selection, derive_seed(o.seed, {static_cast<std::uint64_t>(replicate)}));
     bo.initial_samples = o.initial_samples;
-    bo.selection = config.selection;
-    bo.fixed_prior = 0;
-    bo.threads = 1;
-    bo.seed = derive_seed(o.seed, {static_cast<std::uint64_t>(replicate)});
     bo::Optimizer opt(setup.arm.joint_box(), config.priors, bo);
     ArmRun run;
     run.variant = name;
@@ -141,13 +138,12 @@ ArmResults run_arm_experiment(const ArmExperimentOptions& o) {
   return results;
 }
 
-std::vector<std::vector<std::vector<double>>> ArmResults::best_distances() const {
-  const std::size_t V = options.variants.size(), R = static_cast<std::size_t>(options.replicates);
-  std::vector<std::vector<std::vector<double>>> out(V, std::vector<std::vector<double>>(R));
-  for (std::size_t v = 0; v < V; ++v)
-    for (std::size_t r = 0; r < R; ++r)
-      for (const bo::TraceEntry& e : runs[v * R + r].trace) out[v][r].push_back(-e.best_reward);
-  return out;
+BestCurves ArmResults::best_distances() const {
+  return best_curves(runs, options.variants.size(), options.replicates, [](const ArmRun& run) {
+    std::vector<double> curve;
+    for (const bo::TraceEntry& e : run.trace) curve.push_back(-e.best_reward);
+    return curve;
+  });
 }
 
 }  // namespace mlei::experiments

@@ -10,6 +10,7 @@
 
 #include "mlei/bo/optimizer.hpp"
 #include "mlei/core/progress.hpp"
+#include "mlei/experiments/comparison.hpp"
 #include "mlei/experiments/protocol.hpp"
 #include "mlei/prior/prior.hpp"
 #include "mlei/tasks/arm.hpp"
@@ -90,7 +91,7 @@ struct ArmResults {
   double seconds = 0;
 
   /// best_distance[v][r][e]: best distance after episode e + 1 of replicate r of variant v.
-  std::vector<std::vector<std::vector<double>>> best_distances() const;
+  BestCurves best_distances() const;
 };
 
 /// Runs every (variant, replicate) pair, on all threads; deterministic for the seeds. Replicate r

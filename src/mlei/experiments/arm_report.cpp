@@ -20,6 +20,10 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
+// The summary's layout, as published: variants by description, 20 columns wide.
+constexpr TableLayout kLayout{"%-20s", " %20d", " %6.3f (%5.3f-%5.3f)"};
+std::string description(const std::string& variant) { return find_arm_variant(variant).description; }
+
 void write_episodes(std::ostream& out, const ArmResults& res) {
   const int dofs = res.setup.arm.dofs();
   const std::size_t max_priors = res.setup.prior_targets.size() + 1;
@@ -79,7 +83,7 @@ nlohmann::json setup_json(const ArmResults& res, const ArmSummary& s) {
   nlohmann::json variants = nlohmann::json::array();
   for (std::size_t v = 0; v < s.variants.size(); ++v)
     variants.push_back({{"name", s.variants[v]},
-                        {"description", find_arm_variant(s.variants[v]).description},
+                        {"description", description(s.variants[v])},
                         {"episodes_to_reach", s.episodes_to_reach[v]},
                         {"fraction_reached", s.fraction_reached[v]}});
   j["variants"] = variants;
@@ -135,37 +139,19 @@ std::string format_summary(const ArmResults& res, const ArmSummary& s) {
   std::sort(shown.begin(), shown.end());
   out << "Best distance to the target [m], median (first - third quartile) over " << res.options.replicates
       << " replicates\n";
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "%-20s", "variant \\ episode");
-  out << buf;
-  for (int e : shown) {
-    std::snprintf(buf, sizeof buf, " %20d", e);
-    out << buf;
-  }
-  out << "   reach " << fmt("%.2f", res.options.reach_threshold) << " m\n";
+  const std::vector<std::string> table = quartile_table(s, shown, "variant \\ episode", kLayout, description);
+  out << table[0] << "   reach " << fmt("%.2f", res.options.reach_threshold) << " m\n";
   for (std::size_t v = 0; v < s.variants.size(); ++v) {
-    std::snprintf(buf, sizeof buf, "%-20s", find_arm_variant(s.variants[v]).description.c_str());
-    out << buf;
-    for (int e : shown) {
-      std::size_t i = static_cast<std::size_t>(e - 1);
-      std::snprintf(buf, sizeof buf, " %6.3f (%5.3f-%5.3f)", s.median[v][i], s.q25[v][i], s.q75[v][i]);
-      out << buf;
-    }
+    out << table[v + 1];
     if (s.episodes_to_reach[v] > 0)
-      std::snprintf(buf, sizeof buf, "   episode %d", s.episodes_to_reach[v]);
+      out << "   episode " << s.episodes_to_reach[v];
     else
-      std::snprintf(buf, sizeof buf, "   > %d", E);
-    out << buf << " (" << fmt("%.0f", 100 * s.fraction_reached[v]) << " % of replicates by episode " << E << ")\n";
+      out << "   > " << E;
+    out << " (" << fmt("%.0f", 100 * s.fraction_reached[v]) << " % of replicates by episode " << E << ")\n";
   }
-  if (!s.tests.empty()) {
-    out << "\nTwo-sided Mann-Whitney U, MLEI against each baseline (best distance):\n";
-    for (const VariantTest& t : s.tests) {
-      std::snprintf(buf, sizeof buf, "  vs %-20s episode %2d: U = %6.1f, p = %-9.3g (MLEI %s)\n",
-                    find_arm_variant(t.baseline).description.c_str(), t.step, t.u, t.p_value,
-                    t.reference_larger ? "farther" : "closer or equal");
-      out << buf;
-    }
-  }
+  if (!s.tests.empty())
+    out << "\nTwo-sided Mann-Whitney U, MLEI against each baseline (best distance):\n"
+        << format_tests(s, kLayout, description, "episode", "farther", "closer or equal");
   out << "\n" << fmt("%.1f", res.seconds) << " s for " << res.runs.size() << " runs\n";
   return out.str();
 }

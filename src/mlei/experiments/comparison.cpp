@@ -1,12 +1,25 @@
 #include "mlei/experiments/comparison.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "mlei/core/csv.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/experiments/statistics.hpp"
 
 namespace mlei::experiments {
+
+namespace {
+
+// printf into a string; the formats are a report's TableLayout, so one buffer holds any line.
+template <class... Args>
+std::string printed(const char* format, Args... args) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, format, args...);
+  return buf;
+}
+
+}  // namespace
 
 std::vector<double> at_step(const std::vector<std::vector<double>>& replicates, int step) {
   std::vector<double> out;
@@ -53,6 +66,33 @@ Comparison compare_variants(const std::vector<std::string>& variants, const Best
     }
   }
   return c;
+}
+
+std::string quartile_cell(const Comparison& c, std::size_t variant, int step, const char* format) {
+  const std::size_t i = static_cast<std::size_t>(step - 1);
+  return printed(format, c.median.at(variant).at(i), c.q25[variant][i], c.q75[variant][i]);
+}
+
+std::vector<std::string> quartile_table(const Comparison& c, const std::vector<int>& steps, const std::string& corner,
+                                        const TableLayout& layout, const VariantLabel& label) {
+  std::vector<std::string> lines{printed(layout.label, corner.c_str())};
+  for (int s : steps) lines[0] += printed(layout.heading, s);
+  for (std::size_t v = 0; v < c.variants.size(); ++v) {
+    std::string line = printed(layout.label, label(c.variants[v]).c_str());
+    for (int s : steps) line += quartile_cell(c, v, s, layout.cell);
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+std::string format_tests(const Comparison& c, const TableLayout& layout, const VariantLabel& label,
+                         const std::string& step, const std::string& larger, const std::string& smaller) {
+  std::string out;
+  for (const VariantTest& t : c.tests)
+    out += "  vs " + printed(layout.label, label(t.baseline).c_str()) + " " + step +
+           printed(" %2d: U = %6.1f, p = %-9.3g (MLEI ", t.step, t.u, t.p_value) +
+           (t.reference_larger ? larger : smaller) + ")\n";
+  return out;
 }
 
 nlohmann::json tests_json(const std::vector<VariantTest>& tests, const std::string& step) {

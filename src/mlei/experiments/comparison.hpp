@@ -1,58 +1,31 @@
 #pragma once
-// What the arm and hexapod experiments share: every (variant, replicate) pair run on all threads,
-// and the comparison of the variants' best-so-far curves (quartiles over the replicates, and a
-// two-sided Mann-Whitney U test of one reference variant, MLEI, against each other variant).
-#include <chrono>
+// The comparison of the variants' best-so-far curves every experiment reports: quartiles over the
+// replicates, a two-sided Mann-Whitney U test of one reference variant, MLEI, against each other
+// variant, and the table, test lines, CSV and JSON the reports write them as.
 #include <cstddef>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "mlei/core/error.hpp"
-#include "mlei/core/parallel.hpp"
-#include "mlei/core/progress.hpp"
 
 namespace mlei::experiments {
 
-template <class Run>
-struct ReplicateRuns {
-  std::vector<Run> runs;  ///< variant-major, then replicate
-  double seconds = 0;     ///< wall time of all of them
-};
-
-/// Calls run_one(variant, replicate, progress) -> Run for every pair on up to `threads` threads
-/// (0 = all cores). Each run reports `steps` units of progress. Every run must depend only on its
-/// own (variant, replicate), so the results do not depend on the thread count.
-template <class Run, class RunOne>
-ReplicateRuns<Run> run_replicates(const std::string& label, std::size_t variants, int replicates, int steps,
-                                  int threads, const ProgressSink& sink, RunOne run_one) {
-  const auto start = std::chrono::steady_clock::now();
-  const std::size_t R = static_cast<std::size_t>(replicates);
-  ReplicateRuns<Run> out;
-  out.runs.resize(variants * R);
-  Progress progress(label, out.runs.size() * static_cast<std::size_t>(steps), sink);
-  parallel_for(out.runs.size(), threads,
-               [&](std::size_t job) { out.runs[job] = run_one(job / R, static_cast<int>(job % R), progress); });
-  progress.finish();
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return out;
-}
-
-/// The entry called `name` of a table of variants (anything with a `name`); throws InputError
-/// "<what>: unknown variant '<name>' (known: ...)".
-template <class Variant>
-const Variant& find_variant(const std::vector<Variant>& table, const std::string& name, const std::string& what) {
-  std::string known;
-  for (const Variant& v : table) {
-    if (v.name == name) return v;
-    known += (known.empty() ? "" : ", ") + v.name;
-  }
-  throw InputError(what + ": unknown variant '" + name + "' (known: " + known + ")");
-}
-
 /// best[v][r][s]: the best value of replicate r of variant v after step s + 1 (episode, trial).
 using BestCurves = std::vector<std::vector<std::vector<double>>>;
+
+/// The curves of runs in run_replicates' order (variant-major, then replicate): best[v][r] is
+/// curve(runs[v * replicates + r]). Throws InputError when there is not one run per pair.
+template <class Run, class Curve>
+BestCurves best_curves(const std::vector<Run>& runs, std::size_t variants, int replicates, Curve curve) {
+  const std::size_t R = static_cast<std::size_t>(replicates);
+  require(runs.size() == variants * R, "comparison: the runs are not one per (variant, replicate)");
+  BestCurves best(variants);
+  for (std::size_t job = 0; job < runs.size(); ++job) best[job / R].push_back(curve(runs[job]));
+  return best;
+}
 
 /// The values of every replicate of one variant after `step` steps.
 std::vector<double> at_step(const std::vector<std::vector<double>>& replicates, int step);
@@ -78,6 +51,33 @@ struct Comparison {
 /// curves differ in length, or a test step is outside them.
 Comparison compare_variants(const std::vector<std::string>& variants, const BestCurves& best,
                             const std::vector<int>& test_steps, const std::string& reference = "mlei");
+
+/// How a report prints a comparison, as printf formats: of a variant's label (a string), of a
+/// step's column heading (an int) and of a cell (median, first and third quartiles). Each report
+/// keeps the layout its summary.txt was published with.
+struct TableLayout {
+  const char* label;    ///< e.g. "%-20s"
+  const char* heading;  ///< e.g. " %20d"
+  const char* cell;     ///< e.g. " %6.3f (%5.3f-%5.3f)"
+};
+
+/// What a report calls a variant in its tables.
+using VariantLabel = std::function<std::string(const std::string& variant)>;
+
+/// The cell of the variant at index `variant` after `step` (1-based) steps.
+std::string quartile_cell(const Comparison& comparison, std::size_t variant, int step, const char* format);
+
+/// The table of the medians and quartiles at `steps`: a heading line (`corner`, then each
+/// step's heading), then a line per variant (its label, then its cells). Without line ends, so
+/// that a report may add columns.
+std::vector<std::string> quartile_table(const Comparison& comparison, const std::vector<int>& steps,
+                                        const std::string& corner, const TableLayout& layout,
+                                        const VariantLabel& label);
+
+/// The tests, a line each: "  vs <label> <step> <s>: U = <u>, p = <p> (MLEI <larger | smaller>)",
+/// `larger` where the reference's values are the larger.
+std::string format_tests(const Comparison& comparison, const TableLayout& layout, const VariantLabel& label,
+                         const std::string& step, const std::string& larger, const std::string& smaller);
 
 /// The tests for a setup.json: baseline, <step>, u, p_value, mlei_higher (the reference's values
 /// the larger).

@@ -9,7 +9,7 @@
 
 #include "mlei/core/error.hpp"
 #include "mlei/core/random.hpp"
-#include "mlei/experiments/comparison.hpp"
+#include "mlei/experiments/replicates.hpp"
 #include "mlei/prior/map_prior.hpp"
 #include "mlei/qd/map_priors.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
@@ -50,13 +50,9 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
                       Progress& progress) {
   const AdaptationCase& c = o.adaptation_case;
   std::vector<MapRef> maps;
-  bo::Options bo = o.bo;
-  bo.initial_samples = 0;
-  bo.threads = 1;
-  bo.seed = derive_seed(o.seed, {static_cast<std::uint64_t>(replicate)});
   const AdaptationVariant& v = find_adaptation_variant(variant);
-  bo.selection = v.selection;
-  bo.fixed_prior = 0;
+  bo::Options bo = run_bo_options(o.bo, v.selection, derive_seed(o.seed, {static_cast<std::uint64_t>(replicate)}));
+  bo.initial_samples = 0;
   if (v.maps == AdaptationVariant::Maps::kAll) {
     maps = all_maps(drawn);
     if (v.selection == acquisition::PriorSelection::kMlei && o.pool_situations)  // only MLEI weighs its maps

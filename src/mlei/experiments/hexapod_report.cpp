@@ -14,6 +14,10 @@
 namespace mlei::experiments {
 namespace {
 
+// The summary's layout, as published: variants by name, 10 columns wide.
+constexpr TableLayout kLayout{"%-10s", "  trial %-16d", "  %.3f (%.3f-%.3f)    "};
+std::string variant_name(const std::string& variant) { return variant; }
+
 void write_trials_csv(std::ostream& out, const AdaptationResults& res) {
   CsvWriter csv(out, {"variant", "replicate", "trial", "situation", "map", "cell", "predicted", "distance",
                       "best_distance", "log_likelihood", "candidates", "pairs", "repeat", "ask_seconds"});
@@ -56,17 +60,14 @@ nlohmann::json setup_json(const AdaptationResults& res, const AdaptationSummary&
 }  // namespace
 
 AdaptationSummary summarize(const AdaptationResults& res) {
-  const std::vector<std::string>& variants = res.options.variants;
-  const std::size_t R = static_cast<std::size_t>(res.options.replicates);
-  require(res.runs.size() == variants.size() * R, "hexapod report: the results do not hold every (variant, replicate) run");
-  BestCurves best(variants.size());
-  for (std::size_t job = 0; job < res.runs.size(); ++job) {
-    std::vector<double> curve;
-    for (const AdaptationTrial& t : res.runs[job].trials) curve.push_back(t.best);
-    best[job / R].push_back(curve);
-  }
+  const BestCurves best =
+      best_curves(res.runs, res.options.variants.size(), res.options.replicates, [](const AdaptationRun& r) {
+        std::vector<double> curve;
+        for (const AdaptationTrial& t : r.trials) curve.push_back(t.best);
+        return curve;
+      });
   AdaptationSummary s;
-  static_cast<Comparison&>(s) = compare_variants(variants, best, res.options.test_iterations);
+  static_cast<Comparison&>(s) = compare_variants(res.options.variants, best, res.options.test_iterations);
   for (const AdaptationRun& r : res.runs)
     if (r.variant == "mlei")
       for (const AdaptationTrial& e : r.trials) ++s.mlei_choices[e.situation];
@@ -79,30 +80,11 @@ std::string format_summary(const AdaptationResults& res, const AdaptationSummary
   char line[256];
   out << "case " << o.adaptation_case.id << ": " << o.adaptation_case.description << "\n";
   out << "best distance walked in 10 s (m), median (quartiles) over " << o.replicates << " replicates\n";
-  std::snprintf(line, sizeof line, "%-10s", "variant");
-  out << line;
-  for (int t : o.test_iterations) {
-    std::snprintf(line, sizeof line, "  %-22s", ("trial " + std::to_string(t)).c_str());
-    out << line;
-  }
-  out << "\n";
-  for (std::size_t v = 0; v < s.variants.size(); ++v) {
-    std::snprintf(line, sizeof line, "%-10s", s.variants[v].c_str());
-    out << line;
-    for (int t : o.test_iterations) {
-      const std::size_t i = static_cast<std::size_t>(t - 1);
-      std::snprintf(line, sizeof line, "  %.3f (%.3f-%.3f)    ", s.median[v][i], s.q25[v][i], s.q75[v][i]);
-      out << line;
-    }
-    out << "\n";
-  }
+  for (const std::string& row : quartile_table(s, o.test_iterations, "variant", kLayout, variant_name))
+    out << row << "\n";
   if (!s.tests.empty()) {
-    out << "MLEI against each baseline (two-sided Mann-Whitney U on the best distances):\n";
-    for (const VariantTest& t : s.tests) {
-      std::snprintf(line, sizeof line, "  vs %-10s trial %2d: U = %6.1f, p = %-9.3g (MLEI %s)\n", t.baseline.c_str(),
-                    t.step, t.u, t.p_value, t.reference_larger ? "higher" : "lower or equal");
-      out << line;
-    }
+    out << "MLEI against each baseline (two-sided Mann-Whitney U on the best distances):\n"
+        << format_tests(s, kLayout, variant_name, "trial", "higher", "lower or equal");
     out << "MLEI's trials by prior situation:";
     for (const auto& [situation, n] : s.mlei_choices) out << " " << situation << " " << n;
     out << "\n";

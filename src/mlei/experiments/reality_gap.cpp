@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <sstream>
 #include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "mlei/bo/options_json.hpp"
 #include "mlei/core/atomic_file.hpp"
@@ -14,6 +14,7 @@
 #include "mlei/core/parallel.hpp"
 #include "mlei/core/random.hpp"
 #include "mlei/experiments/hexapod_adaptation.hpp"
+#include "mlei/experiments/replicates.hpp"
 #include "mlei/experiments/statistics.hpp"
 #include "mlei/session/client.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
@@ -47,12 +48,10 @@ const std::vector<Variant> kVariants = {{"ei-intact", false}, {"mlei", true}};
 // The BO of `mlei hexapod adapt --protocol mlei`, for the session: its settings, one thread per
 // session, and MLEI's likelihood pooled over each situation's maps.
 json session_bo(const RealityGapOptions& o, const Variant& v, int replicate) {
-  bo::Options bo = adaptation_bo_options(Protocol::kMlei);
+  bo::Options bo = run_bo_options(adaptation_bo_options(Protocol::kMlei),
+                                  v.all_maps ? acquisition::PriorSelection::kMlei : acquisition::PriorSelection::kFixed,
+                                  derive_seed(o.seed, {stream_tag("reality"), static_cast<std::uint64_t>(replicate)}));
   bo.initial_samples = 0;
-  bo.threads = 1;
-  bo.seed = derive_seed(o.seed, {stream_tag("reality"), static_cast<std::uint64_t>(replicate)});
-  bo.selection = v.all_maps ? acquisition::PriorSelection::kMlei : acquisition::PriorSelection::kFixed;
-  bo.fixed_prior = 0;
   if (v.all_maps)
     for (std::size_t s = 0; s < prior_situations().size(); ++s)
       bo.likelihood_groups.insert(bo.likelihood_groups.end(), static_cast<std::size_t>(o.maps_per_replicate),
@@ -200,11 +199,12 @@ RealityGapResults run_reality_gap(const RealityGapOptions& o) {
         return run_one(o, reality_conditions()[job / V], v, r, maps, realities[job / V], progress);
       });
   results.runs = runs.runs;
+  // The runs are condition-major: condition c's variants are "variants" c * V .. c * V + V - 1.
+  const BestCurves best = best_curves(results.runs, C * V, o.replicates, [](const RealityRun& r) { return r.best; });
   for (std::size_t c = 0; c < C; ++c) {
-    BestCurves best(V);
-    for (std::size_t v = 0; v < V; ++v)
-      for (std::size_t r = 0; r < R; ++r) best[v].push_back(results.runs[(c * V + v) * R + r].best);
-    results.comparisons.push_back(compare_variants(results.variants, best, o.test_iterations));
+    const BestCurves of_condition(best.begin() + static_cast<std::ptrdiff_t>(c * V),
+                                  best.begin() + static_cast<std::ptrdiff_t>((c + 1) * V));
+    results.comparisons.push_back(compare_variants(results.variants, of_condition, o.test_iterations));
   }
   results.seconds = seconds_since(start);
   return results;
@@ -225,12 +225,8 @@ std::string format_reality_gap(const RealityGapResults& results, const RealityGa
     for (int t : o.test_iterations) {
       std::snprintf(line, sizeof line, "  after %2d trials:", t);
       out << line;
-      for (std::size_t v = 0; v < cmp.variants.size(); ++v) {
-        const std::size_t k = static_cast<std::size_t>(t - 1);
-        std::snprintf(line, sizeof line, "  %s %.3f (%.3f-%.3f)", cmp.variants[v].c_str(), cmp.median[v][k],
-                      cmp.q25[v][k], cmp.q75[v][k]);
-        out << line;
-      }
+      for (std::size_t v = 0; v < cmp.variants.size(); ++v)
+        out << "  " << cmp.variants[v] << quartile_cell(cmp, v, t, " %.3f (%.3f-%.3f)");
       for (const VariantTest& test : cmp.tests)
         if (test.step == t) {
           std::snprintf(line, sizeof line, "  p = %.2g (MLEI %s)", test.p_value,

@@ -1,0 +1,13 @@
+#include "mlei/experiments/replicates.hpp"
+
+namespace mlei::experiments {
+
+bo::Options run_bo_options(bo::Options base, acquisition::PriorSelection selection, std::uint64_t seed) {
+  base.selection = selection;
+  base.fixed_prior = 0;
+  base.threads = 1;
+  base.seed = seed;
+  return base;
+}
+
+}  // namespace mlei::experiments
