@@ -2,8 +2,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "mlei/core/error.hpp"
 #include "mlei/core/hash.hpp"
@@ -26,14 +24,6 @@ ArmExperimentOptions small_options() {
   return o;
 }
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-int run_cli(const std::string& args) { return test::run_mlei(args).code; }
 }  // namespace
 
 TEST(ArmSetup, ThePapersTenPriors) {
@@ -110,14 +100,16 @@ TEST(ArmExperiment, RejectsBadOptions) {
 TEST(ArmCli, EndToEndWithASmallBudget) {
   fs::path out = fs::temp_directory_path() / "mlei_test_arm_cli";
   fs::remove_all(out);
-  ASSERT_EQ(run_cli("arm --replicates 2 --iterations 2 --fit-iterations 30 --no-plots --quiet --out " + out.string()),
-            0);
+  ASSERT_EQ(
+      test::run_mlei("arm --replicates 2 --iterations 2 --fit-iterations 30 --no-plots --quiet --out " + out.string())
+          .code,
+      0);
   for (const char* f : {"episodes.csv", "summary.csv", "summary.txt", "setup.json", "solution.csv"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
-  std::string episodes = read_all(out / "episodes.csv");
+  std::string episodes = test::read_text(out / "episodes.csv");
   EXPECT_EQ(std::count(episodes.begin(), episodes.end(), '\n'), 1 + 4 * 2 * 5);  // header + rows
   EXPECT_EQ(episodes.rfind("variant,replicate,episode,reward,distance,best_distance", 0), 0u);
-  EXPECT_NE(read_all(out / "setup.json").find("\"targets_seed\": 5"), std::string::npos);
+  EXPECT_NE(test::read_text(out / "setup.json").find("\"targets_seed\": 5"), std::string::npos);
   fs::remove_all(out);
 }
 
@@ -137,32 +129,34 @@ TEST(ArmProtocol, PresetsAndTheirRecord) {
   EXPECT_THROW(parse_protocol("limbo"), InputError);
   fs::path out = fs::temp_directory_path() / "mlei_test_arm_protocol";
   fs::remove_all(out);
-  ASSERT_EQ(run_cli("arm --protocol paper --replicates 1 --iterations 1 --variants mlei --fit-iterations 5 "
-                    "--no-plots --quiet --out " +
-                    out.string()),
+  ASSERT_EQ(test::run_mlei("arm --protocol paper --replicates 1 --iterations 1 --variants mlei --fit-iterations 5 "
+                           "--no-plots --quiet --out " +
+                           out.string())
+                .code,
             0);
-  const std::string setup = read_all(out / "setup.json");
+  const std::string setup = test::read_text(out / "setup.json");
   EXPECT_NE(setup.find("\"protocol\": \"paper\""), std::string::npos);
   EXPECT_NE(setup.find("\"box_search\": \"direct-bobyqa\""), std::string::npos);
   // A flag overrides the preset.
-  ASSERT_EQ(run_cli("arm --protocol paper --inner-search random --replicates 1 --iterations 1 --variants mlei "
-                    "--fit-iterations 5 --no-plots --quiet --out " +
-                    out.string()),
+  ASSERT_EQ(test::run_mlei("arm --protocol paper --inner-search random --replicates 1 --iterations 1 --variants mlei "
+                           "--fit-iterations 5 --no-plots --quiet --out " +
+                           out.string())
+                .code,
             0);
-  EXPECT_NE(read_all(out / "setup.json").find("\"box_search\": \"random\""), std::string::npos);
-  EXPECT_EQ(run_cli("arm --protocol limbo --no-plots --quiet --out /tmp/mlei_never"), 2);
-  EXPECT_EQ(run_cli("arm --inner-search cmaes --no-plots --quiet --out /tmp/mlei_never"), 2);
+  EXPECT_NE(test::read_text(out / "setup.json").find("\"box_search\": \"random\""), std::string::npos);
+  EXPECT_EQ(test::run_mlei("arm --protocol limbo --no-plots --quiet --out /tmp/mlei_never").code, 2);
+  EXPECT_EQ(test::run_mlei("arm --inner-search cmaes --no-plots --quiet --out /tmp/mlei_never").code, 2);
   fs::remove_all(out);
 }
 
 TEST(ArmCli, BadUsageExitsWithTwo) {
-  EXPECT_EQ(run_cli("arm --replicates 0 --no-plots --quiet --out /tmp/mlei_never"), 2);
-  EXPECT_EQ(run_cli("arm --variants mlei,bogus --no-plots --quiet --out /tmp/mlei_never"), 2);
-  EXPECT_EQ(run_cli("arm --no-such-option"), 2);
-  EXPECT_EQ(run_cli("arm --replicates abc"), 2);
-  EXPECT_EQ(run_cli("nonsense"), 2);
-  EXPECT_EQ(run_cli("--help"), 0);
-  EXPECT_EQ(run_cli("arm --help"), 0);
+  EXPECT_EQ(test::run_mlei("arm --replicates 0 --no-plots --quiet --out /tmp/mlei_never").code, 2);
+  EXPECT_EQ(test::run_mlei("arm --variants mlei,bogus --no-plots --quiet --out /tmp/mlei_never").code, 2);
+  EXPECT_EQ(test::run_mlei("arm --no-such-option").code, 2);
+  EXPECT_EQ(test::run_mlei("arm --replicates abc").code, 2);
+  EXPECT_EQ(test::run_mlei("nonsense").code, 2);
+  EXPECT_EQ(test::run_mlei("--help").code, 0);
+  EXPECT_EQ(test::run_mlei("arm --help").code, 0);
   EXPECT_FALSE(fs::exists("/tmp/mlei_never"));
 }
 

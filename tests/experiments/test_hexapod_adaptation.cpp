@@ -52,12 +52,6 @@ AdaptationOptions small_options(const std::string& case_id) {
   return o;
 }
 
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::path(MLEI_BINARY_DIR) / name;
-  std::filesystem::remove_all(dir);
-  return dir;
-}
-
 }  // namespace
 
 TEST(HexapodSituation, NamesRoundTripAndBadInputIsNamed) {
@@ -195,7 +189,7 @@ TEST(HexapodAdaptation, VariantsUseTheirMapsAndRunsAreDeterministic) {
   int chosen = 0;
   for (const auto& [situation, n] : s.mlei_choices) chosen += n;
   EXPECT_EQ(chosen, 2 * 3);
-  const auto dir = fresh_dir("test_hexapod_adaptation_out");
+  const auto dir = test::fresh_dir("test_hexapod_adaptation_out");
   write_adaptation_results(one, s, dir);
   for (const char* f : {"trials.csv", "summary.csv", "summary.txt", "setup.json"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
@@ -215,7 +209,7 @@ TEST(HexapodAdaptation, FirstTrialIsTheBestPredictedCell) {
 }
 
 TEST(HexapodPriorMaps, CachedMapsAreReusedAndOtherSettingsRefused) {
-  const auto dir = fresh_dir("test_hexapod_prior_maps");
+  const auto dir = test::fresh_dir("test_hexapod_prior_maps");
   PriorMapOptions o;
   o.maps_per_situation = 2;
   o.evaluations = 40;
@@ -248,7 +242,7 @@ TEST(HexapodPriorMaps, CachedMapsAreReusedAndOtherSettingsRefused) {
 }
 
 TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
-  const auto dir = fresh_dir("test_hexapod_adapt_cli");
+  const auto dir = test::fresh_dir("test_hexapod_adapt_cli");
   const std::string common =
       " --maps " + (dir / "maps").string() + " --out " + (dir / "out").string() + " --no-plots --quiet";
   const std::string tiny =

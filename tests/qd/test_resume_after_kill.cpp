@@ -17,10 +17,6 @@ using test::kMlei;
 
 namespace {
 
-pid_t spawn(const std::vector<std::string>& args, const fs::path& log) { return test::spawn_mlei(args, log); }
-int run(const std::vector<std::string>& args, const fs::path& log) { return test::run_mlei(args, log); }
-std::string read(const fs::path& p) { return test::read_text(p); }
-
 // The statistics without the elapsed-time column, which differs between runs.
 std::string without_elapsed(const std::string& csv) {
   std::istringstream in(csv);
@@ -39,7 +35,7 @@ std::vector<std::string> common(const fs::path& dir, const std::string& budget, 
 pid_t spawn_endless_run(const fs::path& dir, const fs::path& ckpt, const char* every, const fs::path& log) {
   std::vector<std::string> args = common(dir, "2000000000", "run");
   for (const char* a : {"--checkpoint", ckpt.c_str(), "--checkpoint-every", every}) args.push_back(a);
-  return spawn(args, log);
+  return test::spawn_mlei(args, log);
 }
 
 // Polls `done` every 5 ms, for at most two minutes.
@@ -64,7 +60,7 @@ TEST(ResumeAfterKill, EqualsUninterruptedRun) {
   ASSERT_EQ(kill(pid, SIGKILL), 0);
   int status = 0;
   waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << read(dir / "killed.log");
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << test::read_text(dir / "killed.log");
   ASSERT_FALSE(fs::exists(dir / "run.bin"));
   qd::Checkpoint cp = qd::read_checkpoint(ckpt);
   ASSERT_GE(cp.state.batches, 4u);
@@ -73,21 +69,22 @@ TEST(ResumeAfterKill, EqualsUninterruptedRun) {
   std::string budget = std::to_string(cp.state.counters.evaluations + 1234);
   std::vector<std::string> resume = common(dir, budget, "run");
   for (const char* a : {"--checkpoint", ckpt.c_str(), "--resume"}) resume.push_back(a);
-  ASSERT_EQ(run(resume, dir / "resume.log"), 0) << read(dir / "resume.log");
-  ASSERT_EQ(run(common(dir, budget, "whole"), dir / "whole.log"), 0) << read(dir / "whole.log");
+  ASSERT_EQ(test::run_mlei(resume, dir / "resume.log"), 0) << test::read_text(dir / "resume.log");
+  ASSERT_EQ(test::run_mlei(common(dir, budget, "whole"), dir / "whole.log"), 0) << test::read_text(dir / "whole.log");
 
   qd::GridArchive resumed = io::load_map(dir / "run.bin"), whole = io::load_map(dir / "whole.bin");
   EXPECT_GT(whole.size(), 100u);
   EXPECT_TRUE(resumed == whole);
-  EXPECT_EQ(without_elapsed(read(dir / "run.csv")), without_elapsed(read(dir / "whole.csv")));
+  EXPECT_EQ(without_elapsed(test::read_text(dir / "run.csv")), without_elapsed(test::read_text(dir / "whole.csv")));
   EXPECT_EQ(qd::read_checkpoint(ckpt).state.counters.evaluations, std::stoull(budget));
 
   // Another seed cannot resume this checkpoint.
   std::vector<std::string> wrong = common(dir, budget, "wrong");
   wrong[10] = "12";
   for (const char* a : {"--checkpoint", ckpt.c_str(), "--resume"}) wrong.push_back(a);
-  EXPECT_EQ(run(wrong, dir / "wrong.log"), 2);
-  EXPECT_NE(read(dir / "wrong.log").find("seed 11"), std::string::npos) << read(dir / "wrong.log");
+  EXPECT_EQ(test::run_mlei(wrong, dir / "wrong.log"), 2);
+  EXPECT_NE(test::read_text(dir / "wrong.log").find("seed 11"), std::string::npos)
+      << test::read_text(dir / "wrong.log");
   fs::remove_all(dir);
 }
 
@@ -103,7 +100,7 @@ TEST(ResumeAfterKill, SigtermStopsGracefullyAndResumes) {
   ASSERT_EQ(kill(pid, SIGTERM), 0);
   int status = 0;
   waitpid(pid, &status, 0);
-  const std::string log = read(dir / "stopped.log");
+  const std::string log = test::read_text(dir / "stopped.log");
   ASSERT_TRUE(WIFEXITED(status)) << log;
   EXPECT_EQ(WEXITSTATUS(status), 130) << log;
   EXPECT_NE(log.find("--resume"), std::string::npos) << log;
@@ -114,8 +111,8 @@ TEST(ResumeAfterKill, SigtermStopsGracefullyAndResumes) {
   const std::string budget = std::to_string(cp.state.counters.evaluations + 250);
   std::vector<std::string> resume = common(dir, budget, "run");
   for (const char* a : {"--checkpoint", ckpt.c_str(), "--resume"}) resume.push_back(a);
-  ASSERT_EQ(run(resume, dir / "resume.log"), 0) << read(dir / "resume.log");
-  ASSERT_EQ(run(common(dir, budget, "whole"), dir / "whole.log"), 0) << read(dir / "whole.log");
+  ASSERT_EQ(test::run_mlei(resume, dir / "resume.log"), 0) << test::read_text(dir / "resume.log");
+  ASSERT_EQ(test::run_mlei(common(dir, budget, "whole"), dir / "whole.log"), 0) << test::read_text(dir / "whole.log");
   EXPECT_TRUE(io::load_map(dir / "run.bin") == io::load_map(dir / "whole.bin"));
   fs::remove_all(dir);
 }
