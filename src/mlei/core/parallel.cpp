@@ -1,8 +1,10 @@
 #include "mlei/core/parallel.hpp"
 
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <thread>
 
 namespace mlei {
@@ -14,7 +16,10 @@ int resolve_threads(int threads) {
 }
 
 void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& body) {
-  int t = resolve_threads(threads);
+  // No more threads than TBB may run: it would run no more, and say so on stderr ("TBB Warning:
+  // The number of workers is currently limited to ..."), while the library prints nothing itself.
+  const int allowed = static_cast<int>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+  const int t = std::min(resolve_threads(threads), allowed);
   if (t == 1 || n <= 1) {
     for (std::size_t i = 0; i < n; ++i) body(i);
     return;

@@ -7,7 +7,8 @@
 
 namespace mlei {
 
-/// Calls body(i) for i in [0, n) on up to `threads` threads (0 = all cores, 1 = inline).
+/// Calls body(i) for i in [0, n) on up to `threads` threads (0 = all cores, 1 = inline), and never
+/// more than TBB may run (tbb::global_control::max_allowed_parallelism, by default the cores).
 void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& body);
 
 /// The number of threads `threads` stands for (0 = hardware concurrency).
