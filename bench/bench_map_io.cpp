@@ -28,13 +28,13 @@ void BM_Read(benchmark::State& state) {
   std::string bytes = encoded(f);
   for (auto _ : state) benchmark::DoNotOptimize(mlei::io::read_map(bytes, "bench", f).size());
   state.SetBytesProcessed(static_cast<long long>(state.iterations() * bytes.size()));
-  state.SetLabel(std::string(mlei::io::format_name(f)));
+  state.SetLabel(mlei::io::to_string(f));
 }
 
 void BM_Write(benchmark::State& state) {
   auto f = static_cast<mlei::io::MapFormat>(state.range(0));
   for (auto _ : state) benchmark::DoNotOptimize(encoded(f).size());
-  state.SetLabel(std::string(mlei::io::format_name(f)));
+  state.SetLabel(mlei::io::to_string(f));
 }
 
 }  // namespace

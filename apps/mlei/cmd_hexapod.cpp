@@ -105,8 +105,7 @@ void run(const HexapodRunArgs& a) {
   std::printf("physics: %s\n", tasks::hexapod::describe_reality(model).c_str());
   std::printf("reward: %.6g\n", r.reward);
   std::printf("alive: %s\n", r.alive ? "true" : "false");
-  std::printf("end: %s after %.3g s (distance %.6g m)\n", std::string(tasks::hexapod::episode_end_name(r.end)).c_str(), r.time,
-              r.distance);
+  std::printf("end: %s after %.3g s (distance %.6g m)\n", tasks::hexapod::to_string(r.end).c_str(), r.time, r.distance);
   std::printf("orientation: %s\n", join(r.orientation).c_str());
   std::printf("duty_cycle: %s\n", join(r.duty_cycle).c_str());
   if (r.trajectory) {

@@ -46,7 +46,7 @@ qd::GridArchive load(const MapArgs& a, io::MapReadReport& report) {
     std::printf(
         "%s import: %zu lines, reward column %d, descriptor dims %d (%s), genome size %d, %zu lines "
         "merged into already filled cells (the better kept)\n",
-        std::string(io::format_name(report.format)).c_str(), report.lines, report.reward_column, report.descriptor_dims,
+        io::to_string(report.format).c_str(), report.lines, report.reward_column, report.descriptor_dims,
         report.layout_rule.c_str(), report.genome_size, report.merged);
   return archive;
 }
@@ -56,7 +56,7 @@ void info(const MapArgs& a) {
   qd::GridArchive archive = load(a, report);
   io::MapSummary s = io::summarize(archive);
   std::printf("file: %s\n", a.input.c_str());
-  std::printf("format: %s\n", std::string(io::format_name(report.format)).c_str());
+  std::printf("format: %s\n", io::to_string(report.format).c_str());
   std::printf("dims: %d\n", s.dims);
   if (s.cvt)
     std::printf("centroids: %zu (a CVT: the cell of a descriptor is its nearest centroid)\n", s.cells);
@@ -97,19 +97,19 @@ void convert(const MapArgs& a) {
   io::MapReadReport report;
   qd::GridArchive archive = load(a, report);
   io::save_map(a.output, archive, *out_format);
-  std::printf("wrote %s: %s format, %zu elites in %zu cells\n", a.output.c_str(),
-              std::string(io::format_name(*out_format)).c_str(), archive.size(), archive.cells());
+  std::printf("wrote %s: %s format, %zu elites in %zu cells\n", a.output.c_str(), io::to_string(*out_format).c_str(),
+              archive.size(), archive.cells());
   const bool keeps_no_cells = *out_format == io::MapFormat::kSferes || *out_format == io::MapFormat::kPyribsCsv;
   if (keeps_no_cells && archive.shape().is_cvt()) {
     // The centroids go next to it, so the file reads back (and pymap_elites or pyribs can use them).
     const std::filesystem::path centroids = std::filesystem::path(a.output).replace_extension(".centroids.dat");
     io::save_centroids(centroids, archive.shape().centroids);
     std::printf("wrote %s: the %zu centroids; a %s file keeps no cells: read it back with --centroids %s\n",
-                centroids.string().c_str(), archive.cells(), std::string(io::format_name(*out_format)).c_str(),
+                centroids.string().c_str(), archive.cells(), io::to_string(*out_format).c_str(),
                 centroids.string().c_str());
   } else if (keeps_no_cells) {
     std::printf("note: a %s file keeps no grid shape; read it back with the same --bins, --binning, --range\n",
-                std::string(io::format_name(*out_format)).c_str());
+                io::to_string(*out_format).c_str());
   }
 }
 

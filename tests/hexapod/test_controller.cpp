@@ -141,7 +141,7 @@ TEST(HexapodNames, ControllerAndEnvironment) {
   EXPECT_EQ(parse_controller("36"), ControllerKind::k36);
   EXPECT_EQ(parse_controller("54"), ControllerKind::k54);
   EXPECT_THROW(parse_controller("48"), mlei::InputError);
-  for (Environment e : all_environments()) EXPECT_EQ(parse_environment(environment_name(e)), e);
+  for (Environment e : all_environments()) EXPECT_EQ(parse_environment(to_string(e)), e);
   EXPECT_EQ(parse_environment("hard-stairs"), Environment::kHardStairs);
   EXPECT_THROW(parse_environment("stairs"), mlei::InputError);
   EXPECT_THROW(parse_environment(""), mlei::InputError);
@@ -155,9 +155,9 @@ TEST(HexapodDamage, ParsesCombinations) {
     EXPECT_EQ(d.removed[i], i == 1 || i == 4) << i;
     EXPECT_EQ(d.shortened[i], i == 3) << i;
   }
-  EXPECT_EQ(damage_name(d), "remove:1,remove:4,shorten:3");
-  EXPECT_EQ(parse_damage(damage_name(d)), d);
-  EXPECT_EQ(damage_name(Damage{}), "none");
+  EXPECT_EQ(to_string(d), "remove:1,remove:4,shorten:3");
+  EXPECT_EQ(parse_damage(to_string(d)), d);
+  EXPECT_EQ(to_string(Damage{}), "none");
 }
 
 TEST(HexapodDamage, RefusesBadItems) {

@@ -233,7 +233,7 @@ TEST(HexapodEpisode, BlowUpIsDeadNotACrash) {
   EXPECT_FALSE(r.alive);
   EXPECT_EQ(r.reward, r.end == EpisodeEnd::kTurnedOver ? kTurnedOverReward : 0.0);
   EXPECT_TRUE(r.end == EpisodeEnd::kUnstable || r.end == EpisodeEnd::kThrown || r.end == EpisodeEnd::kTurnedOver)
-      << episode_end_name(r.end);
+      << to_string(r.end);
   EXPECT_EQ(r.orientation.size(), 6);
 }
 

@@ -24,7 +24,7 @@ EpisodeResult episode(EpisodeEnd end, double reward) {
 TEST(HexapodRepertoire, TurnedOverGaitsAreStoredWithMinusOneAndFailedSimulationsAreNot) {
   for (EpisodeEnd end : {EpisodeEnd::kCompleted, EpisodeEnd::kLeftCorridor, EpisodeEnd::kReachedEnd}) {
     const auto r = to_evaluation(episode(end, 1.25), DescriptorKind::kBodyOrientation);
-    EXPECT_TRUE(r.alive) << episode_end_name(end);
+    EXPECT_TRUE(r.alive) << to_string(end);
     EXPECT_EQ(r.reward, 1.25);
     EXPECT_EQ(r.descriptor, mlei::Vector::Constant(6, 0.4));
   }
@@ -37,7 +37,7 @@ TEST(HexapodRepertoire, TurnedOverGaitsAreStoredWithMinusOneAndFailedSimulations
   EXPECT_EQ(over.descriptor, mlei::Vector::Constant(6, 0.7));
   for (EpisodeEnd end : {EpisodeEnd::kThrown, EpisodeEnd::kUnstable}) {
     const auto r = to_evaluation(episode(end, 0.0), DescriptorKind::kBodyOrientation);
-    EXPECT_FALSE(r.alive) << episode_end_name(end);
+    EXPECT_FALSE(r.alive) << to_string(end);
   }
 }
 
@@ -52,7 +52,7 @@ TEST(HexapodRepertoire, GridsAndNames) {
   }
   EXPECT_EQ(descriptor_grid(DescriptorKind::kDutyCycle).binning, mlei::Binning::kRound);
   EXPECT_EQ(parse_descriptor("duty-cycle"), DescriptorKind::kDutyCycle);
-  EXPECT_EQ(descriptor_name(parse_descriptor("body-orientation")), "body-orientation");
+  EXPECT_EQ(to_string(parse_descriptor("body-orientation")), "body-orientation");
   EXPECT_THROW(parse_descriptor("speed"), mlei::InputError);
   EXPECT_THROW(make_evaluator(nullptr, DescriptorKind::kDutyCycle), mlei::InputError);
 }

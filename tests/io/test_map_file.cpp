@@ -98,6 +98,6 @@ TEST(MapFile, FormatNamesAndExtensions) {
   EXPECT_EQ(io::format_from_extension("archive_1000.dat"), io::MapFormat::kSferes);
   EXPECT_EQ(io::format_from_extension("x.csv"), io::MapFormat::kPyribsCsv);
   EXPECT_EQ(io::format_from_extension("x.json"), std::nullopt);
-  EXPECT_EQ(io::format_name(io::MapFormat::kSferes), "sferes");
-  EXPECT_EQ(io::format_name(io::MapFormat::kPyribsCsv), "pyribs-csv");
+  EXPECT_EQ(io::to_string(io::MapFormat::kSferes), "sferes");
+  EXPECT_EQ(io::to_string(io::MapFormat::kPyribsCsv), "pyribs-csv");
 }

@@ -69,12 +69,12 @@ std::optional<qd::GridArchive> load_cached(const std::filesystem::path& path, co
 }  // namespace
 
 std::string Situation::name() const {
-  const std::string env_name(tasks::hexapod::environment_name(env));
-  return damage.intact() ? env_name : env_name + "/" + tasks::hexapod::damage_name(damage);
+  const std::string env_name = tasks::hexapod::to_string(env);
+  return damage.intact() ? env_name : env_name + "/" + tasks::hexapod::to_string(damage);
 }
 
 std::string Situation::file_stem() const {
-  return std::string(tasks::hexapod::environment_name(env)) + "-" + tasks::hexapod::damage_name(damage);
+  return tasks::hexapod::to_string(env) + "-" + tasks::hexapod::to_string(damage);
 }
 
 bool Situation::operator==(const Situation& other) const { return env == other.env && damage == other.damage; }

@@ -13,7 +13,7 @@
 
 namespace mlei::io {
 
-std::string_view format_name(MapFormat format) {
+std::string to_string(MapFormat format) {
   switch (format) {
     case MapFormat::kBinary:
       return "binary";

@@ -26,7 +26,7 @@ enum class MapFormat {
 };
 
 /// "binary", "text", "sferes", "pyribs-csv".
-std::string_view format_name(MapFormat format);
+std::string to_string(MapFormat format);
 /// The format for a file name: .bin binary, .txt/.map text, .dat Sferes; nullopt otherwise.
 std::optional<MapFormat> format_from_extension(const std::filesystem::path& path);
 /// The format announced by the first bytes of a file (the binary magic or the text header line);

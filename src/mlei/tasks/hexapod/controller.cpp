@@ -35,7 +35,7 @@ ControllerKind parse_controller(std::string_view name) {
   throw InputError("unknown hexapod controller '" + std::string(name) + "' (expected 36 or 54)");
 }
 
-std::string_view controller_name(ControllerKind kind) { return kind == ControllerKind::k36 ? "36" : "54"; }
+std::string to_string(ControllerKind kind) { return kind == ControllerKind::k36 ? "36" : "54"; }
 
 std::size_t parameter_count(ControllerKind kind) { return kind == ControllerKind::k36 ? 36 : 54; }
 
@@ -61,7 +61,7 @@ void validate_parameters(ControllerKind kind, const Vector& params) {
   const auto expected = parameter_count(kind);
   if (static_cast<std::size_t>(params.size()) != expected) {
     std::ostringstream msg;
-    msg << "the " << controller_name(kind) << "-parameter hexapod controller needs " << expected << " parameters, got "
+    msg << "the " << to_string(kind) << "-parameter hexapod controller needs " << expected << " parameters, got "
         << params.size();
     throw InputError(msg.str());
   }

@@ -4,6 +4,7 @@
 // A pure function of (parameters, time): no state, safe to share between threads.
 #include <array>
 #include <cstddef>
+#include <string>
 #include <string_view>
 
 #include "mlei/core/types.hpp"
@@ -27,7 +28,7 @@ enum class SignalLevels { kPlusMinus, kPlusZero };
 
 /// "36" or "54"; throws InputError naming the value otherwise.
 ControllerKind parse_controller(std::string_view name);
-std::string_view controller_name(ControllerKind kind);
+std::string to_string(ControllerKind kind);
 std::size_t parameter_count(ControllerKind kind);
 
 /// One period of a periodic signal: a square wave that is +a for floor(100 d) of its 100 samples

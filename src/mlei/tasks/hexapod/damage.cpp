@@ -57,7 +57,7 @@ Damage parse_damage(std::string_view spec) {
   return damage;
 }
 
-std::string damage_name(const Damage& damage) {
+std::string to_string(const Damage& damage) {
   std::string out;
   for (const auto& [kind, legs] : {std::pair{"remove", damage.removed}, std::pair{"shorten", damage.shortened}}) {
     for (int i = 0; i < 6; ++i) {

@@ -24,6 +24,6 @@ inline constexpr double kShortenedTibiaFactor = 0.5;
 /// Throws InputError naming the bad item.
 Damage parse_damage(std::string_view spec);
 /// The canonical spec ("none" or e.g. "remove:1,shorten:3"); parse_damage reads it back.
-std::string damage_name(const Damage& damage);
+std::string to_string(const Damage& damage);
 
 }  // namespace mlei::tasks::hexapod

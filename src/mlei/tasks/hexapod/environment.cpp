@@ -15,7 +15,7 @@ Environment parse_environment(std::string_view name) {
                    "' (expected flat, easy_stairs, medium_stairs or hard_stairs)");
 }
 
-std::string_view environment_name(Environment env) {
+std::string to_string(Environment env) {
   switch (env) {
     case Environment::kFlat:
       return "flat";

@@ -12,7 +12,7 @@ enum class Environment { kFlat, kEasyStairs, kMediumStairs, kHardStairs };
 /// "flat", "easy_stairs", "medium_stairs" or "hard_stairs" (also with '-' for '_'); throws
 /// InputError naming the value otherwise.
 Environment parse_environment(std::string_view name);
-std::string_view environment_name(Environment env);
+std::string to_string(Environment env);
 std::vector<Environment> all_environments();
 
 /// One step of a flight, a box resting on the ground: x in [x_begin, x_end], |y| <= width / 2,

@@ -78,7 +78,7 @@ void EpisodeOptions::validate() const {
   require(max_speed > 0, "hexapod max_speed must be > 0");
 }
 
-std::string_view episode_end_name(EpisodeEnd end) {
+std::string to_string(EpisodeEnd end) {
   switch (end) {
     case EpisodeEnd::kCompleted:
       return "completed";

@@ -56,7 +56,7 @@ enum class EpisodeEnd {
   kThrown,        ///< dead: the torso went too high above the terrain
   kUnstable,      ///< dead: NaN, a blow-up or a MuJoCo warning
 };
-std::string_view episode_end_name(EpisodeEnd end);
+std::string to_string(EpisodeEnd end);
 
 /// The reward of a robot that turned over, as the paper's code gives it: below any gait that stays
 /// up and does not walk backwards, so a map stores "this behavior falls" in its cell.

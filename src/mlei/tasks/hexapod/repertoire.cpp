@@ -10,7 +10,7 @@ DescriptorKind parse_descriptor(std::string_view name) {
   throw InputError("unknown hexapod descriptor '" + std::string(name) + "' (choose body-orientation or duty-cycle)");
 }
 
-std::string_view descriptor_name(DescriptorKind kind) {
+std::string to_string(DescriptorKind kind) {
   return kind == DescriptorKind::kBodyOrientation ? "body-orientation" : "duty-cycle";
 }
 

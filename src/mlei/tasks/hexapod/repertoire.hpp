@@ -20,7 +20,7 @@ enum class DescriptorKind {
 
 /// "body-orientation" or "duty-cycle"; throws InputError naming the value otherwise.
 DescriptorKind parse_descriptor(std::string_view name);
-std::string_view descriptor_name(DescriptorKind kind);
+std::string to_string(DescriptorKind kind);
 
 /// The grid of a descriptor: 5 bins per dimension, 5^6 = 15625 cells. Body orientation takes the
 /// values {0, 0.2, ..., 0.8} (already binned by the episode), so Floor bins give each value its

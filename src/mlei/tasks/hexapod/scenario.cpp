@@ -12,10 +12,7 @@ Scenario Scenario::parse(std::string_view env, std::string_view damage, std::str
   return Scenario(parse_environment(env), parse_damage(damage), parse_controller(controller), options);
 }
 
-std::string Scenario::name() const {
-  return std::string(environment_name(env_)) + "/" + damage_name(damage_) + "/" +
-         std::string(controller_name(controller_));
-}
+std::string Scenario::name() const { return to_string(env_) + "/" + to_string(damage_) + "/" + to_string(controller_); }
 
 Scenario Scenario::with_controller(ControllerKind controller) const {
   Scenario s = *this;
