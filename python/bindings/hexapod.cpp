@@ -78,7 +78,7 @@ py::dict result_dict(const hx::EpisodeResult& r) {
   out["orientation"] = to_numpy(r.orientation);
   out["duty_cycle"] = to_numpy(r.duty_cycle);
   out["alive"] = r.alive;
-  out["end"] = std::string(hx::episode_end_name(r.end));
+  out["end"] = hx::to_string(r.end);
   out["time"] = r.time;
   out["distance"] = r.distance;
   if (r.trajectory) out["trajectory"] = trajectory_columns(*r.trajectory);
@@ -131,7 +131,7 @@ py::dict simulate_batch(const py::handle& params, const std::string& env, const 
       orientation.mutable_at(i, k) = r.orientation.size() == 6 ? r.orientation[k] : 0.0;
       duty.mutable_at(i, k) = r.duty_cycle.size() == 6 ? r.duty_cycle[k] : 0.0;
     }
-    end.append(std::string(hx::episode_end_name(r.end)));
+    end.append(hx::to_string(r.end));
   }
   py::dict out;
   out["reward"] = reward;
@@ -160,7 +160,7 @@ void bind_hexapod(py::module_& parent) {
       py::arg("ctrl") = "54");
   m.def("environments", [] {
     std::vector<std::string> names;
-    for (hx::Environment e : hx::all_environments()) names.emplace_back(hx::environment_name(e));
+    for (hx::Environment e : hx::all_environments()) names.emplace_back(hx::to_string(e));
     return names;
   });
   m.def("realities", &hx::reality_names);

@@ -29,7 +29,7 @@ std::string insertion_name(qd::Insertion i) {
 io::MapFormat parse_format(const std::string& name) {
   for (io::MapFormat f :
        {io::MapFormat::kBinary, io::MapFormat::kText, io::MapFormat::kSferes, io::MapFormat::kPyribsCsv})
-    if (name == io::format_name(f)) return f;
+    if (name == io::to_string(f)) return f;
   throw InputError("write_map: unknown format '" + name + "' (known: binary, text, sferes, pyribs-csv)");
 }
 
@@ -143,7 +143,7 @@ io::MapReadOptions read_options(const py::dict& o) {
 
 py::dict report_dict(const io::MapReadReport& r) {
   py::dict out;
-  out["format"] = std::string(io::format_name(r.format));
+  out["format"] = io::to_string(r.format);
   out["lines"] = r.lines;
   out["merged"] = r.merged;
   out["descriptor_dims"] = r.descriptor_dims;
