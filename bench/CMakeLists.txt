@@ -17,3 +17,12 @@ if(MLEI_WITH_HEXAPOD)
   target_compile_definitions(hexapod_fidelity PRIVATE MLEI_SHARED_DIR="${MLEI_SHARED_DIR}")
 endif()
 mlei_add_benchmark(bench_bo SOURCES bench_bo.cpp LIBS mlei_experiments)
+# The hyper-parameter fit against the paper's code's GP library, in one run (issue 11's goal: ours
+# in at most half Limbo's time). Limbo is not a Debian package: give the src/ folder of a Limbo
+# v1.0.0 checkout (github.com/resibots/limbo, tag v1.0.0) with -DMLEI_LIMBO_DIR=... to build it.
+set(MLEI_LIMBO_DIR "" CACHE PATH "src/ of a Limbo v1.0.0 checkout, for bench_fit_vs_limbo (optional)")
+if(MLEI_LIMBO_DIR)
+  find_package(Boost REQUIRED)
+  mlei_add_benchmark(bench_fit_vs_limbo SOURCES bench_fit_vs_limbo.cpp LIBS mlei)
+  target_include_directories(bench_fit_vs_limbo SYSTEM PRIVATE ${MLEI_LIMBO_DIR} ${Boost_INCLUDE_DIRS})
+endif()
