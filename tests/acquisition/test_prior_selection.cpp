@@ -13,6 +13,10 @@ TEST(PriorSelection, MleiWeighsEveryPriorByItsLikelihood) {
   PriorChoice c = choose_priors(PriorSelection::kMlei, {-3, -1, -2}, 0, rng);
   EXPECT_EQ(c.priors, (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(c.log_weights, (std::vector<double>{-3, -1, -2}));
+  const PriorChoice a = choose_priors(PriorSelection::kAverage, {-3, -1, -2}, 0, rng);  // the same weights
+  EXPECT_EQ(a.priors, c.priors);
+  EXPECT_EQ(a.log_weights, c.log_weights);
+  EXPECT_EQ(parse_prior_selection(to_string(PriorSelection::kAverage)), PriorSelection::kAverage);
 }
 
 TEST(PriorSelection, FixedAndRandom) {

@@ -205,6 +205,10 @@ TEST(Optimizer, PriorBestFirstTrialWithoutRandomSamples) {
   Options box;
   box.initial_samples = 0;
   EXPECT_THROW(Optimizer(Box::unit(2), priors, box), InputError);
+  // Model averaging is over candidates the priors know: a continuous search has none.
+  Options average;
+  average.selection = acquisition::PriorSelection::kAverage;
+  EXPECT_THROW(Optimizer(Box::unit(2), priors, average), InputError);
 }
 
 namespace {

@@ -146,3 +146,51 @@ TEST(CandidateSearch, NothingOfferedGivesNoCandidate) {
   EXPECT_EQ(r.candidate, 7);
   EXPECT_THROW(search.maximize(pb.ptrs(), {{0}, {0}}, {}, CandidateMask::Constant(3, 2, true), 1), InputError);
 }
+
+// The model average by its definition, in plain arithmetic: mean over the knowing priors of
+// w_p EI_p(i), divided by the mean of their weights; the gait of the offering prior with the
+// largest w_p EI_p(i).
+TEST(CandidateSearch, ModelAverageEqualsItsDefinition) {
+  Problem pb = make_problem(3, 600, 3, 6, 11);
+  Rng rng(4);
+  CandidateMask known(600, 3);
+  for (Eigen::Index i = 0; i < known.size(); ++i) known(i) = rng.uniform() < 0.7;
+  CandidateMask offered = known;
+  for (Eigen::Index i = 0; i < 600; i += 3) offered(i, 0) = false;
+  CandidateSearch search(pb.U, pb.values, known);
+  const acquisition::PriorChoice choice{{0, 1, 2}, {-0.3, -1.7, -0.9}};
+  double best = -INFINITY;
+  long best_i = -1;
+  int best_p = -1;
+  for (int i = 0; i < 600; ++i) {
+    double num = 0, den = 0, top = -INFINITY;
+    int gait = -1;
+    for (int p = 0; p < 3; ++p) {
+      if (!known(i, p)) continue;
+      const gp::Prediction pr = pb.gps[p].predict(pb.U.col(i), pb.values(i, p));
+      const double ei =
+          std::exp(acquisition::log_expected_improvement(pr.mean, std::sqrt(pr.variance), pb.gps[p].best_reward()));
+      num += std::exp(choice.log_weights[p]) * ei;
+      den += std::exp(choice.log_weights[p]);
+      if (offered(i, p) && std::exp(choice.log_weights[p]) * ei > top) {
+        top = std::exp(choice.log_weights[p]) * ei;
+        gait = p;
+      }
+    }
+    if (gait < 0) continue;
+    if (std::log(num / den) > best) {
+      best = std::log(num / den);
+      best_i = i;
+      best_p = gait;
+    }
+  }
+  for (int threads : {1, 2}) {
+    const SearchResult r = search.maximize_average(pb.ptrs(), choice, {}, offered, threads);
+    EXPECT_EQ(r.candidate, best_i);
+    EXPECT_EQ(r.prior, best_p);
+    EXPECT_NEAR(r.score, best, 1e-9 * std::abs(best));
+  }
+  acquisition::AcquisitionSpec ucb;
+  ucb.kind = acquisition::AcquisitionKind::kUcb;
+  EXPECT_THROW(search.maximize_average(pb.ptrs(), choice, ucb, offered, 1), InputError);
+}

@@ -10,7 +10,8 @@ PriorSelection parse_prior_selection(const std::string& name) {
   if (name == "mlei") return PriorSelection::kMlei;
   if (name == "fixed") return PriorSelection::kFixed;
   if (name == "random") return PriorSelection::kRandom;
-  throw InputError("unknown prior selection '" + name + "' (expected mlei, fixed or random)");
+  if (name == "average") return PriorSelection::kAverage;
+  throw InputError("unknown prior selection '" + name + "' (expected mlei, fixed, random or average)");
 }
 
 std::string to_string(PriorSelection s) {
@@ -18,6 +19,7 @@ std::string to_string(PriorSelection s) {
     case PriorSelection::kMlei: return "mlei";
     case PriorSelection::kFixed: return "fixed";
     case PriorSelection::kRandom: return "random";
+    case PriorSelection::kAverage: return "average";
   }
   return "?";
 }
@@ -39,6 +41,7 @@ PriorChoice choose_priors(PriorSelection selection, const std::vector<double>& l
   PriorChoice choice;
   switch (selection) {
     case PriorSelection::kMlei:
+    case PriorSelection::kAverage:
       for (int p = 0; p < m; ++p) {
         choice.priors.push_back(p);
         choice.log_weights.push_back(log_likelihoods[p]);

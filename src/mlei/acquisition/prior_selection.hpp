@@ -3,7 +3,11 @@
 //  - MLEI: every prior, weighted by its likelihood: maximise log EI_p(x) + log p(data | P_p)
 //    over x and p (eq. 10-11);
 //  - a fixed prior: EI under one prior (EI with the zero / constant / flat-ground prior);
-//  - a random prior: EI under a prior drawn uniformly at each iteration.
+//  - a random prior: EI under a prior drawn uniformly at each iteration;
+//  - model averaging (finite candidate sets): the EI of a candidate averaged over the priors that
+//    know it, each weighted by its (pooled) likelihood, i.e. the EI under the Bayesian model
+//    average of the priors' GPs; the gait run there is the one of the prior with the largest
+//    weighted EI. MLEI takes the max over the priors where this takes the mean.
 #include <string>
 #include <vector>
 
@@ -11,9 +15,9 @@
 
 namespace mlei::acquisition {
 
-enum class PriorSelection { kMlei, kFixed, kRandom };
+enum class PriorSelection { kMlei, kFixed, kRandom, kAverage };
 
-/// "mlei" / "fixed" / "random"; throws InputError on anything else.
+/// "mlei" / "fixed" / "random" / "average"; throws InputError on anything else.
 PriorSelection parse_prior_selection(const std::string& name);
 std::string to_string(PriorSelection s);
 

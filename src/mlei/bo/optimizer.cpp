@@ -75,6 +75,8 @@ void Options::validate(int num_priors) const {
                                                               " priors");
   require(!(selection == acquisition::PriorSelection::kMlei && acquisition.kind == acquisition::AcquisitionKind::kUcb),
           "BO: MLEI multiplies EI by the likelihood; it cannot be used with UCB");
+  require(!(selection == acquisition::PriorSelection::kAverage && acquisition.kind == acquisition::AcquisitionKind::kUcb),
+          "BO: model averaging averages EI; it cannot be used with UCB");
   require(threads >= 0, "BO: threads must be >= 0");
   require(std::isfinite(likelihood_weight) && likelihood_weight >= 0, "BO: likelihood_weight must be finite and >= 0");
   require(likelihood_groups.empty() || static_cast<int>(likelihood_groups.size()) == num_priors,
@@ -88,6 +90,8 @@ Optimizer::Optimizer(Box space, std::vector<prior::PriorPtr> priors, Options opt
   make_models();
   require(options_.initial_samples >= 1,
           "BO: a continuous search needs initial_samples >= 1 (starting from the prior's best needs candidates)");
+  require(options_.selection != acquisition::PriorSelection::kAverage,
+          "BO: selection 'average' (model averaging) needs a finite candidate set");
 }
 
 Optimizer::Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> priors, Options options)
@@ -196,7 +200,28 @@ Suggestion Optimizer::prior_best_suggestion() const {
       acquisition::choose_priors(options_.selection, s.log_likelihoods, options_.fixed_prior, rng);
   const Matrix& values = candidates_->prior_values();
   double best = -std::numeric_limits<double>::infinity();
-  for (int p : choice.priors) {
+  if (options_.selection == acquisition::PriorSelection::kAverage) {
+    // The best mean prediction of the priors that know a candidate; run the most optimistic one's gait.
+    const search::CandidateMask& known = candidates_->known();
+    for (Eigen::Index i = 0; i < values.rows(); ++i) {
+      double sum = 0;
+      int count = 0, gait = -1;
+      for (int p : choice.priors) {
+        if (!known(i, p)) continue;
+        sum += values(i, p);
+        ++count;
+        if (offered_(i, p) && (gait < 0 || values(i, p) > values(i, gait))) gait = p;
+      }
+      if (gait < 0) continue;
+      const double mean = sum / count;
+      if (s.candidate < 0 || mean > best) {
+        best = mean;
+        s.prior = gait;
+        s.candidate = static_cast<long>(i);
+      }
+    }
+  }
+  for (int p : options_.selection == acquisition::PriorSelection::kAverage ? std::vector<int>{} : choice.priors) {
     for (Eigen::Index i = 0; i < values.rows(); ++i) {  // the first maximiser: deterministic ties
       if (!offered_(i, p)) continue;
       const double v = values(i, p);
@@ -245,10 +270,15 @@ Suggestion Optimizer::ask() {
         acquisition::choose_priors(options_.selection, weights, options_.fixed_prior, rng);
     search::SearchResult r;
     if (finite()) {
-      r = candidates_->maximize(model_pointers(), choice, options_.acquisition, offered_, options_.threads);
+      auto search = [&](const search::CandidateMask& offered) {
+        return options_.selection == acquisition::PriorSelection::kAverage
+                   ? candidates_->maximize_average(model_pointers(), choice, options_.acquisition, offered,
+                                                   options_.threads)
+                   : candidates_->maximize(model_pointers(), choice, options_.acquisition, offered, options_.threads);
+      };
+      r = search(offered_);
       if (r.candidate < 0) {  // every pair the chosen priors know was evaluated: allow repeats
-        r = candidates_->maximize(model_pointers(), choice, options_.acquisition, candidates_->known(),
-                                  options_.threads);
+        r = search(candidates_->known());
         s.repeat = true;
       }
       s.x = candidate_x_.col(r.candidate);

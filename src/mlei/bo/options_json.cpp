@@ -49,7 +49,7 @@ const std::vector<Field>& fields() {
                  "random trials before BO starts (0, finite candidates only: start from the prior's best)",
                  [](Options& o) -> int& { return o.initial_samples; }),
       named(
-          "selection", "prior selection: mlei (EI x likelihood), fixed (fixed_prior), random",
+          "selection", "prior selection: mlei (EI x likelihood), fixed (fixed_prior), random, average (EI averaged over the priors by likelihood; finite candidates)",
           [](Options & o) -> auto& { return o.selection; },
           [](const std::string& s) { return acquisition::parse_prior_selection(s); }),
       plain<double>("likelihood_weight",

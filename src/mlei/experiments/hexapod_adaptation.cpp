@@ -55,7 +55,8 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
   bo.initial_samples = 0;
   if (v.maps == AdaptationVariant::Maps::kAll) {
     maps = all_maps(drawn);
-    if (v.selection == acquisition::PriorSelection::kMlei && o.pool_situations)  // only MLEI weighs its maps
+    if ((v.selection == acquisition::PriorSelection::kMlei || v.selection == acquisition::PriorSelection::kAverage) &&
+        o.pool_situations)  // only MLEI (and its model average) weighs its maps
       for (std::size_t s = 0; s < drawn.size(); ++s)
         bo.likelihood_groups.insert(bo.likelihood_groups.end(), drawn[s].size(), static_cast<int>(s));
   } else {
@@ -116,6 +117,8 @@ const std::vector<AdaptationVariant>& adaptation_variants() {
        PriorSelection::kRandom},
       {"ei-right", "EI, one map of the actual stairs or damage", Maps::kRight, PriorSelection::kFixed},
       {"mlei", "MLEI over all the replicate's maps", Maps::kAll, PriorSelection::kMlei},
+      {"mlei-average", "EI averaged over all the replicate's maps, weighted by their likelihoods (model averaging)",
+       Maps::kAll, PriorSelection::kAverage},
   };
   return variants;
 }

@@ -172,4 +172,71 @@ SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProce
   return r;
 }
 
+SearchResult CandidateSearch::maximize_average(const std::vector<const gp::GaussianProcess*>& gps,
+                                               const acquisition::PriorChoice& choice,
+                                               const acquisition::AcquisitionSpec& acq, const CandidateMask& offered,
+                                               int threads) const {
+  require(acq.kind == acquisition::AcquisitionKind::kEi, "candidate search: model averaging averages EI, not UCB");
+  require(!choice.priors.empty(), "candidate search: no prior to search");
+  require(offered.rows() == known_.rows() && offered.cols() == known_.cols(),
+          "candidate search: the mask of offered candidates must be candidates x priors");
+  const long N = size();
+  const auto P = choice.priors.size();
+  // log(w_p EI_p(i)) for every prior of the choice and every candidate it knows (-inf elsewhere).
+  Matrix scores = Matrix::Constant(N, static_cast<Eigen::Index>(P), kNegInf);
+  Matrix log_ei = scores;
+  parallel_for(P, threads, [&](std::size_t c) {
+    const int p = choice.priors[c];
+    require(p >= 0 && p < static_cast<int>(gps.size()), "candidate search: prior index out of range");
+    const gp::GaussianProcess& gp = *gps[static_cast<std::size_t>(p)];
+    const double best = gp.best_reward();
+    for (long start = 0; start < N; start += kBlock) {
+      const long len = std::min(kBlock, N - start);
+      const auto knows = known_.col(p).segment(start, len);
+      if (!knows.any()) continue;
+      Eigen::ArrayXd mean, sigma;
+      gp.predict_rows(Ut_.middleRows(start, len), prior_values_.col(p).segment(start, len), mean, sigma);
+      sigma = sigma.sqrt();
+      for (long i = 0; i < len; ++i) {
+        if (!knows[i]) continue;
+        const double a = acquisition::log_expected_improvement(mean[i], sigma[i], best, acq.ei_jitter);
+        log_ei(start + i, static_cast<Eigen::Index>(c)) = a;
+        scores(start + i, static_cast<Eigen::Index>(c)) = choice.log_weights[c] + a;
+      }
+    }
+  });
+  // Per candidate, in a fixed order: log sum_p exp(score) - log sum_p w_p over the knowing priors.
+  SearchResult r;
+  double best_score = kNegInf;
+  for (long i = 0; i < N; ++i) {
+    int gait = -1;
+    double top = kNegInf, weight_top = kNegInf;
+    for (std::size_t c = 0; c < P; ++c) {
+      const int p = choice.priors[c];
+      if (!known_(i, p)) continue;
+      top = std::max(top, scores(i, static_cast<Eigen::Index>(c)));
+      weight_top = std::max(weight_top, choice.log_weights[c]);
+      if (offered(i, p) &&
+          (gait < 0 || scores(i, static_cast<Eigen::Index>(c)) > scores(i, static_cast<Eigen::Index>(gait))))
+        gait = static_cast<int>(c);
+    }
+    if (gait < 0 || top == kNegInf) continue;
+    double sum = 0, weights = 0;
+    for (std::size_t c = 0; c < P; ++c) {
+      if (!known_(i, choice.priors[c])) continue;
+      sum += std::exp(scores(i, static_cast<Eigen::Index>(c)) - top);
+      weights += std::exp(choice.log_weights[c] - weight_top);
+    }
+    const double score = top + std::log(sum) - weight_top - std::log(weights);
+    if (score > best_score || r.candidate < 0) {
+      best_score = score;
+      r.candidate = i;
+      r.prior = choice.priors[static_cast<std::size_t>(gait)];
+      r.score = score;
+      r.acquisition = log_ei(i, gait);
+    }
+  }
+  return r;
+}
+
 }  // namespace mlei::search

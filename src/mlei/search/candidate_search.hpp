@@ -41,6 +41,14 @@ class CandidateSearch {
   /// no prior of the choice offers any candidate.
   SearchResult maximize(const std::vector<const gp::GaussianProcess*>& gps, const acquisition::PriorChoice& choice,
                         const acquisition::AcquisitionSpec& acq, const CandidateMask& offered, int threads) const;
+  /// Model averaging (PriorSelection::kAverage, EI only): the candidate maximising the EI averaged
+  /// over the priors of the choice that know it, each weighted by exp(log weight), i.e. log of
+  /// sum_p w_p EI_p(i) / sum_p w_p over the p knowing i; only candidates some prior offers compete,
+  /// and the prior returned is the offering one with the largest w_p EI_p(i). No pruning: every
+  /// known pair is scored. The result's score is that log average; its acquisition the prior's log EI.
+  SearchResult maximize_average(const std::vector<const gp::GaussianProcess*>& gps,
+                                const acquisition::PriorChoice& choice, const acquisition::AcquisitionSpec& acq,
+                                const CandidateMask& offered, int threads) const;
 
  private:
   Matrix U_;
