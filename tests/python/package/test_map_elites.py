@@ -66,3 +66,26 @@ def test_bad_batches_are_refused():
     rewards[0] = np.nan
     summary = me.tell(g, rewards, np.full((10, 2), 0.5))
     assert summary["failed"] == 1 and summary["added"] == 1
+
+
+def test_a_python_checkpoint_is_resumed_by_the_command_line(cli, tmp_path):
+    """Checkpoints are the library's: a run started in Python is finished by `mlei map-elites
+    --resume`, and the map is the one an uninterrupted command-line run makes."""
+    rep = mlei.arm.ArmRepertoire()
+    me = mlei.MapElites(rep.archive(), seed=5, initial=100, batch=100)
+    run(me, rep, 1000)
+    me.save(tmp_path / "run.ckpt", task=rep.task)
+    common = ["map-elites", "--task", "arm", "--evaluations", 2500, "--batch", 100, "--initial", 100, "--seed", 5,
+              "--threads", 1, "--quiet"]
+    cli(*common, "--checkpoint", tmp_path / "run.ckpt", "--resume", "--out", tmp_path / "resumed.bin")
+    cli(*common, "--out", tmp_path / "whole.bin")
+    assert mlei.read_map(tmp_path / "resumed.bin") == mlei.read_map(tmp_path / "whole.bin")
+
+
+def test_map_elites_on_cvt_cells():
+    centroids = np.random.default_rng(3).uniform(size=(50, 2))
+    me = mlei.MapElites(mlei.Archive.cvt(centroids, genome_size=4), seed=2, batch=50)
+    archive = me.run(lambda g: (-g.var(axis=1), g[:, :2]), 500)
+    assert archive.is_cvt and 0 < len(archive) <= 50
+    a = archive.as_arrays()
+    np.testing.assert_array_equal(archive.cell_of(a["measures"]), a["index"])
