@@ -96,11 +96,6 @@ class PyOptimizer {
       opt_ = std::make_unique<bo::Optimizer>(std::move(space), std::move(c), std::move(list), o);
     }
   }
-  ~PyOptimizer() {
-    // The priors may hold Python objects: release them with the GIL (it is held here).
-    opt_.reset();
-  }
-
   bo::Suggestion ask() {
     py::gil_scoped_release nogil;
     return opt_->ask();
@@ -117,44 +112,24 @@ class PyOptimizer {
 };
 
 py::dict trace_columns(const bo::Optimizer& opt) {
+  using namespace py::literals;
   const bo::Trace& t = opt.trace();
-  const auto n = static_cast<py::ssize_t>(t.size());
-  const auto d = static_cast<py::ssize_t>(opt.space().dim());
-  const auto P = static_cast<py::ssize_t>(opt.priors().size());
-  py::array_t<long> iteration(n), prior(n), candidate(n);
-  py::array_t<double> x({n, d}), reward(n), best(n), acquisition(n), score(n), seconds(n), ll({n, P});
-  py::array_t<bool> random(n), repeat(n);
-  for (py::ssize_t i = 0; i < n; ++i) {
-    const bo::TraceEntry& e = t[static_cast<std::size_t>(i)];
-    iteration.mutable_at(i) = e.iteration;
-    prior.mutable_at(i) = e.prior;
-    candidate.mutable_at(i) = e.candidate;
-    for (py::ssize_t k = 0; k < d; ++k) x.mutable_at(i, k) = e.x[k];
-    reward.mutable_at(i) = e.reward;
-    best.mutable_at(i) = e.best_reward;
-    acquisition.mutable_at(i) = e.acquisition;
-    score.mutable_at(i) = e.score;
-    seconds.mutable_at(i) = e.seconds;
-    random.mutable_at(i) = e.random;
-    repeat.mutable_at(i) = e.repeat;
-    for (py::ssize_t p = 0; p < P; ++p)
-      ll.mutable_at(i, p) = e.log_likelihoods.empty() ? std::numeric_limits<double>::quiet_NaN()
-                                                      : e.log_likelihoods[static_cast<std::size_t>(p)];
-  }
-  py::dict out;
-  out["iteration"] = iteration;
-  out["x"] = x;
-  out["reward"] = reward;
-  out["best_reward"] = best;
-  out["prior"] = prior;
-  out["candidate"] = candidate;
-  out["acquisition"] = acquisition;
-  out["score"] = score;
-  out["random"] = random;
-  out["repeat"] = repeat;
-  out["seconds"] = seconds;
-  out["log_likelihoods"] = ll;
-  return out;
+  const std::size_t n = t.size(), d = static_cast<std::size_t>(opt.space().dim()), P = opt.priors().size();
+  const auto log_likelihood = [&](std::size_t i, std::size_t p) {
+    return t[i].log_likelihoods.empty() ? std::numeric_limits<double>::quiet_NaN() : t[i].log_likelihoods[p];
+  };
+  return py::dict("iteration"_a = column<long>(n, [&](std::size_t i) { return t[i].iteration; }),
+                  "x"_a = table<double>(n, d, [&](std::size_t i, std::size_t k) { return t[i].x[k]; }),
+                  "reward"_a = column<double>(n, [&](std::size_t i) { return t[i].reward; }),
+                  "best_reward"_a = column<double>(n, [&](std::size_t i) { return t[i].best_reward; }),
+                  "prior"_a = column<long>(n, [&](std::size_t i) { return t[i].prior; }),
+                  "candidate"_a = column<long>(n, [&](std::size_t i) { return t[i].candidate; }),
+                  "acquisition"_a = column<double>(n, [&](std::size_t i) { return t[i].acquisition; }),
+                  "score"_a = column<double>(n, [&](std::size_t i) { return t[i].score; }),
+                  "random"_a = column<bool>(n, [&](std::size_t i) { return t[i].random; }),
+                  "repeat"_a = column<bool>(n, [&](std::size_t i) { return t[i].repeat; }),
+                  "seconds"_a = column<double>(n, [&](std::size_t i) { return t[i].seconds; }),
+                  "log_likelihoods"_a = table<double>(n, P, log_likelihood));
 }
 
 void bind_priors(py::module_& m) {

@@ -86,16 +86,15 @@ py::array_t<double> points_to_numpy(const Matrix& points) {
 nlohmann::json to_json(const py::handle& value, const std::string& what) {
   using nlohmann::json;
   if (value.is_none()) return nullptr;
+  const py::module_ np = py::module_::import("numpy");
   // bool before int: Python's bool is an int, and NumPy's bool_ is neither.
-  if (py::isinstance<py::bool_>(value) || py::isinstance(value, py::module_::import("numpy").attr("bool_")))
-    return value.cast<bool>();
-  if (PyLong_Check(value.ptr()) || py::isinstance(value, py::module_::import("numpy").attr("integer"))) {
+  if (py::isinstance<py::bool_>(value) || py::isinstance(value, np.attr("bool_"))) return value.cast<bool>();
+  if (PyLong_Check(value.ptr()) || py::isinstance(value, np.attr("integer"))) {
     const py::int_ i = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
     if (py::int_(0).attr("__le__")(i).cast<bool>()) return i.cast<std::uint64_t>();
     return i.cast<std::int64_t>();
   }
-  if (PyFloat_Check(value.ptr()) || py::isinstance(value, py::module_::import("numpy").attr("floating")))
-    return value.cast<double>();
+  if (PyFloat_Check(value.ptr()) || py::isinstance(value, np.attr("floating"))) return value.cast<double>();
   if (py::isinstance<py::str>(value)) return value.cast<std::string>();
   if (py::isinstance<py::dict>(value)) {
     json out = json::object();

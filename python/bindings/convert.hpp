@@ -30,6 +30,24 @@ std::vector<bool> to_bools(const py::handle& value, const std::string& what, std
 void require_finite(const Vector& values, const std::string& what);
 
 py::array_t<double> to_numpy(const Vector& v);
+
+/// An (n,) array whose entry i is f(i): one column of a record (a trace, a trajectory, a batch).
+template <class T, class F>
+py::array_t<T> column(std::size_t n, F f) {
+  py::array_t<T> out(static_cast<py::ssize_t>(n));
+  auto a = out.template mutable_unchecked<1>();
+  for (std::size_t i = 0; i < n; ++i) a(static_cast<py::ssize_t>(i)) = static_cast<T>(f(i));
+  return out;
+}
+/// An (n, k) array whose entry (i, j) is f(i, j).
+template <class T, class F>
+py::array_t<T> table(std::size_t n, std::size_t k, F f) {
+  py::array_t<T> out({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(k)});
+  auto a = out.template mutable_unchecked<2>();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < k; ++j) a(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(j)) = f(i, j);
+  return out;
+}
 /// A d x n matrix as an (n, d) array.
 py::array_t<double> points_to_numpy(const Matrix& points);
 

@@ -17,11 +17,9 @@ Vector optional_values(const py::handle& values, const std::string& what, long n
 }
 
 py::dict summary_dict(const gp::FitSummary& s) {
-  py::dict out;
-  out["initial_log_likelihood"] = s.initial_log_likelihood;
-  out["final_log_likelihood"] = s.final_log_likelihood;
-  out["iterations"] = s.iterations;
-  return out;
+  using namespace py::literals;
+  return py::dict("initial_log_likelihood"_a = s.initial_log_likelihood,
+                  "final_log_likelihood"_a = s.final_log_likelihood, "iterations"_a = s.iterations);
 }
 
 }  // namespace

@@ -46,41 +46,23 @@ hx::EpisodeOptions episode_options(const EpisodeRequest& r, bool trajectory) {
 }
 
 py::dict trajectory_columns(const hx::Trajectory& t) {
-  const auto n = static_cast<py::ssize_t>(t.size());
-  py::array_t<double> time(n), x(n), y(n), z(n), roll(n), pitch(n), yaw(n);
-  py::array_t<bool> contact({n, static_cast<py::ssize_t>(6)});
-  for (py::ssize_t i = 0; i < n; ++i) {
-    const hx::TrajectoryPoint& p = t[static_cast<std::size_t>(i)];
-    time.mutable_at(i) = p.t;
-    x.mutable_at(i) = p.x;
-    y.mutable_at(i) = p.y;
-    z.mutable_at(i) = p.z;
-    roll.mutable_at(i) = p.roll;
-    pitch.mutable_at(i) = p.pitch;
-    yaw.mutable_at(i) = p.yaw;
-    for (int k = 0; k < 6; ++k) contact.mutable_at(i, k) = p.contact[static_cast<std::size_t>(k)];
-  }
-  py::dict out;
-  out["t"] = time;
-  out["x"] = x;
-  out["y"] = y;
-  out["z"] = z;
-  out["roll"] = roll;
-  out["pitch"] = pitch;
-  out["yaw"] = yaw;
-  out["contact"] = contact;
-  return out;
+  using namespace py::literals;
+  const std::size_t n = t.size();
+  return py::dict("t"_a = column<double>(n, [&](std::size_t i) { return t[i].t; }),
+                  "x"_a = column<double>(n, [&](std::size_t i) { return t[i].x; }),
+                  "y"_a = column<double>(n, [&](std::size_t i) { return t[i].y; }),
+                  "z"_a = column<double>(n, [&](std::size_t i) { return t[i].z; }),
+                  "roll"_a = column<double>(n, [&](std::size_t i) { return t[i].roll; }),
+                  "pitch"_a = column<double>(n, [&](std::size_t i) { return t[i].pitch; }),
+                  "yaw"_a = column<double>(n, [&](std::size_t i) { return t[i].yaw; }),
+                  "contact"_a = table<bool>(n, 6, [&](std::size_t i, std::size_t k) { return t[i].contact[k]; }));
 }
 
 py::dict result_dict(const hx::EpisodeResult& r) {
-  py::dict out;
-  out["reward"] = r.reward;
-  out["orientation"] = to_numpy(r.orientation);
-  out["duty_cycle"] = to_numpy(r.duty_cycle);
-  out["alive"] = r.alive;
-  out["end"] = hx::to_string(r.end);
-  out["time"] = r.time;
-  out["distance"] = r.distance;
+  using namespace py::literals;
+  py::dict out("reward"_a = r.reward, "orientation"_a = to_numpy(r.orientation),
+               "duty_cycle"_a = to_numpy(r.duty_cycle), "alive"_a = r.alive, "end"_a = hx::to_string(r.end),
+               "time"_a = r.time, "distance"_a = r.distance);
   if (r.trajectory) out["trajectory"] = trajectory_columns(*r.trajectory);
   return out;
 }
@@ -117,31 +99,18 @@ py::dict simulate_batch(const py::handle& params, const std::string& env, const 
       check_signals();
     }
   }
-  const auto N = static_cast<py::ssize_t>(n);
-  py::array_t<double> reward(N), time(N), distance(N), orientation({N, py::ssize_t{6}}), duty({N, py::ssize_t{6}});
-  py::array_t<bool> alive(N);
+  const auto at = [](const Vector& v, std::size_t k) { return v[static_cast<Eigen::Index>(k)]; };  // 6-D, always
   py::list end;
-  for (py::ssize_t i = 0; i < N; ++i) {
-    const hx::EpisodeResult& r = results[static_cast<std::size_t>(i)];
-    reward.mutable_at(i) = r.reward;
-    time.mutable_at(i) = r.time;
-    distance.mutable_at(i) = r.distance;
-    alive.mutable_at(i) = r.alive;
-    for (int k = 0; k < 6; ++k) {
-      orientation.mutable_at(i, k) = r.orientation.size() == 6 ? r.orientation[k] : 0.0;
-      duty.mutable_at(i, k) = r.duty_cycle.size() == 6 ? r.duty_cycle[k] : 0.0;
-    }
-    end.append(hx::to_string(r.end));
-  }
-  py::dict out;
-  out["reward"] = reward;
-  out["orientation"] = orientation;
-  out["duty_cycle"] = duty;
-  out["alive"] = alive;
-  out["end"] = end;
-  out["time"] = time;
-  out["distance"] = distance;
-  return out;
+  for (const hx::EpisodeResult& r : results) end.append(hx::to_string(r.end));
+  using namespace py::literals;
+  return py::dict(
+      "reward"_a = column<double>(n, [&](std::size_t i) { return results[i].reward; }),
+      "orientation"_a =
+          table<double>(n, 6, [&](std::size_t i, std::size_t k) { return at(results[i].orientation, k); }),
+      "duty_cycle"_a = table<double>(n, 6, [&](std::size_t i, std::size_t k) { return at(results[i].duty_cycle, k); }),
+      "alive"_a = column<bool>(n, [&](std::size_t i) { return results[i].alive; }), "end"_a = end,
+      "time"_a = column<double>(n, [&](std::size_t i) { return results[i].time; }),
+      "distance"_a = column<double>(n, [&](std::size_t i) { return results[i].distance; }));
 }
 
 }  // namespace

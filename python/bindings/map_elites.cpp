@@ -58,15 +58,9 @@ class PyMapElites {
       e.alive = a[static_cast<std::size_t>(i)];
     }
     const qd::BatchSummary s = me_->tell(results);
-    py::dict out;
-    out["batch"] = s.batch;
-    out["size"] = s.size;
-    out["alive"] = s.alive;
-    out["dead"] = s.dead;
-    out["failed"] = s.failed;
-    out["added"] = s.added;
-    out["improved"] = s.improved;
-    return out;
+    using namespace py::literals;
+    return py::dict("batch"_a = s.batch, "size"_a = s.size, "alive"_a = s.alive, "dead"_a = s.dead,
+                    "failed"_a = s.failed, "added"_a = s.added, "improved"_a = s.improved);
   }
 
   void save(const std::filesystem::path& path, const std::string& task, double elapsed_seconds) {
@@ -84,15 +78,9 @@ class PyMapElites {
 };
 
 py::dict counters_dict(const qd::Counters& c) {
-  py::dict out;
-  out["evaluations"] = c.evaluations;
-  out["alive"] = c.alive;
-  out["dead"] = c.dead;
-  out["failed"] = c.failed;
-  out["added"] = c.added;
-  out["improved"] = c.improved;
-  out["failures"] = c.failures;
-  return out;
+  using namespace py::literals;
+  return py::dict("evaluations"_a = c.evaluations, "alive"_a = c.alive, "dead"_a = c.dead, "failed"_a = c.failed,
+                  "added"_a = c.added, "improved"_a = c.improved, "failures"_a = c.failures);
 }
 
 }  // namespace

@@ -42,13 +42,10 @@ Vector range_bound(const py::handle& value, int dims, const std::string& what) {
 }
 
 py::object elite_dict(const qd::Elite* e) {
+  using namespace py::literals;
   if (!e) return py::none();
-  py::dict out;
-  out["index"] = e->cell;
-  out["objective"] = e->reward;
-  out["measures"] = to_numpy(e->descriptor);
-  out["solution"] = to_numpy(e->genome);
-  return out;
+  return py::dict("index"_a = e->cell, "objective"_a = e->reward, "measures"_a = to_numpy(e->descriptor),
+                  "solution"_a = to_numpy(e->genome));
 }
 
 PyArchive grid_archive(const py::handle& bins, int dims, const py::handle& lower, const py::handle& upper,
@@ -85,24 +82,15 @@ PyArchive cvt_archive(const py::handle& centroids, const py::handle& lower, cons
 
 /// The archive's elites as arrays, in increasing cell order (pyribs' ArchiveDataFrame columns).
 py::dict as_arrays(const qd::GridArchive& a) {
-  const std::vector<const qd::Elite*> elites = a.elites();
-  const auto n = static_cast<py::ssize_t>(elites.size());
-  py::array_t<long> index(n);
-  py::array_t<double> objective(n), measures({n, static_cast<py::ssize_t>(a.dims())}),
-      solution({n, static_cast<py::ssize_t>(a.genome_size())});
-  for (py::ssize_t i = 0; i < n; ++i) {
-    const qd::Elite& e = *elites[static_cast<std::size_t>(i)];
-    index.mutable_at(i) = static_cast<long>(e.cell);
-    objective.mutable_at(i) = e.reward;
-    for (int k = 0; k < a.dims(); ++k) measures.mutable_at(i, k) = e.descriptor[k];
-    for (int k = 0; k < a.genome_size(); ++k) solution.mutable_at(i, k) = e.genome[k];
-  }
-  py::dict out;
-  out["index"] = index;
-  out["objective"] = objective;
-  out["measures"] = measures;
-  out["solution"] = solution;
-  return out;
+  using namespace py::literals;
+  const std::vector<const qd::Elite*> e = a.elites();
+  const std::size_t n = e.size(), d = static_cast<std::size_t>(a.dims()), g = static_cast<std::size_t>(a.genome_size());
+  const auto k = [](std::size_t j) { return static_cast<Eigen::Index>(j); };
+  return py::dict(
+      "index"_a = column<long>(n, [&](std::size_t i) { return e[i]->cell; }),
+      "objective"_a = column<double>(n, [&](std::size_t i) { return e[i]->reward; }),
+      "measures"_a = table<double>(n, d, [&](std::size_t i, std::size_t j) { return e[i]->descriptor[k(j)]; }),
+      "solution"_a = table<double>(n, g, [&](std::size_t i, std::size_t j) { return e[i]->genome[k(j)]; }));
 }
 
 io::MapReadOptions read_options(const py::dict& o) {
@@ -142,15 +130,10 @@ io::MapReadOptions read_options(const py::dict& o) {
 }
 
 py::dict report_dict(const io::MapReadReport& r) {
-  py::dict out;
-  out["format"] = io::to_string(r.format);
-  out["lines"] = r.lines;
-  out["merged"] = r.merged;
-  out["descriptor_dims"] = r.descriptor_dims;
-  out["genome_size"] = r.genome_size;
-  out["reward_column"] = r.reward_column;
-  out["layout_rule"] = r.layout_rule;
-  return out;
+  using namespace py::literals;
+  return py::dict("format"_a = io::to_string(r.format), "lines"_a = r.lines, "merged"_a = r.merged,
+                  "descriptor_dims"_a = r.descriptor_dims, "genome_size"_a = r.genome_size,
+                  "reward_column"_a = r.reward_column, "layout_rule"_a = r.layout_rule);
 }
 
 }  // namespace

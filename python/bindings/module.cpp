@@ -58,12 +58,8 @@ PYBIND11_MODULE(_mlei, m) {
   bind_arm(m);
 #ifdef MLEI_PYTHON_HEXAPOD
   bind_hexapod(m);
-#endif
-  m.attr("has_hexapod") = py::bool_(
-#ifdef MLEI_PYTHON_HEXAPOD
-      true
+  m.attr("has_hexapod") = true;
 #else
-      false
+  m.attr("has_hexapod") = false;
 #endif
-  );
 }

@@ -10,8 +10,6 @@ mlei.NumericalError. Long computations release the GIL.
 """
 from __future__ import annotations
 
-import numpy as _np
-
 from . import _mlei
 from ._mlei import (Archive, ConstantPrior, Error, FunctionPrior, GaussianProcess, InputError, Interrupted,
                     Kernel, MapPrior, NumericalError, Prior, Suggestion, ZeroPrior, default_options, derive_seed,

@@ -9,8 +9,6 @@ those of the C++ library (and `mlei hexapod run`) for the same inputs, bit for b
 """
 from __future__ import annotations
 
-import numpy as np
-
 from . import _mlei
 
 _core = _mlei.hexapod

@@ -5,8 +5,6 @@ import os
 import time
 from typing import Callable
 
-import numpy as np
-
 from . import _mlei
 
 

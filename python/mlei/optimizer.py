@@ -63,11 +63,6 @@ class Optimizer(_mlei.Optimizer):
             columns[f"log_likelihood_{k}"] = c["log_likelihoods"][:, k]
         return pd.DataFrame(columns)
 
-    @property
-    def xs(self) -> np.ndarray:
-        """The observed points, an (n, d) array."""
-        return self._trace_columns()["x"]
-
 
 def _document_options():
     """help(mlei.Optimizer) and editors show every option with its default: the signature is built

@@ -73,9 +73,10 @@ void Options::validate(int num_priors) const {
     require(fixed_prior >= 0 && fixed_prior < num_priors, "BO: fixed prior " + std::to_string(fixed_prior) +
                                                               " is not one of the " + std::to_string(num_priors) +
                                                               " priors");
-  require(!(selection == acquisition::PriorSelection::kMlei && acquisition.kind == acquisition::AcquisitionKind::kUcb),
+  const bool ucb = acquisition.kind == acquisition::AcquisitionKind::kUcb;
+  require(!(ucb && selection == acquisition::PriorSelection::kMlei),
           "BO: MLEI multiplies EI by the likelihood; it cannot be used with UCB");
-  require(!(selection == acquisition::PriorSelection::kAverage && acquisition.kind == acquisition::AcquisitionKind::kUcb),
+  require(!(ucb && selection == acquisition::PriorSelection::kAverage),
           "BO: model averaging averages EI; it cannot be used with UCB");
   require(threads >= 0, "BO: threads must be >= 0");
   require(std::isfinite(likelihood_weight) && likelihood_weight >= 0, "BO: likelihood_weight must be finite and >= 0");
@@ -199,37 +200,31 @@ Suggestion Optimizer::prior_best_suggestion() const {
   const acquisition::PriorChoice choice =
       acquisition::choose_priors(options_.selection, s.log_likelihoods, options_.fixed_prior, rng);
   const Matrix& values = candidates_->prior_values();
+  const search::CandidateMask& known = candidates_->known();
+  const bool average = options_.selection == acquisition::PriorSelection::kAverage;
   double best = -std::numeric_limits<double>::infinity();
-  if (options_.selection == acquisition::PriorSelection::kAverage) {
-    // The best mean prediction of the priors that know a candidate; run the most optimistic one's gait.
-    const search::CandidateMask& known = candidates_->known();
-    for (Eigen::Index i = 0; i < values.rows(); ++i) {
-      double sum = 0;
-      int count = 0, gait = -1;
-      for (int p : choice.priors) {
-        if (!known(i, p)) continue;
+  for (Eigen::Index i = 0; i < values.rows(); ++i) {  // the first maximiser: deterministic ties
+    // Each offered (prior, candidate) pair by its prior's value; with model averaging, a candidate
+    // by the mean value of the priors that know it, run with the gait of the most optimistic one.
+    double sum = 0;
+    int count = 0, gait = -1;
+    for (int p : choice.priors) {
+      if (average && known(i, p)) {
         sum += values(i, p);
         ++count;
-        if (offered_(i, p) && (gait < 0 || values(i, p) > values(i, gait))) gait = p;
       }
-      if (gait < 0) continue;
-      const double mean = sum / count;
-      if (s.candidate < 0 || mean > best) {
-        best = mean;
-        s.prior = gait;
-        s.candidate = static_cast<long>(i);
-      }
-    }
-  }
-  for (int p : options_.selection == acquisition::PriorSelection::kAverage ? std::vector<int>{} : choice.priors) {
-    for (Eigen::Index i = 0; i < values.rows(); ++i) {  // the first maximiser: deterministic ties
       if (!offered_(i, p)) continue;
-      const double v = values(i, p);
-      if (s.candidate < 0 || v > best || (v == best && i < s.candidate)) {
-        best = v;
+      if (!average && (s.candidate < 0 || values(i, p) > best || (values(i, p) == best && i < s.candidate))) {
+        best = values(i, p);
         s.prior = p;
         s.candidate = static_cast<long>(i);
       }
+      if (gait < 0 || values(i, p) > values(i, gait)) gait = p;
+    }
+    if (average && gait >= 0 && (s.candidate < 0 || sum / count > best)) {
+      best = sum / count;
+      s.prior = gait;
+      s.candidate = static_cast<long>(i);
     }
   }
   require(s.candidate >= 0, "BO: the chosen prior offers no candidate");

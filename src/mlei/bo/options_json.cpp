@@ -49,7 +49,9 @@ const std::vector<Field>& fields() {
                  "random trials before BO starts (0, finite candidates only: start from the prior's best)",
                  [](Options& o) -> int& { return o.initial_samples; }),
       named(
-          "selection", "prior selection: mlei (EI x likelihood), fixed (fixed_prior), random, average (EI averaged over the priors by likelihood; finite candidates)",
+          "selection",
+          "prior selection: mlei (EI x likelihood), fixed (fixed_prior), random, average (EI averaged over the "
+          "priors by likelihood; finite candidates)",
           [](Options & o) -> auto& { return o.selection; },
           [](const std::string& s) { return acquisition::parse_prior_selection(s); }),
       plain<double>("likelihood_weight",
@@ -61,7 +63,8 @@ const std::vector<Field>& fields() {
           [](Options& o) -> std::vector<int>& { return o.likelihood_groups; }),
       plain<int>("fixed_prior", "the prior of selection=fixed", [](Options& o) -> int& { return o.fixed_prior; }),
       named(
-          "acquisition", "ei (expected improvement) or ucb (upper confidence bound)", [](Options & o) -> auto& { return o.acquisition.kind; },
+          "acquisition", "ei (expected improvement) or ucb (upper confidence bound)",
+          [](Options & o) -> auto& { return o.acquisition.kind; },
           [](const std::string& s) { return acquisition::parse_acquisition(s); }),
       plain<double>("ei_jitter", "EI's exploration margin xi, in reward units (reward_unit)",
                     [](Options& o) -> double& { return o.acquisition.ei_jitter; }),

@@ -182,12 +182,12 @@ SearchResult CandidateSearch::maximize_average(const std::vector<const gp::Gauss
           "candidate search: the mask of offered candidates must be candidates x priors");
   const long N = size();
   const auto P = choice.priors.size();
+  for (int p : choice.priors)
+    require(p >= 0 && p < static_cast<int>(gps.size()), "candidate search: prior index out of range");
   // log(w_p EI_p(i)) for every prior of the choice and every candidate it knows (-inf elsewhere).
   Matrix scores = Matrix::Constant(N, static_cast<Eigen::Index>(P), kNegInf);
-  Matrix log_ei = scores;
   parallel_for(P, threads, [&](std::size_t c) {
     const int p = choice.priors[c];
-    require(p >= 0 && p < static_cast<int>(gps.size()), "candidate search: prior index out of range");
     const gp::GaussianProcess& gp = *gps[static_cast<std::size_t>(p)];
     const double best = gp.best_reward();
     for (long start = 0; start < N; start += kBlock) {
@@ -199,9 +199,8 @@ SearchResult CandidateSearch::maximize_average(const std::vector<const gp::Gauss
       sigma = sigma.sqrt();
       for (long i = 0; i < len; ++i) {
         if (!knows[i]) continue;
-        const double a = acquisition::log_expected_improvement(mean[i], sigma[i], best, acq.ei_jitter);
-        log_ei(start + i, static_cast<Eigen::Index>(c)) = a;
-        scores(start + i, static_cast<Eigen::Index>(c)) = choice.log_weights[c] + a;
+        scores(start + i, static_cast<Eigen::Index>(c)) =
+            choice.log_weights[c] + acquisition::log_expected_improvement(mean[i], sigma[i], best, acq.ei_jitter);
       }
     }
   });
@@ -233,7 +232,7 @@ SearchResult CandidateSearch::maximize_average(const std::vector<const gp::Gauss
       r.candidate = i;
       r.prior = choice.priors[static_cast<std::size_t>(gait)];
       r.score = score;
-      r.acquisition = log_ei(i, gait);
+      r.acquisition = scores(i, gait) - choice.log_weights[static_cast<std::size_t>(gait)];
     }
   }
   return r;
