@@ -83,8 +83,7 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
       "The hexapod adaptation experiments of the paper (section IV-B, Fig. 4): the robot, in a situation\n"
       "it has no map for, runs Bayesian optimisation over the cells of behavior-performance maps built\n"
       "by MAP-Elites in other situations. Cases (--case):\n" +
-          cases +
-          "Variants: see --variants (ei-right only in cases " + with_right +
+          cases + "Variants: see --variants (ei-right only in cases " + with_right +
           "). Missing maps are built first and\n"
           "cached in --maps (MAP-Elites, --map-evaluations each: at the default budget 1.3-4.5 minutes per\n"
           "map on the 2-core test machines, so 1.3-4.5 hours for the 60 maps of case A;\n"
@@ -102,6 +101,11 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
   cmd->add_option("--imputation-variance", a.options.imputation_variance_scale,
                   "A map's value where it has no gait is its nearest cells' mean, with this multiple of the\n"
                   "documented variance (docs/hexapod-experiments.md)")
+      ->capture_default_str();
+  cmd->add_option("--policy-spread", a.options.policy_spread_scale,
+                  "Another map's gait in a cell is not this map's: each map's GP counts a trial of another\n"
+                  "map's gait with the variance (this x the within-cell spread of its situation's maps)^2\n"
+                  "(0: as its own gait, the paper)")
       ->capture_default_str();
   cmd->add_option("--pool-situations", a.pool_situations,
                   "MLEI weighs each map by the likelihood of its situation, the product of the likelihoods\n"

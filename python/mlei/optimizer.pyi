@@ -18,6 +18,7 @@ class Optimizer(_mlei.Optimizer):
         selection: str = 'mlei',
         likelihood_weight: float = 1.0,
         likelihood_groups: Sequence[int] = (),
+        policy_spread: Sequence[float] = (),
         fixed_prior: int = 0,
         acquisition: str = 'ei',
         ei_jitter: float = 0.0,

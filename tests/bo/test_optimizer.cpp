@@ -367,6 +367,51 @@ TEST(Optimizer, PooledLikelihoodsCountAgainstTheWholeGroup) {
   EXPECT_THROW(bad.validate(3), InputError);
 }
 
+// With a policy spread, a trial of prior q's own gait is exact in q's GP and carries the spread's
+// variance in the other priors' GPs (another gait of that cell); a point told without being asked
+// for is no prior's gait. The GPs equal ones built by hand with those variances.
+TEST(Optimizer, PolicySpreadCountsOtherPriorsGaitsAsUncertain) {
+  const auto a = line_map("a", {0, 1, 4, 2}), b = line_map("b", {3, 0, 1, 0});
+  Options o;
+  o.initial_samples = 0;
+  o.fit_hyperparameters = false;
+  o.reward_unit = RewardUnit::kAbsolute;
+  o.policy_spread = {0.5, 0.2};
+  Optimizer opt(Box::unit(1), line_centres(4), {a, b}, o);
+  const Suggestion first = opt.ask();  // a's cell 2, the best promise
+  ASSERT_EQ(first.prior, 0);
+  ASSERT_EQ(first.candidate, 2);
+  opt.tell(first.x, 1.5);
+  const Vector told = line_centres(4).col(0);
+  opt.tell(told, 2.5);
+  EXPECT_EQ(opt.model(0).extra_variances(), (Vector(2) << 0.0, 0.25).finished());
+  EXPECT_EQ(opt.model(1).extra_variances(), (Vector(2) << 0.2 * 0.2, 0.2 * 0.2).finished());
+  for (int p = 0; p < 2; ++p) {
+    const gp::GaussianProcess& model = opt.model(p);
+    gp::GaussianProcess by_hand(model.kernel(), model.noise_variance());
+    const double spread2 = o.policy_spread[static_cast<std::size_t>(p)] * o.policy_spread[static_cast<std::size_t>(p)];
+    by_hand.add(Box::unit(1).to_unit(first.x), 1.5, p == 0 ? 4.0 : 1.0, p == 0 ? 0.0 : spread2);
+    by_hand.add(told, 2.5, p == 0 ? 0.0 : 3.0, spread2);
+    EXPECT_NEAR(model.log_likelihood(), by_hand.log_likelihood(), 1e-12) << "prior " << p;
+    EXPECT_NEAR(model.predict(line_centres(4).col(1), p == 0 ? 1.0 : 0.0).mean,
+                by_hand.predict(line_centres(4).col(1), p == 0 ? 1.0 : 0.0).mean, 1e-12);
+  }
+  // One entry per prior, finite and >= 0; a continuous search has no other policies at a point.
+  Options bad;
+  bad.policy_spread = {0.5};
+  EXPECT_THROW(bad.validate(2), InputError);
+  bad.policy_spread = {0.5, -0.1};
+  EXPECT_THROW(bad.validate(2), InputError);
+  bad.policy_spread = {0.5, NAN};
+  EXPECT_THROW(bad.validate(2), InputError);
+  std::vector<Vector> centres = three_centres();
+  Options continuous;
+  continuous.policy_spread = {0.1, 0.0, 0.0};
+  EXPECT_THROW(Optimizer(Box::unit(2), bump_priors(centres), continuous), InputError);
+  continuous.policy_spread = {0.0, 0.0, 0.0};
+  EXPECT_NO_THROW(Optimizer(Box::unit(2), bump_priors(centres), continuous));
+}
+
 // sigma_f from the spread of each prior's values over the candidates it knows.
 TEST(Optimizer, SignalScaleFromThePriorsSpread) {
   const auto a = line_map("a", {0, 1, 2, 3}), b = line_map("b", {10, 10, NAN, 10});  // b is flat
@@ -406,8 +451,8 @@ std::vector<std::pair<int, long>> scaled_run(double scale, RewardUnit unit, std:
   std::vector<prior::PriorPtr> priors;
   const double maps[4][3] = {{0.2, 0.2, 1.0}, {0.8, 0.3, 0.9}, {0.7, 0.7, 1.1}, {0.3, 0.8, 0.8}};
   for (int k = 0; k < 4; ++k)
-    priors.push_back(std::make_shared<prior::MapPrior>("m" + std::to_string(k), grid,
-                                                       bump(maps[k][0], maps[k][1], maps[k][2])));
+    priors.push_back(
+        std::make_shared<prior::MapPrior>("m" + std::to_string(k), grid, bump(maps[k][0], maps[k][1], maps[k][2])));
   const Vector truth = bump(0.75, 0.65, 0.7);
   Options o;
   o.initial_samples = 0;
@@ -418,7 +463,8 @@ std::vector<std::pair<int, long>> scaled_run(double scale, RewardUnit unit, std:
   for (int t = 0; t < 8; ++t) {
     const Suggestion s = opt.ask();
     trials.emplace_back(s.prior, s.candidate);
-    if (log_likelihoods) log_likelihoods->insert(log_likelihoods->end(), s.log_likelihoods.begin(), s.log_likelihoods.end());
+    if (log_likelihoods)
+      log_likelihoods->insert(log_likelihoods->end(), s.log_likelihoods.begin(), s.log_likelihoods.end());
     opt.tell(s.x, truth[s.candidate]);
   }
   return trials;

@@ -27,6 +27,7 @@ TEST(OptionsJson, EveryFieldRoundTrips) {
   o.selection = acquisition::PriorSelection::kRandom;
   o.likelihood_weight = 0.5;
   o.likelihood_groups = {0, 0, 1};
+  o.policy_spread = {0.25, 0.5, 0};
   o.fixed_prior = 2;
   o.acquisition.kind = acquisition::AcquisitionKind::kUcb;
   o.acquisition.ei_jitter = 0.01;
@@ -83,6 +84,7 @@ TEST(OptionsJson, BadConfigurationsNameTheKey) {
   EXPECT_NE(error_of({{"seed", -1}}).find("'seed' has the wrong type"), std::string::npos);
   EXPECT_NE(error_of({{"likelihood_groups", {0, 0.5}}}).find("'likelihood_groups' has the wrong type"),
             std::string::npos);
+  EXPECT_NE(error_of({{"policy_spread", {0.1, "0.2"}}}).find("'policy_spread' has the wrong type"), std::string::npos);
   EXPECT_NE(error_of(json::array({1, 2})).find("must be a JSON object"), std::string::npos);
 }
 

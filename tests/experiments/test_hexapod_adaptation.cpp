@@ -142,6 +142,12 @@ TEST(HexapodAdaptation, RejectsBadOptions) {
   o.test_iterations = {4};
   EXPECT_THROW(o.validate(), InputError);
   o = small_options("A");
+  o.policy_spread_scale = -1;
+  EXPECT_THROW(o.validate(), InputError);
+  o.policy_spread_scale = 1;
+  o.maps_per_replicate = 1;  // a spread between one situation's maps needs two of them
+  EXPECT_THROW(o.validate(), InputError);
+  o = small_options("A");
   auto maps = random_maps(o.adaptation_case, 1);  // fewer maps than a replicate draws
   EXPECT_THROW(run_adaptation(o, maps), InputError);
 }
@@ -154,7 +160,8 @@ TEST(HexapodAdaptation, VariantsUseTheirMapsAndRunsAreDeterministic) {
   o.threads = 2;
   const AdaptationResults two = run_adaptation(o, maps);
   ASSERT_EQ(one.runs.size(), 8u);
-  const tasks::hexapod::Scenario target(tasks::hexapod::Environment::kHardStairs, {}, tasks::hexapod::ControllerKind::k54);
+  const tasks::hexapod::Scenario target(tasks::hexapod::Environment::kHardStairs, {},
+                                        tasks::hexapod::ControllerKind::k54);
   for (std::size_t i = 0; i < one.runs.size(); ++i) {
     const AdaptationRun& r = one.runs[i];
     ASSERT_EQ(r.trials.size(), 3u);

@@ -45,6 +45,22 @@ TEST(MapPriors, CellsFilledInAllOrAnyAndTheirCentres) {
 }
 
 // The recipe of map_priors.hpp end to end: MLEI over two maps, only one of which is right.
+// The within-cell spread, by hand: a and b share cells 0 (2 vs 1) and 3 (-1 vs 0), a and c share
+// cell 0 (2 vs 3), b and c cell 0 (1 vs 3): differences 1, -1, -1, -2, so sqrt((1+1+1+4) / (2 x 4)).
+TEST(MapPriors, WithinCellSpreadOfIndependentMaps) {
+  const qd::GridArchive a = archive({{0.1, 2.0}, {0.9, -1.0}}), b = archive({{0.1, 1.0}, {0.4, 5.0}, {0.9, 0.0}}),
+                        c = archive({{0.1, 3.0}, {0.6, 9.0}});
+  EXPECT_DOUBLE_EQ(qd::within_cell_spread({&a, &b, &c}), std::sqrt(7.0 / 8.0));
+  EXPECT_DOUBLE_EQ(qd::within_cell_spread({&a, &a}), 0.0);  // the same map twice: no spread
+  // No two maps to compare, or none sharing a cell, or different grids: refused.
+  EXPECT_THROW(qd::within_cell_spread({&a}), InputError);
+  const qd::GridArchive d = archive({{0.4, 1.0}});
+  EXPECT_THROW(qd::within_cell_spread({&a, &d}), InputError);
+  qd::GridArchive e(GridShape::uniform(1, 5), 1);
+  e.insert(Vector::Constant(1, 0.1), 1.0, Vector::Constant(1, 0.5));
+  EXPECT_THROW(qd::within_cell_spread({&a, &e}), InputError);
+}
+
 TEST(MapPriors, MleiOverTwoMapsRunsTheRightMapsGaits) {
   qd::GridArchive right(GridShape::uniform(1, 4), 1), wrong(GridShape::uniform(1, 4), 1);
   const double truth[4] = {0.1, 0.3, 0.9, 0.5};

@@ -84,6 +84,10 @@ void Options::validate(int num_priors) const {
           "BO: likelihood_groups has " + std::to_string(likelihood_groups.size()) + " entries for " +
               std::to_string(num_priors) + " priors");
   for (int g : likelihood_groups) require(g >= 0, "BO: likelihood_groups must be >= 0");
+  require(policy_spread.empty() || static_cast<int>(policy_spread.size()) == num_priors,
+          "BO: policy_spread has " + std::to_string(policy_spread.size()) + " entries for " +
+              std::to_string(num_priors) + " priors");
+  for (double s : policy_spread) require(std::isfinite(s) && s >= 0, "BO: policy_spread must be finite and >= 0");
 }
 
 Optimizer::Optimizer(Box space, std::vector<prior::PriorPtr> priors, Options options)
@@ -93,6 +97,9 @@ Optimizer::Optimizer(Box space, std::vector<prior::PriorPtr> priors, Options opt
           "BO: a continuous search needs initial_samples >= 1 (starting from the prior's best needs candidates)");
   require(options_.selection != acquisition::PriorSelection::kAverage,
           "BO: selection 'average' (model averaging) needs a finite candidate set");
+  // A continuous prior's value at x is about the policy x itself: there is no other policy there.
+  for (double s : options_.policy_spread)
+    require(s == 0, "BO: policy_spread is for finite candidate sets whose priors hold their own policies");
 }
 
 Optimizer::Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> priors, Options options)
@@ -279,9 +286,8 @@ Suggestion Optimizer::ask() {
       s.x = candidate_x_.col(r.candidate);
     } else {
       std::uint64_t seed = derive_seed(options_.seed, {kSearch, static_cast<std::uint64_t>(observations())});
-      search::BoxSearchResult b = search::maximize_box(model_pointers(), priors_, space_, choice,
-                                                       options_.acquisition, options_.box_search, seed,
-                                                       options_.threads);
+      search::BoxSearchResult b = search::maximize_box(model_pointers(), priors_, space_, choice, options_.acquisition,
+                                                       options_.box_search, seed, options_.threads);
       r = b.best;
       s.x = space_.from_unit(b.u).cwiseMax(space_.lower()).cwiseMin(space_.upper());
     }
@@ -318,6 +324,9 @@ void Optimizer::tell(const Vector& x, double reward) {
       prior_values[p].value /= unit_;
       prior_values[p].variance /= unit_ * unit_;
     }
+    const bool own_policy = asked && pending_->prior == static_cast<int>(p);
+    if (!own_policy && !options_.policy_spread.empty())
+      prior_values[p].variance += options_.policy_spread[p] * options_.policy_spread[p] / (unit_ * unit_);
   }
   // All GPs or none: a GP that fails to add the point is rolled back with the others.
   Vector u = space_.to_unit(x);

@@ -82,6 +82,14 @@ struct Options {
   /// and every prior of a group is weighted by the sum of its group's log-likelihoods
   /// (acquisition::pool_log_likelihoods), so one map's failure counts against its siblings.
   std::vector<int> likelihood_groups;
+  /// Finite candidate sets whose priors each hold their own policy per candidate (maps: one gait per
+  /// cell): per prior, the standard deviation, in reward units, of the rewards of different policies
+  /// at one candidate. An observation of prior p's own policy (the (p, candidate) pair it asked for)
+  /// tells p's GP its residual exactly; one of another prior's policy, or a point told without being
+  /// asked for, is that policy's reward, which may differ from p's value by about this much: its
+  /// variance is added to that observation in p's GP, in the posterior and the likelihood. Empty:
+  /// 0 for every prior (the paper), which counts another gait of a cell as the same gait.
+  std::vector<double> policy_spread;
   /// The prior of PriorSelection::kFixed.
   int fixed_prior = 0;
   acquisition::AcquisitionSpec acquisition;

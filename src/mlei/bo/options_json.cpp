@@ -32,6 +32,11 @@ Field plain(const char* key, const char* help, Member member) {
               for (const json& e : v)
                 if (!e.is_number_integer()) throw json::type_error::create(302, "not an integer", &e);
             }
+            if constexpr (std::is_same_v<T, std::vector<double>>) {
+              if (!v.is_array()) throw json::type_error::create(302, "not an array", &v);
+              for (const json& e : v)
+                if (!e.is_number()) throw json::type_error::create(302, "not a number", &e);
+            }
             member(o) = v.get<T>();
           }};
 }
@@ -61,6 +66,11 @@ const std::vector<Field>& fields() {
           "likelihood_groups",
           "one group index per prior: a prior is weighted by its group's summed log-likelihoods (empty: its own)",
           [](Options& o) -> std::vector<int>& { return o.likelihood_groups; }),
+      plain<std::vector<double>>(
+          "policy_spread",
+          "finite candidates, one per prior: sd of the rewards of other priors' policies at a candidate around "
+          "this prior's value (empty: 0, the paper)",
+          [](Options& o) -> std::vector<double>& { return o.policy_spread; }),
       plain<int>("fixed_prior", "the prior of selection=fixed", [](Options& o) -> int& { return o.fixed_prior; }),
       named(
           "acquisition", "ei (expected improvement) or ucb (upper confidence bound)",

@@ -42,7 +42,8 @@ std::vector<MapRef> all_maps(const std::vector<std::vector<MapRef>>& drawn) {
 
 // A map's empty cells are imputed from its nearest filled ones (MapPrior), never a constant.
 prior::PriorPtr map_prior(const MapRef& m, double variance_scale) {
-  return qd::archive_prior(*m.map, m.situation + "#" + std::to_string(m.index), prior::EmptyCells::nearest(variance_scale));
+  return qd::archive_prior(*m.map, m.situation + "#" + std::to_string(m.index),
+                           prior::EmptyCells::nearest(variance_scale));
 }
 
 AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, int replicate,
@@ -59,15 +60,22 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
         o.pool_situations)  // only MLEI (and its model average) weighs its maps
       for (std::size_t s = 0; s < drawn.size(); ++s)
         bo.likelihood_groups.insert(bo.likelihood_groups.end(), drawn[s].size(), static_cast<int>(s));
-  } else {
+    if (o.policy_spread_scale > 0)
+      for (const std::vector<MapRef>& siblings : drawn) {
+        std::vector<const qd::GridArchive*> archives;
+        for (const MapRef& m : siblings) archives.push_back(m.map);
+        bo.policy_spread.insert(bo.policy_spread.end(), siblings.size(),
+                                o.policy_spread_scale * qd::within_cell_spread(archives));
+      }
+  } else {  // one map: every trial runs its own gaits, so the policy spread does not arise
     const int situation = v.maps == AdaptationVariant::Maps::kFlat ? 0 : c.right_prior;
     maps.push_back(drawn[static_cast<std::size_t>(situation)].front());
   }
   // Own cells: the union of the variant's maps (each map proposes only those it fills). The
   // intersection: the cells of all the replicate's maps, whatever the variant (the paper's code).
-  const std::vector<std::size_t> cells =
-      o.cells == CellSet::kOwn ? filled_cells(maps, qd::CellsFilled::kInAny)
-                               : filled_cells(all_maps(drawn), qd::CellsFilled::kInAll);
+  const std::vector<std::size_t> cells = o.cells == CellSet::kOwn
+                                             ? filled_cells(maps, qd::CellsFilled::kInAny)
+                                             : filled_cells(all_maps(drawn), qd::CellsFilled::kInAll);
   require(!cells.empty(), "hexapod adaptation: the maps of replicate " + std::to_string(replicate) +
                               " share no filled cell; build the maps with more evaluations or use the own cells");
   const GridShape& grid = maps.front().map->shape();
@@ -219,6 +227,11 @@ void AdaptationOptions::validate() const {
   require(threads >= 0, "hexapod adaptation: threads must be >= 0");
   require(std::isfinite(imputation_variance_scale) && imputation_variance_scale >= 0,
           "hexapod adaptation: imputation_variance_scale must be finite and >= 0");
+  require(std::isfinite(policy_spread_scale) && policy_spread_scale >= 0,
+          "hexapod adaptation: policy_spread_scale must be finite and >= 0");
+  require(policy_spread_scale == 0 || maps_per_replicate >= 2,
+          "hexapod adaptation: the policy spread is measured between a situation's maps: it needs at least 2 maps "
+          "per replicate");
 }
 
 AdaptationResults run_adaptation(const AdaptationOptions& o,
@@ -255,8 +268,8 @@ AdaptationResults run_adaptation(const AdaptationOptions& o,
   auto run = [&](std::size_t variant, int replicate, Progress& progress) {
     return run_one(o, o.variants[variant], replicate, drawn[static_cast<std::size_t>(replicate)], target, progress);
   };
-  ReplicateRuns<AdaptationRun> runs = run_replicates<AdaptationRun>(
-      "hexapod " + c.id, o.variants.size(), o.replicates, o.iterations, o.threads, o.progress, run);
+  ReplicateRuns<AdaptationRun> runs = run_replicates<AdaptationRun>("hexapod " + c.id, o.variants.size(), o.replicates,
+                                                                    o.iterations, o.threads, o.progress, run);
   results.runs = std::move(runs.runs);
   results.seconds = runs.seconds;
   return results;

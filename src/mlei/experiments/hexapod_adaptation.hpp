@@ -99,6 +99,11 @@ struct AdaptationOptions {
   /// A map's value at a cell it does not fill, for the likelihood (prior::MapPrior): its nearest
   /// filled cells, with this multiple of the documented variance.
   double imputation_variance_scale = 1.0;
+  /// Another map's gait in a cell is not this map's gait (bo::Options::policy_spread): with a
+  /// scale s > 0, each map's GP adds the variance (s x d)^2 to every trial that ran another map's
+  /// gait, d the within-cell spread of the replicate's maps of its situation
+  /// (qd::within_cell_spread). 0: every gait of a cell counts as the map's own (the paper).
+  double policy_spread_scale = 0.0;
   /// MLEI weighs each map by the likelihood of its prior situation (the sum of the log-likelihoods
   /// of that situation's maps, bo::Options::likelihood_groups) instead of its own.
   bool pool_situations = adaptation_pools_situations(Protocol::kMlei);

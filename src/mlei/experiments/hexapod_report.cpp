@@ -50,6 +50,7 @@ nlohmann::json setup_json(const AdaptationResults& res, const AdaptationSummary&
             {"protocol", to_string(o.protocol)},
             {"cells", to_string(o.cells)},
             {"imputation_variance_scale", o.imputation_variance_scale},
+            {"policy_spread_scale", o.policy_spread_scale},
             {"pool_situations", o.pool_situations},
             {"bo", bo::options_to_json(o.bo)}}},
           {"tests", tests_json(s.tests, "iteration")},

@@ -1,6 +1,7 @@
 #include "mlei/qd/map_priors.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
 
@@ -29,6 +30,24 @@ std::vector<std::size_t> filled_cells(const std::vector<const GridArchive*>& arc
       cells.push_back(c);
   }
   return cells;
+}
+
+double within_cell_spread(const std::vector<const GridArchive*>& archives) {
+  double sum = 0;
+  std::size_t pairs = 0;
+  for (std::size_t a = 0; a < archives.size(); ++a)
+    for (std::size_t b = a + 1; b < archives.size(); ++b) {
+      require(archives[a]->shape() == archives[b]->shape(),
+              "within-cell spread: the archives' grids differ (bins, range or binning)");
+      for (const Elite* e : archives[a]->elites())
+        if (const Elite* f = archives[b]->at(e->cell)) {
+          sum += (e->reward - f->reward) * (e->reward - f->reward);
+          ++pairs;
+        }
+    }
+  require(pairs > 0, "within-cell spread: needs at least two archives that fill a common cell (got " +
+                         std::to_string(archives.size()) + " archives)");
+  return std::sqrt(sum / (2.0 * static_cast<double>(pairs)));
 }
 
 Matrix cell_centers(const GridShape& grid, const std::vector<std::size_t>& cells) {

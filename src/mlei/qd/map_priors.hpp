@@ -31,6 +31,13 @@ enum class CellsFilled {
 /// Cell indices in increasing order. Throws InputError when there is no archive or their grids differ.
 std::vector<std::size_t> filled_cells(const std::vector<const GridArchive*>& archives, CellsFilled which);
 
+/// How much the rewards of two maps' elites in one cell differ: sqrt(mean of (r_a - r_b)^2 / 2)
+/// over every pair of archives and every cell both fill, i.e. the standard deviation of the reward
+/// among the policies a cell may hold, for maps built independently in one situation (the
+/// bo::Options::policy_spread of each of them). Throws InputError when the archives' grids differ
+/// or no two of them share a cell (fewer than two archives included).
+double within_cell_spread(const std::vector<const GridArchive*>& archives);
+
 /// The centres of these cells, one column each: the candidate set of a bo::Optimizer.
 Matrix cell_centers(const GridShape& grid, const std::vector<std::size_t>& cells);
 
