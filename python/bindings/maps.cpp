@@ -246,6 +246,17 @@ void bind_maps(py::module_& m) {
       },
       py::arg("maps"), py::arg("in_all") = false,
       "The cells the maps fill (in any of them, or in all), in increasing order.");
+  m.def(
+      "within_cell_spread",
+      [](const std::vector<PyArchive>& maps) {
+        std::vector<const qd::GridArchive*> a;
+        for (const PyArchive& p : maps) a.push_back(p.archive.get());
+        return qd::within_cell_spread(a);
+      },
+      py::arg("maps"),
+      "How much two maps' elites in one cell differ in reward: sqrt(mean (r_a - r_b)^2 / 2) over every pair\n"
+      "of maps and every cell both fill. For maps built independently in one situation, the policy_spread\n"
+      "of each of them (an Optimizer option): another map's gait in a cell is not this map's gait.");
 }
 
 }  // namespace mlei::python

@@ -69,6 +69,30 @@ def test_mlei_over_maps_with_cell_centres_as_candidates(shared):
     assert s.candidate >= 0 and a.at(cells[s.candidate])["objective"] == a.best()["objective"]
 
 
+def test_within_cell_spread_and_policy_spread():
+    a = mlei.Archive.grid(bins=[4], lower=[0], upper=[1], genome_size=1)
+    b = mlei.Archive.grid(bins=[4], lower=[0], upper=[1], genome_size=1)
+    for m, cells in ((a, {0.1: 2.0, 0.9: -1.0}), (b, {0.1: 1.0, 0.4: 5.0, 0.9: 0.0})):
+        for x, r in cells.items():
+            m.insert([x], r, [0.5])
+    # cells 0 and 3 shared, differences 1 and -1
+    assert mlei.within_cell_spread([a, b]) == pytest.approx(np.sqrt(2 / 4))
+    with pytest.raises(ValueError, match="at least two archives"):
+        mlei.within_cell_spread([a])
+    # a's own gait in cell 0 is exact in a's GP; b's GP counts it with the spread's variance: the
+    # likelihoods MLEI sees are those of GPs built by hand so
+    centres = a.cell_centers()[[0, 3]]
+    opt = mlei.Optimizer([(0, 1)], [a.prior("a"), b.prior("b")], candidates=centres, initial_samples=0,
+                         reward_unit="absolute", fit_hyperparameters=False, policy_spread=[0.5, 0.3])
+    s = opt.ask()
+    assert (s.prior, s.candidate) == (0, 0)
+    opt.tell(s.x, 1.5)
+    for prior_value, variance, ll in zip((2.0, 1.0), (0.0, 0.09), opt.ask().log_likelihoods):
+        gp = mlei.GaussianProcess(1)
+        gp.add(centres[[0]], [1.5], [prior_value], [variance])
+        assert ll == pytest.approx(gp.log_likelihood(), rel=1e-12)
+
+
 def test_grids_and_cvts_built_in_python(tmp_path):
     g = mlei.Archive.grid(bins=[4, 3], lower=[0, -1], upper=[1, 1], genome_size=2)
     assert g.cells == 12 and g.insert([0.1, 0.9], 1.0, [0.5, 0.5]) == "new"
