@@ -27,8 +27,8 @@ struct AdaptArgs {
   // Settings a protocol presets; a flag given on the command line overrides the preset.
   std::optional<std::string> cells, repeats;
   std::optional<bool> fit_restart, fit_signal, pool_situations;
-  std::optional<double> initial_length_scale;
-  std::optional<std::string> signal_scale;
+  std::optional<double> initial_length_scale, policy_spread;
+  std::optional<std::string> signal_scale, reward_unit;
   bool no_plots = false, quiet = false;
 };
 
@@ -38,11 +38,13 @@ void run_adapt(AdaptArgs a, bool variants_given) {
   const bo::Options preset = experiments::adaptation_bo_options(o.protocol);
   o.cells = a.cells ? experiments::parse_cell_set(*a.cells) : experiments::adaptation_cells(o.protocol);
   o.pool_situations = a.pool_situations.value_or(experiments::adaptation_pools_situations(o.protocol));
+  o.policy_spread_scale = a.policy_spread.value_or(experiments::adaptation_policy_spread(o.protocol));
   o.bo.repeats = a.repeats ? bo::parse_repeat_rule(*a.repeats) : preset.repeats;
   o.bo.fit.fit_signal_variance = a.fit_signal.value_or(preset.fit.fit_signal_variance);
   o.bo.fit.warm_start = preset.fit.warm_start;
   o.bo.fit.initial_length_scale = a.initial_length_scale.value_or(preset.fit.initial_length_scale);
   o.bo.signal_scale = a.signal_scale ? bo::parse_signal_scale(*a.signal_scale) : preset.signal_scale;
+  o.bo.reward_unit = a.reward_unit ? bo::parse_reward_unit(*a.reward_unit) : preset.reward_unit;
   o.bo.fit.restart_from_initial = a.fit_restart.value_or(preset.fit.restart_from_initial);
   o.adaptation_case = experiments::paper_case(a.case_id);
   if (!variants_given) o.variants = experiments::default_variants(o.adaptation_case);
@@ -92,21 +94,20 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
   cmd->add_option("--case", a.case_id, "A, B, C, D, E or F (the panels of Fig. 4)")->capture_default_str();
   cmd->add_option("--protocol", a.protocol,
                   "paper: the paper's code (every variant searches the cells all the replicate's maps fill;\n"
-                  "sigma_f fixed at 1, warm-started length-scale fits, GP inputs on the scale of bins); mlei:\n"
-                  "ours (each map searches its own cells, a map is weighed by the likelihood of its situation,\n"
-                  "and the fit also restarts from the initial values);\n"
-                  "the flags below override it")
+                  "sigma_f fixed at 1 m, warm-started length-scale fits, GP inputs on the scale of bins); mlei:\n"
+                  "ours (each map searches its own cells, another map's gait in a cell is not the map's own,\n"
+                  "a map is weighed by the likelihood of its situation, rewards in the unit of the maps'\n"
+                  "spread, and the fit also restarts from the initial values); the flags below override it")
       ->capture_default_str();
   cmd->add_option("--cells", a.cells, "Cells a map may propose: own (every cell it fills) or intersection");
   cmd->add_option("--imputation-variance", a.options.imputation_variance_scale,
                   "A map's value where it has no gait is its nearest cells' mean, with this multiple of the\n"
                   "documented variance (docs/hexapod-experiments.md)")
       ->capture_default_str();
-  cmd->add_option("--policy-spread", a.options.policy_spread_scale,
+  cmd->add_option("--policy-spread", a.policy_spread,
                   "Another map's gait in a cell is not this map's: each map's GP counts a trial of another\n"
                   "map's gait with the variance (this x the within-cell spread of its situation's maps)^2\n"
-                  "(0: as its own gait, the paper)")
-      ->capture_default_str();
+                  "(mlei: 1; paper: 0, as its own gait)");
   cmd->add_option("--pool-situations", a.pool_situations,
                   "MLEI weighs each map by the likelihood of its situation, the product of the likelihoods\n"
                   "of that situation's maps (true/false; mlei: true; paper: false, each map its own)");
@@ -120,8 +121,12 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
   cmd->add_option("--signal-scale", a.signal_scale,
                   "sigma_f of each map's GP: absolute (1 m, the paper) or prior-spread (the spread of the\n"
                   "map's rewards)");
+  cmd->add_option("--reward-unit", a.reward_unit,
+                  "The unit of the models: absolute (metres; paper) or prior-spread (the spread of the rewards\n"
+                  "in all the variant's maps; mlei): sigma_f and the noise variance are in that unit");
   cmd->add_option("--signal-std", a.options.bo.fit.initial_signal_std,
-                  "sigma_f, or with --signal-scale prior-spread its multiple of the spread")
+                  "sigma_f, in the models' unit (--reward-unit), or with --signal-scale prior-spread its\n"
+                  "multiple of each map's spread")
       ->capture_default_str();
   cmd->add_option("--fit-sigma-f", a.fit_signal, "Fit sigma_f with the length scales (true/false; the paper: false)");
   cmd->add_option("--fit-restart", a.fit_restart,

@@ -113,6 +113,10 @@ TEST(HexapodAdaptation, PaperProtocolSearchesTheIntersectionForEveryVariant) {
   EXPECT_FALSE(adaptation_pools_situations(Protocol::kPaper));
   EXPECT_TRUE(adaptation_pools_situations(Protocol::kMlei));
   EXPECT_TRUE(AdaptationOptions{}.pool_situations);
+  EXPECT_EQ(adaptation_bo_options(Protocol::kPaper).reward_unit, bo::RewardUnit::kAbsolute);
+  EXPECT_EQ(adaptation_bo_options(Protocol::kMlei).reward_unit, bo::RewardUnit::kPriorSpread);
+  EXPECT_EQ(adaptation_policy_spread(Protocol::kPaper), 0.0);
+  EXPECT_EQ(AdaptationOptions{}.policy_spread_scale, adaptation_policy_spread(Protocol::kMlei));
 }
 
 // No variant runs the same gait (map, cell) twice while it has new ones (bo::RepeatRule::kNewPair).
@@ -253,7 +257,7 @@ TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
   const std::string common =
       " --maps " + (dir / "maps").string() + " --out " + (dir / "out").string() + " --no-plots --quiet";
   const std::string tiny =
-      " --maps-per-situation 1 --map-evaluations 20 --maps-per-replicate 1 --replicates 2"
+      " --maps-per-situation 2 --map-evaluations 20 --maps-per-replicate 2 --replicates 2"
       " --iterations 2 --test-iterations 2";
   auto adapt = [&](const std::string& args) { return test::run_mlei("hexapod adapt " + args + common).code; };
   EXPECT_EQ(adapt("--case B" + tiny), 0);
@@ -261,8 +265,17 @@ TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
   EXPECT_TRUE(std::filesystem::exists(dir / "maps" / "hard_stairs-none-0.bin"));
   auto setup = [&] { return test::read_text(dir / "out" / "setup.json"); };
   EXPECT_NE(setup().find("\"pool_situations\": true"), std::string::npos);  // the mlei protocol's preset
+  EXPECT_NE(setup().find("\"policy_spread_scale\": 1.0"), std::string::npos);
+  EXPECT_NE(setup().find("\"reward_unit\": \"prior-spread\""), std::string::npos);
+  // One map per situation has no sibling to measure the policy spread by: refused, unless it is off.
+  const std::string single = " --maps-per-situation 2 --map-evaluations 20 --maps-per-replicate 1 --replicates 2"
+                             " --iterations 2 --test-iterations 2";
+  EXPECT_EQ(adapt("--case B" + single), 2);
+  EXPECT_EQ(adapt("--case B --policy-spread 0" + single), 0);
   EXPECT_EQ(adapt("--case B --protocol paper --cells own" + tiny), 0);
   EXPECT_NE(setup().find("\"pool_situations\": false"), std::string::npos);
+  EXPECT_NE(setup().find("\"policy_spread_scale\": 0.0"), std::string::npos);
+  EXPECT_NE(setup().find("\"reward_unit\": \"absolute\""), std::string::npos);
   EXPECT_EQ(adapt("--case B --protocol paper --cells own --pool-situations true" + tiny), 0);
   EXPECT_NE(setup().find("\"pool_situations\": true"), std::string::npos);  // a flag overrides the preset
   EXPECT_EQ(adapt("--case Q"), 2);

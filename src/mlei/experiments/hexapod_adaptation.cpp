@@ -151,10 +151,14 @@ bo::Options adaptation_bo_options(Protocol protocol) {
   // scale of one bin is 0.2 here.
   o.fit.initial_length_scale = 0.2;
   o.fit.restart_from_initial = protocol == Protocol::kMlei;
-  // Rewards in metres, as the paper's code: the published tables were measured so.
-  o.reward_unit = bo::RewardUnit::kAbsolute;
+  // The paper's code models rewards in metres, so its sigma_f = 1 m exceeds the spread of any map
+  // (0.27-0.54 m): the likelihood then hardly tells the situations apart. Ours models them in the
+  // unit of the maps' spread, the library's default.
+  o.reward_unit = protocol == Protocol::kPaper ? bo::RewardUnit::kAbsolute : bo::RewardUnit::kPriorSpread;
   return o;
 }
+
+double adaptation_policy_spread(Protocol protocol) { return protocol == Protocol::kPaper ? 0.0 : 1.0; }
 
 bool adaptation_pools_situations(Protocol protocol) { return protocol == Protocol::kMlei; }
 
@@ -231,7 +235,7 @@ void AdaptationOptions::validate() const {
           "hexapod adaptation: policy_spread_scale must be finite and >= 0");
   require(policy_spread_scale == 0 || maps_per_replicate >= 2,
           "hexapod adaptation: the policy spread is measured between a situation's maps: it needs at least 2 maps "
-          "per replicate");
+          "per replicate (or policy spread 0, --policy-spread 0)");
 }
 
 AdaptationResults run_adaptation(const AdaptationOptions& o,

@@ -74,9 +74,13 @@ std::string to_string(CellSet cells);
 
 /// The BO settings of a protocol (protocol.hpp). Both: SE-ARD, noise 1e-5, RPROP 300 iterations
 /// before every trial, sigma_f fixed at 1, warm-started fits, initial length scale 0.2 in the unit
-/// cube of cell centres, i.e. one cell (the paper's inputs are bin indices). mlei adds a fit
-/// restarted from the initial values.
+/// cube of cell centres, i.e. one cell (the paper's inputs are bin indices). paper: rewards in
+/// metres. mlei: rewards in the unit of the maps' spread (bo::RewardUnit::kPriorSpread, the
+/// library's default), so sigma_f = 1 is that spread rather than 1 m, and a fit also restarted
+/// from the initial values.
 bo::Options adaptation_bo_options(Protocol protocol);
+/// The policy spread's scale (AdaptationOptions::policy_spread_scale): paper = 0, mlei = 1.
+double adaptation_policy_spread(Protocol protocol);
 /// The cells of a protocol: paper = kIntersection, mlei = kOwn.
 CellSet adaptation_cells(Protocol protocol);
 /// Whether MLEI pools the likelihoods of each situation's maps: paper = false, mlei = true.
@@ -103,7 +107,8 @@ struct AdaptationOptions {
   /// scale s > 0, each map's GP adds the variance (s x d)^2 to every trial that ran another map's
   /// gait, d the within-cell spread of the replicate's maps of its situation
   /// (qd::within_cell_spread). 0: every gait of a cell counts as the map's own (the paper).
-  double policy_spread_scale = 0.0;
+  /// Single-map variants run only their map's gaits: it does not change them.
+  double policy_spread_scale = adaptation_policy_spread(Protocol::kMlei);
   /// MLEI weighs each map by the likelihood of its prior situation (the sum of the log-likelihoods
   /// of that situation's maps, bo::Options::likelihood_groups) instead of its own.
   bool pool_situations = adaptation_pools_situations(Protocol::kMlei);

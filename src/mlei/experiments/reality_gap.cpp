@@ -16,6 +16,7 @@
 #include "mlei/experiments/hexapod_adaptation.hpp"
 #include "mlei/experiments/replicates.hpp"
 #include "mlei/experiments/statistics.hpp"
+#include "mlei/qd/map_priors.hpp"
 #include "mlei/session/client.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
 #include "mlei/tasks/hexapod/reality.hpp"
@@ -46,8 +47,8 @@ struct Variant {
 const std::vector<Variant> kVariants = {{"ei-intact", false}, {"mlei", true}};
 
 // The BO of `mlei hexapod adapt --protocol mlei`, for the session: its settings, one thread per
-// session, and MLEI's likelihood pooled over each situation's maps.
-json session_bo(const RealityGapOptions& o, const Variant& v, int replicate) {
+// session, MLEI's likelihood pooled over each situation's maps and, per map, its policy spread.
+json session_bo(const RealityGapOptions& o, const Variant& v, int replicate, const std::vector<double>& spreads) {
   bo::Options bo = run_bo_options(adaptation_bo_options(Protocol::kMlei),
                                   v.all_maps ? acquisition::PriorSelection::kMlei : acquisition::PriorSelection::kFixed,
                                   derive_seed(o.seed, {stream_tag("reality"), static_cast<std::uint64_t>(replicate)}));
@@ -56,17 +57,18 @@ json session_bo(const RealityGapOptions& o, const Variant& v, int replicate) {
     for (std::size_t s = 0; s < prior_situations().size(); ++s)
       bo.likelihood_groups.insert(bo.likelihood_groups.end(), static_cast<std::size_t>(o.maps_per_replicate),
                                   static_cast<int>(s));
+  if (v.all_maps) bo.policy_spread = spreads;
   return bo::options_to_json(bo);
 }
 
 // One replicate: a session started over the maps, then `iterations` ask / run in the reality / tell.
 RealityRun run_one(const RealityGapOptions& o, const RealityCondition& c, const Variant& v, int replicate,
-                   const std::vector<std::filesystem::path>& maps, const hexapod::Scenario& reality,
-                   Progress& progress) {
+                   const std::vector<std::filesystem::path>& maps, const std::vector<double>& spreads,
+                   const hexapod::Scenario& reality, Progress& progress) {
   const std::filesystem::path dir = o.work_dir / c.name / v.name / ("replicate-" + std::to_string(replicate));
   std::filesystem::create_directories(dir);
   const std::filesystem::path config = dir / "bo.json";
-  std::ofstream(config) << session_bo(o, v, replicate).dump(2) << "\n";
+  std::ofstream(config) << session_bo(o, v, replicate, spreads).dump(2) << "\n";
   std::vector<std::string> args{"--dir", (dir / "session").string(), "--bo-config", config.string(), "--maps"};
   for (const auto& m : maps) args.push_back(m.string());
   session::SessionClient client(o.session_executable, args, dir / "session.log");
@@ -76,8 +78,8 @@ RealityRun run_one(const RealityGapOptions& o, const RealityCondition& c, const 
     const json trial = client.call({{"op", "ask"}});
     require(trial.value("ok", false), "reality gap: the session refused an ask: " + trial.dump());
     const std::vector<double> genome = trial.at("genome").get<std::vector<double>>();
-    const double reward =
-        walked(hexapod::evaluate(reality, Eigen::Map<const Vector>(genome.data(), static_cast<Eigen::Index>(genome.size()))));
+    const double reward = walked(
+        hexapod::evaluate(reality, Eigen::Map<const Vector>(genome.data(), static_cast<Eigen::Index>(genome.size()))));
     const json told = client.call({{"op", "tell"}, {"id", trial.at("id")}, {"reward", reward}});
     require(told.value("ok", false), "reality gap: the session refused a tell: " + told.dump());
     best = std::max(best, reward);
@@ -168,18 +170,28 @@ void RealityGapOptions::validate() const {
 RealityGapResults run_reality_gap(const RealityGapOptions& o) {
   o.validate();
   const auto start = std::chrono::steady_clock::now();
-  for (const Situation& s : prior_situations()) prior_maps(s, o.prior_maps, o.maps);
+  std::vector<std::vector<qd::GridArchive>> archives;
+  for (const Situation& s : prior_situations()) archives.push_back(prior_maps(s, o.prior_maps, o.maps));
   std::filesystem::remove_all(o.work_dir);
 
   // Each replicate's maps, drawn once and shared by both variants and both conditions; EI runs
-  // the first intact map drawn.
+  // the first intact map drawn. A map's policy spread (mlei hexapod adapt's) is measured between
+  // the maps drawn with it in its situation; a single map has no sibling to measure it by: 0.
   const std::size_t R = static_cast<std::size_t>(o.replicates);
   std::vector<std::vector<std::filesystem::path>> drawn(R);
+  std::vector<std::vector<double>> spreads(R);
   for (std::size_t r = 0; r < R; ++r) {
     Rng rng(o.seed, {stream_tag("reality_maps"), r});
-    for (const Situation& s : prior_situations())
-      for (int k : draw_map_indices(o.prior_maps.maps_per_situation, o.maps_per_replicate, rng))
-        drawn[r].push_back(std::filesystem::absolute(prior_map_path(o.maps, s, k)));
+    for (std::size_t s = 0; s < prior_situations().size(); ++s) {
+      std::vector<const qd::GridArchive*> siblings;
+      for (int k : draw_map_indices(o.prior_maps.maps_per_situation, o.maps_per_replicate, rng)) {
+        drawn[r].push_back(std::filesystem::absolute(prior_map_path(o.maps, prior_situations()[s], k)));
+        siblings.push_back(&archives[s][static_cast<std::size_t>(k)]);
+      }
+      const double spread =
+          siblings.size() < 2 ? 0.0 : adaptation_policy_spread(Protocol::kMlei) * qd::within_cell_spread(siblings);
+      spreads[r].insert(spreads[r].end(), siblings.size(), spread);
+    }
   }
   std::vector<hexapod::Scenario> realities;
   for (const RealityCondition& c : reality_conditions())
@@ -196,7 +208,8 @@ RealityGapResults run_reality_gap(const RealityGapOptions& o) {
         const std::vector<std::filesystem::path> maps =
             v.all_maps ? drawn[static_cast<std::size_t>(r)]
                        : std::vector<std::filesystem::path>{drawn[static_cast<std::size_t>(r)].front()};
-        return run_one(o, reality_conditions()[job / V], v, r, maps, realities[job / V], progress);
+        return run_one(o, reality_conditions()[job / V], v, r, maps, spreads[static_cast<std::size_t>(r)],
+                       realities[job / V], progress);
       });
   results.runs = runs.runs;
   // The runs are condition-major: condition c's variants are "variants" c * V .. c * V + V - 1.
@@ -236,12 +249,13 @@ std::string format_reality_gap(const RealityGapResults& results, const RealityGa
       out << "\n";
     }
   }
-  std::snprintf(line, sizeof line,
-                "\nThe gap on %zu gaits of an intact flat-ground map: Spearman rho %.3f, median distance %.3f m in the "
-                "simulator and %.3f m in the reality (median loss %.3f m), %zu fell only in the reality; the simulator's best "
-                "tenth keeps %.0f %% of its distance (median)\n",
-                g.simulator.size(), g.spearman, g.median_simulator, g.median_reality, g.median_loss, g.fell,
-                100 * g.best_tenth_kept);
+  std::snprintf(
+      line, sizeof line,
+      "\nThe gap on %zu gaits of an intact flat-ground map: Spearman rho %.3f, median distance %.3f m in the "
+      "simulator and %.3f m in the reality (median loss %.3f m), %zu fell only in the reality; the simulator's best "
+      "tenth keeps %.0f %% of its distance (median)\n",
+      g.simulator.size(), g.spearman, g.median_simulator, g.median_reality, g.median_loss, g.fell,
+      100 * g.best_tenth_kept);
   out << line;
   return out.str();
 }
@@ -270,25 +284,30 @@ void write_reality_gap(const RealityGapResults& results, const RealityGapOptions
   json tests = json::object();
   for (std::size_t c = 0; c < reality_conditions().size(); ++c)
     tests[reality_conditions()[c].name] = tests_json(results.comparisons[c].tests, "trial");
-  json setup = {
-      {"experiment", "reality gap (the paper's experiment 3)"},
-      {"reality", o.reality},
-      {"reality_physics", tasks::hexapod::describe_reality(tasks::hexapod::reality_model(o.reality))},
-      {"conditions", json::array()},
-      {"replicates", o.replicates},
-      {"iterations", o.iterations},
-      {"maps_per_replicate", o.maps_per_replicate},
-      {"maps_per_situation", o.prior_maps.maps_per_situation},
-      {"map_evaluations", o.prior_maps.evaluations},
-      {"seed", o.seed},
-      {"bo", bo::options_to_json(adaptation_bo_options(Protocol::kMlei))},
-      {"tests", tests},
-      {"gap", {{"gaits", g.simulator.size()}, {"spearman", g.spearman}, {"median_loss", g.median_loss},
-               {"median_simulator", g.median_simulator}, {"median_reality", g.median_reality}, {"fell", g.fell},
-               {"best_tenth_kept", g.best_tenth_kept}}},
-      {"seconds", results.seconds}};
+  json setup = {{"experiment", "reality gap (the paper's experiment 3)"},
+                {"reality", o.reality},
+                {"reality_physics", tasks::hexapod::describe_reality(tasks::hexapod::reality_model(o.reality))},
+                {"conditions", json::array()},
+                {"replicates", o.replicates},
+                {"iterations", o.iterations},
+                {"maps_per_replicate", o.maps_per_replicate},
+                {"maps_per_situation", o.prior_maps.maps_per_situation},
+                {"map_evaluations", o.prior_maps.evaluations},
+                {"seed", o.seed},
+                {"bo", bo::options_to_json(adaptation_bo_options(Protocol::kMlei))},
+                {"tests", tests},
+                {"gap",
+                 {{"gaits", g.simulator.size()},
+                  {"spearman", g.spearman},
+                  {"median_loss", g.median_loss},
+                  {"median_simulator", g.median_simulator},
+                  {"median_reality", g.median_reality},
+                  {"fell", g.fell},
+                  {"best_tenth_kept", g.best_tenth_kept}}},
+                {"seconds", results.seconds}};
   for (const RealityCondition& c : reality_conditions())
-    setup["conditions"].push_back({{"name", c.name}, {"situation", c.situation.name()}, {"among_priors", c.among_priors}});
+    setup["conditions"].push_back(
+        {{"name", c.name}, {"situation", c.situation.name()}, {"among_priors", c.among_priors}});
   write_file_atomically(out / "setup.json", setup.dump(2) + "\n");
 }
 
