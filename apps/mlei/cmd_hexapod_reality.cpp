@@ -29,13 +29,15 @@ struct CheckArgs {
 void check(CheckArgs& a) {
   const qd::GridArchive map = io::load_map(a.map);
   const hexapod::Scenario simulator = hexapod::Scenario::parse(a.env, a.damage, a.ctrl);
-  const hexapod::Scenario reality = hexapod::Scenario::parse(a.env, a.damage, a.ctrl, hexapod::reality_model(a.reality));
+  const hexapod::Scenario reality =
+      hexapod::Scenario::parse(a.env, a.damage, a.ctrl, hexapod::reality_model(a.reality));
   if (map.genome_size() != static_cast<int>(simulator.parameter_count()))
     throw InputError(a.map + ": genomes of " + std::to_string(map.genome_size()) + " values, the --ctrl " + a.ctrl +
                      " controller has " + std::to_string(simulator.parameter_count()));
   if (!a.quiet) a.gap.progress = stderr_progress_bar();
   const experiments::GapMeasurement g = experiments::measure_reality_gap(map, simulator, reality, a.gap);
-  std::printf("reality '%s': %s\n", a.reality.c_str(), hexapod::describe_reality(hexapod::reality_model(a.reality)).c_str());
+  std::printf("reality '%s': %s\n", a.reality.c_str(),
+              hexapod::describe_reality(hexapod::reality_model(a.reality)).c_str());
   std::printf("%zu gaits of %s (%s, %s, %s controller), %.1f s\n", g.simulator.size(), a.map.c_str(), a.env.c_str(),
               a.damage.c_str(), a.ctrl.c_str(), g.seconds);
   std::printf("Spearman rho between the two: %.3f\n", g.spearman);
@@ -54,10 +56,12 @@ struct GapArgs {
   experiments::RealityGapOptions o;
   std::string out = "results/hexapod_reality_gap";
   std::size_t gap_gaits = 200;
+  std::string reward_unit = bo::to_string(experiments::RealityGapOptions{}.reward_unit);
   bool no_plots = false, quiet = false;
 };
 
 void gap(GapArgs& a) {
+  a.o.reward_unit = bo::parse_reward_unit(a.reward_unit);
   a.o.session_executable = this_executable();
   a.o.work_dir = std::filesystem::path(a.out) / "sessions";
   if (!a.quiet) {
@@ -73,10 +77,11 @@ void gap(GapArgs& a) {
   g.seed = a.o.seed;
   g.threads = a.o.threads;
   if (!a.quiet) g.progress = stderr_progress_bar();
-  const experiments::GapMeasurement measured = experiments::measure_reality_gap(
-      map, hexapod::Scenario(), hexapod::Scenario(hexapod::Environment::kFlat, {}, hexapod::ControllerKind::k54,
-                                                  hexapod::reality_model(a.o.reality)),
-      g);
+  const experiments::GapMeasurement measured =
+      experiments::measure_reality_gap(map, hexapod::Scenario(),
+                                       hexapod::Scenario(hexapod::Environment::kFlat, {}, hexapod::ControllerKind::k54,
+                                                         hexapod::reality_model(a.o.reality)),
+                                       g);
   experiments::write_reality_gap(results, a.o, measured, a.out);
   std::printf("%s", experiments::format_reality_gap(results, a.o, measured).c_str());
   std::printf("wrote %s/{trials.csv, gap.csv, summary.txt, setup.json} in %.0f s\n", a.out.c_str(), results.seconds);
@@ -120,7 +125,8 @@ void add_hexapod_reality_commands(CLI::App& hexapod) {
       "all the replicate's maps against EI with one map of the intact robot (IT&E). Every replicate is a\n"
       "`mlei session` driven over pipes as a robot's program would drive it. Missing maps are built first (as\n"
       "mlei hexapod adapt --case E). Writes trials.csv, gap.csv, summary.txt, setup.json and the figure.");
-  gap_cmd->add_option("--maps", g->o.maps, "Folder of the prior maps (built there when missing)")->capture_default_str();
+  gap_cmd->add_option("--maps", g->o.maps, "Folder of the prior maps (built there when missing)")
+      ->capture_default_str();
   gap_cmd->add_option("--maps-per-situation", g->o.prior_maps.maps_per_situation, "Maps per prior situation")
       ->check(at_least(1))
       ->capture_default_str();
@@ -131,7 +137,9 @@ void add_hexapod_reality_commands(CLI::App& hexapod) {
   gap_cmd->add_option("--replicates", g->o.replicates, "Replicates per robot and variant")
       ->check(at_least(1))
       ->capture_default_str();
-  gap_cmd->add_option("--iterations", g->o.iterations, "Trials per replicate")->check(at_least(1))->capture_default_str();
+  gap_cmd->add_option("--iterations", g->o.iterations, "Trials per replicate")
+      ->check(at_least(1))
+      ->capture_default_str();
   gap_cmd->add_option("--maps-per-replicate", g->o.maps_per_replicate, "Maps each replicate draws per prior situation")
       ->check(at_least(1))
       ->capture_default_str();
@@ -139,6 +147,16 @@ void add_hexapod_reality_commands(CLI::App& hexapod) {
       ->capture_default_str();
   gap_cmd->add_option("--gap-gaits", g->gap_gaits, "Gaits of an intact map on which the gap is measured")
       ->check(at_least(2))
+      ->capture_default_str();
+  gap_cmd
+      ->add_option("--policy-spread", g->o.policy_spread_scale,
+                   "MLEI: another map's gait in a cell counts with this x the within-cell spread of its\n"
+                   "situation's maps (as mlei hexapod adapt; 0: as the map's own gait)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  gap_cmd
+      ->add_option("--reward-unit", g->reward_unit,
+                   "The models' unit: prior-spread (the maps' spread, as mlei hexapod adapt) or absolute (metres)")
       ->capture_default_str();
   gap_cmd->add_option("--seed", g->o.seed, "Seed of the runs")->capture_default_str();
   gap_cmd->add_option("--threads", g->o.threads, "Sessions run at once (0 = all cores)")->check(at_least(0));

@@ -24,6 +24,7 @@ experiments::RealityGapOptions tiny(const fs::path& dir, int threads) {
   o.replicates = 2;
   o.iterations = 3;
   o.maps_per_replicate = 1;
+  o.policy_spread_scale = 0;  // one map per situation: no sibling to measure the spread by
   o.test_iterations = {3};
   o.threads = threads;
   o.session_executable = test::kMlei;
@@ -85,6 +86,9 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
   }
   experiments::RealityGapOptions bad = tiny(dir, 1);
   bad.maps_per_replicate = 2;  // of 1 map per situation
+  EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
+  bad = tiny(dir, 1);
+  bad.policy_spread_scale = 1;  // with one map per replicate
   EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
   bad = tiny(dir, 1);
   bad.reality = "mars";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -53,6 +54,7 @@ json session_bo(const RealityGapOptions& o, const Variant& v, int replicate, con
                                   v.all_maps ? acquisition::PriorSelection::kMlei : acquisition::PriorSelection::kFixed,
                                   derive_seed(o.seed, {stream_tag("reality"), static_cast<std::uint64_t>(replicate)}));
   bo.initial_samples = 0;
+  bo.reward_unit = o.reward_unit;
   if (v.all_maps)
     for (std::size_t s = 0; s < prior_situations().size(); ++s)
       bo.likelihood_groups.insert(bo.likelihood_groups.end(), static_cast<std::size_t>(o.maps_per_replicate),
@@ -163,6 +165,11 @@ void RealityGapOptions::validate() const {
     require(t >= 1 && t <= iterations,
             "reality gap: test iteration " + std::to_string(t) + " is outside 1.." + std::to_string(iterations));
   require(threads >= 0, "reality gap: threads must be >= 0");
+  require(std::isfinite(policy_spread_scale) && policy_spread_scale >= 0,
+          "reality gap: policy_spread_scale must be finite and >= 0");
+  require(policy_spread_scale == 0 || maps_per_replicate >= 2,
+          "reality gap: the policy spread is measured between a situation's maps: it needs at least 2 maps per "
+          "replicate (or policy spread 0, --policy-spread 0)");
   require(!session_executable.empty(), "reality gap: session_executable (the mlei program) is not set");
   require(!work_dir.empty(), "reality gap: work_dir is not set");
 }
@@ -176,7 +183,7 @@ RealityGapResults run_reality_gap(const RealityGapOptions& o) {
 
   // Each replicate's maps, drawn once and shared by both variants and both conditions; EI runs
   // the first intact map drawn. A map's policy spread (mlei hexapod adapt's) is measured between
-  // the maps drawn with it in its situation; a single map has no sibling to measure it by: 0.
+  // the maps drawn with it in its situation.
   const std::size_t R = static_cast<std::size_t>(o.replicates);
   std::vector<std::vector<std::filesystem::path>> drawn(R);
   std::vector<std::vector<double>> spreads(R);
@@ -188,8 +195,7 @@ RealityGapResults run_reality_gap(const RealityGapOptions& o) {
         drawn[r].push_back(std::filesystem::absolute(prior_map_path(o.maps, prior_situations()[s], k)));
         siblings.push_back(&archives[s][static_cast<std::size_t>(k)]);
       }
-      const double spread =
-          siblings.size() < 2 ? 0.0 : adaptation_policy_spread(Protocol::kMlei) * qd::within_cell_spread(siblings);
+      const double spread = siblings.size() < 2 ? 0.0 : o.policy_spread_scale * qd::within_cell_spread(siblings);
       spreads[r].insert(spreads[r].end(), siblings.size(), spread);
     }
   }
@@ -294,7 +300,8 @@ void write_reality_gap(const RealityGapResults& results, const RealityGapOptions
                 {"maps_per_situation", o.prior_maps.maps_per_situation},
                 {"map_evaluations", o.prior_maps.evaluations},
                 {"seed", o.seed},
-                {"bo", bo::options_to_json(adaptation_bo_options(Protocol::kMlei))},
+                {"policy_spread_scale", o.policy_spread_scale},
+                {"bo", session_bo(o, kVariants.back(), 0, {})},  // MLEI's, less the per-map spreads
                 {"tests", tests},
                 {"gap",
                  {{"gaits", g.simulator.size()},

@@ -10,13 +10,14 @@
 //     Every replicate is a `mlei session` process driven over pipes (session::SessionClient), as a
 //     robot's program drives it, so the experiment runs the real interface end to end.
 #include <cstdint>
-#include <nlohmann/json.hpp>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "mlei/core/progress.hpp"
 #include "mlei/experiments/comparison.hpp"
+#include "mlei/experiments/hexapod_adaptation.hpp"
 #include "mlei/experiments/hexapod_priors.hpp"
 #include "mlei/qd/grid_archive.hpp"
 #include "mlei/tasks/hexapod/scenario.hpp"
@@ -34,15 +35,15 @@ struct GapOptions {
 };
 
 struct GapMeasurement {
-  std::vector<std::size_t> cells;        ///< the elites' cells, increasing
+  std::vector<std::size_t> cells;          ///< the elites' cells, increasing
   std::vector<double> simulator, reality;  ///< each gait's distance (m) in the two
-  double spearman = 0;                   ///< rank correlation of the two
+  double spearman = 0;                     ///< rank correlation of the two
   double median_simulator = 0, median_reality = 0;
   double median_loss = 0;  ///< median of simulator - reality (m)
   /// What the best gaits keep: over the simulator's best tenth (at least one gait), the median of
   /// reality / simulator distance. The gaits a BO tries first are these, so this is the gap it meets.
   double best_tenth_kept = 0;
-  std::size_t fell = 0;    ///< gaits that stay up in the simulator and turn over or fail in reality
+  std::size_t fell = 0;  ///< gaits that stay up in the simulator and turn over or fail in reality
   double seconds = 0;
 };
 
@@ -70,6 +71,10 @@ struct RealityGapOptions {
   int maps_per_replicate = 5;                           ///< drawn per prior situation (35 maps for MLEI)
   std::vector<int> test_iterations{5, 10};
   std::uint64_t seed = 1;
+  /// MLEI's model, as `mlei hexapod adapt --protocol mlei` (its defaults): the policy spread's
+  /// scale (AdaptationOptions::policy_spread_scale) and the models' reward unit.
+  double policy_spread_scale = adaptation_policy_spread(Protocol::kMlei);
+  bo::RewardUnit reward_unit = adaptation_bo_options(Protocol::kMlei).reward_unit;
   int threads = 0;  ///< sessions run at once (0 = all cores); the results do not depend on it
   /// The `mlei` executable whose `mlei session` the replicates talk to.
   std::filesystem::path session_executable;
