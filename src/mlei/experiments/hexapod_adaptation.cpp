@@ -60,13 +60,12 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
         o.pool_situations)  // only MLEI (and its model average) weighs its maps
       for (std::size_t s = 0; s < drawn.size(); ++s)
         bo.likelihood_groups.insert(bo.likelihood_groups.end(), drawn[s].size(), static_cast<int>(s));
-    if (o.policy_spread_scale > 0)
-      for (const std::vector<MapRef>& siblings : drawn) {
-        std::vector<const qd::GridArchive*> archives;
-        for (const MapRef& m : siblings) archives.push_back(m.map);
-        bo.policy_spread.insert(bo.policy_spread.end(), siblings.size(),
-                                o.policy_spread_scale * qd::within_cell_spread(archives));
-      }
+    std::vector<std::vector<const qd::GridArchive*>> situations;
+    for (const std::vector<MapRef>& siblings : drawn) {
+      situations.emplace_back();
+      for (const MapRef& m : siblings) situations.back().push_back(m.map);
+    }
+    bo.policy_spread = situation_policy_spreads(situations, o.policy_spread_scale);
   } else {  // one map: every trial runs its own gaits, so the policy spread does not arise
     const int situation = v.maps == AdaptationVariant::Maps::kFlat ? 0 : c.right_prior;
     maps.push_back(drawn[static_cast<std::size_t>(situation)].front());
@@ -159,6 +158,15 @@ bo::Options adaptation_bo_options(Protocol protocol) {
 }
 
 double adaptation_policy_spread(Protocol protocol) { return protocol == Protocol::kPaper ? 0.0 : 1.0; }
+
+std::vector<double> situation_policy_spreads(const std::vector<std::vector<const qd::GridArchive*>>& situations,
+                                             double scale) {
+  std::vector<double> spreads;
+  if (scale == 0) return spreads;
+  for (const auto& siblings : situations)
+    spreads.insert(spreads.end(), siblings.size(), scale * qd::within_cell_spread(siblings));
+  return spreads;
+}
 
 bool adaptation_pools_situations(Protocol protocol) { return protocol == Protocol::kMlei; }
 

@@ -81,6 +81,10 @@ std::string to_string(CellSet cells);
 bo::Options adaptation_bo_options(Protocol protocol);
 /// The policy spread's scale (AdaptationOptions::policy_spread_scale): paper = 0, mlei = 1.
 double adaptation_policy_spread(Protocol protocol);
+/// bo::Options::policy_spread for maps listed situation by situation: each map gets `scale` x the
+/// within-cell spread of its situation's maps (qd::within_cell_spread). Empty when scale is 0.
+std::vector<double> situation_policy_spreads(const std::vector<std::vector<const qd::GridArchive*>>& situations,
+                                             double scale);
 /// The cells of a protocol: paper = kIntersection, mlei = kOwn.
 CellSet adaptation_cells(Protocol protocol);
 /// Whether MLEI pools the likelihoods of each situation's maps: paper = false, mlei = true.

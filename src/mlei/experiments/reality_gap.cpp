@@ -17,7 +17,6 @@
 #include "mlei/experiments/hexapod_adaptation.hpp"
 #include "mlei/experiments/replicates.hpp"
 #include "mlei/experiments/statistics.hpp"
-#include "mlei/qd/map_priors.hpp"
 #include "mlei/session/client.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
 #include "mlei/tasks/hexapod/reality.hpp"
@@ -189,15 +188,13 @@ RealityGapResults run_reality_gap(const RealityGapOptions& o) {
   std::vector<std::vector<double>> spreads(R);
   for (std::size_t r = 0; r < R; ++r) {
     Rng rng(o.seed, {stream_tag("reality_maps"), r});
-    for (std::size_t s = 0; s < prior_situations().size(); ++s) {
-      std::vector<const qd::GridArchive*> siblings;
+    std::vector<std::vector<const qd::GridArchive*>> situations(prior_situations().size());
+    for (std::size_t s = 0; s < situations.size(); ++s)
       for (int k : draw_map_indices(o.prior_maps.maps_per_situation, o.maps_per_replicate, rng)) {
         drawn[r].push_back(std::filesystem::absolute(prior_map_path(o.maps, prior_situations()[s], k)));
-        siblings.push_back(&archives[s][static_cast<std::size_t>(k)]);
+        situations[s].push_back(&archives[s][static_cast<std::size_t>(k)]);
       }
-      const double spread = siblings.size() < 2 ? 0.0 : o.policy_spread_scale * qd::within_cell_spread(siblings);
-      spreads[r].insert(spreads[r].end(), siblings.size(), spread);
-    }
+    spreads[r] = situation_policy_spreads(situations, o.policy_spread_scale);
   }
   std::vector<hexapod::Scenario> realities;
   for (const RealityCondition& c : reality_conditions())
