@@ -115,6 +115,12 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
                   "pair (never run an evaluated (map, cell) pair again, both protocols), candidate (never the\n"
                   "same cell again) or allow (the paper's code as published)");
   add_mlei_model_flags(*cmd, a.options.bo);
+  cmd->add_option("--combination-weight-std", a.options.bo.combination_weight_std,
+                  "ei-combined: each map's weight in the mixture is N(1/maps, s^2), integrated out")
+      ->capture_default_str();
+  cmd->add_option("--combination-offset-std", a.options.bo.combination_offset_std,
+                  "ei-combined: the mixture's offset is N(0, s^2), in the models' unit")
+      ->capture_default_str();
   cmd->add_option("--initial-length-scale", a.initial_length_scale,
                   "The GP's initial length scales over the cell centres in [0, 1]^6 (both protocols: 0.2,\n"
                   "one cell, as the paper's bin indices with length scale 1)");
@@ -145,7 +151,7 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
       ->capture_default_str();
   auto* variants = cmd->add_option("--variants", a.options.variants,
                                    variants_help("Variants to run, comma-separated (default: those the case allows):",
-                                                 experiments::adaptation_variants(), 10))
+                                                 experiments::adaptation_variants(), 13))
                        ->delimiter(',');
   cmd->add_option("--test-iterations", a.options.test_iterations,
                   "Trials after which MLEI is compared with each baseline")

@@ -17,6 +17,10 @@ TEST(PriorSelection, MleiWeighsEveryPriorByItsLikelihood) {
   EXPECT_EQ(a.priors, c.priors);
   EXPECT_EQ(a.log_weights, c.log_weights);
   EXPECT_EQ(parse_prior_selection(to_string(PriorSelection::kAverage)), PriorSelection::kAverage);
+  const PriorChoice m = choose_priors(PriorSelection::kCombine, {-3, -1, -2}, 0, rng);  // every prior is mixed
+  EXPECT_EQ(m.priors, c.priors);
+  EXPECT_EQ(parse_prior_selection(to_string(PriorSelection::kCombine)), PriorSelection::kCombine);
+  EXPECT_THROW(parse_prior_selection("mixture"), InputError);
 }
 
 TEST(PriorSelection, FixedAndRandom) {

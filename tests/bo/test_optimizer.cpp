@@ -4,6 +4,7 @@
 #include <memory>
 #include <set>
 
+#include "mlei/acquisition/expected_improvement.hpp"
 #include "mlei/bo/optimizer.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/prior/map_prior.hpp"
@@ -410,6 +411,95 @@ TEST(Optimizer, PolicySpreadCountsOtherPriorsGaitsAsUncertain) {
   EXPECT_THROW(Optimizer(Box::unit(2), bump_priors(centres), continuous), InputError);
   continuous.policy_spread = {0.0, 0.0, 0.0};
   EXPECT_NO_THROW(Optimizer(Box::unit(2), bump_priors(centres), continuous));
+}
+
+// Prior combination: one GP whose mean is the priors' weighted sum, checked against a GP built by
+// hand with the features [P_a, P_b, 1], and the next trial against EI computed here per candidate.
+TEST(Optimizer, CombinationIsOneBasisFunctionGpOverThePriors) {
+  const auto a = line_map("a", {0, 1, 4, 2}), b = line_map("b", {3, NAN, 1, 0});  // b lacks cell 1
+  Options o;
+  o.selection = acquisition::PriorSelection::kCombine;
+  o.initial_samples = 0;
+  o.fit_hyperparameters = false;
+  o.reward_unit = RewardUnit::kAbsolute;
+  o.policy_spread = {0.5, 0.2};
+  o.combination_weight_std = 0.5;
+  o.combination_offset_std = 0.3;
+  const Matrix cells = line_centres(4);
+  Optimizer opt(Box::unit(1), cells, {a, b}, o);
+  ASSERT_NE(opt.combined_model(), nullptr);
+  const prior::PriorValue imputed = b->value_at(cells.col(1));  // the nearest cells' mean, 2
+  ASSERT_NEAR(imputed.value, 2.0, 1e-12);
+  // The first trial: the best mean of the mixture, (4 + 1) / 2 in cell 2, with a's gait (the higher).
+  const Suggestion first = opt.ask();
+  EXPECT_EQ(first.candidate, 2);
+  EXPECT_EQ(first.prior, 0);
+  opt.tell(first.x, 1.5);
+  opt.tell(cells.col(0), 2.5);  // told without being asked: some other policy
+  gp::GaussianProcess by_hand =
+      gp::GaussianProcess::with_basis(opt.combined_model()->kernel(), o.noise_variance, Vector{{0.25, 0.25, 0.09}});
+  by_hand.add(cells.col(2), 1.5, 2.5, 0.25, Vector{{4.0, 1.0, 1.0}});               // a's own spread
+  by_hand.add(cells.col(0), 2.5, 1.5, (0.25 + 0.04) / 2, Vector{{0.0, 3.0, 1.0}});  // the mean spread
+  EXPECT_NEAR(opt.combined_model()->log_likelihood(), by_hand.log_likelihood(), 1e-12);
+  const Vector weights = opt.combination_weights();
+  ASSERT_EQ(weights.size(), 3);
+  EXPECT_LT((weights - (Vector{{0.5, 0.5, 0.0}} + by_hand.basis_weight_shift())).norm(), 1e-12);
+  // The next trial by hand: per cell, the offering prior of larger weight runs, with its spread.
+  const std::vector<std::vector<int>> offering{{0, 1}, {0}, {1}, {0, 1}};  // a's cell 2 was run
+  const std::vector<Vector> features{Vector{{0.0, 3.0, 1.0}}, Vector{{1.0, imputed.value, 1.0}},
+                                     Vector{{4.0, 1.0, 1.0}}, Vector{{2.0, 0.0, 1.0}}};
+  double best = -INFINITY;
+  int best_cell = -1, best_prior = -1;
+  for (int i = 0; i < 4; ++i) {
+    int gait = offering[static_cast<std::size_t>(i)].front();
+    for (int p : offering[static_cast<std::size_t>(i)])
+      if (weights[p] > weights[gait]) gait = p;
+    const Vector& h = features[static_cast<std::size_t>(i)];
+    Eigen::ArrayXd mean, variance;
+    by_hand.predict_rows(cells.col(i).transpose(), Vector::Constant(1, 0.5 * (h[0] + h[1])), h.transpose(), mean,
+                         variance);
+    const double imputation = i == 1 ? (0.25 + 0.25) * imputed.variance : 0.0;
+    const double sigma = std::sqrt(variance[0] + imputation + std::pow(o.policy_spread[gait], 2));
+    const double log_ei = acquisition::log_expected_improvement(mean[0], sigma, 2.5);
+    if (log_ei > best) best = log_ei, best_cell = i, best_prior = gait;
+  }
+  const Suggestion next = opt.ask();
+  EXPECT_EQ(next.candidate, best_cell);
+  EXPECT_EQ(next.prior, best_prior);
+  EXPECT_NEAR(next.acquisition, best, 1e-9);
+}
+
+// Rewards that follow one prior move the weight to it; bad settings are refused.
+TEST(Optimizer, CombinationWeighsThePriorTheDataFollow) {
+  const auto a = line_map("a", {0, 1, 4, 2}), b = line_map("b", {3, 0, 1, 0});
+  Options o;
+  o.selection = acquisition::PriorSelection::kCombine;
+  o.initial_samples = 0;
+  o.fit_hyperparameters = false;
+  o.reward_unit = RewardUnit::kAbsolute;
+  Optimizer opt(Box::unit(1), line_centres(4), {a, b}, o);
+  const std::vector<double> follows_a{0, 1, 4, 2};
+  for (int i = 0; i < 4; ++i) opt.tell(line_centres(4).col(i), follows_a[static_cast<std::size_t>(i)]);
+  const Vector w = opt.combination_weights();
+  EXPECT_GT(w[0], 0.8);
+  EXPECT_LT(w[1], 0.2);
+  EXPECT_EQ(opt.ask().prior, 0);  // a's gaits now, wherever both offer one
+  Options bad = o;
+  bad.combination_weight_std = -1;
+  EXPECT_THROW(bad.validate(2), InputError);
+  bad = o;
+  bad.combination_offset_std = NAN;
+  EXPECT_THROW(bad.validate(2), InputError);
+  bad = o;
+  bad.acquisition.kind = acquisition::AcquisitionKind::kUcb;
+  EXPECT_THROW(bad.validate(2), InputError);
+  std::vector<Vector> centres = three_centres();
+  Options continuous = o;
+  continuous.initial_samples = 3;
+  EXPECT_THROW(Optimizer(Box::unit(2), bump_priors(centres), continuous), InputError);  // refused
+  Optimizer other(Box::unit(1), line_centres(4), {a, b}, Options{});
+  EXPECT_EQ(other.combined_model(), nullptr);
+  EXPECT_EQ(other.combination_weights().size(), 0);
 }
 
 // sigma_f from the spread of each prior's values over the candidates it knows.

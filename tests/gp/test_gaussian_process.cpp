@@ -184,6 +184,98 @@ TEST(GaussianProcess, PriorScalingIsTheBasisFunctionGp) {
   // Far from every point: the learnt offset (-1.5 x 12 / 13 with s_b^2 = 4), not the prior's 0.
   EXPECT_NEAR(offset.predict(v1(30.0), 0.0).mean, -1.5 * 12 / 13, 1e-3);
   EXPECT_NEAR(exact.predict(v1(30.0), 0.0).mean, 0.0, 1e-12);
-  EXPECT_THROW(GaussianProcess(Kernel(KernelType::kSquaredExponentialArd, 1), noise, PriorScaling{-1, 0}),
+  EXPECT_THROW(GaussianProcess(Kernel(KernelType::kSquaredExponentialArd, 1), noise, PriorScaling{-1, 0}), InputError);
+}
+
+// Explicit basis functions: two priors mixed with weights beta ~ N(b, B) plus an offset, against
+// Rasmussen & Williams eq. 2.41-2.42 written in their own form (the weights' posterior from
+// B^-1 + H K_y^-1 H^T, K_y the kernel matrix without the basis), not the full-covariance form the
+// GP computes.
+TEST(GaussianProcess, ExplicitBasisMatchesRasmussenWilliams241) {
+  const double noise = 1e-3;
+  auto h = [](double x) {
+    Vector f(3);
+    f << 2.0 * x - 0.5, std::cos(3.0 * x), 1.0;
+    return f;
+  };
+  Vector b(3), B(3);
+  b << 0.5, 0.5, 0.0;
+  B << 0.09, 0.36, 0.16;
+  GaussianProcess gp = GaussianProcess::with_basis(Kernel(KernelType::kSquaredExponentialArd, 1), noise, B);
+  EXPECT_TRUE(gp.explicit_basis());
+  const std::vector<double> xs{0.1, 0.45, 0.8, 1.6}, ys{-0.9, 0.6, 0.2, 1.1};
+  const int n = 4;
+  for (int i = 0; i < n; ++i) gp.add(v1(xs[i]), ys[i], h(xs[i]).dot(b), 0.0, h(xs[i]));
+  auto k = [](double a, double c) { return std::exp(-0.5 * (a - c) * (a - c)); };
+  Matrix Ky(n, n), H(3, n);  // R&W's H: q x n
+  Vector y(n);
+  for (int i = 0; i < n; ++i) {
+    y[i] = ys[i];
+    H.col(i) = h(xs[i]);
+    for (int j = 0; j < n; ++j) Ky(i, j) = k(xs[i], xs[j]) + (i == j ? noise : 0.0);
+  }
+  const Matrix Kyi = Ky.inverse();
+  const Matrix Binv = B.cwiseInverse().asDiagonal();
+  const Matrix A = (Binv + H * Kyi * H.transpose()).inverse();
+  const Vector beta = A * (H * Kyi * y + Binv * b);  // eq. 2.41
+  EXPECT_LT((gp.basis_weight_shift() - (beta - b)).norm(), 1e-9);
+  const double x = 0.6;
+  Vector ks(n);
+  for (int i = 0; i < n; ++i) ks[i] = k(xs[i], x);
+  Eigen::ArrayXd mean, variance;
+  gp.predict_rows(Matrix::Constant(1, 1, x), Vector::Constant(1, h(x).dot(b)), h(x).transpose(), mean, variance);
+  const Vector R = h(x) - H * Kyi * ks;  // eq. 2.42's R
+  EXPECT_NEAR(mean[0], h(x).dot(beta) + ks.dot(Kyi * (y - H.transpose() * beta)), 1e-9);
+  EXPECT_NEAR(variance[0], 1.0 - ks.dot(Kyi * ks) + R.dot(A * R), 1e-9);
+  // The evidence: y ~ N(H^T b, K_y + H^T B H).
+  const Matrix C = Ky + H.transpose() * B.asDiagonal() * H;
+  const Vector r = y - H.transpose() * b;
+  EXPECT_NEAR(gp.log_likelihood(),
+              -0.5 * r.dot(C.inverse() * r) - 0.5 * std::log(C.determinant()) - 0.5 * n * std::log(2 * M_PI), 1e-9);
+}
+
+// Known weights (zero variances) are the plain GP whose prior is the weighted sum; [P, 1] with
+// [s_a^2, s_b^2] is the prior scaling.
+TEST(GaussianProcess, ExplicitBasisSpecialCases) {
+  const double noise = 1e-3;
+  const Kernel kernel(KernelType::kSquaredExponentialArd, 1);
+  auto P1 = [](double x) { return 2.0 * x - 0.5; };
+  auto P2 = [](double x) { return std::cos(3.0 * x); };
+  GaussianProcess known = GaussianProcess::with_basis(kernel, noise, Vector::Zero(2));
+  GaussianProcess mixed(kernel, noise);
+  GaussianProcess scaled(kernel, noise, PriorScaling{0.7, 0.4});
+  GaussianProcess as_basis = GaussianProcess::with_basis(kernel, noise, Vector{{0.49, 0.16}});
+  for (double x : {0.1, 0.45, 0.8}) {
+    const double y = std::sin(4 * x), m = 0.3 * P1(x) + 0.7 * P2(x);
+    known.add(v1(x), y, m, 0.0, Vector{{P1(x), P2(x)}});
+    mixed.add(v1(x), y, m);
+    scaled.add(v1(x), y, P1(x));
+    as_basis.add(v1(x), y, P1(x), 0.0, Vector{{P1(x), 1.0}});
+  }
+  Eigen::ArrayXd m1, v1_, m2, v2;
+  const double x = 0.6, m = 0.3 * P1(x) + 0.7 * P2(x);
+  known.predict_rows(Matrix::Constant(1, 1, x), Vector::Constant(1, m), Matrix{{P1(x), P2(x)}}, m1, v1_);
+  const Prediction plain = mixed.predict(v1(x), m);
+  EXPECT_NEAR(m1[0], plain.mean, 1e-12);
+  EXPECT_NEAR(v1_[0], plain.variance, 1e-12);
+  EXPECT_NEAR(known.log_likelihood(), mixed.log_likelihood(), 1e-12);
+  EXPECT_LT(known.basis_weight_shift().norm(), 1e-15);
+  as_basis.predict_rows(Matrix::Constant(1, 1, x), Vector::Constant(1, P1(x)), Matrix{{P1(x), 1.0}}, m2, v2);
+  const Prediction s = scaled.predict(v1(x), P1(x));
+  EXPECT_NEAR(m2[0], s.mean, 1e-12);
+  EXPECT_NEAR(v2[0], s.variance, 1e-12);
+  EXPECT_NEAR(as_basis.log_likelihood(), scaled.log_likelihood(), 1e-12);
+  EXPECT_LT((as_basis.basis_weight_shift() - scaled.basis_weight_shift()).norm(), 1e-12);
+  // Bad input: wrong feature count, features missing or given to a GP without explicit basis,
+  // non-finite features, negative variances; nothing is added then.
+  EXPECT_THROW(known.add(v1(0.2), 0.0, 0.0, 0.0, Vector{{1.0}}), InputError);
+  EXPECT_THROW(known.add(v1(0.2), 0.0, 0.0), InputError);
+  EXPECT_THROW(known.add(v1(0.2), 0.0, 0.0, 0.0, Vector{{NAN, 1.0}}), InputError);
+  EXPECT_THROW(mixed.add(v1(0.2), 0.0, 0.0, 0.0, Vector{{1.0, 1.0}}), InputError);
+  EXPECT_THROW(known.predict(v1(0.2), 0.0), InputError);
+  EXPECT_THROW(known.predict_rows(Matrix::Constant(1, 1, x), Vector::Constant(1, m), Matrix{{P1(x)}}, m1, v1_),
                InputError);
+  EXPECT_THROW(GaussianProcess::with_basis(kernel, noise, Vector{{-1.0}}), InputError);
+  EXPECT_EQ(known.size(), 3);
+  EXPECT_EQ(mixed.size(), 3);
 }

@@ -11,15 +11,22 @@ PriorSelection parse_prior_selection(const std::string& name) {
   if (name == "fixed") return PriorSelection::kFixed;
   if (name == "random") return PriorSelection::kRandom;
   if (name == "average") return PriorSelection::kAverage;
-  throw InputError("unknown prior selection '" + name + "' (expected mlei, fixed, random or average)");
+  if (name == "combine") return PriorSelection::kCombine;
+  throw InputError("unknown prior selection '" + name + "' (expected mlei, fixed, random, average or combine)");
 }
 
 std::string to_string(PriorSelection s) {
   switch (s) {
-    case PriorSelection::kMlei: return "mlei";
-    case PriorSelection::kFixed: return "fixed";
-    case PriorSelection::kRandom: return "random";
-    case PriorSelection::kAverage: return "average";
+    case PriorSelection::kMlei:
+      return "mlei";
+    case PriorSelection::kFixed:
+      return "fixed";
+    case PriorSelection::kRandom:
+      return "random";
+    case PriorSelection::kAverage:
+      return "average";
+    case PriorSelection::kCombine:
+      return "combine";
   }
   return "?";
 }
@@ -42,6 +49,7 @@ PriorChoice choose_priors(PriorSelection selection, const std::vector<double>& l
   switch (selection) {
     case PriorSelection::kMlei:
     case PriorSelection::kAverage:
+    case PriorSelection::kCombine:  // every prior is in the mixture
       for (int p = 0; p < m; ++p) {
         choice.priors.push_back(p);
         choice.log_weights.push_back(log_likelihoods[p]);

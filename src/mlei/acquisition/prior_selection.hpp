@@ -7,7 +7,11 @@
 //  - model averaging (finite candidate sets): the EI of a candidate averaged over the priors that
 //    know it, each weighted by its (pooled) likelihood, i.e. the EI under the Bayesian model
 //    average of the priors' GPs; the gait run there is the one of the prior with the largest
-//    weighted EI. MLEI takes the max over the priors where this takes the mean.
+//    weighted EI. MLEI takes the max over the priors where this takes the mean;
+//  - prior combination (finite candidate sets): no choice at all, but one GP whose mean is a
+//    weighted sum of every prior plus an offset, the weights integrated out (bo::Optimizer's
+//    combined model, gp::GaussianProcess::with_basis); the gait run at a candidate is the one of
+//    the prior the data weigh most.
 #include <string>
 #include <vector>
 
@@ -15,9 +19,9 @@
 
 namespace mlei::acquisition {
 
-enum class PriorSelection { kMlei, kFixed, kRandom, kAverage };
+enum class PriorSelection { kMlei, kFixed, kRandom, kAverage, kCombine };
 
-/// "mlei" / "fixed" / "random" / "average"; throws InputError on anything else.
+/// "mlei" / "fixed" / "random" / "average" / "combine"; throws InputError on anything else.
 PriorSelection parse_prior_selection(const std::string& name);
 std::string to_string(PriorSelection s);
 

@@ -78,6 +78,11 @@ void Options::validate(int num_priors) const {
           "BO: MLEI multiplies EI by the likelihood; it cannot be used with UCB");
   require(!(ucb && selection == acquisition::PriorSelection::kAverage),
           "BO: model averaging averages EI; it cannot be used with UCB");
+  require(!(ucb && selection == acquisition::PriorSelection::kCombine),
+          "BO: the prior combination is searched by EI; it cannot be used with UCB");
+  require(std::isfinite(combination_weight_std) && combination_weight_std >= 0 &&
+              std::isfinite(combination_offset_std) && combination_offset_std >= 0,
+          "BO: combination_weight_std and combination_offset_std must be finite and >= 0");
   require(threads >= 0, "BO: threads must be >= 0");
   require(std::isfinite(likelihood_weight) && likelihood_weight >= 0, "BO: likelihood_weight must be finite and >= 0");
   require(likelihood_groups.empty() || static_cast<int>(likelihood_groups.size()) == num_priors,
@@ -97,6 +102,8 @@ Optimizer::Optimizer(Box space, std::vector<prior::PriorPtr> priors, Options opt
           "BO: a continuous search needs initial_samples >= 1 (starting from the prior's best needs candidates)");
   require(options_.selection != acquisition::PriorSelection::kAverage,
           "BO: selection 'average' (model averaging) needs a finite candidate set");
+  require(options_.selection != acquisition::PriorSelection::kCombine,
+          "BO: selection 'combine' (prior combination) needs a finite candidate set");
   // A continuous prior's value at x is about the policy x itself: there is no other policy there.
   for (double s : options_.policy_spread)
     require(s == 0, "BO: policy_spread is for finite candidate sets whose priors hold their own policies");
@@ -154,6 +161,7 @@ Optimizer::Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> 
     }
   }
   candidate_x_ = std::move(candidates);
+  if (options_.selection == acquisition::PriorSelection::kCombine) make_combination(values, known);
   offered_ = known;
   candidates_.emplace(std::move(U), std::move(values), std::move(known));
 }
@@ -166,6 +174,43 @@ void Optimizer::make_models() {
     fits_.push_back(options_.fit);
     gps_.back().set_hyperparameters(gp::initial_log_params(space_.dim(), options_.fit), options_.noise_variance);
   }
+}
+
+void Optimizer::make_combination(const Matrix& values, const search::CandidateMask& known) {
+  const Eigen::Index N = values.rows(), P = values.cols();
+  combined_features_.resize(N, P + 1);
+  combined_features_.leftCols(P) = values;
+  combined_features_.col(P).setOnes();
+  // The mixture needs every prior at every candidate: where a prior does not know one (a map's
+  // empty cell), its imputation and that imputation's variance.
+  Matrix imputation_variance = Matrix::Zero(N, P);
+  parallel_for(priors_.size(), options_.threads, [&](std::size_t p) {
+    const auto j = static_cast<Eigen::Index>(p);
+    for (Eigen::Index i = 0; i < N; ++i) {
+      if (known(i, j)) continue;
+      const prior::PriorValue v = priors_[p]->value_at(candidate_x_.col(i));
+      require(std::isfinite(v.value) && std::isfinite(v.variance) && v.variance >= 0,
+              "BO: prior '" + priors_[p]->name() + "' is not finite at candidate " + std::to_string(i));
+      combined_features_(i, j) = v.value / unit_;
+      imputation_variance(i, j) = v.variance / (unit_ * unit_);
+    }
+  });
+  const double sw2 = options_.combination_weight_std * options_.combination_weight_std;
+  combination_prior_ = Vector::Constant(P + 1, 1.0 / static_cast<double>(P));
+  combination_prior_[P] = 0;
+  combined_mean_ = combined_features_ * combination_prior_;
+  // Var(w_p P_p) from an uncertain P_p, with w_p independent of it: E[w_p^2] v_p.
+  combined_variance_ = imputation_variance * (combination_prior_.head(P).array().square() + sw2).matrix();
+  Vector basis = Vector::Constant(P + 1, sw2);
+  basis[P] = options_.combination_offset_std * options_.combination_offset_std;
+  combined_.emplace(gp::GaussianProcess::with_basis(gp::Kernel(options_.kernel, space_.dim()), options_.noise_variance,
+                                                    std::move(basis)));
+  combined_->set_hyperparameters(gp::initial_log_params(space_.dim(), options_.fit), options_.noise_variance);
+}
+
+Vector Optimizer::combination_weights() const {
+  if (!combined_) return Vector();
+  return combination_prior_ + combined_->basis_weight_shift();
 }
 
 void Optimizer::set_signal_std(std::size_t p, double sf) {
@@ -210,7 +255,18 @@ Suggestion Optimizer::prior_best_suggestion() const {
   const search::CandidateMask& known = candidates_->known();
   const bool average = options_.selection == acquisition::PriorSelection::kAverage;
   double best = -std::numeric_limits<double>::infinity();
-  for (Eigen::Index i = 0; i < values.rows(); ++i) {  // the first maximiser: deterministic ties
+  for (Eigen::Index i = 0; combined_ && i < values.rows(); ++i) {
+    // The mixture's mean (the priors' average), run with the gait of the most optimistic prior.
+    int gait = -1;
+    for (int p : choice.priors)
+      if (offered_(i, p) && (gait < 0 || values(i, p) > values(i, gait))) gait = p;
+    if (gait >= 0 && (s.candidate < 0 || combined_mean_[i] > best)) {
+      best = combined_mean_[i];
+      s.prior = gait;
+      s.candidate = static_cast<long>(i);
+    }
+  }
+  for (Eigen::Index i = 0; !combined_ && i < values.rows(); ++i) {  // the first maximiser: deterministic ties
     // Each offered (prior, candidate) pair by its prior's value; with model averaging, a candidate
     // by the mean value of the priors that know it, run with the gait of the most optimistic one.
     double sum = 0;
@@ -250,6 +306,7 @@ void Optimizer::fit_models() {
   } else {
     parallel_for(gps_.size(), options_.threads, [&](std::size_t p) { gp::fit_hyperparameters(gps_[p], fits_[p]); });
   }
+  if (combined_) gp::fit_hyperparameters(*combined_, options_.fit);
   fitted_ = true;
 }
 
@@ -272,11 +329,23 @@ Suggestion Optimizer::ask() {
         acquisition::choose_priors(options_.selection, weights, options_.fixed_prior, rng);
     search::SearchResult r;
     if (finite()) {
+      // kCombine: the gait run at a candidate is the one of the prior the data weigh most, with
+      // the spread of policies within a candidate (policy_spread) on top of the mixture's variance.
+      Vector gait_variance = Vector::Zero(static_cast<Eigen::Index>(priors_.size()));
+      for (std::size_t p = 0; p < options_.policy_spread.size(); ++p)
+        gait_variance[static_cast<Eigen::Index>(p)] = std::pow(options_.policy_spread[p] / unit_, 2);
       auto search = [&](const search::CandidateMask& offered) {
-        return options_.selection == acquisition::PriorSelection::kAverage
-                   ? candidates_->maximize_average(model_pointers(), choice, options_.acquisition, offered,
-                                                   options_.threads)
-                   : candidates_->maximize(model_pointers(), choice, options_.acquisition, offered, options_.threads);
+        switch (options_.selection) {
+          case acquisition::PriorSelection::kAverage:
+            return candidates_->maximize_average(model_pointers(), choice, options_.acquisition, offered,
+                                                 options_.threads);
+          case acquisition::PriorSelection::kCombine:
+            return candidates_->maximize_combined(*combined_, combined_mean_, combined_features_, combined_variance_,
+                                                  combination_weights().head(static_cast<Eigen::Index>(priors_.size())),
+                                                  gait_variance, options_.acquisition, offered, options_.threads);
+          default:
+            return candidates_->maximize(model_pointers(), choice, options_.acquisition, offered, options_.threads);
+        }
       };
       r = search(offered_);
       if (r.candidate < 0) {  // every pair the chosen priors know was evaluated: allow repeats
@@ -312,6 +381,9 @@ void Optimizer::tell(const Vector& x, double reward) {
   // The values are in the models' unit (the candidate set's are already).
   const bool asked = pending_ && pending_->x == x;
   std::vector<prior::PriorValue> prior_values(priors_.size());
+  // kCombine: the point's features (every prior's value, then 1) and the variance they carry.
+  Vector features = Vector::Ones(static_cast<Eigen::Index>(priors_.size()) + 1);
+  double combined_variance = 0;
   for (std::size_t p = 0; p < priors_.size(); ++p) {
     const auto j = static_cast<Eigen::Index>(p);
     if (asked && pending_->candidate >= 0 && candidates_->known()(pending_->candidate, j)) {
@@ -324,6 +396,11 @@ void Optimizer::tell(const Vector& x, double reward) {
       prior_values[p].value /= unit_;
       prior_values[p].variance /= unit_ * unit_;
     }
+    if (combined_) {
+      features[j] = prior_values[p].value;
+      combined_variance += (std::pow(combination_prior_[j], 2) + std::pow(options_.combination_weight_std, 2)) *
+                           prior_values[p].variance;
+    }
     const bool own_policy = asked && pending_->prior == static_cast<int>(p);
     if (!own_policy && !options_.policy_spread.empty())
       prior_values[p].variance += options_.policy_spread[p] * options_.policy_spread[p] / (unit_ * unit_);
@@ -333,6 +410,18 @@ void Optimizer::tell(const Vector& x, double reward) {
   std::vector<gp::GaussianProcess> updated = gps_;
   for (std::size_t p = 0; p < updated.size(); ++p)
     updated[p].add(u, reward / unit_, prior_values[p].value, prior_values[p].variance);
+  if (combined_) {
+    // The mixture models a candidate, not one policy: the gait run differs from it by the spread
+    // of policies within a candidate (the running prior's, or their mean for an unasked point).
+    double spread2 = 0;
+    for (double s : options_.policy_spread) spread2 += s * s / static_cast<double>(options_.policy_spread.size());
+    if (asked && pending_->prior >= 0 && !options_.policy_spread.empty())
+      spread2 = std::pow(options_.policy_spread[static_cast<std::size_t>(pending_->prior)], 2);
+    gp::GaussianProcess grown = *combined_;
+    grown.add(u, reward / unit_, features.dot(combination_prior_), combined_variance + spread2 / (unit_ * unit_),
+              features);
+    combined_.emplace(std::move(grown));
+  }
   gps_.swap(updated);
   if (asked) withdraw(*pending_);
 

@@ -90,6 +90,13 @@ struct Options {
   /// variance is added to that observation in p's GP, in the posterior and the likelihood. Empty:
   /// 0 for every prior (the paper), which counts another gait of a cell as the same gait.
   std::vector<double> policy_spread;
+  /// PriorSelection::kCombine (finite candidate sets, EI): one GP whose mean is sum_p w_p P_p(x) + c,
+  /// with w_p ~ N(1/P, s_w^2) and c ~ N(0, s_c^2) integrated out (Rasmussen & Williams 2.7). A
+  /// prior's value at a candidate it does not know is its imputation (Prior::value_at), whose
+  /// variance enters as sum_p E[w_p^2] v_p. s_w is dimensionless (1/P apart from the prior mean
+  /// weight lets one prior carry the whole mean); s_c is in reward_unit.
+  double combination_weight_std = 0.5;
+  double combination_offset_std = 0.5;
   /// The prior of PriorSelection::kFixed.
   int fixed_prior = 0;
   acquisition::AcquisitionSpec acquisition;
@@ -150,12 +157,19 @@ class Optimizer {
   /// Its data, predictions and log-likelihood are in reward_unit() (so are a suggestion's
   /// acquisition, score and log-likelihoods, except the first trial's prior prediction).
   const gp::GaussianProcess& model(int p) const { return gps_.at(static_cast<std::size_t>(p)); }
+  /// PriorSelection::kCombine's GP (its prior values are the mixture's mean, its features every
+  /// prior's value and 1); null for the other selections.
+  const gp::GaussianProcess* combined_model() const { return combined_ ? &*combined_ : nullptr; }
+  /// The mixture's weights now: their prior mean plus what the data moved (P + 1 values, the
+  /// offset last); empty for the other selections.
+  Vector combination_weights() const;
   /// What one unit of the models is in rewards (1 with RewardUnit::kAbsolute).
   double reward_unit() const { return unit_; }
   bool finite() const { return candidates_.has_value(); }
 
  private:
   void make_models();
+  void make_combination(const Matrix& values, const search::CandidateMask& known);
   Suggestion random_suggestion();
   Suggestion prior_best_suggestion() const;
   void fit_models();
@@ -172,6 +186,12 @@ class Optimizer {
   std::optional<search::CandidateSearch> candidates_;
   Matrix candidate_x_;             // candidates in the space's units
   search::CandidateMask offered_;  // N x P: known and, by the repeat rule, not yet evaluated
+  // kCombine: the mixture's GP and, per candidate, its features (every prior's value, imputed
+  // where the prior does not know it, then 1), its prior mean and the imputations' variance.
+  std::optional<gp::GaussianProcess> combined_;
+  Vector combination_prior_;  // P + 1: the weights' prior mean
+  Matrix combined_features_;  // N x (P + 1)
+  Vector combined_mean_, combined_variance_;
   Trace trace_;
   std::optional<Suggestion> pending_;
   bool fitted_ = false;

@@ -56,7 +56,8 @@ const std::vector<Field>& fields() {
       named(
           "selection",
           "prior selection: mlei (EI x likelihood), fixed (fixed_prior), random, average (EI averaged over the "
-          "priors by likelihood; finite candidates)",
+          "priors by likelihood; finite candidates), combine (one GP over a weighted sum of the priors; finite "
+          "candidates)",
           [](Options & o) -> auto& { return o.selection; },
           [](const std::string& s) { return acquisition::parse_prior_selection(s); }),
       plain<double>("likelihood_weight",
@@ -71,6 +72,12 @@ const std::vector<Field>& fields() {
           "finite candidates, one per prior: sd of the rewards of other priors' policies at a candidate around "
           "this prior's value (empty: 0, the paper)",
           [](Options& o) -> std::vector<double>& { return o.policy_spread; }),
+      plain<double>("combination_weight_std",
+                    "selection=combine: sd s_w of each prior's weight w_p ~ N(1/P, s_w^2), integrated out",
+                    [](Options& o) -> double& { return o.combination_weight_std; }),
+      plain<double>("combination_offset_std",
+                    "selection=combine: sd of the mixture's offset c ~ N(0, s_c^2), in reward_unit",
+                    [](Options& o) -> double& { return o.combination_offset_std; }),
       plain<int>("fixed_prior", "the prior of selection=fixed", [](Options& o) -> int& { return o.fixed_prior; }),
       named(
           "acquisition", "ei (expected improvement) or ucb (upper confidence bound)",

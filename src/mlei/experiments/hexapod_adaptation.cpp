@@ -126,6 +126,9 @@ const std::vector<AdaptationVariant>& adaptation_variants() {
       {"mlei", "MLEI over all the replicate's maps", Maps::kAll, PriorSelection::kMlei},
       {"mlei-average", "EI averaged over all the replicate's maps, weighted by their likelihoods (model averaging)",
        Maps::kAll, PriorSelection::kAverage},
+      {"ei-combined",
+       "EI under one GP whose mean is a weighted sum of all the replicate's maps (weights integrated out)", Maps::kAll,
+       PriorSelection::kCombine},
   };
   return variants;
 }

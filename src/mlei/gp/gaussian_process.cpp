@@ -35,29 +35,69 @@ GaussianProcess::GaussianProcess(Kernel kernel, double noise_variance, PriorScal
   require(std::isfinite(scaling.scale_std) && scaling.scale_std >= 0 && std::isfinite(scaling.offset_std) &&
               scaling.offset_std >= 0,
           "GP: the prior scaling's standard deviations must be finite and >= 0");
+  if (scaling_.active()) {
+    basis_var_.resize(2);
+    basis_var_ << scaling_.scale_std * scaling_.scale_std, scaling_.offset_std * scaling_.offset_std;
+  }
+  H_.resize(0, basis_var_.size());
 }
 
-Matrix GaussianProcess::scaling_cross(const Vector& prior_values) const {
-  const double sa2 = scaling_.scale_std * scaling_.scale_std, sb2 = scaling_.offset_std * scaling_.offset_std;
-  Matrix C = (sa2 * p_) * prior_values.transpose();
-  C.array() += sb2;
-  return C;
+GaussianProcess GaussianProcess::with_basis(Kernel kernel, double noise_variance, Vector basis_variances) {
+  require(basis_variances.allFinite() && (basis_variances.array() >= 0).all(),
+          "GP: the basis weights' variances must be finite and >= 0");
+  GaussianProcess gp(std::move(kernel), noise_variance);
+  gp.explicit_basis_ = true;
+  gp.basis_var_ = std::move(basis_variances);
+  gp.H_.resize(0, gp.basis_var_.size());
+  return gp;
+}
+
+Matrix GaussianProcess::scaling_features(const Eigen::Ref<const Vector>& prior_values) const {
+  if (explicit_basis_) throw InputError("GP: this GP has explicit basis functions; give each point's features");
+  Matrix F(prior_values.size(), basis_var_.size());
+  if (basis_var_.size() == 2) {
+    F.col(0) = prior_values;
+    F.col(1).setOnes();
+  }
+  return F;
+}
+
+Matrix GaussianProcess::basis_cross(const Eigen::Ref<const Matrix>& features) const {
+  return (H_ * basis_var_.asDiagonal()) * features.transpose();
+}
+
+Vector GaussianProcess::basis_weight_shift() const {
+  if (size() == 0) return Vector::Zero(basis_var_.size());
+  return basis_var_.asDiagonal() * (H_.transpose() * alpha_);
 }
 
 Matrix GaussianProcess::extra_covariance() const {
-  Matrix C = scaling_cross(p_);
+  Matrix C = basis_cross(H_);
   C.diagonal() += extra_;
   return C;
 }
 
 void GaussianProcess::add(const Vector& u, double reward, double prior_value, double prior_variance) {
+  add_point(u, reward, prior_value, prior_variance, scaling_features(Vector::Constant(1, prior_value)).row(0));
+}
+
+void GaussianProcess::add(const Vector& u, double reward, double prior_value, double prior_variance,
+                          const Vector& features) {
+  require(explicit_basis_, "GP: features are given only to a GP with explicit basis functions (with_basis)");
+  require(features.size() == basis_var_.size(), "GP: the point has " + std::to_string(features.size()) +
+                                                    " features, the basis " + std::to_string(basis_var_.size()));
+  require(features.allFinite(), "GP: the point has a non-finite feature");
+  add_point(u, reward, prior_value, prior_variance, features);
+}
+
+void GaussianProcess::add_point(const Vector& u, double reward, double prior_value, double prior_variance,
+                                const Vector& features) {
   require(u.size() == dim(),
           "GP: point has " + std::to_string(u.size()) + " dimensions, expected " + std::to_string(dim()));
   require(u.allFinite(), "GP: point has a non-finite coordinate");
   require(std::isfinite(reward), "GP: reward is not finite (" + std::to_string(reward) + ")");
   require(std::isfinite(prior_value), "GP: the prior's value is not finite");
-  require(std::isfinite(prior_variance) && prior_variance >= 0,
-          "GP: the prior's variance is negative or not finite");
+  require(std::isfinite(prior_variance) && prior_variance >= 0, "GP: the prior's variance is negative or not finite");
   // The data change only once the factorisation has succeeded, so a failure leaves the GP as it was.
   const Eigen::Index n = size();
   auto grown = [n](const Vector& v, double last) {
@@ -71,14 +111,17 @@ void GaussianProcess::add(const Vector& u, double reward, double prior_value, do
   X.col(n) = u;
   Vector y = grown(y_, reward), r = grown(r_, reward - prior_value), p = grown(p_, prior_value),
          extra = grown(extra_, prior_variance);
+  Matrix H(n + 1, H_.cols());
+  H.topRows(n) = H_;
+  H.row(n) = features.transpose();
 
   // Incremental Cholesky: [L 0; l^T d] with l = L^-1 k, d = sqrt(k(x,x) + noise - l.l).
   Matrix L;
   double jitter = jitter_;
   bool extended = false;
   if (jitter_ == 0) {
-    Vector k = kernel_.cross(X_, u).col(0) + scaling_cross(Vector::Constant(1, prior_value)).col(0);
-    double kxx = this->prior_variance(prior_value) + noise_ + prior_variance;
+    Vector k = kernel_.cross(X_, u).col(0) + basis_cross(features.transpose()).col(0);
+    double kxx = kernel_.signal_variance() + features.dot(basis_var_.cwiseProduct(features)) + noise_ + prior_variance;
     Vector l = n > 0 ? Vector(L_.triangularView<Eigen::Lower>().solve(k)) : Vector();
     double d2 = kxx - l.squaredNorm();
     // A new point (nearly) equal to an old one makes d2 ~ 0: refactorise with jitter instead.
@@ -96,6 +139,7 @@ void GaussianProcess::add(const Vector& u, double reward, double prior_value, do
     r_.swap(r);
     p_.swap(p);
     extra_.swap(extra);
+    H_.swap(H);
   };
   swap_data();
   if (!extended) {
@@ -160,6 +204,23 @@ void GaussianProcess::predict(const Matrix& U, const Vector& prior_values, Vecto
 
 void GaussianProcess::predict_rows(const Eigen::Ref<const Matrix>& Pt, const Eigen::Ref<const Vector>& prior_values,
                                    Eigen::ArrayXd& mean, Eigen::ArrayXd& variance) const {
+  // Without scaling the features are m x 0: no allocation worth the name in the hot loop.
+  if (prior_values.size() != Pt.rows()) throw InputError("GP: one prior value per prediction point is needed");
+  predict_impl(Pt, prior_values, scaling_features(prior_values), mean, variance);
+}
+
+void GaussianProcess::predict_rows(const Eigen::Ref<const Matrix>& Pt, const Eigen::Ref<const Vector>& prior_values,
+                                   const Eigen::Ref<const Matrix>& features, Eigen::ArrayXd& mean,
+                                   Eigen::ArrayXd& variance) const {
+  if (features.rows() != Pt.rows() || features.cols() != basis_var_.size())
+    throw InputError("GP: the features must be one row of " + std::to_string(basis_var_.size()) +
+                     " values per prediction point");
+  predict_impl(Pt, prior_values, features, mean, variance);
+}
+
+void GaussianProcess::predict_impl(const Eigen::Ref<const Matrix>& Pt, const Eigen::Ref<const Vector>& prior_values,
+                                   const Eigen::Ref<const Matrix>& features, Eigen::ArrayXd& mean,
+                                   Eigen::ArrayXd& variance) const {
   // Checked without building the messages: this runs for every block of a search and every point
   // an NLopt search evaluates.
   if (Pt.cols() != dim())
@@ -167,19 +228,16 @@ void GaussianProcess::predict_rows(const Eigen::Ref<const Matrix>& Pt, const Eig
                      std::to_string(dim()));
   if (prior_values.size() != Pt.rows()) throw InputError("GP: one prior value per prediction point is needed");
   const Eigen::Index n = size();
-  const double sa2 = scaling_.scale_std * scaling_.scale_std, sb2 = scaling_.offset_std * scaling_.offset_std;
+  const bool basis = basis_var_.size() > 0;
   mean = prior_values.array();
   variance = Eigen::ArrayXd::Constant(Pt.rows(), kernel_.signal_variance());
-  if (scaling_.active()) variance += sa2 * prior_values.array().square() + sb2;
+  if (basis) variance += (features.array().square().matrix() * basis_var_).array();
   if (n == 0) return;
   // Scratch per thread: the searches call this for every block of candidates of every prior.
   thread_local Matrix K, M;
-  kernel_.cross_rows(Pt, X_, K);  // m x n
-  if (scaling_.active()) {        // + s_a^2 p p_i + s_b^2
-    K.noalias() += (sa2 * prior_values) * p_.transpose();
-    K.array() += sb2;
-  }
-  M.noalias() = K * factors_;  // m x (n + 1)
+  kernel_.cross_rows(Pt, X_, K);                                                    // m x n
+  if (basis) K.noalias() += (features * basis_var_.asDiagonal()) * H_.transpose();  // + F B H^T
+  M.noalias() = K * factors_;                                                       // m x (n + 1)
   mean += M.col(n).array();
   Eigen::ArrayXd explained = M.col(0).array().square();
   for (Eigen::Index i = 1; i < n; ++i) explained += M.col(i).array().square();

@@ -13,6 +13,13 @@
 // to its scale and offset (a map of flat ground, 1.5 m too optimistic on stairs but ranking the
 // gaits well) then stays likely, and one failure lowers the whole prior, not just one cell.
 //
+// Explicit basis functions in general (GaussianProcess::with_basis): the caller gives each point
+// its features h(x) (q values) and, as its prior value, the mean's h(x)^T b; the weights
+// beta ~ N(b, diag(basis variances)) are integrated out, which adds h(x)^T B h(x') to the
+// covariance (R&W eq. 2.39-2.41 with a Gaussian prior on beta). The prior scaling is the case
+// h = [P, 1], B = diag(s_a^2, s_b^2); a mixture of priors (bo's PriorSelection::kCombine) has
+// h = [P_1, ..., P_K, 1].
+//
 // Inputs are points of the unit cube (the bo layer maps the search space there). The GP does not
 // hold the prior: the caller (bo::Optimizer, which owns the priors) gives the prior's value, and
 // its uncertainty, with each observation and prediction point, in whatever coordinates the prior
@@ -45,18 +52,27 @@ class GaussianProcess {
   /// `noise_variance` is sigma_n^2 added to the diagonal. The paper's value 1e-5 is what its
   /// code (Limbo) adds to the diagonal.
   GaussianProcess(Kernel kernel, double noise_variance = 1e-5, PriorScaling scaling = {});
+  /// A GP with explicit basis functions (see above): one variance >= 0 per feature; every add()
+  /// and prediction then gives its points' features.
+  static GaussianProcess with_basis(Kernel kernel, double noise_variance, Vector basis_variances);
 
   int dim() const { return kernel_.dim(); }
   int size() const { return static_cast<int>(y_.size()); }
   const Kernel& kernel() const { return kernel_; }
   double noise_variance() const { return noise_; }
   const PriorScaling& prior_scaling() const { return scaling_; }
+  /// Whether the caller gives the features (with_basis) rather than the prior scaling deriving them.
+  bool explicit_basis() const { return explicit_basis_; }
+  /// The variances of the basis weights (q; [s_a^2, s_b^2] for an active prior scaling, else empty).
+  const Vector& basis_variances() const { return basis_var_; }
 
   /// Adds an observation: u is the point in the unit cube, prior_value the prior's prediction
   /// there and prior_variance its uncertainty (0 when the prior knows it). The Cholesky factor is
   /// extended in O(n^2). Throws InputError on a wrong dimension, a non-finite value or a negative
   /// variance, NumericalError if the kernel matrix cannot be factorised; the GP is unchanged then.
   void add(const Vector& u, double reward, double prior_value, double prior_variance = 0.0);
+  /// The same with the point's features (q values; for a GP made with_basis).
+  void add(const Vector& u, double reward, double prior_value, double prior_variance, const Vector& features);
   /// Replaces the hyper-parameters (kernel log-params, and the noise variance) and refactorises.
   void set_hyperparameters(const Vector& kernel_log_params, double noise_variance);
 
@@ -69,6 +85,9 @@ class GaussianProcess {
   /// exhaustive candidate search.
   void predict_rows(const Eigen::Ref<const Matrix>& Pt, const Eigen::Ref<const Vector>& prior_values,
                     Eigen::ArrayXd& mean, Eigen::ArrayXd& variance) const;
+  /// The same with the points' features (m x q), for a GP made with_basis.
+  void predict_rows(const Eigen::Ref<const Matrix>& Pt, const Eigen::Ref<const Vector>& prior_values,
+                    const Eigen::Ref<const Matrix>& features, Eigen::ArrayXd& mean, Eigen::ArrayXd& variance) const;
 
   /// log p(y | X, P) (eq. 6 in log form). 0 for an empty GP.
   double log_likelihood() const;
@@ -83,14 +102,14 @@ class GaussianProcess {
   const Vector& prior_values() const { return p_; }
   /// The extra variance of each observation (the prior's uncertainty there; zeros normally).
   const Vector& extra_variances() const { return extra_; }
-  /// What the kernel matrix has beyond gram + noise: diag(extra variances) + the prior scaling's
-  /// s_a^2 p p^T + s_b^2 (fixed while the hyper-parameters are fitted).
+  /// What the kernel matrix has beyond gram + noise: diag(extra variances) + the basis functions'
+  /// H B H^T (the prior scaling's s_a^2 p p^T + s_b^2), fixed while the hyper-parameters are fitted.
   Matrix extra_covariance() const;
-  /// The prior scaling's part of the covariance between the observations and points whose prior
-  /// values are given: an n x m matrix (zero without scaling).
-  Matrix scaling_cross(const Vector& prior_values) const;
-  /// The prior variance at a point of prior value p: sf^2 + s_a^2 p^2 + s_b^2.
-  double prior_variance(double p) const { return kernel_.signal_variance() + scaling_.covariance(p, p); }
+  /// The observations' features (n x q).
+  const Matrix& features() const { return H_; }
+  /// The posterior mean of the basis weights minus their prior mean, B H^T K^-1 r (q values; R&W
+  /// eq. 2.41 written with the full covariance K): how far the data moved each weight.
+  Vector basis_weight_shift() const;
   /// Cholesky factor L of K (+ jitter), lower triangular, and alpha = K^-1 r.
   const Matrix& cholesky() const { return L_; }
   const Vector& alpha() const { return alpha_; }
@@ -100,6 +119,13 @@ class GaussianProcess {
   double best_reward() const;
 
  private:
+  void add_point(const Vector& u, double reward, double prior_value, double prior_variance, const Vector& features);
+  void predict_impl(const Eigen::Ref<const Matrix>& Pt, const Eigen::Ref<const Vector>& prior_values,
+                    const Eigen::Ref<const Matrix>& features, Eigen::ArrayXd& mean, Eigen::ArrayXd& variance) const;
+  /// The prior scaling's features [p, 1] of points of prior values p (m x 2, or m x 0 when off).
+  Matrix scaling_features(const Eigen::Ref<const Vector>& prior_values) const;
+  /// H B F^T: the basis functions' covariance between the observations and points of features F.
+  Matrix basis_cross(const Eigen::Ref<const Matrix>& features) const;
   void refactorize();
   void solve_alpha();
   Matrix noisy_gram() const;
@@ -107,9 +133,12 @@ class GaussianProcess {
   Kernel kernel_;
   double noise_;
   PriorScaling scaling_;
+  bool explicit_basis_ = false;
+  Vector basis_var_;  // q
   double jitter_ = 0;
   Matrix X_;  // d x n
   Vector y_, r_, p_, extra_, alpha_;
+  Matrix H_;  // n x q features
   Matrix L_;
   // [L^-T, alpha] (n x (n + 1)), kept with the factorisation: for the cross-covariances C (m x n)
   // of m points, the last column of C [L^-T, alpha] is k^T K^-1 r (the means' correction) and the

@@ -238,4 +238,53 @@ SearchResult CandidateSearch::maximize_average(const std::vector<const gp::Gauss
   return r;
 }
 
+SearchResult CandidateSearch::maximize_combined(const gp::GaussianProcess& gp, const Vector& mean,
+                                                const Matrix& features, const Vector& extra_variance,
+                                                const Vector& gait_rank, const Vector& gait_variance,
+                                                const acquisition::AcquisitionSpec& acq, const CandidateMask& offered,
+                                                int threads) const {
+  require(acq.kind == acquisition::AcquisitionKind::kEi, "candidate search: the prior combination is searched by EI");
+  const long N = size();
+  const Eigen::Index P = known_.cols();
+  require(mean.size() == N && features.rows() == N && extra_variance.size() == N,
+          "candidate search: the combination needs a mean, features and a variance per candidate");
+  require(gait_rank.size() == P && gait_variance.size() == P,
+          "candidate search: the combination needs a rank and a variance per prior");
+  require(offered.rows() == known_.rows() && offered.cols() == P,
+          "candidate search: the mask of offered candidates must be candidates x priors");
+  struct Pick {
+    double log_ei = kNegInf;
+    long candidate = -1;
+    int prior = -1;
+  };
+  const long blocks = (N + kBlock - 1) / kBlock;
+  std::vector<Pick> local(static_cast<std::size_t>(blocks));
+  const double best = gp.best_reward();
+  parallel_for(local.size(), threads, [&](std::size_t b) {
+    const long start = static_cast<long>(b) * kBlock, len = std::min(kBlock, N - start);
+    if (!offered.middleRows(start, len).any()) return;
+    Eigen::ArrayXd m, v;
+    gp.predict_rows(Ut_.middleRows(start, len), mean.segment(start, len), features.middleRows(start, len), m, v);
+    for (long k = 0; k < len; ++k) {
+      const long i = start + k;
+      int gait = -1;
+      for (Eigen::Index p = 0; p < P; ++p)
+        if (offered(i, p) && (gait < 0 || gait_rank[p] > gait_rank[gait])) gait = static_cast<int>(p);
+      if (gait < 0) continue;
+      const double sigma = std::sqrt(v[k] + extra_variance[i] + gait_variance[gait]);
+      const double a = acquisition::log_expected_improvement(m[k], sigma, best, acq.ei_jitter);
+      if (local[b].candidate < 0 || a > local[b].log_ei) local[b] = {a, i, gait};
+    }
+  });
+  Pick overall;
+  for (const Pick& p : local)  // blocks in candidate order: the first maximum wins ties
+    if (p.candidate >= 0 && (overall.candidate < 0 || p.log_ei > overall.log_ei)) overall = p;
+  SearchResult r;
+  if (overall.candidate < 0) return r;
+  r.candidate = overall.candidate;
+  r.prior = overall.prior;
+  r.score = r.acquisition = overall.log_ei;
+  return r;
+}
+
 }  // namespace mlei::search
