@@ -257,6 +257,10 @@ void bind_bo(py::module_& m) {
                                b.row(1) = o.get().space().upper().transpose();
                                return points_to_numpy(b);
                              })
+      .def_property_readonly(
+          "combination_weights",
+          [](PyOptimizer& o) { return to_numpy(o.get().combination_weights()); },
+          "selection='combine': each prior's weight in the mixture now, then the offset (empty otherwise)")
       .def(
           "model",
           [](PyOptimizer& o, int p) {

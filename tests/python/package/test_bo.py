@@ -122,6 +122,23 @@ def test_finite_candidates_and_the_repeat_rule():
         mlei.Optimizer([(0, 1)], [mlei.ZeroPrior()], candidates=np.zeros((3, 2)))
 
 
+def test_the_prior_combination_weighs_the_prior_the_rewards_follow():
+    grid = np.linspace(0, 1, 6)[:, None]
+    a = lambda X: np.sin(4 * X[:, 0])
+    b = lambda X: np.cos(4 * X[:, 0])
+    opt = mlei.Optimizer([(0, 1)], [a, b], candidates=grid, initial_samples=0, selection="combine",
+                         fit_hyperparameters=False, reward_unit="absolute")
+    np.testing.assert_allclose(opt.combination_weights, [0.5, 0.5, 0.0])
+    for x in grid[::2]:
+        opt.tell(x, float(np.sin(4 * x[0])))
+    w = opt.combination_weights
+    assert w[0] > 0.8 and abs(w[1]) < 0.2
+    assert opt.ask().prior == 0
+    assert mlei.Optimizer([(0, 1)], [a], candidates=grid).combination_weights.size == 0
+    with pytest.raises(ValueError, match="needs a finite candidate set"):
+        mlei.Optimizer([(0, 1)], [a, b], selection="combine")
+
+
 def test_ask_releases_the_gil():
     ticks = [0]
     stop = threading.Event()
