@@ -27,7 +27,7 @@ struct AdaptArgs {
   // Settings a protocol presets; a flag given on the command line overrides the preset.
   std::optional<std::string> cells, repeats;
   std::optional<bool> fit_restart, fit_signal, pool_situations;
-  std::optional<double> initial_length_scale, policy_spread;
+  std::optional<double> initial_length_scale, policy_spread, shrinkage;
   std::optional<std::string> signal_scale, reward_unit;
   bool no_plots = false, quiet = false;
 };
@@ -39,6 +39,7 @@ void run_adapt(AdaptArgs a, bool variants_given) {
   o.cells = a.cells ? experiments::parse_cell_set(*a.cells) : experiments::adaptation_cells(o.protocol);
   o.pool_situations = a.pool_situations.value_or(experiments::adaptation_pools_situations(o.protocol));
   o.policy_spread_scale = a.policy_spread.value_or(experiments::adaptation_policy_spread(o.protocol));
+  o.cell_mean_shrinkage = a.shrinkage.value_or(experiments::adaptation_cell_mean_shrinkage(o.protocol));
   o.bo.repeats = a.repeats ? bo::parse_repeat_rule(*a.repeats) : preset.repeats;
   o.bo.fit.fit_signal_variance = a.fit_signal.value_or(preset.fit.fit_signal_variance);
   o.bo.fit.warm_start = preset.fit.warm_start;
@@ -108,6 +109,10 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
                   "Another map's gait in a cell is not this map's: each map's GP counts a trial of another\n"
                   "map's gait with the variance (this x the within-cell spread of its situation's maps)^2\n"
                   "(mlei: 1; paper: 0, as its own gait)");
+  cmd->add_option("--shrinkage", a.shrinkage,
+                  "MLEI's maps: each map's reward r at a cell becomes m + B (r - m), m the mean of its\n"
+                  "situation's drawn maps there: the gait's own share transfers less (mlei: 0.75; paper: 1,\n"
+                  "the maps as they are; ei-random and single-map variants: always 1)");
   cmd->add_option("--pool-situations", a.pool_situations,
                   "MLEI weighs each map by the likelihood of its situation, the product of the likelihoods\n"
                   "of that situation's maps (true/false; mlei: true; paper: false, each map its own)");

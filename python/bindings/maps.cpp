@@ -257,6 +257,20 @@ void bind_maps(py::module_& m) {
       "How much two maps' elites in one cell differ in reward: sqrt(mean (r_a - r_b)^2 / 2) over every pair\n"
       "of maps and every cell both fill. For maps built independently in one situation, the policy_spread\n"
       "of each of them (an Optimizer option): another map's gait in a cell is not this map's gait.");
+  m.def(
+      "shrink_to_cell_mean",
+      [](const std::vector<PyArchive>& maps, double beta) {
+        std::vector<const qd::GridArchive*> a;
+        for (const PyArchive& p : maps) a.push_back(p.archive.get());
+        std::vector<PyArchive> out;
+        for (qd::GridArchive& s : qd::shrink_to_cell_mean(a, beta))
+          out.push_back(PyArchive{std::make_shared<qd::GridArchive>(std::move(s))});
+        return out;
+      },
+      py::arg("maps"), py::arg("beta"),
+      "Copies of the maps with each elite's reward r shrunk toward the mean m of the maps filling its cell:\n"
+      "m + beta (r - m), beta in [0, 1]; the same gaits. For the maps of one situation, as `mlei hexapod adapt\n"
+      "--shrinkage` gives MLEI's maps (docs/hexapod-experiments.md).");
 }
 
 }  // namespace mlei::python

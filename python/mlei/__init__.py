@@ -13,7 +13,7 @@ from __future__ import annotations
 from . import _mlei
 from ._mlei import (Archive, ConstantPrior, Error, FunctionPrior, GaussianProcess, InputError, Interrupted,
                     Kernel, MapPrior, NumericalError, Prior, Suggestion, ZeroPrior, default_options, derive_seed,
-                    filled_cells, option_help, option_keys, read_centroids, read_map, within_cell_spread, write_centroids,
+                    filled_cells, option_help, option_keys, read_centroids, read_map, shrink_to_cell_mean, within_cell_spread, write_centroids,
                     write_map)
 from . import arm
 from .map_elites import MapElites
@@ -29,7 +29,7 @@ __all__ = [
     "Archive", "ConstantPrior", "Error", "FunctionPrior", "GaussianProcess", "InputError", "Interrupted", "Kernel",
     "MapElites", "MapPrior", "NumericalError", "Optimizer", "Prior", "Suggestion", "ZeroPrior", "arm",
     "as_pandas", "default_options", "derive_seed", "filled_cells", "has_hexapod", "option_help", "option_keys", "read_centroids",
-    "read_map", "within_cell_spread", "write_centroids", "write_map",
+    "read_map", "shrink_to_cell_mean", "within_cell_spread", "write_centroids", "write_map",
 ]
 
 

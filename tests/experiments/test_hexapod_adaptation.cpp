@@ -117,6 +117,38 @@ TEST(HexapodAdaptation, PaperProtocolSearchesTheIntersectionForEveryVariant) {
   EXPECT_EQ(adaptation_bo_options(Protocol::kMlei).reward_unit, bo::RewardUnit::kPriorSpread);
   EXPECT_EQ(adaptation_policy_spread(Protocol::kPaper), 0.0);
   EXPECT_EQ(AdaptationOptions{}.policy_spread_scale, adaptation_policy_spread(Protocol::kMlei));
+  EXPECT_EQ(adaptation_cell_mean_shrinkage(Protocol::kPaper), 1.0);
+  EXPECT_EQ(AdaptationOptions{}.cell_mean_shrinkage, adaptation_cell_mean_shrinkage(Protocol::kMlei));
+}
+
+// The shrinkage toward the cell mean changes what MLEI's models see, not the gaits nor random
+// selection: ei-random runs the same trials whatever it is, MLEI's differ, and each trial records
+// the value the map itself promised.
+TEST(HexapodAdaptation, ShrinkageChangesOnlyTheVariantsThatWeighTheMaps) {
+  AdaptationOptions o = small_options("A");
+  o.variants = {"ei-random", "mlei"};
+  o.iterations = 6;
+  o.test_iterations = {6};
+  const auto maps = random_maps(o.adaptation_case, 3);
+  o.cell_mean_shrinkage = 1.0;
+  const AdaptationResults plain = run_adaptation(o, maps);
+  o.cell_mean_shrinkage = 0.0;
+  const AdaptationResults shrunk = run_adaptation(o, maps);
+  ASSERT_EQ(plain.runs.size(), shrunk.runs.size());
+  bool mlei_differs = false;
+  for (std::size_t i = 0; i < plain.runs.size(); ++i)
+    for (std::size_t t = 0; t < plain.runs[i].trials.size(); ++t) {
+      const AdaptationTrial &a = plain.runs[i].trials[t], &b = shrunk.runs[i].trials[t];
+      const bool same = a.cell == b.cell && a.situation == b.situation && a.map == b.map;
+      if (plain.runs[i].variant == "ei-random") EXPECT_TRUE(same) << "replicate " << i << " trial " << t;
+      if (plain.runs[i].variant == "mlei" && !same) mlei_differs = true;
+      EXPECT_EQ(b.predicted, maps.at(b.situation).at(static_cast<std::size_t>(b.map)).at(b.cell)->reward);
+    }
+  EXPECT_TRUE(mlei_differs);
+  o.cell_mean_shrinkage = 1.5;
+  EXPECT_THROW(o.validate(), InputError);
+  o.cell_mean_shrinkage = NAN;
+  EXPECT_THROW(o.validate(), InputError);
 }
 
 // No variant runs the same gait (map, cell) twice while it has new ones (bo::RepeatRule::kNewPair).
@@ -266,18 +298,24 @@ TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
   auto setup = [&] { return test::read_text(dir / "out" / "setup.json"); };
   EXPECT_NE(setup().find("\"pool_situations\": true"), std::string::npos);  // the mlei protocol's preset
   EXPECT_NE(setup().find("\"policy_spread_scale\": 1.0"), std::string::npos);
+  EXPECT_NE(setup().find("\"cell_mean_shrinkage\": 0.75"), std::string::npos);
   EXPECT_NE(setup().find("\"reward_unit\": \"prior-spread\""), std::string::npos);
   // One map per situation has no sibling to measure the policy spread by: refused, unless it is off.
-  const std::string single = " --maps-per-situation 2 --map-evaluations 20 --maps-per-replicate 1 --replicates 2"
-                             " --iterations 2 --test-iterations 2";
+  const std::string single =
+      " --maps-per-situation 2 --map-evaluations 20 --maps-per-replicate 1 --replicates 2"
+      " --iterations 2 --test-iterations 2";
   EXPECT_EQ(adapt("--case B" + single), 2);
   EXPECT_EQ(adapt("--case B --policy-spread 0" + single), 0);
   EXPECT_EQ(adapt("--case B --protocol paper --cells own" + tiny), 0);
   EXPECT_NE(setup().find("\"pool_situations\": false"), std::string::npos);
   EXPECT_NE(setup().find("\"policy_spread_scale\": 0.0"), std::string::npos);
+  EXPECT_NE(setup().find("\"cell_mean_shrinkage\": 1.0"), std::string::npos);
   EXPECT_NE(setup().find("\"reward_unit\": \"absolute\""), std::string::npos);
   EXPECT_EQ(adapt("--case B --protocol paper --cells own --pool-situations true" + tiny), 0);
   EXPECT_NE(setup().find("\"pool_situations\": true"), std::string::npos);  // a flag overrides the preset
+  EXPECT_EQ(adapt("--case B --shrinkage 0.5" + tiny), 0);
+  EXPECT_NE(setup().find("\"cell_mean_shrinkage\": 0.5"), std::string::npos);
+  EXPECT_EQ(adapt("--case B --shrinkage 2" + tiny), 2);
   EXPECT_EQ(adapt("--case Q"), 2);
   EXPECT_EQ(adapt("--case B --variants ei-right" + tiny), 2);
   EXPECT_EQ(adapt("--iterations 0"), 2);

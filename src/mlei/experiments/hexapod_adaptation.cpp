@@ -26,6 +26,7 @@ struct MapRef {
   const qd::GridArchive* map;
   std::string situation;
   int index;
+  const qd::GridArchive* original = nullptr;  // the map as built, when `map` is a shrunk copy
 };
 
 std::vector<std::size_t> filled_cells(const std::vector<MapRef>& maps, qd::CellsFilled which) {
@@ -46,12 +47,33 @@ prior::PriorPtr map_prior(const MapRef& m, double variance_scale) {
                            prior::EmptyCells::nearest(variance_scale));
 }
 
+// The drawn maps, each situation's shrunk toward its cell means; `store` keeps the copies.
+std::vector<std::vector<MapRef>> shrunk_maps(const std::vector<std::vector<MapRef>>& drawn, double beta,
+                                             std::vector<std::vector<qd::GridArchive>>& store) {
+  std::vector<std::vector<MapRef>> out;
+  for (const std::vector<MapRef>& siblings : drawn) {
+    std::vector<const qd::GridArchive*> archives;
+    for (const MapRef& m : siblings) archives.push_back(m.map);
+    store.push_back(qd::shrink_to_cell_mean(archives, beta));
+    out.emplace_back();
+    for (std::size_t k = 0; k < siblings.size(); ++k)
+      out.back().push_back(MapRef{&store.back()[k], siblings[k].situation, siblings[k].index, siblings[k].map});
+  }
+  return out;
+}
+
 AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, int replicate,
-                      const std::vector<std::vector<MapRef>>& drawn, const tasks::hexapod::Scenario& target,
+                      const std::vector<std::vector<MapRef>>& drawn_maps, const tasks::hexapod::Scenario& target,
                       Progress& progress) {
   const AdaptationCase& c = o.adaptation_case;
   std::vector<MapRef> maps;
   const AdaptationVariant& v = find_adaptation_variant(variant);
+  // Only the variants that weigh the maps against each other (below) model them as siblings.
+  const bool weighs = v.maps == AdaptationVariant::Maps::kAll && v.selection != acquisition::PriorSelection::kRandom;
+  std::vector<std::vector<qd::GridArchive>> shrunk;
+  shrunk.reserve(drawn_maps.size());  // the MapRefs point into it
+  const std::vector<std::vector<MapRef>> drawn =
+      weighs && o.cell_mean_shrinkage < 1 ? shrunk_maps(drawn_maps, o.cell_mean_shrinkage, shrunk) : drawn_maps;
   bo::Options bo = run_bo_options(o.bo, v.selection, derive_seed(o.seed, {static_cast<std::uint64_t>(replicate)}));
   bo.initial_samples = 0;
   if (v.maps == AdaptationVariant::Maps::kAll) {
@@ -99,7 +121,7 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
     trial.situation = m.situation;
     trial.map = m.index;
     trial.cell = cell;
-    trial.predicted = elite->reward;
+    trial.predicted = (m.original ? m.original : m.map)->at(cell)->reward;  // what the map promised
     trial.reward = tasks::hexapod::evaluate(target, elite->genome).reward;
     trial.log_likelihood = s.log_likelihoods.at(static_cast<std::size_t>(s.prior));
     trial.seconds = s.seconds;
@@ -161,6 +183,8 @@ bo::Options adaptation_bo_options(Protocol protocol) {
 }
 
 double adaptation_policy_spread(Protocol protocol) { return protocol == Protocol::kPaper ? 0.0 : 1.0; }
+
+double adaptation_cell_mean_shrinkage(Protocol protocol) { return protocol == Protocol::kPaper ? 1.0 : 0.75; }
 
 std::vector<double> situation_policy_spreads(const std::vector<std::vector<const qd::GridArchive*>>& situations,
                                              double scale) {
@@ -244,6 +268,8 @@ void AdaptationOptions::validate() const {
           "hexapod adaptation: imputation_variance_scale must be finite and >= 0");
   require(std::isfinite(policy_spread_scale) && policy_spread_scale >= 0,
           "hexapod adaptation: policy_spread_scale must be finite and >= 0");
+  require(std::isfinite(cell_mean_shrinkage) && cell_mean_shrinkage >= 0 && cell_mean_shrinkage <= 1,
+          "hexapod adaptation: cell_mean_shrinkage must be in [0, 1] (1: the maps as they are)");
   require(policy_spread_scale == 0 || maps_per_replicate >= 2,
           "hexapod adaptation: the policy spread is measured between a situation's maps: it needs at least 2 maps "
           "per replicate (or policy spread 0, --policy-spread 0)");

@@ -81,6 +81,9 @@ std::string to_string(CellSet cells);
 bo::Options adaptation_bo_options(Protocol protocol);
 /// The policy spread's scale (AdaptationOptions::policy_spread_scale): paper = 0, mlei = 1.
 double adaptation_policy_spread(Protocol protocol);
+/// The shrinkage toward the cell mean (AdaptationOptions::cell_mean_shrinkage): paper = 1 (off),
+/// mlei = 0.75.
+double adaptation_cell_mean_shrinkage(Protocol protocol);
 /// bo::Options::policy_spread for maps listed situation by situation: each map gets `scale` x the
 /// within-cell spread of its situation's maps (qd::within_cell_spread). Empty when scale is 0.
 std::vector<double> situation_policy_spreads(const std::vector<std::vector<const qd::GridArchive*>>& situations,
@@ -113,6 +116,13 @@ struct AdaptationOptions {
   /// (qd::within_cell_spread). 0: every gait of a cell counts as the map's own (the paper).
   /// Single-map variants run only their map's gaits: it does not change them.
   double policy_spread_scale = adaptation_policy_spread(Protocol::kMlei);
+  /// The variants that weigh the replicate's maps (mlei, mlei-average, ei-combined) see each
+  /// map's rewards shrunk toward the mean of its situation's drawn maps at the cell,
+  /// m + beta (r - m) (qd::shrink_to_cell_mean): the gait's own share r - m transfers less to
+  /// another situation than the share its siblings agree on, and the maximum over many maps picks
+  /// its lucky draws. The gaits run are unchanged; the policy spread is measured on the shrunk
+  /// maps. 1: the maps as they are (the paper); ei-random and the single-map variants always.
+  double cell_mean_shrinkage = adaptation_cell_mean_shrinkage(Protocol::kMlei);
   /// MLEI weighs each map by the likelihood of its prior situation (the sum of the log-likelihoods
   /// of that situation's maps, bo::Options::likelihood_groups) instead of its own.
   bool pool_situations = adaptation_pools_situations(Protocol::kMlei);

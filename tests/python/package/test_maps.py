@@ -79,6 +79,13 @@ def test_within_cell_spread_and_policy_spread():
     assert mlei.within_cell_spread([a, b]) == pytest.approx(np.sqrt(2 / 4))
     with pytest.raises(ValueError, match="at least two archives"):
         mlei.within_cell_spread([a])
+    # shrunk halfway toward the cell means (1.5 and -0.5); b's cell 1 is its own
+    sa, sb = mlei.shrink_to_cell_mean([a, b], 0.5)
+    assert (sa.at(0)["objective"], sb.at(0)["objective"]) == (1.75, 1.25)
+    assert (sa.at(3)["objective"], sb.at(3)["objective"], sb.at(1)["objective"]) == (-0.75, -0.25, 5.0)
+    assert a.at(0)["objective"] == 2.0  # the originals are untouched
+    with pytest.raises(ValueError, match="beta must be in"):
+        mlei.shrink_to_cell_mean([a, b], 1.5)
     # a's own gait in cell 0 is exact in a's GP; b's GP counts it with the spread's variance: the
     # likelihoods MLEI sees are those of GPs built by hand so
     centres = a.cell_centers()[[0, 3]]
