@@ -111,8 +111,9 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
                   "(mlei: 1; paper: 0, as its own gait)");
   cmd->add_option("--shrinkage", a.shrinkage,
                   "MLEI's maps: each map's reward r at a cell becomes m + B (r - m), m the mean of its\n"
-                  "situation's drawn maps there: the gait's own share transfers less (mlei: 0.75; paper: 1,\n"
-                  "the maps as they are; ei-random and single-map variants: always 1)");
+                  "situation's drawn maps there, since MLEI's maximum over many maps favours the gaits whose\n"
+                  "promise their siblings do not confirm (mlei: 0.75; paper: 1, the maps as they are;\n"
+                  "ei-random and single-map variants: always 1)");
   cmd->add_option("--pool-situations", a.pool_situations,
                   "MLEI weighs each map by the likelihood of its situation, the product of the likelihoods\n"
                   "of that situation's maps (true/false; mlei: true; paper: false, each map its own)");

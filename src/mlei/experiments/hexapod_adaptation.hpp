@@ -118,10 +118,10 @@ struct AdaptationOptions {
   double policy_spread_scale = adaptation_policy_spread(Protocol::kMlei);
   /// The variants that weigh the replicate's maps (mlei, mlei-average, ei-combined) see each
   /// map's rewards shrunk toward the mean of its situation's drawn maps at the cell,
-  /// m + beta (r - m) (qd::shrink_to_cell_mean): the gait's own share r - m transfers less to
-  /// another situation than the share its siblings agree on, and the maximum over many maps picks
-  /// its lucky draws. The gaits run are unchanged; the policy spread is measured on the shrunk
-  /// maps. 1: the maps as they are (the paper); ei-random and the single-map variants always.
+  /// m + beta (r - m) (qd::shrink_to_cell_mean): MLEI's maximum over many maps favours the gaits
+  /// whose own share r - m, the part of the promise their siblings do not confirm, is largest.
+  /// The gaits run are unchanged; the policy spread is measured on the shrunk maps. 1: the maps as they are (the
+  /// paper); ei-random and the single-map variants always.
   double cell_mean_shrinkage = adaptation_cell_mean_shrinkage(Protocol::kMlei);
   /// MLEI weighs each map by the likelihood of its prior situation (the sum of the log-likelihoods
   /// of that situation's maps, bo::Options::likelihood_groups) instead of its own.
