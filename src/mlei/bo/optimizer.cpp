@@ -255,39 +255,43 @@ Suggestion Optimizer::prior_best_suggestion() const {
   const search::CandidateMask& known = candidates_->known();
   const bool average = options_.selection == acquisition::PriorSelection::kAverage;
   double best = -std::numeric_limits<double>::infinity();
-  for (Eigen::Index i = 0; combined_ && i < values.rows(); ++i) {
-    // The mixture's mean (the priors' average), run with the gait of the most optimistic prior.
-    int gait = -1;
-    for (int p : choice.priors)
-      if (offered_(i, p) && (gait < 0 || values(i, p) > values(i, gait))) gait = p;
-    if (gait >= 0 && (s.candidate < 0 || combined_mean_[i] > best)) {
-      best = combined_mean_[i];
-      s.prior = gait;
-      s.candidate = static_cast<long>(i);
-    }
-  }
-  for (Eigen::Index i = 0; !combined_ && i < values.rows(); ++i) {  // the first maximiser: deterministic ties
-    // Each offered (prior, candidate) pair by its prior's value; with model averaging, a candidate
-    // by the mean value of the priors that know it, run with the gait of the most optimistic one.
-    double sum = 0;
-    int count = 0, gait = -1;
-    for (int p : choice.priors) {
-      if (average && known(i, p)) {
-        sum += values(i, p);
-        ++count;
-      }
-      if (!offered_(i, p)) continue;
-      if (!average && (s.candidate < 0 || values(i, p) > best || (values(i, p) == best && i < s.candidate))) {
-        best = values(i, p);
-        s.prior = p;
+  // The first maximiser throughout: deterministic ties.
+  if (combined_) {
+    for (Eigen::Index i = 0; i < values.rows(); ++i) {
+      // The mixture's mean (the priors' average), run with the gait of the most optimistic prior.
+      int gait = -1;
+      for (int p : choice.priors)
+        if (offered_(i, p) && (gait < 0 || values(i, p) > values(i, gait))) gait = p;
+      if (gait >= 0 && (s.candidate < 0 || combined_mean_[i] > best)) {
+        best = combined_mean_[i];
+        s.prior = gait;
         s.candidate = static_cast<long>(i);
       }
-      if (gait < 0 || values(i, p) > values(i, gait)) gait = p;
     }
-    if (average && gait >= 0 && (s.candidate < 0 || sum / count > best)) {
-      best = sum / count;
-      s.prior = gait;
-      s.candidate = static_cast<long>(i);
+  } else {
+    for (Eigen::Index i = 0; i < values.rows(); ++i) {
+      // Each offered (prior, candidate) pair by its prior's value; with model averaging, a candidate
+      // by the mean value of the priors that know it, run with the gait of the most optimistic one.
+      double sum = 0;
+      int count = 0, gait = -1;
+      for (int p : choice.priors) {
+        if (average && known(i, p)) {
+          sum += values(i, p);
+          ++count;
+        }
+        if (!offered_(i, p)) continue;
+        if (!average && (s.candidate < 0 || values(i, p) > best || (values(i, p) == best && i < s.candidate))) {
+          best = values(i, p);
+          s.prior = p;
+          s.candidate = static_cast<long>(i);
+        }
+        if (gait < 0 || values(i, p) > values(i, gait)) gait = p;
+      }
+      if (average && gait >= 0 && (s.candidate < 0 || sum / count > best)) {
+        best = sum / count;
+        s.prior = gait;
+        s.candidate = static_cast<long>(i);
+      }
     }
   }
   require(s.candidate >= 0, "BO: the chosen prior offers no candidate");
