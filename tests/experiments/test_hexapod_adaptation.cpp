@@ -140,7 +140,9 @@ TEST(HexapodAdaptation, ShrinkageChangesOnlyTheVariantsThatWeighTheMaps) {
     for (std::size_t t = 0; t < plain.runs[i].trials.size(); ++t) {
       const AdaptationTrial &a = plain.runs[i].trials[t], &b = shrunk.runs[i].trials[t];
       const bool same = a.cell == b.cell && a.situation == b.situation && a.map == b.map;
-      if (plain.runs[i].variant == "ei-random") EXPECT_TRUE(same) << "replicate " << i << " trial " << t;
+      if (plain.runs[i].variant == "ei-random") {
+        EXPECT_TRUE(same) << "replicate " << i << " trial " << t;
+      }
       if (plain.runs[i].variant == "mlei" && !same) mlei_differs = true;
       EXPECT_EQ(b.predicted, maps.at(b.situation).at(static_cast<std::size_t>(b.map)).at(b.cell)->reward);
     }

@@ -17,16 +17,11 @@ PriorSelection parse_prior_selection(const std::string& name) {
 
 std::string to_string(PriorSelection s) {
   switch (s) {
-    case PriorSelection::kMlei:
-      return "mlei";
-    case PriorSelection::kFixed:
-      return "fixed";
-    case PriorSelection::kRandom:
-      return "random";
-    case PriorSelection::kAverage:
-      return "average";
-    case PriorSelection::kCombine:
-      return "combine";
+    case PriorSelection::kMlei: return "mlei";
+    case PriorSelection::kFixed: return "fixed";
+    case PriorSelection::kRandom: return "random";
+    case PriorSelection::kAverage: return "average";
+    case PriorSelection::kCombine: return "combine";
   }
   return "?";
 }

@@ -199,13 +199,18 @@ void Optimizer::make_combination(const Matrix& values, const search::CandidateMa
   combination_prior_ = Vector::Constant(P + 1, 1.0 / static_cast<double>(P));
   combination_prior_[P] = 0;
   combined_mean_ = combined_features_ * combination_prior_;
-  // Var(w_p P_p) from an uncertain P_p, with w_p independent of it: E[w_p^2] v_p.
-  combined_variance_ = imputation_variance * (combination_prior_.head(P).array().square() + sw2).matrix();
+  combined_variance_ = imputation_variance * combination_second_moments();
   Vector basis = Vector::Constant(P + 1, sw2);
   basis[P] = options_.combination_offset_std * options_.combination_offset_std;
   combined_.emplace(gp::GaussianProcess::with_basis(gp::Kernel(options_.kernel, space_.dim()), options_.noise_variance,
                                                     std::move(basis)));
   combined_->set_hyperparameters(gp::initial_log_params(space_.dim(), options_.fit), options_.noise_variance);
+}
+
+// Var(w_p P_p) from an uncertain P_p, with w_p independent of it, is E[w_p^2] v_p.
+Vector Optimizer::combination_second_moments() const {
+  const Eigen::Index P = static_cast<Eigen::Index>(priors_.size());
+  return (combination_prior_.head(P).array().square() + std::pow(options_.combination_weight_std, 2)).matrix();
 }
 
 Vector Optimizer::combination_weights() const {
@@ -333,20 +338,21 @@ Suggestion Optimizer::ask() {
         acquisition::choose_priors(options_.selection, weights, options_.fixed_prior, rng);
     search::SearchResult r;
     if (finite()) {
-      // kCombine: the gait run at a candidate is the one of the prior the data weigh most, with
-      // the spread of policies within a candidate (policy_spread) on top of the mixture's variance.
-      Vector gait_variance = Vector::Zero(static_cast<Eigen::Index>(priors_.size()));
-      for (std::size_t p = 0; p < options_.policy_spread.size(); ++p)
-        gait_variance[static_cast<Eigen::Index>(p)] = std::pow(options_.policy_spread[p] / unit_, 2);
       auto search = [&](const search::CandidateMask& offered) {
         switch (options_.selection) {
           case acquisition::PriorSelection::kAverage:
             return candidates_->maximize_average(model_pointers(), choice, options_.acquisition, offered,
                                                  options_.threads);
-          case acquisition::PriorSelection::kCombine:
+          case acquisition::PriorSelection::kCombine: {
+            // The gait run at a candidate is the one of the prior the data weigh most, with the
+            // spread of policies within a candidate (policy_spread) on top of the mixture's variance.
+            Vector gait_variance = Vector::Zero(static_cast<Eigen::Index>(priors_.size()));
+            for (std::size_t p = 0; p < options_.policy_spread.size(); ++p)
+              gait_variance[static_cast<Eigen::Index>(p)] = std::pow(options_.policy_spread[p] / unit_, 2);
             return candidates_->maximize_combined(*combined_, combined_mean_, combined_features_, combined_variance_,
                                                   combination_weights().head(static_cast<Eigen::Index>(priors_.size())),
                                                   gait_variance, options_.acquisition, offered, options_.threads);
+          }
           default:
             return candidates_->maximize(model_pointers(), choice, options_.acquisition, offered, options_.threads);
         }
@@ -385,9 +391,9 @@ void Optimizer::tell(const Vector& x, double reward) {
   // The values are in the models' unit (the candidate set's are already).
   const bool asked = pending_ && pending_->x == x;
   std::vector<prior::PriorValue> prior_values(priors_.size());
-  // kCombine: the point's features (every prior's value, then 1) and the variance they carry.
+  // kCombine: the point's features (every prior's value, then 1) and the priors' variances there.
   Vector features = Vector::Ones(static_cast<Eigen::Index>(priors_.size()) + 1);
-  double combined_variance = 0;
+  Vector feature_variances(static_cast<Eigen::Index>(priors_.size()));
   for (std::size_t p = 0; p < priors_.size(); ++p) {
     const auto j = static_cast<Eigen::Index>(p);
     if (asked && pending_->candidate >= 0 && candidates_->known()(pending_->candidate, j)) {
@@ -400,11 +406,8 @@ void Optimizer::tell(const Vector& x, double reward) {
       prior_values[p].value /= unit_;
       prior_values[p].variance /= unit_ * unit_;
     }
-    if (combined_) {
-      features[j] = prior_values[p].value;
-      combined_variance += (std::pow(combination_prior_[j], 2) + std::pow(options_.combination_weight_std, 2)) *
-                           prior_values[p].variance;
-    }
+    features[j] = prior_values[p].value;
+    feature_variances[j] = prior_values[p].variance;
     const bool own_policy = asked && pending_->prior == static_cast<int>(p);
     if (!own_policy && !options_.policy_spread.empty())
       prior_values[p].variance += options_.policy_spread[p] * options_.policy_spread[p] / (unit_ * unit_);
@@ -418,12 +421,13 @@ void Optimizer::tell(const Vector& x, double reward) {
     // The mixture models a candidate, not one policy: the gait run differs from it by the spread
     // of policies within a candidate (the running prior's, or their mean for an unasked point).
     double spread2 = 0;
-    for (double s : options_.policy_spread) spread2 += s * s / static_cast<double>(options_.policy_spread.size());
     if (asked && pending_->prior >= 0 && !options_.policy_spread.empty())
       spread2 = std::pow(options_.policy_spread[static_cast<std::size_t>(pending_->prior)], 2);
+    else
+      for (double s : options_.policy_spread) spread2 += s * s / static_cast<double>(options_.policy_spread.size());
     gp::GaussianProcess grown = *combined_;
-    grown.add(u, reward / unit_, features.dot(combination_prior_), combined_variance + spread2 / (unit_ * unit_),
-              features);
+    grown.add(u, reward / unit_, features.dot(combination_prior_),
+              combination_second_moments().dot(feature_variances) + spread2 / (unit_ * unit_), features);
     combined_.emplace(std::move(grown));
   }
   gps_.swap(updated);

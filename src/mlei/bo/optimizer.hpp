@@ -170,6 +170,8 @@ class Optimizer {
  private:
   void make_models();
   void make_combination(const Matrix& values, const search::CandidateMask& known);
+  /// kCombine: E[w_p^2] per prior, the factor of prior p's value's variance in the mixture's.
+  Vector combination_second_moments() const;
   Suggestion random_suggestion();
   Suggestion prior_best_suggestion() const;
   void fit_models();

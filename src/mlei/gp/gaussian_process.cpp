@@ -205,7 +205,6 @@ void GaussianProcess::predict(const Matrix& U, const Vector& prior_values, Vecto
 void GaussianProcess::predict_rows(const Eigen::Ref<const Matrix>& Pt, const Eigen::Ref<const Vector>& prior_values,
                                    Eigen::ArrayXd& mean, Eigen::ArrayXd& variance) const {
   // Without scaling the features are m x 0: no allocation worth the name in the hot loop.
-  if (prior_values.size() != Pt.rows()) throw InputError("GP: one prior value per prediction point is needed");
   predict_impl(Pt, prior_values, scaling_features(prior_values), mean, variance);
 }
 

@@ -63,8 +63,6 @@ class GaussianProcess {
   const PriorScaling& prior_scaling() const { return scaling_; }
   /// Whether the caller gives the features (with_basis) rather than the prior scaling deriving them.
   bool explicit_basis() const { return explicit_basis_; }
-  /// The variances of the basis weights (q; [s_a^2, s_b^2] for an active prior scaling, else empty).
-  const Vector& basis_variances() const { return basis_var_; }
 
   /// Adds an observation: u is the point in the unit cube, prior_value the prior's prediction
   /// there and prior_variance its uncertainty (0 when the prior knows it). The Cholesky factor is
@@ -105,8 +103,6 @@ class GaussianProcess {
   /// What the kernel matrix has beyond gram + noise: diag(extra variances) + the basis functions'
   /// H B H^T (the prior scaling's s_a^2 p p^T + s_b^2), fixed while the hyper-parameters are fitted.
   Matrix extra_covariance() const;
-  /// The observations' features (n x q).
-  const Matrix& features() const { return H_; }
   /// The posterior mean of the basis weights minus their prior mean, B H^T K^-1 r (q values; R&W
   /// eq. 2.41 written with the full covariance K): how far the data moved each weight.
   Vector basis_weight_shift() const;
