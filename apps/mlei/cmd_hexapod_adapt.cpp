@@ -114,6 +114,12 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
                   "situation's drawn maps there, since MLEI's maximum over many maps favours the gaits whose\n"
                   "promise their siblings do not confirm (mlei: 0.75; paper: 1, the maps as they are;\n"
                   "ei-random and single-map variants: always 1)");
+  cmd->add_option("--situations", a.options.weighed_situations,
+                  "Only these of the case's prior situations (comma-separated names as in summary.txt, e.g.\n"
+                  "medium_stairs or flat/remove:1) for the variants over all the maps (ei-random, mlei, ...):\n"
+                  "what each would get if it knew which situations to consider. Same maps drawn; ei-flat\n"
+                  "and ei-right unchanged")
+      ->delimiter(',');
   cmd->add_option("--pool-situations", a.pool_situations,
                   "MLEI weighs each map by the likelihood of its situation, the product of the likelihoods\n"
                   "of that situation's maps (true/false; mlei: true; paper: false, each map its own)");

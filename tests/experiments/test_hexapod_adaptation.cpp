@@ -8,7 +8,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <set>
+#include <utility>
 
 #include "mlei/core/error.hpp"
 #include "mlei/core/random.hpp"
@@ -150,6 +152,55 @@ TEST(HexapodAdaptation, ShrinkageChangesOnlyTheVariantsThatWeighTheMaps) {
   o.cell_mean_shrinkage = 1.5;
   EXPECT_THROW(o.validate(), InputError);
   o.cell_mean_shrinkage = NAN;
+  EXPECT_THROW(o.validate(), InputError);
+}
+
+// --situations: the variants over all the maps use only the named situations' maps (the same
+// maps as drawn for the full run), ei-flat is unchanged, and naming every situation is the default.
+TEST(HexapodAdaptation, WeighedSituationsRestrictOnlyTheVariantsOverAllTheMaps) {
+  AdaptationOptions o = small_options("A");
+  o.variants = {"ei-flat", "ei-random", "mlei"};
+  o.iterations = 5;
+  o.test_iterations = {5};
+  o.threads = 1;
+  const auto maps = random_maps(o.adaptation_case, 3);
+  const AdaptationResults full = run_adaptation(o, maps);
+  auto same_trials = [](const AdaptationRun& a, const AdaptationRun& b) {
+    for (std::size_t t = 0; t < a.trials.size(); ++t)
+      if (a.trials[t].cell != b.trials[t].cell || a.trials[t].situation != b.trials[t].situation ||
+          a.trials[t].map != b.trials[t].map)
+        return false;
+    return true;
+  };
+  o.weighed_situations = {"hard_stairs", "flat", "medium_stairs", "easy_stairs"};  // all, in another order
+  const AdaptationResults all = run_adaptation(o, maps);
+  for (std::size_t i = 0; i < full.runs.size(); ++i) EXPECT_TRUE(same_trials(full.runs[i], all.runs[i]));
+
+  o.weighed_situations = {"medium_stairs", "hard_stairs"};
+  const AdaptationResults kept = run_adaptation(o, maps);
+  ASSERT_EQ(kept.runs.size(), full.runs.size());
+  std::map<std::pair<int, std::string>, std::set<int>> drawn;  // (replicate, situation) -> maps run in the full run
+  for (const AdaptationRun& r : full.runs)
+    for (const AdaptationTrial& t : r.trials) drawn[{r.replicate, t.situation}].insert(t.map);
+  for (std::size_t i = 0; i < kept.runs.size(); ++i) {
+    const AdaptationRun& r = kept.runs[i];
+    if (r.variant == "ei-flat") {
+      EXPECT_TRUE(same_trials(full.runs[i], r));
+      continue;
+    }
+    for (const AdaptationTrial& t : r.trials) {
+      EXPECT_TRUE(t.situation == "medium_stairs" || t.situation == "hard_stairs")
+          << r.variant << " ran " << t.situation;
+      // 2 of the 3 maps are drawn: a map the full run used is one the restricted run may use.
+      const auto it = drawn.find({r.replicate, t.situation});
+      if (it != drawn.end() && it->second.size() == 2) {
+        EXPECT_EQ(it->second.count(t.map), 1u);
+      }
+    }
+  }
+  o.weighed_situations = {"medium_stairs", "flat/remove:1"};  // not a prior of case A
+  EXPECT_THROW(o.validate(), InputError);
+  o.weighed_situations = {"flat", "flat"};
   EXPECT_THROW(o.validate(), InputError);
 }
 
@@ -318,6 +369,10 @@ TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
   EXPECT_EQ(adapt("--case B --shrinkage 0.5" + tiny), 0);
   EXPECT_NE(setup().find("\"cell_mean_shrinkage\": 0.5"), std::string::npos);
   EXPECT_EQ(adapt("--case B --shrinkage 2" + tiny), 2);
+  EXPECT_EQ(adapt("--case B --situations easy_stairs,hard_stairs" + tiny), 0);
+  EXPECT_NE(setup().find("\"weighed_situations\": [\n      \"easy_stairs\",\n      \"hard_stairs\"\n    ]"),
+            std::string::npos);
+  EXPECT_EQ(adapt("--case B --situations medium_stairs" + tiny), 2);  // the target, not a prior of B
   EXPECT_EQ(adapt("--case Q"), 2);
   EXPECT_EQ(adapt("--case B --variants ei-right" + tiny), 2);
   EXPECT_EQ(adapt("--iterations 0"), 2);

@@ -47,6 +47,16 @@ prior::PriorPtr map_prior(const MapRef& m, double variance_scale) {
                            prior::EmptyCells::nearest(variance_scale));
 }
 
+// The drawn maps of the situations named (all of them when none is).
+std::vector<std::vector<MapRef>> situations_kept(const std::vector<std::vector<MapRef>>& drawn,
+                                                 const std::vector<std::string>& names) {
+  if (names.empty()) return drawn;
+  std::vector<std::vector<MapRef>> kept;
+  for (const std::vector<MapRef>& siblings : drawn)
+    if (std::find(names.begin(), names.end(), siblings.front().situation) != names.end()) kept.push_back(siblings);
+  return kept;
+}
+
 // The drawn maps, each situation's shrunk toward its cell means; `store` keeps the copies.
 std::vector<std::vector<MapRef>> shrunk_maps(const std::vector<std::vector<MapRef>>& drawn, double beta,
                                              std::vector<std::vector<qd::GridArchive>>& store) {
@@ -77,13 +87,14 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
   bo::Options bo = run_bo_options(o.bo, v.selection, derive_seed(o.seed, {static_cast<std::uint64_t>(replicate)}));
   bo.initial_samples = 0;
   if (v.maps == AdaptationVariant::Maps::kAll) {
-    maps = all_maps(drawn);
+    const std::vector<std::vector<MapRef>> weighed = situations_kept(drawn, o.weighed_situations);
+    maps = all_maps(weighed);
     if ((v.selection == acquisition::PriorSelection::kMlei || v.selection == acquisition::PriorSelection::kAverage) &&
         o.pool_situations)  // only MLEI (and its model average) weighs its maps
-      for (std::size_t s = 0; s < drawn.size(); ++s)
-        bo.likelihood_groups.insert(bo.likelihood_groups.end(), drawn[s].size(), static_cast<int>(s));
+      for (std::size_t s = 0; s < weighed.size(); ++s)
+        bo.likelihood_groups.insert(bo.likelihood_groups.end(), weighed[s].size(), static_cast<int>(s));
     std::vector<std::vector<const qd::GridArchive*>> situations;
-    for (const std::vector<MapRef>& siblings : drawn) {
+    for (const std::vector<MapRef>& siblings : weighed) {
       situations.emplace_back();
       for (const MapRef& m : siblings) situations.back().push_back(m.map);
     }
@@ -256,6 +267,14 @@ void AdaptationOptions::validate() const {
     require(find_adaptation_variant(v).maps != AdaptationVariant::Maps::kRight || c.right_prior >= 0,
             "hexapod adaptation: ei-right needs maps of the actual stairs or damage of " + c.target.name() +
                 ", and case " + c.id + " has none among its priors");
+  }
+  std::string known;
+  for (const Situation& p : c.priors) known += (known.empty() ? "" : ", ") + p.name();
+  for (const std::string& name : weighed_situations) {
+    require(std::any_of(c.priors.begin(), c.priors.end(), [&](const Situation& p) { return p.name() == name; }),
+            "hexapod adaptation: '" + name + "' is not a prior situation of case " + c.id + " (" + known + ")");
+    require(std::count(weighed_situations.begin(), weighed_situations.end(), name) == 1,
+            "hexapod adaptation: the situation '" + name + "' is named twice");
   }
   require(replicates >= 1, "hexapod adaptation: replicates must be >= 1");
   require(iterations >= 1, "hexapod adaptation: iterations must be >= 1");

@@ -123,6 +123,11 @@ struct AdaptationOptions {
   /// The gaits run are unchanged; the policy spread is measured on the shrunk maps. 1: the maps as they are (the
   /// paper); ei-random and the single-map variants always.
   double cell_mean_shrinkage = adaptation_cell_mean_shrinkage(Protocol::kMlei);
+  /// The prior situations (Situation::name(), e.g. "medium_stairs") whose maps the variants over
+  /// all the maps (ei-random, mlei, mlei-average, ei-combined) use; empty: all the case's. An
+  /// oracle's question: what would a variant get if it knew which situations to consider? The
+  /// replicates draw the same maps either way, and the single-map variants are unchanged.
+  std::vector<std::string> weighed_situations;
   /// MLEI weighs each map by the likelihood of its prior situation (the sum of the log-likelihoods
   /// of that situation's maps, bo::Options::likelihood_groups) instead of its own.
   bool pool_situations = adaptation_pools_situations(Protocol::kMlei);
@@ -140,7 +145,7 @@ struct AdaptationTrial {
   std::string situation;      ///< the situation of the map whose gait was run
   int map = -1;               ///< its index among that situation's maps
   std::size_t cell = 0;       ///< its cell
-  double reward = 0;          ///< distance walked (0 if the robot fell)
+  double reward = 0;          ///< distance walked (-1 if the robot turned over)
   double predicted = 0;       ///< the map's reward for that cell (the prior)
   double best = 0;            ///< best reward so far
   double log_likelihood = 0;  ///< of the chosen map's GP before the trial

@@ -53,6 +53,7 @@ nlohmann::json setup_json(const AdaptationResults& res, const AdaptationSummary&
             {"policy_spread_scale", o.policy_spread_scale},
             {"cell_mean_shrinkage", o.cell_mean_shrinkage},
             {"pool_situations", o.pool_situations},
+            {"weighed_situations", o.weighed_situations},
             {"bo", bo::options_to_json(o.bo)}}},
           {"tests", tests_json(s.tests, "iteration")},
           {"map_cells", res.map_cells},
