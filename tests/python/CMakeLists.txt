@@ -13,6 +13,10 @@ if(MLEI_SYSTEM_PYTHON)
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(python.plot_reality_gap PROPERTIES ENVIRONMENT "MLEI_PYTHON_DIR=${PROJECT_SOURCE_DIR}/python"
                                                           LABELS no-sanitize TIMEOUT 300)
+  add_test(NAME python.hexapod_calibration COMMAND ${MLEI_SYSTEM_PYTHON} -m unittest -v test_hexapod_calibration
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(python.hexapod_calibration PROPERTIES
+                       ENVIRONMENT "MLEI_SCRIPTS_DIR=${PROJECT_SOURCE_DIR}/scripts" LABELS no-sanitize TIMEOUT 300)
 endif()
 if(MLEI_SYSTEM_PYTHON AND TARGET mlei_cli AND MLEI_WITH_HEXAPOD)
   add_test(NAME python.session_client COMMAND ${MLEI_SYSTEM_PYTHON} -m unittest -v test_session_client
