@@ -108,7 +108,7 @@ void add_session_command(CLI::App& app) {
   config_flags.push_back(cmd->add_option("--constant-prior", a->config.constant_prior, "The constant prior's value")
                              ->capture_default_str());
   config_flags.push_back(cmd->add_option("--selection", a->config.selection,
-                                         "How a trial's prior is chosen: mlei, random, fixed (--fixed-prior), average or combine")
+                                         "How a trial's prior is chosen: mlei, random, fixed (--fixed-prior), average, combine or sample")
                              ->capture_default_str());
   config_flags.push_back(
       cmd->add_option("--fixed-prior", a->config.fixed_prior, "The prior of --selection fixed (0-based)")

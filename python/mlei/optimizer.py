@@ -18,7 +18,8 @@ class Optimizer(_mlei.Optimizer):
     candidates: None for a continuous search over the box, or an (n, d) array: a finite set (e.g. a
         map's cell centres); each prior then proposes only the candidates it knows.
     **options: any BO option (mlei.option_keys(); defaults in mlei.default_options()), e.g.
-        selection="mlei" | "random" | "fixed", initial_samples=3, seed=1, kernel="se", threads=0.
+        selection="mlei" | "random" | "fixed" | "average" | "combine" | "sample", initial_samples=3,
+        seed=1, kernel="se", threads=0.
         An unknown option, a value of the wrong type or an invalid one is a ValueError naming it.
 
     opt.ask() gives an mlei.Suggestion (x, prior, candidate, ...); opt.tell(x, reward) records the

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <set>
 
 #include "mlei/acquisition/prior_selection.hpp"
@@ -44,4 +47,42 @@ TEST(PriorSelection, PoolingSumsEachGroupsLogLikelihoods) {
   // one group per prior: each keeps its own
   EXPECT_EQ(pool_log_likelihoods(ll, {4, 3, 2, 1, 0}), ll);
   EXPECT_THROW(pool_log_likelihoods(ll, {0, 1}), InputError);
+}
+
+// Posterior sampling: a group drawn with probability proportional to the mean likelihood of its
+// priors (a uniform prior over the groups), returned whole with its priors' weights.
+TEST(PriorSelection, SampleDrawsAGroupInProportionToItsLikelihood) {
+  Rng rng(7);
+  const int draws = 4000;
+  auto share = [&](const std::vector<double>& ll, const std::vector<int>& groups, int prior) {
+    int hits = 0;
+    for (int i = 0; i < draws; ++i) {
+      const PriorChoice c = choose_priors(PriorSelection::kSample, ll, 0, rng, groups);
+      hits += std::find(c.priors.begin(), c.priors.end(), prior) != c.priors.end();
+    }
+    return static_cast<double>(hits) / draws;
+  };
+  // Pooled weights (0, 0 | log 3, log 3): group 1 with probability 3/4 (binomial sd 0.007).
+  EXPECT_NEAR(share({0, 0, std::log(3.0), std::log(3.0)}, {0, 0, 1, 1}, 2), 0.75, 0.03);
+  // Group means: (1 + 3) / 2 = 2 against 2: even.
+  EXPECT_NEAR(share({0, std::log(3.0), std::log(2.0)}, {0, 0, 1}, 2), 0.5, 0.03);
+  // No groups: each prior alone, in proportion to its own likelihood (1 : 2 : 1).
+  EXPECT_NEAR(share({0, std::log(2.0), 0}, {}, 1), 0.5, 0.03);
+  // Likelihoods far below the smallest double still compare; all impossible: even.
+  EXPECT_NEAR(share({-800, -1000}, {}, 0), 1.0, 1e-12);
+  const double none = -std::numeric_limits<double>::infinity();
+  EXPECT_NEAR(share({none, none}, {}, 0), 0.5, 0.03);
+
+  const PriorChoice c = choose_priors(PriorSelection::kSample, {-1, -1, -9, -9}, 0, rng, {0, 0, 1, 1});
+  EXPECT_EQ(c.log_weights.size(), c.priors.size());
+  EXPECT_EQ(c.priors.size(), 2u);
+  for (std::size_t k = 0; k < c.priors.size(); ++k)
+    EXPECT_EQ(c.log_weights[k], (std::vector<double>{-1, -1, -9, -9})[static_cast<std::size_t>(c.priors[k])]);
+  Rng a(3), b(3);  // deterministic for a seed
+  for (int i = 0; i < 20; ++i)
+    EXPECT_EQ(choose_priors(PriorSelection::kSample, {0, -0.5, -1}, 0, a).priors,
+              choose_priors(PriorSelection::kSample, {0, -0.5, -1}, 0, b).priors);
+  EXPECT_THROW(choose_priors(PriorSelection::kSample, {0, NAN}, 0, rng), InputError);
+  EXPECT_THROW(choose_priors(PriorSelection::kSample, {0, 0}, 0, rng, {0}), InputError);
+  EXPECT_EQ(parse_prior_selection(to_string(PriorSelection::kSample)), PriorSelection::kSample);
 }

@@ -368,6 +368,49 @@ TEST(Optimizer, PooledLikelihoodsCountAgainstTheWholeGroup) {
   EXPECT_THROW(bad.validate(3), InputError);
 }
 
+// Posterior sampling (kSample): a group drawn by its pooled likelihood, uniformly before any
+// data, then MLEI within it. MLEI's first trial is always the most optimistic map's best cell.
+TEST(Optimizer, SampleDrawsAGroupByItsLikelihoodThenMleiWithinIt) {
+  const auto a1 = line_map("a1", {0, 0, 0, 0, 0, 5.5}), a2 = line_map("a2", {1, 1, 5, 1, 1, 1}),
+             b = line_map("b", {0, 0, 0, 0, 2, 0.2});
+  const int seeds = 300;
+  int first_b = 0, second_b = 0;
+  double p_b = 0;  // the second draw's probability of group 1, from its log-likelihoods
+  for (int seed = 1; seed <= seeds; ++seed) {
+    Options o;
+    o.initial_samples = 0;
+    o.fit_hyperparameters = false;
+    o.fit.initial_length_scale = 0.05;
+    o.likelihood_groups = {0, 0, 1};
+    o.selection = acquisition::PriorSelection::kSample;
+    o.seed = static_cast<std::uint64_t>(seed);
+    Optimizer opt(Box::unit(1), line_centres(6), {a1, a2, b}, o);
+    const Suggestion first = opt.ask();
+    if (first.prior == 2) {
+      ++first_b;
+      EXPECT_EQ(first.candidate, 4);  // group 1's best cell
+      opt.tell(opt.ask().x, 2.0);
+      continue;
+    }
+    EXPECT_EQ(first.prior, 0);  // group 0's best: a1's 5.5
+    EXPECT_EQ(first.candidate, 5);
+    opt.tell(first.x, 3.5);  // a1 fell short of its 5.5: its group is less likely (p_b about 0.69)
+    const Suggestion second = opt.ask();
+    const double pooled = second.log_likelihoods[0] + second.log_likelihoods[1];
+    p_b += 1 / (1 + std::exp(pooled - second.log_likelihoods[2]));
+    second_b += second.prior == 2;
+    if (second.prior != 2) {
+      EXPECT_EQ(second.prior, 1);  // within group 0, a1's best pair is spent: a2's peak
+      EXPECT_NEAR(second.score, second.acquisition + pooled, 1e-9);
+    }
+  }
+  EXPECT_NEAR(static_cast<double>(first_b) / seeds, 0.5, 0.1);  // uniform over the 2 groups
+  const int second_draws = seeds - first_b;
+  ASSERT_GT(second_draws, 0);
+  EXPECT_GT(p_b / second_draws, 0.5);  // the failure moved the weight to group 1
+  EXPECT_NEAR(static_cast<double>(second_b) / second_draws, p_b / second_draws, 0.12);
+}
+
 // With a policy spread, a trial of prior q's own gait is exact in q's GP and carries the spread's
 // variance in the other priors' GPs (another gait of that cell); a point told without being asked
 // for is no prior's gait. The GPs equal ones built by hand with those variances.

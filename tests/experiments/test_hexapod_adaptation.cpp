@@ -227,6 +227,8 @@ TEST(HexapodAdaptation, RejectsBadOptions) {
   EXPECT_NO_THROW(o.validate());
   o.variants = {"mlei", "ucb"};
   EXPECT_THROW(o.validate(), InputError);
+  o.variants = {"mlei", "ei-flat", "mlei"};  // a variant twice would count its runs twice in the tests
+  EXPECT_THROW(o.validate(), InputError);
   o = small_options("A");
   o.test_iterations = {4};
   EXPECT_THROW(o.validate(), InputError);

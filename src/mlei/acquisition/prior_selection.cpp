@@ -1,5 +1,8 @@
 #include "mlei/acquisition/prior_selection.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <map>
 
 #include "mlei/core/error.hpp"
@@ -12,7 +15,8 @@ PriorSelection parse_prior_selection(const std::string& name) {
   if (name == "random") return PriorSelection::kRandom;
   if (name == "average") return PriorSelection::kAverage;
   if (name == "combine") return PriorSelection::kCombine;
-  throw InputError("unknown prior selection '" + name + "' (expected mlei, fixed, random, average or combine)");
+  if (name == "sample") return PriorSelection::kSample;
+  throw InputError("unknown prior selection '" + name + "' (expected mlei, fixed, random, average, combine or sample)");
 }
 
 std::string to_string(PriorSelection s) {
@@ -22,6 +26,7 @@ std::string to_string(PriorSelection s) {
     case PriorSelection::kRandom: return "random";
     case PriorSelection::kAverage: return "average";
     case PriorSelection::kCombine: return "combine";
+    case PriorSelection::kSample: return "sample";
   }
   return "?";
 }
@@ -36,8 +41,43 @@ std::vector<double> pool_log_likelihoods(const std::vector<double>& log_likeliho
   return pooled;
 }
 
+namespace {
+
+// The priors of one group, drawn with probability proportional to the mean likelihood of its
+// priors (log-sum-exp throughout, so that likelihoods of e^-700 still compare).
+PriorChoice sample_group(const std::vector<double>& log_likelihoods, const std::vector<int>& groups, Rng& rng) {
+  require(groups.empty() || groups.size() == log_likelihoods.size(), "prior selection: one group per prior is needed");
+  std::map<int, std::vector<int>> members;
+  for (std::size_t p = 0; p < log_likelihoods.size(); ++p)
+    members[groups.empty() ? static_cast<int>(p) : groups[p]].push_back(static_cast<int>(p));
+  constexpr double kNone = -std::numeric_limits<double>::infinity();
+  std::vector<double> log_mass;  // per group, in the order of the group ids: log of the mean likelihood
+  for (const auto& [group, priors] : members) {
+    double top = kNone;
+    for (int p : priors) top = std::max(top, log_likelihoods[static_cast<std::size_t>(p)]);
+    double sum = 0;
+    if (top > kNone)
+      for (int p : priors) sum += std::exp(log_likelihoods[static_cast<std::size_t>(p)] - top);
+    log_mass.push_back(top > kNone ? top + std::log(sum / static_cast<double>(priors.size())) : kNone);
+  }
+  const double top = *std::max_element(log_mass.begin(), log_mass.end());
+  double total = 0;  // every group impossible: each as likely as the others
+  for (double& m : log_mass) total += (m = top > kNone ? std::exp(m - top) : 1.0);
+  double u = rng.uniform() * total;
+  auto chosen = members.begin();
+  for (std::size_t g = 0; g + 1 < log_mass.size() && u >= log_mass[g]; ++g, ++chosen) u -= log_mass[g];
+  PriorChoice choice;
+  for (int p : chosen->second) {
+    choice.priors.push_back(p);
+    choice.log_weights.push_back(log_likelihoods[static_cast<std::size_t>(p)]);
+  }
+  return choice;
+}
+
+}  // namespace
+
 PriorChoice choose_priors(PriorSelection selection, const std::vector<double>& log_likelihoods, int fixed_prior,
-                          Rng& rng) {
+                          Rng& rng, const std::vector<int>& groups) {
   const int m = static_cast<int>(log_likelihoods.size());
   require(m > 0, "prior selection: no prior given");
   PriorChoice choice;
@@ -59,6 +99,12 @@ PriorChoice choose_priors(PriorSelection selection, const std::vector<double>& l
     case PriorSelection::kRandom:
       choice.priors = {static_cast<int>(rng.index(static_cast<std::size_t>(m)))};
       choice.log_weights = {0.0};
+      break;
+    case PriorSelection::kSample:
+      for (double l : log_likelihoods)
+        require(!std::isnan(l) && l < std::numeric_limits<double>::infinity(),
+                "prior selection: a log-likelihood is NaN or +infinite");
+      choice = sample_group(log_likelihoods, groups, rng);
       break;
   }
   return choice;

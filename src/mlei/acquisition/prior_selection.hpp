@@ -8,6 +8,11 @@
 //    know it, each weighted by its (pooled) likelihood, i.e. the EI under the Bayesian model
 //    average of the priors' GPs; the gait run there is the one of the prior with the largest
 //    weighted EI. MLEI takes the max over the priors where this takes the mean;
+//  - posterior sampling: a prior group (a situation's maps, likelihood_groups; each prior alone
+//    without groups) drawn with the probability its likelihood gives it under a uniform prior
+//    over the groups, then MLEI among its priors. It separates which situation to try from how
+//    much a map promises: MLEI's maximum over every prior otherwise runs the most optimistic
+//    maps until their own failures lower their likelihood;
 //  - prior combination (finite candidate sets): no choice at all, but one GP whose mean is a
 //    weighted sum of every prior plus an offset, the weights integrated out (bo::Optimizer's
 //    combined model, gp::GaussianProcess::with_basis); the gait run at a candidate is the one of
@@ -19,9 +24,9 @@
 
 namespace mlei::acquisition {
 
-enum class PriorSelection { kMlei, kFixed, kRandom, kAverage, kCombine };
+enum class PriorSelection { kMlei, kFixed, kRandom, kAverage, kCombine, kSample };
 
-/// "mlei" / "fixed" / "random" / "average" / "combine"; throws InputError on anything else.
+/// "mlei" / "fixed" / "random" / "average" / "combine" / "sample"; throws InputError on anything else.
 PriorSelection parse_prior_selection(const std::string& name);
 std::string to_string(PriorSelection s);
 
@@ -37,8 +42,10 @@ struct PriorChoice {
 /// gait failed then counts against the maps of the same situation that were not tried yet.
 std::vector<double> pool_log_likelihoods(const std::vector<double>& log_likelihoods, const std::vector<int>& groups);
 
-/// `log_likelihoods` has one entry per prior. Fixed uses `fixed_prior`; Random draws from rng.
+/// `log_likelihoods` has one entry per prior. Fixed uses `fixed_prior`; Random and Sample draw
+/// from rng. Sample draws a group of `groups` (one per prior; empty: each prior its own) with
+/// probability proportional to the mean of its priors' likelihoods, and returns its priors.
 PriorChoice choose_priors(PriorSelection selection, const std::vector<double>& log_likelihoods, int fixed_prior,
-                          Rng& rng);
+                          Rng& rng, const std::vector<int>& groups = {});
 
 }  // namespace mlei::acquisition

@@ -254,8 +254,8 @@ Suggestion Optimizer::prior_best_suggestion() const {
   Suggestion s;
   s.log_likelihoods.assign(priors_.size(), 0.0);
   Rng rng(options_.seed, {kSelection, 0});
-  const acquisition::PriorChoice choice =
-      acquisition::choose_priors(options_.selection, s.log_likelihoods, options_.fixed_prior, rng);
+  const acquisition::PriorChoice choice = acquisition::choose_priors(
+      options_.selection, s.log_likelihoods, options_.fixed_prior, rng, options_.likelihood_groups);
   const Matrix& values = candidates_->prior_values();
   const search::CandidateMask& known = candidates_->known();
   const bool average = options_.selection == acquisition::PriorSelection::kAverage;
@@ -335,7 +335,7 @@ Suggestion Optimizer::ask() {
     for (double& w : weights) w *= options_.likelihood_weight;
     Rng rng(options_.seed, {kSelection, static_cast<std::uint64_t>(observations())});
     acquisition::PriorChoice choice =
-        acquisition::choose_priors(options_.selection, weights, options_.fixed_prior, rng);
+        acquisition::choose_priors(options_.selection, weights, options_.fixed_prior, rng, options_.likelihood_groups);
     search::SearchResult r;
     if (finite()) {
       auto search = [&](const search::CandidateMask& offered) {

@@ -73,6 +73,8 @@ struct Options {
   /// the first trial is the candidate the priors predict best, as in Intelligent Trial & Error
   /// and the paper's hexapod experiments.
   int initial_samples = 3;
+  /// How a trial's prior is chosen (acquisition/prior_selection.hpp); kSample draws a group of
+  /// likelihood_groups (each prior alone without them) by its likelihood, then runs MLEI in it.
   acquisition::PriorSelection selection = acquisition::PriorSelection::kMlei;
   /// MLEI maximises log EI + likelihood_weight x log-likelihood: 1 is the paper's EI x likelihood;
   /// below 1 the likelihood counts for less against EI (0: the most optimistic prior wins).

@@ -89,8 +89,9 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
   if (v.maps == AdaptationVariant::Maps::kAll) {
     const std::vector<std::vector<MapRef>> weighed = situations_kept(drawn, o.weighed_situations);
     maps = all_maps(weighed);
-    if ((v.selection == acquisition::PriorSelection::kMlei || v.selection == acquisition::PriorSelection::kAverage) &&
-        o.pool_situations)  // only MLEI (and its model average) weighs its maps
+    if ((v.selection == acquisition::PriorSelection::kMlei || v.selection == acquisition::PriorSelection::kAverage ||
+         v.selection == acquisition::PriorSelection::kSample) &&
+        o.pool_situations)  // only MLEI (its model average, its posterior sampling) weighs its maps
       for (std::size_t s = 0; s < weighed.size(); ++s)
         bo.likelihood_groups.insert(bo.likelihood_groups.end(), weighed[s].size(), static_cast<int>(s));
     std::vector<std::vector<const qd::GridArchive*>> situations;
@@ -157,6 +158,9 @@ const std::vector<AdaptationVariant>& adaptation_variants() {
        PriorSelection::kRandom},
       {"ei-right", "EI, one map of the actual stairs or damage", Maps::kRight, PriorSelection::kFixed},
       {"mlei", "MLEI over all the replicate's maps", Maps::kAll, PriorSelection::kMlei},
+      {"mlei-sampled",
+       "MLEI over the maps of one situation drawn at every trial with the probability its likelihood gives it",
+       Maps::kAll, PriorSelection::kSample},
       {"mlei-average", "EI averaged over all the replicate's maps, weighted by their likelihoods (model averaging)",
        Maps::kAll, PriorSelection::kAverage},
       {"ei-combined",
@@ -264,6 +268,8 @@ void AdaptationOptions::validate() const {
           "hexapod adaptation: the ei-right prior situation is not one of the case's");
   require(!variants.empty(), "hexapod adaptation: no variant to run");
   for (const std::string& v : variants) {
+    require(std::count(variants.begin(), variants.end(), v) == 1,
+            "hexapod adaptation: the variant '" + v + "' is named twice");
     require(find_adaptation_variant(v).maps != AdaptationVariant::Maps::kRight || c.right_prior >= 0,
             "hexapod adaptation: ei-right needs maps of the actual stairs or damage of " + c.target.name() +
                 ", and case " + c.id + " has none among its priors");
