@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 
 #include "mlei/core/error.hpp"
 
@@ -47,10 +48,12 @@ namespace {
 // priors (log-sum-exp throughout, so that likelihoods of e^-700 still compare).
 PriorChoice sample_group(const std::vector<double>& log_likelihoods, const std::vector<int>& groups, Rng& rng) {
   require(groups.empty() || groups.size() == log_likelihoods.size(), "prior selection: one group per prior is needed");
+  constexpr double kNone = -std::numeric_limits<double>::infinity();
+  for (double l : log_likelihoods)
+    require(!std::isnan(l) && l != -kNone, "prior selection: a log-likelihood is NaN or +infinite");
   std::map<int, std::vector<int>> members;
   for (std::size_t p = 0; p < log_likelihoods.size(); ++p)
     members[groups.empty() ? static_cast<int>(p) : groups[p]].push_back(static_cast<int>(p));
-  constexpr double kNone = -std::numeric_limits<double>::infinity();
   std::vector<double> log_mass;  // per group, in the order of the group ids: log of the mean likelihood
   for (const auto& [group, priors] : members) {
     double top = kNone;
@@ -61,11 +64,11 @@ PriorChoice sample_group(const std::vector<double>& log_likelihoods, const std::
     log_mass.push_back(top > kNone ? top + std::log(sum / static_cast<double>(priors.size())) : kNone);
   }
   const double top = *std::max_element(log_mass.begin(), log_mass.end());
-  double total = 0;  // every group impossible: each as likely as the others
-  for (double& m : log_mass) total += (m = top > kNone ? std::exp(m - top) : 1.0);
-  double u = rng.uniform() * total;
+  std::vector<double> mass;  // relative to the likeliest group; every group impossible: all alike
+  for (double l : log_mass) mass.push_back(top > kNone ? std::exp(l - top) : 1.0);
+  double u = rng.uniform() * std::accumulate(mass.begin(), mass.end(), 0.0);
   auto chosen = members.begin();
-  for (std::size_t g = 0; g + 1 < log_mass.size() && u >= log_mass[g]; ++g, ++chosen) u -= log_mass[g];
+  for (std::size_t g = 0; g + 1 < mass.size() && u >= mass[g]; ++g, ++chosen) u -= mass[g];
   PriorChoice choice;
   for (int p : chosen->second) {
     choice.priors.push_back(p);
@@ -101,9 +104,6 @@ PriorChoice choose_priors(PriorSelection selection, const std::vector<double>& l
       choice.log_weights = {0.0};
       break;
     case PriorSelection::kSample:
-      for (double l : log_likelihoods)
-        require(!std::isnan(l) && l < std::numeric_limits<double>::infinity(),
-                "prior selection: a log-likelihood is NaN or +infinite");
       choice = sample_group(log_likelihoods, groups, rng);
       break;
   }

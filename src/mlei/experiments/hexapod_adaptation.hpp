@@ -124,7 +124,7 @@ struct AdaptationOptions {
   /// paper); ei-random and the single-map variants always.
   double cell_mean_shrinkage = adaptation_cell_mean_shrinkage(Protocol::kMlei);
   /// The prior situations (Situation::name(), e.g. "medium_stairs") whose maps the variants over
-  /// all the maps (ei-random, mlei, mlei-average, ei-combined) use; empty: all the case's. An
+  /// all the maps (ei-random, mlei, mlei-sampled, mlei-average, ei-combined) use; empty: all the case's. An
   /// oracle's question: what would a variant get if it knew which situations to consider? The
   /// replicates draw the same maps either way, and the single-map variants are unchanged.
   std::vector<std::string> weighed_situations;
