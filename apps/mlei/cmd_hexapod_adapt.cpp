@@ -25,7 +25,7 @@ struct AdaptArgs {
   experiments::AdaptationOptions options;
   std::string protocol = "mlei";
   // Settings a protocol presets; a flag given on the command line overrides the preset.
-  std::optional<std::string> cells, repeats;
+  std::optional<std::string> cells, repeats, gait_evidence;
   std::optional<bool> fit_restart, fit_signal, pool_situations;
   std::optional<double> initial_length_scale, policy_spread, shrinkage;
   std::optional<std::string> signal_scale, reward_unit;
@@ -39,6 +39,8 @@ void run_adapt(AdaptArgs a, bool variants_given) {
   o.cells = a.cells ? experiments::parse_cell_set(*a.cells) : experiments::adaptation_cells(o.protocol);
   o.pool_situations = a.pool_situations.value_or(experiments::adaptation_pools_situations(o.protocol));
   o.policy_spread_scale = a.policy_spread.value_or(experiments::adaptation_policy_spread(o.protocol));
+  o.gait_evidence = a.gait_evidence ? experiments::parse_gait_evidence(*a.gait_evidence)
+                                    : experiments::adaptation_gait_evidence(o.protocol);
   o.cell_mean_shrinkage = a.shrinkage.value_or(experiments::adaptation_cell_mean_shrinkage(o.protocol));
   o.bo.repeats = a.repeats ? bo::parse_repeat_rule(*a.repeats) : preset.repeats;
   o.bo.fit.fit_signal_variance = a.fit_signal.value_or(preset.fit.fit_signal_variance);
@@ -109,6 +111,11 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
                   "Another map's gait in a cell is not this map's: each map's GP counts a trial of another\n"
                   "map's gait with the variance (this x the within-cell spread of its situation's maps)^2\n"
                   "(mlei: 1; paper: 0, as its own gait)");
+  cmd->add_option("--gait-evidence", a.gait_evidence,
+                  "What a map learns from a trial of another map's gait, for the variants over all the maps:\n"
+                  "map (its own value at the cell, with the policy spread) or simulated (that gait simulated\n"
+                  "in the map's situation, one episode per prior situation and trial; mlei: simulated;\n"
+                  "paper: map, as its code)");
   cmd->add_option("--shrinkage", a.shrinkage,
                   "MLEI's maps: each map's reward r at a cell becomes m + B (r - m), m the mean of its\n"
                   "situation's drawn maps there, since MLEI's maximum over many maps favours the gaits whose\n"

@@ -456,6 +456,49 @@ TEST(Optimizer, PolicySpreadCountsOtherPriorsGaitsAsUncertain) {
   EXPECT_NO_THROW(Optimizer(Box::unit(2), bump_priors(centres), continuous));
 }
 
+// tell() with each prior's prediction of the policy run (e.g. the gait simulated in each map's
+// situation): a given prediction is that prior's exact value at the observation, without the
+// policy spread; NaN keeps the usual value. Checked against GPs built by hand.
+TEST(Optimizer, ToldPredictionsReplaceThePriorsValuesExactly) {
+  const auto a = line_map("a", {0, 1, 4, 2}), b = line_map("b", {3, 0, 1, 0});
+  Options o;
+  o.initial_samples = 0;
+  o.fit_hyperparameters = false;
+  o.reward_unit = RewardUnit::kAbsolute;
+  o.policy_spread = {0.5, 0.2};
+  Optimizer opt(Box::unit(1), line_centres(4), {a, b}, o);
+  const Suggestion first = opt.ask();  // a's cell 2
+  ASSERT_EQ(first.prior, 0);
+  opt.tell(first.x, 1.5, {4.0, 0.7});  // b predicts 0.7 for a's gait (its own value there: 1)
+  const Vector told = line_centres(4).col(0);
+  opt.tell(told, 2.5, {NAN, 2.0});  // a has no prediction: its value 0 with its spread
+  EXPECT_EQ(opt.model(0).extra_variances(), (Vector(2) << 0.0, 0.25).finished());
+  EXPECT_EQ(opt.model(1).extra_variances(), Vector::Zero(2));
+  const double values[2][2] = {{4.0, 0.0}, {0.7, 2.0}};
+  const double variances[2][2] = {{0.0, 0.25}, {0.0, 0.0}};
+  for (int p = 0; p < 2; ++p) {
+    const gp::GaussianProcess& model = opt.model(p);
+    gp::GaussianProcess by_hand(model.kernel(), model.noise_variance());
+    by_hand.add(Box::unit(1).to_unit(first.x), 1.5, values[p][0], variances[p][0]);
+    by_hand.add(told, 2.5, values[p][1], variances[p][1]);
+    EXPECT_NEAR(model.log_likelihood(), by_hand.log_likelihood(), 1e-12) << "prior " << p;
+    EXPECT_NEAR(model.predict(line_centres(4).col(1), p == 0 ? 1.0 : 0.0).mean,
+                by_hand.predict(line_centres(4).col(1), p == 0 ? 1.0 : 0.0).mean, 1e-12);
+  }
+  // All NaN is the plain tell(), digit for digit.
+  Optimizer plain(Box::unit(1), line_centres(4), {a, b}, o), nan(Box::unit(1), line_centres(4), {a, b}, o);
+  const Suggestion s = plain.ask();
+  plain.tell(s.x, 1.5);
+  nan.ask();
+  nan.tell(s.x, 1.5, {NAN, NAN});
+  EXPECT_EQ(plain.model(1).log_likelihood(), nan.model(1).log_likelihood());
+  // One prediction per prior, NaN or finite; a refused tell() changes nothing.
+  EXPECT_THROW(opt.tell(told, 1.0, {1.0}), InputError);
+  EXPECT_THROW(opt.tell(told, 1.0, {1.0, INFINITY}), InputError);
+  EXPECT_EQ(opt.observations(), 2);
+  EXPECT_EQ(opt.model(1).size(), 2);
+}
+
 // Prior combination: one GP whose mean is the priors' weighted sum, checked against a GP built by
 // hand with the features [P_a, P_b, 1], and the next trial against EI computed here per candidate.
 TEST(Optimizer, CombinationIsOneBasisFunctionGpOverThePriors) {

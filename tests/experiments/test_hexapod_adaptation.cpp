@@ -204,6 +204,42 @@ TEST(HexapodAdaptation, WeighedSituationsRestrictOnlyTheVariantsOverAllTheMaps) 
   EXPECT_THROW(o.validate(), InputError);
 }
 
+// GaitEvidence::kSimulated: the variants over all the maps learn from each gait run what every
+// prior situation's simulator predicts for it; the single-map variants are unchanged, and runs
+// stay deterministic whatever the threads.
+TEST(HexapodAdaptation, SimulatedGaitEvidenceChangesOnlyTheVariantsOverAllTheMaps) {
+  AdaptationOptions o = small_options("A");
+  o.variants = {"ei-flat", "ei-random", "mlei"};
+  o.iterations = 5;
+  o.test_iterations = {5};
+  o.threads = 1;
+  const auto maps = random_maps(o.adaptation_case, 3);
+  o.gait_evidence = GaitEvidence::kMapValue;
+  const AdaptationResults by_map = run_adaptation(o, maps);
+  o.gait_evidence = GaitEvidence::kSimulated;
+  const AdaptationResults simulated = run_adaptation(o, maps);
+  o.threads = 2;
+  const AdaptationResults threaded = run_adaptation(o, maps);
+  ASSERT_EQ(by_map.runs.size(), simulated.runs.size());
+  std::map<std::string, int> differs;
+  for (std::size_t i = 0; i < by_map.runs.size(); ++i)
+    for (std::size_t t = 0; t < by_map.runs[i].trials.size(); ++t) {
+      const AdaptationTrial &a = by_map.runs[i].trials[t], &b = simulated.runs[i].trials[t],
+                            &c = threaded.runs[i].trials[t];
+      differs[by_map.runs[i].variant] +=
+          a.cell != b.cell || a.situation != b.situation || a.map != b.map || a.log_likelihood != b.log_likelihood;
+      EXPECT_EQ(b.cell, c.cell);
+      EXPECT_EQ(b.reward, c.reward);
+      EXPECT_EQ(b.log_likelihood, c.log_likelihood);
+    }
+  EXPECT_EQ(differs["ei-flat"], 0);
+  EXPECT_GT(differs["ei-random"], 0);
+  EXPECT_GT(differs["mlei"], 0);
+  EXPECT_EQ(parse_gait_evidence("simulated"), GaitEvidence::kSimulated);
+  EXPECT_EQ(to_string(parse_gait_evidence("map")), "map");
+  EXPECT_THROW(parse_gait_evidence("sim"), InputError);
+}
+
 // No variant runs the same gait (map, cell) twice while it has new ones (bo::RepeatRule::kNewPair).
 TEST(HexapodAdaptation, NoVariantRepeatsAGait) {
   AdaptationOptions o = small_options("A");
@@ -355,6 +391,7 @@ TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
   EXPECT_NE(setup().find("\"policy_spread_scale\": 1.0"), std::string::npos);
   EXPECT_NE(setup().find("\"cell_mean_shrinkage\": 0.75"), std::string::npos);
   EXPECT_NE(setup().find("\"reward_unit\": \"prior-spread\""), std::string::npos);
+  EXPECT_NE(setup().find("\"gait_evidence\": \"simulated\""), std::string::npos);
   // One map per situation has no sibling to measure the policy spread by: refused, unless it is off.
   const std::string single =
       " --maps-per-situation 2 --map-evaluations 20 --maps-per-replicate 1 --replicates 2"
@@ -366,6 +403,7 @@ TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
   EXPECT_NE(setup().find("\"policy_spread_scale\": 0.0"), std::string::npos);
   EXPECT_NE(setup().find("\"cell_mean_shrinkage\": 1.0"), std::string::npos);
   EXPECT_NE(setup().find("\"reward_unit\": \"absolute\""), std::string::npos);
+  EXPECT_NE(setup().find("\"gait_evidence\": \"map\""), std::string::npos);
   EXPECT_EQ(adapt("--case B --protocol paper --cells own --pool-situations true" + tiny), 0);
   EXPECT_NE(setup().find("\"pool_situations\": true"), std::string::npos);  // a flag overrides the preset
   EXPECT_EQ(adapt("--case B --shrinkage 0.5" + tiny), 0);
@@ -375,6 +413,9 @@ TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
   EXPECT_NE(setup().find("\"weighed_situations\": [\n      \"easy_stairs\",\n      \"hard_stairs\"\n    ]"),
             std::string::npos);
   EXPECT_EQ(adapt("--case B --situations medium_stairs" + tiny), 2);  // the target, not a prior of B
+  EXPECT_EQ(adapt("--case B --gait-evidence map" + tiny), 0);
+  EXPECT_NE(setup().find("\"gait_evidence\": \"map\""), std::string::npos);
+  EXPECT_EQ(adapt("--case B --gait-evidence simulation" + tiny), 2);
   EXPECT_EQ(adapt("--case Q"), 2);
   EXPECT_EQ(adapt("--case B --variants ei-right" + tiny), 2);
   EXPECT_EQ(adapt("--iterations 0"), 2);

@@ -1,5 +1,6 @@
 #include "mlei/bo/optimizer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -381,6 +382,14 @@ Suggestion Optimizer::ask() {
 }
 
 void Optimizer::tell(const Vector& x, double reward) {
+  tell(x, reward, std::vector<double>(priors_.size(), std::numeric_limits<double>::quiet_NaN()));
+}
+
+void Optimizer::tell(const Vector& x, double reward, const std::vector<double>& predictions) {
+  require(predictions.size() == priors_.size(), "BO: tell() got " + std::to_string(predictions.size()) +
+                                                    " predictions for " + std::to_string(priors_.size()) + " priors");
+  for (double v : predictions)
+    require(std::isnan(v) || std::isfinite(v), "BO: tell() got an infinite prediction (NaN means none)");
   require(x.size() == space_.dim(), "BO: tell() got a point of " + std::to_string(x.size()) +
                                         " dimensions, the space has " + std::to_string(space_.dim()));
   require(x.allFinite(), "BO: tell() got a point with a non-finite coordinate");
@@ -396,7 +405,10 @@ void Optimizer::tell(const Vector& x, double reward) {
   Vector feature_variances(static_cast<Eigen::Index>(priors_.size()));
   for (std::size_t p = 0; p < priors_.size(); ++p) {
     const auto j = static_cast<Eigen::Index>(p);
-    if (asked && pending_->candidate >= 0 && candidates_->known()(pending_->candidate, j)) {
+    const bool predicted = !std::isnan(predictions[p]);
+    if (predicted) {
+      prior_values[p] = {predictions[p] / unit_, 0.0, true};
+    } else if (asked && pending_->candidate >= 0 && candidates_->known()(pending_->candidate, j)) {
       prior_values[p] = {candidates_->prior_values()(pending_->candidate, j), 0.0, true};
     } else {
       prior_values[p] = priors_[p]->value_at(x);
@@ -409,7 +421,7 @@ void Optimizer::tell(const Vector& x, double reward) {
     features[j] = prior_values[p].value;
     feature_variances[j] = prior_values[p].variance;
     const bool own_policy = asked && pending_->prior == static_cast<int>(p);
-    if (!own_policy && !options_.policy_spread.empty())
+    if (!own_policy && !predicted && !options_.policy_spread.empty())
       prior_values[p].variance += options_.policy_spread[p] * options_.policy_spread[p] / (unit_ * unit_);
   }
   // All GPs or none: a GP that fails to add the point is rolled back with the others.
@@ -419,12 +431,17 @@ void Optimizer::tell(const Vector& x, double reward) {
     updated[p].add(u, reward / unit_, prior_values[p].value, prior_values[p].variance);
   if (combined_) {
     // The mixture models a candidate, not one policy: the gait run differs from it by the spread
-    // of policies within a candidate (the running prior's, or their mean for an unasked point).
+    // of policies within a candidate (the running prior's, or their mean for an unasked point),
+    // unless every prior's value of that very policy was told.
+    const bool all_predicted =
+        std::none_of(predictions.begin(), predictions.end(), [](double v) { return std::isnan(v); });
     double spread2 = 0;
-    if (asked && pending_->prior >= 0 && !options_.policy_spread.empty())
-      spread2 = std::pow(options_.policy_spread[static_cast<std::size_t>(pending_->prior)], 2);
-    else
-      for (double s : options_.policy_spread) spread2 += s * s / static_cast<double>(options_.policy_spread.size());
+    if (!all_predicted && !options_.policy_spread.empty()) {
+      if (asked && pending_->prior >= 0)
+        spread2 = std::pow(options_.policy_spread[static_cast<std::size_t>(pending_->prior)], 2);
+      else
+        for (double s : options_.policy_spread) spread2 += s * s / static_cast<double>(options_.policy_spread.size());
+    }
     gp::GaussianProcess grown = *combined_;
     grown.add(u, reward / unit_, features.dot(combination_prior_),
               combination_second_moments().dot(feature_variances) + spread2 / (unit_ * unit_), features);

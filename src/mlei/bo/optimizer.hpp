@@ -145,6 +145,13 @@ class Optimizer {
   /// Throws InputError if x has the wrong dimension or lies outside the space, or the reward is
   /// NaN or infinite; nothing is changed then.
   void tell(const Vector& x, double reward);
+  /// As tell(x, reward), with what each prior predicts for the policy that was run, in reward units
+  /// (one entry per prior; NaN where a prior has no prediction): a prior's given prediction is its
+  /// value at this observation, exact (no policy_spread), in its GP and in kCombine's features.
+  /// With maps, e.g., the gait run simulated in each map's situation: a map then learns from
+  /// another map's gait what its own situation predicts for that very gait. Throws InputError for
+  /// a wrong count or an infinite prediction.
+  void tell(const Vector& x, double reward, const std::vector<double>& predictions);
   /// ask / objective / tell `budget` times; returns the trace.
   const Trace& run(const std::function<double(const Vector&)>& objective, int budget);
 

@@ -72,11 +72,41 @@ std::vector<std::vector<MapRef>> shrunk_maps(const std::vector<std::vector<MapRe
   return out;
 }
 
+// The mean of the situation's maps as built at the cell, over those that fill it (NaN if none).
+double cell_mean(const std::vector<MapRef>& siblings, std::size_t cell) {
+  double sum = 0;
+  int n = 0;
+  for (const MapRef& m : siblings)
+    if (const qd::Elite* e = (m.original ? m.original : m.map)->at(cell)) sum += e->reward, ++n;
+  return n ? sum / n : std::numeric_limits<double>::quiet_NaN();
+}
+
+// GaitEvidence::kSimulated: what each map, situation by situation as in `groups`, predicts for
+// `genome` run in `cell`: the gait simulated in the map's situation, shrunk toward that
+// situation's cell mean as the map's own values are (m + beta (r - m)). NaN where the
+// simulator could not run it.
+std::vector<double> simulated_predictions(const std::vector<std::vector<MapRef>>& groups,
+                                          const std::map<std::string, tasks::hexapod::Scenario>& simulators,
+                                          const Vector& genome, std::size_t cell, double beta) {
+  std::vector<double> predictions;
+  for (const std::vector<MapRef>& siblings : groups) {
+    const tasks::hexapod::EpisodeResult r = tasks::hexapod::evaluate(simulators.at(siblings.front().situation), genome);
+    const double mean = cell_mean(siblings, cell);
+    for (const MapRef& m : siblings) {
+      double value = r.simulation_failed() ? std::numeric_limits<double>::quiet_NaN() : r.reward;
+      if (m.original && !std::isnan(mean)) value = mean + beta * (value - mean);
+      predictions.push_back(value);
+    }
+  }
+  return predictions;
+}
+
 AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, int replicate,
                       const std::vector<std::vector<MapRef>>& drawn_maps, const tasks::hexapod::Scenario& target,
-                      Progress& progress) {
+                      const std::map<std::string, tasks::hexapod::Scenario>& simulators, Progress& progress) {
   const AdaptationCase& c = o.adaptation_case;
   std::vector<MapRef> maps;
+  std::vector<std::vector<MapRef>> weighed;  // maps, situation by situation (the variants over all the maps)
   const AdaptationVariant& v = find_adaptation_variant(variant);
   // Only the variants that weigh the maps against each other (below) model them as siblings.
   const bool weighs = v.maps == AdaptationVariant::Maps::kAll && v.selection != acquisition::PriorSelection::kRandom;
@@ -87,7 +117,7 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
   bo::Options bo = run_bo_options(o.bo, v.selection, derive_seed(o.seed, {static_cast<std::uint64_t>(replicate)}));
   bo.initial_samples = 0;
   if (v.maps == AdaptationVariant::Maps::kAll) {
-    const std::vector<std::vector<MapRef>> weighed = situations_kept(drawn, o.weighed_situations);
+    weighed = situations_kept(drawn, o.weighed_situations);
     maps = all_maps(weighed);
     if ((v.selection == acquisition::PriorSelection::kMlei || v.selection == acquisition::PriorSelection::kAverage ||
          v.selection == acquisition::PriorSelection::kSample) &&
@@ -99,7 +129,7 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
       situations.emplace_back();
       for (const MapRef& m : siblings) situations.back().push_back(m.map);
     }
-    bo.policy_spread = situation_policy_spreads(situations, o.policy_spread_scale);
+    bo.policy_spread = situation_policy_spreads(situations, o.policy_spread_scale);  // kSimulated: its fallback
   } else {  // one map: every trial runs its own gaits, so the policy spread does not arise
     const int situation = v.maps == AdaptationVariant::Maps::kFlat ? 0 : c.right_prior;
     maps.push_back(drawn[static_cast<std::size_t>(situation)].front());
@@ -140,7 +170,11 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
     trial.repeat = s.repeat;
     best = std::max(best, trial.reward);
     trial.best = best;
-    opt.tell(s.x, trial.reward);
+    if (o.gait_evidence == GaitEvidence::kSimulated && !weighed.empty())
+      opt.tell(s.x, trial.reward,
+               simulated_predictions(weighed, simulators, elite->genome, cell, o.cell_mean_shrinkage));
+    else
+      opt.tell(s.x, trial.reward);
     run.trials.push_back(trial);
     progress.advance();
   }
@@ -182,6 +216,14 @@ CellSet parse_cell_set(const std::string& name) {
 
 std::string to_string(CellSet cells) { return cells == CellSet::kOwn ? "own" : "intersection"; }
 
+GaitEvidence parse_gait_evidence(const std::string& name) {
+  if (name == "map") return GaitEvidence::kMapValue;
+  if (name == "simulated") return GaitEvidence::kSimulated;
+  throw InputError("unknown gait evidence '" + name + "' (expected map or simulated)");
+}
+
+std::string to_string(GaitEvidence evidence) { return evidence == GaitEvidence::kMapValue ? "map" : "simulated"; }
+
 bo::Options adaptation_bo_options(Protocol protocol) {
   bo::Options o;
   o.fit.fit_signal_variance = false;  // sigma_f^2 = 1 (Limbo's SquaredExpARD in the paper's code)
@@ -208,6 +250,10 @@ std::vector<double> situation_policy_spreads(const std::vector<std::vector<const
   for (const auto& siblings : situations)
     spreads.insert(spreads.end(), siblings.size(), scale * qd::within_cell_spread(siblings));
   return spreads;
+}
+
+GaitEvidence adaptation_gait_evidence(Protocol protocol) {
+  return protocol == Protocol::kPaper ? GaitEvidence::kMapValue : GaitEvidence::kSimulated;
 }
 
 bool adaptation_pools_situations(Protocol protocol) { return protocol == Protocol::kMlei; }
@@ -324,6 +370,10 @@ AdaptationResults run_adaptation(const AdaptationOptions& o,
     }
   }
   const tasks::hexapod::Scenario target(c.target.env, c.target.damage, tasks::hexapod::ControllerKind::k54);
+  std::map<std::string, tasks::hexapod::Scenario> simulators;  // the prior situations (GaitEvidence::kSimulated)
+  if (o.gait_evidence == GaitEvidence::kSimulated)
+    for (const Situation& s : c.priors)
+      simulators.emplace(s.name(), tasks::hexapod::Scenario(s.env, s.damage, tasks::hexapod::ControllerKind::k54));
   AdaptationResults results;
   for (const Situation& s : c.priors) {
     double cells = 0;
@@ -332,7 +382,8 @@ AdaptationResults run_adaptation(const AdaptationOptions& o,
   }
   results.options = o;
   auto run = [&](std::size_t variant, int replicate, Progress& progress) {
-    return run_one(o, o.variants[variant], replicate, drawn[static_cast<std::size_t>(replicate)], target, progress);
+    return run_one(o, o.variants[variant], replicate, drawn[static_cast<std::size_t>(replicate)], target, simulators,
+                   progress);
   };
   ReplicateRuns<AdaptationRun> runs = run_replicates<AdaptationRun>("hexapod " + c.id, o.variants.size(), o.replicates,
                                                                     o.iterations, o.threads, o.progress, run);

@@ -12,6 +12,8 @@
 // only those filled in all the replicate's maps. There are no random trials: the first trial is
 // the cell the maps predict best (IT&E). An evaluated (map, cell) pair is never proposed again.
 // With pool_situations (our default), MLEI weighs a map by the likelihood of its whole situation.
+// With GaitEvidence::kSimulated (our default), each gait run is also simulated in every prior
+// situation, so every map's GP learns what its own situation predicts for that very gait.
 #include <cstdint>
 #include <map>
 #include <string>
@@ -72,6 +74,16 @@ enum class CellSet {
 CellSet parse_cell_set(const std::string& name);
 std::string to_string(CellSet cells);
 
+/// What the GP of a map takes as its value of a trial that ran another map's gait.
+enum class GaitEvidence {
+  kMapValue,   ///< the map's own value at the cell, with the policy spread's variance added
+  kSimulated,  ///< the gait that ran, simulated in the map's situation: that very gait's prediction,
+               ///< exact (no policy spread); one episode per prior situation and trial
+};
+/// "map" / "simulated"; throws InputError on anything else.
+GaitEvidence parse_gait_evidence(const std::string& name);
+std::string to_string(GaitEvidence evidence);
+
 /// The BO settings of a protocol (protocol.hpp). Both: SE-ARD, noise 1e-5, RPROP 300 iterations
 /// before every trial, sigma_f fixed at 1, warm-started fits, initial length scale 0.2 in the unit
 /// cube of cell centres, i.e. one cell (the paper's inputs are bin indices). paper: rewards in
@@ -88,6 +100,9 @@ double adaptation_cell_mean_shrinkage(Protocol protocol);
 /// within-cell spread of its situation's maps (qd::within_cell_spread). Empty when scale is 0.
 std::vector<double> situation_policy_spreads(const std::vector<std::vector<const qd::GridArchive*>>& situations,
                                              double scale);
+/// What a map learns from another map's gait (AdaptationOptions::gait_evidence): paper = kMapValue,
+/// mlei = kSimulated.
+GaitEvidence adaptation_gait_evidence(Protocol protocol);
 /// The cells of a protocol: paper = kIntersection, mlei = kOwn.
 CellSet adaptation_cells(Protocol protocol);
 /// Whether MLEI pools the likelihoods of each situation's maps: paper = false, mlei = true.
@@ -116,6 +131,11 @@ struct AdaptationOptions {
   /// (qd::within_cell_spread). 0: every gait of a cell counts as the map's own (the paper).
   /// Single-map variants run only their map's gaits: it does not change them.
   double policy_spread_scale = adaptation_policy_spread(Protocol::kMlei);
+  /// The variants over all the maps (ei-random included): what a map's GP learns from a trial of
+  /// another map's gait. With kSimulated the policy spread no longer enters (every trial's value
+  /// is known to every map); an episode the simulator cannot run (thrown, unstable) falls back to
+  /// kMapValue for that trial.
+  GaitEvidence gait_evidence = adaptation_gait_evidence(Protocol::kMlei);
   /// The variants that weigh the replicate's maps (mlei, mlei-average, ei-combined) see each
   /// map's rewards shrunk toward the mean of its situation's drawn maps at the cell,
   /// m + beta (r - m) (qd::shrink_to_cell_mean): MLEI's maximum over many maps favours the gaits

@@ -51,6 +51,7 @@ nlohmann::json setup_json(const AdaptationResults& res, const AdaptationSummary&
             {"cells", to_string(o.cells)},
             {"imputation_variance_scale", o.imputation_variance_scale},
             {"policy_spread_scale", o.policy_spread_scale},
+            {"gait_evidence", to_string(o.gait_evidence)},
             {"cell_mean_shrinkage", o.cell_mean_shrinkage},
             {"pool_situations", o.pool_situations},
             {"weighed_situations", o.weighed_situations},
