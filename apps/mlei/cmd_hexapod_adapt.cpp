@@ -27,7 +27,7 @@ struct AdaptArgs {
   // Settings a protocol presets; a flag given on the command line overrides the preset.
   std::optional<std::string> cells, repeats, gait_evidence;
   std::optional<bool> fit_restart, fit_signal, pool_situations;
-  std::optional<double> initial_length_scale, policy_spread, shrinkage;
+  std::optional<double> initial_length_scale, policy_spread;
   std::optional<std::string> signal_scale, reward_unit;
   bool no_plots = false, quiet = false;
 };
@@ -41,7 +41,6 @@ void run_adapt(AdaptArgs a, bool variants_given) {
   o.policy_spread_scale = a.policy_spread.value_or(experiments::adaptation_policy_spread(o.protocol));
   o.gait_evidence = a.gait_evidence ? experiments::parse_gait_evidence(*a.gait_evidence)
                                     : experiments::adaptation_gait_evidence(o.protocol);
-  o.cell_mean_shrinkage = a.shrinkage.value_or(experiments::adaptation_cell_mean_shrinkage(o.protocol));
   o.bo.repeats = a.repeats ? bo::parse_repeat_rule(*a.repeats) : preset.repeats;
   o.bo.fit.fit_signal_variance = a.fit_signal.value_or(preset.fit.fit_signal_variance);
   o.bo.fit.warm_start = preset.fit.warm_start;
@@ -116,11 +115,12 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
                   "map (its own value at the cell, with the policy spread) or simulated (that gait simulated\n"
                   "in the map's situation, one episode per prior situation and trial; mlei: simulated;\n"
                   "paper: map, as its code)");
-  cmd->add_option("--shrinkage", a.shrinkage,
+  cmd->add_option("--shrinkage", a.options.cell_mean_shrinkage,
                   "MLEI's maps: each map's reward r at a cell becomes m + B (r - m), m the mean of its\n"
                   "situation's drawn maps there, since MLEI's maximum over many maps favours the gaits whose\n"
-                  "promise their siblings do not confirm (mlei: 0.75; paper: 1, the maps as they are;\n"
-                  "ei-random and single-map variants: always 1)");
+                  "promise their siblings do not confirm (1: the maps as they are, both protocols; 0.75 helped\n"
+                  "with --gait-evidence map; ei-random and single-map variants: always 1)")
+      ->capture_default_str();
   cmd->add_option("--situations", a.options.weighed_situations,
                   "Only these of the case's prior situations (comma-separated names as in summary.txt, e.g.\n"
                   "medium_stairs or flat/remove:1) for the variants over all the maps (ei-random, mlei, ...):\n"

@@ -119,8 +119,9 @@ TEST(HexapodAdaptation, PaperProtocolSearchesTheIntersectionForEveryVariant) {
   EXPECT_EQ(adaptation_bo_options(Protocol::kMlei).reward_unit, bo::RewardUnit::kPriorSpread);
   EXPECT_EQ(adaptation_policy_spread(Protocol::kPaper), 0.0);
   EXPECT_EQ(AdaptationOptions{}.policy_spread_scale, adaptation_policy_spread(Protocol::kMlei));
-  EXPECT_EQ(adaptation_cell_mean_shrinkage(Protocol::kPaper), 1.0);
-  EXPECT_EQ(AdaptationOptions{}.cell_mean_shrinkage, adaptation_cell_mean_shrinkage(Protocol::kMlei));
+  EXPECT_EQ(AdaptationOptions{}.cell_mean_shrinkage, 1.0);
+  EXPECT_EQ(adaptation_gait_evidence(Protocol::kPaper), GaitEvidence::kMapValue);
+  EXPECT_EQ(AdaptationOptions{}.gait_evidence, GaitEvidence::kSimulated);
 }
 
 // The shrinkage toward the cell mean changes what MLEI's models see, not the gaits nor random
@@ -389,7 +390,7 @@ TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
   auto setup = [&] { return test::read_text(dir / "out" / "setup.json"); };
   EXPECT_NE(setup().find("\"pool_situations\": true"), std::string::npos);  // the mlei protocol's preset
   EXPECT_NE(setup().find("\"policy_spread_scale\": 1.0"), std::string::npos);
-  EXPECT_NE(setup().find("\"cell_mean_shrinkage\": 0.75"), std::string::npos);
+  EXPECT_NE(setup().find("\"cell_mean_shrinkage\": 1.0"), std::string::npos);
   EXPECT_NE(setup().find("\"reward_unit\": \"prior-spread\""), std::string::npos);
   EXPECT_NE(setup().find("\"gait_evidence\": \"simulated\""), std::string::npos);
   // One map per situation has no sibling to measure the policy spread by: refused, unless it is off.

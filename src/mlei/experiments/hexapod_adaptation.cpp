@@ -241,8 +241,6 @@ bo::Options adaptation_bo_options(Protocol protocol) {
 
 double adaptation_policy_spread(Protocol protocol) { return protocol == Protocol::kPaper ? 0.0 : 1.0; }
 
-double adaptation_cell_mean_shrinkage(Protocol protocol) { return protocol == Protocol::kPaper ? 1.0 : 0.75; }
-
 std::vector<double> situation_policy_spreads(const std::vector<std::vector<const qd::GridArchive*>>& situations,
                                              double scale) {
   std::vector<double> spreads;

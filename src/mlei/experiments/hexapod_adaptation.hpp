@@ -93,9 +93,6 @@ std::string to_string(GaitEvidence evidence);
 bo::Options adaptation_bo_options(Protocol protocol);
 /// The policy spread's scale (AdaptationOptions::policy_spread_scale): paper = 0, mlei = 1.
 double adaptation_policy_spread(Protocol protocol);
-/// The shrinkage toward the cell mean (AdaptationOptions::cell_mean_shrinkage): paper = 1 (off),
-/// mlei = 0.75.
-double adaptation_cell_mean_shrinkage(Protocol protocol);
 /// bo::Options::policy_spread for maps listed situation by situation: each map gets `scale` x the
 /// within-cell spread of its situation's maps (qd::within_cell_spread). Empty when scale is 0.
 std::vector<double> situation_policy_spreads(const std::vector<std::vector<const qd::GridArchive*>>& situations,
@@ -140,9 +137,11 @@ struct AdaptationOptions {
   /// map's rewards shrunk toward the mean of its situation's drawn maps at the cell,
   /// m + beta (r - m) (qd::shrink_to_cell_mean): MLEI's maximum over many maps favours the gaits
   /// whose own share r - m, the part of the promise their siblings do not confirm, is largest.
-  /// The gaits run are unchanged; the policy spread is measured on the shrunk maps. 1: the maps as they are (the
-  /// paper); ei-random and the single-map variants always.
-  double cell_mean_shrinkage = adaptation_cell_mean_shrinkage(Protocol::kMlei);
+  /// The gaits run are unchanged; the policy spread is measured on the shrunk maps, and a simulated
+  /// prediction (GaitEvidence::kSimulated) is shrunk toward its situation's cell mean alike.
+  /// 1: the maps as they are, the default of both protocols (0.75 helped with GaitEvidence::kMapValue,
+  /// not with kSimulated: docs/hexapod-experiments.md); ei-random and the single-map variants always.
+  double cell_mean_shrinkage = 1.0;
   /// The prior situations (Situation::name(), e.g. "medium_stairs") whose maps the variants over
   /// all the maps (ei-random, mlei, mlei-sampled, mlei-average, ei-combined) use; empty: all the case's. An
   /// oracle's question: what would a variant get if it knew which situations to consider? The
