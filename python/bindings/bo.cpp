@@ -100,10 +100,30 @@ class PyOptimizer {
     py::gil_scoped_release nogil;
     return opt_->ask();
   }
-  void tell(const py::handle& x, double reward) {
+  void tell(const py::handle& x, double reward, const py::handle& predictions) {
     const Vector v = to_vector(x, "x", opt_->space().dim());
+    std::vector<double> told;
+    if (!predictions.is_none()) {
+      // None (or NaN) where a prior has no prediction; the C++ tell checks the count and values.
+      require(py::isinstance<py::iterable>(predictions) && !py::isinstance<py::str>(predictions),
+              "tell: predictions must be a sequence with one number (or None) per prior");
+      for (const py::handle& p : predictions) {
+        if (p.is_none()) {
+          told.push_back(std::numeric_limits<double>::quiet_NaN());
+          continue;
+        }
+        try {
+          told.push_back(p.cast<double>());
+        } catch (const py::cast_error&) {
+          throw InputError("tell: a prediction is not a number or None: " + py::repr(p).cast<std::string>());
+        }
+      }
+    }
     py::gil_scoped_release nogil;
-    opt_->tell(v, reward);
+    if (predictions.is_none())
+      opt_->tell(v, reward);
+    else
+      opt_->tell(v, reward, told);
   }
   bo::Optimizer& get() { return *opt_; }
 
@@ -235,7 +255,7 @@ void bind_bo(py::module_& m) {
       .def(py::init<const py::handle&, const py::handle&, const py::handle&, const py::dict&>(), py::arg("bounds"),
            py::arg("priors"), py::arg("candidates") = py::none(), py::arg("options") = py::dict())
       .def("ask", &PyOptimizer::ask)
-      .def("tell", &PyOptimizer::tell, py::arg("x"), py::arg("reward"))
+      .def("tell", &PyOptimizer::tell, py::arg("x"), py::arg("reward"), py::arg("predictions") = py::none())
       .def("_trace_columns", [](PyOptimizer& o) { return trace_columns(o.get()); })
       .def_property_readonly("observations", [](PyOptimizer& o) { return o.get().observations(); })
       .def_property_readonly("best_reward", [](PyOptimizer& o) { return o.get().best_reward(); })

@@ -23,7 +23,10 @@ class Optimizer(_mlei.Optimizer):
         An unknown option, a value of the wrong type or an invalid one is a ValueError naming it.
 
     opt.ask() gives an mlei.Suggestion (x, prior, candidate, ...); opt.tell(x, reward) records the
-    reward of any point of the space (NaN or infinite rewards are refused). opt.run(f, n) does both
+    reward of any point of the space (NaN or infinite rewards are refused). opt.tell(x, reward,
+    predictions) also gives, per prior, what it predicts for the policy that ran (e.g. that policy
+    simulated in each prior's situation; None or NaN where a prior has none): those priors take it
+    as their exact value at the observation. opt.run(f, n) does both
     n times; opt.trace is the record as a pandas DataFrame.
     """
 

@@ -185,3 +185,24 @@ def test_the_same_suggestions_as_the_command_line(cli, tmp_path):
         for e, row in enumerate(mine):
             q = np.array([float(row[f"q{j}"]) for j in range(5)])
             np.testing.assert_array_equal(trace.loc[e, [f"x_{j}" for j in range(5)]].to_numpy(dtype=float), q)
+
+
+def test_told_predictions_are_the_priors_values_at_the_observation():
+    # Two constant priors; prior 1 is told it predicted the reward exactly, prior 0 nothing (None).
+    opt = mlei.Optimizer(BOUNDS, [0.0, 5.0], seed=1, initial_samples=1, fit_hyperparameters=False,
+                         reward_unit="absolute")
+    same = mlei.Optimizer(BOUNDS, [0.0, 5.0], seed=1, initial_samples=1, fit_hyperparameters=False,
+                          reward_unit="absolute")
+    x = opt.ask().x
+    same.ask()
+    opt.tell(x, 2.0, predictions=[None, 2.0])
+    same.tell(x, 2.0)
+    s, t = opt.ask(), same.ask()
+    # Prior 1's residual is now 0 instead of -3: it is far likelier than without the prediction.
+    assert s.log_likelihoods[1] > t.log_likelihoods[1] + 1
+    assert s.log_likelihoods[0] == pytest.approx(t.log_likelihoods[0])
+    for bad, message in [([1.0], "predictions for 2 priors"), ([1.0, "a"], "not a number or None"),
+                         (3.0, "one number \\(or None\\) per prior"), ([1.0, float("inf")], "infinite")]:
+        with pytest.raises(ValueError, match=message):
+            opt.tell(s.x, 1.0, predictions=bad)
+    assert opt.observations == 1
