@@ -147,6 +147,66 @@ TEST(Session, ResumedAfterAnyTellGivesTheUninterruptedTrials) {
   }
 }
 
+// A tell's "predictions" (one per map; null where none) go into the models, into the journal, and
+// through a resume; bad ones are refused with what is wrong.
+TEST(Session, PredictionsAreToldJournaledAndReplayed) {
+  const fs::path dir = test::fresh_dir("mlei_session_predictions");
+  const session::SessionConfig config = maps_config(dir);
+  // Map 1 (whose values are far from the robot's) is told it predicted each reward up to 0.01;
+  // map 0 gets no prediction.
+  auto run = [&](session::Session& s, int trials, bool predict) {
+    while (s.trials() < trials) {
+      const json trial = call(s, {{"op", "ask"}});
+      json tell = {{"op", "tell"}, {"id", trial.at("id")}, {"reward", robot(trial)}};
+      if (predict) tell["predictions"] = {nullptr, robot(trial) + 0.01};
+      EXPECT_EQ(call(s, tell).at("ok"), true);
+    }
+    return call(s, {{"op", "status"}}).at("trace");
+  };
+  json with, without;
+  {
+    session::Session s = session::Session::create(dir / "with", config);
+    with = run(s, 6, true);
+    session::Session t = session::Session::create(dir / "without", config);
+    without = run(t, 6, false);
+  }
+  EXPECT_NE(with, without);
+  const std::string journal = test::read_text(dir / "with" / "journal.jsonl");
+  EXPECT_NE(journal.find("\"predictions\":["), std::string::npos);
+  EXPECT_NE(journal.find("[null,"), std::string::npos);
+  {
+    session::Session s = session::Session::create(dir / "killed", config);
+    run(s, 3, true);
+    call(s, {{"op", "ask"}});  // killed with a trial pending
+  }
+  session::Session resumed = session::Session::resume(dir / "killed");
+  EXPECT_EQ(run(resumed, 6, true), with);
+
+  auto error_of = [&](const json& request) {
+    const json r = call(resumed, request);
+    EXPECT_EQ(r.at("ok"), false) << request.dump();
+    return r.value("error", "");
+  };
+  const json next = call(resumed, {{"op", "ask"}});
+  const json tell = {{"op", "tell"}, {"id", next.at("id")}, {"reward", 0.0}};
+  auto with_predictions = [&](const json& p) {
+    json t = tell;
+    t["predictions"] = p;
+    return t;
+  };
+  EXPECT_NE(error_of(with_predictions({1.0})).find("array of 2 numbers or nulls"), std::string::npos);
+  EXPECT_NE(error_of(with_predictions(1.0)).find("array of 2"), std::string::npos);
+  EXPECT_NE(error_of(with_predictions({1.0, "x"})).find("finite number or null"), std::string::npos);
+  EXPECT_EQ(resumed.trials(), 6);
+  // A repeated tell must repeat its predictions too.
+  const json last = with.back();
+  const json repeat = {{"op", "tell"}, {"id", 6}, {"reward", last.at("reward")}};
+  EXPECT_NE(error_of(repeat).find("other predictions"), std::string::npos);
+  json same = repeat;
+  same["predictions"] = {nullptr, last.at("reward").get<double>() + 0.01};
+  EXPECT_EQ(call(resumed, same).at("duplicate"), true);
+}
+
 TEST(Session, ACutLastJournalLineIsDroppedAndAChangedMapRefused) {
   const fs::path dir = test::fresh_dir("mlei_session_journal");
   const session::SessionConfig config = maps_config(dir);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
@@ -143,7 +144,28 @@ struct JournalEntry {
   int id;
   Vector x;
   double reward;
+  std::vector<double> predictions;  // per prior, NaN where none; empty: none given
 };
+
+// A tell's "predictions" (one number or null per prior), NaN for null; empty when absent.
+std::vector<double> parse_predictions(const json& j, std::size_t priors) {
+  std::vector<double> out;
+  if (j.is_null()) return out;
+  require(j.is_array() && j.size() == priors, "\"predictions\" must be an array of " + std::to_string(priors) +
+                                                  " numbers or nulls, one per prior, not " + j.dump());
+  for (const json& v : j) {
+    require(v.is_null() || (v.is_number() && std::isfinite(v.get<double>())),
+            "a prediction must be a finite number or null, not " + v.dump());
+    out.push_back(v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>());
+  }
+  return out;
+}
+
+json predictions_json(const std::vector<double>& predictions) {
+  json j = json::array();
+  for (double v : predictions) j.push_back(std::isnan(v) ? json(nullptr) : json(v));
+  return j;
+}
 
 // The journal's entries; a last line cut by a crash (no newline, or not JSON) is dropped from
 // the file, since its tell was never acknowledged.
@@ -165,7 +187,9 @@ std::vector<JournalEntry> read_journal(const std::filesystem::path& path) {
     }
     require(j.is_object() && j.contains("id") && j.contains("x") && j.contains("reward"),
             path.string() + ":" + std::to_string(line_number) + ": not a journal entry");
-    entries.push_back({j.at("id").get<int>(), from_json_vector(j.at("x"), "x"), j.at("reward").get<double>()});
+    entries.push_back({j.at("id").get<int>(), from_json_vector(j.at("x"), "x"), j.at("reward").get<double>(),
+                       j.contains("predictions") ? parse_predictions(j.at("predictions"), j.at("predictions").size())
+                                                 : std::vector<double>{}});
     require(entries.back().id == static_cast<int>(entries.size()),
             path.string() + ":" + std::to_string(line_number) + ": trial ids out of order");
     kept = end + 1;
@@ -206,6 +230,7 @@ struct Session::State {
   std::vector<prior::PriorPtr> priors;
   std::optional<bo::Optimizer> optimizer;
   std::optional<bo::Suggestion> pending;
+  std::vector<std::vector<double>> told_predictions;  // per trial told, its predictions (empty: none)
 
   int told() const { return optimizer->observations(); }
   std::filesystem::path journal() const { return dir / kJournalFile; }
@@ -297,19 +322,28 @@ struct Session::State {
     const int id = req["id"].get<int>();
     const double reward = req["reward"].get<double>();
     require(std::isfinite(reward), "the reward must be a finite number");
+    const std::vector<double> predictions = parse_predictions(req.value("predictions", json()), priors.size());
     if (id >= 1 && id <= told()) {  // a tell repeated after a lost response: the same one is accepted again
       const double before = optimizer->trace()[static_cast<std::size_t>(id - 1)].reward;
       require(before == reward,
               "trial " + std::to_string(id) + " was told already, with reward " + json(before).dump());
+      require(predictions_json(told_predictions[static_cast<std::size_t>(id - 1)]) == predictions_json(predictions),
+              "trial " + std::to_string(id) + " was told already, with other predictions");
       return {{"ok", true}, {"id", id}, {"duplicate", true}};
     }
     require(id == told() + 1,
             "trial " + std::to_string(id) + " was never asked (the next trial is " + std::to_string(told() + 1) + ")");
     const bo::Suggestion& s = ensure_pending();
     bo::Optimizer updated = *optimizer;  // all or nothing: the journal and the model move together
-    updated.tell(s.x, reward);
-    append_durably(journal(), json({{"id", id}, {"x", to_vector(s.x)}, {"reward", reward}}).dump());
+    if (predictions.empty())
+      updated.tell(s.x, reward);
+    else
+      updated.tell(s.x, reward, predictions);
+    json entry = {{"id", id}, {"x", to_vector(s.x)}, {"reward", reward}};
+    if (!predictions.empty()) entry["predictions"] = predictions_json(predictions);
+    append_durably(journal(), entry.dump());
     optimizer = std::move(updated);
+    told_predictions.push_back(predictions);
     pending.reset();
     return {{"ok", true}, {"id", id}, {"best", optimizer->best_reward()}};
   }
@@ -342,7 +376,14 @@ struct Session::State {
       require(s.x.size() == e.x.size() && s.x == e.x,
               journal().string() + ": trial " + std::to_string(e.id) +
                   " is not what this session proposes (were its maps or options changed?)");
-      optimizer->tell(s.x, e.reward);
+      require(e.predictions.empty() || e.predictions.size() == priors.size(),
+              journal().string() + ": trial " + std::to_string(e.id) + " has " + std::to_string(e.predictions.size()) +
+                  " predictions for " + std::to_string(priors.size()) + " priors");
+      if (e.predictions.empty())
+        optimizer->tell(s.x, e.reward);
+      else
+        optimizer->tell(s.x, e.reward, e.predictions);
+      told_predictions.push_back(e.predictions);
       pending.reset();
     }
   }

@@ -2,7 +2,9 @@
 // A BO session that survives crashes, for a robot driven from any language (`mlei session`,
 // docs/session.md). Requests and responses are JSON objects, one per line:
 //   {"op": "ask"}                          -> the next trial: id, x, prior (and, over maps, cell and genome)
-//   {"op": "tell", "id": 3, "reward": 1.2} -> accepted once it is on disk
+//   {"op": "tell", "id": 3, "reward": 1.2} -> accepted once it is on disk; an optional
+//     "predictions": [p_0, null, ...] gives, per prior, its prediction of the trial's policy
+//     (e.g. that gait simulated in each map's situation), its exact value there (bo::Optimizer::tell)
 //   {"op": "status"} / {"op": "best"}      -> the trials so far / the best one
 // Every response has "ok": true, or "ok": false and "error". A bad request never ends the session.
 //
