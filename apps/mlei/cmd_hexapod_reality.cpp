@@ -57,11 +57,13 @@ struct GapArgs {
   std::string out = "results/hexapod_reality_gap";
   std::size_t gap_gaits = 200;
   std::string reward_unit = bo::to_string(experiments::RealityGapOptions{}.reward_unit);
+  std::string gait_evidence = experiments::to_string(experiments::RealityGapOptions{}.gait_evidence);
   bool no_plots = false, quiet = false;
 };
 
 void gap(GapArgs& a) {
   a.o.reward_unit = bo::parse_reward_unit(a.reward_unit);
+  a.o.gait_evidence = experiments::parse_gait_evidence(a.gait_evidence);
   a.o.session_executable = this_executable();
   a.o.work_dir = std::filesystem::path(a.out) / "sessions";
   if (!a.quiet) {
@@ -157,6 +159,11 @@ void add_hexapod_reality_commands(CLI::App& hexapod) {
   gap_cmd
       ->add_option("--reward-unit", g->reward_unit,
                    "The models' unit: prior-spread (the maps' spread, as mlei hexapod adapt) or absolute (metres)")
+      ->capture_default_str();
+  gap_cmd
+      ->add_option("--gait-evidence", g->gait_evidence,
+                   "MLEI's tells: simulated (each gait also run in the map simulator of every prior situation,\n"
+                   "those distances told as the maps' predictions; as mlei hexapod adapt) or map (none)")
       ->capture_default_str();
   gap_cmd->add_option("--seed", g->o.seed, "Seed of the runs")->capture_default_str();
   gap_cmd->add_option("--threads", g->o.threads, "Sessions run at once (0 = all cores)")->check(at_least(0));

@@ -3,7 +3,9 @@
 // and its results depend only on the seed, not on how many sessions run at once.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "mlei/core/error.hpp"
@@ -80,10 +82,34 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
     if (a.variant == "ei-intact") {
       for (const auto& t : a.trials) EXPECT_EQ(t.prior.rfind("flat-none-", 0), 0u) << t.prior;
     }
-    EXPECT_EQ(lines(dir / "sessions1" / a.condition / a.variant / ("replicate-" + std::to_string(a.replicate)) /
-                    "session" / "journal.jsonl"),
-              3u);
+    const fs::path journal = dir / "sessions1" / a.condition / a.variant /
+                             ("replicate-" + std::to_string(a.replicate)) / "session" / "journal.jsonl";
+    EXPECT_EQ(lines(journal), 3u);
+    // MLEI's tells carry each map's simulated distance for the gait (the default gait evidence);
+    // the map that ran it predicts its own stored value, since the map simulator is deterministic.
+    std::ifstream in(journal);
+    std::size_t t = 0;
+    for (std::string line; std::getline(in, line); ++t) {
+      const nlohmann::json entry = nlohmann::json::parse(line);
+      if (a.variant == "ei-intact") {
+        EXPECT_FALSE(entry.contains("predictions"));
+        continue;
+      }
+      ASSERT_TRUE(entry.contains("predictions")) << line;
+      EXPECT_EQ(entry.at("predictions").size(), 7u);  // one map per prior situation
+      const std::vector<double> p = entry.at("predictions").get<std::vector<double>>();
+      EXPECT_NE(std::find(p.begin(), p.end(), a.trials[t].predicted), p.end()) << line;
+    }
   }
+  experiments::RealityGapOptions by_map = tiny(dir, 1);
+  by_map.gait_evidence = experiments::GaitEvidence::kMapValue;
+  by_map.replicates = 1;
+  by_map.work_dir = dir / "sessions_map";
+  experiments::run_reality_gap(by_map);
+  EXPECT_EQ(test::read_text(dir / "sessions_map" / one.runs.back().condition / "mlei" / "replicate-0" / "session" /
+                            "journal.jsonl")
+                .find("predictions"),
+            std::string::npos);
   experiments::RealityGapOptions bad = tiny(dir, 1);
   bad.maps_per_replicate = 2;  // of 1 map per situation
   EXPECT_THROW(experiments::run_reality_gap(bad), InputError);

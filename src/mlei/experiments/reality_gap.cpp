@@ -63,9 +63,23 @@ json session_bo(const RealityGapOptions& o, const Variant& v, int replicate, con
 }
 
 // One replicate: a session started over the maps, then `iterations` ask / run in the reality / tell.
+// GaitEvidence::kSimulated: per map (situation-major, `per_situation` each), the gait simulated in
+// the map simulator of the map's situation, as the maps store it (-1 turned over); null where the
+// simulation failed.
+json simulated_predictions(const std::vector<hexapod::Scenario>& simulators, int per_situation, const Vector& genome) {
+  json predictions = json::array();
+  for (const hexapod::Scenario& simulator : simulators) {
+    const hexapod::EpisodeResult r = hexapod::evaluate(simulator, genome);
+    for (int k = 0; k < per_situation; ++k)
+      predictions.push_back(r.simulation_failed() ? json(nullptr) : json(r.reward));
+  }
+  return predictions;
+}
+
 RealityRun run_one(const RealityGapOptions& o, const RealityCondition& c, const Variant& v, int replicate,
                    const std::vector<std::filesystem::path>& maps, const std::vector<double>& spreads,
-                   const hexapod::Scenario& reality, Progress& progress) {
+                   const hexapod::Scenario& reality, const std::vector<hexapod::Scenario>& simulators,
+                   Progress& progress) {
   const std::filesystem::path dir = o.work_dir / c.name / v.name / ("replicate-" + std::to_string(replicate));
   std::filesystem::create_directories(dir);
   const std::filesystem::path config = dir / "bo.json";
@@ -78,10 +92,13 @@ RealityRun run_one(const RealityGapOptions& o, const RealityCondition& c, const 
   for (int t = 0; t < o.iterations; ++t) {
     const json trial = client.call({{"op", "ask"}});
     require(trial.value("ok", false), "reality gap: the session refused an ask: " + trial.dump());
-    const std::vector<double> genome = trial.at("genome").get<std::vector<double>>();
-    const double reward = walked(
-        hexapod::evaluate(reality, Eigen::Map<const Vector>(genome.data(), static_cast<Eigen::Index>(genome.size()))));
-    const json told = client.call({{"op", "tell"}, {"id", trial.at("id")}, {"reward", reward}});
+    const std::vector<double> values = trial.at("genome").get<std::vector<double>>();
+    const Vector genome = Eigen::Map<const Vector>(values.data(), static_cast<Eigen::Index>(values.size()));
+    const double reward = walked(hexapod::evaluate(reality, genome));
+    json tell = {{"op", "tell"}, {"id", trial.at("id")}, {"reward", reward}};
+    if (v.all_maps && o.gait_evidence == GaitEvidence::kSimulated)
+      tell["predictions"] = simulated_predictions(simulators, o.maps_per_replicate, genome);
+    const json told = client.call(tell);
     require(told.value("ok", false), "reality gap: the session refused a tell: " + told.dump());
     best = std::max(best, reward);
     run.trials.push_back({trial.at("prior").get<std::string>(), trial.at("cell").get<std::size_t>(),
@@ -201,6 +218,9 @@ RealityGapResults run_reality_gap(const RealityGapOptions& o) {
     realities.emplace_back(c.situation.env, c.situation.damage, hexapod::ControllerKind::k54,
                            hexapod::reality_model(o.reality));
 
+  std::vector<hexapod::Scenario> simulators;  // the prior situations' map simulator
+  for (const Situation& s : prior_situations()) simulators.emplace_back(s.env, s.damage, hexapod::ControllerKind::k54);
+
   RealityGapResults results;
   for (const Variant& v : kVariants) results.variants.push_back(v.name);
   const std::size_t C = reality_conditions().size(), V = kVariants.size();
@@ -212,7 +232,7 @@ RealityGapResults run_reality_gap(const RealityGapOptions& o) {
             v.all_maps ? drawn[static_cast<std::size_t>(r)]
                        : std::vector<std::filesystem::path>{drawn[static_cast<std::size_t>(r)].front()};
         return run_one(o, reality_conditions()[job / V], v, r, maps, spreads[static_cast<std::size_t>(r)],
-                       realities[job / V], progress);
+                       realities[job / V], simulators, progress);
       });
   results.runs = runs.runs;
   // The runs are condition-major: condition c's variants are "variants" c * V .. c * V + V - 1.
@@ -298,6 +318,7 @@ void write_reality_gap(const RealityGapResults& results, const RealityGapOptions
                 {"map_evaluations", o.prior_maps.evaluations},
                 {"seed", o.seed},
                 {"policy_spread_scale", o.policy_spread_scale},
+                {"gait_evidence", to_string(o.gait_evidence)},
                 {"bo", session_bo(o, kVariants.back(), 0, {})},  // MLEI's, less the per-map spreads
                 {"tests", tests},
                 {"gap",

@@ -75,6 +75,10 @@ struct RealityGapOptions {
   /// scale (AdaptationOptions::policy_spread_scale) and the models' reward unit.
   double policy_spread_scale = adaptation_policy_spread(Protocol::kMlei);
   bo::RewardUnit reward_unit = adaptation_bo_options(Protocol::kMlei).reward_unit;
+  /// MLEI's tells (AdaptationOptions::gait_evidence): with kSimulated the robot's program also
+  /// runs each gait in the map simulator of every prior situation and tells the session those
+  /// distances as the maps' predictions ("predictions"); the reality itself is never simulated.
+  GaitEvidence gait_evidence = adaptation_gait_evidence(Protocol::kMlei);
   int threads = 0;  ///< sessions run at once (0 = all cores); the results do not depend on it
   /// The `mlei` executable whose `mlei session` the replicates talk to.
   std::filesystem::path session_executable;
