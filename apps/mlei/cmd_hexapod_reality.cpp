@@ -165,6 +165,12 @@ void add_hexapod_reality_commands(CLI::App& hexapod) {
                    "MLEI's tells: simulated (each gait also run in the map simulator of every prior situation,\n"
                    "those distances told as the maps' predictions; as mlei hexapod adapt) or map (none)")
       ->capture_default_str();
+  gap_cmd
+      ->add_option("--prediction-std", g->o.prediction_std,
+                   "With simulated gait evidence: the predictions' standard deviation around what the reality\n"
+                   "walks (m; 0: exact)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   gap_cmd->add_option("--seed", g->o.seed, "Seed of the runs")->capture_default_str();
   gap_cmd->add_option("--threads", g->o.threads, "Sessions run at once (0 = all cores)")->check(at_least(0));
   gap_cmd->add_option("--out", g->out, "Output folder")->capture_default_str();

@@ -19,6 +19,7 @@ class Optimizer(_mlei.Optimizer):
         likelihood_weight: float = 1.0,
         likelihood_groups: Sequence[int] = (),
         policy_spread: Sequence[float] = (),
+        prediction_std: float = 0.0,
         combination_weight_std: float = 0.5,
         combination_offset_std: float = 0.5,
         fixed_prior: int = 0,

@@ -485,6 +485,18 @@ TEST(Optimizer, ToldPredictionsReplaceThePriorsValuesExactly) {
     EXPECT_NEAR(model.predict(line_centres(4).col(1), p == 0 ? 1.0 : 0.0).mean,
                 by_hand.predict(line_centres(4).col(1), p == 0 ? 1.0 : 0.0).mean, 1e-12);
   }
+  // With prediction_std, a told prediction carries that variance (both priors' GPs, exactly).
+  Options loose = o;
+  loose.prediction_std = 0.3;
+  Optimizer noisy(Box::unit(1), line_centres(4), {a, b}, loose);
+  noisy.ask();
+  noisy.tell(first.x, 1.5, {4.0, 0.7});
+  for (int p = 0; p < 2; ++p) {
+    ASSERT_EQ(noisy.model(p).extra_variances().size(), 1);
+    EXPECT_NEAR(noisy.model(p).extra_variances()[0], 0.09, 1e-15);
+  }
+  loose.prediction_std = -1;
+  EXPECT_THROW(loose.validate(2), InputError);
   // All NaN is the plain tell(), digit for digit.
   Optimizer plain(Box::unit(1), line_centres(4), {a, b}, o), nan(Box::unit(1), line_centres(4), {a, b}, o);
   const Suggestion s = plain.ask();

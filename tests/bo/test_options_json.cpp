@@ -28,6 +28,7 @@ TEST(OptionsJson, EveryFieldRoundTrips) {
   o.likelihood_weight = 0.5;
   o.likelihood_groups = {0, 0, 1};
   o.policy_spread = {0.25, 0.5, 0};
+  o.prediction_std = 0.3;
   o.combination_weight_std = 0.2;
   o.combination_offset_std = 0.1;
   o.fixed_prior = 2;

@@ -94,6 +94,7 @@ void Options::validate(int num_priors) const {
           "BO: policy_spread has " + std::to_string(policy_spread.size()) + " entries for " +
               std::to_string(num_priors) + " priors");
   for (double s : policy_spread) require(std::isfinite(s) && s >= 0, "BO: policy_spread must be finite and >= 0");
+  require(std::isfinite(prediction_std) && prediction_std >= 0, "BO: prediction_std must be finite and >= 0");
 }
 
 Optimizer::Optimizer(Box space, std::vector<prior::PriorPtr> priors, Options options)
@@ -407,7 +408,7 @@ void Optimizer::tell(const Vector& x, double reward, const std::vector<double>& 
     const auto j = static_cast<Eigen::Index>(p);
     const bool predicted = !std::isnan(predictions[p]);
     if (predicted) {
-      prior_values[p] = {predictions[p] / unit_, 0.0, true};
+      prior_values[p] = {predictions[p] / unit_, std::pow(options_.prediction_std / unit_, 2), true};
     } else if (asked && pending_->candidate >= 0 && candidates_->known()(pending_->candidate, j)) {
       prior_values[p] = {candidates_->prior_values()(pending_->candidate, j), 0.0, true};
     } else {

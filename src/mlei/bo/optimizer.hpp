@@ -92,6 +92,10 @@ struct Options {
   /// variance is added to that observation in p's GP, in the posterior and the likelihood. Empty:
   /// 0 for every prior (the paper), which counts another gait of a cell as the same gait.
   std::vector<double> policy_spread;
+  /// The standard deviation, in reward units, of a prediction told with tell(x, reward, predictions)
+  /// around the prior's true value for that policy: 0 (the default) takes it as exact (the policy
+  /// simulated in the very simulator that made the prior); across a reality gap, the gap's size.
+  double prediction_std = 0.0;
   /// PriorSelection::kCombine (finite candidate sets, EI): one GP whose mean is sum_p w_p P_p(x) + c,
   /// with w_p ~ N(1/P, s_w^2) and c ~ N(0, s_c^2) integrated out (Rasmussen & Williams 2.7). A
   /// prior's value at a candidate it does not know is its imputation (Prior::value_at), whose
@@ -147,7 +151,8 @@ class Optimizer {
   void tell(const Vector& x, double reward);
   /// As tell(x, reward), with what each prior predicts for the policy that was run, in reward units
   /// (one entry per prior; NaN where a prior has no prediction): a prior's given prediction is its
-  /// value at this observation, exact (no policy_spread), in its GP and in kCombine's features.
+  /// value at this observation, with the variance Options::prediction_std^2 (0: exact) instead of
+  /// policy_spread's, in its GP and in kCombine's features.
   /// With maps, e.g., the gait run simulated in each map's situation: a map then learns from
   /// another map's gait what its own situation predicts for that very gait. Throws InputError for
   /// a wrong count or an infinite prediction.

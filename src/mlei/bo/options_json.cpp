@@ -72,6 +72,10 @@ const std::vector<Field>& fields() {
           "finite candidates, one per prior: sd of the rewards of other priors' policies at a candidate around "
           "this prior's value (empty: 0, the paper)",
           [](Options& o) -> std::vector<double>& { return o.policy_spread; }),
+      plain<double>("prediction_std",
+                    "sd of a prediction told with a tell around the prior's true value for that policy, in reward "
+                    "units (0: exact)",
+                    [](Options& o) -> double& { return o.prediction_std; }),
       plain<double>("combination_weight_std",
                     "selection=combine: sd s_w of each prior's weight w_p ~ N(1/P, s_w^2), integrated out",
                     [](Options& o) -> double& { return o.combination_weight_std; }),

@@ -59,6 +59,7 @@ json session_bo(const RealityGapOptions& o, const Variant& v, int replicate, con
       bo.likelihood_groups.insert(bo.likelihood_groups.end(), static_cast<std::size_t>(o.maps_per_replicate),
                                   static_cast<int>(s));
   if (v.all_maps) bo.policy_spread = spreads;
+  bo.prediction_std = o.prediction_std;
   return bo::options_to_json(bo);
 }
 
@@ -186,6 +187,7 @@ void RealityGapOptions::validate() const {
   require(policy_spread_scale == 0 || maps_per_replicate >= 2,
           "reality gap: the policy spread is measured between a situation's maps: it needs at least 2 maps per "
           "replicate (or policy spread 0, --policy-spread 0)");
+  require(std::isfinite(prediction_std) && prediction_std >= 0, "reality gap: prediction_std must be finite and >= 0");
   require(!session_executable.empty(), "reality gap: session_executable (the mlei program) is not set");
   require(!work_dir.empty(), "reality gap: work_dir is not set");
 }
@@ -319,6 +321,7 @@ void write_reality_gap(const RealityGapResults& results, const RealityGapOptions
                 {"seed", o.seed},
                 {"policy_spread_scale", o.policy_spread_scale},
                 {"gait_evidence", to_string(o.gait_evidence)},
+                {"prediction_std", o.prediction_std},
                 {"bo", session_bo(o, kVariants.back(), 0, {})},  // MLEI's, less the per-map spreads
                 {"tests", tests},
                 {"gap",

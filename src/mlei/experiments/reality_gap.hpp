@@ -79,6 +79,9 @@ struct RealityGapOptions {
   /// runs each gait in the map simulator of every prior situation and tells the session those
   /// distances as the maps' predictions ("predictions"); the reality itself is never simulated.
   GaitEvidence gait_evidence = adaptation_gait_evidence(Protocol::kMlei);
+  /// The simulated predictions' standard deviation around what the reality walks (m,
+  /// bo::Options::prediction_std): 0 takes them as exact, as in `mlei hexapod adapt`.
+  double prediction_std = 0.0;
   int threads = 0;  ///< sessions run at once (0 = all cores); the results do not depend on it
   /// The `mlei` executable whose `mlei session` the replicates talk to.
   std::filesystem::path session_executable;
