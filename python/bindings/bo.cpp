@@ -102,9 +102,11 @@ class PyOptimizer {
   }
   void tell(const py::handle& x, double reward, const py::handle& predictions) {
     const Vector v = to_vector(x, "x", opt_->space().dim());
-    std::vector<double> told;
+    // None (all of it, or per prior) or NaN where a prior has no prediction.
+    std::vector<double> told(predictions.is_none() ? opt_->priors().size() : 0,
+                             std::numeric_limits<double>::quiet_NaN());
     if (!predictions.is_none()) {
-      // None (or NaN) where a prior has no prediction; the C++ tell checks the count and values.
+      // the C++ tell checks the count and values
       require(py::isinstance<py::iterable>(predictions) && !py::isinstance<py::str>(predictions),
               "tell: predictions must be a sequence with one number (or None) per prior");
       for (const py::handle& p : predictions) {
@@ -120,10 +122,7 @@ class PyOptimizer {
       }
     }
     py::gil_scoped_release nogil;
-    if (predictions.is_none())
-      opt_->tell(v, reward);
-    else
-      opt_->tell(v, reward, told);
+    opt_->tell(v, reward, told);
   }
   bo::Optimizer& get() { return *opt_; }
 

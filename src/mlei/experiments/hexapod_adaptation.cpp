@@ -91,12 +91,12 @@ std::vector<double> simulated_predictions(const std::vector<std::vector<MapRef>>
   std::vector<double> predictions;
   for (const std::vector<MapRef>& siblings : groups) {
     const tasks::hexapod::EpisodeResult r = tasks::hexapod::evaluate(simulators.at(siblings.front().situation), genome);
-    const double mean = cell_mean(siblings, cell);
-    for (const MapRef& m : siblings) {
-      double value = r.simulation_failed() ? std::numeric_limits<double>::quiet_NaN() : r.reward;
-      if (m.original && !std::isnan(mean)) value = mean + beta * (value - mean);
-      predictions.push_back(value);
+    double value = r.simulation_failed() ? std::numeric_limits<double>::quiet_NaN() : r.reward;
+    if (siblings.front().original) {  // shrunk maps (a situation's are shrunk together)
+      const double mean = cell_mean(siblings, cell);
+      if (!std::isnan(mean)) value = mean + beta * (value - mean);
     }
+    predictions.insert(predictions.end(), siblings.size(), value);
   }
   return predictions;
 }

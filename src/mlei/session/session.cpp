@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -147,10 +148,10 @@ struct JournalEntry {
   std::vector<double> predictions;  // per prior, NaN where none; empty: none given
 };
 
-// A tell's "predictions" (one number or null per prior), NaN for null; empty when absent.
+// A tell's "predictions" (one number or null per prior), NaN for null; all NaN when absent.
 std::vector<double> parse_predictions(const json& j, std::size_t priors) {
   std::vector<double> out;
-  if (j.is_null()) return out;
+  if (j.is_null()) return std::vector<double>(priors, std::numeric_limits<double>::quiet_NaN());
   require(j.is_array() && j.size() == priors, "\"predictions\" must be an array of " + std::to_string(priors) +
                                                   " numbers or nulls, one per prior, not " + j.dump());
   for (const json& v : j) {
@@ -230,7 +231,7 @@ struct Session::State {
   std::vector<prior::PriorPtr> priors;
   std::optional<bo::Optimizer> optimizer;
   std::optional<bo::Suggestion> pending;
-  std::vector<std::vector<double>> told_predictions;  // per trial told, its predictions (empty: none)
+  std::vector<std::vector<double>> told_predictions;  // per trial told, its predictions (NaN: none)
 
   int told() const { return optimizer->observations(); }
   std::filesystem::path journal() const { return dir / kJournalFile; }
@@ -335,12 +336,10 @@ struct Session::State {
             "trial " + std::to_string(id) + " was never asked (the next trial is " + std::to_string(told() + 1) + ")");
     const bo::Suggestion& s = ensure_pending();
     bo::Optimizer updated = *optimizer;  // all or nothing: the journal and the model move together
-    if (predictions.empty())
-      updated.tell(s.x, reward);
-    else
-      updated.tell(s.x, reward, predictions);
+    updated.tell(s.x, reward, predictions);
     json entry = {{"id", id}, {"x", to_vector(s.x)}, {"reward", reward}};
-    if (!predictions.empty()) entry["predictions"] = predictions_json(predictions);
+    if (std::any_of(predictions.begin(), predictions.end(), [](double v) { return !std::isnan(v); }))
+      entry["predictions"] = predictions_json(predictions);
     append_durably(journal(), entry.dump());
     optimizer = std::move(updated);
     told_predictions.push_back(predictions);
@@ -379,11 +378,10 @@ struct Session::State {
       require(e.predictions.empty() || e.predictions.size() == priors.size(),
               journal().string() + ": trial " + std::to_string(e.id) + " has " + std::to_string(e.predictions.size()) +
                   " predictions for " + std::to_string(priors.size()) + " priors");
-      if (e.predictions.empty())
-        optimizer->tell(s.x, e.reward);
-      else
-        optimizer->tell(s.x, e.reward, e.predictions);
-      told_predictions.push_back(e.predictions);
+      const std::vector<double> predictions =
+          e.predictions.empty() ? parse_predictions(json(), priors.size()) : e.predictions;
+      optimizer->tell(s.x, e.reward, predictions);
+      told_predictions.push_back(predictions);
       pending.reset();
     }
   }
