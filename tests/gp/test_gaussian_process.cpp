@@ -279,3 +279,27 @@ TEST(GaussianProcess, ExplicitBasisSpecialCases) {
   EXPECT_EQ(known.size(), 3);
   EXPECT_EQ(mixed.size(), 3);
 }
+
+// The prior's gap g: every observation's prior value is off by an error of its own, N(0, g), so g
+// joins the noise on the diagonal, and a prediction (a new policy) carries g too. Closed form with
+// two points, as above.
+TEST(GaussianProcess, GapVarianceJoinsTheDiagonalAndEveryPrediction) {
+  const double s = 0.01, g = 0.25, c = 0.5;
+  GaussianProcess gp(Kernel(KernelType::kSquaredExponentialArd, 1), s, {}, g);
+  EXPECT_EQ(gp.gap_variance(), g);
+  gp.add(v1(0.2), 1.0, c);
+  gp.add(v1(0.7), -0.5, c);
+  auto k = [](double a, double b) { return std::exp(-0.5 * (a - b) * (a - b)); };
+  const double k12 = k(0.2, 0.7), a = 1 + s + g, det = a * a - k12 * k12;
+  const double r1 = 1.0 - c, r2 = -0.5 - c, xs = 0.4, ks1 = k(xs, 0.2), ks2 = k(xs, 0.7);
+  const double w1 = (a * ks1 - k12 * ks2) / det, w2 = (-k12 * ks1 + a * ks2) / det;
+  const Prediction p = gp.predict(v1(xs), c);
+  EXPECT_NEAR(p.mean, c + w1 * r1 + w2 * r2, 1e-12);
+  EXPECT_NEAR(p.variance, 1.0 + g - (w1 * ks1 + w2 * ks2), 1e-12);
+  const double quad = (a * r1 * r1 - 2 * k12 * r1 * r2 + a * r2 * r2) / det;
+  EXPECT_NEAR(gp.log_likelihood(), -0.5 * quad - 0.5 * std::log(det) - std::log(2 * M_PI), 1e-12);
+  // The fit sees the same matrix: its diagonal holds g (extra_covariance, never fitted).
+  EXPECT_NEAR(gp.extra_covariance()(0, 0), g, 1e-15);
+  EXPECT_THROW(GaussianProcess(Kernel(KernelType::kSquaredExponentialArd, 1), s, {}, -1.0), InputError);
+  EXPECT_THROW(GaussianProcess(Kernel(KernelType::kSquaredExponentialArd, 1), s, {}, NAN), InputError);
+}

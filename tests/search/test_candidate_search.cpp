@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -193,4 +194,71 @@ TEST(CandidateSearch, ModelAverageEqualsItsDefinition) {
   acquisition::AcquisitionSpec ucb;
   ucb.kind = acquisition::AcquisitionKind::kUcb;
   EXPECT_THROW(search.maximize_average(pb.ptrs(), choice, ucb, offered, 1), InputError);
+}
+
+// A prior's model as a mixture of GPs (the gap values of bo::GapPrior): the pruned search finds
+// the maximiser of w_p + log sum_k w_pk EI_pk(i) that a plain scan computes, and a single
+// component of weight 1 is the plain search, bit for bit.
+TEST(CandidateSearch, MixtureOfGpsEqualsBruteForce) {
+  const int P = 3, N = 900;
+  Problem base = make_problem(3, N, P, 6, 21);
+  const std::vector<double> gaps{0.0, 0.3, 1.2};
+  std::vector<std::vector<gp::GaussianProcess>> mixtures(P);
+  Rng rng(5);
+  for (int p = 0; p < P; ++p)
+    for (double g : gaps) {
+      gp::GaussianProcess m(base.gps[p].kernel(), 1e-5, {}, g * g);
+      for (int j = 0; j < base.gps[p].size(); ++j)
+        m.add(base.gps[p].points().col(j), base.gps[p].rewards()[j], base.gps[p].prior_values()[j]);
+      mixtures[p].push_back(std::move(m));
+    }
+  std::vector<PriorModel> models(P);
+  for (int p = 0; p < P; ++p) {
+    std::vector<double> w{std::log(0.5), std::log(0.3), std::log(0.2)};
+    std::rotate(w.begin(), w.begin() + p, w.end());
+    for (auto& m : mixtures[p]) models[p].components.push_back(&m);
+    models[p].log_weights = w;
+  }
+  CandidateMask known(N, P);
+  for (Eigen::Index i = 0; i < known.size(); ++i) known(i) = rng.uniform() < 0.8;
+  CandidateSearch search(base.U, base.values, known);
+  const acquisition::PriorChoice choice{{0, 1, 2}, {-2.0, -1.0, -1.5}};
+  SearchResult ref;
+  ref.score = -INFINITY;
+  for (int c = 0; c < P; ++c)
+    for (int i = 0; i < N; ++i) {
+      if (!known(i, c)) continue;
+      double sum = 0;
+      for (std::size_t k = 0; k < gaps.size(); ++k) {
+        const gp::GaussianProcess& m = mixtures[c][k];
+        const gp::Prediction pr = m.predict(base.U.col(i), base.values(i, c));
+        sum += std::exp(models[c].log_weights[k]) *
+               acquisition::expected_improvement(pr.mean, std::sqrt(pr.variance), m.best_reward());
+      }
+      const double score = choice.log_weights[c] + std::log(sum);
+      if (score > ref.score) ref = {c, i, score, std::log(sum)};
+    }
+  for (int threads : {1, 2}) {
+    const SearchResult fast = search.maximize(models, choice, {}, known, threads);
+    EXPECT_EQ(fast.prior, ref.prior);
+    EXPECT_EQ(fast.candidate, ref.candidate);
+    EXPECT_NEAR(fast.score, ref.score, 1e-9 * std::abs(ref.score));
+    EXPECT_NEAR(fast.acquisition, ref.acquisition, 1e-9 * std::abs(ref.acquisition));
+  }
+  // The gap widens every component's predictive variance by g^2, which no observation reduces.
+  const gp::Prediction far = mixtures[0][2].predict(Vector::Constant(3, 40.0), 0.0);
+  EXPECT_NEAR(far.variance, base.gps[0].kernel().signal_variance() + 1.44, 1e-12);
+  // One component of weight 1 (log 0) is the plain search, to the last bit.
+  const SearchResult plain = search.maximize(base.ptrs(), choice, {}, known, 2);
+  const SearchResult single = search.maximize(single_models(base.ptrs()), choice, {}, known, 2);
+  EXPECT_EQ(plain.prior, single.prior);
+  EXPECT_EQ(plain.candidate, single.candidate);
+  EXPECT_EQ(plain.score, single.score);
+  // A model needs one weight per component; a mixture is searched by EI only.
+  std::vector<PriorModel> bad = models;
+  bad[1].log_weights.pop_back();
+  EXPECT_THROW(search.maximize(bad, choice, {}, known, 1), InputError);
+  acquisition::AcquisitionSpec ucb;
+  ucb.kind = acquisition::AcquisitionKind::kUcb;
+  EXPECT_THROW(search.maximize(models, choice, ucb, known, 1), InputError);
 }

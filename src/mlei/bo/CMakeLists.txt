@@ -1,1 +1,1 @@
-target_sources(mlei PRIVATE optimizer.cpp options_json.cpp)
+target_sources(mlei PRIVATE gap_prior.cpp optimizer.cpp options_json.cpp)

@@ -95,6 +95,12 @@ void Options::validate(int num_priors) const {
               std::to_string(num_priors) + " priors");
   for (double s : policy_spread) require(std::isfinite(s) && s >= 0, "BO: policy_spread must be finite and >= 0");
   require(std::isfinite(prediction_std) && prediction_std >= 0, "BO: prediction_std must be finite and >= 0");
+  gap.validate();
+  if (!gap.is_exact()) {
+    require(!ucb, "BO: the gap prior integrates the gap into EI; it cannot be used with UCB (use gap = exact)");
+    require(selection != acquisition::PriorSelection::kCombine,
+            "BO: the prior combination has no per-prior gap; use gap = exact with selection 'combine'");
+  }
 }
 
 Optimizer::Optimizer(Box space, std::vector<prior::PriorPtr> priors, Options options)
@@ -106,6 +112,8 @@ Optimizer::Optimizer(Box space, std::vector<prior::PriorPtr> priors, Options opt
           "BO: selection 'average' (model averaging) needs a finite candidate set");
   require(options_.selection != acquisition::PriorSelection::kCombine,
           "BO: selection 'combine' (prior combination) needs a finite candidate set");
+  require(options_.gap.is_exact(), "BO: the gap prior is integrated over finite candidate sets only so far; a "
+                                   "continuous search needs gap = exact");
   // A continuous prior's value at x is about the policy x itself: there is no other policy there.
   for (double s : options_.policy_spread)
     require(s == 0, "BO: policy_spread is for finite candidate sets whose priors hold their own policies");
@@ -170,11 +178,16 @@ Optimizer::Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> 
 
 void Optimizer::make_models() {
   options_.validate(static_cast<int>(priors_.size()));
+  components_ = options_.gap.size();
   for (const auto& p : priors_) {
     require(p != nullptr, "BO: a prior is null");
-    gps_.emplace_back(gp::Kernel(options_.kernel, space_.dim()), options_.noise_variance, options_.prior_scaling);
-    fits_.push_back(options_.fit);
-    gps_.back().set_hyperparameters(gp::initial_log_params(space_.dim(), options_.fit), options_.noise_variance);
+    for (double delta : options_.gap.stds) {
+      gps_.emplace_back(gp::Kernel(options_.kernel, space_.dim()), options_.noise_variance, options_.prior_scaling,
+                        delta * delta);
+      fits_.push_back(options_.fit);
+      gps_.back().set_hyperparameters(gp::initial_log_params(space_.dim(), options_.fit), options_.noise_variance);
+    }
+    gap_log_weights_.push_back(options_.gap.log_weights());
   }
 }
 
@@ -221,14 +234,61 @@ Vector Optimizer::combination_weights() const {
 }
 
 void Optimizer::set_signal_std(std::size_t p, double sf) {
-  fits_[p].initial_signal_std = sf;
-  gps_[p].set_hyperparameters(gp::initial_log_params(space_.dim(), fits_[p]), options_.noise_variance);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(components_); ++k) {
+    const std::size_t j = gp_index(p, k);
+    fits_[j].initial_signal_std = sf;
+    gps_[j].set_hyperparameters(gp::initial_log_params(space_.dim(), fits_[j]), options_.noise_variance);
+  }
+}
+
+const gp::GaussianProcess& Optimizer::model(int p) const {
+  const std::vector<double>& w = gap_log_weights(p);
+  const auto k = static_cast<int>(std::max_element(w.begin(), w.end()) - w.begin());  // the first maximum
+  return model(p, k);
+}
+
+const gp::GaussianProcess& Optimizer::model(int p, int k) const {
+  require(p >= 0 && p < static_cast<int>(priors_.size()) && k >= 0 && k < components_,
+          "BO: model(" + std::to_string(p) + ", " + std::to_string(k) + ") is not one of the " +
+              std::to_string(priors_.size()) + " priors x " + std::to_string(components_) + " gap values");
+  return gps_[gp_index(static_cast<std::size_t>(p), static_cast<std::size_t>(k))];
 }
 
 std::vector<const gp::GaussianProcess*> Optimizer::model_pointers() const {
+  require(components_ == 1, "BO: a prior's model is a mixture over its gaps here");
   std::vector<const gp::GaussianProcess*> out;
   for (const auto& g : gps_) out.push_back(&g);
   return out;
+}
+
+std::vector<search::PriorModel> Optimizer::prior_models() const {
+  std::vector<search::PriorModel> out(priors_.size());
+  for (std::size_t p = 0; p < priors_.size(); ++p) {
+    for (std::size_t k = 0; k < static_cast<std::size_t>(components_); ++k) out[p].components.push_back(&gps_[gp_index(p, k)]);
+    out[p].log_weights = gap_log_weights_[p];
+  }
+  return out;
+}
+
+std::vector<double> Optimizer::weigh_priors(Suggestion& s) {
+  const std::size_t P = priors_.size(), K = static_cast<std::size_t>(components_);
+  // Per gap value: every prior's log-likelihood, and its group's (the sum over the group).
+  std::vector<std::vector<double>> own(K, std::vector<double>(P)), pooled(K);
+  for (std::size_t k = 0; k < K; ++k) {
+    for (std::size_t p = 0; p < P; ++p) own[k][p] = gps_[gp_index(p, k)].log_likelihood();
+    pooled[k] = acquisition::pool_log_likelihoods(own[k], options_.likelihood_groups);
+  }
+  std::vector<double> group(P);
+  for (std::size_t p = 0; p < P; ++p) {
+    std::vector<double> of_own(K), of_group(K);
+    for (std::size_t k = 0; k < K; ++k) of_own[k] = own[k][p], of_group[k] = pooled[k][p];
+    s.log_likelihoods.push_back(integrate_gap(options_.gap, of_own).log_marginal);
+    const GapPosterior post = integrate_gap(options_.gap, of_group);
+    group[p] = post.log_marginal;
+    gap_log_weights_[p] = post.log_weights;
+    if (K > 1) s.gap_stds.push_back(post.mean_std);
+  }
+  return group;
 }
 
 Suggestion Optimizer::random_suggestion() {
@@ -310,10 +370,12 @@ Suggestion Optimizer::prior_best_suggestion() const {
 
 void Optimizer::fit_models() {
   if (fitted_ || !options_.fit_hyperparameters) return;
-  if (options_.share_hyperparameters) {
-    std::vector<gp::GaussianProcess*> all;
-    for (auto& g : gps_) all.push_back(&g);
-    gp::fit_shared_hyperparameters(all, fits_.front());
+  if (options_.share_hyperparameters) {  // one set per gap value, shared by the priors
+    for (std::size_t k = 0; k < static_cast<std::size_t>(components_); ++k) {
+      std::vector<gp::GaussianProcess*> all;
+      for (std::size_t p = 0; p < priors_.size(); ++p) all.push_back(&gps_[gp_index(p, k)]);
+      gp::fit_shared_hyperparameters(all, fits_[gp_index(0, k)]);
+    }
   } else {
     parallel_for(gps_.size(), options_.threads, [&](std::size_t p) { gp::fit_hyperparameters(gps_[p], fits_[p]); });
   }
@@ -331,9 +393,9 @@ Suggestion Optimizer::ask() {
     s = prior_best_suggestion();
   } else {
     fit_models();
-    for (const auto& g : gps_) s.log_likelihoods.push_back(g.log_likelihood());
-    // MLEI: log EI + w log-likelihood (of the prior's group when priors are pooled)
-    std::vector<double> weights = acquisition::pool_log_likelihoods(s.log_likelihoods, options_.likelihood_groups);
+    // MLEI: log EI + w log-likelihood (of the prior's group when priors are pooled), the gap
+    // integrated out of both
+    std::vector<double> weights = weigh_priors(s);
     for (double& w : weights) w *= options_.likelihood_weight;
     Rng rng(options_.seed, {kSelection, static_cast<std::uint64_t>(observations())});
     acquisition::PriorChoice choice =
@@ -343,7 +405,7 @@ Suggestion Optimizer::ask() {
       auto search = [&](const search::CandidateMask& offered) {
         switch (options_.selection) {
           case acquisition::PriorSelection::kAverage:
-            return candidates_->maximize_average(model_pointers(), choice, options_.acquisition, offered,
+            return candidates_->maximize_average(prior_models(), choice, options_.acquisition, offered,
                                                  options_.threads);
           case acquisition::PriorSelection::kCombine: {
             // The gait run at a candidate is the one of the prior the data weigh most, with the
@@ -356,7 +418,7 @@ Suggestion Optimizer::ask() {
                                                   gait_variance, options_.acquisition, offered, options_.threads);
           }
           default:
-            return candidates_->maximize(model_pointers(), choice, options_.acquisition, offered, options_.threads);
+            return candidates_->maximize(prior_models(), choice, options_.acquisition, offered, options_.threads);
         }
       };
       r = search(offered_);
@@ -428,8 +490,9 @@ void Optimizer::tell(const Vector& x, double reward, const std::vector<double>& 
   // All GPs or none: a GP that fails to add the point is rolled back with the others.
   Vector u = space_.to_unit(x);
   std::vector<gp::GaussianProcess> updated = gps_;
-  for (std::size_t p = 0; p < updated.size(); ++p)
-    updated[p].add(u, reward / unit_, prior_values[p].value, prior_values[p].variance);
+  for (std::size_t p = 0; p < priors_.size(); ++p)
+    for (std::size_t k = 0; k < static_cast<std::size_t>(components_); ++k)
+      updated[gp_index(p, k)].add(u, reward / unit_, prior_values[p].value, prior_values[p].variance);
   if (combined_) {
     // The mixture models a candidate, not one policy: the gait run differs from it by the spread
     // of policies within a candidate (the running prior's, or their mean for an unasked point),

@@ -21,6 +21,7 @@
 
 #include "mlei/acquisition/acquisition.hpp"
 #include "mlei/acquisition/prior_selection.hpp"
+#include "mlei/bo/gap_prior.hpp"
 #include "mlei/bo/trace.hpp"
 #include "mlei/core/box.hpp"
 #include "mlei/gp/fit.hpp"
@@ -28,6 +29,7 @@
 #include "mlei/prior/prior.hpp"
 #include "mlei/search/box_search.hpp"
 #include "mlei/search/candidate_search.hpp"
+#include "mlei/search/prior_model.hpp"
 
 namespace mlei::bo {
 
@@ -96,6 +98,13 @@ struct Options {
   /// around the prior's true value for that policy: 0 (the default) takes it as exact (the policy
   /// simulated in the very simulator that made the prior); across a reality gap, the gap's size.
   double prediction_std = 0.0;
+  /// How far the priors are trusted (bo/gap_prior.hpp): each value a prior gives (at a candidate,
+  /// at an observation, a told prediction) is its prediction of that policy's reward up to a gap
+  /// delta per policy, delta integrated out over this hyper-prior, one delta per likelihood group
+  /// (each prior alone without groups), in reward_unit. MLEI weighs each prior by the marginal
+  /// likelihood and uses the EI of the matching posterior mixture. exact() (delta = 0) is the
+  /// paper's model. Not with UCB, the prior combination or a continuous search (yet).
+  GapPrior gap = GapPrior::exact();
   /// PriorSelection::kCombine (finite candidate sets, EI): one GP whose mean is sum_p w_p P_p(x) + c,
   /// with w_p ~ N(1/P, s_w^2) and c ~ N(0, s_c^2) integrated out (Rasmussen & Williams 2.7). A
   /// prior's value at a candidate it does not know is its imputation (Prior::value_at), whose
@@ -170,7 +179,12 @@ class Optimizer {
   /// The GP of prior p, with the hyper-parameters of the last ask().
   /// Its data, predictions and log-likelihood are in reward_unit() (so are a suggestion's
   /// acquisition, score and log-likelihoods, except the first trial's prior prediction).
-  const gp::GaussianProcess& model(int p) const { return gps_.at(static_cast<std::size_t>(p)); }
+  /// With a gap prior of several values, the GP of prior p under its most probable gap at the last
+  /// ask() (the first value before any); model(p, k) is its GP under gap value k.
+  const gp::GaussianProcess& model(int p) const;
+  const gp::GaussianProcess& model(int p, int k) const;
+  /// log p(delta_k | data) of prior p's group at the last ask() (the hyper-prior before any).
+  const std::vector<double>& gap_log_weights(int p) const { return gap_log_weights_.at(static_cast<std::size_t>(p)); }
   /// PriorSelection::kCombine's GP (its prior values are the mixture's mean, its features every
   /// prior's value and 1); null for the other selections.
   const gp::GaussianProcess* combined_model() const { return combined_ ? &*combined_ : nullptr; }
@@ -191,14 +205,21 @@ class Optimizer {
   void fit_models();
   void withdraw(const Suggestion& s);
   void set_signal_std(std::size_t prior, double signal_std);
-  std::vector<const gp::GaussianProcess*> model_pointers() const;
+  std::vector<const gp::GaussianProcess*> model_pointers() const;  // one GP per prior (an exact gap)
+  std::vector<search::PriorModel> prior_models() const;             // every prior's mixture over its gaps
+  /// After the fit: every prior's log-likelihood (marginal over its gap) and its group's, and the
+  /// gaps' posteriors, into the suggestion and gap_log_weights_. Returns the groups' log marginals.
+  std::vector<double> weigh_priors(Suggestion& s);
+  std::size_t gp_index(std::size_t p, std::size_t k) const { return p * static_cast<std::size_t>(components_) + k; }
 
   Box space_;
   std::vector<prior::PriorPtr> priors_;
   Options options_;
   double unit_ = 1.0;
-  std::vector<gp::GaussianProcess> gps_;
-  std::vector<gp::FitOptions> fits_;  // per GP: the fit options with that GP's initial sigma_f
+  int components_ = 1;                  // the gap prior's values: GPs per prior
+  std::vector<gp::GaussianProcess> gps_;  // prior-major: prior p's GP under gap value k is gps_[p K + k]
+  std::vector<gp::FitOptions> fits_;    // per GP: the fit options with that GP's initial sigma_f
+  std::vector<std::vector<double>> gap_log_weights_;  // per prior: log p(delta_k | data) at the last ask
   std::optional<search::CandidateSearch> candidates_;
   Matrix candidate_x_;             // candidates in the space's units
   search::CandidateMask offered_;  // N x P: known and, by the repeat rule, not yet evaluated

@@ -76,6 +76,14 @@ const std::vector<Field>& fields() {
                     "sd of a prediction told with a tell around the prior's true value for that policy, in reward "
                     "units (0: exact)",
                     [](Options& o) -> double& { return o.prediction_std; }),
+      plain<std::vector<double>>(
+          "gap_stds",
+          "the gap prior: the values of each prior's (each likelihood group's) gap delta, integrated out, in "
+          "reward_unit ([0]: every prior exact, the paper; [0, 0.25, 0.5, 1, 2]: learned from the trials)",
+          [](Options& o) -> std::vector<double>& { return o.gap.stds; }),
+      plain<std::vector<double>>("gap_weights",
+                                 "the gap prior's probabilities, one per gap_stds value (empty: uniform)",
+                                 [](Options& o) -> std::vector<double>& { return o.gap.weights; }),
       plain<double>("combination_weight_std",
                     "selection=combine: sd s_w of each prior's weight w_p ~ N(1/P, s_w^2), integrated out",
                     [](Options& o) -> double& { return o.combination_weight_std; }),

@@ -14,6 +14,9 @@ struct Suggestion {
   double acquisition = 0;  ///< log EI (or UCB) of x under that prior; the prior's value for a prior-best first trial
   double score = 0;        ///< acquisition + the prior's log weight (MLEI: w x its log-likelihood, or its group's)
   std::vector<double> log_likelihoods;  ///< every prior's log-likelihood (empty for random trials)
+  /// With a gap prior (Options::gap) of several values: every prior's posterior mean gap, in the
+  /// models' unit (Optimizer::reward_unit()); empty otherwise and for random and first trials.
+  std::vector<double> gap_stds;
   bool random = false;
   bool repeat = false;  ///< every new pair was exhausted: an evaluated one was proposed again
   double seconds = 0;   ///< wall time of ask()

@@ -29,9 +29,10 @@ double cholesky_with_jitter(const Matrix& K, Matrix& L) {
   throw NumericalError("GP: kernel matrix is not positive definite even with jitter " + std::to_string(jitter / 10));
 }
 
-GaussianProcess::GaussianProcess(Kernel kernel, double noise_variance, PriorScaling scaling)
-    : kernel_(std::move(kernel)), noise_(noise_variance), scaling_(scaling), X_(kernel_.dim(), 0) {
+GaussianProcess::GaussianProcess(Kernel kernel, double noise_variance, PriorScaling scaling, double gap_variance)
+    : kernel_(std::move(kernel)), noise_(noise_variance), scaling_(scaling), gap_(gap_variance), X_(kernel_.dim(), 0) {
   require(std::isfinite(noise_variance) && noise_variance >= 0, "GP: noise variance must be finite and >= 0");
+  require(std::isfinite(gap_variance) && gap_variance >= 0, "GP: the prior's gap variance must be finite and >= 0");
   require(std::isfinite(scaling.scale_std) && scaling.scale_std >= 0 && std::isfinite(scaling.offset_std) &&
               scaling.offset_std >= 0,
           "GP: the prior scaling's standard deviations must be finite and >= 0");
@@ -74,6 +75,7 @@ Vector GaussianProcess::basis_weight_shift() const {
 Matrix GaussianProcess::extra_covariance() const {
   Matrix C = basis_cross(H_);
   C.diagonal() += extra_;
+  C.diagonal().array() += gap_;
   return C;
 }
 
@@ -121,7 +123,8 @@ void GaussianProcess::add_point(const Vector& u, double reward, double prior_val
   bool extended = false;
   if (jitter_ == 0) {
     Vector k = kernel_.cross(X_, u).col(0) + basis_cross(features.transpose()).col(0);
-    double kxx = kernel_.signal_variance() + features.dot(basis_var_.cwiseProduct(features)) + noise_ + prior_variance;
+    double kxx =
+        kernel_.signal_variance() + features.dot(basis_var_.cwiseProduct(features)) + noise_ + prior_variance + gap_;
     Vector l = n > 0 ? Vector(L_.triangularView<Eigen::Lower>().solve(k)) : Vector();
     double d2 = kxx - l.squaredNorm();
     // A new point (nearly) equal to an old one makes d2 ~ 0: refactorise with jitter instead.
@@ -229,7 +232,7 @@ void GaussianProcess::predict_impl(const Eigen::Ref<const Matrix>& Pt, const Eig
   const Eigen::Index n = size();
   const bool basis = basis_var_.size() > 0;
   mean = prior_values.array();
-  variance = Eigen::ArrayXd::Constant(Pt.rows(), kernel_.signal_variance());
+  variance = Eigen::ArrayXd::Constant(Pt.rows(), kernel_.signal_variance() + gap_);
   if (basis) variance += (features.array().square().matrix() * basis_var_).array();
   if (n == 0) return;
   // Scratch per thread: the searches call this for every block of candidates of every prior.

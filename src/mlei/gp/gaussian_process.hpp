@@ -20,6 +20,14 @@
 // h = [P, 1], B = diag(s_a^2, s_b^2); a mixture of priors (bo's PriorSelection::kCombine) has
 // h = [P_1, ..., P_K, 1].
 //
+// The prior's gap (optional): each value the prior gives, at an observation or at a candidate, is
+// taken as a prediction of that one policy's reward with an independent error e ~ N(0, g) on top
+// of the smooth residual, y = P(x) + f(x) + e. A simulator's prediction for a robot is off by
+// such an error per policy (the reality gap scrambles the gaits' ranking, it is not a smooth
+// function of the descriptor). It adds g to the kernel matrix's diagonal, and to every predicted
+// variance: a candidate is a new policy whose error nothing observed has told. g = 0 (the default)
+// is the paper's model; bo::Optimizer integrates g out over a hyper-prior (bo::GapPrior).
+//
 // Inputs are points of the unit cube (the bo layer maps the search space there). The GP does not
 // hold the prior: the caller (bo::Optimizer, which owns the priors) gives the prior's value, and
 // its uncertainty, with each observation and prediction point, in whatever coordinates the prior
@@ -33,7 +41,7 @@ namespace mlei::gp {
 
 struct Prediction {
   double mean;
-  double variance;  ///< of the latent f (without observation noise), >= 0
+  double variance;  ///< of the latent f plus the prior's gap (without observation noise), >= 0
 };
 
 /// The prior's uncertain scale and offset (see above); zero (the default) is the paper's exact
@@ -51,7 +59,8 @@ class GaussianProcess {
  public:
   /// `noise_variance` is sigma_n^2 added to the diagonal. The paper's value 1e-5 is what its
   /// code (Limbo) adds to the diagonal.
-  GaussianProcess(Kernel kernel, double noise_variance = 1e-5, PriorScaling scaling = {});
+  /// `gap_variance` is g, the variance of the prior's error at one policy (above; 0: none).
+  GaussianProcess(Kernel kernel, double noise_variance = 1e-5, PriorScaling scaling = {}, double gap_variance = 0.0);
   /// A GP with explicit basis functions (see above): one variance >= 0 per feature; every add()
   /// and prediction then gives its points' features.
   static GaussianProcess with_basis(Kernel kernel, double noise_variance, Vector basis_variances);
@@ -61,6 +70,7 @@ class GaussianProcess {
   const Kernel& kernel() const { return kernel_; }
   double noise_variance() const { return noise_; }
   const PriorScaling& prior_scaling() const { return scaling_; }
+  double gap_variance() const { return gap_; }
   /// Whether the caller gives the features (with_basis) rather than the prior scaling deriving them.
   bool explicit_basis() const { return explicit_basis_; }
 
@@ -100,8 +110,9 @@ class GaussianProcess {
   const Vector& prior_values() const { return p_; }
   /// The extra variance of each observation (the prior's uncertainty there; zeros normally).
   const Vector& extra_variances() const { return extra_; }
-  /// What the kernel matrix has beyond gram + noise: diag(extra variances) + the basis functions'
-  /// H B H^T (the prior scaling's s_a^2 p p^T + s_b^2), fixed while the hyper-parameters are fitted.
+  /// What the kernel matrix has beyond gram + noise: diag(extra variances + the gap variance) + the
+  /// basis functions' H B H^T (the prior scaling's s_a^2 p p^T + s_b^2), fixed while the
+  /// hyper-parameters are fitted.
   Matrix extra_covariance() const;
   /// The posterior mean of the basis weights minus their prior mean, B H^T K^-1 r (q values; R&W
   /// eq. 2.41 written with the full covariance K): how far the data moved each weight.
@@ -129,6 +140,7 @@ class GaussianProcess {
   Kernel kernel_;
   double noise_;
   PriorScaling scaling_;
+  double gap_ = 0;
   bool explicit_basis_ = false;
   Vector basis_var_;  // q
   double jitter_ = 0;

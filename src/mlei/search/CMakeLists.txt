@@ -1,1 +1,1 @@
-target_sources(mlei PRIVATE candidate_search.cpp box_search.cpp)
+target_sources(mlei PRIVATE candidate_search.cpp box_search.cpp prior_model.cpp)

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "mlei/acquisition/expected_improvement.hpp"
+#include "mlei/core/log_sum_exp.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/core/parallel.hpp"
 
@@ -39,7 +40,8 @@ void raise_to(std::atomic<double>& target, double value) {
 struct PriorBound {
   double best = kNegInf;
   // Bound of log EI over every candidate: mu <= max prior + k_max |alpha|_1 since |k_i| <= k_max
-  // (sf^2, plus the scaling's s_a^2 |p| |p_i| + s_b^2), and sigma^2 <= sf^2 + s_a^2 p^2 + s_b^2.
+  // (sf^2, plus the scaling's s_a^2 |p| |p_i| + s_b^2), and sigma^2 <= sf^2 + g + s_a^2 p^2 + s_b^2
+  // (g the prior's gap variance, which no observation reduces).
   // A prior whose bound plus weight is below the running best is skipped whole.
   double log_ei_bound = std::numeric_limits<double>::infinity();
 };
@@ -52,10 +54,33 @@ PriorBound bound_of(const gp::GaussianProcess& gp, double max_prior, double max_
   const double max_abs_observed = gp.size() > 0 ? gp.prior_values().cwiseAbs().maxCoeff() : 0.0;
   const double k_max = sf2 + scaling.covariance(max_abs_prior, max_abs_observed);
   const double max_mean = max_prior + k_max * gp.alpha().lpNorm<1>();
-  const double max_sigma = std::sqrt(sf2 + scaling.covariance(max_abs_prior, max_abs_prior));
+  const double max_sigma = std::sqrt(sf2 + gp.gap_variance() + scaling.covariance(max_abs_prior, max_abs_prior));
   f.log_ei_bound = std::log(std::max(max_mean - xi - f.best, 0.0) + 0.3989422804014327 * max_sigma);
   f.log_ei_bound += 1e-9 * (1.0 + std::abs(f.log_ei_bound));
   return f;
+}
+
+// log-sum-exp over a model's components of log w_k + log EI_k (or of the EI bound, `bound`), per
+// candidate of a block; with one component of weight log 1 = 0, that component's value bit for bit.
+Eigen::ArrayXd mixture_log_ei(const PriorModel& model, const std::vector<Eigen::ArrayXd>& mean,
+                              const std::vector<Eigen::ArrayXd>& sigma, double best, double xi, bool bound) {
+  const std::size_t K = model.components.size();
+  auto one = [&](std::size_t k) -> Eigen::ArrayXd {
+    if (bound) return acquisition::log_expected_improvement_bound(mean[k], sigma[k], best, xi) + model.log_weights[k];
+    Eigen::ArrayXd v(mean[k].size());
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+      v[i] = acquisition::log_expected_improvement(mean[k][i], sigma[k][i], best, xi);
+    return v + model.log_weights[k];
+  };
+  if (K == 1) return one(0);
+  std::vector<Eigen::ArrayXd> terms;
+  for (std::size_t k = 0; k < K; ++k) terms.push_back(one(k));
+  Eigen::ArrayXd top = terms[0];
+  for (std::size_t k = 1; k < K; ++k) top = top.max(terms[k]);
+  Eigen::ArrayXd sum = Eigen::ArrayXd::Zero(top.size());
+  for (std::size_t k = 0; k < K; ++k) sum += (terms[k] - top).exp();
+  // A candidate where every component's EI is 0 stays -inf (top - top would be NaN).
+  return (top == kNegInf).select(top, top + sum.log());
 }
 
 }  // namespace
@@ -85,18 +110,36 @@ CandidateSearch::CandidateSearch(Matrix U, Matrix prior_values, CandidateMask kn
 SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProcess*>& gps,
                                        const acquisition::PriorChoice& choice, const acquisition::AcquisitionSpec& acq,
                                        const CandidateMask& offered, int threads) const {
+  return maximize(single_models(gps), choice, acq, offered, threads);
+}
+
+SearchResult CandidateSearch::maximize(const std::vector<PriorModel>& models, const acquisition::PriorChoice& choice,
+                                       const acquisition::AcquisitionSpec& acq, const CandidateMask& offered,
+                                       int threads) const {
   require(!choice.priors.empty(), "candidate search: no prior to search");
-  require(static_cast<Eigen::Index>(gps.size()) == prior_values_.cols(),
-          "candidate search: one GP per prior is needed");
+  require(static_cast<Eigen::Index>(models.size()) == prior_values_.cols(),
+          "candidate search: one model per prior is needed");
   require(offered.rows() == known_.rows() && offered.cols() == known_.cols(),
           "candidate search: the mask of offered candidates must be candidates x priors");
   const int positions = static_cast<int>(choice.priors.size());
-  std::vector<PriorBound> bounds(positions);
+  // Per position, each component's bound and the mixture's: log-sum-exp of weight + bound.
+  std::vector<std::vector<PriorBound>> bounds(positions);
+  std::vector<double> mixture_bound(positions);
   for (int c = 0; c < positions; ++c) {
     int p = choice.priors[c];
-    require(p >= 0 && p < static_cast<int>(gps.size()), "candidate search: prior index out of range");
-    bounds[c] = bound_of(*gps[p], prior_max_[static_cast<std::size_t>(p)], prior_abs_max_[static_cast<std::size_t>(p)],
-                         acq.ei_jitter);
+    require(p >= 0 && p < static_cast<int>(models.size()), "candidate search: prior index out of range");
+    const PriorModel& m = models[static_cast<std::size_t>(p)];
+    require(!m.components.empty() && m.components.size() == m.log_weights.size(),
+            "candidate search: a prior's model needs one log weight per component");
+    require(acq.kind == acquisition::AcquisitionKind::kEi || m.components.size() == 1,
+            "candidate search: a mixture of GPs is searched by EI, not UCB");
+    std::vector<double> terms;
+    for (std::size_t k = 0; k < m.components.size(); ++k) {
+      bounds[c].push_back(bound_of(*m.components[k], prior_max_[static_cast<std::size_t>(p)],
+                                   prior_abs_max_[static_cast<std::size_t>(p)], acq.ei_jitter));
+      terms.push_back(m.log_weights[k] + bounds[c].back().log_ei_bound);
+    }
+    mixture_bound[c] = log_sum_exp(terms);
   }
   const long N = size();
   const long blocks = (N + kBlock - 1) / kBlock;
@@ -113,22 +156,26 @@ SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProce
     const long start = static_cast<long>(task % static_cast<std::size_t>(blocks)) * kBlock;
     const long len = std::min(kBlock, N - start);
     const int p = choice.priors[c];
-    const gp::GaussianProcess& gp = *gps[p];
-    const PriorBound& f = bounds[c];
+    const PriorModel& model = models[static_cast<std::size_t>(p)];
+    const std::size_t K = model.components.size();
     const double w = choice.log_weights[c];
     Best& best = local[task];
     best.position = c;
-    if (acq.kind == acquisition::AcquisitionKind::kEi && w + f.log_ei_bound < threshold.load(std::memory_order_relaxed))
+    if (acq.kind == acquisition::AcquisitionKind::kEi && w + mixture_bound[c] < threshold.load(std::memory_order_relaxed))
       return;
     const auto offers = offered.col(p).segment(start, len);
     if (!offers.any()) return;
 
-    Eigen::ArrayXd mean, sigma;  // sigma holds the variance until its square root is taken in place
-    gp.predict_rows(Ut_.middleRows(start, len), prior_values_.col(p).segment(start, len), mean, sigma);
-    sigma = sigma.sqrt();
+    // Per component: the posterior (sigma holds the variance until its square root is taken in place).
+    std::vector<Eigen::ArrayXd> mean(K), sigma(K);
+    for (std::size_t k = 0; k < K; ++k) {
+      model.components[k]->predict_rows(Ut_.middleRows(start, len), prior_values_.col(p).segment(start, len), mean[k],
+                                        sigma[k]);
+      sigma[k] = sigma[k].sqrt();
+    }
 
     if (acq.kind == acquisition::AcquisitionKind::kUcb) {
-      const Eigen::ArrayXd ucb = offers.select(mean + acq.ucb_kappa * sigma, kNegInf);
+      const Eigen::ArrayXd ucb = offers.select(mean[0] + acq.ucb_kappa * sigma[0], kNegInf);
       Eigen::Index i = 0;
       while (!offers[i]) ++i;
       for (Eigen::Index j = i + 1; j < len; ++j)
@@ -136,7 +183,8 @@ SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProce
       best = {w + ucb[i], ucb[i], c, start + static_cast<long>(i)};
       return;
     }
-    Eigen::ArrayXd bound = acquisition::log_expected_improvement_bound(mean, sigma, f.best, acq.ei_jitter) + w;
+    const double incumbent = model.data().best_reward();
+    Eigen::ArrayXd bound = mixture_log_ei(model, mean, sigma, incumbent, acq.ei_jitter, true) + w;
     // A relative margin covers rounding: the bound is tight in the far tail, and it is computed
     // differently from the exact value. A candidate not offered gets NaN, which no test passes.
     bound += 1e-9 * (1.0 + bound.abs());
@@ -146,8 +194,12 @@ SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProce
     while (!offers[first]) ++first;
     for (Eigen::Index i = first + 1; i < len; ++i)
       if (bound[i] > bound[first]) first = i;
+    std::vector<double> terms(K);
     auto score_one = [&](Eigen::Index i) {
-      double a = acquisition::log_expected_improvement(mean[i], sigma[i], f.best, acq.ei_jitter);
+      for (std::size_t k = 0; k < K; ++k)
+        terms[k] = model.log_weights[k] +
+                   acquisition::log_expected_improvement(mean[k][i], sigma[k][i], incumbent, acq.ei_jitter);
+      const double a = log_sum_exp(terms);
       Best b{w + a, a, c, start + static_cast<long>(i)};
       if (b.beats(best)) best = b;
     };
@@ -176,31 +228,46 @@ SearchResult CandidateSearch::maximize_average(const std::vector<const gp::Gauss
                                                const acquisition::PriorChoice& choice,
                                                const acquisition::AcquisitionSpec& acq, const CandidateMask& offered,
                                                int threads) const {
+  return maximize_average(single_models(gps), choice, acq, offered, threads);
+}
+
+SearchResult CandidateSearch::maximize_average(const std::vector<PriorModel>& models,
+                                               const acquisition::PriorChoice& choice,
+                                               const acquisition::AcquisitionSpec& acq, const CandidateMask& offered,
+                                               int threads) const {
   require(acq.kind == acquisition::AcquisitionKind::kEi, "candidate search: model averaging averages EI, not UCB");
   require(!choice.priors.empty(), "candidate search: no prior to search");
   require(offered.rows() == known_.rows() && offered.cols() == known_.cols(),
           "candidate search: the mask of offered candidates must be candidates x priors");
   const long N = size();
   const auto P = choice.priors.size();
-  for (int p : choice.priors)
-    require(p >= 0 && p < static_cast<int>(gps.size()), "candidate search: prior index out of range");
+  for (int p : choice.priors) {
+    require(p >= 0 && p < static_cast<int>(models.size()), "candidate search: prior index out of range");
+    const PriorModel& m = models[static_cast<std::size_t>(p)];
+    require(!m.components.empty() && m.components.size() == m.log_weights.size(),
+            "candidate search: a prior's model needs one log weight per component");
+  }
   // log(w_p EI_p(i)) for every prior of the choice and every candidate it knows (-inf elsewhere).
   Matrix scores = Matrix::Constant(N, static_cast<Eigen::Index>(P), kNegInf);
   parallel_for(P, threads, [&](std::size_t c) {
     const int p = choice.priors[c];
-    const gp::GaussianProcess& gp = *gps[static_cast<std::size_t>(p)];
-    const double best = gp.best_reward();
+    const PriorModel& model = models[static_cast<std::size_t>(p)];
+    const std::size_t K = model.components.size();
+    const double best = model.data().best_reward();
     for (long start = 0; start < N; start += kBlock) {
       const long len = std::min(kBlock, N - start);
       const auto knows = known_.col(p).segment(start, len);
       if (!knows.any()) continue;
-      Eigen::ArrayXd mean, sigma;
-      gp.predict_rows(Ut_.middleRows(start, len), prior_values_.col(p).segment(start, len), mean, sigma);
-      sigma = sigma.sqrt();
+      std::vector<Eigen::ArrayXd> mean(K), sigma(K);
+      for (std::size_t k = 0; k < K; ++k) {
+        model.components[k]->predict_rows(Ut_.middleRows(start, len), prior_values_.col(p).segment(start, len),
+                                          mean[k], sigma[k]);
+        sigma[k] = sigma[k].sqrt();
+      }
+      const Eigen::ArrayXd log_ei = mixture_log_ei(model, mean, sigma, best, acq.ei_jitter, false);
       for (long i = 0; i < len; ++i) {
         if (!knows[i]) continue;
-        scores(start + i, static_cast<Eigen::Index>(c)) =
-            choice.log_weights[c] + acquisition::log_expected_improvement(mean[i], sigma[i], best, acq.ei_jitter);
+        scores(start + i, static_cast<Eigen::Index>(c)) = choice.log_weights[c] + log_ei[i];
       }
     }
   });

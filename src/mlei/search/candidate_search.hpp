@@ -17,6 +17,7 @@
 #include "mlei/acquisition/prior_selection.hpp"
 #include "mlei/core/types.hpp"
 #include "mlei/gp/gaussian_process.hpp"
+#include "mlei/search/prior_model.hpp"
 #include "mlei/search/search_result.hpp"
 
 namespace mlei::search {
@@ -41,6 +42,10 @@ class CandidateSearch {
   /// no prior of the choice offers any candidate.
   SearchResult maximize(const std::vector<const gp::GaussianProcess*>& gps, const acquisition::PriorChoice& choice,
                         const acquisition::AcquisitionSpec& acq, const CandidateMask& offered, int threads) const;
+  /// The same with each prior's model a mixture of GPs (prior_model.hpp; EI only when a model has
+  /// several components): the score of (p, i) is the choice's log weight + log sum_k w_k EI_k(i).
+  SearchResult maximize(const std::vector<PriorModel>& models, const acquisition::PriorChoice& choice,
+                        const acquisition::AcquisitionSpec& acq, const CandidateMask& offered, int threads) const;
   /// Model averaging (PriorSelection::kAverage, EI only): the candidate maximising the EI averaged
   /// over the priors of the choice that know it, each weighted by exp(log weight), i.e. log of
   /// sum_p w_p EI_p(i) / sum_p w_p over the p knowing i; only candidates some prior offers compete,
@@ -49,6 +54,10 @@ class CandidateSearch {
   SearchResult maximize_average(const std::vector<const gp::GaussianProcess*>& gps,
                                 const acquisition::PriorChoice& choice, const acquisition::AcquisitionSpec& acq,
                                 const CandidateMask& offered, int threads) const;
+  /// The same over mixtures: each prior's EI is its mixture's.
+  SearchResult maximize_average(const std::vector<PriorModel>& models, const acquisition::PriorChoice& choice,
+                                const acquisition::AcquisitionSpec& acq, const CandidateMask& offered,
+                                int threads) const;
   /// Prior combination (PriorSelection::kCombine, EI only): one GP `gp` made with_basis, with
   /// each candidate's prior mean (N), features (N x q) and extra variance (N, the imputations').
   /// A candidate competes if some prior offers it, and is run with the gait of the offering prior

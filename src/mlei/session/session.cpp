@@ -294,6 +294,9 @@ struct Session::State {
     json t = {{"id", id}, {"x", to_vector(s.x)}, {"random", s.random}};
     t["prior"] = s.prior >= 0 ? json(priors[static_cast<std::size_t>(s.prior)]->name()) : json(nullptr);
     t["prior_index"] = s.prior;
+    // What the trials taught of the chosen prior's gap (bo::GapPrior): its posterior mean, in rewards.
+    if (s.prior >= 0 && !s.gap_stds.empty())
+      t["gap"] = s.gap_stds[static_cast<std::size_t>(s.prior)] * optimizer->reward_unit();
     if (!maps.empty() && s.candidate >= 0) {
       const std::size_t cell = cells[static_cast<std::size_t>(s.candidate)];
       t["cell"] = cell;
