@@ -5,9 +5,9 @@
 usage: plot_reality_gap.py TRIALS_CSV OUT_STEM
 
 One panel per robot (rear leg removed, rear leg shortened): box plots of the best distance walked
-after the last trial, EI with the intact robot's map against MLEI over all the maps, with MLEI's
-two-sided Mann-Whitney p-value (from setup.json next to the CSV) as stars; and the median best
-distance per trial. Writes OUT_STEM.png and OUT_STEM.svg.
+after the last trial of every variant the CSV holds (EI with the intact robot's map, MLEI's
+models), with the two-sided Mann-Whitney p-value of mlei against EI (from setup.json next to the
+CSV) as stars; and the median best distance per trial. Writes OUT_STEM.png and OUT_STEM.svg.
 """
 import csv
 import json
@@ -20,7 +20,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-COLORS = {"ei-intact": "#1f77b4", "mlei": "#d62728"}
+# The variants in the order `mlei hexapod reality-gap --help` lists them; others follow, grey.
+COLORS = {"ei-intact": "#1f77b4", "mlei-map": "#9467bd", "mlei-exact": "#ff7f0e", "mlei": "#d62728"}
 TITLES = {"rear-leg-removed": "rear leg removed (among the priors)",
           "rear-leg-shortened": "rear leg shortened (not among them)"}
 
@@ -51,28 +52,30 @@ def main(argv):
     setup_path = trials.parent / "setup.json"
     tests = json.loads(setup_path.read_text())["tests"] if setup_path.exists() else {}
     conditions = sorted({c for c, _ in best}, key=lambda c: list(TITLES).index(c) if c in TITLES else 99)
-    variants = ["ei-intact", "mlei"]
-    fig, axes = plt.subplots(2, len(conditions), figsize=(5 * len(conditions), 7), squeeze=False)
+    present = {v for _, v in best}
+    variants = [v for v in COLORS if v in present] + sorted(present - set(COLORS))
+    fig, axes = plt.subplots(2, len(conditions), figsize=(6 * len(conditions), 7), squeeze=False)
     for col, cond in enumerate(conditions):
         last = [best[(cond, v)][:, -1] for v in variants]
         ax = axes[0][col]
         box = ax.boxplot(last, labels=variants, patch_artist=True, widths=0.5)
         for patch, v in zip(box["boxes"], variants):
-            patch.set_facecolor(COLORS[v])
+            patch.set_facecolor(COLORS.get(v, "#7f7f7f"))
             patch.set_alpha(0.6)
         trials_run = best[(cond, variants[0])].shape[1]
         note = ""
         for t in tests.get(cond, []):
-            if t["trial"] == trials_run:
-                note = f"MLEI vs EI: {stars(t['p_value'])} (p = {t['p_value']:.2g})"
+            if t["trial"] == trials_run and t.get("baseline", "ei-intact") == "ei-intact":
+                note = f"mlei vs EI: {stars(t['p_value'])} (p = {t['p_value']:.2g})"
         ax.set_title(f"{TITLES.get(cond, cond)}\n{note}", fontsize=10)
         ax.set_ylabel(f"best distance after {trials_run} trials (m)")
         ax = axes[1][col]
         for v in variants:
             b = best[(cond, v)]
             x = np.arange(1, b.shape[1] + 1)
-            ax.plot(x, np.median(b, axis=0), color=COLORS[v], label=v)
-            ax.fill_between(x, np.percentile(b, 25, axis=0), np.percentile(b, 75, axis=0), color=COLORS[v], alpha=0.2)
+            color = COLORS.get(v, "#7f7f7f")
+            ax.plot(x, np.median(b, axis=0), color=color, label=v)
+            ax.fill_between(x, np.percentile(b, 25, axis=0), np.percentile(b, 75, axis=0), color=color, alpha=0.15)
         ax.set_xlabel("trial")
         ax.set_ylabel("best distance so far (m), median and quartiles")
         ax.legend()

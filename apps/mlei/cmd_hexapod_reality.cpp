@@ -57,13 +57,14 @@ struct GapArgs {
   std::string out = "results/hexapod_reality_gap";
   std::size_t gap_gaits = 200;
   std::string reward_unit = bo::to_string(experiments::RealityGapOptions{}.reward_unit);
-  std::string gait_evidence = experiments::to_string(experiments::RealityGapOptions{}.gait_evidence);
+  std::vector<double> gap_stds = experiments::RealityGapOptions{}.gap.stds;
+  std::vector<double> gap_weights;
   bool no_plots = false, quiet = false;
 };
 
 void gap(GapArgs& a) {
   a.o.reward_unit = bo::parse_reward_unit(a.reward_unit);
-  a.o.gait_evidence = experiments::parse_gait_evidence(a.gait_evidence);
+  a.o.gap = bo::GapPrior{a.gap_stds, a.gap_weights};
   a.o.session_executable = this_executable();
   a.o.work_dir = std::filesystem::path(a.out) / "sessions";
   if (!a.quiet) {
@@ -160,17 +161,17 @@ void add_hexapod_reality_commands(CLI::App& hexapod) {
       ->add_option("--reward-unit", g->reward_unit,
                    "The models' unit: prior-spread (the maps' spread, as mlei hexapod adapt) or absolute (metres)")
       ->capture_default_str();
+  std::string variants_help = "Variants, in order (mlei is compared with each other one):";
+  for (const auto& v : experiments::reality_variants()) variants_help += "\n  " + v.name + ": " + v.description;
+  gap_cmd->add_option("--variants", g->o.variants, variants_help)->delimiter(',')->capture_default_str();
   gap_cmd
-      ->add_option("--gait-evidence", g->gait_evidence,
-                   "MLEI's tells: simulated (each gait also run in the map simulator of every prior situation,\n"
-                   "those distances told as the maps' predictions; as mlei hexapod adapt) or map (none)")
+      ->add_option("--gap-stds", g->gap_stds,
+                   "The gap prior of mlei: the values of each situation's gap delta, integrated out, in the\n"
+                   "models' unit (the maps' spread with --reward-unit prior-spread)")
+      ->delimiter(',')
       ->capture_default_str();
-  gap_cmd
-      ->add_option("--prediction-std", g->o.prediction_std,
-                   "With simulated gait evidence: the predictions' standard deviation around what the reality\n"
-                   "walks (m; 0: exact)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  gap_cmd->add_option("--gap-weights", g->gap_weights, "Their prior probabilities (default: uniform)")
+      ->delimiter(',');
   gap_cmd->add_option("--seed", g->o.seed, "Seed of the runs")->capture_default_str();
   gap_cmd->add_option("--threads", g->o.threads, "Sessions run at once (0 = all cores)")->check(at_least(0));
   gap_cmd->add_option("--out", g->out, "Output folder")->capture_default_str();

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -21,11 +22,12 @@ namespace {
 experiments::RealityGapOptions tiny(const fs::path& dir, int threads) {
   experiments::RealityGapOptions o;
   o.maps = dir / "maps";
-  o.prior_maps.maps_per_situation = 1;
+  o.prior_maps.maps_per_situation = 2;  // so that two replicates draw different maps
   o.prior_maps.evaluations = 400;
   o.replicates = 2;
   o.iterations = 3;
   o.maps_per_replicate = 1;
+  o.variants = {"ei-intact", "mlei"};
   o.policy_spread_scale = 0;  // one map per situation: no sibling to measure the spread by
   o.test_iterations = {3};
   o.threads = threads;
@@ -101,17 +103,47 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
       EXPECT_NE(std::find(p.begin(), p.end(), a.trials[t].predicted), p.end()) << line;
     }
   }
-  experiments::RealityGapOptions by_map = tiny(dir, 1);
-  by_map.gait_evidence = experiments::GaitEvidence::kMapValue;
-  by_map.replicates = 1;
-  by_map.work_dir = dir / "sessions_map";
-  experiments::run_reality_gap(by_map);
-  EXPECT_EQ(test::read_text(dir / "sessions_map" / one.runs.back().condition / "mlei" / "replicate-0" / "session" /
-                            "journal.jsonl")
-                .find("predictions"),
-            std::string::npos);
+  // mlei learns each situation's gap: its trials carry the chosen map's posterior gap, which the
+  // exact models do not have.
+  // (The first trial is the maps' best cell: no data, no gap yet.)
+  for (const auto& r : one.runs)
+    for (std::size_t t = 0; t < r.trials.size(); ++t)
+      EXPECT_EQ(std::isnan(r.trials[t].gap), r.variant == "ei-intact" || t == 0) << r.variant << " " << t;
+  // The other two MLEI variants: no predictions told without the simulated evidence, and exact ones.
+  experiments::RealityGapOptions others = tiny(dir, 1);
+  others.variants = {"mlei-map", "mlei-exact"};
+  others.replicates = 1;
+  others.work_dir = dir / "sessions_others";
+  const experiments::RealityGapResults other = experiments::run_reality_gap(others);
+  EXPECT_TRUE(other.comparisons.front().tests.empty());  // mlei, the reference, did not run
+  const auto journal_of = [&](const std::string& variant) {
+    return test::read_text(dir / "sessions_others" / one.runs.back().condition / variant / "replicate-0" / "session" /
+                           "journal.jsonl");
+  };
+  EXPECT_EQ(journal_of("mlei-map").find("predictions"), std::string::npos);
+  EXPECT_NE(journal_of("mlei-exact").find("predictions"), std::string::npos);
+  for (const auto& r : other.runs)
+    for (const auto& t : r.trials) EXPECT_TRUE(std::isnan(t.gap));
   experiments::RealityGapOptions bad = tiny(dir, 1);
-  bad.maps_per_replicate = 2;  // of 1 map per situation
+  bad.maps_per_replicate = 3;  // of 2 maps per situation
+  EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
+  bad = tiny(dir, 1);
+  bad.maps_per_replicate = 2;  // every replicate would draw the same maps
+  try {
+    experiments::run_reality_gap(bad);
+    ADD_FAILURE() << "replicates that cannot differ were accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("one run repeated"), std::string::npos) << e.what();
+  }
+  bad.replicates = 1;
+  EXPECT_NO_THROW(bad.validate());
+  bad = tiny(dir, 1);
+  bad.variants = {"mlei", "mlei"};
+  EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
+  bad.variants = {"mlei-perfect"};
+  EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
+  bad = tiny(dir, 1);
+  bad.gap.stds = {0.5, 0.25};  // not increasing
   EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
   bad = tiny(dir, 1);
   bad.policy_spread_scale = 1;  // with one map per replicate

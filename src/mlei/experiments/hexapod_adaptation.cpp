@@ -166,6 +166,7 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
     trial.predicted = (m.original ? m.original : m.map)->at(cell)->reward;  // what the map promised
     trial.reward = tasks::hexapod::evaluate(target, elite->genome).reward;
     trial.log_likelihood = s.log_likelihoods.at(static_cast<std::size_t>(s.prior));
+    if (!s.gap_stds.empty()) trial.gap = s.gap_stds[static_cast<std::size_t>(s.prior)] * opt.reward_unit();
     trial.seconds = s.seconds;
     trial.repeat = s.repeat;
     best = std::max(best, trial.reward);

@@ -15,6 +15,7 @@
 // With GaitEvidence::kSimulated (our default), each gait run is also simulated in every prior
 // situation, so every map's GP learns what its own situation predicts for that very gait.
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -168,6 +169,8 @@ struct AdaptationTrial {
   double predicted = 0;       ///< the map's reward for that cell (the prior)
   double best = 0;            ///< best reward so far
   double log_likelihood = 0;  ///< of the chosen map's GP before the trial
+  /// The posterior mean of the chosen map's gap (m) before the trial; NaN with an exact gap prior.
+  double gap = std::numeric_limits<double>::quiet_NaN();
   double seconds = 0;         ///< wall time of ask()
   bool repeat = false;        ///< an evaluated (map, cell) pair run again (every new one was exhausted)
 };

@@ -40,15 +40,10 @@ double walked(const hexapod::EpisodeResult& r) { return r.alive ? r.reward : 0.0
 // priors); the intact robot first.
 const std::vector<Situation>& prior_situations() { return paper_case("E").priors; }
 
-struct Variant {
-  std::string name;
-  bool all_maps;  // MLEI over every drawn map, or EI over one map of the intact robot
-};
-const std::vector<Variant> kVariants = {{"ei-intact", false}, {"mlei", true}};
 
 // The BO of `mlei hexapod adapt --protocol mlei`, for the session: its settings, one thread per
 // session, MLEI's likelihood pooled over each situation's maps and, per map, its policy spread.
-json session_bo(const RealityGapOptions& o, const Variant& v, int replicate, const std::vector<double>& spreads) {
+json session_bo(const RealityGapOptions& o, const RealityVariant& v, int replicate, const std::vector<double>& spreads) {
   bo::Options bo = run_bo_options(adaptation_bo_options(Protocol::kMlei),
                                   v.all_maps ? acquisition::PriorSelection::kMlei : acquisition::PriorSelection::kFixed,
                                   derive_seed(o.seed, {stream_tag("reality"), static_cast<std::uint64_t>(replicate)}));
@@ -59,7 +54,7 @@ json session_bo(const RealityGapOptions& o, const Variant& v, int replicate, con
       bo.likelihood_groups.insert(bo.likelihood_groups.end(), static_cast<std::size_t>(o.maps_per_replicate),
                                   static_cast<int>(s));
   if (v.all_maps) bo.policy_spread = spreads;
-  bo.prediction_std = o.prediction_std;
+  bo.gap = v.learned_gap ? o.gap : bo::GapPrior::exact();
   return bo::options_to_json(bo);
 }
 
@@ -77,7 +72,7 @@ json simulated_predictions(const std::vector<hexapod::Scenario>& simulators, int
   return predictions;
 }
 
-RealityRun run_one(const RealityGapOptions& o, const RealityCondition& c, const Variant& v, int replicate,
+RealityRun run_one(const RealityGapOptions& o, const RealityCondition& c, const RealityVariant& v, int replicate,
                    const std::vector<std::filesystem::path>& maps, const std::vector<double>& spreads,
                    const hexapod::Scenario& reality, const std::vector<hexapod::Scenario>& simulators,
                    Progress& progress) {
@@ -97,13 +92,14 @@ RealityRun run_one(const RealityGapOptions& o, const RealityCondition& c, const 
     const Vector genome = Eigen::Map<const Vector>(values.data(), static_cast<Eigen::Index>(values.size()));
     const double reward = walked(hexapod::evaluate(reality, genome));
     json tell = {{"op", "tell"}, {"id", trial.at("id")}, {"reward", reward}};
-    if (v.all_maps && o.gait_evidence == GaitEvidence::kSimulated)
+    if (v.all_maps && v.evidence == GaitEvidence::kSimulated)
       tell["predictions"] = simulated_predictions(simulators, o.maps_per_replicate, genome);
     const json told = client.call(tell);
     require(told.value("ok", false), "reality gap: the session refused a tell: " + told.dump());
     best = std::max(best, reward);
     run.trials.push_back({trial.at("prior").get<std::string>(), trial.at("cell").get<std::size_t>(),
-                          trial.at("predicted").get<double>(), reward});
+                          trial.at("predicted").get<double>(), reward,
+                          trial.value("gap", std::numeric_limits<double>::quiet_NaN())});
     run.best.push_back(best);
     progress.advance();
   }
@@ -161,6 +157,18 @@ GapMeasurement measure_reality_gap(const qd::GridArchive& map, const hexapod::Sc
   return g;
 }
 
+const std::vector<RealityVariant>& reality_variants() {
+  static const std::vector<RealityVariant> variants = {
+      {"ei-intact", "EI, the first intact map drawn (IT&E)", false, GaitEvidence::kMapValue, false},
+      {"mlei-map", "MLEI over all the maps, no simulated evidence, maps exact", true, GaitEvidence::kMapValue, false},
+      {"mlei-exact", "MLEI, every map told its situation's simulated distance for each gait, as exact", true,
+       GaitEvidence::kSimulated, false},
+      {"mlei", "MLEI, the simulated distances told, each situation's gap learned from the trials", true,
+       GaitEvidence::kSimulated, true},
+  };
+  return variants;
+}
+
 const std::vector<RealityCondition>& reality_conditions() {
   static const std::vector<RealityCondition> conditions = {
       {"rear-leg-removed", "rear left leg removed (a damage among the priors)", parse_situation("flat/remove:0"), true},
@@ -178,6 +186,12 @@ void RealityGapOptions::validate() const {
   require(maps_per_replicate >= 1 && maps_per_replicate <= prior_maps.maps_per_situation,
           "reality gap: maps_per_replicate must be in 1..prior_maps.maps_per_situation (" +
               std::to_string(prior_maps.maps_per_situation) + ")");
+  require(replicates == 1 || maps_per_replicate < prior_maps.maps_per_situation,
+          "reality gap: with " + std::to_string(maps_per_replicate) + " of " +
+              std::to_string(prior_maps.maps_per_situation) +
+              " maps per situation every replicate draws the same maps, so MLEI's replicates would be one run "
+              "repeated and the tests meaningless: draw fewer maps per replicate (--maps-per-replicate), build more "
+              "(--maps-per-situation) or run one replicate");
   for (int t : test_iterations)
     require(t >= 1 && t <= iterations,
             "reality gap: test iteration " + std::to_string(t) + " is outside 1.." + std::to_string(iterations));
@@ -187,7 +201,12 @@ void RealityGapOptions::validate() const {
   require(policy_spread_scale == 0 || maps_per_replicate >= 2,
           "reality gap: the policy spread is measured between a situation's maps: it needs at least 2 maps per "
           "replicate (or policy spread 0, --policy-spread 0)");
-  require(std::isfinite(prediction_std) && prediction_std >= 0, "reality gap: prediction_std must be finite and >= 0");
+  require(!variants.empty(), "reality gap: no variant to run");
+  for (const std::string& v : variants) {
+    find_variant(reality_variants(), v, "reality gap");
+    require(std::count(variants.begin(), variants.end(), v) == 1, "reality gap: the variant '" + v + "' is named twice");
+  }
+  gap.validate();
   require(!session_executable.empty(), "reality gap: session_executable (the mlei program) is not set");
   require(!work_dir.empty(), "reality gap: work_dir is not set");
 }
@@ -224,12 +243,14 @@ RealityGapResults run_reality_gap(const RealityGapOptions& o) {
   for (const Situation& s : prior_situations()) simulators.emplace_back(s.env, s.damage, hexapod::ControllerKind::k54);
 
   RealityGapResults results;
-  for (const Variant& v : kVariants) results.variants.push_back(v.name);
-  const std::size_t C = reality_conditions().size(), V = kVariants.size();
+  results.variants = o.variants;
+  std::vector<const RealityVariant*> variants;
+  for (const std::string& name : o.variants) variants.push_back(&find_variant(reality_variants(), name, "reality gap"));
+  const std::size_t C = reality_conditions().size(), V = variants.size();
   const ReplicateRuns<RealityRun> runs = run_replicates<RealityRun>(
       "reality-gap sessions", C * V, o.replicates, o.iterations, o.threads, o.progress,
       [&](std::size_t job, int r, Progress& progress) {
-        const Variant& v = kVariants[job % V];
+        const RealityVariant& v = *variants[job % V];
         const std::vector<std::filesystem::path> maps =
             v.all_maps ? drawn[static_cast<std::size_t>(r)]
                        : std::vector<std::filesystem::path>{drawn[static_cast<std::size_t>(r)].front()};
@@ -256,7 +277,7 @@ std::string format_reality_gap(const RealityGapResults& results, const RealityGa
                 o.reality.c_str(), tasks::hexapod::describe_reality(tasks::hexapod::reality_model(o.reality)).c_str(),
                 o.replicates, o.maps_per_replicate, o.iterations);
   out << line;
-  out << "best distance walked (m), median (quartiles); MLEI against EI, two-sided Mann-Whitney U\n";
+  out << "best distance walked (m), median (quartiles); mlei against each other variant, two-sided Mann-Whitney U\n";
   for (std::size_t c = 0; c < reality_conditions().size(); ++c) {
     const Comparison& cmp = results.comparisons[c];
     out << reality_conditions()[c].description << ":\n";
@@ -267,8 +288,8 @@ std::string format_reality_gap(const RealityGapResults& results, const RealityGa
         out << "  " << cmp.variants[v] << quartile_cell(cmp, v, t, " %.3f (%.3f-%.3f)");
       for (const VariantTest& test : cmp.tests)
         if (test.step == t) {
-          std::snprintf(line, sizeof line, "  p = %.2g (MLEI %s)", test.p_value,
-                        test.reference_larger ? "higher" : "lower or equal");
+          std::snprintf(line, sizeof line, "  vs %s p = %.2g (%s)", test.baseline.c_str(), test.p_value,
+                        test.reference_larger ? "higher" : "lower");
           out << line;
         }
       out << "\n";
@@ -297,12 +318,14 @@ void write_reality_gap(const RealityGapResults& results, const RealityGapOptions
                        const std::filesystem::path& out) {
   std::filesystem::create_directories(out);
   write_file_atomically(out / "trials.csv", [&](std::ostream& f) {
-    CsvWriter csv(f, {"condition", "variant", "replicate", "trial", "prior", "cell", "predicted", "distance", "best"});
+    CsvWriter csv(f, {"condition", "variant", "replicate", "trial", "prior", "cell", "predicted", "distance", "best",
+                      "gap"});
     for (const RealityRun& r : results.runs)
       for (std::size_t t = 0; t < r.trials.size(); ++t)
         csv.row({r.condition, r.variant, std::to_string(r.replicate), std::to_string(t + 1), r.trials[t].prior,
                  std::to_string(r.trials[t].cell), CsvWriter::number(r.trials[t].predicted),
-                 CsvWriter::number(r.trials[t].reward), CsvWriter::number(r.best[t])});
+                 CsvWriter::number(r.trials[t].reward), CsvWriter::number(r.best[t]),
+                 std::isnan(r.trials[t].gap) ? "" : CsvWriter::number(r.trials[t].gap)});
   });
   write_gap_csv(out / "gap.csv", g);
   write_file_atomically(out / "summary.txt", format_reality_gap(results, o, g));
@@ -320,9 +343,10 @@ void write_reality_gap(const RealityGapResults& results, const RealityGapOptions
                 {"map_evaluations", o.prior_maps.evaluations},
                 {"seed", o.seed},
                 {"policy_spread_scale", o.policy_spread_scale},
-                {"gait_evidence", to_string(o.gait_evidence)},
-                {"prediction_std", o.prediction_std},
-                {"bo", session_bo(o, kVariants.back(), 0, {})},  // MLEI's, less the per-map spreads
+                {"variants", o.variants},
+                {"gap_stds", o.gap.stds},
+                {"gap_weights", o.gap.weights},
+                {"bo", session_bo(o, reality_variants().back(), 0, {})},  // MLEI's, less the per-map spreads
                 {"tests", tests},
                 {"gap",
                  {{"gaits", g.simulator.size()},

@@ -52,6 +52,19 @@ struct GapMeasurement {
 GapMeasurement measure_reality_gap(const qd::GridArchive& map, const tasks::hexapod::Scenario& simulator,
                                    const tasks::hexapod::Scenario& reality, const GapOptions& options);
 
+/// One way of adapting the robot in the reality-gap experiment.
+struct RealityVariant {
+  std::string name;  ///< e.g. "mlei"
+  std::string description;
+  bool all_maps;                ///< MLEI over every drawn map, or EI over the first intact map drawn
+  GaitEvidence evidence;        ///< MLEI's tells: with kSimulated, each map's simulated distance for the gait
+  bool learned_gap;             ///< the gap prior RealityGapOptions::gap, or every map exact (bo::GapPrior::exact)
+};
+/// ei-intact (IT&E: EI, one intact map), mlei-map (MLEI, no simulated evidence, exact maps),
+/// mlei-exact (MLEI, simulated evidence told as exact), mlei (MLEI, simulated evidence, the gap
+/// learned from the trials: the default model).
+const std::vector<RealityVariant>& reality_variants();
+
 /// A robot the reality-gap experiment adapts.
 struct RealityCondition {
   std::string name;  ///< e.g. "rear-leg-removed"
@@ -75,13 +88,14 @@ struct RealityGapOptions {
   /// scale (AdaptationOptions::policy_spread_scale) and the models' reward unit.
   double policy_spread_scale = adaptation_policy_spread(Protocol::kMlei);
   bo::RewardUnit reward_unit = adaptation_bo_options(Protocol::kMlei).reward_unit;
-  /// MLEI's tells (AdaptationOptions::gait_evidence): with kSimulated the robot's program also
-  /// runs each gait in the map simulator of every prior situation and tells the session those
-  /// distances as the maps' predictions ("predictions"); the reality itself is never simulated.
-  GaitEvidence gait_evidence = adaptation_gait_evidence(Protocol::kMlei);
-  /// The simulated predictions' standard deviation around what the reality walks (m,
-  /// bo::Options::prediction_std): 0 takes them as exact, as in `mlei hexapod adapt`.
-  double prediction_std = 0.0;
+  /// The variants to run (reality_variants() names), in this order; "mlei" is the reference of the
+  /// tests. With simulated evidence the robot's program also runs each gait in the map simulator of
+  /// every prior situation and tells the session those distances as the maps' predictions
+  /// ("predictions"); the reality itself is never simulated.
+  std::vector<std::string> variants{"ei-intact", "mlei-map", "mlei-exact", "mlei"};
+  /// The gap prior of the variants that learn the gap (bo::Options::gap, in the models' unit), as
+  /// `mlei hexapod adapt`'s default.
+  bo::GapPrior gap = bo::GapPrior::learned();
   int threads = 0;  ///< sessions run at once (0 = all cores); the results do not depend on it
   /// The `mlei` executable whose `mlei session` the replicates talk to.
   std::filesystem::path session_executable;
@@ -99,6 +113,8 @@ struct RealityTrial {
   std::size_t cell = 0;
   double predicted = 0;  ///< the map's distance for the cell
   double reward = 0;     ///< the distance walked in the reality (0 when it fell)
+  /// The posterior mean of the chosen map's gap after the previous trials (m; NaN for an exact model).
+  double gap = 0;
 };
 
 struct RealityRun {
@@ -109,7 +125,7 @@ struct RealityRun {
 };
 
 struct RealityGapResults {
-  std::vector<std::string> variants;  ///< "ei-intact", "mlei"
+  std::vector<std::string> variants;  ///< RealityGapOptions::variants
   std::vector<RealityRun> runs;       ///< condition-major, then variant, then replicate
   /// Per condition (reality_conditions() order): quartiles and MLEI against EI.
   std::vector<Comparison> comparisons;
