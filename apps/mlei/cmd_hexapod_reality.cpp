@@ -172,6 +172,16 @@ void add_hexapod_reality_commands(CLI::App& hexapod) {
       ->capture_default_str();
   gap_cmd->add_option("--gap-weights", g->gap_weights, "Their prior probabilities (default: uniform)")
       ->delimiter(',');
+  gap_cmd->add_option("--likelihood-weight", g->o.likelihood_weight,
+                      "The MLEI variants maximise log EI + w x log-likelihood (1: the paper's EI x likelihood)")
+      ->capture_default_str();
+  gap_cmd->add_option("--prior-scale-std", g->o.prior_scaling.scale_std,
+                      "The MLEI variants: integrate each map's scale a ~ N(1, s^2) out of its GP (0: off)")
+      ->capture_default_str();
+  gap_cmd->add_option("--prior-offset-std", g->o.prior_scaling.offset_std,
+                      "The MLEI variants: integrate each map's offset b ~ N(0, s^2) out of its GP, in the models'\n"
+                      "unit (0: off)")
+      ->capture_default_str();
   gap_cmd->add_option("--seed", g->o.seed, "Seed of the runs")->capture_default_str();
   gap_cmd->add_option("--threads", g->o.threads, "Sessions run at once (0 = all cores)")->check(at_least(0));
   gap_cmd->add_option("--out", g->out, "Output folder")->capture_default_str();

@@ -278,6 +278,19 @@ TEST(HexapodAdaptation, RejectsBadOptions) {
   o = small_options("A");
   auto maps = random_maps(o.adaptation_case, 1);  // fewer maps than a replicate draws
   EXPECT_THROW(run_adaptation(o, maps), InputError);
+  // As many maps as a replicate draws: every replicate would be the same run, so refused, unless
+  // there is one replicate.
+  maps = random_maps(o.adaptation_case, 2);
+  try {
+    run_adaptation(o, maps);
+    ADD_FAILURE() << "replicates that cannot differ were accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("one run repeated"), std::string::npos) << e.what();
+  }
+  o.replicates = 1;
+  o.iterations = 1;
+  o.test_iterations = {1};
+  EXPECT_NO_THROW(run_adaptation(o, maps));
 }
 
 TEST(HexapodAdaptation, VariantsUseTheirMapsAndRunsAreDeterministic) {
@@ -381,7 +394,7 @@ TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
   const std::string common =
       " --maps " + (dir / "maps").string() + " --out " + (dir / "out").string() + " --no-plots --quiet";
   const std::string tiny =
-      " --maps-per-situation 2 --map-evaluations 20 --maps-per-replicate 2 --replicates 2"
+      " --maps-per-situation 3 --map-evaluations 40 --maps-per-replicate 2 --replicates 2"
       " --iterations 2 --test-iterations 2";
   auto adapt = [&](const std::string& args) { return test::run_mlei("hexapod adapt " + args + common).code; };
   EXPECT_EQ(adapt("--case B" + tiny), 0);
@@ -395,7 +408,7 @@ TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
   EXPECT_NE(setup().find("\"gait_evidence\": \"simulated\""), std::string::npos);
   // One map per situation has no sibling to measure the policy spread by: refused, unless it is off.
   const std::string single =
-      " --maps-per-situation 2 --map-evaluations 20 --maps-per-replicate 1 --replicates 2"
+      " --maps-per-situation 3 --map-evaluations 40 --maps-per-replicate 1 --replicates 2"
       " --iterations 2 --test-iterations 2";
   EXPECT_EQ(adapt("--case B" + single), 2);
   EXPECT_EQ(adapt("--case B --policy-spread 0" + single), 0);

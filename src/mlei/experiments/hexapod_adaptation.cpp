@@ -356,6 +356,14 @@ AdaptationResults run_adaptation(const AdaptationOptions& o,
             "hexapod adaptation: " + s.name() + " has " + std::to_string(it->second.size()) + " maps, fewer than the " +
                 std::to_string(o.maps_per_replicate) + " each replicate draws");
   }
+  const bool same_draws = std::all_of(c.priors.begin(), c.priors.end(), [&](const Situation& s) {
+    return static_cast<int>(maps.at(s.name()).size()) == o.maps_per_replicate;
+  });
+  require(o.replicates == 1 || !same_draws,
+          "hexapod adaptation: every replicate would draw all " + std::to_string(o.maps_per_replicate) +
+              " maps of each situation, so MLEI's replicates would be one run repeated and the tests meaningless: "
+              "draw fewer maps per replicate (--maps-per-replicate), build more (--maps-per-situation) or run one "
+              "replicate");
   // Each replicate's maps, drawn once and shared by its variants (common random numbers).
   std::vector<std::vector<std::vector<MapRef>>> drawn(static_cast<std::size_t>(o.replicates));
   for (int r = 0; r < o.replicates; ++r) {

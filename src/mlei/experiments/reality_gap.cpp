@@ -53,7 +53,11 @@ json session_bo(const RealityGapOptions& o, const RealityVariant& v, int replica
     for (std::size_t s = 0; s < prior_situations().size(); ++s)
       bo.likelihood_groups.insert(bo.likelihood_groups.end(), static_cast<std::size_t>(o.maps_per_replicate),
                                   static_cast<int>(s));
-  if (v.all_maps) bo.policy_spread = spreads;
+  if (v.all_maps) {
+    bo.policy_spread = spreads;
+    bo.likelihood_weight = o.likelihood_weight;
+    bo.prior_scaling = o.prior_scaling;
+  }
   bo.gap = v.learned_gap ? o.gap : bo::GapPrior::exact();
   return bo::options_to_json(bo);
 }
@@ -346,6 +350,9 @@ void write_reality_gap(const RealityGapResults& results, const RealityGapOptions
                 {"variants", o.variants},
                 {"gap_stds", o.gap.stds},
                 {"gap_weights", o.gap.weights},
+                {"likelihood_weight", o.likelihood_weight},
+                {"prior_scale_std", o.prior_scaling.scale_std},
+                {"prior_offset_std", o.prior_scaling.offset_std},
                 {"bo", session_bo(o, reality_variants().back(), 0, {})},  // MLEI's, less the per-map spreads
                 {"tests", tests},
                 {"gap",

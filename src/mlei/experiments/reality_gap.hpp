@@ -96,6 +96,10 @@ struct RealityGapOptions {
   /// The gap prior of the variants that learn the gap (bo::Options::gap, in the models' unit), as
   /// `mlei hexapod adapt`'s default.
   bo::GapPrior gap = bo::GapPrior::learned();
+  /// The MLEI variants' likelihood weight and prior scaling (bo::Options, as `mlei hexapod adapt`'s
+  /// --likelihood-weight, --prior-scale-std, --prior-offset-std).
+  double likelihood_weight = 1.0;
+  gp::PriorScaling prior_scaling;
   int threads = 0;  ///< sessions run at once (0 = all cores); the results do not depend on it
   /// The `mlei` executable whose `mlei session` the replicates talk to.
   std::filesystem::path session_executable;
