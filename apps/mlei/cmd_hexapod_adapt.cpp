@@ -30,6 +30,7 @@ struct AdaptArgs {
   std::optional<double> initial_length_scale, policy_spread;
   std::optional<std::string> signal_scale, reward_unit;
   std::optional<std::vector<double>> gap_stds;
+  std::optional<std::string> group_pooling;
   std::vector<double> gap_weights;
   bool no_plots = false, quiet = false;
 };
@@ -51,6 +52,7 @@ void run_adapt(AdaptArgs a, bool variants_given) {
   o.bo.reward_unit = a.reward_unit ? bo::parse_reward_unit(*a.reward_unit) : preset.reward_unit;
   o.bo.fit.restart_from_initial = a.fit_restart.value_or(preset.fit.restart_from_initial);
   o.bo.gap = a.gap_stds ? bo::GapPrior{*a.gap_stds, a.gap_weights} : preset.gap;
+  o.bo.group_pooling = a.group_pooling ? acquisition::parse_group_pooling(*a.group_pooling) : preset.group_pooling;
   if (!a.gap_stds && !a.gap_weights.empty()) o.bo.gap.weights = a.gap_weights;
   o.adaptation_case = experiments::paper_case(a.case_id);
   if (!variants_given) o.variants = experiments::default_variants(o.adaptation_case);
@@ -134,6 +136,10 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
   cmd->add_option("--pool-situations", a.pool_situations,
                   "MLEI weighs each map by the likelihood of its situation, the product of the likelihoods\n"
                   "of that situation's maps (true/false; mlei: true; paper: false, each map its own)");
+  cmd->add_option("--group-pooling", a.group_pooling,
+                  "With --pool-situations: a situation's log-likelihood is the sum of its maps' (each an\n"
+                  "independent witness) or their mean (one model: with simulated evidence its maps hold the\n"
+                  "same data)");
   cmd->add_option("--repeats", a.repeats,
                   "pair (never run an evaluated (map, cell) pair again, both protocols), candidate (never the\n"
                   "same cell again) or allow (the paper's code as published)");

@@ -59,12 +59,14 @@ struct GapArgs {
   std::string reward_unit = bo::to_string(experiments::RealityGapOptions{}.reward_unit);
   std::vector<double> gap_stds = experiments::RealityGapOptions{}.gap.stds;
   std::vector<double> gap_weights;
+  std::string group_pooling = acquisition::to_string(experiments::RealityGapOptions{}.group_pooling);
   bool no_plots = false, quiet = false;
 };
 
 void gap(GapArgs& a) {
   a.o.reward_unit = bo::parse_reward_unit(a.reward_unit);
   a.o.gap = bo::GapPrior{a.gap_stds, a.gap_weights};
+  a.o.group_pooling = acquisition::parse_group_pooling(a.group_pooling);
   a.o.session_executable = this_executable();
   a.o.work_dir = std::filesystem::path(a.out) / "sessions";
   if (!a.quiet) {
@@ -172,6 +174,10 @@ void add_hexapod_reality_commands(CLI::App& hexapod) {
       ->capture_default_str();
   gap_cmd->add_option("--gap-weights", g->gap_weights, "Their prior probabilities (default: uniform)")
       ->delimiter(',');
+  gap_cmd->add_option("--group-pooling", g->group_pooling,
+                      "The MLEI variants: a situation's log-likelihood is the sum of its maps' (each an independent\n"
+                      "witness) or their mean (one model; with simulated evidence its maps hold the same data)")
+      ->capture_default_str();
   gap_cmd->add_option("--likelihood-weight", g->o.likelihood_weight,
                       "The MLEI variants maximise log EI + w x log-likelihood (1: the paper's EI x likelihood)")
       ->capture_default_str();

@@ -47,6 +47,12 @@ TEST(PriorSelection, PoolingSumsEachGroupsLogLikelihoods) {
   // one group per prior: each keeps its own
   EXPECT_EQ(pool_log_likelihoods(ll, {4, 3, 2, 1, 0}), ll);
   EXPECT_THROW(pool_log_likelihoods(ll, {0, 1}), InputError);
+  // The mean: a group of priors that hold the same data counts it once.
+  EXPECT_EQ(pool_log_likelihoods(ll, {0, 1, 0, 2, 1}, GroupPooling::kMean),
+            (std::vector<double>{-0.75, -0.875, -0.75, -4.0, -0.875}));
+  EXPECT_EQ(parse_group_pooling("mean"), GroupPooling::kMean);
+  EXPECT_EQ(to_string(parse_group_pooling("sum")), "sum");
+  EXPECT_THROW(parse_group_pooling("product"), InputError);
 }
 
 // Posterior sampling: a group drawn with probability proportional to the mean likelihood of its

@@ -32,13 +32,24 @@ std::string to_string(PriorSelection s) {
   return "?";
 }
 
-std::vector<double> pool_log_likelihoods(const std::vector<double>& log_likelihoods, const std::vector<int>& groups) {
+GroupPooling parse_group_pooling(const std::string& name) {
+  if (name == "sum") return GroupPooling::kSum;
+  if (name == "mean") return GroupPooling::kMean;
+  throw InputError("unknown group pooling '" + name + "' (expected sum or mean)");
+}
+
+std::string to_string(GroupPooling pooling) { return pooling == GroupPooling::kSum ? "sum" : "mean"; }
+
+std::vector<double> pool_log_likelihoods(const std::vector<double>& log_likelihoods, const std::vector<int>& groups,
+                                         GroupPooling pooling) {
   if (groups.empty()) return log_likelihoods;
   require(groups.size() == log_likelihoods.size(), "prior selection: one group per prior is needed");
   std::map<int, double> sums;
-  for (std::size_t p = 0; p < groups.size(); ++p) sums[groups[p]] += log_likelihoods[p];
+  std::map<int, int> counts;
+  for (std::size_t p = 0; p < groups.size(); ++p) sums[groups[p]] += log_likelihoods[p], ++counts[groups[p]];
   std::vector<double> pooled(groups.size());
-  for (std::size_t p = 0; p < groups.size(); ++p) pooled[p] = sums[groups[p]];
+  for (std::size_t p = 0; p < groups.size(); ++p)
+    pooled[p] = pooling == GroupPooling::kSum ? sums[groups[p]] : sums[groups[p]] / counts[groups[p]];
   return pooled;
 }
 

@@ -36,11 +36,25 @@ struct PriorChoice {
   std::vector<double> log_weights;
 };
 
-/// Each prior's log-likelihood replaced by the sum over the priors of its group (groups[p]; empty:
-/// returned unchanged). The product of the group's likelihoods is the evidence that the group's
-/// situation is the right one when each of its priors is an independent model of it: a map whose
-/// gait failed then counts against the maps of the same situation that were not tried yet.
-std::vector<double> pool_log_likelihoods(const std::vector<double>& log_likelihoods, const std::vector<int>& groups);
+/// How the log-likelihoods of a group's priors make the group's.
+enum class GroupPooling {
+  /// Their sum: the product of the likelihoods, the evidence for the group's situation when each of
+  /// its priors is an independent witness of it (maps told only their own values).
+  kSum,
+  /// Their mean: the group is one model seen through its priors. When every prior of a group is
+  /// told the same predictions (a situation's simulated distance for each gait), its priors' GPs
+  /// hold the same data, and the sum would count that evidence once per prior.
+  kMean,
+};
+/// "sum" / "mean"; throws InputError on anything else.
+GroupPooling parse_group_pooling(const std::string& name);
+std::string to_string(GroupPooling pooling);
+
+/// Each prior's log-likelihood replaced by its group's (groups[p]; empty: returned unchanged), the
+/// sum or the mean over the group's priors: a map whose gait failed then counts against the maps of
+/// the same situation that were not tried yet.
+std::vector<double> pool_log_likelihoods(const std::vector<double>& log_likelihoods, const std::vector<int>& groups,
+                                         GroupPooling pooling = GroupPooling::kSum);
 
 /// `log_likelihoods` has one entry per prior. Fixed uses `fixed_prior`; Random and Sample draw
 /// from rng. Sample draws a group of `groups` (one per prior; empty: each prior its own) with

@@ -276,7 +276,7 @@ std::vector<double> Optimizer::weigh_priors(Suggestion& s) {
   std::vector<std::vector<double>> own(K, std::vector<double>(P)), pooled(K);
   for (std::size_t k = 0; k < K; ++k) {
     for (std::size_t p = 0; p < P; ++p) own[k][p] = gps_[gp_index(p, k)].log_likelihood();
-    pooled[k] = acquisition::pool_log_likelihoods(own[k], options_.likelihood_groups);
+    pooled[k] = acquisition::pool_log_likelihoods(own[k], options_.likelihood_groups, options_.group_pooling);
   }
   std::vector<double> group(P);
   for (std::size_t p = 0; p < P; ++p) {

@@ -86,6 +86,10 @@ struct Options {
   /// and every prior of a group is weighted by the sum of its group's log-likelihoods
   /// (acquisition::pool_log_likelihoods), so one map's failure counts against its siblings.
   std::vector<int> likelihood_groups;
+  /// How a group's log-likelihoods make its own (acquisition::GroupPooling): kSum, the product of
+  /// the likelihoods (each prior an independent witness), or kMean (the group one model, e.g. maps
+  /// all told their situation's simulated predictions). The gap of the group is learned from it too.
+  acquisition::GroupPooling group_pooling = acquisition::GroupPooling::kSum;
   /// Finite candidate sets whose priors each hold their own policy per candidate (maps: one gait per
   /// cell): per prior, the standard deviation, in reward units, of the rewards of different policies
   /// at one candidate. An observation of prior p's own policy (the (p, candidate) pair it asked for)

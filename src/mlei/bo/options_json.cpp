@@ -67,6 +67,12 @@ const std::vector<Field>& fields() {
           "likelihood_groups",
           "one group index per prior: a prior is weighted by its group's summed log-likelihoods (empty: its own)",
           [](Options& o) -> std::vector<int>& { return o.likelihood_groups; }),
+      named(
+          "group_pooling",
+          "a group's log-likelihood from its priors': sum (the product of their likelihoods) or mean (the group "
+          "one model, e.g. maps told the same simulated predictions)",
+          [](Options & o) -> auto& { return o.group_pooling; },
+          [](const std::string& s) { return acquisition::parse_group_pooling(s); }),
       plain<std::vector<double>>(
           "policy_spread",
           "finite candidates, one per prior: sd of the rewards of other priors' policies at a candidate around "

@@ -57,6 +57,7 @@ json session_bo(const RealityGapOptions& o, const RealityVariant& v, int replica
     bo.policy_spread = spreads;
     bo.likelihood_weight = o.likelihood_weight;
     bo.prior_scaling = o.prior_scaling;
+    bo.group_pooling = o.group_pooling;
   }
   bo.gap = v.learned_gap ? o.gap : bo::GapPrior::exact();
   return bo::options_to_json(bo);
@@ -351,6 +352,7 @@ void write_reality_gap(const RealityGapResults& results, const RealityGapOptions
                 {"gap_stds", o.gap.stds},
                 {"gap_weights", o.gap.weights},
                 {"likelihood_weight", o.likelihood_weight},
+                {"group_pooling", acquisition::to_string(o.group_pooling)},
                 {"prior_scale_std", o.prior_scaling.scale_std},
                 {"prior_offset_std", o.prior_scaling.offset_std},
                 {"bo", session_bo(o, reality_variants().back(), 0, {})},  // MLEI's, less the per-map spreads

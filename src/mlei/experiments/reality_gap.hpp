@@ -100,6 +100,8 @@ struct RealityGapOptions {
   /// --likelihood-weight, --prior-scale-std, --prior-offset-std).
   double likelihood_weight = 1.0;
   gp::PriorScaling prior_scaling;
+  /// How the MLEI variants make a situation's log-likelihood from its maps' (bo::Options::group_pooling).
+  acquisition::GroupPooling group_pooling = adaptation_bo_options(Protocol::kMlei).group_pooling;
   int threads = 0;  ///< sessions run at once (0 = all cores); the results do not depend on it
   /// The `mlei` executable whose `mlei session` the replicates talk to.
   std::filesystem::path session_executable;
