@@ -73,22 +73,10 @@ void gap(GapArgs& a) {
     a.o.progress = stderr_progress_bar();
     a.o.prior_maps.progress = stderr_progress_bar();
   }
+  a.o.gap_gaits = a.gap_gaits;
   const experiments::RealityGapResults results = experiments::run_reality_gap(a.o);
-  // The gap itself, on the gaits of the first intact map (the maps are built by now).
-  const experiments::Situation intact = experiments::parse_situation("flat");
-  const qd::GridArchive map = io::load_map(experiments::prior_map_path(a.o.maps, intact, 0));
-  experiments::GapOptions g;
-  g.gaits = a.gap_gaits;
-  g.seed = a.o.seed;
-  g.threads = a.o.threads;
-  if (!a.quiet) g.progress = stderr_progress_bar();
-  const experiments::GapMeasurement measured =
-      experiments::measure_reality_gap(map, hexapod::Scenario(),
-                                       hexapod::Scenario(hexapod::Environment::kFlat, {}, hexapod::ControllerKind::k54,
-                                                         hexapod::reality_model(a.o.reality)),
-                                       g);
-  experiments::write_reality_gap(results, a.o, measured, a.out);
-  std::printf("%s", experiments::format_reality_gap(results, a.o, measured).c_str());
+  experiments::write_reality_gap(results, a.o, a.out);
+  std::printf("%s", experiments::format_reality_gap(results, a.o).c_str());
   std::printf("wrote %s/{trials.csv, gap.csv, summary.txt, setup.json} in %.0f s\n", a.out.c_str(), results.seconds);
   if (a.no_plots) return;
   const PythonRun run = run_python("plot_reality_gap.py", {a.out + "/trials.csv", a.out + "/reality_gap"});
@@ -138,7 +126,11 @@ void add_hexapod_reality_commands(CLI::App& hexapod) {
   gap_cmd->add_option("--map-evaluations", g->o.prior_maps.evaluations, "MAP-Elites evaluations per map")
       ->capture_default_str();
   gap_cmd->add_option("--map-seed", g->o.prior_maps.seed, "Seed of the maps")->capture_default_str();
-  gap_cmd->add_option("--reality", g->o.reality, "The reality: default or simulator")->capture_default_str();
+  gap_cmd
+      ->add_option("--reality", g->o.realities,
+                   "The realities, comma-separated (each a table; several are also pooled): default or simulator")
+      ->delimiter(',')
+      ->capture_default_str();
   gap_cmd->add_option("--replicates", g->o.replicates, "Replicates per robot and variant")
       ->check(at_least(1))
       ->capture_default_str();

@@ -74,7 +74,8 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
   const experiments::RealityGapResults one = experiments::run_reality_gap(tiny(dir, 1));
   const experiments::RealityGapResults two = experiments::run_reality_gap(tiny(dir, 2));
   ASSERT_EQ(one.runs.size(), 2u * 2u * 2u);  // conditions x variants x replicates
-  ASSERT_EQ(one.comparisons.size(), 2u);
+  ASSERT_EQ(one.comparisons.size(), 1u);  // one reality
+  ASSERT_EQ(one.comparisons.front().size(), 2u);  // its two robots
   for (std::size_t i = 0; i < one.runs.size(); ++i) {
     const experiments::RealityRun &a = one.runs[i], &b = two.runs[i];
     ASSERT_EQ(a.trials.size(), 3u);
@@ -84,7 +85,7 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
     if (a.variant == "ei-intact") {
       for (const auto& t : a.trials) EXPECT_EQ(t.prior.rfind("flat-none-", 0), 0u) << t.prior;
     }
-    const fs::path journal = dir / "sessions1" / a.condition / a.variant /
+    const fs::path journal = dir / "sessions1" / "default" / a.condition / a.variant /
                              ("replicate-" + std::to_string(a.replicate)) / "session" / "journal.jsonl";
     EXPECT_EQ(lines(journal), 3u);
     // MLEI's tells carry each map's simulated distance for the gait (the default gait evidence);
@@ -115,9 +116,9 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
   others.replicates = 1;
   others.work_dir = dir / "sessions_others";
   const experiments::RealityGapResults other = experiments::run_reality_gap(others);
-  EXPECT_TRUE(other.comparisons.front().tests.empty());  // mlei, the reference, did not run
+  EXPECT_TRUE(other.comparisons.front().front().tests.empty());  // mlei, the reference, did not run
   const auto journal_of = [&](const std::string& variant) {
-    return test::read_text(dir / "sessions_others" / one.runs.back().condition / variant / "replicate-0" / "session" /
+    return test::read_text(dir / "sessions_others" / "default" / one.runs.back().condition / variant / "replicate-0" / "session" /
                            "journal.jsonl");
   };
   EXPECT_EQ(journal_of("mlei-map").find("predictions"), std::string::npos);
@@ -149,6 +150,49 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
   bad.policy_spread_scale = 1;  // with one map per replicate
   EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
   bad = tiny(dir, 1);
-  bad.reality = "mars";
+  bad.realities = {"mars"};
   EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
+  bad.realities = {"default", "default"};
+  EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
+  bad.realities = {};
+  EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
+}
+
+// Several realities: a table each, in the order given, and the replicates of all of them pooled;
+// a reality's runs are those of the same reality run alone, and the map simulator itself has no gap.
+TEST(RealityGap, SeveralRealitiesAreEachTabledAndPooled) {
+  const fs::path dir = test::fresh_dir("mlei_reality_gap_realities");
+  experiments::RealityGapOptions o = tiny(dir, 2);
+  o.iterations = 2;
+  o.test_iterations = {2};
+  o.gap_gaits = 6;
+  o.realities = {"simulator", "default"};
+  const experiments::RealityGapResults both = experiments::run_reality_gap(o);
+  ASSERT_EQ(both.comparisons.size(), 2u);
+  ASSERT_EQ(both.pooled.size(), 2u);  // per condition
+  ASSERT_EQ(both.gaps.size(), 2u);
+  EXPECT_DOUBLE_EQ(both.gaps[0].spearman, 1.0);
+  EXPECT_EQ(both.gaps[0].median_loss, 0.0);
+  EXPECT_EQ(both.runs.size(), 2u * 2u * 2u * 2u);  // realities x conditions x variants x replicates
+  EXPECT_EQ(both.runs.front().reality, "simulator");
+  EXPECT_EQ(both.runs.back().reality, "default");
+  // Pooled: every reality's replicates, 2 x 2 per variant.
+  const experiments::Comparison& pooled = both.pooled.front();
+  ASSERT_EQ(pooled.variants, o.variants);
+  o.realities = {"default"};
+  o.work_dir = dir / "alone";
+  const experiments::RealityGapResults alone = experiments::run_reality_gap(o);
+  ASSERT_EQ(alone.runs.size(), 8u);
+  for (std::size_t i = 0; i < alone.runs.size(); ++i) EXPECT_EQ(alone.runs[i].best, both.runs[8 + i].best);
+  EXPECT_TRUE(alone.pooled.empty());
+  const fs::path out = dir / "out";
+  o.realities = {"simulator", "default"};
+  experiments::write_reality_gap(both, o, out);
+  const std::string summary = test::read_text(out / "summary.txt");
+  EXPECT_NE(summary.find("reality 'simulator'"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("all 2 realities pooled (4 replicates per variant)"), std::string::npos) << summary;
+  const nlohmann::json setup = nlohmann::json::parse(test::read_text(out / "setup.json"));
+  EXPECT_EQ(setup.at("realities").size(), 2u);
+  EXPECT_EQ(setup.at("realities")[1].at("reality"), "default");
+  EXPECT_EQ(lines(out / "trials.csv"), 1u + 16u * 2u);  // a row per trial
 }

@@ -1,6 +1,7 @@
 #include "mlei/experiments/reality_gap.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -77,18 +78,29 @@ json simulated_predictions(const std::vector<hexapod::Scenario>& simulators, int
   return predictions;
 }
 
-RealityRun run_one(const RealityGapOptions& o, const RealityCondition& c, const RealityVariant& v, int replicate,
-                   const std::vector<std::filesystem::path>& maps, const std::vector<double>& spreads,
-                   const hexapod::Scenario& reality, const std::vector<hexapod::Scenario>& simulators,
-                   Progress& progress) {
-  const std::filesystem::path dir = o.work_dir / c.name / v.name / ("replicate-" + std::to_string(replicate));
+// A reality's folder name: a file's stem, else the spec itself with anything but letters, digits and
+// "-_.:" made "_".
+std::string reality_label(const std::string& spec) {
+  if (spec.find('/') != std::string::npos || spec.ends_with(".json")) return std::filesystem::path(spec).stem().string();
+  std::string out = spec;
+  for (char& ch : out)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_' && ch != '.' && ch != ':') ch = '_';
+  return out;
+}
+
+RealityRun run_one(const RealityGapOptions& o, const std::string& reality_spec, const RealityCondition& c,
+                   const RealityVariant& v, int replicate, const std::vector<std::filesystem::path>& maps,
+                   const std::vector<double>& spreads, const hexapod::Scenario& reality,
+                   const std::vector<hexapod::Scenario>& simulators, Progress& progress) {
+  const std::filesystem::path dir = o.work_dir / reality_label(reality_spec) / c.name / v.name /
+                                    ("replicate-" + std::to_string(replicate));
   std::filesystem::create_directories(dir);
   const std::filesystem::path config = dir / "bo.json";
   std::ofstream(config) << session_bo(o, v, replicate, spreads).dump(2) << "\n";
   std::vector<std::string> args{"--dir", (dir / "session").string(), "--bo-config", config.string(), "--maps"};
   for (const auto& m : maps) args.push_back(m.string());
   session::SessionClient client(o.session_executable, args, dir / "session.log");
-  RealityRun run{c.name, v.name, replicate, {}, {}};
+  RealityRun run{reality_spec, c.name, v.name, replicate, {}, {}};
   double best = -std::numeric_limits<double>::infinity();
   for (int t = 0; t < o.iterations; ++t) {
     const json trial = client.call({{"op", "ask"}});
@@ -185,7 +197,12 @@ const std::vector<RealityCondition>& reality_conditions() {
 
 void RealityGapOptions::validate() const {
   prior_maps.validate();
-  hexapod::reality_model(reality);
+  require(!realities.empty(), "reality gap: no reality to run in");
+  for (const std::string& r : realities) {
+    hexapod::reality_model(r);
+    require(std::count(realities.begin(), realities.end(), r) == 1, "reality gap: the reality '" + r + "' is named twice");
+  }
+  require(gap_gaits >= 2, "reality gap: gap_gaits must be >= 2");
   require(replicates >= 1, "reality gap: replicates must be >= 1");
   require(iterations >= 1, "reality gap: iterations must be >= 1");
   require(maps_per_replicate >= 1 && maps_per_replicate <= prior_maps.maps_per_situation,
@@ -239,75 +256,124 @@ RealityGapResults run_reality_gap(const RealityGapOptions& o) {
       }
     spreads[r] = situation_policy_spreads(situations, o.policy_spread_scale);
   }
-  std::vector<hexapod::Scenario> realities;
-  for (const RealityCondition& c : reality_conditions())
-    realities.emplace_back(c.situation.env, c.situation.damage, hexapod::ControllerKind::k54,
-                           hexapod::reality_model(o.reality));
-
+  // Per reality, its robot in each condition.
+  std::vector<std::vector<hexapod::Scenario>> robots;
+  for (const std::string& spec : o.realities) {
+    robots.emplace_back();
+    for (const RealityCondition& c : reality_conditions())
+      robots.back().emplace_back(c.situation.env, c.situation.damage, hexapod::ControllerKind::k54,
+                                 hexapod::reality_model(spec));
+  }
   std::vector<hexapod::Scenario> simulators;  // the prior situations' map simulator
   for (const Situation& s : prior_situations()) simulators.emplace_back(s.env, s.damage, hexapod::ControllerKind::k54);
 
   RealityGapResults results;
+  // How far each reality is, on the gaits of the first intact map (the intact robot on flat ground).
+  GapOptions g;
+  g.gaits = o.gap_gaits;
+  g.seed = o.seed;
+  g.threads = o.threads;
+  for (const std::string& spec : o.realities)
+    results.gaps.push_back(measure_reality_gap(
+        archives.front().front(), simulators.front(),
+        hexapod::Scenario(hexapod::Environment::kFlat, {}, hexapod::ControllerKind::k54, hexapod::reality_model(spec)),
+        g));
+
   results.variants = o.variants;
   std::vector<const RealityVariant*> variants;
   for (const std::string& name : o.variants) variants.push_back(&find_variant(reality_variants(), name, "reality gap"));
-  const std::size_t C = reality_conditions().size(), V = variants.size();
+  const std::size_t C = reality_conditions().size(), V = variants.size(), Q = o.realities.size();
+  // Jobs are reality-major, then condition, then variant.
   const ReplicateRuns<RealityRun> runs = run_replicates<RealityRun>(
-      "reality-gap sessions", C * V, o.replicates, o.iterations, o.threads, o.progress,
+      "reality-gap sessions", Q * C * V, o.replicates, o.iterations, o.threads, o.progress,
       [&](std::size_t job, int r, Progress& progress) {
+        const std::size_t q = job / (C * V), c = job / V % C;
         const RealityVariant& v = *variants[job % V];
         const std::vector<std::filesystem::path> maps =
             v.all_maps ? drawn[static_cast<std::size_t>(r)]
                        : std::vector<std::filesystem::path>{drawn[static_cast<std::size_t>(r)].front()};
-        return run_one(o, reality_conditions()[job / V], v, r, maps, spreads[static_cast<std::size_t>(r)],
-                       realities[job / V], simulators, progress);
+        return run_one(o, o.realities[q], reality_conditions()[c], v, r, maps, spreads[static_cast<std::size_t>(r)],
+                       robots[q][c], simulators, progress);
       });
   results.runs = runs.runs;
-  // The runs are condition-major: condition c's variants are "variants" c * V .. c * V + V - 1.
-  const BestCurves best = best_curves(results.runs, C * V, o.replicates, [](const RealityRun& r) { return r.best; });
-  for (std::size_t c = 0; c < C; ++c) {
-    const BestCurves of_condition(best.begin() + static_cast<std::ptrdiff_t>(c * V),
-                                  best.begin() + static_cast<std::ptrdiff_t>((c + 1) * V));
-    results.comparisons.push_back(compare_variants(results.variants, of_condition, o.test_iterations));
+  const BestCurves best =
+      best_curves(results.runs, Q * C * V, o.replicates, [](const RealityRun& r) { return r.best; });
+  for (std::size_t q = 0; q < Q; ++q) {
+    results.comparisons.emplace_back();
+    for (std::size_t c = 0; c < C; ++c) {
+      const auto first = best.begin() + static_cast<std::ptrdiff_t>((q * C + c) * V);
+      results.comparisons.back().push_back(
+          compare_variants(results.variants, BestCurves(first, first + static_cast<std::ptrdiff_t>(V)), o.test_iterations));
+    }
   }
+  if (Q > 1)  // every reality's replicates of a (condition, variant) together
+    for (std::size_t c = 0; c < C; ++c) {
+      BestCurves pooled(V);
+      for (std::size_t q = 0; q < Q; ++q)
+        for (std::size_t v = 0; v < V; ++v) {
+          const auto& curves = best[(q * C + c) * V + v];
+          pooled[v].insert(pooled[v].end(), curves.begin(), curves.end());
+        }
+      results.pooled.push_back(compare_variants(results.variants, pooled, o.test_iterations));
+    }
   results.seconds = seconds_since(start);
   return results;
 }
 
-std::string format_reality_gap(const RealityGapResults& results, const RealityGapOptions& o, const GapMeasurement& g) {
+namespace {
+
+// One condition's lines of summary.txt: the medians (quartiles) and mlei's tests after each test trial.
+void format_comparison(std::ostream& out, const Comparison& cmp, const RealityCondition& c,
+                       const RealityGapOptions& o) {
+  char line[512];
+  out << c.description << ":\n";
+  for (int t : o.test_iterations) {
+    std::snprintf(line, sizeof line, "  after %2d trials:", t);
+    out << line;
+    for (std::size_t v = 0; v < cmp.variants.size(); ++v)
+      out << "  " << cmp.variants[v] << quartile_cell(cmp, v, t, " %.3f (%.3f-%.3f)");
+    out << "\n";
+    std::string tests;
+    for (const VariantTest& test : cmp.tests)
+      if (test.step == t) {
+        std::snprintf(line, sizeof line, "%s vs %s p = %.2g (%s)", tests.empty() ? "" : ";", test.baseline.c_str(),
+                      test.p_value, test.reference_larger ? "higher" : "lower");
+        tests += line;
+      }
+    if (!tests.empty()) out << "    mlei" << tests << "\n";
+  }
+}
+
+}  // namespace
+
+std::string format_reality_gap(const RealityGapResults& results, const RealityGapOptions& o) {
   std::ostringstream out;
   char line[512];
-  std::snprintf(line, sizeof line,
-                "Reality gap (reality '%s': %s), %d replicates, %d maps per prior situation, %d trials\n\n",
-                o.reality.c_str(), tasks::hexapod::describe_reality(tasks::hexapod::reality_model(o.reality)).c_str(),
-                o.replicates, o.maps_per_replicate, o.iterations);
+  std::snprintf(line, sizeof line, "Reality gap: %zu realit%s, %d replicates, %d maps per prior situation, %d trials\n",
+                o.realities.size(), o.realities.size() == 1 ? "y" : "ies", o.replicates, o.maps_per_replicate,
+                o.iterations);
   out << line;
   out << "best distance walked (m), median (quartiles); mlei against each other variant, two-sided Mann-Whitney U\n";
-  for (std::size_t c = 0; c < reality_conditions().size(); ++c) {
-    const Comparison& cmp = results.comparisons[c];
-    out << reality_conditions()[c].description << ":\n";
-    for (int t : o.test_iterations) {
-      std::snprintf(line, sizeof line, "  after %2d trials:", t);
-      out << line;
-      for (std::size_t v = 0; v < cmp.variants.size(); ++v)
-        out << "  " << cmp.variants[v] << quartile_cell(cmp, v, t, " %.3f (%.3f-%.3f)");
-      for (const VariantTest& test : cmp.tests)
-        if (test.step == t) {
-          std::snprintf(line, sizeof line, "  vs %s p = %.2g (%s)", test.baseline.c_str(), test.p_value,
-                        test.reference_larger ? "higher" : "lower");
-          out << line;
-        }
-      out << "\n";
-    }
+  for (std::size_t q = 0; q < o.realities.size(); ++q) {
+    const GapMeasurement& g = results.gaps[q];
+    out << "\nreality '" << o.realities[q]
+        << "': " << tasks::hexapod::describe_reality(tasks::hexapod::reality_model(o.realities[q])) << "\n";
+    std::snprintf(line, sizeof line,
+                  "  its gap on %zu gaits of an intact flat-ground map: Spearman rho %.3f, median %.3f m in the "
+                  "simulator, %.3f m in the reality (median loss %.3f m), %zu fell only in the reality, the "
+                  "simulator's best tenth keeps %.0f %%\n",
+                  g.simulator.size(), g.spearman, g.median_simulator, g.median_reality, g.median_loss, g.fell,
+                  100 * g.best_tenth_kept);
+    out << line;
+    for (std::size_t c = 0; c < reality_conditions().size(); ++c)
+      format_comparison(out, results.comparisons[q][c], reality_conditions()[c], o);
   }
-  std::snprintf(
-      line, sizeof line,
-      "\nThe gap on %zu gaits of an intact flat-ground map: Spearman rho %.3f, median distance %.3f m in the "
-      "simulator and %.3f m in the reality (median loss %.3f m), %zu fell only in the reality; the simulator's best "
-      "tenth keeps %.0f %% of its distance (median)\n",
-      g.simulator.size(), g.spearman, g.median_simulator, g.median_reality, g.median_loss, g.fell,
-      100 * g.best_tenth_kept);
-  out << line;
+  if (!results.pooled.empty()) {
+    out << "\nall " << o.realities.size() << " realities pooled (" << o.realities.size() * o.replicates
+        << " replicates per variant):\n";
+    for (std::size_t c = 0; c < reality_conditions().size(); ++c)
+      format_comparison(out, results.pooled[c], reality_conditions()[c], o);
+  }
   return out.str();
 }
 
@@ -319,33 +385,58 @@ void write_gap_csv(const std::filesystem::path& path, const GapMeasurement& g) {
   });
 }
 
-void write_reality_gap(const RealityGapResults& results, const RealityGapOptions& o, const GapMeasurement& g,
-                       const std::filesystem::path& out) {
+void write_reality_gap(const RealityGapResults& results, const RealityGapOptions& o, const std::filesystem::path& out) {
   std::filesystem::create_directories(out);
   write_file_atomically(out / "trials.csv", [&](std::ostream& f) {
-    CsvWriter csv(f, {"condition", "variant", "replicate", "trial", "prior", "cell", "predicted", "distance", "best",
-                      "gap"});
+    CsvWriter csv(f, {"reality", "condition", "variant", "replicate", "trial", "prior", "cell", "predicted", "distance",
+                      "best", "gap"});
     for (const RealityRun& r : results.runs)
       for (std::size_t t = 0; t < r.trials.size(); ++t)
-        csv.row({r.condition, r.variant, std::to_string(r.replicate), std::to_string(t + 1), r.trials[t].prior,
-                 std::to_string(r.trials[t].cell), CsvWriter::number(r.trials[t].predicted),
+        csv.row({r.reality, r.condition, r.variant, std::to_string(r.replicate), std::to_string(t + 1),
+                 r.trials[t].prior, std::to_string(r.trials[t].cell), CsvWriter::number(r.trials[t].predicted),
                  CsvWriter::number(r.trials[t].reward), CsvWriter::number(r.best[t]),
                  std::isnan(r.trials[t].gap) ? "" : CsvWriter::number(r.trials[t].gap)});
   });
-  write_gap_csv(out / "gap.csv", g);
-  write_file_atomically(out / "summary.txt", format_reality_gap(results, o, g));
-  json tests = json::object();
-  for (std::size_t c = 0; c < reality_conditions().size(); ++c)
-    tests[reality_conditions()[c].name] = tests_json(results.comparisons[c].tests, "trial");
+  write_file_atomically(out / "gap.csv", [&](std::ostream& f) {
+    CsvWriter csv(f, {"reality", "cell", "simulator", "reality_distance"});
+    for (std::size_t q = 0; q < o.realities.size(); ++q) {
+      const GapMeasurement& g = results.gaps[q];
+      for (std::size_t i = 0; i < g.cells.size(); ++i)
+        csv.row({o.realities[q], std::to_string(g.cells[i]), CsvWriter::number(g.simulator[i]),
+                 CsvWriter::number(g.reality[i])});
+    }
+  });
+  write_file_atomically(out / "summary.txt", format_reality_gap(results, o));
+  auto tests_of = [](const std::vector<Comparison>& comparisons) {
+    json tests = json::object();
+    for (std::size_t c = 0; c < reality_conditions().size(); ++c)
+      tests[reality_conditions()[c].name] = tests_json(comparisons[c].tests, "trial");
+    return tests;
+  };
+  json realities = json::array();
+  for (std::size_t q = 0; q < o.realities.size(); ++q) {
+    const GapMeasurement& g = results.gaps[q];
+    realities.push_back({{"reality", o.realities[q]},
+                         {"physics", tasks::hexapod::describe_reality(tasks::hexapod::reality_model(o.realities[q]))},
+                         {"tests", tests_of(results.comparisons[q])},
+                         {"gap",
+                          {{"gaits", g.simulator.size()},
+                           {"spearman", g.spearman},
+                           {"median_loss", g.median_loss},
+                           {"median_simulator", g.median_simulator},
+                           {"median_reality", g.median_reality},
+                           {"fell", g.fell},
+                           {"best_tenth_kept", g.best_tenth_kept}}}});
+  }
   json setup = {{"experiment", "reality gap (the paper's experiment 3)"},
-                {"reality", o.reality},
-                {"reality_physics", tasks::hexapod::describe_reality(tasks::hexapod::reality_model(o.reality))},
+                {"realities", realities},
                 {"conditions", json::array()},
                 {"replicates", o.replicates},
                 {"iterations", o.iterations},
                 {"maps_per_replicate", o.maps_per_replicate},
                 {"maps_per_situation", o.prior_maps.maps_per_situation},
                 {"map_evaluations", o.prior_maps.evaluations},
+                {"map_seed", o.prior_maps.seed},
                 {"seed", o.seed},
                 {"policy_spread_scale", o.policy_spread_scale},
                 {"variants", o.variants},
@@ -355,17 +446,10 @@ void write_reality_gap(const RealityGapResults& results, const RealityGapOptions
                 {"group_pooling", acquisition::to_string(o.group_pooling)},
                 {"prior_scale_std", o.prior_scaling.scale_std},
                 {"prior_offset_std", o.prior_scaling.offset_std},
-                {"bo", session_bo(o, reality_variants().back(), 0, {})},  // MLEI's, less the per-map spreads
-                {"tests", tests},
-                {"gap",
-                 {{"gaits", g.simulator.size()},
-                  {"spearman", g.spearman},
-                  {"median_loss", g.median_loss},
-                  {"median_simulator", g.median_simulator},
-                  {"median_reality", g.median_reality},
-                  {"fell", g.fell},
-                  {"best_tenth_kept", g.best_tenth_kept}}},
+                {"bo", session_bo(o, reality_variants().back(), 0, {})},  // mlei's, less the per-map spreads
                 {"seconds", results.seconds}};
+  // The tests of the only reality, or those of the realities pooled: what a figure annotates.
+  setup["tests"] = tests_of(results.pooled.empty() ? results.comparisons.front() : results.pooled);
   for (const RealityCondition& c : reality_conditions())
     setup["conditions"].push_back(
         {{"name", c.name}, {"situation", c.situation.name()}, {"among_priors", c.among_priors}});

@@ -78,7 +78,9 @@ const std::vector<RealityCondition>& reality_conditions();
 struct RealityGapOptions {
   std::filesystem::path maps = "results/hexapod_maps";  ///< the prior maps' cache (hexapod_priors.hpp)
   PriorMapOptions prior_maps;                           ///< how missing maps are built
-  std::string reality = "default";                      ///< tasks::hexapod::reality_model
+  /// The realities (tasks::hexapod::reality_model specs): each is a separate table, and with
+  /// several the replicates of all of them are also pooled into one.
+  std::vector<std::string> realities{"default"};
   int replicates = 30;                                  ///< the paper had 5, on the robot
   int iterations = 10;                                  ///< trials per replicate (the paper's 10)
   int maps_per_replicate = 5;                           ///< drawn per prior situation (35 maps for MLEI)
@@ -102,6 +104,8 @@ struct RealityGapOptions {
   gp::PriorScaling prior_scaling;
   /// How the MLEI variants make a situation's log-likelihood from its maps' (bo::Options::group_pooling).
   acquisition::GroupPooling group_pooling = adaptation_bo_options(Protocol::kMlei).group_pooling;
+  /// How each reality's gap is measured, on the gaits of the first intact map (its seed is `seed`).
+  std::size_t gap_gaits = 200;
   int threads = 0;  ///< sessions run at once (0 = all cores); the results do not depend on it
   /// The `mlei` executable whose `mlei session` the replicates talk to.
   std::filesystem::path session_executable;
@@ -124,7 +128,7 @@ struct RealityTrial {
 };
 
 struct RealityRun {
-  std::string condition, variant;
+  std::string reality, condition, variant;
   int replicate = 0;
   std::vector<RealityTrial> trials;
   std::vector<double> best;  ///< best distance after each trial
@@ -132,25 +136,31 @@ struct RealityRun {
 
 struct RealityGapResults {
   std::vector<std::string> variants;  ///< RealityGapOptions::variants
-  std::vector<RealityRun> runs;       ///< condition-major, then variant, then replicate
-  /// Per condition (reality_conditions() order): quartiles and MLEI against EI.
-  std::vector<Comparison> comparisons;
+  std::vector<RealityRun> runs;       ///< reality-major, then condition, variant, replicate
+  /// Per reality (RealityGapOptions::realities order) and condition (reality_conditions() order):
+  /// quartiles and mlei against each other variant; then, with several realities, per condition
+  /// over the replicates of every reality pooled.
+  std::vector<std::vector<Comparison>> comparisons;
+  std::vector<Comparison> pooled;
+  /// Each reality's gap on the gaits of the first intact map.
+  std::vector<GapMeasurement> gaps;
   double seconds = 0;
 };
 
-/// Builds the missing prior maps, then runs every (condition, variant, replicate).
+/// Builds the missing prior maps, measures each reality's gap, then runs every (reality, condition,
+/// variant, replicate).
 RealityGapResults run_reality_gap(const RealityGapOptions& options);
 
-/// The table of summary.txt: per condition and test iteration, the median (quartiles) of each
-/// variant's best distance and MLEI's two-sided Mann-Whitney U p-value against EI; then the gap.
-std::string format_reality_gap(const RealityGapResults& results, const RealityGapOptions& options,
-                               const GapMeasurement& gap);
+/// The tables of summary.txt: per reality, its gap, then per condition and test iteration the
+/// median (quartiles) of each variant's best distance and mlei's two-sided Mann-Whitney U p-value
+/// against each other variant; with several realities, the same over all of them pooled.
+std::string format_reality_gap(const RealityGapResults& results, const RealityGapOptions& options);
 /// One row per measured gait: cell, simulator, reality (distances in m); written atomically.
 void write_gap_csv(const std::filesystem::path& path, const GapMeasurement& gap);
 
-/// Writes trials.csv (one row per trial), summary.txt, gap.csv (each measured gait in the two) and
-/// setup.json into `out` (created), each atomically.
-void write_reality_gap(const RealityGapResults& results, const RealityGapOptions& options, const GapMeasurement& gap,
+/// Writes trials.csv (one row per trial), summary.txt, gap.csv (each measured gait in the map
+/// simulator and each reality) and setup.json into `out` (created), each atomically.
+void write_reality_gap(const RealityGapResults& results, const RealityGapOptions& options,
                        const std::filesystem::path& out);
 
 }  // namespace mlei::experiments
