@@ -29,7 +29,7 @@ struct GapPrior {
 
   /// The paper's model: every prior exact up to its GP (the single value 0).
   static GapPrior exact() { return GapPrior{}; }
-  /// mlei's default (docs/bo-trust.md): 0, 0.25, 0.5, 1 and 2 prior spreads, uniform.
+  /// mlei's default (docs/trust.md): 0, 0.25, 0.5, 1 and 2 prior spreads, uniform.
   static GapPrior learned();
 
   bool is_exact() const { return stds.size() == 1 && stds.front() == 0; }
