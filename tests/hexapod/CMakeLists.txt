@@ -2,6 +2,12 @@ if(MLEI_WITH_HEXAPOD)
   mlei_add_test(test_hexapod_controller SOURCES test_controller.cpp LIBS mlei_hexapod)
   mlei_add_test(test_hexapod_model SOURCES test_model.cpp LIBS mlei_hexapod)
   mlei_add_test(test_hexapod_episode SOURCES test_episode.cpp LIBS mlei_hexapod)
+  mlei_add_test(test_hexapod_reality SOURCES test_reality.cpp LIBS mlei_hexapod)
+  # The presets' pinned episodes hold for the fixed instruction set without sanitizers, as the
+  # arm's pinned trace (tests/experiments/CMakeLists.txt).
+  if(MLEI_ARCH STREQUAL "x86-64-v3" AND NOT MLEI_SANITIZE)
+    target_compile_definitions(test_hexapod_reality PRIVATE MLEI_PINNED_ARITHMETIC)
+  endif()
   mlei_add_test(test_hexapod_repertoire SOURCES test_repertoire.cpp LIBS mlei_hexapod)
   # Replays 100 gaits of the Nature 2015 map; too slow for the sanitizer build.
   mlei_add_test(test_hexapod_archive SOURCES test_archive.cpp LIBS mlei_hexapod mlei_experiments LABELS no-sanitize)
