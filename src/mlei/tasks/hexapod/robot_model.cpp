@@ -71,17 +71,21 @@ void write_contact_pairs(std::ostream& o, Environment env, const Damage& damage,
   o << "  </contact>\n";
 }
 
-// A position servo with a velocity term, force = clamp(kp (ctrl - q) - damping qdot): MuJoCo's
-// <position> actuator written out as <general>, since 2.2 has no kv attribute.
+// A position servo with a velocity term, force = clamp(kp (ctrl + offset - q) - damping qdot):
+// MuJoCo's <position> actuator written out as <general>, since 2.2 has no kv attribute. The
+// joint's zero offset is the bias's constant term kp offset, so the servo holds it from the
+// settling on; a leg's strength scales its servos' kp and torque limit. An offset of 0 and a
+// strength of 1 write the simulator's numbers exactly (kp * 1 = kp, kp * 0 = 0).
 void write_actuators(std::ostream& o, const Damage& damage, const ModelOptions& opt) {
   o << "  <actuator>\n";
   for (int leg = 0; leg < 6; ++leg) {
     if (damage.removed[leg]) continue;
+    const double kp = opt.servo_kp * opt.leg_strength[leg], limit = opt.servo_force_limit * opt.leg_strength[leg];
     for (int j = 0; j < 3; ++j) {
+      const double offset = opt.joint_offset[leg * kJointsPerLeg + j];
       o << "    <general name=\"" << joint_name(leg, j) << "\" joint=\"" << joint_name(leg, j)
-        << "\" gaintype=\"fixed\" gainprm=\"" << opt.servo_kp << "\" biastype=\"affine\" biasprm=\"0 " << -opt.servo_kp
-        << " " << -opt.joint_damping << "\" forcelimited=\"true\" forcerange=\"" << -opt.servo_force_limit << " "
-        << opt.servo_force_limit << "\"/>\n";
+        << "\" gaintype=\"fixed\" gainprm=\"" << kp << "\" biastype=\"affine\" biasprm=\"" << kp * offset << " " << -kp
+        << " " << -opt.joint_damping << "\" forcelimited=\"true\" forcerange=\"" << -limit << " " << limit << "\"/>\n";
     }
   }
   o << "  </actuator>\n";
@@ -102,6 +106,11 @@ void ModelOptions::validate() const {
   positive(friction, "friction");
   positive(torso_mass_scale, "torso_mass_scale");
   positive(leg_mass_scale, "leg_mass_scale");
+  // A joint's range is +-pi/4 (knees): an offset beyond it is no calibration error.
+  for (double v : joint_offset)
+    require(std::isfinite(v) && std::abs(v) <= kPi / 4,
+            "hexapod model option joint_offset must be within +-pi/4 rad, got " + std::to_string(v));
+  for (double v : leg_strength) positive(v, "leg_strength");
   positive(solver_tolerance, "solver_tolerance");
   positive(contact_time_constant, "contact_time_constant");
   require(std::isfinite(joint_armature) && joint_armature >= 0, "hexapod model option joint_armature must be >= 0");

@@ -4,6 +4,7 @@
 #include <array>
 #include <string>
 
+#include "mlei/tasks/hexapod/controller.hpp"
 #include "mlei/tasks/hexapod/damage.hpp"
 #include "mlei/tasks/hexapod/environment.hpp"
 
@@ -31,6 +32,12 @@ struct ModelOptions {
   /// The torso's and the legs' masses relative to hexapod.md's (a reality with a battery or cables
   /// the model lacks, tasks/hexapod/reality.hpp).
   double torso_mass_scale = 1.0, leg_mass_scale = 1.0;
+  /// rad per joint (leg-major: hip, knee 1, knee 2 of legs 0..5): the joint's zero is off by this
+  /// much, so its servo holds target + offset, a robot's calibration error. 0 in the simulator.
+  std::array<double, kJoints> joint_offset{};
+  /// Per leg: multiplies the stiffness and the torque limit of its three servos (a weaker or worn
+  /// motor). 1 in the simulator.
+  std::array<double, kLegs> leg_strength{1, 1, 1, 1, 1, 1};
   /// Contact softness (MuJoCo solref time constant, s): 2 steps of the default dt, the stiffest
   /// contact it resolves. MuJoCo silently uses 2 dt for anything smaller (a stiffer contact makes a
   /// standing robot chatter and creep), so a finer dt with this same value simulates the same
