@@ -14,6 +14,7 @@
 #include "mlei/io/text_numbers.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
 #include "mlei/tasks/hexapod/reality.hpp"
+#include "mlei/tasks/hexapod/reality_factors.hpp"
 #include "mlei/tasks/hexapod/render.hpp"
 #include "mlei/tasks/hexapod/trajectory_csv.hpp"
 
@@ -40,16 +41,19 @@ tasks::hexapod::ModelOptions episode_model(const HexapodRunArgs& a) {
   m.solver_iterations = a.model.solver_iterations;
   m.render_width = a.model.render_width;
   m.render_height = a.model.render_height;
-  auto set = [](double& field, const std::optional<double>& given) {
-    if (given) field = *given;
+  // A flag is held to its factor's range, as a reality file is (tasks/hexapod/reality_factors.hpp).
+  auto set = [](double& field, const std::optional<double>& given, const char* factor, const char* flag) {
+    if (!given) return;
+    tasks::hexapod::check_factor_value(tasks::hexapod::reality_factor(factor), *given, flag);
+    field = *given;
   };
-  set(m.time_step, a.dt);
-  set(m.servo_kp, a.servo_kp);
-  set(m.servo_force_limit, a.force_limit);
-  set(m.speed_limit, a.speed_limit);
-  set(m.friction, a.friction);
-  set(m.torso_mass_scale, a.torso_mass_scale);
-  set(m.leg_mass_scale, a.leg_mass_scale);
+  set(m.time_step, a.dt, "dt", "--dt");
+  set(m.servo_kp, a.servo_kp, "servo_kp", "--servo-kp");
+  set(m.servo_force_limit, a.force_limit, "servo_force_limit", "--force-limit");
+  set(m.speed_limit, a.speed_limit, "speed_limit", "--speed-limit");
+  set(m.friction, a.friction, "friction", "--friction");
+  set(m.torso_mass_scale, a.torso_mass_scale, "torso_mass_scale", "--torso-mass-scale");
+  set(m.leg_mass_scale, a.leg_mass_scale, "leg_mass_scale", "--leg-mass-scale");
   return m;
 }
 
@@ -102,6 +106,7 @@ void run(const HexapodRunArgs& a) {
                                        ? tasks::hexapod::simulate(scenario, params, options)
                                        : tasks::hexapod::simulate_and_render(scenario, params, options, a.camera, a.render);
   std::printf("scenario: %s\n", scenario.name().c_str());
+  std::printf("reality: %s\n", a.reality.c_str());
   std::printf("physics: %s\n", tasks::hexapod::describe_reality(model).c_str());
   std::printf("reward: %.6g\n", r.reward);
   std::printf("alive: %s\n", r.alive ? "true" : "false");
@@ -151,10 +156,13 @@ void add_hexapod_command(CLI::App& app) {
   run_cmd->add_option("--azimuth", args->camera.azimuth, "Camera azimuth in degrees (90: left side, 180: behind)")
       ->capture_default_str();
   run_cmd->add_option("--reality", args->reality,
-                      "The physics: simulator (the one the maps are built in) or default (a reality that differs\n"
+                      "The physics: simulator (the one the maps are built in), default (a reality that differs\n"
                       "from it as a real robot would: dt 0.002, a stiffer servo, 15 % less torque and speed,\n"
-                      "friction 0.7, a heavier torso and legs; docs/hexapod-experiments.md). The flags below\n"
-                      "override its factors")
+                      "friction 0.7, a heavier torso and legs), random:SEED (every factor drawn around the\n"
+                      "simulator, as a carefully built robot; SEED an unsigned integer) or a JSON file of factors\n"
+                      "(dt, servo_kp, servo_force_limit, speed_limit, friction, torso_mass_scale, leg_mass_scale,\n"
+                      "joint_offset: 1 or 18 values, leg_strength: 1 or 6; docs/hexapod-experiments.md). The\n"
+                      "flags below override its factors")
       ->capture_default_str();
   run_cmd->add_option("--dt", args->dt,
                       "Physics time step in seconds (the simulator's 0.015 is DART's reference step; 0.002 for a\n"

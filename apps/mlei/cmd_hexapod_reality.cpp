@@ -1,12 +1,16 @@
 // `mlei hexapod reality-check` (how far a reality is from the map simulator, on a map's gaits) and
 // `mlei hexapod reality-gap` (the paper's experiment 3 through `mlei session`; experiments/reality_gap.hpp).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "figures.hpp"
+#include "mlei/core/atomic_file.hpp"
+#include "mlei/core/csv.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/experiments/reality_gap.hpp"
 #include "mlei/io/map_file.hpp"
@@ -21,23 +25,16 @@ namespace hexapod = tasks::hexapod;
 std::filesystem::path this_executable() { return std::filesystem::read_symlink("/proc/self/exe"); }
 
 struct CheckArgs {
-  std::string map, env = "flat", damage = "none", ctrl = "54", reality = "default", out;
+  std::string map, env = "flat", damage = "none", ctrl = "54", out;
+  std::vector<std::string> realities{"default"};  ///< as given: specs and lists of them
   experiments::GapOptions gap;
   bool quiet = false;
 };
 
-void check(CheckArgs& a) {
-  const qd::GridArchive map = io::load_map(a.map);
-  const hexapod::Scenario simulator = hexapod::Scenario::parse(a.env, a.damage, a.ctrl);
-  const hexapod::Scenario reality =
-      hexapod::Scenario::parse(a.env, a.damage, a.ctrl, hexapod::reality_model(a.reality));
-  if (map.genome_size() != static_cast<int>(simulator.parameter_count()))
-    throw InputError(a.map + ": genomes of " + std::to_string(map.genome_size()) + " values, the --ctrl " + a.ctrl +
-                     " controller has " + std::to_string(simulator.parameter_count()));
-  if (!a.quiet) a.gap.progress = stderr_progress_bar();
-  const experiments::GapMeasurement g = experiments::measure_reality_gap(map, simulator, reality, a.gap);
-  std::printf("reality '%s': %s\n", a.reality.c_str(),
-              hexapod::describe_reality(hexapod::reality_model(a.reality)).c_str());
+// One reality's gap, as reality-check has always printed it.
+void print_one(const CheckArgs& a, const std::string& spec, const hexapod::ModelOptions& model,
+               const experiments::GapMeasurement& g) {
+  std::printf("reality '%s': %s\n", spec.c_str(), hexapod::describe_reality(model).c_str());
   std::printf("%zu gaits of %s (%s, %s, %s controller), %.1f s\n", g.simulator.size(), a.map.c_str(), a.env.c_str(),
               a.damage.c_str(), a.ctrl.c_str(), g.seconds);
   std::printf("Spearman rho between the two: %.3f\n", g.spearman);
@@ -46,8 +43,70 @@ void check(CheckArgs& a) {
   std::printf("fell only in the reality: %zu\n", g.fell);
   std::printf("the simulator's best tenth keeps %.0f %% of its distance in the reality (median)\n",
               100 * g.best_tenth_kept);
+}
+
+// Several realities on the same gaits: one row each, then what each one is.
+void print_table(const CheckArgs& a, const std::vector<std::string>& specs,
+                 const std::vector<hexapod::ModelOptions>& models, const std::vector<experiments::GapMeasurement>& gaps) {
+  double seconds = 0;
+  for (const experiments::GapMeasurement& g : gaps) seconds += g.seconds;
+  int width = 7;  // "reality"
+  for (const std::string& s : specs) width = std::max(width, static_cast<int>(s.size()));
+  std::printf("%zu gaits of %s (%s, %s, %s controller) in %zu realities, %.1f s; median distance in the simulator "
+              "%.3f m\n",
+              gaps[0].simulator.size(), a.map.c_str(), a.env.c_str(), a.damage.c_str(), a.ctrl.c_str(), specs.size(),
+              seconds, gaps[0].median_simulator);
+  std::printf("%-*s  Spearman rho  median distance (m)  median loss (m)  fell only in reality  best tenth kept\n", width,
+              "reality");
+  for (std::size_t r = 0; r < specs.size(); ++r) {
+    const experiments::GapMeasurement& g = gaps[r];
+    std::printf("%-*s  %12.3f  %19.3f  %15.3f  %20zu  %13.0f %%\n", width, specs[r].c_str(), g.spearman,
+                g.median_reality, g.median_loss, g.fell, 100 * g.best_tenth_kept);
+  }
+  std::printf("\n");
+  for (std::size_t r = 0; r < specs.size(); ++r)
+    std::printf("%-*s  %s\n", width, specs[r].c_str(), hexapod::describe_reality(models[r]).c_str());
+}
+
+// Every reality's gaits in one CSV: reality, cell, the distance in the simulator and in the reality.
+void write_gaps_csv(const std::string& path, const std::vector<std::string>& specs,
+                    const std::vector<experiments::GapMeasurement>& gaps) {
+  write_file_atomically(path, [&](std::ostream& f) {
+    CsvWriter csv(f, {"reality", "cell", "simulator", "distance"});
+    for (std::size_t r = 0; r < specs.size(); ++r)
+      for (std::size_t i = 0; i < gaps[r].cells.size(); ++i)
+        csv.row({specs[r], std::to_string(gaps[r].cells[i]), CsvWriter::number(gaps[r].simulator[i]),
+                 CsvWriter::number(gaps[r].reality[i])});
+  });
+}
+
+void check(CheckArgs& a) {
+  // Every reality is resolved before anything runs: a bad spec, file or factor stops the command.
+  std::vector<std::string> specs;
+  for (const std::string& given : a.realities)
+    for (std::string& s : hexapod::expand_reality_list(given)) specs.push_back(std::move(s));
+  std::vector<hexapod::ModelOptions> models;
+  for (const std::string& s : specs) models.push_back(hexapod::reality_model(s));
+  const qd::GridArchive map = io::load_map(a.map);
+  const hexapod::Scenario simulator = hexapod::Scenario::parse(a.env, a.damage, a.ctrl);
+  if (map.genome_size() != static_cast<int>(simulator.parameter_count()))
+    throw InputError(a.map + ": genomes of " + std::to_string(map.genome_size()) + " values, the --ctrl " + a.ctrl +
+                     " controller has " + std::to_string(simulator.parameter_count()));
+  if (!a.quiet) a.gap.progress = stderr_progress_bar();
+  // The same gaits (the same map and --seed) in every reality.
+  std::vector<experiments::GapMeasurement> gaps;
+  for (const hexapod::ModelOptions& m : models)
+    gaps.push_back(experiments::measure_reality_gap(map, simulator, hexapod::Scenario::parse(a.env, a.damage, a.ctrl, m),
+                                                    a.gap));
+  if (specs.size() == 1)
+    print_one(a, specs[0], models[0], gaps[0]);
+  else
+    print_table(a, specs, models, gaps);
   if (!a.out.empty()) {
-    experiments::write_gap_csv(a.out, g);
+    if (specs.size() == 1)
+      experiments::write_gap_csv(a.out, gaps[0]);
+    else
+      write_gaps_csv(a.out, specs, gaps);
     std::printf("wrote %s\n", a.out.c_str());
   }
 }
@@ -108,13 +167,23 @@ void add_hexapod_reality_commands(CLI::App& hexapod) {
   check_cmd->add_option("--env", c->env, "Terrain")->capture_default_str();
   check_cmd->add_option("--damage", c->damage, "Damage (as mlei hexapod run)")->capture_default_str();
   check_cmd->add_option("--ctrl", c->ctrl, "Controller of the map's genomes: 36 or 54")->capture_default_str();
-  check_cmd->add_option("--reality", c->reality, "The reality: default or simulator")->capture_default_str();
+  check_cmd
+      ->add_option("--reality", c->realities,
+                   "The realities, each measured on the same gaits: a preset (default, simulator), random:SEED,\n"
+                   "a JSON file of factors (as mlei hexapod run --reality), or a comma list of them, with\n"
+                   "random:A..B for random:A to random:B; give it several times for more. Several print one\n"
+                   "table, a row per reality")
+      ->expected(1)
+      ->take_all()  // each --reality one spec or list; all of them kept
+      ->capture_default_str();
   check_cmd->add_option("--gaits", c->gap.gaits, "Elites drawn from the map (all when it has fewer)")
       ->check(at_least(2))
       ->capture_default_str();
   check_cmd->add_option("--seed", c->gap.seed, "Which elites")->capture_default_str();
   check_cmd->add_option("--threads", c->gap.threads, "Worker threads (0 = all cores)")->check(at_least(0));
-  check_cmd->add_option("--out", c->out, "Write each gait's distance in both to this CSV file");
+  check_cmd->add_option("--out", c->out,
+                        "Write each gait's distance in both to this CSV file (several realities: the columns\n"
+                        "reality, cell, simulator, distance)");
   check_cmd->add_flag("--quiet", c->quiet, "No progress bar");
   check_cmd->callback([c] { check(*c); });
 
@@ -135,7 +204,11 @@ void add_hexapod_reality_commands(CLI::App& hexapod) {
   gap_cmd->add_option("--map-evaluations", g->o.prior_maps.evaluations, "MAP-Elites evaluations per map")
       ->capture_default_str();
   gap_cmd->add_option("--map-seed", g->o.prior_maps.seed, "Seed of the maps")->capture_default_str();
-  gap_cmd->add_option("--reality", g->o.reality, "The reality: default or simulator")->capture_default_str();
+  gap_cmd
+      ->add_option("--reality", g->o.reality,
+                   "The reality: a preset (default, simulator), random:SEED or a JSON file of factors (as\n"
+                   "mlei hexapod run --reality)")
+      ->capture_default_str();
   gap_cmd->add_option("--replicates", g->o.replicates, "Replicates per robot and variant")
       ->check(at_least(1))
       ->capture_default_str();

@@ -9,6 +9,11 @@ if(MLEI_WITH_HEXAPOD)
     target_compile_definitions(test_hexapod_reality PRIVATE MLEI_PINNED_ARITHMETIC)
   endif()
   mlei_add_test(test_hexapod_repertoire SOURCES test_repertoire.cpp LIBS mlei_hexapod)
+  if(TARGET mlei_cli)
+    # Runs the `mlei` executable, so it needs it built first.
+    mlei_add_test(test_hexapod_reality_cli SOURCES test_reality_cli.cpp LIBS mlei_hexapod)
+    add_dependencies(test_hexapod_reality_cli mlei_cli)
+  endif()
   # Replays 100 gaits of the Nature 2015 map; too slow for the sanitizer build.
   mlei_add_test(test_hexapod_archive SOURCES test_archive.cpp LIBS mlei_hexapod mlei_experiments LABELS no-sanitize)
   # Mesa's software OpenGL keeps allocations LeakSanitizer reports; it runs in the release build.

@@ -65,8 +65,13 @@ TEST(HexapodReality, PresetsGiveTheEpisodesTheyGaveBefore) {
 
 namespace {
 
+// A file in this test program's own folder, removed when the program ends.
 std::filesystem::path write_file(const std::string& name, const std::string& text) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("mlei_reality_" + std::to_string(getpid()));
+  static const struct Folder {
+    std::filesystem::path path = std::filesystem::temp_directory_path() / ("mlei_reality_" + std::to_string(getpid()));
+    ~Folder() { std::filesystem::remove_all(path); }
+  } folder;
+  const std::filesystem::path& dir = folder.path;
   std::filesystem::create_directories(dir);
   std::ofstream(dir / name) << text;
   return dir / name;
