@@ -12,6 +12,7 @@
 #include "mlei/core/parallel.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
 #include "mlei/tasks/hexapod/reality.hpp"
+#include "mlei/tasks/hexapod/reality_file.hpp"
 #include "mlei/tasks/hexapod/scenario.hpp"
 
 namespace mlei::python {
@@ -25,15 +26,17 @@ struct EpisodeRequest {
 };
 
 /// Scenarios are compiled once per (terrain, damage, controller, reality) and shared: a world is
-/// read-only once built, and simulate() is thread-safe on it.
+/// read-only once built, and simulate() is thread-safe on it. The key holds the reality's resolved
+/// factors, not its spec: a reality file edited between two calls, or the same relative path
+/// from another working directory, is another reality.
 hx::Scenario scenario_for(const EpisodeRequest& r) {
   static std::mutex mutex;
   static std::map<std::string, hx::Scenario> cache;
-  const std::string key = r.env + "|" + r.damage + "|" + r.ctrl + "|" + r.reality;
+  const hx::ModelOptions model = hx::reality_model(r.reality);
+  const std::string key = r.env + "|" + r.damage + "|" + r.ctrl + "|" + hx::reality_json(model);
   std::lock_guard<std::mutex> lock(mutex);
   auto it = cache.find(key);
-  if (it == cache.end())
-    it = cache.emplace(key, hx::Scenario::parse(r.env, r.damage, r.ctrl, hx::reality_model(r.reality))).first;
+  if (it == cache.end()) it = cache.emplace(key, hx::Scenario::parse(r.env, r.damage, r.ctrl, model)).first;
   return it->second;
 }
 
@@ -133,6 +136,12 @@ void bind_hexapod(py::module_& parent) {
     return names;
   });
   m.def("realities", &hx::reality_names);
+  m.def(
+      "reality_json", [](const std::string& spec) { return hx::reality_json(hx::reality_model(spec)); },
+      py::arg("spec"));
+  m.def(
+      "describe_reality", [](const std::string& spec) { return hx::describe_reality(hx::reality_model(spec)); },
+      py::arg("spec"));
 }
 
 }  // namespace mlei::python

@@ -1,5 +1,6 @@
 """mlei.hexapod: the same episodes as `mlei hexapod run`, the same in batches and threads, the GIL
 released, errors for bad parameters."""
+import json
 import threading
 from concurrent.futures import ThreadPoolExecutor
 
@@ -85,3 +86,44 @@ def test_ctrl_c_stops_a_batch():
     with pytest.raises(KeyboardInterrupt):
         mlei.hexapod.simulate_batch(np.zeros((2000, 54)), duration=60.0, threads=1)  # about 4 min uninterrupted
     assert time.monotonic() - start < 60
+
+
+def test_a_random_reality_is_seeded_and_the_same_as_the_command_line(cli):
+    r = mlei.hexapod.simulate(TRIPOD, ctrl=36, duration=2.0, reality="random:3")
+    again = mlei.hexapod.simulate(TRIPOD, ctrl=36, duration=2.0, reality="random:3")
+    assert r["reward"] == again["reward"]
+    assert r["reward"] != mlei.hexapod.simulate(TRIPOD, ctrl=36, duration=2.0)["reward"]
+    assert r["reward"] != mlei.hexapod.simulate(TRIPOD, ctrl=36, duration=2.0, reality="random:4")["reward"]
+    out = cli("hexapod", "run", "--params", " ".join(repr(float(v)) for v in TRIPOD), "--ctrl", 36, "--duration", 2,
+              "--reality", "random:3")
+    lines = dict(line.split(": ", 1) for line in out.splitlines())
+    assert lines["reality"] == "random:3"
+    assert lines["physics"] == mlei.hexapod.describe_reality("random:3")
+    assert lines["reward"] == f"{r['reward']:.6g}"
+    batch = mlei.hexapod.simulate_batch(np.stack([TRIPOD, TRIPOD]), ctrl=36, duration=2.0, reality="random:3")
+    np.testing.assert_array_equal(batch["reward"], [r["reward"]] * 2)
+
+
+def test_a_reality_file_and_its_factors(tmp_path):
+    factors = mlei.hexapod.reality_factors("random:3")
+    assert factors["dt"] == 0.002 and len(factors["joint_offset"]) == 18 and len(factors["leg_strength"]) == 6
+    assert all(abs(v) <= 0.05 for v in factors["joint_offset"])
+    path = tmp_path / "robot.json"
+    path.write_text(json.dumps(factors))
+    # The factors written back are the same reality, to the bit.
+    expected = mlei.hexapod.simulate(TRIPOD, ctrl=36, duration=1.0, reality="random:3")["reward"]
+    assert mlei.hexapod.simulate(TRIPOD, ctrl=36, duration=1.0, reality=path)["reward"] == expected
+    # The cache knows the file by its factors: edited, it is another reality.
+    factors["leg_strength"] = 0.5
+    path.write_text(json.dumps(factors))
+    assert mlei.hexapod.simulate(TRIPOD, ctrl=36, duration=1.0, reality=str(path))["reward"] != expected
+    path.write_text(json.dumps({"servo_kp": 500}))
+    with pytest.raises(ValueError, match=r"servo_kp 500 is outside its allowed range \[1, 100\]"):
+        mlei.hexapod.simulate(TRIPOD, ctrl=36, duration=1.0, reality=path)
+    with pytest.raises(ValueError, match="SEED must be an unsigned integer"):
+        mlei.hexapod.simulate(TRIPOD, ctrl=36, reality="random:-3")
+    with pytest.raises(ValueError, match="unknown key"):
+        path.write_text('{"stiffness": 3}')
+        mlei.hexapod.reality_factors(path)
+    assert mlei.hexapod.describe_reality("simulator") == "the map simulator"
+    assert mlei.hexapod.realities() == ["simulator", "default"]
