@@ -3,6 +3,7 @@ if(MLEI_WITH_HEXAPOD)
   mlei_add_test(test_hexapod_model SOURCES test_model.cpp LIBS mlei_hexapod)
   mlei_add_test(test_hexapod_episode SOURCES test_episode.cpp LIBS mlei_hexapod)
   mlei_add_test(test_hexapod_reality SOURCES test_reality.cpp LIBS mlei_hexapod)
+  target_compile_definitions(test_hexapod_reality PRIVATE MLEI_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   # The presets' pinned episodes hold for the fixed instruction set without sanitizers, as the
   # arm's pinned trace (tests/experiments/CMakeLists.txt).
   if(MLEI_ARCH STREQUAL "x86-64-v3" AND NOT MLEI_SANITIZE)

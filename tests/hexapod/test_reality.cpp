@@ -138,6 +138,15 @@ TEST(HexapodReality, AFileGivesItsFactorsAndTheSimulatorsForTheRest) {
   EXPECT_EQ(reality_model(write_file("empty.json", "{}").string()).servo_kp, sim.servo_kp);
 }
 
+// The example of docs/hexapod-experiments.md: the reality "default" with a few joints off and a weak
+// front-right leg.
+TEST(HexapodReality, TheDocumentedExampleFile) {
+  const ModelOptions m = reality_model(std::string(MLEI_EXAMPLES_DIR) + "/realities/worn_robot.json");
+  EXPECT_EQ(describe_reality(m),
+            describe_reality(reality_model("default")) +
+                ", joint_offset rms 0.015 rad, max 0.04 (knee1_2), leg_strength 1 1 1 0.85 1 1");
+}
+
 TEST(HexapodReality, BadFilesAreRefusedNamingTheKeyAndTheRange) {
   const std::string unknown = refusal_of_file(R"({"servo_kp": 12, "stiffness": 3})");
   EXPECT_NE(unknown.find("unknown key \"stiffness\""), std::string::npos) << unknown;
