@@ -25,6 +25,8 @@ struct EpisodeRequest {
   double duration;
 };
 
+constexpr std::size_t kCachedScenarios = 64;
+
 /// Scenarios are compiled once per (terrain, damage, controller, reality) and shared: a world is
 /// read-only once built, and simulate() is thread-safe on it. The key holds the reality's resolved
 /// factors, not its spec: a reality file edited between two calls, or the same relative path
@@ -36,7 +38,12 @@ hx::Scenario scenario_for(const EpisodeRequest& r) {
   const std::string key = r.env + "|" + r.damage + "|" + r.ctrl + "|" + hx::reality_json(model);
   std::lock_guard<std::mutex> lock(mutex);
   auto it = cache.find(key);
-  if (it == cache.end()) it = cache.emplace(key, hx::Scenario::parse(r.env, r.damage, r.ctrl, model)).first;
+  if (it == cache.end()) {
+    // A study over random:1..1000 would otherwise keep a thousand compiled worlds; the episodes
+    // running hold their own copies (shared), so forgetting them all is safe.
+    if (cache.size() >= kCachedScenarios) cache.clear();
+    it = cache.emplace(key, hx::Scenario::parse(r.env, r.damage, r.ctrl, model)).first;
+  }
   return it->second;
 }
 
