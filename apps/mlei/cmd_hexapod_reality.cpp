@@ -47,7 +47,8 @@ void print_one(const CheckArgs& a, const std::string& spec, const hexapod::Model
 
 // Several realities on the same gaits: one row each, then what each one is.
 void print_table(const CheckArgs& a, const std::vector<std::string>& specs,
-                 const std::vector<hexapod::ModelOptions>& models, const std::vector<experiments::GapMeasurement>& gaps) {
+                 const std::vector<hexapod::ModelOptions>& models,
+                 const std::vector<experiments::GapMeasurement>& gaps) {
   double seconds = 0;
   for (const experiments::GapMeasurement& g : gaps) seconds += g.seconds;
   int width = 7;  // "reality"
@@ -56,8 +57,8 @@ void print_table(const CheckArgs& a, const std::vector<std::string>& specs,
               "%.3f m\n",
               gaps[0].simulator.size(), a.map.c_str(), a.env.c_str(), a.damage.c_str(), a.ctrl.c_str(), specs.size(),
               seconds, gaps[0].median_simulator);
-  std::printf("%-*s  Spearman rho  median distance (m)  median loss (m)  fell only in reality  best tenth kept\n", width,
-              "reality");
+  std::printf("%-*s  Spearman rho  median distance (m)  median loss (m)  fell only in reality  best tenth kept\n",
+              width, "reality");
   for (std::size_t r = 0; r < specs.size(); ++r) {
     const experiments::GapMeasurement& g = gaps[r];
     std::printf("%-*s  %12.3f  %19.3f  %15.3f  %20zu  %13.0f %%\n", width, specs[r].c_str(), g.spearman,
@@ -95,9 +96,10 @@ void check(CheckArgs& a) {
   if (!a.quiet) a.gap.progress = stderr_progress_bar();
   // The same gaits (the same map and --seed) in every reality.
   std::vector<experiments::GapMeasurement> gaps;
-  for (const hexapod::ModelOptions& m : models)
-    gaps.push_back(experiments::measure_reality_gap(map, simulator, hexapod::Scenario::parse(a.env, a.damage, a.ctrl, m),
-                                                    a.gap));
+  for (const hexapod::ModelOptions& m : models) {
+    const hexapod::Scenario reality = hexapod::Scenario::parse(a.env, a.damage, a.ctrl, m);
+    gaps.push_back(experiments::measure_reality_gap(map, simulator, reality, a.gap));
+  }
   if (specs.size() == 1)
     print_one(a, specs[0], models[0], gaps[0]);
   else
