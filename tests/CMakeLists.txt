@@ -6,9 +6,10 @@ get_filename_component(MLEI_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUT
 
 set(MLEI_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
-# mlei_add_test(NAME SOURCES ... LIBS ... [LABELS ...])
+# mlei_add_test(NAME SOURCES ... LIBS ... [LABELS ...] [LOCK resource])
+# LOCK: the tests of NAME never run at the same time (they share files they build, e.g. maps).
 function(mlei_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "LOCK" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main mlei_warnings)
   target_include_directories(${name} PRIVATE ${MLEI_TESTS_DIR})  # run_mlei.hpp
@@ -17,6 +18,9 @@ function(mlei_add_test name)
   set(props TIMEOUT 600)
   if(T_LABELS)
     list(APPEND props LABELS "${T_LABELS}")
+  endif()
+  if(T_LOCK)
+    list(APPEND props RESOURCE_LOCK "${T_LOCK}")
   endif()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES ${props})
 endfunction()

@@ -11,6 +11,7 @@ add_dependencies(test_experiments mlei_cli)
 if(MLEI_WITH_HEXAPOD)
   mlei_add_test(test_hexapod_adaptation SOURCES test_hexapod_adaptation.cpp LIBS mlei_experiments)
   add_dependencies(test_hexapod_adaptation mlei_cli)
-  mlei_add_test(test_reality_gap SOURCES test_reality_gap.cpp LIBS mlei_experiments)
+  # Its tests share the maps they build (test_reality_gap.cpp, shared_maps).
+  mlei_add_test(test_reality_gap SOURCES test_reality_gap.cpp LIBS mlei_experiments LOCK reality_gap_maps)
   add_dependencies(test_reality_gap mlei_cli)
 endif()

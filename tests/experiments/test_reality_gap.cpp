@@ -19,9 +19,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The tests' maps, built once per build folder and shared by the tests of this file (ctest runs them
+// one at a time: RESOURCE_LOCK in CMakeLists.txt).
+fs::path shared_maps() { return fs::path(MLEI_BINARY_DIR) / "test_data" / "reality_gap_maps"; }
+
 experiments::RealityGapOptions tiny(const fs::path& dir, int threads) {
   experiments::RealityGapOptions o;
-  o.maps = dir / "maps";
+  o.maps = shared_maps();
   o.prior_maps.maps_per_situation = 2;  // so that two replicates draw different maps
   o.prior_maps.evaluations = 400;
   o.replicates = 2;
@@ -47,10 +51,9 @@ std::size_t lines(const fs::path& file) {
 
 TEST(RealityGap, ARealityHasNoGapWithItselfAndTheDefaultOneHasSome) {
   const fs::path dir = test::fresh_dir("mlei_reality_gap_measure");
-  experiments::PriorMapOptions maps;
-  maps.maps_per_situation = 1;
-  maps.evaluations = 400;
-  const qd::GridArchive map = experiments::prior_maps(experiments::parse_situation("flat"), maps, dir).front();
+  const experiments::RealityGapOptions o = tiny(dir, 0);
+  const qd::GridArchive map =
+      experiments::prior_maps(experiments::parse_situation("flat"), o.prior_maps, o.maps).front();
   experiments::GapOptions g;
   g.gaits = 12;
   const tasks::hexapod::Scenario sim;

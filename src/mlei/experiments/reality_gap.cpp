@@ -33,8 +33,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The reward a robot reports for a trial: the distance walked, 0 when it fell (the session's
-// rewards must be finite, and a fall walks nowhere).
+// A gait's distance for the gap measurement: what it walked, 0 when it fell, in both worlds alike.
 double walked(const hexapod::EpisodeResult& r) { return r.alive ? r.reward : 0.0; }
 
 // The damage maps of experiment 2: the intact robot and each leg removed, on flat ground (case E's
@@ -107,7 +106,10 @@ RealityRun run_one(const RealityGapOptions& o, const std::string& reality_spec, 
     require(trial.value("ok", false), "reality gap: the session refused an ask: " + trial.dump());
     const std::vector<double> values = trial.at("genome").get<std::vector<double>>();
     const Vector genome = Eigen::Map<const Vector>(values.data(), static_cast<Eigen::Index>(values.size()));
-    const double reward = walked(hexapod::evaluate(reality, genome));
+    // The robot's reward in the maps' convention (the paper's code): the distance, -1 when it turned
+    // over. The simulated predictions and the maps score a fall so; a reward of 0 for it would make
+    // every situation that predicted the fall look 1 m wrong.
+    const double reward = hexapod::evaluate(reality, genome).reward;
     json tell = {{"op", "tell"}, {"id", trial.at("id")}, {"reward", reward}};
     if (v.all_maps && v.evidence == GaitEvidence::kSimulated)
       tell["predictions"] = simulated_predictions(simulators, o.maps_per_replicate, genome);

@@ -122,7 +122,7 @@ struct RealityTrial {
   std::string prior;  ///< the map's file name
   std::size_t cell = 0;
   double predicted = 0;  ///< the map's distance for the cell
-  double reward = 0;     ///< the distance walked in the reality (0 when it fell)
+  double reward = 0;     ///< the distance walked in the reality (-1 when it turned over, as in the maps)
   /// The posterior mean of the chosen map's gap after the previous trials (m; NaN for an exact model).
   double gap = 0;
 };
