@@ -17,8 +17,9 @@ void GapPrior::validate() const {
   for (std::size_t k = 0; k < stds.size(); ++k) {
     require(std::isfinite(stds[k]) && stds[k] >= 0,
             "BO: gap value " + std::to_string(stds[k]) + " must be finite and >= 0");
-    require(k == 0 || stds[k] > stds[k - 1], "BO: the gap values must be increasing (" + std::to_string(stds[k - 1]) +
-                                                 " then " + std::to_string(stds[k]) + ")");
+    if (k > 0)
+      require(stds[k] > stds[k - 1], "BO: the gap values must be increasing (" + std::to_string(stds[k - 1]) +
+                                         " then " + std::to_string(stds[k]) + ")");
   }
   require(weights.empty() || weights.size() == stds.size(),
           "BO: the gap prior has " + std::to_string(weights.size()) + " weights for " + std::to_string(stds.size()) +

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <string>
 
 #include "mlei/core/error.hpp"
@@ -61,6 +62,14 @@ RewardUnit parse_reward_unit(const std::string& name) {
 
 std::string to_string(RewardUnit unit) { return unit == RewardUnit::kAbsolute ? "absolute" : "prior-spread"; }
 
+FirstTrial parse_first_trial(const std::string& name) {
+  if (name == "best") return FirstTrial::kBest;
+  if (name == "mean") return FirstTrial::kMean;
+  throw InputError("unknown first trial '" + name + "' (expected best or mean)");
+}
+
+std::string to_string(FirstTrial rule) { return rule == FirstTrial::kBest ? "best" : "mean"; }
+
 void Options::validate(int num_priors) const {
   require(num_priors > 0, "BO: at least one prior is needed (use a zero prior for plain BO)");
   require(initial_samples >= 0, "BO: initial_samples must be >= 0");
@@ -90,6 +99,10 @@ void Options::validate(int num_priors) const {
           "BO: likelihood_groups has " + std::to_string(likelihood_groups.size()) + " entries for " +
               std::to_string(num_priors) + " priors");
   for (int g : likelihood_groups) require(g >= 0, "BO: likelihood_groups must be >= 0");
+  require(policy_groups.empty() || static_cast<int>(policy_groups.size()) == num_priors,
+          "BO: policy_groups has " + std::to_string(policy_groups.size()) + " entries for " +
+              std::to_string(num_priors) + " priors");
+  for (int g : policy_groups) require(g >= 0, "BO: policy_groups must be >= 0");
   require(policy_spread.empty() || static_cast<int>(policy_spread.size()) == num_priors,
           "BO: policy_spread has " + std::to_string(policy_spread.size()) + " entries for " +
               std::to_string(num_priors) + " priors");
@@ -320,7 +333,8 @@ Suggestion Optimizer::prior_best_suggestion() const {
       options_.selection, s.log_likelihoods, options_.fixed_prior, rng, options_.likelihood_groups);
   const Matrix& values = candidates_->prior_values();
   const search::CandidateMask& known = candidates_->known();
-  const bool average = options_.selection == acquisition::PriorSelection::kAverage;
+  const bool average = options_.selection == acquisition::PriorSelection::kAverage ||
+                       options_.first_trial == FirstTrial::kMean;
   double best = -std::numeric_limits<double>::infinity();
   // The first maximiser throughout: deterministic ties.
   if (combined_) {
@@ -335,6 +349,8 @@ Suggestion Optimizer::prior_best_suggestion() const {
         s.candidate = static_cast<long>(i);
       }
     }
+  } else if (average && !options_.policy_groups.empty()) {
+    best_policy_mean(choice, s, best);
   } else {
     for (Eigen::Index i = 0; i < values.rows(); ++i) {
       // Each offered (prior, candidate) pair by its prior's value; with model averaging, a candidate
@@ -368,6 +384,62 @@ Suggestion Optimizer::prior_best_suggestion() const {
   return s;
 }
 
+// Each (candidate, policy group) by the mean value of the group's priors of the choice that know it,
+// run with the group's most optimistic prior (they all hold that policy); the first maximum wins.
+void Optimizer::best_policy_mean(const acquisition::PriorChoice& choice, Suggestion& s, double& best) const {
+  const Matrix& values = candidates_->prior_values();
+  std::map<int, std::vector<int>> groups;  // policy group -> its priors in the choice
+  for (int p : choice.priors) groups[options_.policy_groups[static_cast<std::size_t>(p)]].push_back(p);
+  for (Eigen::Index i = 0; i < values.rows(); ++i)
+    for (const auto& [group, members] : groups) {
+      double sum = 0;
+      int count = 0, gait = -1;
+      for (int p : members) {
+        if (!offered_(i, p)) continue;
+        sum += values(i, p);
+        ++count;
+        if (gait < 0 || values(i, p) > values(i, gait)) gait = p;
+      }
+      if (count > 0 && (s.candidate < 0 || sum / count > best)) {
+        best = sum / count;
+        s.prior = gait;
+        s.candidate = static_cast<long>(i);
+      }
+    }
+}
+
+std::vector<std::size_t> Optimizer::identical_fits() const {
+  // Two GPs fit alike when their residuals, the extra covariance of their observations (the
+  // variances and the gap), their start (warm: their current hyper-parameters) and their fit
+  // options are the same; they share the points (every GP holds every observation).
+  auto same = [&](std::size_t a, std::size_t b) {
+    const gp::GaussianProcess &x = gps_[a], &y = gps_[b];
+    return x.residuals() == y.residuals() && x.extra_variances() == y.extra_variances() &&
+           x.gap_variance() == y.gap_variance() && x.noise_variance() == y.noise_variance() &&
+           x.prior_scaling() == y.prior_scaling() && x.kernel().log_params() == y.kernel().log_params() &&
+           (!x.prior_scaling().active() || x.prior_values() == y.prior_values()) &&
+           fits_[a].initial_signal_std == fits_[b].initial_signal_std;
+  };
+  std::vector<std::size_t> first(gps_.size());
+  std::vector<std::size_t> representatives;
+  for (std::size_t j = 0; j < gps_.size(); ++j) {
+    first[j] = j;
+    for (std::size_t r : representatives)
+      if (same(r, j)) {
+        first[j] = r;
+        break;
+      }
+    if (first[j] == j) representatives.push_back(j);
+  }
+  return first;
+}
+
+bool Optimizer::same_policy(int p, int q) const {
+  if (p == q) return true;
+  if (p < 0 || q < 0 || options_.policy_groups.empty()) return false;
+  return options_.policy_groups[static_cast<std::size_t>(p)] == options_.policy_groups[static_cast<std::size_t>(q)];
+}
+
 void Optimizer::fit_models() {
   if (fitted_ || !options_.fit_hyperparameters) return;
   if (options_.share_hyperparameters) {  // one set per gap value, shared by the priors
@@ -377,7 +449,18 @@ void Optimizer::fit_models() {
       gp::fit_shared_hyperparameters(all, fits_[gp_index(0, k)]);
     }
   } else {
-    parallel_for(gps_.size(), options_.threads, [&](std::size_t p) { gp::fit_hyperparameters(gps_[p], fits_[p]); });
+    // GPs that hold the same data from the same start (the priors of one situation all told its
+    // predictions, say) would be fitted to the same result: fit one of each and give the others its
+    // hyper-parameters, which is the same arithmetic.
+    const std::vector<std::size_t> first = identical_fits();
+    std::vector<std::size_t> distinct;
+    for (std::size_t j = 0; j < gps_.size(); ++j)
+      if (first[j] == j) distinct.push_back(j);
+    parallel_for(distinct.size(), options_.threads,
+                 [&](std::size_t i) { gp::fit_hyperparameters(gps_[distinct[i]], fits_[distinct[i]]); });
+    parallel_for(gps_.size(), options_.threads, [&](std::size_t j) {
+      if (first[j] != j) gps_[j].set_hyperparameters(gps_[first[j]].kernel().log_params(), gps_[first[j]].noise_variance());
+    });
   }
   if (combined_) gp::fit_hyperparameters(*combined_, options_.fit);
   fitted_ = true;
@@ -483,7 +566,7 @@ void Optimizer::tell(const Vector& x, double reward, const std::vector<double>& 
     }
     features[j] = prior_values[p].value;
     feature_variances[j] = prior_values[p].variance;
-    const bool own_policy = asked && pending_->prior == static_cast<int>(p);
+    const bool own_policy = asked && same_policy(pending_->prior, static_cast<int>(p));
     if (!own_policy && !predicted && !options_.policy_spread.empty())
       prior_values[p].variance += options_.policy_spread[p] * options_.policy_spread[p] / (unit_ * unit_);
   }
@@ -530,7 +613,8 @@ void Optimizer::withdraw(const Suggestion& s) {
   if (options_.repeats == RepeatRule::kNewCandidate || s.prior < 0) {
     offered_.row(s.candidate).setConstant(false);  // a random trial has no prior: withdraw it from all
   } else {
-    offered_(s.candidate, s.prior) = false;
+    for (Eigen::Index p = 0; p < offered_.cols(); ++p)
+      if (same_policy(s.prior, static_cast<int>(p))) offered_(s.candidate, p) = false;
   }
 }
 

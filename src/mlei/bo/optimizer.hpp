@@ -70,6 +70,17 @@ enum class RewardUnit {
 RewardUnit parse_reward_unit(const std::string& name);
 std::string to_string(RewardUnit unit);
 
+/// How the first trial is chosen when there are no random trials (Options::initial_samples = 0).
+enum class FirstTrial {
+  kBest,  ///< the candidate some prior values most (Intelligent Trial & Error, the paper's code)
+  kMean,  ///< the policy whose priors' mean value is the highest: the reward expected when every
+          ///< prior is as likely (the priors of its policy group, Options::policy_groups; without
+          ///< groups, the priors that know the candidate, run with the most optimistic one's policy)
+};
+/// "best" / "mean"; throws InputError on anything else.
+FirstTrial parse_first_trial(const std::string& name);
+std::string to_string(FirstTrial rule);
+
 struct Options {
   /// Random trials before BO starts (the arm experiment's 3). 0 (finite candidate sets only):
   /// the first trial is the candidate the priors predict best, as in Intelligent Trial & Error
@@ -86,6 +97,14 @@ struct Options {
   /// and every prior of a group is weighted by the sum of its group's log-likelihoods
   /// (acquisition::pool_log_likelihoods), so one map's failure counts against its siblings.
   std::vector<int> likelihood_groups;
+  /// Finite candidate sets: priors that hold the same policy at each candidate, one group index >= 0
+  /// per prior (empty: each prior its own policies), e.g. one map's gaits as each situation's
+  /// simulator predicts them (the map re-evaluated there). A trial of a candidate with one of them is
+  /// a trial of that policy for all of them: each takes it as its own policy (no policy spread), the
+  /// repeat rule withdraws it from all, and FirstTrial::kMean averages over them.
+  std::vector<int> policy_groups;
+  /// The first trial without random trials (FirstTrial); kMean with model averaging whatever this says.
+  FirstTrial first_trial = FirstTrial::kBest;
   /// How a group's log-likelihoods make its own (acquisition::GroupPooling): kSum, the product of
   /// the likelihoods (each prior an independent witness), or kMean (the group one model, e.g. maps
   /// all told their situation's simulated predictions). The gap of the group is learned from it too.
@@ -206,6 +225,11 @@ class Optimizer {
   Vector combination_second_moments() const;
   Suggestion random_suggestion();
   Suggestion prior_best_suggestion() const;
+  /// FirstTrial::kMean with policy groups: the (candidate, group) of the best mean over the group's priors.
+  void best_policy_mean(const acquisition::PriorChoice& choice, Suggestion& s, double& best) const;
+  bool same_policy(int p, int q) const;
+  /// Per GP, the first GP whose fit it would repeat exactly (itself when none).
+  std::vector<std::size_t> identical_fits() const;
   void fit_models();
   void withdraw(const Suggestion& s);
   void set_signal_std(std::size_t prior, double signal_std);

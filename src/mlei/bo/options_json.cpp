@@ -67,6 +67,16 @@ const std::vector<Field>& fields() {
           "likelihood_groups",
           "one group index per prior: a prior is weighted by its group's summed log-likelihoods (empty: its own)",
           [](Options& o) -> std::vector<int>& { return o.likelihood_groups; }),
+      plain<std::vector<int>>(
+          "policy_groups",
+          "finite candidates, one per prior: priors that hold the same policies (e.g. one map re-evaluated in "
+          "several situations) share their trials (empty: each prior its own)",
+          [](Options& o) -> std::vector<int>& { return o.policy_groups; }),
+      named(
+          "first_trial",
+          "without random trials: best (the candidate some prior values most, IT&E) or mean (the policy whose "
+          "priors' mean value is highest)",
+          [](Options & o) -> auto& { return o.first_trial; }, [](const std::string& s) { return parse_first_trial(s); }),
       named(
           "group_pooling",
           "a group's log-likelihood from its priors': sum (the product of their likelihoods) or mean (the group "

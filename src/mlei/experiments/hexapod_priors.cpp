@@ -9,10 +9,12 @@
 #include "mlei/core/atomic_file.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/core/hash.hpp"
+#include "mlei/core/parallel.hpp"
 #include "mlei/core/random.hpp"
 #include "mlei/io/map_file.hpp"
 #include "mlei/qd/local_evaluation.hpp"
 #include "mlei/qd/run.hpp"
+#include "mlei/tasks/hexapod/episode.hpp"
 #include "mlei/tasks/hexapod/repertoire.hpp"
 
 namespace mlei::experiments {
@@ -158,6 +160,37 @@ std::vector<qd::GridArchive> prior_maps(const Situation& situation, const PriorM
     maps.push_back(std::move(map));
   }
   return maps;
+}
+
+std::filesystem::path prior_map_evaluation_path(const std::filesystem::path& dir, const Situation& situation, int k,
+                                                const Situation& in) {
+  return dir / (situation.file_stem() + "-" + std::to_string(k) + "@" + in.file_stem() + ".bin");
+}
+
+qd::GridArchive prior_map_evaluation(const Situation& situation, int k, const Situation& in, const PriorMapOptions& o,
+                                     const std::filesystem::path& dir) {
+  o.validate();
+  const std::filesystem::path map_path = prior_map_path(dir, situation, k);
+  std::optional<qd::GridArchive> map = load_cached(map_path, build_record(situation, o, k));
+  require(map.has_value(), map_path.string() + " is missing: build the maps first (prior_maps)");
+  if (in == situation) return std::move(*map);
+  const std::filesystem::path path = prior_map_evaluation_path(dir, situation, k, in);
+  nlohmann::json record = build_record(situation, o, k);
+  record["evaluated_in"] = in.name();
+  if (auto cached = load_cached(path, record)) return std::move(*cached);
+  const tasks::hexapod::Scenario simulator(in.env, in.damage, tasks::hexapod::ControllerKind::k54);
+  const std::vector<const qd::Elite*> elites = map->elites();
+  std::vector<double> rewards(elites.size());
+  parallel_for(elites.size(), o.threads,
+               [&](std::size_t i) { rewards[i] = tasks::hexapod::evaluate(simulator, elites[i]->genome).reward; });
+  qd::GridArchive evaluated(map->shape(), map->genome_size());
+  for (std::size_t i = 0; i < elites.size(); ++i) evaluated.insert(elites[i]->descriptor, rewards[i], elites[i]->genome);
+  require(evaluated.size() == map->size(), "prior map evaluation: " + map_path.string() + " has two gaits in a cell");
+  io::save_map(path, evaluated);
+  std::filesystem::path record_path = path;
+  record_path.replace_extension(".json");
+  write_file_atomically(record_path, record.dump(2) + "\n");
+  return evaluated;
 }
 
 }  // namespace mlei::experiments

@@ -67,6 +67,18 @@ std::filesystem::path prior_map_path(const std::filesystem::path& dir, const Sit
 /// a replicate draws from a situation's n.
 std::vector<int> draw_map_indices(int n, int k, Rng& rng);
 
+/// Map k of `situation` with every gait simulated in the situation `in`: the same cells and genomes,
+/// the rewards `in`'s simulator gives them (-1 for a robot that turned over, 0 where the simulation
+/// failed), i.e. what that situation predicts for the map's gaits. Loaded from `dir` or computed (on
+/// options.threads) and saved there beside the map, with a record of the map's and `in`; the map
+/// itself must be there (prior_maps). With in == situation it is the map.
+qd::GridArchive prior_map_evaluation(const Situation& situation, int k, const Situation& in,
+                                     const PriorMapOptions& options, const std::filesystem::path& dir);
+
+/// Where prior_map_evaluation keeps it: <dir>/<file_stem>-<k>@<in's file_stem>.bin.
+std::filesystem::path prior_map_evaluation_path(const std::filesystem::path& dir, const Situation& situation, int k,
+                                                const Situation& in);
+
 /// Builds one map (no cache): MAP-Elites on the situation's simulator.
 qd::GridArchive build_prior_map(const Situation& situation, const PriorMapOptions& options, int index);
 
