@@ -1,9 +1,16 @@
-// parallel_for: every index once, whatever the thread count asked for, and nothing on stderr.
+// parallel_for: every index once, whatever the thread count asked for, and nothing on stderr; a
+// stop request and a body's exception come through it. respell (core/error.hpp).
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
+#include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
+#include "mlei/core/error.hpp"
+#include "mlei/core/interrupt.hpp"
 #include "mlei/core/parallel.hpp"
 
 TEST(ParallelFor, EveryIndexOnceAndSilentWithMoreThreadsThanCores) {
@@ -15,4 +22,44 @@ TEST(ParallelFor, EveryIndexOnceAndSilentWithMoreThreadsThanCores) {
     EXPECT_EQ(testing::internal::GetCapturedStderr(), "") << threads << " threads";
     for (const std::atomic<int>& c : calls) EXPECT_EQ(c.load(), 1);
   }
+}
+
+// A stop request holds in the workers parallel_for hands the work to, and an exception of a body
+// comes out of it as it was.
+TEST(Parallel, AStopRequestReachesTheWorkersAndExceptionsComeOut) {
+  std::atomic<bool> stop{false};
+  mlei::StopScope scope(&stop);
+  for (int threads : {1, 2}) {
+    stop = false;
+    std::atomic<int> ran{0};
+    EXPECT_THROW(mlei::parallel_for(64, threads,
+                                    [&](std::size_t i) {
+                                      ++ran;
+                                      if (i == 3) stop = true;
+                                      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                                      mlei::check_stop();  // what a body's own loop does
+                                    }),
+                 mlei::Interrupted);
+    EXPECT_LT(ran, 64);
+    stop = false;
+    struct Mine {};
+    EXPECT_THROW(mlei::parallel_for(8, threads,
+                                    [&](std::size_t i) {
+                                      if (i == 5) throw Mine{};
+                                    }),
+                 Mine);
+  }
+  {
+    mlei::StopScope none(nullptr);  // an inner scope without a flag hides the outer one
+    stop = true;
+    EXPECT_NO_THROW(mlei::check_stop());
+  }
+  EXPECT_THROW(mlei::check_stop(), mlei::Interrupted);
+}
+
+TEST(Errors, RespellReplacesWholeNamesOnly) {
+  const std::vector<std::pair<std::string, std::string>> flags = {{"Opts::bins", "--bins"}, {"Opts::binning", "--binning"}};
+  EXPECT_EQ(mlei::respell("give Opts::bins and Opts::binning (Opts::bins_extra)", flags),
+            "give --bins and --binning (Opts::bins_extra)");
+  EXPECT_EQ(mlei::respell("Opts::bins", flags), "--bins");
 }

@@ -14,6 +14,8 @@ struct sigaction g_old_int, g_old_term;
 
 extern "C" void on_signal(int) { g_requested.store(true); }
 
+thread_local const std::atomic<bool>* t_stop = nullptr;
+
 }  // namespace
 
 InterruptGuard::InterruptGuard() {
@@ -36,5 +38,15 @@ InterruptGuard::~InterruptGuard() {
 }
 
 bool interrupt_requested() { return g_requested.load(); }
+
+StopScope::StopScope(const std::atomic<bool>* flag) : outer_(t_stop) { t_stop = flag; }
+StopScope::~StopScope() { t_stop = outer_; }
+
+const std::atomic<bool>* current_stop_flag() { return t_stop; }
+
+void check_stop() {
+  if (t_stop && t_stop->load(std::memory_order_relaxed))
+    throw Interrupted("interrupted: the call was abandoned and nothing it would have changed was changed");
+}
 
 }  // namespace mlei

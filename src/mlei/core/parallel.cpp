@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <thread>
 
+#include "mlei/core/interrupt.hpp"
+
 namespace mlei {
 
 int resolve_threads(int threads) {
@@ -21,12 +23,22 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
   const int allowed = static_cast<int>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
   const int t = std::min(resolve_threads(threads), allowed);
   if (t == 1 || n <= 1) {
-    for (std::size_t i = 0; i < n; ++i) body(i);
+    for (std::size_t i = 0; i < n; ++i) {
+      check_stop();
+      body(i);
+    }
     return;
   }
+  // The caller's stop request (core/interrupt.hpp) holds in the workers too: a body started after
+  // it does not run, and the bodies' own checks see it.
+  const std::atomic<bool>* stop = current_stop_flag();
   tbb::task_arena arena(t);
   arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) { body(i); });
+    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+      StopScope scope(stop);
+      check_stop();
+      body(i);
+    });
   });
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mlei/core/error.hpp"
+#include "mlei/core/interrupt.hpp"
 #include "mlei/gp/marginal_likelihood.hpp"
 
 namespace mlei::gp {
@@ -29,6 +30,7 @@ FitSummary rprop(const Objective& f, Vector& theta, const Vector& lo, const Vect
   double best = value;
   int it = 0;
   for (; it < o.iterations; ++it) {
+    check_stop();  // an iteration of a large GP takes a few milliseconds: Ctrl-C is seen at once
     if (grad.cwiseAbs().maxCoeff() < o.gradient_tolerance) break;
     for (Eigen::Index i = 0; i < p; ++i) {
       double s = grad[i] * prev_grad[i];

@@ -7,6 +7,7 @@
 
 #include "mlei/acquisition/expected_improvement.hpp"
 #include "mlei/core/error.hpp"
+#include "mlei/core/interrupt.hpp"
 #include "mlei/core/parallel.hpp"
 
 namespace mlei::search {
@@ -191,6 +192,7 @@ SearchResult CandidateSearch::maximize_average(const std::vector<const gp::Gauss
     const gp::GaussianProcess& gp = *gps[static_cast<std::size_t>(p)];
     const double best = gp.best_reward();
     for (long start = 0; start < N; start += kBlock) {
+      check_stop();
       const long len = std::min(kBlock, N - start);
       const auto knows = known_.col(p).segment(start, len);
       if (!knows.any()) continue;
