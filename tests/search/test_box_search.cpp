@@ -1,10 +1,15 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <functional>
 #include <memory>
+#include <stdexcept>
+#include <utility>
 
 #include "mlei/acquisition/expected_improvement.hpp"
 #include "mlei/core/error.hpp"
+#include "mlei/core/interrupt.hpp"
 #include "mlei/prior/prior.hpp"
 #include "mlei/search/box_search.hpp"
 
@@ -92,4 +97,97 @@ TEST(BoxSearch, RandomCandidatesAreSeededAndScoreTheirBest) {
   EXPECT_THROW(parse_box_strategy("cmaes"), InputError);
   o.local_scale = 0;
   EXPECT_THROW(maximize_box({&gp}, {prior}, space, {{0}, {0}}, {}, o, 11, 1), InputError);
+}
+
+namespace {
+
+// A prior of the library's interface that does not check its own values, and counts its calls.
+class CountingPrior final : public prior::Prior {
+ public:
+  explicit CountingPrior(std::function<double(const Vector&)> f) : f_(std::move(f)) {}
+  double operator()(const Vector& x) const override { return f_(x); }
+  Vector evaluate(const Matrix& X) const override {
+    ++calls;
+    points += X.cols();
+    return prior::Prior::evaluate(X);
+  }
+  std::string name() const override { return "counting"; }
+  mutable std::atomic<int> calls{0};
+  mutable std::atomic<long> points{0};
+
+ private:
+  std::function<double(const Vector&)> f_;
+};
+
+struct TwoDProblem {
+  gp::GaussianProcess gp{gp::Kernel(gp::KernelType::kSquaredExponentialArd, 2), 1e-5};
+  Box space = Box::unit(2);
+  explicit TwoDProblem(const prior::Prior& p) {
+    for (const auto& [a, b] : {std::pair{0.1, 0.2}, {0.5, 0.3}, {0.25, 0.8}}) {
+      Vector u(2);
+      u << a, b;
+      gp.add(u, -(u.array() - 0.4).square().sum(), p(u));
+    }
+  }
+};
+
+}  // namespace
+
+// What used to vanish inside NLopt: a prior's exception, its NaN, a stop request. Each comes out
+// of the search, from either strategy and any thread count.
+TEST(BoxSearch, APriorsExceptionNanAndAStopComeOut) {
+  struct Lost : std::runtime_error {
+    using std::runtime_error::runtime_error;
+  };
+  for (const BoxStrategy strategy : {BoxStrategy::kDirectBobyqa, BoxStrategy::kRandomCandidates})
+    for (int threads : {1, 2}) {
+      BoxSearchOptions o;
+      o.strategy = strategy;
+      o.random_candidates = 300;
+      std::atomic<int> seen{0};
+      auto failing = std::make_shared<CountingPrior>([&](const Vector& x) {
+        if (++seen == 250) throw Lost("simulator lost");
+        return -x.squaredNorm();
+      });
+      auto plain = std::make_shared<CountingPrior>([](const Vector& x) { return -x.squaredNorm(); });
+      TwoDProblem p(*plain);
+      seen = 0;
+      EXPECT_THROW(maximize_box({&p.gp, &p.gp}, {plain, failing}, p.space, {{0, 1}, {0, 0}}, {}, o, 3, threads), Lost)
+          << to_string(strategy) << ", " << threads << " threads";
+      // A NaN: refused, naming the prior and the point.
+      auto holey = std::make_shared<CountingPrior>([](const Vector& x) { return x[0] > 0.7 ? NAN : -x.squaredNorm(); });
+      try {
+        maximize_box({&p.gp, &p.gp}, {plain, holey}, p.space, {{0, 1}, {0, 0}}, {}, o, 3, threads);
+        ADD_FAILURE() << "a NaN was taken for a value";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("prior 'counting' gave nan at x = (0."), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(") in the box search"), std::string::npos) << e.what();
+      }
+      // A stop request (core/interrupt.hpp) is seen before the next batch (the random search has
+      // only one).
+      if (strategy == BoxStrategy::kRandomCandidates) continue;
+      std::atomic<bool> stop{false};
+      auto stopping = std::make_shared<CountingPrior>([&](const Vector& x) {
+        stop = true;
+        return -x.squaredNorm();
+      });
+      StopScope scope(&stop);
+      EXPECT_THROW(maximize_box({&p.gp}, {stopping}, p.space, {{0}, {0}}, {}, o, 3, threads), Interrupted);
+      EXPECT_EQ(stopping->calls, 1);
+    }
+}
+
+// The prior sees the search's points in batches, and the result is that of the one-point-at-a-time
+// search: the same with a prior whose evaluate() is overridden as with one that is not.
+TEST(BoxSearch, ThePriorIsEvaluatedInBatches) {
+  auto counting = std::make_shared<CountingPrior>([](const Vector& x) { return -(x.array() - 0.6).square().sum(); });
+  auto function = std::make_shared<prior::FunctionPrior>("f", [](const Vector& x) { return -(x.array() - 0.6).square().sum(); });
+  TwoDProblem p(*function);
+  const BoxSearchResult batched = maximize_box({&p.gp}, {counting}, p.space, {{0}, {0}}, {}, {}, 9, 1);
+  const BoxSearchResult plain = maximize_box({&p.gp}, {function}, p.space, {{0}, {0}}, {}, {}, 9, 1);
+  EXPECT_EQ(batched.u, plain.u);
+  EXPECT_EQ(batched.best.acquisition, plain.best.acquisition);
+  // 1000 DIRECT evaluations and 6 BOBYQA searches of up to 200: NLopt called a prior per point.
+  EXPECT_GT(counting->points, 1000);
+  EXPECT_LT(counting->calls, counting->points / 4) << counting->calls << " calls for " << counting->points << " points";
 }

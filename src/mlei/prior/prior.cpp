@@ -29,9 +29,24 @@ FunctionPrior::FunctionPrior(std::string name, std::function<double(const Vector
 }
 
 double FunctionPrior::operator()(const Vector& x) const {
-  double v = f_(x);
-  if (!std::isfinite(v)) throw InputError("prior '" + name_ + "' returned a non-finite value");
+  const double v = f_(x);
+  require_finite_values(*this, x, Vector::Constant(1, v));
   return v;
+}
+
+void require_finite_values(const Prior& prior, const Matrix& X, const Vector& values, const std::string& context) {
+  for (Eigen::Index i = 0; i < values.size(); ++i) {
+    if (std::isfinite(values[i])) continue;
+    std::string point;
+    char buf[32];
+    for (Eigen::Index k = 0; i < X.cols() && k < X.rows(); ++k) {
+      std::snprintf(buf, sizeof buf, "%.9g", X(k, i));
+      point += (k ? ", " : "") + std::string(buf);
+    }
+    std::snprintf(buf, sizeof buf, "%g", values[i]);
+    throw InputError("prior '" + prior.name() + "' gave " + buf + " at x = (" + point + ")" +
+                     (context.empty() ? "" : " " + context) + ": a prior's value must be a finite number");
+  }
 }
 
 }  // namespace mlei::prior

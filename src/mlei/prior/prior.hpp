@@ -35,6 +35,12 @@ class Prior {
 
 using PriorPtr = std::shared_ptr<const Prior>;
 
+/// Throws InputError naming the prior, the value and the point (a column of X, in the space's
+/// units) for the first of `values` (the prior's at the columns of X) that is not finite, and
+/// `context` (what asked, e.g. "in the box search") if given. Every caller that receives a prior's
+/// values checks them with this, so that a NaN is refused, never taken for a value.
+void require_finite_values(const Prior& prior, const Matrix& X, const Vector& values, const std::string& context = "");
+
 /// m(x) = 0: plain BO, an optimistic prior when rewards are negative.
 class ZeroPrior final : public Prior {
  public:

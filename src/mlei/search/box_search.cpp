@@ -2,86 +2,99 @@
 
 #include <cmath>
 #include <limits>
-#include <nlopt.hpp>
 
 #include "mlei/core/error.hpp"
+#include "mlei/core/interrupt.hpp"
 #include "mlei/core/parallel.hpp"
 #include "mlei/core/random.hpp"
+#include "mlei/search/direct.hpp"
+#include "mlei/search/local_searches.hpp"
 
 namespace mlei::search {
 
 namespace {
 
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+// What an optimiser is given for an acquisition that is not finite (EI exactly 0): it needs
+// finite values.
+constexpr double kFloor = -1e300;
 
-// The acquisition of one prior at unit-cube points; remembers the best point it was asked about,
-// so an NLopt failure (roundoff, forced stop) never loses the progress made.
-struct Objective {
+// The acquisition of one prior at unit-cube points, its prior evaluated a batch at a time.
+struct Acquisition {
   const gp::GaussianProcess* gp;
   const prior::Prior* prior;
   const Box* space;
   const acquisition::AcquisitionSpec* acq;
-  double best_value = kNegInf;
-  Vector best_u;
 
-  double operator()(const Vector& u) {
-    double prior_value = (*prior)(space->from_unit(u));
-    gp::Prediction pr = gp->predict(u, prior_value);
-    double sigma = std::sqrt(pr.variance);
-    double v = acquisition::acquisition_value(*acq, pr.mean, sigma, gp->best_reward());
-    if (v > best_value || best_u.size() == 0) {
-      best_value = v;
-      best_u = u;
-    }
+  // The prior at the columns of U, in one call of Prior::evaluate (a vectorised prior sees them
+  // all); a value that is not finite is refused, naming the prior and the point.
+  Vector prior_values(const Matrix& U) const {
+    check_stop();
+    Matrix X(U.rows(), U.cols());
+    for (Eigen::Index i = 0; i < U.cols(); ++i) X.col(i) = space->from_unit(U.col(i));
+    const Vector v = prior->evaluate(X);
+    require(v.size() == X.cols(), "prior '" + prior->name() + "' gave " + std::to_string(v.size()) + " values for " +
+                                      std::to_string(X.cols()) + " points");
+    prior::require_finite_values(*prior, X, v, "in the box search");
     return v;
+  }
+  // The acquisition at every column of U.
+  Vector values(const Matrix& U) const {
+    const Vector pv = prior_values(U);
+    Vector out(U.cols());
+    for (Eigen::Index i = 0; i < U.cols(); ++i) {
+      // One point at a time, as NLopt asked for them: the same arithmetic, so the same maximiser.
+      const gp::Prediction pr = gp->predict(U.col(i), pv[i]);
+      out[i] = acquisition::acquisition_value(*acq, pr.mean, std::sqrt(pr.variance), gp->best_reward());
+    }
+    return out;
   }
 };
 
-double nlopt_objective(unsigned n, const double* x, double* grad, void* data) {
-  (void)grad;  // derivative-free algorithms only
-  Vector u = Eigen::Map<const Vector>(x, n);
-  double v = (*static_cast<Objective*>(data))(u);
-  // NLopt needs finite values; -inf (EI exactly 0) becomes a very low finite value.
-  return std::isfinite(v) ? v : -1e300;
-}
-
-void run_nlopt(nlopt::algorithm algorithm, Objective& objective, Vector start, int max_evaluations) {
-  const unsigned d = static_cast<unsigned>(start.size());
-  nlopt::opt opt(algorithm, d);
-  opt.set_lower_bounds(std::vector<double>(d, 0.0));
-  opt.set_upper_bounds(std::vector<double>(d, 1.0));
-  opt.set_max_objective(nlopt_objective, &objective);
-  opt.set_maxeval(max_evaluations);
-  opt.set_xtol_rel(1e-8);
-  std::vector<double> x(start.data(), start.data() + d);
-  for (double& v : x) v = std::clamp(v, 0.0, 1.0);
-  double f = 0;
-  try {
-    opt.optimize(x, f);
-  } catch (const std::exception&) {
-    // Roundoff-limited or similar: the objective kept the best point it saw.
+// The best point of a search, seen in the order a one-point-at-a-time search evaluates them (the
+// first maximum wins), whatever order the batches computed them in.
+struct BestPoint {
+  double value = kNegInf;
+  Vector u;
+  void see(const Vector& point, double v) {
+    if (v > value || u.size() == 0) {
+      value = v;
+      u = point;
+    }
   }
-}
+};
 
 BoxSearchResult search_one(const gp::GaussianProcess& gp, const prior::Prior& prior, const Box& space,
                            const acquisition::AcquisitionSpec& acq, const BoxSearchOptions& o, Rng& rng) {
   const int d = gp.dim();
-  Objective objective{&gp, &prior, &space, &acq, kNegInf, Vector()};
-  run_nlopt(nlopt::GN_DIRECT_L, objective, Vector::Constant(d, 0.5), o.global_evaluations);
+  const Acquisition a{&gp, &prior, &space, &acq};
+  BestPoint best;
+  // DIRECT-L (NLopt's, batched: search/direct.hpp) minimises minus the acquisition.
+  DirectOptions direct;
+  direct.max_evaluations = o.global_evaluations;
+  direct.x_tolerance = 1e-8;
+  const auto minus_acquisition = [&](const Matrix& U) -> Vector {
+    return a.values(U).unaryExpr([](double v) { return std::isfinite(v) ? -v : -kFloor; });
+  };
+  for (const DirectEvaluation& e : direct_l(d, direct, minus_acquisition))
+    best.see(e.point, e.value == -kFloor ? kNegInf : -e.value);
   std::vector<Vector> starts;
-  if (objective.best_u.size() > 0) starts.push_back(objective.best_u);
+  if (best.u.size() > 0) starts.push_back(best.u);
   if (gp.size() > 0) {  // the best observation: EI is often highest close to it
     Eigen::Index i;
     gp.rewards().maxCoeff(&i);
     starts.push_back(gp.points().col(i));
   }
   for (int r = 0; r < o.local_restarts; ++r) starts.push_back(rng.uniform(Vector::Zero(d), Vector::Ones(d)));
-  // BOBYQA needs at least 2 dimensions; a 1-D problem is refined with Sbplx.
-  nlopt::algorithm local = d >= 2 ? nlopt::LN_BOBYQA : nlopt::LN_SBPLX;
-  for (const Vector& s : starts) run_nlopt(local, objective, s, o.local_evaluations);
+  // BOBYQA needs at least 2 dimensions; a 1-D problem is refined with Sbplx. The refinements run
+  // side by side (search/local_searches.hpp): their points come to the prior together.
+  const LocalAlgorithm local = d >= 2 ? LocalAlgorithm::kBobyqa : LocalAlgorithm::kSbplx;
+  for (const auto& log :
+       maximize_from_starts(local, starts, o.local_evaluations, [&](const Matrix& U) { return a.values(U); }))
+    for (const LocalEvaluation& e : log) best.see(e.point, e.value);
   BoxSearchResult r;
-  r.u = objective.best_u;
-  r.best.acquisition = objective.best_value;
+  r.u = best.u;
+  r.best.acquisition = best.value;
   return r;
 }
 
@@ -113,8 +126,13 @@ BoxSearchResult random_search(const std::vector<const gp::GaussianProcess*>& gps
   parallel_for(m, threads, [&](std::size_t c) {
     const auto p = static_cast<std::size_t>(choice.priors[c]);
     const gp::GaussianProcess& gp = *gps[p];
+    Vector prior_values = priors[p]->evaluate(X);
+    require(prior_values.size() == X.cols(), "prior '" + priors[p]->name() + "' gave " +
+                                                 std::to_string(prior_values.size()) + " values for " +
+                                                 std::to_string(X.cols()) + " points");
+    prior::require_finite_values(*priors[p], X, prior_values, "in the box search");
     Vector mean, variance;
-    gp.predict(U, priors[p]->evaluate(X), mean, variance);
+    gp.predict(U, prior_values, mean, variance);
     BoxSearchResult& r = results[c];
     r.best.prior = choice.priors[c];
     r.best.acquisition = kNegInf;

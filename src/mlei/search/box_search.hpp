@@ -1,8 +1,16 @@
 #pragma once
-// Maximisation of the acquisition over the continuous unit cube with NLopt: for each prior of
-// the choice, a global DIRECT-L search, then local BOBYQA refinements started from its best point,
-// the best observations and random points. Every algorithm used is deterministic given its start
-// points, which come from a seeded stream, so results do not depend on the thread count.
+// Maximisation of the acquisition over the continuous unit cube: for each prior of the choice, a
+// global DIRECT-L search (NLopt's algorithm, search/direct.hpp), then NLopt's BOBYQA refinements
+// started from its best point, the best observation and random points. Every algorithm used is
+// deterministic given its start points, which come from a seeded stream, so results do not depend
+// on the thread count.
+//
+// The priors are evaluated in batches (Prior::evaluate): all the points of a DIRECT iteration at
+// once, the refinements' next points together (search/local_searches.hpp), the random candidates
+// in one call. The values are used in the order a one-point-at-a-time search uses them, so the
+// result is the same as NLopt's own. A prior's exception (a Python prior's included) comes out of
+// maximize_box unchanged, a value that is not finite is an InputError naming the prior and the
+// point, and check_stop() is polled before every batch (core/interrupt.hpp).
 #include <cstdint>
 #include <string>
 #include <vector>
