@@ -1,12 +1,15 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <memory>
 #include <set>
+#include <stdexcept>
 
 #include "mlei/acquisition/expected_improvement.hpp"
 #include "mlei/bo/optimizer.hpp"
 #include "mlei/core/error.hpp"
+#include "mlei/core/interrupt.hpp"
 #include "mlei/prior/map_prior.hpp"
 
 using namespace mlei;
@@ -676,4 +679,44 @@ TEST(Optimizer, ThePriorSpreadUnitMakesBoIndependentOfTheRewardsUnit) {
   EXPECT_EQ(parse_reward_unit("prior-spread"), RewardUnit::kPriorSpread);
   EXPECT_EQ(to_string(RewardUnit::kAbsolute), "absolute");
   EXPECT_THROW(parse_reward_unit("metres"), InputError);
+}
+
+// ask() is all or nothing: a prior that throws during the search (or a stop request) leaves the
+// optimiser as it was, its fitted models included, and the next ask is the one of an optimiser
+// that never failed.
+TEST(Optimizer, AnAskThatThrowsChangesNothing) {
+  for (const bool warm_start : {false, true}) {
+    int calls = 0, fail_at = 0;
+    auto flaky = std::make_shared<prior::FunctionPrior>("flaky", [&](const Vector& x) {
+      if (++calls == fail_at) throw std::runtime_error("simulator lost");
+      return -(x.array() - 0.6).square().sum();
+    });
+    Options o;
+    o.seed = 4;
+    o.threads = 1;
+    o.fit.warm_start = warm_start;
+    Optimizer opt(Box::unit(2), {flaky, std::make_shared<prior::ZeroPrior>()}, o), twin = opt;
+    for (Optimizer* p : {&opt, &twin})
+      for (int t = 0; t < 4; ++t) {
+        const Suggestion s = p->ask();
+        p->tell(s.x, -(s.x.array() - 0.3).square().sum());
+      }
+    const Vector before = opt.model(0).kernel().log_params();
+    calls = 0;
+    fail_at = 700;  // within the DIRECT search of the ask
+    EXPECT_THROW(opt.ask(), std::runtime_error);
+    EXPECT_EQ(calls, 700);
+    EXPECT_EQ(opt.model(0).kernel().log_params(), before) << "the fitted hyper-parameters were kept";
+    fail_at = 0;
+    EXPECT_EQ(opt.ask().x, twin.ask().x) << "warm start " << warm_start;
+    // A stop request: the same.
+    opt.tell(opt.ask().x, -1.0);
+    twin.tell(twin.ask().x, -1.0);
+    std::atomic<bool> stop{true};
+    {
+      StopScope scope(&stop);
+      EXPECT_THROW(opt.ask(), Interrupted);
+    }
+    EXPECT_EQ(opt.ask().x, twin.ask().x);
+  }
 }

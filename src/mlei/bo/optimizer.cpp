@@ -142,6 +142,7 @@ Optimizer::Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> 
     const Vector v = priors_[p]->evaluate(X);
     require(v.size() == X.cols(), "BO: prior '" + priors_[p]->name() + "' gave " + std::to_string(v.size()) +
                                       " values for " + std::to_string(X.cols()) + " candidates");
+    prior::require_finite_values(*priors_[p], X, v, "on the candidate set");
     values.col(j).setZero();
     for (std::size_t k = 0; k < rows.size(); ++k) values(rows[k], j) = v[static_cast<Eigen::Index>(k)];
   });
@@ -220,14 +221,18 @@ Vector Optimizer::combination_weights() const {
   return combination_prior_ + combined_->basis_weight_shift();
 }
 
+Vector Optimizer::combination_weights(const gp::GaussianProcess& combined) const {
+  return combination_prior_ + combined.basis_weight_shift();
+}
+
 void Optimizer::set_signal_std(std::size_t p, double sf) {
   fits_[p].initial_signal_std = sf;
   gps_[p].set_hyperparameters(gp::initial_log_params(space_.dim(), fits_[p]), options_.noise_variance);
 }
 
-std::vector<const gp::GaussianProcess*> Optimizer::model_pointers() const {
+std::vector<const gp::GaussianProcess*> Optimizer::model_pointers(const std::vector<gp::GaussianProcess>& gps) {
   std::vector<const gp::GaussianProcess*> out;
-  for (const auto& g : gps_) out.push_back(&g);
+  for (const auto& g : gps) out.push_back(&g);
   return out;
 }
 
@@ -308,17 +313,15 @@ Suggestion Optimizer::prior_best_suggestion() const {
   return s;
 }
 
-void Optimizer::fit_models() {
-  if (fitted_ || !options_.fit_hyperparameters) return;
+void Optimizer::fit_models(std::vector<gp::GaussianProcess>& gps, std::optional<gp::GaussianProcess>& combined) const {
   if (options_.share_hyperparameters) {
     std::vector<gp::GaussianProcess*> all;
-    for (auto& g : gps_) all.push_back(&g);
+    for (auto& g : gps) all.push_back(&g);
     gp::fit_shared_hyperparameters(all, fits_.front());
   } else {
-    parallel_for(gps_.size(), options_.threads, [&](std::size_t p) { gp::fit_hyperparameters(gps_[p], fits_[p]); });
+    parallel_for(gps.size(), options_.threads, [&](std::size_t p) { gp::fit_hyperparameters(gps[p], fits_[p]); });
   }
-  if (combined_) gp::fit_hyperparameters(*combined_, options_.fit);
-  fitted_ = true;
+  if (combined) gp::fit_hyperparameters(*combined, options_.fit);
 }
 
 Suggestion Optimizer::ask() {
@@ -330,8 +333,13 @@ Suggestion Optimizer::ask() {
   } else if (observations() == 0) {
     s = prior_best_suggestion();
   } else {
-    fit_models();
-    for (const auto& g : gps_) s.log_likelihoods.push_back(g.log_likelihood());
+    // The models are fitted as copies, kept only with the suggestion: an ask cut short (a prior's
+    // exception, Ctrl-C from Python) leaves the optimiser exactly as it was.
+    std::vector<gp::GaussianProcess> gps = gps_;
+    std::optional<gp::GaussianProcess> combined = combined_;
+    const bool fit = !fitted_ && options_.fit_hyperparameters;
+    if (fit) fit_models(gps, combined);
+    for (const auto& g : gps) s.log_likelihoods.push_back(g.log_likelihood());
     // MLEI: log EI + w log-likelihood (of the prior's group when priors are pooled)
     std::vector<double> weights = acquisition::pool_log_likelihoods(s.log_likelihoods, options_.likelihood_groups);
     for (double& w : weights) w *= options_.likelihood_weight;
@@ -343,7 +351,7 @@ Suggestion Optimizer::ask() {
       auto search = [&](const search::CandidateMask& offered) {
         switch (options_.selection) {
           case acquisition::PriorSelection::kAverage:
-            return candidates_->maximize_average(model_pointers(), choice, options_.acquisition, offered,
+            return candidates_->maximize_average(model_pointers(gps), choice, options_.acquisition, offered,
                                                  options_.threads);
           case acquisition::PriorSelection::kCombine: {
             // The gait run at a candidate is the one of the prior the data weigh most, with the
@@ -351,12 +359,12 @@ Suggestion Optimizer::ask() {
             Vector gait_variance = Vector::Zero(static_cast<Eigen::Index>(priors_.size()));
             for (std::size_t p = 0; p < options_.policy_spread.size(); ++p)
               gait_variance[static_cast<Eigen::Index>(p)] = std::pow(options_.policy_spread[p] / unit_, 2);
-            return candidates_->maximize_combined(*combined_, combined_mean_, combined_features_, combined_variance_,
-                                                  combination_weights().head(static_cast<Eigen::Index>(priors_.size())),
+            return candidates_->maximize_combined(*combined, combined_mean_, combined_features_, combined_variance_,
+                                                  combination_weights(*combined).head(static_cast<Eigen::Index>(priors_.size())),
                                                   gait_variance, options_.acquisition, offered, options_.threads);
           }
           default:
-            return candidates_->maximize(model_pointers(), choice, options_.acquisition, offered, options_.threads);
+            return candidates_->maximize(model_pointers(gps), choice, options_.acquisition, offered, options_.threads);
         }
       };
       r = search(offered_);
@@ -367,8 +375,8 @@ Suggestion Optimizer::ask() {
       s.x = candidate_x_.col(r.candidate);
     } else {
       std::uint64_t seed = derive_seed(options_.seed, {kSearch, static_cast<std::uint64_t>(observations())});
-      search::BoxSearchResult b = search::maximize_box(model_pointers(), priors_, space_, choice, options_.acquisition,
-                                                       options_.box_search, seed, options_.threads);
+      search::BoxSearchResult b = search::maximize_box(model_pointers(gps), priors_, space_, choice,
+                                                       options_.acquisition, options_.box_search, seed, options_.threads);
       r = b.best;
       s.x = space_.from_unit(b.u).cwiseMax(space_.lower()).cwiseMin(space_.upper());
     }
@@ -376,6 +384,9 @@ Suggestion Optimizer::ask() {
     s.candidate = r.candidate;
     s.acquisition = r.acquisition;
     s.score = r.score;
+    gps_.swap(gps);  // the search is done: nothing can fail any more
+    combined_.swap(combined);
+    fitted_ = fitted_ || fit;
   }
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   pending_ = s;
@@ -413,9 +424,9 @@ void Optimizer::tell(const Vector& x, double reward, const std::vector<double>& 
       prior_values[p] = {candidates_->prior_values()(pending_->candidate, j), 0.0, true};
     } else {
       prior_values[p] = priors_[p]->value_at(x);
-      require(std::isfinite(prior_values[p].value) && std::isfinite(prior_values[p].variance) &&
-                  prior_values[p].variance >= 0,
-              "BO: prior '" + priors_[p]->name() + "' is not finite at the point");
+      prior::require_finite_values(*priors_[p], x, Vector::Constant(1, prior_values[p].value), "at the told point");
+      require(std::isfinite(prior_values[p].variance) && prior_values[p].variance >= 0,
+              "BO: prior '" + priors_[p]->name() + "' gave a variance that is not finite and >= 0 at the told point");
       prior_values[p].value /= unit_;
       prior_values[p].variance /= unit_ * unit_;
     }

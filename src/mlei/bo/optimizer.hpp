@@ -143,6 +143,8 @@ class Optimizer {
   Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> priors, Options options);
 
   /// The next point to evaluate. Calling ask() again without tell() returns the same suggestion.
+  /// All or nothing: if it throws (a prior's exception or non-finite value, Interrupted from
+  /// check_stop()), the optimiser is as before the call, its models' hyper-parameters included.
   Suggestion ask();
   /// Adds an observation (x need not be the last suggestion: any point of the space works). The
   /// repeat rule withdraws the suggestion's (prior, candidate) pair when x is the pending one.
@@ -188,10 +190,12 @@ class Optimizer {
   Vector combination_second_moments() const;
   Suggestion random_suggestion();
   Suggestion prior_best_suggestion() const;
-  void fit_models();
+  /// Fits copies of the models (ask() keeps them only once it succeeds).
+  void fit_models(std::vector<gp::GaussianProcess>& gps, std::optional<gp::GaussianProcess>& combined) const;
+  Vector combination_weights(const gp::GaussianProcess& combined) const;
   void withdraw(const Suggestion& s);
   void set_signal_std(std::size_t prior, double signal_std);
-  std::vector<const gp::GaussianProcess*> model_pointers() const;
+  static std::vector<const gp::GaussianProcess*> model_pointers(const std::vector<gp::GaussianProcess>& gps);
 
   Box space_;
   std::vector<prior::PriorPtr> priors_;
