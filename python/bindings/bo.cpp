@@ -31,20 +31,24 @@ class PythonPrior final : public prior::Prior {
   }
   double operator()(const Vector& x) const override { return evaluate(Matrix(x))[0]; }
   Vector evaluate(const Matrix& X) const override {
+    check_stop();
     py::gil_scoped_acquire gil;
-    if (vectorized_) return values((*f_)(points_to_numpy(X)), X.cols());
+    // Python runs its signal handlers between bytecodes of the main thread only: a long C++ call
+    // that calls back here is where Ctrl-C can be seen (PyErr_CheckSignals does nothing elsewhere).
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    if (vectorized_) return values((*f_)(points_to_numpy(X)), X);
     Vector out(X.cols());
-    for (Eigen::Index i = 0; i < X.cols(); ++i) out[i] = values((*f_)(to_numpy(X.col(i))), 1)[0];
+    for (Eigen::Index i = 0; i < X.cols(); ++i) out[i] = values((*f_)(to_numpy(X.col(i))), X.col(i))[0];
     return out;
   }
   std::string name() const override { return name_; }
   bool vectorized() const { return vectorized_; }
 
  private:
-  Vector values(const py::object& result, Eigen::Index n) const {
-    const Vector v = to_vector(result, "prior '" + name_ + "'", static_cast<long>(n));
-    require_finite(v, "prior '" + name_ + "' returned a non-finite value");
-    return v;
+  // What f returned for the columns of X: one number per point. Whoever asked checks that they
+  // are finite (prior::require_finite_values), saying where they were used.
+  Vector values(const py::object& result, const Matrix& X) const {
+    return to_vector(result, "prior '" + name_ + "'", static_cast<long>(X.cols()));
   }
   std::unique_ptr<py::object> f_;
   std::string name_;
@@ -88,17 +92,16 @@ class PyOptimizer {
     for (py::handle item : priors) list.push_back(to_prior(item, k++));
     bo::Options o = to_options(options);
     if (candidates.is_none()) {
-      py::gil_scoped_release nogil;
-      opt_ = std::make_unique<bo::Optimizer>(std::move(space), std::move(list), o);
+      opt_ = interruptible([&] { return std::make_unique<bo::Optimizer>(space, list, o); });
     } else {
-      Matrix c = to_points(candidates, "candidates", space.dim());
-      py::gil_scoped_release nogil;
-      opt_ = std::make_unique<bo::Optimizer>(std::move(space), std::move(c), std::move(list), o);
+      const Matrix c = to_points(candidates, "candidates", space.dim());
+      opt_ = interruptible([&] { return std::make_unique<bo::Optimizer>(space, c, list, o); });
     }
   }
+  // Ctrl-C stops it within a fraction of a second (check_stop() in the fits and searches) and
+  // leaves the optimiser as before the call, as does any exception of a prior (bo::Optimizer::ask).
   bo::Suggestion ask() {
-    py::gil_scoped_release nogil;
-    return opt_->ask();
+    return interruptible([&] { return opt_->ask(); });
   }
   void tell(const py::handle& x, double reward, const py::handle& predictions) {
     const Vector v = to_vector(x, "x", opt_->space().dim());
@@ -163,6 +166,7 @@ void bind_priors(py::module_& m) {
               py::gil_scoped_release nogil;
               v = p.evaluate(points);
             }
+            prior::require_finite_values(p, points, v);
             return to_numpy(v);
           },
           py::arg("X"), "The prior's values at the rows of X (an (n, d) array): n values.")
@@ -176,9 +180,11 @@ void bind_priors(py::module_& m) {
       .def_property_readonly("value", &prior::ConstantPrior::value);
   py::class_<PythonPrior, prior::Prior, std::shared_ptr<PythonPrior>>(
       m, "FunctionPrior",
-      "A prior written in Python. vectorized=True: f(X) receives an (n, d) array and returns n values;\n"
-      "vectorized=False: f(x) receives one point, a (d,) array, and returns a number. A non-finite\n"
-      "value is a ValueError naming the prior.")
+      "A prior written in Python. vectorized=True: f(X) receives an (n, d) array and returns n values\n"
+      "(the optimiser hands it many points at a time: a DIRECT iteration's, the local searches' next\n"
+      "points, the candidates); vectorized=False: f(x) receives one point, a (d,) array, and returns a\n"
+      "number. A value that is not finite is a ValueError naming the prior and the point; an exception\n"
+      "f raises comes out of the call that used the prior as it was.")
       .def(py::init([](py::object f, std::string name, bool vectorized) {
              return std::make_shared<PythonPrior>(std::move(f), std::move(name), vectorized);
            }),

@@ -114,11 +114,11 @@ void bind_gp(py::module_& m) {
             o.initial_length_scale = initial_length_scale;
             o.initial_signal_std = initial_signal_std;
             require(iterations >= 0, "fit: iterations must be at least 0, got " + std::to_string(iterations));
-            gp::FitSummary s;
-            {
-              py::gil_scoped_release nogil;
-              s = gp::fit_hyperparameters(g, o);
-            }
+            // A copy is fitted and kept only once done: Ctrl-C (which stops RPROP within an
+            // iteration) leaves the GP as it was.
+            gp::GaussianProcess fitted = g;
+            const gp::FitSummary s = interruptible([&] { return gp::fit_hyperparameters(fitted, o); });
+            g = std::move(fitted);
             return summary_dict(s);
           },
           py::arg("iterations") = gp::FitOptions{}.iterations,
@@ -127,7 +127,8 @@ void bind_gp(py::module_& m) {
           py::arg("restart_from_initial") = gp::FitOptions{}.restart_from_initial,
           py::arg("initial_length_scale") = gp::FitOptions{}.initial_length_scale,
           py::arg("initial_signal_std") = gp::FitOptions{}.initial_signal_std,
-          "Fits the hyper-parameters by RPROP on the log marginal likelihood (the paper's 300 iterations).")
+          "Fits the hyper-parameters by RPROP on the log marginal likelihood (the paper's 300 iterations).\n"
+          "Ctrl-C stops it at once and leaves the GP as it was.")
       .def(
           "predict",
           [](const gp::GaussianProcess& g, const py::handle& X, const py::handle& prior_values) {

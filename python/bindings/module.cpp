@@ -3,6 +3,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <csignal>
+
 #include "bindings.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/core/random.hpp"
@@ -13,6 +15,60 @@ void check_signals() {
   py::gil_scoped_acquire gil;
   if (PyErr_CheckSignals() != 0) throw py::error_already_set();
 }
+
+namespace {
+
+// SigintWatch's state: a flag for the library, and the handler to call after raising it (Python's).
+// Watches are made and destroyed with the GIL held, which serialises them.
+std::atomic<bool> g_sigint{false};
+struct sigaction g_python_handler;
+int g_watches = 0;
+
+extern "C" void on_sigint(int sig, siginfo_t* info, void* context) {
+  g_sigint.store(true);
+  if (g_python_handler.sa_flags & SA_SIGINFO) {
+    if (g_python_handler.sa_sigaction) g_python_handler.sa_sigaction(sig, info, context);
+  } else if (g_python_handler.sa_handler != SIG_DFL && g_python_handler.sa_handler != SIG_IGN) {
+    g_python_handler.sa_handler(sig);  // records the signal for the interpreter (async-signal-safe)
+  }
+}
+
+bool on_main_thread() {
+  const py::module_ threading = py::module_::import("threading");
+  return threading.attr("current_thread")().is(threading.attr("main_thread")());
+}
+
+}  // namespace
+
+SigintWatch::SigintWatch() {
+  if (!on_main_thread()) return;
+  if (g_watches > 0) {  // an outer watch (a nested call) is on: share its flag
+    ++g_watches;
+    active_ = true;
+    return;
+  }
+  struct sigaction current {};
+  sigaction(SIGINT, nullptr, &current);
+  const bool handled = (current.sa_flags & SA_SIGINFO) || (current.sa_handler != SIG_DFL && current.sa_handler != SIG_IGN);
+  if (!handled) return;  // ignored, or the default (the process ends): nothing to stop gracefully
+  g_sigint.store(false);
+  struct sigaction mine {};
+  mine.sa_sigaction = on_sigint;
+  mine.sa_flags = SA_SIGINFO | SA_ONSTACK;
+  sigemptyset(&mine.sa_mask);
+  sigaction(SIGINT, &mine, &g_python_handler);
+  ++g_watches;
+  active_ = installed_ = true;
+}
+
+SigintWatch::~SigintWatch() {
+  if (installed_) sigaction(SIGINT, &g_python_handler, nullptr);
+  if (active_) --g_watches;
+}
+
+const std::atomic<bool>* SigintWatch::flag() const { return active_ ? &g_sigint : nullptr; }
+
+void SigintWatch::rearm() { g_sigint.store(false); }
 
 }  // namespace mlei::python
 

@@ -66,7 +66,7 @@ def test_a_prior_that_fails_names_itself_and_nothing_is_told():
 
     def raises(X):
         raise RuntimeError("simulator down")
-    for prior, error, message in [(broken, ValueError, "prior 'broken' returned a non-finite value"),
+    for prior, error, message in [(broken, ValueError, r"prior 'broken' gave nan at x = \("),
                                   (wrong_size, ValueError, "prior 'wrong_size': expected 1 values, got 2"),
                                   (raises, RuntimeError, "simulator down")]:
         opt = mlei.Optimizer(BOUNDS, [prior], seed=1, initial_samples=1)
