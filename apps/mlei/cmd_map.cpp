@@ -96,17 +96,16 @@ void convert(const MapArgs& a) {
                      "': unknown map extension (use .bin, .txt or .map, .dat for Sferes2, .csv for pyribs)");
   io::MapReadReport report;
   qd::GridArchive archive = load(a, report);
-  io::save_map(a.output, archive, *out_format);
+  // A CVT map's centroids go next to a file that keeps no cells (io::save_map), so that it reads
+  // back (and pymap_elites or pyribs can use them).
+  const std::vector<std::filesystem::path> written = io::save_map(a.output, archive, *out_format);
   std::printf("wrote %s: %s format, %zu elites in %zu cells\n", a.output.c_str(), io::to_string(*out_format).c_str(),
               archive.size(), archive.cells());
   const bool keeps_no_cells = *out_format == io::MapFormat::kSferes || *out_format == io::MapFormat::kPyribsCsv;
-  if (keeps_no_cells && archive.shape().is_cvt()) {
-    // The centroids go next to it, so the file reads back (and pymap_elites or pyribs can use them).
-    const std::filesystem::path centroids = std::filesystem::path(a.output).replace_extension(".centroids.dat");
-    io::save_centroids(centroids, archive.shape().centroids);
+  if (written.size() > 1) {
     std::printf("wrote %s: the %zu centroids; a %s file keeps no cells: read it back with --centroids %s\n",
-                centroids.string().c_str(), archive.cells(), io::to_string(*out_format).c_str(),
-                centroids.string().c_str());
+                written[1].string().c_str(), archive.cells(), io::to_string(*out_format).c_str(),
+                written[1].string().c_str());
   } else if (keeps_no_cells) {
     std::printf("note: a %s file keeps no grid shape; read it back with the same --bins, --binning, --range\n",
                 io::to_string(*out_format).c_str());

@@ -221,13 +221,14 @@ void bind_maps(py::module_& m) {
   m.def(
       "write_map",
       [](const std::filesystem::path& path, const PyArchive& a, const std::optional<std::string>& format) {
+        const std::optional<io::MapFormat> f = format ? std::optional(parse_format(*format)) : std::nullopt;
         py::gil_scoped_release nogil;
-        if (format)
-          io::save_map(path, *a.archive, parse_format(*format));
-        else
-          io::save_map(path, *a.archive);
+        return f ? io::save_map(path, *a.archive, *f) : io::save_map(path, *a.archive);
       },
-      py::arg("path"), py::arg("archive"), py::arg("format") = py::none());
+      py::arg("path"), py::arg("archive"), py::arg("format") = py::none(),
+      "Writes the map (the format from the extension, or 'binary', 'text', 'sferes', 'pyribs-csv'). A CVT\n"
+      "map in a format that keeps no cells (.dat, .csv) also gets its centroids file, PATH with the\n"
+      "extension .centroids.dat, as `mlei map convert` writes it. Returns the paths written.");
   m.def(
       "read_centroids", [](const std::filesystem::path& path) { return points_to_numpy(io::load_centroids(path)); },
       py::arg("path"));

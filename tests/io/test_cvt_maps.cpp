@@ -2,7 +2,10 @@
 // round-trip, the pymap_elites / Sferes2 / pyribs imports with a centroids file, and the errors.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -263,4 +266,36 @@ TEST(CvtPriors, AnArchivePriorAndItsFilledCellsWorkOnACvt) {
     EXPECT_TRUE(p->knows(x));
     EXPECT_EQ((*p)(x), a.at(cells[i])->reward);
   }
+}
+
+// io::save_map writes a CVT map's centroids next to a file that keeps no cells, and both read back.
+TEST(CvtMaps, SavingToAFormatWithoutCellsWritesTheCentroidsToo) {
+  std::mt19937_64 gen(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Matrix c(2, 12);
+  for (Eigen::Index j = 0; j < c.cols(); ++j) c.col(j) << u(gen), u(gen);
+  qd::GridArchive a(qd::GridShape::cvt(c, Vector::Zero(2), Vector::Ones(2)), 3);
+  for (int i = 0; i < 40; ++i) {
+    Vector d(2), g(3);
+    d << u(gen), u(gen);
+    g << u(gen), u(gen), u(gen);
+    a.insert(d, -1 - u(gen), g);
+  }
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("mlei_cvt_save_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const char* name : {"m.dat", "m.csv"}) {
+    const std::vector<std::filesystem::path> written = io::save_map(dir / name, a);
+    ASSERT_EQ(written.size(), 2u) << name;
+    EXPECT_EQ(written[0], dir / name);
+    EXPECT_EQ(written[1], dir / "m.centroids.dat");
+    EXPECT_EQ(written[1], io::centroids_path(dir / name));
+    io::MapReadOptions o;
+    o.archive.centroids = io::load_centroids(written[1]);
+    const qd::GridArchive back = io::load_map(dir / name, o);
+    EXPECT_EQ(back.size(), a.size()) << name;
+    EXPECT_TRUE(back.shape().centroids == a.shape().centroids) << name;
+  }
+  EXPECT_EQ(io::save_map(dir / "m.bin", a).size(), 1u);  // the binary and text formats keep their cells
+  EXPECT_EQ(io::save_map(dir / "m.txt", a).size(), 1u);
+  std::filesystem::remove_all(dir);
 }

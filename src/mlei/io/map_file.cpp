@@ -57,30 +57,44 @@ qd::GridArchive read_map_binary(std::istream& in, const std::string& source_name
   return qd::decode_archive(all.str(), source_name, options.max_cells);
 }
 
-void save_map(const std::filesystem::path& path, const qd::GridArchive& archive, MapFormat format) {
+std::filesystem::path centroids_path(const std::filesystem::path& map) {
+  return std::filesystem::path(map).replace_extension(".centroids.dat");
+}
+
+std::vector<std::filesystem::path> save_map(const std::filesystem::path& path, const qd::GridArchive& archive,
+                                            MapFormat format) {
+  std::vector<std::filesystem::path> written;
+  // A CVT map in a format that keeps no cells needs its centroids to be read back: they go next to
+  // it, first, so that a map file never lacks them.
+  if ((format == MapFormat::kSferes || format == MapFormat::kPyribsCsv) && archive.shape().is_cvt()) {
+    save_centroids(centroids_path(path), archive.shape().centroids);
+    written.push_back(centroids_path(path));
+  }
   switch (format) {
     case MapFormat::kBinary:
       write_file_atomically(
           path, [&](std::ostream& out) { write_map_binary(out, archive); }, true);
-      return;
+      break;
     case MapFormat::kText:
       write_file_atomically(path, [&](std::ostream& out) { write_map_text(out, archive); });
-      return;
+      break;
     case MapFormat::kSferes:
       write_file_atomically(path, [&](std::ostream& out) { write_sferes_archive(out, archive); });
-      return;
+      break;
     case MapFormat::kPyribsCsv:
       write_file_atomically(path, [&](std::ostream& out) { write_pyribs_csv(out, archive); });
-      return;
+      break;
   }
+  written.insert(written.begin(), path);
+  return written;
 }
 
-void save_map(const std::filesystem::path& path, const qd::GridArchive& archive) {
+std::vector<std::filesystem::path> save_map(const std::filesystem::path& path, const qd::GridArchive& archive) {
   std::optional<MapFormat> format = format_from_extension(path);
   if (!format)
     throw InputError(path.string() + ": unknown map extension '" + path.extension().string() +
                      "' (use .bin for the binary format, .txt or .map for text, .dat for Sferes2, .csv for pyribs)");
-  save_map(path, archive, *format);
+  return save_map(path, archive, *format);
 }
 
 qd::GridArchive read_map(std::string_view content, const std::string& source_name, std::optional<MapFormat> format_hint,

@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "mlei/qd/archive_codec.hpp"
 #include "mlei/qd/grid_archive.hpp"
@@ -121,9 +122,15 @@ void save_centroids(const std::filesystem::path& path, const Matrix& centroids);
 
 // Files ----------------------------------------------------------------------------------------
 /// Writes atomically (a crash never leaves a half file); the format comes from the extension
-/// (.bin, .txt/.map, .dat). Throws InputError for any other extension.
-void save_map(const std::filesystem::path& path, const qd::GridArchive& archive);
-void save_map(const std::filesystem::path& path, const qd::GridArchive& archive, MapFormat format);
+/// (.bin, .txt/.map, .dat, .csv). Throws InputError for any other extension. A CVT map written in a
+/// format that keeps no cells (Sferes .dat, pyribs .csv) also gets its centroids file,
+/// centroids_path(path), written first, so that it reads back (ArchiveImportOptions::centroids).
+/// Returns the files written: the map, then the centroids file if any.
+std::vector<std::filesystem::path> save_map(const std::filesystem::path& path, const qd::GridArchive& archive);
+std::vector<std::filesystem::path> save_map(const std::filesystem::path& path, const qd::GridArchive& archive,
+                                            MapFormat format);
+/// Where save_map puts a CVT map's centroids: "run/archive.dat" -> "run/archive.centroids.dat".
+std::filesystem::path centroids_path(const std::filesystem::path& map);
 /// Reads a map, the format detected from the content (binary magic, text header) first, else from
 /// the extension; a file with neither is read as a Sferes archive.
 qd::GridArchive load_map(const std::filesystem::path& path, const MapReadOptions& options = {},

@@ -131,3 +131,20 @@ def test_malformed_files_name_the_problem(tmp_path):
         mlei.read_map(bad, bin=3)
     with pytest.raises(ValueError):
         mlei.read_map(tmp_path / "missing.bin")
+
+
+def test_write_map_of_a_cvt_writes_its_centroids_as_the_command_line_does(tmp_path, cli):
+    centroids = np.array([[0.2, 0.2], [0.8, 0.2], [0.5, 0.8]])
+    c = mlei.Archive.cvt(centroids, genome_size=2)
+    for d, r in [([0.25, 0.1], -1.5), ([0.7, 0.3], -0.5), ([0.5, 0.9], -2.0)]:
+        c.insert(d, r, [0.3, 0.4])
+    for name in ("c.dat", "c.csv"):
+        written = mlei.write_map(tmp_path / name, c)
+        assert [str(p) for p in written] == [str(tmp_path / name), str(tmp_path / "c.centroids.dat")]
+        np.testing.assert_array_equal(mlei.read_centroids(tmp_path / "c.centroids.dat"), centroids)
+        assert mlei.read_map(tmp_path / name, centroids=tmp_path / "c.centroids.dat") == c
+    assert [str(p) for p in mlei.write_map(tmp_path / "c.bin", c)] == [str(tmp_path / "c.bin")]
+    # `mlei map convert` writes the same two files.
+    cli("map", "convert", tmp_path / "c.bin", tmp_path / "cli.dat")
+    assert (tmp_path / "cli.dat").read_text() == (tmp_path / "c.dat").read_text()
+    assert (tmp_path / "cli.centroids.dat").read_text() == (tmp_path / "c.centroids.dat").read_text()
