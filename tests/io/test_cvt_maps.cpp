@@ -268,6 +268,131 @@ TEST(CvtPriors, AnArchivePriorAndItsFilledCellsWorkOnACvt) {
   }
 }
 
+namespace {
+
+// A pymap_elites run: K centroids in [0, 1]^2 (its centroids_K_2.dat) and the archive of the elites
+// of n of them ("fitness centroid desc genome", each desc in its centroid's Voronoi cell), both
+// written as pymap_elites writes them (the same doubles, shortest round-trip digits).
+struct PymapRun {
+  std::string centroids, archive;
+  Matrix centroid_matrix;
+};
+
+PymapRun pymap_run(int k, int filled, unsigned seed, int genes = 5) {
+  std::mt19937_64 gen(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  PymapRun run;
+  run.centroid_matrix = Matrix(2, k);
+  for (int j = 0; j < k; ++j) {
+    run.centroid_matrix(0, j) = u(gen);
+    run.centroid_matrix(1, j) = u(gen);
+    run.centroids += io::detail::shortest(run.centroid_matrix(0, j)) + " " +
+                     io::detail::shortest(run.centroid_matrix(1, j)) + "\n";
+  }
+  const qd::GridArchive cells(qd::GridShape::cvt(run.centroid_matrix, Vector::Zero(2), Vector::Ones(2)), genes);
+  std::vector<bool> taken(static_cast<std::size_t>(k), false);
+  for (int lines = 0; lines < filled;) {
+    Vector d(2);
+    d << u(gen), u(gen);
+    const std::size_t c = cells.cell_of(d);
+    if (taken[c]) continue;
+    taken[c] = true;
+    ++lines;
+    std::string line = io::detail::shortest(-3 * u(gen)) + " " + io::detail::shortest(run.centroid_matrix(0, static_cast<Eigen::Index>(c))) +
+                       " " + io::detail::shortest(run.centroid_matrix(1, static_cast<Eigen::Index>(c))) + " " +
+                       io::detail::shortest(d[0]) + " " + io::detail::shortest(d[1]);
+    for (int g = 0; g < genes; ++g) line += " " + io::detail::shortest(u(gen));
+    run.archive += line + " \n";
+  }
+  return run;
+}
+
+io::MapReadOptions with_centroids(const std::string& text) {
+  io::MapReadOptions o;
+  std::istringstream in(text);
+  o.archive.centroids = io::read_centroids(in, "centroids_40_2.dat");
+  return o;
+}
+
+}  // namespace
+
+// The two silent misreads of a pymap_elites archive: an explicit fitness-first layout with
+// no centroids, and another run's centroids (even with merges allowed). Both refused, saying what
+// the file looks like; files that only resemble it still read.
+TEST(CvtImport, APymapElitesArchiveReadWrongIsRefusedNotMisread) {
+  const PymapRun run = pymap_run(40, 30, 11);
+  // Read right, with its own centroids.
+  io::MapReadReport report;
+  const qd::GridArchive right = io::read_map(run.archive, "archive_5000.dat", std::nullopt,
+                                             with_centroids(run.centroids), &report);
+  EXPECT_EQ(right.size(), 30u);
+  EXPECT_EQ(right.genome_size(), 5);
+  EXPECT_NE(report.layout_rule.find("pymap_elites"), std::string::npos);
+
+  // 1. No centroids, the layout given as fitness first with 2 descriptor columns on a floor grid.
+  io::MapReadOptions grid;
+  grid.archive.descriptor_dims = 2;
+  grid.archive.bins = 100;
+  grid.archive.binning = qd::Binning::kFloor;
+  const std::string no_centroids = error_of([&] { io::read_map(run.archive, "archive_5000.dat", std::nullopt, grid); });
+  EXPECT_NE(no_centroids.find("archive_5000.dat: the lines look like pymap_elites' (fitness, centroid, descriptor, "
+                              "genome): on every line columns 4..5 lie in the Voronoi cell of columns 2..3"),
+            std::string::npos)
+      << no_centroids;
+  EXPECT_NE(no_centroids.find("Give the run's centroids file (ArchiveImportOptions::centroids)"), std::string::npos);
+  grid.archive.reward_column = 1;  // said outright: the same
+  EXPECT_NE(error_of([&] { io::read_map(run.archive, "a.dat", std::nullopt, grid); }).find("look like pymap_elites'"),
+            std::string::npos);
+
+  // 2. Another run's centroids (the same K and D): none of the lines' centroid columns is among them.
+  io::MapReadOptions other = with_centroids(pymap_run(40, 30, 12).centroids);
+  for (const double merges : {0.01, 1.0}) {
+    other.archive.max_merged_fraction = merges;
+    const std::string wrong = error_of([&] { io::read_map(run.archive, "archive_5000.dat", std::nullopt, other); });
+    EXPECT_NE(wrong.find("archive_5000.dat:1: the lines are pymap_elites' (fitness, centroid, descriptor, genome), but "
+                         "this line's centroid (columns 2..3: "),
+              std::string::npos)
+        << wrong;
+    EXPECT_NE(wrong.find("is none of the 40 centroids given: the centroids file belongs to another run"),
+              std::string::npos)
+        << wrong;
+  }
+  // Half the run's centroids moved: the first line whose centroid is not among them is named.
+  Matrix half = run.centroid_matrix;
+  half.rightCols(20).array() += 1e-3;
+  std::string moved;
+  for (Eigen::Index j = 0; j < half.cols(); ++j)
+    moved += io::detail::shortest(half(0, j)) + " " + io::detail::shortest(half(1, j)) + "\n";
+  const std::string partly = error_of([&] { io::read_map(run.archive, "a.dat", std::nullopt, with_centroids(moved)); });
+  EXPECT_NE(partly.find("belongs to another run"), std::string::npos) << partly;
+
+  // Files that are not pymap_elites' read as before: a Sferes2 fitness-first CVT archive whose genes
+  // are unrelated to the descriptor, or start with it (a toy task's descriptor = its first genes).
+  std::mt19937_64 gen(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::string unrelated, toy;
+  for (int i = 0; i < 30; ++i) {
+    const double d0 = u(gen), d1 = u(gen), f = -3 * u(gen);
+    std::string genes;
+    for (int g = 0; g < 4; ++g) genes += " " + io::detail::shortest(u(gen));
+    unrelated += io::detail::shortest(f) + " " + io::detail::shortest(d0) + " " + io::detail::shortest(d1) + genes + "\n";
+    toy += io::detail::shortest(f) + " " + io::detail::shortest(d0) + " " + io::detail::shortest(d1) + " " +
+           io::detail::shortest(d0) + " " + io::detail::shortest(d1) + genes + "\n";
+  }
+  io::MapReadOptions loose = grid;
+  loose.archive.max_merged_fraction = 1;
+  EXPECT_EQ(io::read_map(unrelated, "u.dat", std::nullopt, loose).genome_size(), 4);
+  EXPECT_EQ(io::read_map(toy, "t.dat", std::nullopt, loose).genome_size(), 6);
+  io::MapReadOptions cvt = with_centroids(run.centroids);
+  cvt.archive.max_merged_fraction = 1;
+  EXPECT_EQ(io::read_map(unrelated, "u.dat", std::nullopt, cvt).genome_size(), 4);
+  EXPECT_EQ(io::read_map(toy, "t.dat", std::nullopt, cvt).genome_size(), 6);
+  // Three lines are too few to tell: read as given (the signature needs 4).
+  std::size_t end = 0;
+  for (int line = 0; line < 3; ++line) end = run.archive.find('\n', end) + 1;
+  EXPECT_EQ(io::read_map(run.archive.substr(0, end), "a.dat", std::nullopt, grid).genome_size(), 7);
+}
+
 // io::save_map writes a CVT map's centroids next to a file that keeps no cells, and both read back.
 TEST(CvtMaps, SavingToAFormatWithoutCellsWritesTheCentroidsToo) {
   std::mt19937_64 gen(3);

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <ostream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -166,6 +167,63 @@ std::optional<Layout> pymap_elites_layout(const Table& t, const ArchiveImportOpt
                 1};
 }
 
+// Whether the lines are pymap_elites' "fitness centroid(dims) descriptor(dims) genome..." whatever
+// centroids were given: the centroid columns differ from line to line (one elite per centroid),
+// and on each line checked the descriptor columns lie in the Voronoi cell of that line's centroid
+// columns among all the lines' (the nearest of them is its own) without being equal to them. A
+// file laid out otherwise (a fitness-first "fitness descriptor genome", genes next to a descriptor)
+// passes that on every line only by chance, which a few lines rule out.
+bool looks_like_pymap_elites(const Table& t, int dims) {
+  const auto d = static_cast<std::size_t>(dims);
+  if (dims < 1 || t.width < 2 * d + 2 || t.rows() < 4) return false;
+  auto block = [&](std::size_t r, std::size_t first) {
+    std::vector<double> v(d);
+    for (std::size_t k = 0; k < d; ++k) v[k] = t.at(r, first + k);
+    return v;
+  };
+  std::vector<std::vector<double>> centroids;
+  std::set<std::vector<double>> distinct;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    centroids.push_back(block(r, 1));
+    if (!distinct.insert(centroids.back()).second) return false;
+  }
+  // Enough lines to rule chance out, few enough to keep this linear in the file's size.
+  const std::size_t checked = std::min<std::size_t>(t.rows(), 256);
+  for (std::size_t r = 0; r < checked; ++r) {
+    const std::vector<double> descriptor = block(r, 1 + d);
+    if (descriptor == centroids[r]) return false;
+    auto distance = [&](const std::vector<double>& c) {
+      double s = 0;
+      for (std::size_t k = 0; k < d; ++k) s += (descriptor[k] - c[k]) * (descriptor[k] - c[k]);
+      return s;
+    };
+    const double own = distance(centroids[r]);
+    for (const std::vector<double>& c : centroids)
+      if (distance(c) < own) return false;
+  }
+  return true;
+}
+
+std::string column_range(int first, int count) {  // 1-based, for messages
+  return count == 1 ? std::to_string(first) : std::to_string(first) + ".." + std::to_string(first + count - 1);
+}
+
+// The centroids given do not match the pymap_elites lines: the first line whose centroid columns are
+// none of them.
+[[noreturn]] void refuse_other_runs_centroids(const Table& t, int dims, const CentroidIndex& index,
+                                              const std::string& source) {
+  std::size_t r = 0;
+  while (r + 1 < t.rows() && centroid_at(t, r, 1, dims, index)) ++r;
+  std::string values;
+  for (int k = 0; k < dims; ++k)
+    values += (k ? " " : "") + detail::shortest(t.at(r, static_cast<std::size_t>(1 + k)));
+  throw InputError(source + ":" + std::to_string(t.lines[r]) + ": the lines are pymap_elites' (fitness, centroid, " +
+                   "descriptor, genome), but this line's centroid (columns " + column_range(2, dims) + ": " + values +
+                   ") is none of the " + std::to_string(index.size()) +
+                   " centroids given: the centroids file belongs to another run (give the centroids_K_D.dat "
+                   "written by the run that wrote this archive)");
+}
+
 }  // namespace
 
 void write_sferes_archive(std::ostream& out, const qd::GridArchive& archive) {
@@ -190,8 +248,21 @@ qd::GridArchive read_sferes_archive(std::istream& in, const std::string& source_
   if (cvt && given.descriptor_dims == 0) given.descriptor_dims = static_cast<int>(o.centroids.rows());
   const CentroidIndex centroids = cvt ? index_centroids(o.centroids) : CentroidIndex{};
   const std::optional<Layout> pymap = cvt ? pymap_elites_layout(t, given, centroids) : std::nullopt;
+  // Lines that are pymap_elites' while their centroid columns are not the centroids given: the
+  // centroids are another run's (read as fitness first, the lines would pass for another layout).
+  if (cvt && !pymap && given.reward_column <= 1 && looks_like_pymap_elites(t, static_cast<int>(o.centroids.rows())))
+    refuse_other_runs_centroids(t, static_cast<int>(o.centroids.rows()), centroids, source_name);
   const Layout layout = pymap ? *pymap : detect_layout(t, given, source_name);
   const int dims = layout.dims;
+  // A fitness-first layout read without centroids would take a pymap_elites line's centroid for its
+  // descriptor and its descriptor for genes: refused, saying what the file looks like.
+  if (!cvt && layout.reward == 0 && looks_like_pymap_elites(t, dims))
+    throw InputError(source_name + ": the lines look like pymap_elites' (fitness, centroid, descriptor, genome): "
+                     "on every line columns " + column_range(dims + 2, dims) + " lie in the Voronoi cell of columns " +
+                     column_range(2, dims) + ", that line's centroid. Read as fitness first with " +
+                     std::to_string(dims) + " descriptor columns (" + layout.rule +
+                     "), the centroid would be taken for the descriptor and the descriptor for genes. Give the "
+                     "run's centroids file (ArchiveImportOptions::centroids)");
   if (static_cast<std::size_t>(layout.first_gene) + 1 > t.width)
     throw InputError(source_name + ": lines have " + std::to_string(t.width) + " values, too few for " +
                      std::to_string(dims) + " descriptor values, a reward and at least one gene");
