@@ -11,23 +11,20 @@
 namespace {
 
 // The library's errors name the options fields it was given (it knows no flags); a user of the
-// command line is told the flag that sets the field as well.
-std::string with_flags(std::string message) {
-  static const std::pair<const char*, const char*> kFlags[] = {
+// command line is told the flag that sets the field instead.
+std::string with_flags(const std::string& message) {
+  static const std::vector<std::pair<std::string, std::string>> kFlags = {
       {"ArchiveImportOptions::descriptor_dims", "--descriptor-dims"},
       {"ArchiveImportOptions::reward_column", "--reward-column"},
       {"ArchiveImportOptions::max_merged_fraction", "--allow-merges"},
       {"ArchiveImportOptions::centroids", "--centroids"},
+      {"ArchiveImportOptions::bins", "--bins"},
+      {"ArchiveImportOptions::binning", "--binning"},
+      {"ArchiveImportOptions::lower and ArchiveImportOptions::upper", "--range"},
+      {"ArchiveImportOptions::lower", "--range"},
+      {"ArchiveImportOptions::upper", "--range"},
   };
-  for (const auto& [field, flag] : kFlags) {
-    const std::string name(field);
-    for (std::size_t at = message.find(name); at != std::string::npos; at = message.find(name, at + 1)) {
-      const std::string spelled = name + ", " + flag;
-      message.replace(at, name.size(), spelled);
-      at += spelled.size() - 1;
-    }
-  }
-  return message;
+  return mlei::respell(message, kFlags);
 }
 
 }  // namespace

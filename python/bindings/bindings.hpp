@@ -26,6 +26,9 @@ struct PyArchive {
   std::shared_ptr<qd::GridArchive> archive;
 };
 
+/// A library message with its options fields (ArchiveImportOptions::bins) spelt as Python's keywords.
+std::string python_spelling(const std::string& message);
+
 /// Raises KeyboardInterrupt (as a C++ exception) if Ctrl-C arrived; takes the GIL to look.
 void check_signals();
 

@@ -70,6 +70,23 @@ const std::atomic<bool>* SigintWatch::flag() const { return active_ ? &g_sigint 
 
 void SigintWatch::rearm() { g_sigint.store(false); }
 
+std::string python_spelling(const std::string& message) {
+  // The library's messages name its options fields (for C++ callers); here they are keywords
+  // (mlei.read_map's, mlei.Optimizer's).
+  static const std::vector<std::pair<std::string, std::string>> kKeywords = {
+      {"ArchiveImportOptions::lower and ArchiveImportOptions::upper", "lower and upper"},
+      {"ArchiveImportOptions::descriptor_dims", "descriptor_dims"},
+      {"ArchiveImportOptions::reward_column", "reward_column"},
+      {"ArchiveImportOptions::max_merged_fraction", "max_merged_fraction"},
+      {"ArchiveImportOptions::centroids", "centroids"},
+      {"ArchiveImportOptions::bins", "bins"},
+      {"ArchiveImportOptions::binning", "binning"},
+      {"ArchiveImportOptions::lower", "lower"},
+      {"ArchiveImportOptions::upper", "upper"},
+  };
+  return respell(message, kKeywords);
+}
+
 }  // namespace mlei::python
 
 PYBIND11_MODULE(_mlei, m) {
@@ -91,7 +108,7 @@ PYBIND11_MODULE(_mlei, m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const mlei::InputError& e) {
-      input_error(e.what());
+      input_error(python_spelling(e.what()).c_str());
     } catch (const mlei::NumericalError& e) {
       numerical_error(e.what());
     } catch (const mlei::Interrupted& e) {

@@ -96,14 +96,15 @@ TEST_F(MapCli, BadInputExitsWithCode2AndNamesTheFile) {
   EXPECT_EQ(run_mlei("map info " + path("missing.bin")).code, 2);
 }
 
-// The library's error names the options field; the command line adds the flag that sets it.
+// The library's error names the options field; the command line names the flag that sets it instead.
 TEST_F(MapCli, AnUndecidableLayoutNamesTheFlagThatDecidesIt) {
   std::ofstream(path("unit.dat")) << "0.1 0.2 0.3 0.4\n0.2 0.3 0.4 0.5\n";
   CliResult r = run_mlei("map info " + path("unit.dat"));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("every value is in [0, 1]"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("ArchiveImportOptions::reward_column, --reward-column"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("ArchiveImportOptions::descriptor_dims, --descriptor-dims"), std::string::npos) << r.out;
+  // The command line names its flags, not the library's C++ fields.
+  EXPECT_NE(r.out.find("give --reward-column (and --descriptor-dims)"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("ArchiveImportOptions"), std::string::npos) << r.out;
   // Fitness first: the reward is detected in column 1, the descriptor's size is given.
   std::ofstream(path("ff.dat")) << "-3 0.1 0.2 0.5\n-1 0.9 0.8 0.5\n";
   r = run_mlei("map info " + path("ff.dat") + " --descriptor-dims 2");
@@ -128,7 +129,7 @@ TEST_F(MapCli, APymapElitesArchiveWithItsCentroidsGoesThroughEveryFormat) {
 
   CliResult without = run_mlei("map info " + path("archive_100.dat"));
   EXPECT_EQ(without.code, 2);
-  EXPECT_NE(without.out.find("its centroids file: ArchiveImportOptions::centroids, --centroids"), std::string::npos)
+  EXPECT_NE(without.out.find("its centroids file: --centroids"), std::string::npos)
       << without.out;
 
   ASSERT_EQ(run_mlei("map convert " + path("archive_100.dat") + " " + path("m.bin") + centroids).code, 0);
@@ -144,4 +145,33 @@ TEST_F(MapCli, APymapElitesArchiveWithItsCentroidsGoesThroughEveryFormat) {
   EXPECT_TRUE(mlei::io::load_map(path("back.bin")) == mlei::io::load_map(path("m.bin")));
   EXPECT_EQ(run_mlei("map plot " + path("m.bin") + " --out " + path("m.svg")).code, 0);
   EXPECT_TRUE(fs::file_size(path("m.svg")) > 0);
+}
+
+// The command on a pymap_elites archive, and another run's centroids: refused with what the
+// file looks like, in the command line's own words (its flags, not the library's C++ fields).
+TEST_F(MapCli, APymapElitesArchiveWithWrongOptionsIsRefusedSayingWhy) {
+  {
+    std::ofstream c(path("centroids_4_2.dat")), other(path("other_4_2.dat")), a(path("archive_100.dat"));
+    c << "0.2 0.2\n0.8 0.2\n0.2 0.8\n0.8 0.8\n";
+    other << "0.25 0.2\n0.75 0.2\n0.25 0.8\n0.75 0.8\n";
+    a << "-0.5 0.2 0.2 0.25 0.15 0.1 0.2 0.3 0.4 0.5\n"
+         "2.5 0.8 0.8 0.75 0.9 0.3 0.4 0.5 0.6 0.7\n"
+         "1.5 0.2 0.8 0.1 0.7 0.5 0.6 0.7 0.8 0.9\n"
+         "-1.5 0.8 0.2 0.9 0.3 0.7 0.8 0.9 0.1 0.2\n";
+  }
+  const CliResult wrong = run_mlei("map info " + path("archive_100.dat") + " --descriptor-dims 2 --bins 100 --binning floor");
+  EXPECT_EQ(wrong.code, 2) << wrong.out;
+  EXPECT_NE(wrong.out.find("look like pymap_elites' (fitness, centroid, descriptor, genome)"), std::string::npos)
+      << wrong.out;
+  EXPECT_NE(wrong.out.find("Give the run's centroids file (--centroids)"), std::string::npos) << wrong.out;
+  EXPECT_EQ(wrong.out.find("ArchiveImportOptions"), std::string::npos) << wrong.out;
+  for (const char* merges : {"", " --allow-merges"}) {
+    const CliResult other = run_mlei("map info " + path("archive_100.dat") + " --centroids " + path("other_4_2.dat") + merges);
+    EXPECT_EQ(other.code, 2) << other.out;
+    EXPECT_NE(other.out.find("archive_100.dat:1: the lines are pymap_elites'"), std::string::npos) << other.out;
+    EXPECT_NE(other.out.find("the centroids file belongs to another run"), std::string::npos) << other.out;
+  }
+  const CliResult right = run_mlei("map info " + path("archive_100.dat") + " --centroids " + path("centroids_4_2.dat"));
+  EXPECT_EQ(right.code, 0) << right.out;
+  EXPECT_NE(right.out.find("genome size: 5"), std::string::npos) << right.out;
 }

@@ -134,8 +134,9 @@ qd::GridArchive read_pyribs_csv(std::istream& in, const std::string& source, con
       if (index != archive.cell_of(descriptor))
         throw InputError(pos.str() + ": index " + std::to_string(index) + " but the measures fall in cell " +
                          std::to_string(archive.cell_of(descriptor)) + " of " + detail::cells_description(archive) +
-                         ": give the archive's cells (ArchiveImportOptions::bins, binning, lower, upper, or the "
-                         "centroids of a CVTArchive; pyribs' GridArchive bins by floor)");
+                         ": give the archive's cells (ArchiveImportOptions::bins, ArchiveImportOptions::binning, "
+                         "ArchiveImportOptions::lower and ArchiveImportOptions::upper, or a CVTArchive's "
+                         "ArchiveImportOptions::centroids; pyribs' GridArchive bins by floor)");
     }
     if (archive.insert(descriptor, reward, genome) != qd::Insertion::kNew) ++merged;
     ++rows;

@@ -90,7 +90,7 @@ Layout given_reward_column(const ArchiveImportOptions& o, const std::string& sou
   }
   if (dims != 0 && dims != o.reward_column - 1)
     throw InputError(source + ": ArchiveImportOptions::reward_column " + std::to_string(o.reward_column) +
-                     " and descriptor_dims " + std::to_string(dims) +
+                     " and ArchiveImportOptions::descriptor_dims " + std::to_string(dims) +
                      " disagree: the reward comes first (column 1) or right after the descriptor (column " +
                      std::to_string(dims + 1) + ")");
   return descriptor_first(o.reward_column - 1,
@@ -116,7 +116,8 @@ Layout detect_layout(const Table& t, const ArchiveImportOptions& o, const std::s
       return fitness_first(dims, "detected: " + why + ", so the reward comes first, then the descriptor");
     }
     if (dims > 0)
-      throw InputError(source + ": descriptor_dims " + std::to_string(dims) + " puts the reward in column " +
+      throw InputError(source + ": ArchiveImportOptions::descriptor_dims " + std::to_string(dims) +
+                       " puts the reward in column " +
                        std::to_string(dims + 1) + ", but " + why + hint);
     if (c + 1 == t.width)
       throw InputError(source + ": " + why + ", but the reward needs descriptor columns before it or genes after it" +

@@ -148,3 +148,16 @@ def test_write_map_of_a_cvt_writes_its_centroids_as_the_command_line_does(tmp_pa
     cli("map", "convert", tmp_path / "c.bin", tmp_path / "cli.dat")
     assert (tmp_path / "cli.dat").read_text() == (tmp_path / "c.dat").read_text()
     assert (tmp_path / "cli.centroids.dat").read_text() == (tmp_path / "c.centroids.dat").read_text()
+
+
+def test_errors_name_keywords_not_the_librarys_fields(tmp_path):
+    fitness_first = tmp_path / "ff.dat"
+    fitness_first.write_text("-3 0.1 0.2 0.5\n-1 0.9 0.8 0.5\n")
+    with pytest.raises(ValueError, match="give descriptor_dims") as e:
+        mlei.read_map(fitness_first)
+    assert "ArchiveImportOptions" not in str(e.value) and "--" not in str(e.value)
+    pymap = tmp_path / "archive_100.dat"
+    pymap.write_text("-0.5 0.2 0.2 0.25 0.15 0.1 0.2\n2.5 0.8 0.8 0.75 0.9 0.3 0.4\n"
+                     "1.5 0.2 0.8 0.1 0.7 0.5 0.6\n-1.5 0.8 0.2 0.9 0.3 0.7 0.8\n")
+    with pytest.raises(ValueError, match=r"look like pymap_elites'.*Give the run's centroids file \(centroids\)"):
+        mlei.read_map(pymap, descriptor_dims=2, bins=100, binning="floor")
