@@ -1,25 +1,33 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer target over the map readers with clang (ASan + UBSan) and runs it.
-#   scripts/fuzz.sh [SECONDS]      default 30; CI (scripts/test.sh) runs it for 20
-# The build, the seed corpus (a small valid map in each format) and the grown corpus live in
-# build/fuzz/; a crash leaves its input there as crash-* (replay: build/fuzz/fuzz_map_readers FILE).
+# Builds the libFuzzer targets with clang (ASan + UBSan) and runs each for SECONDS:
+#   fuzz_map_readers       every map reader (docs/map-format.md)
+#   fuzz_session_requests  the request parser of `mlei session` (docs/session.md), over any bytes
+#   scripts/fuzz.sh [SECONDS]      default 30 each; CI (scripts/test.sh) runs each for 15
+# The builds, the seed corpora (small valid inputs) and the grown corpora live in build/fuzz/; a
+# crash leaves its input there as crash-* (replay: build/fuzz/fuzz_map_readers FILE).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-30}"
 out=build/fuzz
-mkdir -p "$out/seeds" "$out/corpus"
+mkdir -p "$out/seeds" "$out/corpus" "$out/session_seeds" "$out/session_corpus"
 
 CXX="${CLANG_CXX:-clang++}"
-srcs=(fuzz/fuzz_map_readers.cpp src/mlei/io/text_numbers.cpp src/mlei/qd/archive_codec.cpp src/mlei/io/map_text.cpp
-      src/mlei/io/sferes_archive.cpp src/mlei/io/map_file.cpp src/mlei/qd/grid_archive.cpp src/mlei/core/grid.cpp
-      src/mlei/core/atomic_file.cpp src/mlei/io/pyribs_csv.cpp src/mlei/io/archive_import.cpp)
-# Rebuild only when a source changed.
-if [ ! -x "$out/fuzz_map_readers" ] || [ -n "$(find "${srcs[@]}" src/mlei/io src/mlei/qd src/mlei/core \
-     -newer "$out/fuzz_map_readers" 2>/dev/null)" ]; then
-  echo "fuzz: building $out/fuzz_map_readers with $CXX"
-  "$CXX" -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-    -I src -I /usr/include/eigen3 "${srcs[@]}" -lz -o "$out/fuzz_map_readers"
-fi
+# build TARGET SOURCES...: rebuilds build/fuzz/TARGET only when one of its sources (or a header of
+# the layers it uses) changed.
+build() {
+  local target="$1"
+  shift
+  if [ ! -x "$out/$target" ] || [ -n "$(find "$@" src/mlei/io src/mlei/qd src/mlei/core src/mlei/session \
+       -newer "$out/$target" 2>/dev/null)" ]; then
+    echo "fuzz: building $out/$target with $CXX"
+    "$CXX" -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
+      -I src -I /usr/include/eigen3 "$@" -lz -o "$out/$target"
+  fi
+}
+build fuzz_map_readers fuzz/fuzz_map_readers.cpp src/mlei/io/text_numbers.cpp src/mlei/qd/archive_codec.cpp \
+  src/mlei/io/map_text.cpp src/mlei/io/sferes_archive.cpp src/mlei/io/map_file.cpp src/mlei/qd/grid_archive.cpp \
+  src/mlei/core/grid.cpp src/mlei/core/atomic_file.cpp src/mlei/io/pyribs_csv.cpp src/mlei/io/archive_import.cpp
+build fuzz_session_requests fuzz/fuzz_session_requests.cpp src/mlei/session/request.cpp
 
 # Seeds: a 2-D map in the text format, the same in Sferes form, and a binary one built here with
 # Python's struct and zlib (an independent writer of the documented layout, docs/map-format.md).
@@ -63,7 +71,18 @@ b += struct.pack("<I", zlib.crc32(b))
 open(sys.argv[1], "wb").write(b)
 PY
 
-echo "fuzz: running for ${seconds} s"
-cd "$out"
-./fuzz_map_readers -max_total_time="$seconds" -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 corpus seeds \
-  2>&1 | tail -n 25
+# The session's seeds: one line of each request, a tell with predictions, and lines the session
+# must refuse by name (NaN, an overflow, bytes that are not UTF-8).
+printf '{"op": "ask"}\n' > "$out/session_seeds/ask"
+printf '{"op":"tell","id":3,"reward":-1.25,"predictions":[0.5,null,2]}\n' > "$out/session_seeds/tell"
+printf '{"op":"status"}\n{"op":"best"}\n\n{"op":"tell","id":2,"reward":NaN}\n' > "$out/session_seeds/lines"
+printf '{"op":"tell","id":1,"reward":1e400,"k":"\xff"}' > "$out/session_seeds/bad"
+
+# run TARGET CORPUS SEEDS: the target for $seconds s, its last lines of output.
+run() {
+  echo "fuzz: running $1 for ${seconds} s"
+  (cd "$out" && "./$1" -max_total_time="$seconds" -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 "$2" "$3" \
+    2>&1 | tail -n 12)
+}
+run fuzz_map_readers corpus seeds
+run fuzz_session_requests session_corpus session_seeds

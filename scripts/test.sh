@@ -12,5 +12,5 @@ else
   ctest --test-dir build/release --output-on-failure -j "$jobs"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -LE no-sanitize
-  scripts/fuzz.sh 20  # libFuzzer over the map readers (docs/map-format.md)
+  scripts/fuzz.sh 15  # libFuzzer over the map readers and the session's request parser, 15 s each
 fi

@@ -62,12 +62,11 @@ void run_session(const SessionArgs& a, const std::vector<const CLI::Option*>& co
         throw InputError(o->get_name() + " is not for --resume: a session keeps the options it started with");
     return session::Session::resume(a.dir);
   }();
-  // Responses are flushed one by one: the client waits for each.
+  for (const std::string& note : s.resume_notes()) std::fprintf(stderr, "mlei session: %s\n", note.c_str());
+  // One response per line read, whatever its bytes (a blank line too: a client waiting for an
+  // answer to each line it sends must get one), flushed one by one: the client waits for each.
   std::ios::sync_with_stdio(false);
-  for (std::string line; std::getline(std::cin, line);) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    std::cout << s.handle(line) << '\n' << std::flush;
-  }
+  for (std::string line; std::getline(std::cin, line);) std::cout << s.handle(line) << '\n' << std::flush;
 }
 
 }  // namespace
@@ -89,10 +88,14 @@ void add_session_command(CLI::App& app) {
       "  -> {\"op\": \"tell\", \"id\": 1, \"reward\": 1.093}\n"
       "  <- {\"best\":1.093,\"id\":1,\"ok\":true}\n"
       "  -> {\"op\": \"tell\", \"id\": 2, \"reward\": NaN}\n"
-      "  <- {\"error\":\"the reward must be a finite number (NaN and Infinity are not JSON numbers)\",\"ok\":false}\n"
+      "  <- {\"error\":\"field \\\"reward\\\": NaN is not a JSON number (JSON has no NaN or Infinity; give a "
+      "finite number)\",\"ok\":false}\n"
       "  -> {\"op\": \"status\"}      (the trials so far)      -> {\"op\": \"best\"}      (the best trial)\n"
       "  $ mlei session --dir run1 --resume      (after a crash: the same state, the pending trial again)");
-  cmd->add_option("--dir", a->dir, "The session's folder (its configuration and journal)")->required();
+  cmd->add_option("--dir", a->dir,
+                  "The session's folder (its configuration, journal and lock: one process at a time runs it;\n"
+                  "another is refused, naming the pid that holds it)")
+      ->required();
   cmd->add_flag("--resume", a->resume, "Continue the session in --dir (replaying its journal)");
   std::vector<const CLI::Option*> config_flags;
   config_flags.push_back(cmd->add_option("--maps", a->maps,

@@ -215,9 +215,16 @@ TEST(Session, ACutLastJournalLineIsDroppedAndAChangedMapRefused) {
     run_to(s, 3);
   }
   std::ofstream(dir / "s" / "journal.jsonl", std::ios::app) << R"({"id":4,"x":[0.1,)";  // the crash cut it
-  session::Session resumed = session::Session::resume(dir / "s");
-  EXPECT_EQ(resumed.trials(), 3);
-  EXPECT_EQ(test::read_text(dir / "s" / "journal.jsonl").back(), '\n');
+  {
+    session::Session resumed = session::Session::resume(dir / "s");
+    EXPECT_EQ(resumed.trials(), 3);
+    ASSERT_EQ(resumed.resume_notes().size(), 1u);
+    EXPECT_NE(resumed.resume_notes()[0].find("journal.jsonl:4: dropped the last line"), std::string::npos)
+        << resumed.resume_notes()[0];
+    EXPECT_NE(resumed.resume_notes()[0].find(R"({"id":4,"x":[0.1,)"), std::string::npos);  // what was dropped
+    EXPECT_EQ(test::read_text(dir / "s" / "journal.jsonl").back(), '\n');
+  }
+  EXPECT_TRUE(session::Session::resume(dir / "s").resume_notes().empty());  // repaired once, for good
   std::ofstream(dir / "s" / "journal.jsonl", std::ios::app) << "garbage\n{\"id\":4,\"x\":[0.5,0.5],\"reward\":1}\n";
   EXPECT_THROW(session::Session::resume(dir / "s"), InputError);  // not at the end: corrupt, not cut
   std::ofstream(config.maps[0], std::ios::app) << "# edited\n";

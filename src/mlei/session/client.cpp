@@ -62,17 +62,22 @@ SessionClient::SessionClient(const std::filesystem::path& executable, const std:
 
 SessionClient::~SessionClient() { finish(); }
 
-nlohmann::json SessionClient::call(const nlohmann::json& request) {
+nlohmann::json SessionClient::call(const nlohmann::json& request) { return call_line(request.dump()); }
+
+nlohmann::json SessionClient::call_line(std::string_view request) {
   if (pid_ < 0) throw Error("session client: the session has ended");
-  const std::string line = request.dump() + "\n";
+  const std::string line = std::string(request) + "\n";
   if (std::fwrite(line.data(), 1, line.size(), to_) != line.size() || std::fflush(to_) != 0)
     throw Error("session client: the session does not read its requests (did it exit?)");
   std::string response;
   for (int c; (c = std::fgetc(from_)) != EOF && c != '\n';) response += static_cast<char>(c);
   nlohmann::json j = nlohmann::json::parse(response, nullptr, false);
-  if (j.is_discarded() || !j.is_object())
-    throw Error("session client: the session answered '" + response + "' to " + request.dump() +
+  if (j.is_discarded() || !j.is_object()) {
+    const nlohmann::json shown = std::string(request.substr(0, 200));
+    throw Error("session client: the session answered '" + response + "' to " +
+                shown.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) +
                 " (it exited? its stderr says why)");
+  }
   return j;
 }
 

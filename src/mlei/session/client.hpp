@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace mlei::session {
@@ -29,6 +30,11 @@ class SessionClient {
   /// Sends one request and returns its response. Throws Error when the process is gone or answers
   /// with something that is not JSON (the session's stderr then says why).
   nlohmann::json call(const nlohmann::json& request);
+  /// Sends `line` as it is (any bytes, no newline in it; the newline is added) and returns the
+  /// response, as call() does: what a client that builds its own lines sends.
+  nlohmann::json call_line(std::string_view line);
+  /// The process id of the session (-1 once it ended).
+  pid_t pid() const { return pid_; }
   /// Ends the session as a crash would (SIGKILL), and waits for it.
   void kill();
   /// Closes its stdin and returns its exit status (0 for a session that ended well).

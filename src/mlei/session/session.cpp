@@ -20,6 +20,8 @@
 #include "mlei/core/hash.hpp"
 #include "mlei/io/map_file.hpp"
 #include "mlei/qd/map_priors.hpp"
+#include "mlei/session/folder_lock.hpp"
+#include "mlei/session/request.hpp"
 
 namespace mlei::session {
 
@@ -148,15 +150,13 @@ struct JournalEntry {
   std::vector<double> predictions;  // per prior, NaN where none; empty: none given
 };
 
-// A tell's "predictions" (one number or null per prior), NaN for null; all NaN when absent.
-std::vector<double> parse_predictions(const json& j, std::size_t priors) {
+// A journal entry's "predictions" (one number or null per prior), NaN for null.
+std::vector<double> journal_predictions(const json& j, const std::string& where) {
+  require(j.is_array(), where + ": \"predictions\" must be an array");
   std::vector<double> out;
-  if (j.is_null()) return std::vector<double>(priors, std::numeric_limits<double>::quiet_NaN());
-  require(j.is_array() && j.size() == priors, "\"predictions\" must be an array of " + std::to_string(priors) +
-                                                  " numbers or nulls, one per prior, not " + j.dump());
   for (const json& v : j) {
     require(v.is_null() || (v.is_number() && std::isfinite(v.get<double>())),
-            "a prediction must be a finite number or null, not " + v.dump());
+            where + ": a prediction must be a finite number or null");
     out.push_back(v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>());
   }
   return out;
@@ -168,35 +168,60 @@ json predictions_json(const std::vector<double>& predictions) {
   return j;
 }
 
-// The journal's entries; a last line cut by a crash (no newline, or not JSON) is dropped from
-// the file, since its tell was never acknowledged.
-std::vector<JournalEntry> read_journal(const std::filesystem::path& path) {
+// One journal line as an entry; nullopt when it is not JSON at all (a write cut short), and an
+// InputError naming the line when it is JSON but not an entry (a corrupt journal).
+std::optional<JournalEntry> journal_entry(const std::string& line, const std::string& where) {
+  const json j = json::parse(line, nullptr, false);
+  if (j.is_discarded()) return std::nullopt;
+  try {
+    require(j.is_object() && j.contains("id") && j.contains("x") && j.contains("reward") &&
+                j.at("id").is_number_integer() && j.at("reward").is_number(),
+            where + ": not a journal entry");
+    return JournalEntry{j.at("id").get<int>(), from_json_vector(j.at("x"), where + ": x"), j.at("reward").get<double>(),
+                        j.contains("predictions") ? journal_predictions(j.at("predictions"), where)
+                                                  : std::vector<double>{}};
+  } catch (const json::exception& e) {
+    throw InputError(where + ": not a journal entry (" + e.what() + ")");
+  }
+}
+
+// The journal's entries. Its last line may be what a crash left of an append: cut before its
+// newline. If that part is a whole entry it is kept (and its newline added), since nothing of it
+// is missing; otherwise it was never acknowledged and is dropped. Either repair is described in
+// `notes`. Any other bad line is an error naming the file and line.
+std::vector<JournalEntry> read_journal(const std::filesystem::path& path, std::vector<std::string>& notes) {
   std::vector<JournalEntry> entries;
   if (!std::filesystem::exists(path)) return entries;
   const std::string text = file_bytes(path);
-  std::size_t start = 0, kept = 0;
+  std::size_t start = 0;
   int line_number = 0;
   while (start < text.size()) {
     const std::size_t end = text.find('\n', start);
-    ++line_number;
-    const bool last = end == std::string::npos || end + 1 >= text.size();
-    const std::string line = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
-    json j = json::parse(line, nullptr, false);
-    if (end == std::string::npos || j.is_discarded()) {
-      require(last, path.string() + ":" + std::to_string(line_number) + ": not a journal entry");
-      break;  // cut by a crash
+    const bool terminated = end != std::string::npos;
+    const bool last = !terminated || end + 1 == text.size();
+    const std::string line = text.substr(start, terminated ? end - start : std::string::npos);
+    const std::string where = path.string() + ":" + std::to_string(++line_number);
+    std::optional<JournalEntry> entry = journal_entry(line, where);
+    if (!entry) {
+      require(last, where + ": not a journal entry (not JSON)");
+      write_file_atomically(path, std::string_view(text).substr(0, start));
+      notes.push_back(where + ": dropped the last line, cut short by a crash (its tell was never acknowledged; the "
+                              "trial is proposed again): '" + printable(line, 200) + "'");
+      break;
     }
-    require(j.is_object() && j.contains("id") && j.contains("x") && j.contains("reward"),
-            path.string() + ":" + std::to_string(line_number) + ": not a journal entry");
-    entries.push_back({j.at("id").get<int>(), from_json_vector(j.at("x"), "x"), j.at("reward").get<double>(),
-                       j.contains("predictions") ? parse_predictions(j.at("predictions"), j.at("predictions").size())
-                                                 : std::vector<double>{}});
-    require(entries.back().id == static_cast<int>(entries.size()),
-            path.string() + ":" + std::to_string(line_number) + ": trial ids out of order");
-    kept = end + 1;
+    require(entry->id == static_cast<int>(entries.size()) + 1, where + ": trial ids out of order (trial " +
+                                                                   std::to_string(entry->id) + " after " +
+                                                                   std::to_string(entries.size()) + ")");
+    entries.push_back(std::move(*entry));
+    if (!terminated) {
+      append_durably(path, "");  // the newline, so that the next tell starts a line of its own
+      notes.push_back(where + ": the last entry (trial " + std::to_string(entries.back().id) +
+                      ") had no newline, the end of its write cut by a crash; it is whole, so it is kept and the "
+                      "newline added");
+      break;
+    }
     start = end + 1;
   }
-  if (kept < text.size()) write_file_atomically(path, std::string_view(text).substr(0, kept));
   return entries;
 }
 
@@ -232,6 +257,8 @@ struct Session::State {
   std::optional<bo::Optimizer> optimizer;
   std::optional<bo::Suggestion> pending;
   std::vector<std::vector<double>> told_predictions;  // per trial told, its predictions (NaN: none)
+  std::optional<FolderLock> lock;                     // held for the session's whole life
+  std::vector<std::string> notes;                     // what resume() repaired in the journal
 
   int told() const { return optimizer->observations(); }
   std::filesystem::path journal() const { return dir / kJournalFile; }
@@ -316,14 +343,10 @@ struct Session::State {
     return r;
   }
 
-  json tell(const json& req) {
-    require(req.contains("id") && req["id"].is_number_integer(), "tell needs an integer \"id\"");
-    require(req.contains("reward"), "tell needs a \"reward\"");
-    require(req["reward"].is_number(), "the reward must be a finite number, not " + req["reward"].dump());
-    const int id = req["id"].get<int>();
-    const double reward = req["reward"].get<double>();
-    require(std::isfinite(reward), "the reward must be a finite number");
-    const std::vector<double> predictions = parse_predictions(req.value("predictions", json()), priors.size());
+  json tell(const Request& req) {
+    const int id = req.id;
+    const double reward = req.reward;
+    const std::vector<double>& predictions = req.predictions;
     if (id >= 1 && id <= told()) {  // a tell repeated after a lost response: the same one is accepted again
       const double before = optimizer->trace()[static_cast<std::size_t>(id - 1)].reward;
       require(before == reward,
@@ -370,7 +393,7 @@ struct Session::State {
   }
 
   void replay() {
-    for (const JournalEntry& e : read_journal(journal())) {
+    for (const JournalEntry& e : read_journal(journal(), notes)) {
       const bo::Suggestion& s = ensure_pending();
       require(s.x.size() == e.x.size() && s.x == e.x,
               journal().string() + ": trial " + std::to_string(e.id) +
@@ -379,7 +402,8 @@ struct Session::State {
               journal().string() + ": trial " + std::to_string(e.id) + " has " + std::to_string(e.predictions.size()) +
                   " predictions for " + std::to_string(priors.size()) + " priors");
       const std::vector<double> predictions =
-          e.predictions.empty() ? parse_predictions(json(), priors.size()) : e.predictions;
+          e.predictions.empty() ? std::vector<double>(priors.size(), std::numeric_limits<double>::quiet_NaN())
+                                : e.predictions;
       optimizer->tell(s.x, e.reward, predictions);
       told_predictions.push_back(predictions);
       pending.reset();
@@ -394,15 +418,16 @@ Session::~Session() = default;
 
 Session Session::create(const std::filesystem::path& dir, const SessionConfig& config) {
   config.validate();
-  require(!std::filesystem::exists(dir / kConfigFile),
-          "session: " + dir.string() + " holds a session already (continue it with resume)");
   auto state = std::make_unique<State>();
   state->dir = dir;
   state->config = config;
   for (auto& m : state->config.maps) m = std::filesystem::absolute(m);
   if (!state->config.centroids.empty()) state->config.centroids = std::filesystem::absolute(state->config.centroids);
-  state->build();
+  state->build();  // before the folder exists: bad maps or options leave nothing behind
   std::filesystem::create_directories(dir);
+  state->lock.emplace(dir);  // a live session there is refused here, naming its pid
+  require(!std::filesystem::exists(dir / kConfigFile),
+          "session: " + dir.string() + " holds a session already (continue it with resume)");
   write_file_atomically(dir / kConfigFile, config_json(state->config, state->map_hashes).dump(2) + "\n");
   return Session(std::move(state));
 }
@@ -411,10 +436,11 @@ Session Session::resume(const std::filesystem::path& dir) {
   const std::filesystem::path file = dir / kConfigFile;
   require(std::filesystem::exists(file),
           "session: no session in " + dir.string() + " (" + file.string() + " is missing)");
-  const json j = json::parse(file_bytes(file), nullptr, false);
-  require(!j.is_discarded(), file.string() + ": not JSON");
   auto state = std::make_unique<State>();
   state->dir = dir;
+  state->lock.emplace(dir);  // before anything is read or repaired
+  const json j = json::parse(file_bytes(file), nullptr, false);
+  require(!j.is_discarded(), file.string() + ": not JSON");
   std::vector<std::uint64_t> started_with;
   try {
     state->config = config_from_json(j, file, started_with);
@@ -426,36 +452,33 @@ Session Session::resume(const std::filesystem::path& dir) {
   return Session(std::move(state));
 }
 
-std::string Session::handle(std::string_view request) {
+std::string Session::handle(std::string_view line) {
   json response;
   try {
-    const json req = json::parse(request, nullptr, false);
-    if (req.is_discarded()) {
-      const bool nan =
-          request.find("NaN") != std::string_view::npos || request.find("Infinity") != std::string_view::npos;
-      throw InputError(nan ? "the reward must be a finite number (NaN and Infinity are not JSON numbers)"
-                           : "malformed JSON: " + std::string(request.substr(0, 80)));
+    const Request req = parse_request(line, state_->priors.size());
+    switch (req.op) {
+      case Op::kAsk:
+        response = state_->ask();
+        break;
+      case Op::kTell:
+        response = state_->tell(req);
+        break;
+      case Op::kStatus:
+        response = state_->status();
+        break;
+      case Op::kBest:
+        response = state_->best();
+        break;
     }
-    require(req.is_object() && req.contains("op") && req["op"].is_string(),
-            "a request is a JSON object with \"op\": ask, tell, status or best");
-    const std::string op = req["op"].get<std::string>();
-    if (op == "ask")
-      response = state_->ask();
-    else if (op == "tell")
-      response = state_->tell(req);
-    else if (op == "status")
-      response = state_->status();
-    else if (op == "best")
-      response = state_->best();
-    else
-      throw InputError("unknown op '" + op + "' (ask, tell, status or best)");
   } catch (const std::exception& e) {
-    response = {{"ok", false}, {"error", e.what()}};
+    response = {{"ok", false}, {"error", printable(e.what(), 2000)}};
   }
-  return response.dump();
+  // Replacing what is not UTF-8 cannot be needed (printable() escaped it) but makes dump() unable to throw.
+  return response.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 int Session::trials() const { return state_->told(); }
+const std::vector<std::string>& Session::resume_notes() const { return state_->notes; }
 const SessionConfig& Session::config() const { return state_->config; }
 
 }  // namespace mlei::session

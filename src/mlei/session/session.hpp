@@ -8,10 +8,11 @@
 //   {"op": "status"} / {"op": "best"}      -> the trials so far / the best one
 // Every response has "ok": true, or "ok": false and "error". A bad request never ends the session.
 //
-// The folder holds session.json (the configuration) and journal.jsonl (one line per accepted
-// tell, fsync'ed before the response). Resuming replays the journal through the same optimiser,
-// which is deterministic for its seed, so a session killed at any point and resumed gives exactly
-// the trials of an uninterrupted one; the trial pending at the crash is proposed again.
+// The folder holds session.json (the configuration), journal.jsonl (one line per accepted tell,
+// fsync'ed before the response) and session.lock (flock'ed by the one process running it).
+// Resuming replays the journal through the same optimiser, which is deterministic for its seed, so
+// a session killed at any point and resumed gives exactly the trials of an uninterrupted one; the
+// trial pending at the crash is proposed again.
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -54,19 +55,27 @@ struct SessionConfig {
 
 class Session {
  public:
-  /// Starts a session in `dir` (created if needed); refuses a folder that holds one already.
+  /// Starts a session in `dir` (created if needed); refuses a folder that holds one already. The
+  /// folder is locked for the Session's life: another process (or Session) on it is refused,
+  /// naming the holder's pid (FolderLock).
   static Session create(const std::filesystem::path& dir, const SessionConfig& config);
-  /// Continues the session of `dir`: its configuration, then its journal replayed. A last journal
-  /// line cut by a crash was never acknowledged and is dropped; any other bad line is an error.
+  /// Continues the session of `dir`: its configuration, then its journal replayed (the folder
+  /// locked as by create). A last journal line cut by a crash was never acknowledged and is
+  /// dropped; a whole last entry that only lacks its newline is kept; resume_notes() says which.
+  /// Any other bad line is an error naming the file and line.
   static Session resume(const std::filesystem::path& dir);
 
   Session(Session&&) noexcept;
   Session& operator=(Session&&) noexcept;
   ~Session();
 
-  /// One request line in, one response line out (JSON, without the newline). Never throws for a
-  /// bad request: the error is the response.
+  /// One request line in, one response line out (JSON, without the newline). Never throws: any
+  /// bytes get a response, a bad request's being its error (parse_request, session/request.hpp).
   std::string handle(std::string_view request);
+
+  /// What resume() repaired in the journal, one sentence each (file:line, what was dropped or
+  /// kept), for the caller to show: the library prints nothing itself.
+  const std::vector<std::string>& resume_notes() const;
 
   /// Trials told so far.
   int trials() const;
