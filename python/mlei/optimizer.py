@@ -22,7 +22,9 @@ class Optimizer(_mlei.Optimizer):
         seed=1, kernel="se", threads=0.
         An unknown option, a value of the wrong type or an invalid one is a ValueError naming it.
 
-    opt.ask() gives an mlei.Suggestion (x, prior, candidate, ...); opt.tell(x, reward) records the
+    opt.ask() gives an mlei.Suggestion (x, prior, candidate, ...); it changes nothing if it raises (an
+    exception of a prior, which comes back as it was, or Ctrl-C, which stops it at once). A
+    vectorised prior is called with many points at a time. opt.tell(x, reward) records the
     reward of any point of the space (NaN or infinite rewards are refused). opt.tell(x, reward,
     predictions) also gives, per prior, what it predicts for the policy that ran (e.g. that policy
     simulated in each prior's situation; None or NaN where a prior has none): those priors take it
