@@ -57,35 +57,26 @@ struct GapArgs {
   std::string out = "results/hexapod_reality_gap";
   std::size_t gap_gaits = 200;
   std::string reward_unit = bo::to_string(experiments::RealityGapOptions{}.reward_unit);
-  std::string gait_evidence = experiments::to_string(experiments::RealityGapOptions{}.gait_evidence);
+  std::vector<double> gap_stds = experiments::RealityGapOptions{}.gap.stds;
+  std::vector<double> gap_weights;
+  std::string group_pooling = acquisition::to_string(experiments::RealityGapOptions{}.group_pooling);
   bool no_plots = false, quiet = false;
 };
 
 void gap(GapArgs& a) {
   a.o.reward_unit = bo::parse_reward_unit(a.reward_unit);
-  a.o.gait_evidence = experiments::parse_gait_evidence(a.gait_evidence);
+  a.o.gap = bo::GapPrior{a.gap_stds, a.gap_weights};
+  a.o.group_pooling = acquisition::parse_group_pooling(a.group_pooling);
   a.o.session_executable = this_executable();
   a.o.work_dir = std::filesystem::path(a.out) / "sessions";
   if (!a.quiet) {
     a.o.progress = stderr_progress_bar();
     a.o.prior_maps.progress = stderr_progress_bar();
   }
+  a.o.gap_gaits = a.gap_gaits;
   const experiments::RealityGapResults results = experiments::run_reality_gap(a.o);
-  // The gap itself, on the gaits of the first intact map (the maps are built by now).
-  const experiments::Situation intact = experiments::parse_situation("flat");
-  const qd::GridArchive map = io::load_map(experiments::prior_map_path(a.o.maps, intact, 0));
-  experiments::GapOptions g;
-  g.gaits = a.gap_gaits;
-  g.seed = a.o.seed;
-  g.threads = a.o.threads;
-  if (!a.quiet) g.progress = stderr_progress_bar();
-  const experiments::GapMeasurement measured =
-      experiments::measure_reality_gap(map, hexapod::Scenario(),
-                                       hexapod::Scenario(hexapod::Environment::kFlat, {}, hexapod::ControllerKind::k54,
-                                                         hexapod::reality_model(a.o.reality)),
-                                       g);
-  experiments::write_reality_gap(results, a.o, measured, a.out);
-  std::printf("%s", experiments::format_reality_gap(results, a.o, measured).c_str());
+  experiments::write_reality_gap(results, a.o, a.out);
+  std::printf("%s", experiments::format_reality_gap(results, a.o).c_str());
   std::printf("wrote %s/{trials.csv, gap.csv, summary.txt, setup.json} in %.0f s\n", a.out.c_str(), results.seconds);
   if (a.no_plots) return;
   const PythonRun run = run_python("plot_reality_gap.py", {a.out + "/trials.csv", a.out + "/reality_gap"});
@@ -135,7 +126,11 @@ void add_hexapod_reality_commands(CLI::App& hexapod) {
   gap_cmd->add_option("--map-evaluations", g->o.prior_maps.evaluations, "MAP-Elites evaluations per map")
       ->capture_default_str();
   gap_cmd->add_option("--map-seed", g->o.prior_maps.seed, "Seed of the maps")->capture_default_str();
-  gap_cmd->add_option("--reality", g->o.reality, "The reality: default or simulator")->capture_default_str();
+  gap_cmd
+      ->add_option("--reality", g->o.realities,
+                   "The realities, comma-separated (each a table; several are also pooled): default or simulator")
+      ->delimiter(',')
+      ->capture_default_str();
   gap_cmd->add_option("--replicates", g->o.replicates, "Replicates per robot and variant")
       ->check(at_least(1))
       ->capture_default_str();
@@ -160,16 +155,30 @@ void add_hexapod_reality_commands(CLI::App& hexapod) {
       ->add_option("--reward-unit", g->reward_unit,
                    "The models' unit: prior-spread (the maps' spread, as mlei hexapod adapt) or absolute (metres)")
       ->capture_default_str();
+  std::string variants_help = "Variants, in order (mlei is compared with each other one):";
+  for (const auto& v : experiments::reality_variants()) variants_help += "\n  " + v.name + ": " + v.description;
+  gap_cmd->add_option("--variants", g->o.variants, variants_help)->delimiter(',')->capture_default_str();
   gap_cmd
-      ->add_option("--gait-evidence", g->gait_evidence,
-                   "MLEI's tells: simulated (each gait also run in the map simulator of every prior situation,\n"
-                   "those distances told as the maps' predictions; as mlei hexapod adapt) or map (none)")
+      ->add_option("--gap-stds", g->gap_stds,
+                   "The gap prior of mlei: the values of each situation's gap delta, integrated out, in the\n"
+                   "models' unit (the maps' spread with --reward-unit prior-spread)")
+      ->delimiter(',')
       ->capture_default_str();
-  gap_cmd
-      ->add_option("--prediction-std", g->o.prediction_std,
-                   "With simulated gait evidence: the predictions' standard deviation around what the reality\n"
-                   "walks (m; 0: exact)")
-      ->check(CLI::NonNegativeNumber)
+  gap_cmd->add_option("--gap-weights", g->gap_weights, "Their prior probabilities (default: uniform)")
+      ->delimiter(',');
+  gap_cmd->add_option("--group-pooling", g->group_pooling,
+                      "The MLEI variants: a situation's log-likelihood is the sum of its maps' (each an independent\n"
+                      "witness) or their mean (one model; with simulated evidence its maps hold the same data)")
+      ->capture_default_str();
+  gap_cmd->add_option("--likelihood-weight", g->o.likelihood_weight,
+                      "The MLEI variants maximise log EI + w x log-likelihood (1: the paper's EI x likelihood)")
+      ->capture_default_str();
+  gap_cmd->add_option("--prior-scale-std", g->o.prior_scaling.scale_std,
+                      "The MLEI variants: integrate each map's scale a ~ N(1, s^2) out of its GP (0: off)")
+      ->capture_default_str();
+  gap_cmd->add_option("--prior-offset-std", g->o.prior_scaling.offset_std,
+                      "The MLEI variants: integrate each map's offset b ~ N(0, s^2) out of its GP, in the models'\n"
+                      "unit (0: off)")
       ->capture_default_str();
   gap_cmd->add_option("--seed", g->o.seed, "Seed of the runs")->capture_default_str();
   gap_cmd->add_option("--threads", g->o.threads, "Sessions run at once (0 = all cores)")->check(at_least(0));

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -21,11 +22,12 @@ namespace {
 experiments::RealityGapOptions tiny(const fs::path& dir, int threads) {
   experiments::RealityGapOptions o;
   o.maps = dir / "maps";
-  o.prior_maps.maps_per_situation = 1;
+  o.prior_maps.maps_per_situation = 2;  // so that two replicates draw different maps
   o.prior_maps.evaluations = 400;
   o.replicates = 2;
   o.iterations = 3;
   o.maps_per_replicate = 1;
+  o.variants = {"ei-intact", "mlei"};
   o.policy_spread_scale = 0;  // one map per situation: no sibling to measure the spread by
   o.test_iterations = {3};
   o.threads = threads;
@@ -72,7 +74,8 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
   const experiments::RealityGapResults one = experiments::run_reality_gap(tiny(dir, 1));
   const experiments::RealityGapResults two = experiments::run_reality_gap(tiny(dir, 2));
   ASSERT_EQ(one.runs.size(), 2u * 2u * 2u);  // conditions x variants x replicates
-  ASSERT_EQ(one.comparisons.size(), 2u);
+  ASSERT_EQ(one.comparisons.size(), 1u);  // one reality
+  ASSERT_EQ(one.comparisons.front().size(), 2u);  // its two robots
   for (std::size_t i = 0; i < one.runs.size(); ++i) {
     const experiments::RealityRun &a = one.runs[i], &b = two.runs[i];
     ASSERT_EQ(a.trials.size(), 3u);
@@ -82,7 +85,7 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
     if (a.variant == "ei-intact") {
       for (const auto& t : a.trials) EXPECT_EQ(t.prior.rfind("flat-none-", 0), 0u) << t.prior;
     }
-    const fs::path journal = dir / "sessions1" / a.condition / a.variant /
+    const fs::path journal = dir / "sessions1" / "default" / a.condition / a.variant /
                              ("replicate-" + std::to_string(a.replicate)) / "session" / "journal.jsonl";
     EXPECT_EQ(lines(journal), 3u);
     // MLEI's tells carry each map's simulated distance for the gait (the default gait evidence);
@@ -101,22 +104,95 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
       EXPECT_NE(std::find(p.begin(), p.end(), a.trials[t].predicted), p.end()) << line;
     }
   }
-  experiments::RealityGapOptions by_map = tiny(dir, 1);
-  by_map.gait_evidence = experiments::GaitEvidence::kMapValue;
-  by_map.replicates = 1;
-  by_map.work_dir = dir / "sessions_map";
-  experiments::run_reality_gap(by_map);
-  EXPECT_EQ(test::read_text(dir / "sessions_map" / one.runs.back().condition / "mlei" / "replicate-0" / "session" /
-                            "journal.jsonl")
-                .find("predictions"),
-            std::string::npos);
+  // mlei learns each situation's gap: its trials carry the chosen map's posterior gap, which the
+  // exact models do not have.
+  // (The first trial is the maps' best cell: no data, no gap yet.)
+  for (const auto& r : one.runs)
+    for (std::size_t t = 0; t < r.trials.size(); ++t)
+      EXPECT_EQ(std::isnan(r.trials[t].gap), r.variant == "ei-intact" || t == 0) << r.variant << " " << t;
+  // The other two MLEI variants: no predictions told without the simulated evidence, and exact ones.
+  experiments::RealityGapOptions others = tiny(dir, 1);
+  others.variants = {"mlei-map", "mlei-exact"};
+  others.replicates = 1;
+  others.work_dir = dir / "sessions_others";
+  const experiments::RealityGapResults other = experiments::run_reality_gap(others);
+  EXPECT_TRUE(other.comparisons.front().front().tests.empty());  // mlei, the reference, did not run
+  const auto journal_of = [&](const std::string& variant) {
+    return test::read_text(dir / "sessions_others" / "default" / one.runs.back().condition / variant / "replicate-0" / "session" /
+                           "journal.jsonl");
+  };
+  EXPECT_EQ(journal_of("mlei-map").find("predictions"), std::string::npos);
+  EXPECT_NE(journal_of("mlei-exact").find("predictions"), std::string::npos);
+  for (const auto& r : other.runs)
+    for (const auto& t : r.trials) EXPECT_TRUE(std::isnan(t.gap));
   experiments::RealityGapOptions bad = tiny(dir, 1);
-  bad.maps_per_replicate = 2;  // of 1 map per situation
+  bad.maps_per_replicate = 3;  // of 2 maps per situation
+  EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
+  bad = tiny(dir, 1);
+  bad.maps_per_replicate = 2;  // every replicate would draw the same maps
+  try {
+    experiments::run_reality_gap(bad);
+    ADD_FAILURE() << "replicates that cannot differ were accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("one run repeated"), std::string::npos) << e.what();
+  }
+  bad.replicates = 1;
+  EXPECT_NO_THROW(bad.validate());
+  bad = tiny(dir, 1);
+  bad.variants = {"mlei", "mlei"};
+  EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
+  bad.variants = {"mlei-perfect"};
+  EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
+  bad = tiny(dir, 1);
+  bad.gap.stds = {0.5, 0.25};  // not increasing
   EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
   bad = tiny(dir, 1);
   bad.policy_spread_scale = 1;  // with one map per replicate
   EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
   bad = tiny(dir, 1);
-  bad.reality = "mars";
+  bad.realities = {"mars"};
   EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
+  bad.realities = {"default", "default"};
+  EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
+  bad.realities = {};
+  EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
+}
+
+// Several realities: a table each, in the order given, and the replicates of all of them pooled;
+// a reality's runs are those of the same reality run alone, and the map simulator itself has no gap.
+TEST(RealityGap, SeveralRealitiesAreEachTabledAndPooled) {
+  const fs::path dir = test::fresh_dir("mlei_reality_gap_realities");
+  experiments::RealityGapOptions o = tiny(dir, 2);
+  o.iterations = 2;
+  o.test_iterations = {2};
+  o.gap_gaits = 6;
+  o.realities = {"simulator", "default"};
+  const experiments::RealityGapResults both = experiments::run_reality_gap(o);
+  ASSERT_EQ(both.comparisons.size(), 2u);
+  ASSERT_EQ(both.pooled.size(), 2u);  // per condition
+  ASSERT_EQ(both.gaps.size(), 2u);
+  EXPECT_DOUBLE_EQ(both.gaps[0].spearman, 1.0);
+  EXPECT_EQ(both.gaps[0].median_loss, 0.0);
+  EXPECT_EQ(both.runs.size(), 2u * 2u * 2u * 2u);  // realities x conditions x variants x replicates
+  EXPECT_EQ(both.runs.front().reality, "simulator");
+  EXPECT_EQ(both.runs.back().reality, "default");
+  // Pooled: every reality's replicates, 2 x 2 per variant.
+  const experiments::Comparison& pooled = both.pooled.front();
+  ASSERT_EQ(pooled.variants, o.variants);
+  o.realities = {"default"};
+  o.work_dir = dir / "alone";
+  const experiments::RealityGapResults alone = experiments::run_reality_gap(o);
+  ASSERT_EQ(alone.runs.size(), 8u);
+  for (std::size_t i = 0; i < alone.runs.size(); ++i) EXPECT_EQ(alone.runs[i].best, both.runs[8 + i].best);
+  EXPECT_TRUE(alone.pooled.empty());
+  const fs::path out = dir / "out";
+  o.realities = {"simulator", "default"};
+  experiments::write_reality_gap(both, o, out);
+  const std::string summary = test::read_text(out / "summary.txt");
+  EXPECT_NE(summary.find("reality 'simulator'"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("all 2 realities pooled (4 replicates per variant)"), std::string::npos) << summary;
+  const nlohmann::json setup = nlohmann::json::parse(test::read_text(out / "setup.json"));
+  EXPECT_EQ(setup.at("realities").size(), 2u);
+  EXPECT_EQ(setup.at("realities")[1].at("reality"), "default");
+  EXPECT_EQ(lines(out / "trials.csv"), 1u + 16u * 2u);  // a row per trial
 }

@@ -67,6 +67,12 @@ const std::vector<Field>& fields() {
           "likelihood_groups",
           "one group index per prior: a prior is weighted by its group's summed log-likelihoods (empty: its own)",
           [](Options& o) -> std::vector<int>& { return o.likelihood_groups; }),
+      named(
+          "group_pooling",
+          "a group's log-likelihood from its priors': sum (the product of their likelihoods) or mean (the group "
+          "one model, e.g. maps told the same simulated predictions)",
+          [](Options & o) -> auto& { return o.group_pooling; },
+          [](const std::string& s) { return acquisition::parse_group_pooling(s); }),
       plain<std::vector<double>>(
           "policy_spread",
           "finite candidates, one per prior: sd of the rewards of other priors' policies at a candidate around "
@@ -76,6 +82,14 @@ const std::vector<Field>& fields() {
                     "sd of a prediction told with a tell around the prior's true value for that policy, in reward "
                     "units (0: exact)",
                     [](Options& o) -> double& { return o.prediction_std; }),
+      plain<std::vector<double>>(
+          "gap_stds",
+          "the gap prior: the values of each prior's (each likelihood group's) gap delta, integrated out, in "
+          "reward_unit ([0]: every prior exact, the paper; [0, 0.25, 0.5, 1, 2]: learned from the trials)",
+          [](Options& o) -> std::vector<double>& { return o.gap.stds; }),
+      plain<std::vector<double>>("gap_weights",
+                                 "the gap prior's probabilities, one per gap_stds value (empty: uniform)",
+                                 [](Options& o) -> std::vector<double>& { return o.gap.weights; }),
       plain<double>("combination_weight_std",
                     "selection=combine: sd s_w of each prior's weight w_p ~ N(1/P, s_w^2), integrated out",
                     [](Options& o) -> double& { return o.combination_weight_std; }),
