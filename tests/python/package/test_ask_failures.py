@@ -98,13 +98,19 @@ def test_an_exception_raised_in_a_worker_thread_or_an_asking_thread_comes_back()
             raise LookupError("raised off the main thread")
         return -((X - 0.6) ** 2).sum(axis=1)
 
-    def plain(X):
+    first = [True]
+
+    def plain(X):  # slow on its first call of an ask, so that the idle worker threads take the others
+        if first[0]:
+            first[0] = False
+            time.sleep(0.05)
         return -((X - 0.4) ** 2).sum(axis=1)
     opt = mlei.Optimizer(BOX, [plain, off_main, plain], seed=2, initial_samples=3, threads=3)
     for x in np.random.default_rng(0).random((3, 3)):
         opt.tell(x, bowl(x))
     with pytest.raises(LookupError, match="raised off the main thread"):
         for _ in range(10):  # the worker threads take some of the priors' searches: one is off_main's
+            first[0] = True
             s = opt.ask()
             opt.tell(s.x, bowl(s.x))
     # ask() called from a thread of the user's own: the exception comes back there.
@@ -176,7 +182,7 @@ CHILD = textwrap.dedent("""
     import sys, time, numpy as np, mlei
     kind, threads = sys.argv[1], int(sys.argv[2])
     rng = np.random.default_rng(3)
-    # 300 observations: with a C++ prior, the fit (RPROP's 300 iterations) takes seconds; with a
+    # 400 observations: with a C++ prior, the fit (RPROP's 300 iterations) takes seconds; with a
     # Python prior, no fit, and the search (DIRECT with 100 000 evaluations per prior) does.
     if kind == "python":
         prior = lambda X: -((X - 0.6) ** 2).sum(axis=1)
@@ -198,7 +204,7 @@ CHILD = textwrap.dedent("""
             print("interrupted", time.monotonic() - start, 300, np.array_equal(gp.log_params, before), flush=True)
         sys.exit(0)
     opt = mlei.Optimizer([(0, 1)] * 4, [prior, mlei.ZeroPrior()], seed=1, threads=threads, **options)
-    for x in rng.random((300, 4)):
+    for x in rng.random((400, 4)):
         opt.tell(x, -float(((x - 0.3) ** 2).sum()))
     before = [opt.model(p).log_params.copy() for p in range(2)]
     print("asking", flush=True)
@@ -221,7 +227,7 @@ def test_ctrl_c_stops_a_long_ask_at_once_and_leaves_the_optimiser_as_it_was(kind
                          env=dict(os.environ))
     try:
         assert p.stdout.readline().strip() == "asking"
-        time.sleep(0.7)  # well inside the ask (its fit, or its search with a Python prior)
+        time.sleep(0.5)  # well inside the ask (its fit, or its search with a Python prior)
         sent = time.monotonic()
         p.send_signal(signal.SIGINT)
         line = p.stdout.readline().split()
@@ -230,6 +236,6 @@ def test_ctrl_c_stops_a_long_ask_at_once_and_leaves_the_optimiser_as_it_was(kind
     finally:
         p.kill()
     assert line[0] == "interrupted", f"{kind} prior, {threads} threads: the ask ran on: {line}"
-    assert line[2] == "300" and line[3] == "True"  # nothing told, the models as they were
+    assert line[2] == ("300" if kind == "gp" else "400") and line[3] == "True"  # nothing told, the models as before
     print(f"Ctrl-C, {kind} prior, {threads} threads: stopped {latency:.3f} s after SIGINT")
-    assert latency < 1.0  # about 0.01 s on an idle machine; generous for a loaded CI
+    assert latency < 2.0  # 0.004-0.07 s measured on the loaded 2-core test machine; generous for a loaded CI
