@@ -49,7 +49,8 @@ SigintWatch::SigintWatch() {
   }
   struct sigaction current {};
   sigaction(SIGINT, nullptr, &current);
-  const bool handled = (current.sa_flags & SA_SIGINFO) || (current.sa_handler != SIG_DFL && current.sa_handler != SIG_IGN);
+  const bool handled =
+      (current.sa_flags & SA_SIGINFO) || (current.sa_handler != SIG_DFL && current.sa_handler != SIG_IGN);
   if (!handled) return;  // ignored, or the default (the process ends): nothing to stop gracefully
   g_sigint.store(false);
   struct sigaction mine {};

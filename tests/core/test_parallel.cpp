@@ -58,7 +58,8 @@ TEST(Parallel, AStopRequestReachesTheWorkersAndExceptionsComeOut) {
 }
 
 TEST(Errors, RespellReplacesWholeNamesOnly) {
-  const std::vector<std::pair<std::string, std::string>> flags = {{"Opts::bins", "--bins"}, {"Opts::binning", "--binning"}};
+  const std::vector<std::pair<std::string, std::string>> flags = {{"Opts::bins", "--bins"},
+                                                                  {"Opts::binning", "--binning"}};
   EXPECT_EQ(mlei::respell("give Opts::bins and Opts::binning (Opts::bins_extra)", flags),
             "give --bins and --binning (Opts::bins_extra)");
   EXPECT_EQ(mlei::respell("Opts::bins", flags), "--bins");

@@ -298,9 +298,10 @@ PymapRun pymap_run(int k, int filled, unsigned seed, int genes = 5) {
     if (taken[c]) continue;
     taken[c] = true;
     ++lines;
-    std::string line = io::detail::shortest(-3 * u(gen)) + " " + io::detail::shortest(run.centroid_matrix(0, static_cast<Eigen::Index>(c))) +
-                       " " + io::detail::shortest(run.centroid_matrix(1, static_cast<Eigen::Index>(c))) + " " +
-                       io::detail::shortest(d[0]) + " " + io::detail::shortest(d[1]);
+    const auto j = static_cast<Eigen::Index>(c);
+    std::string line = io::detail::shortest(-3 * u(gen)) + " " + io::detail::shortest(run.centroid_matrix(0, j)) + " " +
+                       io::detail::shortest(run.centroid_matrix(1, j)) + " " + io::detail::shortest(d[0]) + " " +
+                       io::detail::shortest(d[1]);
     for (int g = 0; g < genes; ++g) line += " " + io::detail::shortest(u(gen));
     run.archive += line + " \n";
   }
@@ -375,9 +376,9 @@ TEST(CvtImport, APymapElitesArchiveReadWrongIsRefusedNotMisread) {
     const double d0 = u(gen), d1 = u(gen), f = -3 * u(gen);
     std::string genes;
     for (int g = 0; g < 4; ++g) genes += " " + io::detail::shortest(u(gen));
-    unrelated += io::detail::shortest(f) + " " + io::detail::shortest(d0) + " " + io::detail::shortest(d1) + genes + "\n";
-    toy += io::detail::shortest(f) + " " + io::detail::shortest(d0) + " " + io::detail::shortest(d1) + " " +
-           io::detail::shortest(d0) + " " + io::detail::shortest(d1) + genes + "\n";
+    const std::string fd = io::detail::shortest(f) + " " + io::detail::shortest(d0) + " " + io::detail::shortest(d1);
+    unrelated += fd + genes + "\n";
+    toy += fd + " " + io::detail::shortest(d0) + " " + io::detail::shortest(d1) + genes + "\n";
   }
   io::MapReadOptions loose = grid;
   loose.archive.max_merged_fraction = 1;
@@ -406,7 +407,8 @@ TEST(CvtMaps, SavingToAFormatWithoutCellsWritesTheCentroidsToo) {
     g << u(gen), u(gen), u(gen);
     a.insert(d, -1 - u(gen), g);
   }
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("mlei_cvt_save_" + std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("mlei_cvt_save_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   for (const char* name : {"m.dat", "m.csv"}) {
     const std::vector<std::filesystem::path> written = io::save_map(dir / name, a);

@@ -159,14 +159,16 @@ TEST_F(MapCli, APymapElitesArchiveWithWrongOptionsIsRefusedSayingWhy) {
          "1.5 0.2 0.8 0.1 0.7 0.5 0.6 0.7 0.8 0.9\n"
          "-1.5 0.8 0.2 0.9 0.3 0.7 0.8 0.9 0.1 0.2\n";
   }
-  const CliResult wrong = run_mlei("map info " + path("archive_100.dat") + " --descriptor-dims 2 --bins 100 --binning floor");
+  const CliResult wrong =
+      run_mlei("map info " + path("archive_100.dat") + " --descriptor-dims 2 --bins 100 --binning floor");
   EXPECT_EQ(wrong.code, 2) << wrong.out;
   EXPECT_NE(wrong.out.find("look like pymap_elites' (fitness, centroid, descriptor, genome)"), std::string::npos)
       << wrong.out;
   EXPECT_NE(wrong.out.find("Give the run's centroids file (--centroids)"), std::string::npos) << wrong.out;
   EXPECT_EQ(wrong.out.find("ArchiveImportOptions"), std::string::npos) << wrong.out;
   for (const char* merges : {"", " --allow-merges"}) {
-    const CliResult other = run_mlei("map info " + path("archive_100.dat") + " --centroids " + path("other_4_2.dat") + merges);
+    const CliResult other =
+        run_mlei("map info " + path("archive_100.dat") + " --centroids " + path("other_4_2.dat") + merges);
     EXPECT_EQ(other.code, 2) << other.out;
     EXPECT_NE(other.out.find("archive_100.dat:1: the lines are pymap_elites'"), std::string::npos) << other.out;
     EXPECT_NE(other.out.find("the centroids file belongs to another run"), std::string::npos) << other.out;

@@ -181,7 +181,8 @@ TEST(BoxSearch, APriorsExceptionNanAndAStopComeOut) {
 // search: the same with a prior whose evaluate() is overridden as with one that is not.
 TEST(BoxSearch, ThePriorIsEvaluatedInBatches) {
   auto counting = std::make_shared<CountingPrior>([](const Vector& x) { return -(x.array() - 0.6).square().sum(); });
-  auto function = std::make_shared<prior::FunctionPrior>("f", [](const Vector& x) { return -(x.array() - 0.6).square().sum(); });
+  auto function =
+      std::make_shared<prior::FunctionPrior>("f", [](const Vector& x) { return -(x.array() - 0.6).square().sum(); });
   TwoDProblem p(*function);
   const BoxSearchResult batched = maximize_box({&p.gp}, {counting}, p.space, {{0}, {0}}, {}, {}, 9, 1);
   const BoxSearchResult plain = maximize_box({&p.gp}, {function}, p.space, {{0}, {0}}, {}, {}, 9, 1);

@@ -114,7 +114,8 @@ TEST(Direct, EvaluatesWhatNloptsDirectLEvaluatesInItsOrder) {
   for (const auto& [name, g] : functions)
     for (int dim : {1, 2, 3, 5, 6})
       for (int budget : {1, 2, 3, 7, 100, 1000}) {
-        const std::string what = std::string(name) + ", " + std::to_string(dim) + "-D, budget " + std::to_string(budget);
+        const std::string what =
+            std::string(name) + ", " + std::to_string(dim) + "-D, budget " + std::to_string(budget);
         expect_same(nlopt_run(dim, g, budget), direct_run(dim, g, budget).run, what);
       }
 }

@@ -101,7 +101,8 @@ TEST(SessionRequest, FieldsAreCheckedNotGuessed) {
   EXPECT_CONTAINS(error_of(R"({"op":"tell","reward":1})"), "tell needs an integer \"id\"");
   EXPECT_CONTAINS(error_of(R"({"op":"tell","id":2.5,"reward":1})"), "field \"id\" must be an integer");
   // A 64-bit id would wrap around to trial 2 in an int: refused instead.
-  EXPECT_CONTAINS(error_of(R"({"op":"tell","id":4294967298,"reward":1})"), "field \"id\" is 4294967298, not a trial id");
+  EXPECT_CONTAINS(error_of(R"({"op":"tell","id":4294967298,"reward":1})"),
+                  "field \"id\" is 4294967298, not a trial id");
   EXPECT_CONTAINS(error_of(R"({"op":"tell","id":0,"reward":1})"), "not a trial id");
   EXPECT_CONTAINS(error_of(R"({"op":"tell","id":-3,"reward":1})"), "not a trial id");
   EXPECT_CONTAINS(error_of(R"({"op":"tell","id":1})"), "tell needs a \"reward\"");

@@ -247,7 +247,8 @@ class DirectL {
     // as the budget can still evaluate.
     {
       std::vector<Vector> batch;
-      const std::size_t room = static_cast<std::size_t>(std::max(0, options_.max_evaluations - static_cast<int>(log_.size())));
+      const int left = options_.max_evaluations - static_cast<int>(log_.size());
+      const std::size_t room = static_cast<std::size_t>(std::max(0, left));
       for (std::size_t i = 0, after = 0; i < hull.size() && batch.size() < room; i = after)
         if (potentially_optimal(hull, i, after))
           for (Vector& x : division_points(*hull[i])) batch.push_back(std::move(x));

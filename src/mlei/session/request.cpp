@@ -214,8 +214,10 @@ int parse_id(const json& req) {
   const json& v = req["id"];
   if (!v.is_number_integer()) refuse("id", "must be an integer (the trial's, from its ask), not " + describe(v));
   // Checked before the conversion: a 64-bit id would wrap around into another trial's.
-  if (v.is_number_unsigned() ? (v.get<std::uint64_t>() < 1 || v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT_MAX))
-                             : (v.get<std::int64_t>() < 1 || v.get<std::int64_t>() > INT_MAX))
+  constexpr auto kMax = static_cast<std::uint64_t>(INT_MAX);
+  const bool in_range = v.is_number_unsigned() ? v.get<std::uint64_t>() >= 1 && v.get<std::uint64_t>() <= kMax
+                                               : v.get<std::int64_t>() >= 1 && v.get<std::int64_t>() <= INT_MAX;
+  if (!in_range)
     refuse("id", "is " + describe(v) + ", not a trial id (1, 2, ...)");
   return v.get<int>();
 }

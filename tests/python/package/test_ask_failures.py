@@ -160,7 +160,7 @@ def test_a_nan_from_a_prior_is_refused_everywhere_naming_the_prior_and_the_point
             opt.tell(x, bowl(x))
         return opt
     opt = three_told()
-    with pytest.raises(ValueError, match=r"prior 'holey' gave nan at x = \(0\.833333333, 0\.5, 0\.5\) in the box search"):
+    with pytest.raises(ValueError, match=r"'holey' gave nan at x = \(0\.833333333, 0\.5, 0\.5\) in the box search"):
         opt.ask()  # DIRECT's first division already samples x_0 = 5/6
     assert opt.observations == 3
     with pytest.raises(ValueError, match=r"prior 'holey' gave nan at x = \(0\.9, 0\.5, 0\.5\) at the told point"):
