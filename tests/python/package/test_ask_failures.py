@@ -91,28 +91,24 @@ def test_a_prior_exception_comes_back_as_it_was_and_nothing_changes(search, fail
 
 
 def test_an_exception_raised_in_a_worker_thread_or_an_asking_thread_comes_back():
+    if (os.cpu_count() or 1) < 2:
+        pytest.skip("one CPU: the library runs no worker thread")
     main = threading.main_thread()
+    asking, worker_called = threading.Event(), threading.Event()
 
-    def off_main(X):  # raises only where the library's worker threads call it
+    def prior(X):  # raises where a library worker thread calls it
         if threading.current_thread() is not main:
+            worker_called.set()
             raise LookupError("raised off the main thread")
+        if asking.is_set():
+            worker_called.wait(10)  # the main thread's search waits until a worker has taken another
         return -((X - 0.6) ** 2).sum(axis=1)
-
-    first = [True]
-
-    def plain(X):  # slow on its first call of an ask, so that the idle worker threads take the others
-        if first[0]:
-            first[0] = False
-            time.sleep(0.05)
-        return -((X - 0.4) ** 2).sum(axis=1)
-    opt = mlei.Optimizer(BOX, [plain, off_main, plain], seed=2, initial_samples=3, threads=3)
+    opt = mlei.Optimizer(BOX, [prior, prior, prior], seed=2, initial_samples=3, threads=3)
     for x in np.random.default_rng(0).random((3, 3)):
         opt.tell(x, bowl(x))
+    asking.set()
     with pytest.raises(LookupError, match="raised off the main thread"):
-        for _ in range(10):  # the worker threads take some of the priors' searches: one is off_main's
-            first[0] = True
-            s = opt.ask()
-            opt.tell(s.x, bowl(s.x))
+        opt.ask()  # three searches on up to three threads: two of them off the main thread
     # ask() called from a thread of the user's own: the exception comes back there.
     flaky = Flaky(5)
     opt = told({"threads": 2}, flaky)
