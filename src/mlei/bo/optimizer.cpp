@@ -163,6 +163,7 @@ Optimizer::Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> 
     const Vector v = priors_[p]->evaluate(X);
     require(v.size() == X.cols(), "BO: prior '" + priors_[p]->name() + "' gave " + std::to_string(v.size()) +
                                       " values for " + std::to_string(X.cols()) + " candidates");
+    prior::require_finite_values(*priors_[p], X, v, "on the candidate set");
     values.col(j).setZero();
     for (std::size_t k = 0; k < rows.size(); ++k) values(rows[k], j) = v[static_cast<Eigen::Index>(k)];
   });
@@ -475,6 +476,31 @@ Suggestion Optimizer::ask() {
   } else if (observations() == 0) {
     s = prior_best_suggestion();
   } else {
+    // All or nothing: what the fit and the weighing change in the models is put back if anything
+    // after them throws (a prior's exception in the search, Ctrl-C from Python: Interrupted), so
+    // that a failed ask leaves the optimiser exactly as it was.
+    std::vector<gp::GaussianProcess> gps = gps_;
+    std::optional<gp::GaussianProcess> combined = combined_;
+    std::vector<std::vector<double>> gap_log_weights = gap_log_weights_;
+    const bool fitted = fitted_;
+    try {
+      s = search_step();
+    } catch (...) {
+      gps_.swap(gps);
+      combined_.swap(combined);
+      gap_log_weights_.swap(gap_log_weights);
+      fitted_ = fitted;
+      throw;
+    }
+  }
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  pending_ = s;
+  return s;
+}
+
+Suggestion Optimizer::search_step() {
+  Suggestion s;
+  {
     fit_models();
     // MLEI: log EI + w log-likelihood (of the prior's group when priors are pooled), the gap
     // integrated out of both
@@ -522,8 +548,6 @@ Suggestion Optimizer::ask() {
     s.acquisition = r.acquisition;
     s.score = r.score;
   }
-  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  pending_ = s;
   return s;
 }
 
@@ -558,9 +582,9 @@ void Optimizer::tell(const Vector& x, double reward, const std::vector<double>& 
       prior_values[p] = {candidates_->prior_values()(pending_->candidate, j), 0.0, true};
     } else {
       prior_values[p] = priors_[p]->value_at(x);
-      require(std::isfinite(prior_values[p].value) && std::isfinite(prior_values[p].variance) &&
-                  prior_values[p].variance >= 0,
-              "BO: prior '" + priors_[p]->name() + "' is not finite at the point");
+      prior::require_finite_values(*priors_[p], x, Vector::Constant(1, prior_values[p].value), "at the told point");
+      require(std::isfinite(prior_values[p].variance) && prior_values[p].variance >= 0,
+              "BO: prior '" + priors_[p]->name() + "' gave a variance that is not finite and >= 0 at the told point");
       prior_values[p].value /= unit_;
       prior_values[p].variance /= unit_ * unit_;
     }

@@ -175,6 +175,8 @@ class Optimizer {
   Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> priors, Options options);
 
   /// The next point to evaluate. Calling ask() again without tell() returns the same suggestion.
+  /// All or nothing: if it throws (a prior's exception or non-finite value, Interrupted from
+  /// check_stop()), the optimiser is as before the call, its models' hyper-parameters included.
   Suggestion ask();
   /// Adds an observation (x need not be the last suggestion: any point of the space works). The
   /// repeat rule withdraws the suggestion's (prior, candidate) pair when x is the pending one.
@@ -231,6 +233,9 @@ class Optimizer {
   /// Per GP, the first GP whose fit it would repeat exactly (itself when none).
   std::vector<std::size_t> identical_fits() const;
   void fit_models();
+  /// ask() after the initial trials: the fit, the priors' weights and the search (which ask()
+  /// undoes if it throws).
+  Suggestion search_step();
   void withdraw(const Suggestion& s);
   void set_signal_std(std::size_t prior, double signal_std);
   std::vector<const gp::GaussianProcess*> model_pointers() const;  // one GP per prior (an exact gap)

@@ -8,6 +8,7 @@
 #include "mlei/acquisition/expected_improvement.hpp"
 #include "mlei/core/log_sum_exp.hpp"
 #include "mlei/core/error.hpp"
+#include "mlei/core/interrupt.hpp"
 #include "mlei/core/parallel.hpp"
 
 namespace mlei::search {
@@ -255,6 +256,7 @@ SearchResult CandidateSearch::maximize_average(const std::vector<PriorModel>& mo
     const std::size_t K = model.components.size();
     const double best = model.data().best_reward();
     for (long start = 0; start < N; start += kBlock) {
+      check_stop();
       const long len = std::min(kBlock, N - start);
       const auto knows = known_.col(p).segment(start, len);
       if (!knows.any()) continue;
