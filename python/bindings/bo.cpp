@@ -140,6 +140,9 @@ py::dict trace_columns(const bo::Optimizer& opt) {
   const auto log_likelihood = [&](std::size_t i, std::size_t p) {
     return t[i].log_likelihoods.empty() ? std::numeric_limits<double>::quiet_NaN() : t[i].log_likelihoods[p];
   };
+  const auto gap_std = [&](std::size_t i, std::size_t p) {
+    return t[i].gap_stds.empty() ? std::numeric_limits<double>::quiet_NaN() : t[i].gap_stds[p];
+  };
   return py::dict("iteration"_a = column<long>(n, [&](std::size_t i) { return t[i].iteration; }),
                   "x"_a = table<double>(n, d, [&](std::size_t i, std::size_t k) { return t[i].x[k]; }),
                   "reward"_a = column<double>(n, [&](std::size_t i) { return t[i].reward; }),
@@ -151,7 +154,8 @@ py::dict trace_columns(const bo::Optimizer& opt) {
                   "random"_a = column<bool>(n, [&](std::size_t i) { return t[i].random; }),
                   "repeat"_a = column<bool>(n, [&](std::size_t i) { return t[i].repeat; }),
                   "seconds"_a = column<double>(n, [&](std::size_t i) { return t[i].seconds; }),
-                  "log_likelihoods"_a = table<double>(n, P, log_likelihood));
+                  "log_likelihoods"_a = table<double>(n, P, log_likelihood),
+                  "gap_stds"_a = table<double>(n, P, gap_std));
 }
 
 void bind_priors(py::module_& m) {
@@ -231,6 +235,13 @@ void bind_suggestion(py::module_& m) {
                                                      static_cast<Eigen::Index>(s.log_likelihoods.size())));
           },
           "Every prior's log-likelihood (empty for random trials).")
+      .def_property_readonly(
+          "gap_stds",
+          [](const bo::Suggestion& s) {
+            return to_numpy(Eigen::Map<const Vector>(s.gap_stds.data(), static_cast<Eigen::Index>(s.gap_stds.size())));
+          },
+          "With a gap prior (gap_stds of several values): every prior's posterior mean gap, in the models' unit "
+          "(opt.reward_unit); empty otherwise and for random and first trials.")
       .def_readonly("random", &bo::Suggestion::random)
       .def_readonly("repeat", &bo::Suggestion::repeat,
                     "Every new (prior, candidate) pair was exhausted: an evaluated one was proposed again.")

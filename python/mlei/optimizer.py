@@ -53,7 +53,8 @@ class Optimizer(_mlei.Optimizer):
     @property
     def trace(self):
         """One row per observation: iteration, x_0.., reward, best_reward, prior, prior_name,
-        candidate, acquisition, score, random, repeat, seconds, log_likelihood_<k> per prior."""
+        candidate, acquisition, score, random, repeat, seconds, log_likelihood_<k> per prior, and with
+        a gap prior gap_<k>, each prior's posterior mean gap in the models' unit."""
         import pandas as pd
         c = self._trace_columns()
         names = self.prior_names
@@ -67,6 +68,9 @@ class Optimizer(_mlei.Optimizer):
             columns[key] = c[key]
         for k in range(c["log_likelihoods"].shape[1]):
             columns[f"log_likelihood_{k}"] = c["log_likelihoods"][:, k]
+        if not np.isnan(c["gap_stds"]).all():  # a gap prior: what the trials taught of each prior's gap
+            for k in range(c["gap_stds"].shape[1]):
+                columns[f"gap_{k}"] = c["gap_stds"][:, k]
         return pd.DataFrame(columns)
 
 

@@ -720,3 +720,70 @@ TEST(Optimizer, AnAskThatThrowsChangesNothing) {
     EXPECT_EQ(opt.ask().x, twin.ask().x);
   }
 }
+
+// Policy groups: a and a' hold the same gaits (one map as two situations predict it), b its own.
+// The first trial by the best mean takes the policy the group's priors agree on, not the most
+// optimistic value; a trial of a's gait is a's' too (withdrawn from both, no policy spread); and GPs
+// told the same data are fitted once, to what a fit of each by itself gives.
+TEST(Optimizer, PolicyGroupsShareTheirTrialsAndTheFirstTrialTakesTheBestMean) {
+  const auto a = line_map("a", {0.0, 3.0, 1.8, 0.5}), a2 = line_map("a@other", {0.0, -1.0, 1.6, 0.4}),
+             b = line_map("b", {0.2, 0.1, 0.3, 2.5});
+  Options o;
+  o.initial_samples = 0;
+  o.reward_unit = RewardUnit::kAbsolute;
+  o.policy_groups = {0, 0, 1};
+  o.likelihood_groups = {0, 1, 2};
+  o.policy_spread = {0.5, 0.5, 0.5};
+  Options best = o;
+  Optimizer by_best(Box::unit(1), line_centres(4), {a, a2, b}, best);
+  EXPECT_EQ(by_best.ask().candidate, 1);  // a's 3.0, whatever a' says of that gait
+  o.first_trial = FirstTrial::kMean;
+  Optimizer opt(Box::unit(1), line_centres(4), {a, a2, b}, o);
+  const Suggestion first = opt.ask();
+  // Means: a's gaits 0, 1, 1.7, 0.45; b's 2.5 alone: b's cell 3.
+  EXPECT_EQ(first.candidate, 3);
+  EXPECT_EQ(first.prior, 2);
+  EXPECT_DOUBLE_EQ(first.acquisition, 2.5);
+  opt.tell(first.x, 0.1, {0.6, 0.6, NAN});
+  const Suggestion second = opt.ask();  // MLEI now: one of a's gaits (a promises 3 at cell 1)
+  ASSERT_TRUE(second.prior == 0 || second.prior == 1);
+  const long cell = second.candidate;
+  opt.tell(second.x, 1.2);
+  // Both a and a' took it as their own gait: no policy spread on it; b did not.
+  EXPECT_EQ(opt.model(0).extra_variances()[1], 0.0);
+  EXPECT_EQ(opt.model(1).extra_variances()[1], 0.0);
+  EXPECT_EQ(opt.model(2).extra_variances()[1], 0.25);
+  // Withdrawn from both: a's gait at that cell is never run again while others are offered.
+  for (int t = 0; t < 3; ++t) {
+    const Suggestion s = opt.ask();
+    EXPECT_FALSE(s.candidate == cell && (s.prior == 0 || s.prior == 1)) << t;
+    opt.tell(s.x, 0.5, {1.0, 1.0, 0.2});
+  }
+  // a and a' were told the same predictions at every trial but the first's cell, where each has
+  // its own value: their data differ there, so they are fitted apart. Told identical data from the
+  // start, two priors are fitted once, to the very hyper-parameters of a fit of each alone.
+  Options same = o;
+  same.policy_groups.clear();
+  same.policy_spread.clear();
+  Optimizer twins(Box::unit(1), line_centres(4), {a, a2, b}, same);
+  twins.ask();
+  for (int t = 0; t < 4; ++t) twins.tell(line_centres(4).col(t), 0.3 * t, {0.1 * t, 0.1 * t, 1.0 - 0.2 * t});
+  twins.ask();
+  EXPECT_EQ(twins.model(0).kernel().log_params(), twins.model(1).kernel().log_params());
+  EXPECT_NE(twins.model(0).kernel().log_params(), twins.model(2).kernel().log_params());
+  for (int p : {0, 1}) {
+    gp::GaussianProcess alone(twins.model(p).kernel(), twins.model(p).noise_variance());
+    alone.set_hyperparameters(gp::initial_log_params(1, same.fit), same.noise_variance);
+    for (int t = 0; t < 4; ++t) alone.add(line_centres(4).col(t), 0.3 * t, 0.1 * t);
+    gp::fit_hyperparameters(alone, same.fit);
+    EXPECT_EQ(alone.kernel().log_params(), twins.model(p).kernel().log_params()) << p;
+    EXPECT_EQ(alone.log_likelihood(), twins.model(p).log_likelihood()) << p;
+  }
+  Options bad = o;
+  bad.policy_groups = {0, 1};
+  EXPECT_THROW(bad.validate(3), InputError);
+  bad.policy_groups = {0, -1, 1};
+  EXPECT_THROW(bad.validate(3), InputError);
+  EXPECT_EQ(parse_first_trial("mean"), FirstTrial::kMean);
+  EXPECT_THROW(parse_first_trial("median"), InputError);
+}

@@ -27,6 +27,10 @@ TEST(OptionsJson, EveryFieldRoundTrips) {
   o.selection = acquisition::PriorSelection::kRandom;
   o.likelihood_weight = 0.5;
   o.likelihood_groups = {0, 0, 1};
+  o.policy_groups = {0, 1, 1};
+  o.first_trial = bo::FirstTrial::kMean;
+  o.group_pooling = acquisition::GroupPooling::kMean;
+  o.gap = bo::GapPrior{{0, 0.5, 1.5}, {2, 1, 1}};
   o.policy_spread = {0.25, 0.5, 0};
   o.prediction_std = 0.3;
   o.combination_weight_std = 0.2;

@@ -515,7 +515,7 @@ Suggestion Optimizer::search_step() {
         switch (options_.selection) {
           case acquisition::PriorSelection::kAverage:
             return candidates_->maximize_average(prior_models(), choice, options_.acquisition, offered,
-                                                 options_.threads);
+                                                 options_.threads, options_.policy_groups);
           case acquisition::PriorSelection::kCombine: {
             // The gait run at a candidate is the one of the prior the data weigh most, with the
             // spread of policies within a candidate (policy_spread) on top of the mixture's variance.

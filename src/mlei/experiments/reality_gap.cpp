@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <sstream>
 
 #include "mlei/bo/options_json.hpp"
@@ -44,20 +45,35 @@ const std::vector<Situation>& prior_situations() { return paper_case("E").priors
 // The BO of `mlei hexapod adapt --protocol mlei`, for the session: its settings, one thread per
 // session, MLEI's likelihood pooled over each situation's maps and, per map, its policy spread.
 json session_bo(const RealityGapOptions& o, const RealityVariant& v, int replicate, const std::vector<double>& spreads) {
-  bo::Options bo = run_bo_options(adaptation_bo_options(Protocol::kMlei),
-                                  v.all_maps ? acquisition::PriorSelection::kMlei : acquisition::PriorSelection::kFixed,
+  const acquisition::PriorSelection selection = !v.all_maps ? acquisition::PriorSelection::kFixed
+                                                : v.average  ? acquisition::PriorSelection::kAverage
+                                                             : acquisition::PriorSelection::kMlei;
+  bo::Options bo = run_bo_options(adaptation_bo_options(Protocol::kMlei), selection,
                                   derive_seed(o.seed, {stream_tag("reality"), static_cast<std::uint64_t>(replicate)}));
   bo.initial_samples = 0;
   bo.reward_unit = o.reward_unit;
-  if (v.all_maps)
-    for (std::size_t s = 0; s < prior_situations().size(); ++s)
+  const std::size_t S = prior_situations().size(), M = S * static_cast<std::size_t>(o.maps_per_replicate);
+  if (v.situations_predict_every_map) {
+    // Map-major: the drawn map m as situation s predicts it is prior m S + s.
+    for (std::size_t m = 0; m < M; ++m)
+      for (std::size_t s = 0; s < S; ++s) {
+        bo.likelihood_groups.push_back(static_cast<int>(s));
+        bo.policy_groups.push_back(static_cast<int>(m));
+      }
+    bo.group_pooling = acquisition::GroupPooling::kMean;  // a situation's priors hold the same data
+    bo.first_trial = bo::FirstTrial::kMean;
+  } else if (v.all_maps) {
+    for (std::size_t s = 0; s < S; ++s)
       bo.likelihood_groups.insert(bo.likelihood_groups.end(), static_cast<std::size_t>(o.maps_per_replicate),
                                   static_cast<int>(s));
-  if (v.all_maps) {
+  }
+  if (v.all_maps && !v.situations_predict_every_map) {
     bo.policy_spread = spreads;
+    bo.group_pooling = o.group_pooling;
+  }
+  if (v.all_maps) {
     bo.likelihood_weight = o.likelihood_weight;
     bo.prior_scaling = o.prior_scaling;
-    bo.group_pooling = o.group_pooling;
   }
   bo.gap = v.learned_gap ? o.gap : bo::GapPrior::exact();
   return bo::options_to_json(bo);
@@ -67,12 +83,22 @@ json session_bo(const RealityGapOptions& o, const RealityVariant& v, int replica
 // GaitEvidence::kSimulated: per map (situation-major, `per_situation` each), the gait simulated in
 // the map simulator of the map's situation, as the maps store it (-1 turned over); null where the
 // simulation failed.
-json simulated_predictions(const std::vector<hexapod::Scenario>& simulators, int per_situation, const Vector& genome) {
-  json predictions = json::array();
+// With situations_predict_every_map the priors are map-major (map m as situation s is m S + s), so
+// the situations' predictions repeat once per map instead.
+json simulated_predictions(const std::vector<hexapod::Scenario>& simulators, int maps, bool map_major,
+                           const Vector& genome) {
+  json per_situation = json::array();
   for (const hexapod::Scenario& simulator : simulators) {
     const hexapod::EpisodeResult r = hexapod::evaluate(simulator, genome);
-    for (int k = 0; k < per_situation; ++k)
-      predictions.push_back(r.simulation_failed() ? json(nullptr) : json(r.reward));
+    per_situation.push_back(r.simulation_failed() ? json(nullptr) : json(r.reward));
+  }
+  json predictions = json::array();
+  if (map_major) {
+    for (int m = 0; m < maps; ++m)
+      for (const json& p : per_situation) predictions.push_back(p);
+  } else {
+    for (const json& p : per_situation)
+      for (int k = 0; k < maps; ++k) predictions.push_back(p);
   }
   return predictions;
 }
@@ -112,7 +138,11 @@ RealityRun run_one(const RealityGapOptions& o, const std::string& reality_spec, 
     const double reward = hexapod::evaluate(reality, genome).reward;
     json tell = {{"op", "tell"}, {"id", trial.at("id")}, {"reward", reward}};
     if (v.all_maps && v.evidence == GaitEvidence::kSimulated)
-      tell["predictions"] = simulated_predictions(simulators, o.maps_per_replicate, genome);
+      tell["predictions"] = v.situations_predict_every_map
+                                ? simulated_predictions(simulators, static_cast<int>(maps.size()) /
+                                                                        static_cast<int>(simulators.size()),
+                                                        true, genome)
+                                : simulated_predictions(simulators, o.maps_per_replicate, false, genome);
     const json told = client.call(tell);
     require(told.value("ok", false), "reality gap: the session refused a tell: " + told.dump());
     best = std::max(best, reward);
@@ -182,8 +212,12 @@ const std::vector<RealityVariant>& reality_variants() {
       {"mlei-map", "MLEI over all the maps, no simulated evidence, maps exact", true, GaitEvidence::kMapValue, false},
       {"mlei-exact", "MLEI, every map told its situation's simulated distance for each gait, as exact", true,
        GaitEvidence::kSimulated, false},
-      {"mlei", "MLEI, the simulated distances told, each situation's gap learned from the trials", true,
+      {"mlei-learned", "MLEI, the simulated distances told, each situation's gap learned from the trials", true,
        GaitEvidence::kSimulated, true},
+      {"mlei", "MLEI, every situation predicting every drawn map's gaits, each situation's gap learned", true,
+       GaitEvidence::kSimulated, true, true},
+      {"mlei-average", "as mlei, a gait's EI averaged over the situations by their likelihoods", true,
+       GaitEvidence::kSimulated, true, true, true},
   };
   return variants;
 }
@@ -242,11 +276,14 @@ RealityGapResults run_reality_gap(const RealityGapOptions& o) {
   for (const Situation& s : prior_situations()) archives.push_back(prior_maps(s, o.prior_maps, o.maps));
   std::filesystem::remove_all(o.work_dir);
 
+  std::vector<const RealityVariant*> variants;
+  for (const std::string& name : o.variants) variants.push_back(&find_variant(reality_variants(), name, "reality gap"));
   // Each replicate's maps, drawn once and shared by both variants and both conditions; EI runs
   // the first intact map drawn. A map's policy spread (mlei hexapod adapt's) is measured between
   // the maps drawn with it in its situation.
   const std::size_t R = static_cast<std::size_t>(o.replicates);
   std::vector<std::vector<std::filesystem::path>> drawn(R);
+  std::vector<std::vector<std::pair<std::size_t, int>>> drawn_maps(R);  // (situation, map index)
   std::vector<std::vector<double>> spreads(R);
   for (std::size_t r = 0; r < R; ++r) {
     Rng rng(o.seed, {stream_tag("reality_maps"), r});
@@ -254,9 +291,31 @@ RealityGapResults run_reality_gap(const RealityGapOptions& o) {
     for (std::size_t s = 0; s < situations.size(); ++s)
       for (int k : draw_map_indices(o.prior_maps.maps_per_situation, o.maps_per_replicate, rng)) {
         drawn[r].push_back(std::filesystem::absolute(prior_map_path(o.maps, prior_situations()[s], k)));
+        drawn_maps[r].emplace_back(s, k);
         situations[s].push_back(&archives[s][static_cast<std::size_t>(k)]);
       }
     spreads[r] = situation_policy_spreads(situations, o.policy_spread_scale);
+  }
+  // situations_predict_every_map: per replicate, every drawn map as each situation predicts it
+  // (map-major), each evaluation built once and cached beside its map.
+  std::vector<std::vector<std::filesystem::path>> predicted(R);
+  if (std::any_of(variants.begin(), variants.end(),
+                  [](const RealityVariant* v) { return v->situations_predict_every_map; })) {
+    std::set<std::pair<std::size_t, int>> needed;
+    for (const auto& maps : drawn_maps) needed.insert(maps.begin(), maps.end());
+    Progress evaluating("the drawn maps evaluated in every prior situation", needed.size(), o.progress);
+    for (const auto& [s, k] : needed) {
+      for (const Situation& in : prior_situations())
+        prior_map_evaluation(prior_situations()[s], k, in, o.prior_maps, o.maps);
+      evaluating.advance();
+    }
+    evaluating.finish();
+    for (std::size_t r = 0; r < R; ++r)
+      for (const auto& [s, k] : drawn_maps[r])
+        for (const Situation& in : prior_situations())
+          predicted[r].push_back(std::filesystem::absolute(
+              in == prior_situations()[s] ? prior_map_path(o.maps, in, k)
+                                          : prior_map_evaluation_path(o.maps, prior_situations()[s], k, in)));
   }
   // Per reality, its robot in each condition.
   std::vector<std::vector<hexapod::Scenario>> robots;
@@ -282,8 +341,6 @@ RealityGapResults run_reality_gap(const RealityGapOptions& o) {
         g));
 
   results.variants = o.variants;
-  std::vector<const RealityVariant*> variants;
-  for (const std::string& name : o.variants) variants.push_back(&find_variant(reality_variants(), name, "reality gap"));
   const std::size_t C = reality_conditions().size(), V = variants.size(), Q = o.realities.size();
   // Jobs are reality-major, then condition, then variant.
   const ReplicateRuns<RealityRun> runs = run_replicates<RealityRun>(
@@ -291,9 +348,11 @@ RealityGapResults run_reality_gap(const RealityGapOptions& o) {
       [&](std::size_t job, int r, Progress& progress) {
         const std::size_t q = job / (C * V), c = job / V % C;
         const RealityVariant& v = *variants[job % V];
+        const std::size_t rr = static_cast<std::size_t>(r);
         const std::vector<std::filesystem::path> maps =
-            v.all_maps ? drawn[static_cast<std::size_t>(r)]
-                       : std::vector<std::filesystem::path>{drawn[static_cast<std::size_t>(r)].front()};
+            v.situations_predict_every_map ? predicted[rr]
+            : v.all_maps                   ? drawn[rr]
+                                           : std::vector<std::filesystem::path>{drawn[rr].front()};
         return run_one(o, o.realities[q], reality_conditions()[c], v, r, maps, spreads[static_cast<std::size_t>(r)],
                        robots[q][c], simulators, progress);
       });

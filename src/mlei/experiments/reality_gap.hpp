@@ -59,10 +59,18 @@ struct RealityVariant {
   bool all_maps;                ///< MLEI over every drawn map, or EI over the first intact map drawn
   GaitEvidence evidence;        ///< MLEI's tells: with kSimulated, each map's simulated distance for the gait
   bool learned_gap;             ///< the gap prior RealityGapOptions::gap, or every map exact (bo::GapPrior::exact)
+  /// The priors are every drawn map as each prior situation predicts it (the map's gaits simulated in
+  /// that situation, hexapod_priors' prior_map_evaluation): a situation's priors stand or fall
+  /// together, a map's share its gaits (bo::Options::policy_groups), and the first trial is the gait
+  /// of the best mean prediction over the situations (bo::FirstTrial::kMean).
+  bool situations_predict_every_map = false;
+  /// With situations_predict_every_map: a gait's EI averaged over the situations by their
+  /// likelihoods (bo's PriorSelection::kAverage within each map's priors) instead of MLEI's maximum.
+  bool average = false;
 };
 /// ei-intact (IT&E: EI, one intact map), mlei-map (MLEI, no simulated evidence, exact maps),
-/// mlei-exact (MLEI, simulated evidence told as exact), mlei (MLEI, simulated evidence, the gap
-/// learned from the trials: the default model).
+/// mlei-exact (MLEI, simulated evidence told as exact), mlei-learned (MLEI, simulated evidence, the gap
+/// learned from the trials), mlei (every situation predicts every drawn map's gaits, the gap learned).
 const std::vector<RealityVariant>& reality_variants();
 
 /// A robot the reality-gap experiment adapts.

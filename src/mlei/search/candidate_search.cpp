@@ -235,13 +235,15 @@ SearchResult CandidateSearch::maximize_average(const std::vector<const gp::Gauss
 SearchResult CandidateSearch::maximize_average(const std::vector<PriorModel>& models,
                                                const acquisition::PriorChoice& choice,
                                                const acquisition::AcquisitionSpec& acq, const CandidateMask& offered,
-                                               int threads) const {
+                                               int threads, const std::vector<int>& policy_groups) const {
   require(acq.kind == acquisition::AcquisitionKind::kEi, "candidate search: model averaging averages EI, not UCB");
   require(!choice.priors.empty(), "candidate search: no prior to search");
   require(offered.rows() == known_.rows() && offered.cols() == known_.cols(),
           "candidate search: the mask of offered candidates must be candidates x priors");
   const long N = size();
   const auto P = choice.priors.size();
+  require(policy_groups.empty() || policy_groups.size() == models.size(),
+          "candidate search: one policy group per prior is needed");
   for (int p : choice.priors) {
     require(p >= 0 && p < static_cast<int>(models.size()), "candidate search: prior index out of range");
     const PriorModel& m = models[static_cast<std::size_t>(p)];
@@ -273,35 +275,57 @@ SearchResult CandidateSearch::maximize_average(const std::vector<PriorModel>& mo
       }
     }
   });
-  // Per candidate, in a fixed order: log sum_p exp(score) - log sum_p w_p over the knowing priors.
+  // The priors averaged together: those of one policy group (they predict the same policy at a
+  // candidate), or every prior of the choice without groups. Groups in the order they first appear.
+  std::vector<std::vector<std::size_t>> together;
+  if (policy_groups.empty()) {
+    together.emplace_back();
+    for (std::size_t c = 0; c < P; ++c) together.back().push_back(c);
+  } else {
+    std::vector<int> ids;
+    for (std::size_t c = 0; c < P; ++c) {
+      const int g = policy_groups[static_cast<std::size_t>(choice.priors[c])];
+      const auto at = std::find(ids.begin(), ids.end(), g);
+      if (at == ids.end()) {
+        ids.push_back(g);
+        together.push_back({c});
+      } else {
+        together[static_cast<std::size_t>(at - ids.begin())].push_back(c);
+      }
+    }
+  }
+  // Per candidate and group, in a fixed order: log sum_p exp(score) - log sum_p w_p over the
+  // knowing priors.
   SearchResult r;
   double best_score = kNegInf;
   for (long i = 0; i < N; ++i) {
-    int gait = -1;
-    double top = kNegInf, weight_top = kNegInf;
-    for (std::size_t c = 0; c < P; ++c) {
-      const int p = choice.priors[c];
-      if (!known_(i, p)) continue;
-      top = std::max(top, scores(i, static_cast<Eigen::Index>(c)));
-      weight_top = std::max(weight_top, choice.log_weights[c]);
-      if (offered(i, p) &&
-          (gait < 0 || scores(i, static_cast<Eigen::Index>(c)) > scores(i, static_cast<Eigen::Index>(gait))))
-        gait = static_cast<int>(c);
-    }
-    if (gait < 0 || top == kNegInf) continue;
-    double sum = 0, weights = 0;
-    for (std::size_t c = 0; c < P; ++c) {
-      if (!known_(i, choice.priors[c])) continue;
-      sum += std::exp(scores(i, static_cast<Eigen::Index>(c)) - top);
-      weights += std::exp(choice.log_weights[c] - weight_top);
-    }
-    const double score = top + std::log(sum) - weight_top - std::log(weights);
-    if (score > best_score || r.candidate < 0) {
-      best_score = score;
-      r.candidate = i;
-      r.prior = choice.priors[static_cast<std::size_t>(gait)];
-      r.score = score;
-      r.acquisition = scores(i, gait) - choice.log_weights[static_cast<std::size_t>(gait)];
+    for (const std::vector<std::size_t>& members : together) {
+      int gait = -1;
+      double top = kNegInf, weight_top = kNegInf;
+      for (std::size_t c : members) {
+        const int p = choice.priors[c];
+        if (!known_(i, p)) continue;
+        top = std::max(top, scores(i, static_cast<Eigen::Index>(c)));
+        weight_top = std::max(weight_top, choice.log_weights[c]);
+        if (offered(i, p) &&
+            (gait < 0 || scores(i, static_cast<Eigen::Index>(c)) > scores(i, static_cast<Eigen::Index>(gait))))
+          gait = static_cast<int>(c);
+      }
+      if (gait < 0 || top == kNegInf) continue;
+      double sum = 0, weights = 0;
+      for (std::size_t c : members) {
+        if (!known_(i, choice.priors[c])) continue;
+        sum += std::exp(scores(i, static_cast<Eigen::Index>(c)) - top);
+        weights += std::exp(choice.log_weights[c] - weight_top);
+      }
+      const double score = top + std::log(sum) - weight_top - std::log(weights);
+      if (score > best_score || r.candidate < 0) {
+        best_score = score;
+        r.candidate = i;
+        r.prior = choice.priors[static_cast<std::size_t>(gait)];
+        r.score = score;
+        r.acquisition = scores(i, gait) - choice.log_weights[static_cast<std::size_t>(gait)];
+      }
     }
   }
   return r;

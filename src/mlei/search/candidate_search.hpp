@@ -54,10 +54,12 @@ class CandidateSearch {
   SearchResult maximize_average(const std::vector<const gp::GaussianProcess*>& gps,
                                 const acquisition::PriorChoice& choice, const acquisition::AcquisitionSpec& acq,
                                 const CandidateMask& offered, int threads) const;
-  /// The same over mixtures: each prior's EI is its mixture's.
+  /// The same over mixtures: each prior's EI is its mixture's. With `policy_groups` (one per prior),
+  /// the average is over the priors of one group at a time (priors that predict the same policy at a
+  /// candidate, e.g. one map's gait as each situation predicts it): each (candidate, group) competes.
   SearchResult maximize_average(const std::vector<PriorModel>& models, const acquisition::PriorChoice& choice,
-                                const acquisition::AcquisitionSpec& acq, const CandidateMask& offered,
-                                int threads) const;
+                                const acquisition::AcquisitionSpec& acq, const CandidateMask& offered, int threads,
+                                const std::vector<int>& policy_groups = {}) const;
   /// Prior combination (PriorSelection::kCombine, EI only): one GP `gp` made with_basis, with
   /// each candidate's prior mean (N), features (N x q) and extra variance (N, the imputations').
   /// A candidate competes if some prior offers it, and is run with the gait of the offering prior

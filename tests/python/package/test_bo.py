@@ -206,3 +206,28 @@ def test_told_predictions_are_the_priors_values_at_the_observation():
         with pytest.raises(ValueError, match=message):
             opt.tell(s.x, 1.0, predictions=bad)
     assert opt.observations == 1
+
+
+def test_the_gap_prior_learns_each_priors_gap_from_the_trials():
+    # Over 200 cells of a line, one prior is the truth, one the truth with noise of 0.3 per cell.
+    rng = np.random.default_rng(3)
+    cells = (np.arange(200) + 0.5) / 200
+    truth = np.sin(6 * cells)
+    noisy = truth + 0.3 * rng.standard_normal(200)
+    table = lambda values: (lambda X: np.interp(X[:, 0], cells, values))
+    opt = mlei.Optimizer([(0, 1)], [table(truth), table(noisy)], candidates=cells[:, None], initial_samples=0,
+                         reward_unit="absolute", fit_hyperparameters=False, initial_length_scale=0.5,
+                         initial_signal_std=0.1, gap_stds=[0, 0.1, 0.2, 0.3, 0.5, 1], seed=2)
+    for i in rng.choice(200, 20, replace=False):
+        opt.tell(cells[i:i + 1], truth[i])
+    s = opt.ask()
+    assert s.gap_stds.shape == (2,)
+    assert s.gap_stds[0] < 0.05 < 0.15 < s.gap_stds[1] < 0.5
+    assert s.log_likelihoods[0] > s.log_likelihoods[1]
+    opt.tell(s.x, float(np.interp(s.x[0], cells, truth)))
+    trace = opt.trace
+    assert {"gap_0", "gap_1"} <= set(trace.columns) and np.isnan(trace.gap_0.iloc[0])
+    with pytest.raises(ValueError, match="gap values must be increasing"):
+        mlei.Optimizer([(0, 1)], [0.0], candidates=cells[:, None], gap_stds=[0.5, 0.1])
+    with pytest.raises(ValueError, match="weights for 2 values"):
+        mlei.Optimizer([(0, 1)], [0.0], candidates=cells[:, None], gap_stds=[0, 0.5], gap_weights=[1])
