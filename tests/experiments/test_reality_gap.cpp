@@ -91,8 +91,14 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
     const fs::path journal = dir / "sessions1" / "default" / a.condition / a.variant /
                              ("replicate-" + std::to_string(a.replicate)) / "session" / "journal.jsonl";
     EXPECT_EQ(lines(journal), 3u);
-    // MLEI's tells carry each map's simulated distance for the gait (the default gait evidence);
-    // the map that ran it predicts its own stored value, since the map simulator is deterministic.
+    // MLEI's priors are the 7 drawn maps as each of the 7 situations predicts them (the maps
+    // evaluated in every situation, beside them); its tells carry each one's simulated distance for
+    // the gait, and the prior that ran it predicts its own stored value, since the simulators are
+    // deterministic.
+    if (a.variant == "mlei") {
+      for (const auto& t : a.trials) EXPECT_NE(t.prior.find(".bin"), std::string::npos) << t.prior;
+      EXPECT_TRUE(fs::exists(shared_maps() / "flat-none-0@flat-remove:3.bin"));
+    }
     std::ifstream in(journal);
     std::size_t t = 0;
     for (std::string line; std::getline(in, line); ++t) {
@@ -102,7 +108,7 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
         continue;
       }
       ASSERT_TRUE(entry.contains("predictions")) << line;
-      EXPECT_EQ(entry.at("predictions").size(), 7u);  // one map per prior situation
+      EXPECT_EQ(entry.at("predictions").size(), 49u);  // 7 maps x 7 situations
       const std::vector<double> p = entry.at("predictions").get<std::vector<double>>();
       EXPECT_NE(std::find(p.begin(), p.end(), a.trials[t].predicted), p.end()) << line;
     }
@@ -113,9 +119,10 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
   for (const auto& r : one.runs)
     for (std::size_t t = 0; t < r.trials.size(); ++t)
       EXPECT_EQ(std::isnan(r.trials[t].gap), r.variant == "ei-intact" || t == 0) << r.variant << " " << t;
-  // The other two MLEI variants: no predictions told without the simulated evidence, and exact ones.
+  // The other MLEI variants: no predictions told without the simulated evidence, exact ones, and the
+  // maps as priors with their situation's gap learned.
   experiments::RealityGapOptions others = tiny(dir, 1);
-  others.variants = {"mlei-map", "mlei-exact"};
+  others.variants = {"mlei-map", "mlei-exact", "mlei-learned"};
   others.replicates = 1;
   others.work_dir = dir / "sessions_others";
   const experiments::RealityGapResults other = experiments::run_reality_gap(others);
@@ -125,9 +132,13 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
                            "journal.jsonl");
   };
   EXPECT_EQ(journal_of("mlei-map").find("predictions"), std::string::npos);
-  EXPECT_NE(journal_of("mlei-exact").find("predictions"), std::string::npos);
+  for (const std::string v : {"mlei-exact", "mlei-learned"}) {  // a prediction per map: 7
+    const std::string line = journal_of(v).substr(0, journal_of(v).find('\n'));
+    EXPECT_EQ(nlohmann::json::parse(line).at("predictions").size(), 7u) << v;
+  }
   for (const auto& r : other.runs)
-    for (const auto& t : r.trials) EXPECT_TRUE(std::isnan(t.gap));
+    for (std::size_t t = 0; t < r.trials.size(); ++t)
+      EXPECT_EQ(std::isnan(r.trials[t].gap), r.variant != "mlei-learned" || t == 0) << r.variant;
   experiments::RealityGapOptions bad = tiny(dir, 1);
   bad.maps_per_replicate = 3;  // of 2 maps per situation
   EXPECT_THROW(experiments::run_reality_gap(bad), InputError);
