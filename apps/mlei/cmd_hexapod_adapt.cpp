@@ -30,7 +30,7 @@ struct AdaptArgs {
   std::optional<double> initial_length_scale, policy_spread;
   std::optional<std::string> signal_scale, reward_unit;
   std::optional<std::vector<double>> gap_stds;
-  std::optional<std::string> group_pooling;
+  std::optional<std::string> group_pooling, priors;
   std::vector<double> gap_weights;
   bool no_plots = false, quiet = false;
 };
@@ -53,6 +53,8 @@ void run_adapt(AdaptArgs a, bool variants_given) {
   o.bo.fit.restart_from_initial = a.fit_restart.value_or(preset.fit.restart_from_initial);
   o.bo.gap = a.gap_stds ? bo::GapPrior{*a.gap_stds, a.gap_weights} : preset.gap;
   o.bo.group_pooling = a.group_pooling ? acquisition::parse_group_pooling(*a.group_pooling) : preset.group_pooling;
+  o.situations_predict_every_map =
+      a.priors ? experiments::parse_adaptation_priors(*a.priors) : experiments::adaptation_priors(o.protocol);
   if (!a.gap_stds && !a.gap_weights.empty()) o.bo.gap.weights = a.gap_weights;
   o.adaptation_case = experiments::paper_case(a.case_id);
   if (!variants_given) o.variants = experiments::default_variants(o.adaptation_case);
@@ -70,7 +72,9 @@ void run_adapt(AdaptArgs a, bool variants_given) {
     std::fprintf(stderr, "hexapod case %s (%s): %d replicates x %zu variants, %d trials, %d maps per situation\n",
                  o.adaptation_case.id.c_str(), o.adaptation_case.target.name().c_str(), o.replicates, o.variants.size(),
                  o.iterations, o.maps_per_replicate);
-  const experiments::AdaptationResults results = experiments::run_adaptation(o, maps);
+  experiments::MapEvaluations evaluations;
+  if (o.situations_predict_every_map) evaluations = experiments::load_map_evaluations(o.adaptation_case, a.maps, a.maps_dir);
+  const experiments::AdaptationResults results = experiments::run_adaptation(o, maps, evaluations);
   const experiments::AdaptationSummary summary = experiments::summarize(results);
   experiments::write_adaptation_results(results, summary, out);
   std::printf("%s", experiments::format_summary(results, summary).c_str());
@@ -136,6 +140,10 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
   cmd->add_option("--pool-situations", a.pool_situations,
                   "MLEI weighs each map by the likelihood of its situation, the product of the likelihoods\n"
                   "of that situation's maps (true/false; mlei: true; paper: false, each map its own)");
+  cmd->add_option("--priors", a.priors,
+                  "The priors of the variants over all the maps: maps (each drawn map predicts its own gaits;\n"
+                  "both protocols) or situations (every drawn map as each prior situation predicts it: the maps'\n"
+                  "gaits simulated in every prior situation once, cached beside the maps)");
   cmd->add_option("--group-pooling", a.group_pooling,
                   "With --pool-situations: a situation's log-likelihood is the sum of its maps' (each an\n"
                   "independent witness) or their mean (one model: with simulated evidence its maps hold the\n"

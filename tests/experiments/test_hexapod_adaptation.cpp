@@ -241,6 +241,85 @@ TEST(HexapodAdaptation, SimulatedGaitEvidenceChangesOnlyTheVariantsOverAllTheMap
   EXPECT_THROW(parse_gait_evidence("sim"), InputError);
 }
 
+// Every map as each situation predicts it (made-up evaluations: the map's value plus 0.3 per
+// situation after its own): the variants over all the maps run a drawn map's gait chosen by some
+// situation's prediction of it, the first trial is the gait of the best mean prediction, ei-flat is
+// unchanged, the runs do not depend on the threads, and missing evaluations are refused.
+TEST(HexapodAdaptation, SituationsPredictEveryMapsGaits) {
+  AdaptationOptions o = small_options("A");
+  o.variants = {"ei-flat", "ei-random", "mlei"};
+  o.iterations = 4;
+  o.test_iterations = {4};
+  o.threads = 1;
+  o.policy_spread_scale = 0;
+  const auto maps = random_maps(o.adaptation_case, 3);
+  MapEvaluations evaluations;
+  for (const auto& [name, of_situation] : maps)
+    for (const qd::GridArchive& map : of_situation) {
+      evaluations[name].emplace_back();
+      for (std::size_t j = 0; j < o.adaptation_case.priors.size(); ++j) {
+        qd::GridArchive evaluated(map.shape(), map.genome_size());
+        const bool own = o.adaptation_case.priors[j].name() == name;
+        for (const qd::Elite* e : map.elites()) evaluated.insert(e->descriptor, e->reward + (own ? 0 : 0.3 * j), e->genome);
+        evaluations[name].back().push_back(std::move(evaluated));
+      }
+    }
+  const AdaptationResults by_maps = run_adaptation(o, maps);
+  o.situations_predict_every_map = true;
+  const AdaptationResults by_situations = run_adaptation(o, maps, evaluations);
+  o.threads = 2;
+  const AdaptationResults threaded = run_adaptation(o, maps, evaluations);
+  std::set<std::string> views;
+  for (std::size_t i = 0; i < by_situations.runs.size(); ++i) {
+    const AdaptationRun &r = by_situations.runs[i], &m = by_maps.runs[i];
+    for (std::size_t t = 0; t < r.trials.size(); ++t) {
+      const AdaptationTrial& e = r.trials[t];
+      EXPECT_EQ(e.cell, threaded.runs[i].trials[t].cell);
+      EXPECT_EQ(e.predicted_by, threaded.runs[i].trials[t].predicted_by);
+      if (r.variant == "ei-flat") {
+        EXPECT_EQ(e.cell, m.trials[t].cell);
+        EXPECT_EQ(e.predicted_by, "flat");
+        continue;
+      }
+      views.insert(e.predicted_by);
+      // The prediction is the chosen situation's, of the map's gait in that cell.
+      std::size_t j = 0;
+      while (o.adaptation_case.priors[j].name() != e.predicted_by) ++j;
+      const double own = maps.at(e.situation).at(static_cast<std::size_t>(e.map)).at(e.cell)->reward;
+      EXPECT_DOUBLE_EQ(e.predicted, own + (e.predicted_by == e.situation ? 0 : 0.3 * static_cast<double>(j)));
+    }
+    if (r.variant == "mlei") {
+      EXPECT_EQ(r.candidates, m.candidates);  // the same cells, each held by more priors
+      EXPECT_EQ(r.pairs, m.pairs * o.adaptation_case.priors.size());
+    }
+  }
+  // The first trial: the gait whose predictions have the best mean, over every map (one replicate
+  // drawing all of them).
+  const auto mean_of = [&](const std::string& situation, int k, std::size_t cell) {
+    double sum = 0;
+    for (const qd::GridArchive& p : evaluations.at(situation).at(static_cast<std::size_t>(k))) sum += p.at(cell)->reward;
+    return sum / static_cast<double>(o.adaptation_case.priors.size());
+  };
+  double best = -1e300;
+  for (const auto& [name, of_situation] : maps)
+    for (int k = 0; k < 3; ++k)
+      for (const qd::Elite* e : of_situation[static_cast<std::size_t>(k)].elites()) best = std::max(best, mean_of(name, k, e->cell));
+  AdaptationOptions all = o;
+  all.replicates = 1;
+  all.maps_per_replicate = 3;
+  all.variants = {"mlei"};
+  const AdaptationTrial first = run_adaptation(all, maps, evaluations).runs.front().trials.front();
+  EXPECT_DOUBLE_EQ(mean_of(first.situation, first.map, first.cell), best);
+  EXPECT_GT(views.size(), 1u);  // MLEI and random selection use several situations' predictions
+  AdaptationOptions bad = o;
+  EXPECT_THROW(run_adaptation(bad, maps), InputError);  // no evaluations
+  bad.gait_evidence = GaitEvidence::kMapValue;
+  EXPECT_THROW(bad.validate(), InputError);
+  EXPECT_TRUE(parse_adaptation_priors("situations"));
+  EXPECT_FALSE(parse_adaptation_priors("maps"));
+  EXPECT_THROW(parse_adaptation_priors("simulators"), InputError);
+}
+
 // No variant runs the same gait (map, cell) twice while it has new ones (bo::RepeatRule::kNewPair).
 TEST(HexapodAdaptation, NoVariantRepeatsAGait) {
   AdaptationOptions o = small_options("A");

@@ -27,6 +27,7 @@ struct MapRef {
   std::string situation;
   int index;
   const qd::GridArchive* original = nullptr;  // the map as built, when `map` is a shrunk copy
+  std::string view;  // situations_predict_every_map: the situation whose predictions `map` holds
 };
 
 std::vector<std::size_t> filled_cells(const std::vector<MapRef>& maps, qd::CellsFilled which) {
@@ -101,9 +102,49 @@ std::vector<double> simulated_predictions(const std::vector<std::vector<MapRef>>
   return predictions;
 }
 
+// situations_predict_every_map: what each weighed situation simulates for `genome` (NaN where it
+// cannot run it), repeated for every map's prior of it: map-major, as the priors are.
+std::vector<double> every_map_predictions(const std::vector<std::vector<MapRef>>& weighed, std::size_t maps,
+                                          const std::map<std::string, tasks::hexapod::Scenario>& simulators,
+                                          const Vector& genome) {
+  std::vector<double> per_situation;
+  for (const std::vector<MapRef>& siblings : weighed) {
+    const tasks::hexapod::EpisodeResult r = tasks::hexapod::evaluate(simulators.at(siblings.front().situation), genome);
+    per_situation.push_back(r.simulation_failed() ? std::numeric_limits<double>::quiet_NaN() : r.reward);
+  }
+  std::vector<double> predictions;
+  for (std::size_t m = 0; m < maps; ++m) predictions.insert(predictions.end(), per_situation.begin(), per_situation.end());
+  return predictions;
+}
+
+// situations_predict_every_map: the priors of the variants over all the maps, every weighed map as each
+// weighed situation predicts it (map-major), and the BO's groups: a situation's priors stand or fall
+// together, a map's share its gaits.
+std::vector<MapRef> every_map_as_predicted(const std::vector<std::vector<MapRef>>& weighed, const AdaptationCase& c,
+                                           const MapEvaluations& evaluations, bo::Options& bo) {
+  std::vector<MapRef> priors;
+  const std::vector<MapRef> maps = all_maps(weighed);
+  bo.likelihood_groups.clear();
+  for (std::size_t m = 0; m < maps.size(); ++m)
+    for (std::size_t j = 0; j < weighed.size(); ++j) {
+      const std::string& view = weighed[j].front().situation;
+      const auto in = std::find_if(c.priors.begin(), c.priors.end(), [&](const Situation& s) { return s.name() == view; });
+      const auto& of_map = evaluations.at(maps[m].situation).at(static_cast<std::size_t>(maps[m].index));
+      priors.push_back(MapRef{&of_map.at(static_cast<std::size_t>(in - c.priors.begin())), maps[m].situation,
+                              maps[m].index, nullptr, view});
+      bo.likelihood_groups.push_back(static_cast<int>(j));
+      bo.policy_groups.push_back(static_cast<int>(m));
+    }
+  bo.group_pooling = acquisition::GroupPooling::kMean;
+  bo.first_trial = bo::FirstTrial::kMean;
+  bo.policy_spread.clear();  // every trial's value is told to every prior (the simulated evidence)
+  return priors;
+}
+
 AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, int replicate,
                       const std::vector<std::vector<MapRef>>& drawn_maps, const tasks::hexapod::Scenario& target,
-                      const std::map<std::string, tasks::hexapod::Scenario>& simulators, Progress& progress) {
+                      const std::map<std::string, tasks::hexapod::Scenario>& simulators,
+                      const MapEvaluations& evaluations, Progress& progress) {
   const AdaptationCase& c = o.adaptation_case;
   std::vector<MapRef> maps;
   std::vector<std::vector<MapRef>> weighed;  // maps, situation by situation (the variants over all the maps)
@@ -130,6 +171,7 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
       for (const MapRef& m : siblings) situations.back().push_back(m.map);
     }
     bo.policy_spread = situation_policy_spreads(situations, o.policy_spread_scale);  // kSimulated: its fallback
+    if (o.situations_predict_every_map) maps = every_map_as_predicted(weighed, c, evaluations, bo);
   } else {  // one map: every trial runs its own gaits, so the policy spread does not arise
     const int situation = v.maps == AdaptationVariant::Maps::kFlat ? 0 : c.right_prior;
     maps.push_back(drawn[static_cast<std::size_t>(situation)].front());
@@ -161,6 +203,7 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
     const qd::Elite* elite = m.map->at(cell);
     AdaptationTrial trial;
     trial.situation = m.situation;
+    trial.predicted_by = m.view.empty() ? m.situation : m.view;
     trial.map = m.index;
     trial.cell = cell;
     trial.predicted = (m.original ? m.original : m.map)->at(cell)->reward;  // what the map promised
@@ -171,7 +214,10 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
     trial.repeat = s.repeat;
     best = std::max(best, trial.reward);
     trial.best = best;
-    if (o.gait_evidence == GaitEvidence::kSimulated && !weighed.empty())
+    if (o.situations_predict_every_map && !weighed.empty())
+      opt.tell(s.x, trial.reward,
+               every_map_predictions(weighed, maps.size() / weighed.size(), simulators, elite->genome));
+    else if (o.gait_evidence == GaitEvidence::kSimulated && !weighed.empty())
       opt.tell(s.x, trial.reward,
                simulated_predictions(weighed, simulators, elite->genome, cell, o.cell_mean_shrinkage));
     else
@@ -256,6 +302,14 @@ GaitEvidence adaptation_gait_evidence(Protocol protocol) {
 }
 
 bool adaptation_pools_situations(Protocol protocol) { return protocol == Protocol::kMlei; }
+
+bool adaptation_priors(Protocol) { return false; }
+
+bool parse_adaptation_priors(const std::string& name) {
+  if (name == "maps") return false;
+  if (name == "situations") return true;
+  throw InputError("unknown priors '" + name + "' (expected maps or situations)");
+}
 
 CellSet adaptation_cells(Protocol protocol) {
   return protocol == Protocol::kPaper ? CellSet::kIntersection : CellSet::kOwn;
@@ -343,10 +397,14 @@ void AdaptationOptions::validate() const {
   require(policy_spread_scale == 0 || maps_per_replicate >= 2,
           "hexapod adaptation: the policy spread is measured between a situation's maps: it needs at least 2 maps "
           "per replicate (or policy spread 0, --policy-spread 0)");
+  require(!situations_predict_every_map || (gait_evidence == GaitEvidence::kSimulated && cell_mean_shrinkage == 1),
+          "hexapod adaptation: every map predicted by every situation needs the simulated gait evidence and no "
+          "shrinkage (--gait-evidence simulated --shrinkage 1)");
 }
 
 AdaptationResults run_adaptation(const AdaptationOptions& o,
-                                 const std::map<std::string, std::vector<qd::GridArchive>>& maps) {
+                                 const std::map<std::string, std::vector<qd::GridArchive>>& maps,
+                                 const MapEvaluations& evaluations) {
   o.validate();
   const AdaptationCase& c = o.adaptation_case;
   for (const Situation& s : c.priors) {
@@ -356,6 +414,16 @@ AdaptationResults run_adaptation(const AdaptationOptions& o,
             "hexapod adaptation: " + s.name() + " has " + std::to_string(it->second.size()) + " maps, fewer than the " +
                 std::to_string(o.maps_per_replicate) + " each replicate draws");
   }
+  if (o.situations_predict_every_map)
+    for (const Situation& s : c.priors) {
+      const auto it = evaluations.find(s.name());
+      require(it != evaluations.end() && it->second.size() >= maps.at(s.name()).size(),
+              "hexapod adaptation: the maps of " + s.name() + " are not evaluated in every prior situation (" +
+                  "load_map_evaluations)");
+      for (const auto& of_map : it->second)
+        require(of_map.size() == c.priors.size(), "hexapod adaptation: a map of " + s.name() +
+                                                      " is not evaluated in each of the case's prior situations");
+    }
   const bool same_draws = std::all_of(c.priors.begin(), c.priors.end(), [&](const Situation& s) {
     return static_cast<int>(maps.at(s.name()).size()) == o.maps_per_replicate;
   });
@@ -390,13 +458,29 @@ AdaptationResults run_adaptation(const AdaptationOptions& o,
   results.options = o;
   auto run = [&](std::size_t variant, int replicate, Progress& progress) {
     return run_one(o, o.variants[variant], replicate, drawn[static_cast<std::size_t>(replicate)], target, simulators,
-                   progress);
+                   evaluations, progress);
   };
   ReplicateRuns<AdaptationRun> runs = run_replicates<AdaptationRun>("hexapod " + c.id, o.variants.size(), o.replicates,
                                                                     o.iterations, o.threads, o.progress, run);
   results.runs = std::move(runs.runs);
   results.seconds = runs.seconds;
   return results;
+}
+
+MapEvaluations load_map_evaluations(const AdaptationCase& c, const PriorMapOptions& o, const std::filesystem::path& dir) {
+  MapEvaluations evaluations;
+  Progress progress("prior maps evaluated in every prior situation",
+                    c.priors.size() * static_cast<std::size_t>(o.maps_per_situation), o.progress);
+  for (const Situation& s : c.priors) {
+    auto& of_situation = evaluations[s.name()];
+    for (int k = 0; k < o.maps_per_situation; ++k) {
+      of_situation.emplace_back();
+      for (const Situation& in : c.priors) of_situation.back().push_back(prior_map_evaluation(s, k, in, o, dir));
+      progress.advance();
+    }
+  }
+  progress.finish();
+  return evaluations;
 }
 
 }  // namespace mlei::experiments

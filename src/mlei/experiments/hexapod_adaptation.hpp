@@ -15,6 +15,7 @@
 // With GaitEvidence::kSimulated (our default), each gait run is also simulated in every prior
 // situation, so every map's GP learns what its own situation predicts for that very gait.
 #include <cstdint>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <string>
@@ -85,6 +86,15 @@ enum class GaitEvidence {
 GaitEvidence parse_gait_evidence(const std::string& name);
 std::string to_string(GaitEvidence evidence);
 
+/// Every map of the case's prior situations as each prior situation predicts it (prior_map_evaluation):
+/// evaluations.at(situation name)[k][s] is map k of that situation with its gaits simulated in the
+/// case's prior situation s (the map itself where s is its own).
+using MapEvaluations = std::map<std::string, std::vector<std::vector<qd::GridArchive>>>;
+/// Loads (or computes and caches beside the maps) the first `maps_per_situation` maps of every prior
+/// situation of the case, each evaluated in every prior situation.
+MapEvaluations load_map_evaluations(const AdaptationCase& adaptation_case, const PriorMapOptions& options,
+                                    const std::filesystem::path& dir);
+
 /// The BO settings of a protocol (protocol.hpp). Both: SE-ARD, noise 1e-5, RPROP 300 iterations
 /// before every trial, sigma_f fixed at 1, warm-started fits, initial length scale 0.2 in the unit
 /// cube of cell centres, i.e. one cell (the paper's inputs are bin indices). paper: rewards in
@@ -103,6 +113,10 @@ std::vector<double> situation_policy_spreads(const std::vector<std::vector<const
 GaitEvidence adaptation_gait_evidence(Protocol protocol);
 /// The cells of a protocol: paper = kIntersection, mlei = kOwn.
 CellSet adaptation_cells(Protocol protocol);
+/// AdaptationOptions::situations_predict_every_map of a protocol: false for both.
+bool adaptation_priors(Protocol protocol);
+/// "maps" (false) / "situations" (true); throws InputError on anything else.
+bool parse_adaptation_priors(const std::string& name);
 /// Whether MLEI pools the likelihoods of each situation's maps: paper = false, mlei = true.
 bool adaptation_pools_situations(Protocol protocol);
 
@@ -148,6 +162,12 @@ struct AdaptationOptions {
   /// oracle's question: what would a variant get if it knew which situations to consider? The
   /// replicates draw the same maps either way, and the single-map variants are unchanged.
   std::vector<std::string> weighed_situations;
+  /// The variants over all the maps (mlei, ei-random, ...): their priors are every drawn map as
+  /// each prior situation predicts it (run_adaptation's evaluations), a situation's priors pooled by
+  /// the mean of their log-likelihoods (they are told the same predictions), a map's sharing its
+  /// gaits (bo::Options::policy_groups), the first trial the gait of the best mean prediction over
+  /// the situations (bo::FirstTrial::kMean). Needs the simulated gait evidence and no shrinkage.
+  bool situations_predict_every_map = adaptation_priors(Protocol::kMlei);
   /// MLEI weighs each map by the likelihood of its prior situation (the sum of the log-likelihoods
   /// of that situation's maps, bo::Options::likelihood_groups) instead of its own.
   bool pool_situations = adaptation_pools_situations(Protocol::kMlei);
@@ -163,6 +183,8 @@ struct AdaptationOptions {
 /// One trial of one replicate.
 struct AdaptationTrial {
   std::string situation;      ///< the situation of the map whose gait was run
+  /// The situation whose prediction of that gait chose it (situations_predict_every_map), else the map's.
+  std::string predicted_by;
   int map = -1;               ///< its index among that situation's maps
   std::size_t cell = 0;       ///< its cell
   double reward = 0;          ///< distance walked (-1 if the robot turned over)
@@ -192,8 +214,10 @@ struct AdaptationResults {
 };
 
 /// `maps[situation name]` holds every map of each prior situation of the case (at least
-/// options.maps_per_replicate each).
+/// options.maps_per_replicate each); with situations_predict_every_map, `evaluations` holds each of
+/// them evaluated in every prior situation (load_map_evaluations).
 AdaptationResults run_adaptation(const AdaptationOptions& options,
-                                 const std::map<std::string, std::vector<qd::GridArchive>>& maps);
+                                 const std::map<std::string, std::vector<qd::GridArchive>>& maps,
+                                 const MapEvaluations& evaluations = {});
 
 }  // namespace mlei::experiments
