@@ -19,6 +19,7 @@ class Optimizer(_mlei.Optimizer):
         likelihood_weight: float = 1.0,
         likelihood_groups: Sequence[int] = (),
         policy_groups: Sequence[int] = (),
+        policy_mixture: bool = True,
         first_trial: str = 'best',
         group_pooling: str = 'sum',
         policy_spread: Sequence[float] = (),

@@ -28,6 +28,7 @@ TEST(OptionsJson, EveryFieldRoundTrips) {
   o.likelihood_weight = 0.5;
   o.likelihood_groups = {0, 0, 1};
   o.policy_groups = {0, 1, 1};
+  o.policy_mixture = false;
   o.first_trial = bo::FirstTrial::kMean;
   o.group_pooling = acquisition::GroupPooling::kMean;
   o.gap = bo::GapPrior{{0, 0.5, 1.5}, {2, 1, 1}};

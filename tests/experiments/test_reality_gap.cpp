@@ -122,7 +122,7 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
   // The other MLEI variants: no predictions told without the simulated evidence, exact ones, and the
   // maps as priors with their situation's gap learned.
   experiments::RealityGapOptions others = tiny(dir, 1);
-  others.variants = {"mlei-map", "mlei-exact", "mlei-learned"};
+  others.variants = {"mlei-map", "mlei-exact", "mlei-learned", "mlei-max"};
   others.replicates = 1;
   others.work_dir = dir / "sessions_others";
   const experiments::RealityGapResults other = experiments::run_reality_gap(others);
@@ -136,9 +136,13 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
     const std::string line = journal_of(v).substr(0, journal_of(v).find('\n'));
     EXPECT_EQ(nlohmann::json::parse(line).at("predictions").size(), 7u) << v;
   }
+  // mlei-max: the same 49 priors as mlei, each its own (the maximum over the situations).
+  const std::string max_line = journal_of("mlei-max").substr(0, journal_of("mlei-max").find('\n'));
+  EXPECT_EQ(nlohmann::json::parse(max_line).at("predictions").size(), 49u);
   for (const auto& r : other.runs)
     for (std::size_t t = 0; t < r.trials.size(); ++t)
-      EXPECT_EQ(std::isnan(r.trials[t].gap), r.variant != "mlei-learned" || t == 0) << r.variant;
+      EXPECT_EQ(std::isnan(r.trials[t].gap), (r.variant != "mlei-learned" && r.variant != "mlei-max") || t == 0)
+          << r.variant;
   experiments::RealityGapOptions bad = tiny(dir, 1);
   bad.maps_per_replicate = 3;  // of 2 maps per situation
   EXPECT_THROW(experiments::run_reality_gap(bad), InputError);

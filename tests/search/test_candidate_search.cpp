@@ -196,6 +196,61 @@ TEST(CandidateSearch, ModelAverageEqualsItsDefinition) {
   EXPECT_THROW(search.maximize_average(pb.ptrs(), choice, ucb, offered, 1), InputError);
 }
 
+// Within policy groups (priors predicting the same policy at a candidate): normalised, the model
+// average of each group; not normalised, MLEI over groups that are each one prior, the mixture of
+// its members by their likelihoods: log of the mean over the knowing members of w_p EI_p(i). The
+// gait is the offering member's with the largest w_p EI_p(i).
+TEST(CandidateSearch, PolicyGroupAverageAndMixtureEqualTheirDefinitions) {
+  const int P = 4, N = 500;
+  Problem pb = make_problem(3, N, P, 5, 31);
+  Rng rng(9);
+  CandidateMask known(N, P);
+  for (Eigen::Index i = 0; i < known.size(); ++i) known(i) = rng.uniform() < 0.75;
+  CandidateMask offered = known;
+  for (Eigen::Index i = 0; i < N; i += 4) offered(i, 1) = false;
+  CandidateSearch search(pb.U, pb.values, known);
+  const acquisition::PriorChoice choice{{0, 1, 2, 3}, {-0.2, -2.5, -0.8, -1.1}};
+  const std::vector<int> groups{7, 7, 3, 3};
+  for (bool normalize : {true, false}) {
+    double best = -INFINITY;
+    long best_i = -1;
+    int best_p = -1;
+    for (int i = 0; i < N; ++i)
+      for (int first : {0, 2}) {
+        double num = 0, den = 0, count = 0, top = -INFINITY;
+        int gait = -1;
+        for (int p = first; p < first + 2; ++p) {
+          if (!known(i, p)) continue;
+          const gp::Prediction pr = pb.gps[p].predict(pb.U.col(i), pb.values(i, p));
+          const double w_ei = std::exp(choice.log_weights[p]) *
+                              acquisition::expected_improvement(pr.mean, std::sqrt(pr.variance), pb.gps[p].best_reward());
+          num += w_ei;
+          den += std::exp(choice.log_weights[p]);
+          count += 1;
+          if (offered(i, p) && w_ei > top) {
+            top = w_ei;
+            gait = p;
+          }
+        }
+        if (gait < 0) continue;
+        const double score = std::log(num / (normalize ? den : count));
+        if (score > best) {
+          best = score;
+          best_i = i;
+          best_p = gait;
+        }
+      }
+    for (int threads : {1, 2}) {
+      const SearchResult r =
+          search.maximize_average(single_models(pb.ptrs()), choice, {}, offered, threads, groups, normalize);
+      EXPECT_EQ(r.candidate, best_i) << normalize;
+      EXPECT_EQ(r.prior, best_p) << normalize;
+      EXPECT_NEAR(r.score, best, 1e-9 * std::abs(best)) << normalize;
+    }
+  }
+  EXPECT_THROW(search.maximize_average(single_models(pb.ptrs()), choice, {}, offered, 1, {0, 0, 1}), InputError);
+}
+
 // A prior's model as a mixture of GPs (the gap values of bo::GapPrior): the pruned search finds
 // the maximiser of w_p + log sum_k w_pk EI_pk(i) that a plain scan computes, and a single
 // component of weight 1 is the plain search, bit for bit.

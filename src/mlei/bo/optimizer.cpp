@@ -526,6 +526,13 @@ Suggestion Optimizer::search_step() {
                                                   combination_weights().head(static_cast<Eigen::Index>(priors_.size())),
                                                   gait_variance, options_.acquisition, offered, options_.threads);
           }
+          case acquisition::PriorSelection::kMlei:
+            // MLEI over the policy groups: a group of priors predicting the same policies is one
+            // prior, their mixture by likelihood (acquisition::GroupPooling does not enter).
+            if (!options_.policy_groups.empty() && options_.policy_mixture)
+              return candidates_->maximize_average(prior_models(), choice, options_.acquisition, offered,
+                                                   options_.threads, options_.policy_groups, false);
+            return candidates_->maximize(prior_models(), choice, options_.acquisition, offered, options_.threads);
           default:
             return candidates_->maximize(prior_models(), choice, options_.acquisition, offered, options_.threads);
         }

@@ -103,6 +103,11 @@ struct Options {
   /// a trial of that policy for all of them: each takes it as its own policy (no policy spread), the
   /// repeat rule withdraws it from all, and FirstTrial::kMean averages over them.
   std::vector<int> policy_groups;
+  /// MLEI with policy groups: true, a group is one prior whose predictive distribution is the mixture
+  /// of its members' by their likelihoods (its likelihood their mean): the score of a policy is the log
+  /// of the mean over the group of likelihood x EI; false, every prior on its own (the maximum over
+  /// them).
+  bool policy_mixture = true;
   /// The first trial without random trials (FirstTrial); kMean with model averaging whatever this says.
   FirstTrial first_trial = FirstTrial::kBest;
   /// How a group's log-likelihoods make its own (acquisition::GroupPooling): kSum, the product of

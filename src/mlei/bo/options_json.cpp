@@ -72,6 +72,10 @@ const std::vector<Field>& fields() {
           "finite candidates, one per prior: priors that hold the same policies (e.g. one map re-evaluated in "
           "several situations) share their trials (empty: each prior its own)",
           [](Options& o) -> std::vector<int>& { return o.policy_groups; }),
+      plain<bool>("policy_mixture",
+                  "MLEI with policy_groups: a group is one prior, the mixture of its members by likelihood "
+                  "(false: each member on its own)",
+                  [](Options& o) -> bool& { return o.policy_mixture; }),
       named(
           "first_trial",
           "without random trials: best (the candidate some prior values most, IT&E) or mean (the policy whose "

@@ -45,10 +45,8 @@ const std::vector<Situation>& prior_situations() { return paper_case("E").priors
 // The BO of `mlei hexapod adapt --protocol mlei`, for the session: its settings, one thread per
 // session, MLEI's likelihood pooled over each situation's maps and, per map, its policy spread.
 json session_bo(const RealityGapOptions& o, const RealityVariant& v, int replicate, const std::vector<double>& spreads) {
-  const acquisition::PriorSelection selection = !v.all_maps ? acquisition::PriorSelection::kFixed
-                                                : v.average  ? acquisition::PriorSelection::kAverage
-                                                             : acquisition::PriorSelection::kMlei;
-  bo::Options bo = run_bo_options(adaptation_bo_options(Protocol::kMlei), selection,
+  bo::Options bo = run_bo_options(adaptation_bo_options(Protocol::kMlei),
+                                  v.all_maps ? acquisition::PriorSelection::kMlei : acquisition::PriorSelection::kFixed,
                                   derive_seed(o.seed, {stream_tag("reality"), static_cast<std::uint64_t>(replicate)}));
   bo.initial_samples = 0;
   bo.reward_unit = o.reward_unit;
@@ -62,6 +60,7 @@ json session_bo(const RealityGapOptions& o, const RealityVariant& v, int replica
       }
     bo.group_pooling = acquisition::GroupPooling::kMean;  // a situation's priors hold the same data
     bo.first_trial = bo::FirstTrial::kMean;
+    bo.policy_mixture = !v.each_situation_alone;
   } else if (v.all_maps) {
     for (std::size_t s = 0; s < S; ++s)
       bo.likelihood_groups.insert(bo.likelihood_groups.end(), static_cast<std::size_t>(o.maps_per_replicate),
@@ -214,9 +213,11 @@ const std::vector<RealityVariant>& reality_variants() {
        GaitEvidence::kSimulated, false},
       {"mlei-learned", "MLEI, the simulated distances told, each situation's gap learned from the trials", true,
        GaitEvidence::kSimulated, true},
-      {"mlei", "MLEI, every situation predicting every drawn map's gaits, each situation's gap learned", true,
-       GaitEvidence::kSimulated, true, true},
-      {"mlei-average", "as mlei, a gait's EI averaged over the situations by their likelihoods", true,
+      {"mlei",
+       "MLEI over the maps, each predicted by every situation's simulator, the situations and their gaps integrated "
+       "out by their likelihoods",
+       true, GaitEvidence::kSimulated, true, true},
+      {"mlei-max", "as mlei, each (map, situation) its own prior (the maximum over the situations)", true,
        GaitEvidence::kSimulated, true, true, true},
   };
   return variants;
@@ -507,7 +508,7 @@ void write_reality_gap(const RealityGapResults& results, const RealityGapOptions
                 {"group_pooling", acquisition::to_string(o.group_pooling)},
                 {"prior_scale_std", o.prior_scaling.scale_std},
                 {"prior_offset_std", o.prior_scaling.offset_std},
-                {"bo", session_bo(o, reality_variants().back(), 0, {})},  // mlei's, less the per-map spreads
+                {"bo", session_bo(o, find_variant(reality_variants(), "mlei", "reality gap"), 0, {})},  // less the per-map spreads
                 {"seconds", results.seconds}};
   // The tests of the only reality, or those of the realities pooled: what a figure annotates.
   setup["tests"] = tests_of(results.pooled.empty() ? results.comparisons.front() : results.pooled);

@@ -64,13 +64,16 @@ struct RealityVariant {
   /// together, a map's share its gaits (bo::Options::policy_groups), and the first trial is the gait
   /// of the best mean prediction over the situations (bo::FirstTrial::kMean).
   bool situations_predict_every_map = false;
-  /// With situations_predict_every_map: a gait's EI averaged over the situations by their
-  /// likelihoods (bo's PriorSelection::kAverage within each map's priors) instead of MLEI's maximum.
-  bool average = false;
+  /// With situations_predict_every_map: each map's priors (one per situation) on their own, MLEI
+  /// taking the maximum over them, instead of one prior per map whose predictions are the mixture of
+  /// its situations' by their likelihoods (bo::Options::policy_mixture).
+  bool each_situation_alone = false;
 };
 /// ei-intact (IT&E: EI, one intact map), mlei-map (MLEI, no simulated evidence, exact maps),
 /// mlei-exact (MLEI, simulated evidence told as exact), mlei-learned (MLEI, simulated evidence, the gap
-/// learned from the trials), mlei (every situation predicts every drawn map's gaits, the gap learned).
+/// learned from the trials), mlei (each map's gaits predicted by every prior situation, integrated out
+/// by their likelihoods, the gap learned: the default model) and mlei-max (the same, each (map,
+/// situation) its own prior).
 const std::vector<RealityVariant>& reality_variants();
 
 /// A robot the reality-gap experiment adapts.

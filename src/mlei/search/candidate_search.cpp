@@ -235,7 +235,8 @@ SearchResult CandidateSearch::maximize_average(const std::vector<const gp::Gauss
 SearchResult CandidateSearch::maximize_average(const std::vector<PriorModel>& models,
                                                const acquisition::PriorChoice& choice,
                                                const acquisition::AcquisitionSpec& acq, const CandidateMask& offered,
-                                               int threads, const std::vector<int>& policy_groups) const {
+                                               int threads, const std::vector<int>& policy_groups,
+                                               bool normalize) const {
   require(acq.kind == acquisition::AcquisitionKind::kEi, "candidate search: model averaging averages EI, not UCB");
   require(!choice.priors.empty(), "candidate search: no prior to search");
   require(offered.rows() == known_.rows() && offered.cols() == known_.cols(),
@@ -312,13 +313,15 @@ SearchResult CandidateSearch::maximize_average(const std::vector<PriorModel>& mo
           gait = static_cast<int>(c);
       }
       if (gait < 0 || top == kNegInf) continue;
-      double sum = 0, weights = 0;
+      double sum = 0, weights = 0, count = 0;
       for (std::size_t c : members) {
         if (!known_(i, choice.priors[c])) continue;
         sum += std::exp(scores(i, static_cast<Eigen::Index>(c)) - top);
         weights += std::exp(choice.log_weights[c] - weight_top);
+        count += 1;
       }
-      const double score = top + std::log(sum) - weight_top - std::log(weights);
+      const double score =
+          normalize ? top + std::log(sum) - weight_top - std::log(weights) : top + std::log(sum / count);
       if (score > best_score || r.candidate < 0) {
         best_score = score;
         r.candidate = i;

@@ -57,9 +57,12 @@ class CandidateSearch {
   /// The same over mixtures: each prior's EI is its mixture's. With `policy_groups` (one per prior),
   /// the average is over the priors of one group at a time (priors that predict the same policy at a
   /// candidate, e.g. one map's gait as each situation predicts it): each (candidate, group) competes.
+  /// With `normalize` false the score is log of the mean of w_p EI_p(i) itself, not divided by the
+  /// mean weight: MLEI over the groups, a group being one prior whose predictive distribution is the
+  /// mixture of its members' by their likelihoods, and its likelihood their mean.
   SearchResult maximize_average(const std::vector<PriorModel>& models, const acquisition::PriorChoice& choice,
                                 const acquisition::AcquisitionSpec& acq, const CandidateMask& offered, int threads,
-                                const std::vector<int>& policy_groups = {}) const;
+                                const std::vector<int>& policy_groups = {}, bool normalize = true) const;
   /// Prior combination (PriorSelection::kCombine, EI only): one GP `gp` made with_basis, with
   /// each candidate's prior mean (N), features (N x q) and extra variance (N, the imputations').
   /// A candidate competes if some prior offers it, and is run with the gait of the offering prior
