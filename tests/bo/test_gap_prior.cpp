@@ -5,8 +5,10 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <functional>
 #include <memory>
 
+#include "mlei/acquisition/expected_improvement.hpp"
 #include "mlei/bo/gap_prior.hpp"
 #include "mlei/bo/optimizer.hpp"
 #include "mlei/bo/options_json.hpp"
@@ -73,7 +75,7 @@ TEST(GapPrior, WeightsAndBadValues) {
   EXPECT_THROW(options_from_json(nlohmann::json{{"gap_weights", {1, "a"}}}), InputError);
   EXPECT_EQ(options_from_json(nlohmann::json{{"gap_stds", {0, 0.5}}, {"gap_weights", {3, 1}}}).gap,
             (GapPrior{{0, 0.5}, {3, 1}}));
-  // The gap is integrated into EI: not with UCB, nor with the prior combination, nor (yet) a box.
+  // The gap is integrated into EI: not with UCB, nor with the prior combination.
   Options ucb;
   ucb.gap = GapPrior::learned();
   ucb.acquisition.kind = acquisition::AcquisitionKind::kUcb;
@@ -83,9 +85,6 @@ TEST(GapPrior, WeightsAndBadValues) {
   combine.gap = GapPrior::learned();
   combine.selection = acquisition::PriorSelection::kCombine;
   EXPECT_THROW(combine.validate(1), InputError);
-  Options box;
-  box.gap = GapPrior::learned();
-  EXPECT_THROW(Optimizer(Box::unit(1), {std::make_shared<prior::ZeroPrior>()}, box), InputError);
 }
 
 TEST(GapPrior, IntegrationIsTheWeightedSumAndOneValueIsTheLikelihoodItself) {
@@ -211,6 +210,45 @@ TEST(GapPrior, TheTrialsLearnEachPriorsGap) {
   const auto k = std::max_element(w.begin(), w.end()) - w.begin();
   EXPECT_EQ(&opt.model(1), &opt.model(1, static_cast<int>(k)));
   EXPECT_THROW(opt.model(1, gap.size()), InputError);
+}
+
+// Over a box (function priors, the continuous search): the same learned gaps, the exact prior
+// trusted, and the suggestion's acquisition the mixture's log sum_k w_k EI_k at the point.
+TEST(GapPrior, TheTrialsLearnEachPriorsGapOverABox) {
+  const auto truth = [](double x) { return std::sin(6 * x) + 0.5 * x; };
+  const auto prior = [](const std::string& name, std::function<double(double)> f) -> prior::PriorPtr {
+    return std::make_shared<prior::FunctionPrior>(name, [f](const Vector& x) { return f(x[0]); });
+  };
+  // "off": the truth plus a quick wiggle no smooth residual at these length scales follows.
+  const GapPrior gap{{0, 0.05, 0.1, 0.2, 0.3, 0.45, 0.7, 1, 1.5}, {}};
+  Options o = fixed_model(0.5, 0.1, gap);
+  o.initial_samples = 1;
+  Optimizer opt(Box::unit(1),
+                {prior("exact", truth), prior("off", [&](double x) { return truth(x) + 0.3 * std::sin(97 * x); }),
+                 prior("wrong", [](double x) { return -std::sin(6 * x); })},
+                o);
+  Rng rng(3);
+  for (int t = 0; t < 25; ++t) {
+    const double x = rng.uniform();
+    opt.tell(Vector::Constant(1, x), truth(x));
+  }
+  const Suggestion s = opt.ask();
+  ASSERT_EQ(s.gap_stds.size(), 3u);
+  EXPECT_LT(s.gap_stds[0], 0.03);
+  EXPECT_GT(s.gap_stds[1], 0.1);
+  EXPECT_GT(s.gap_stds[2], s.gap_stds[1]);
+  EXPECT_GT(s.log_likelihoods[0], s.log_likelihoods[1]);
+  EXPECT_GT(s.log_likelihoods[1], s.log_likelihoods[2]);
+  EXPECT_EQ(s.prior, 0);
+  double sum = 0;
+  const std::vector<double>& w = opt.gap_log_weights(0);
+  for (int k = 0; k < static_cast<int>(gap.size()); ++k) {
+    const gp::GaussianProcess& m = opt.model(0, k);
+    const gp::Prediction p = m.predict(s.x, truth(s.x[0]));
+    sum += std::exp(w[static_cast<std::size_t>(k)]) *
+           acquisition::expected_improvement(p.mean, std::sqrt(p.variance), m.best_reward());
+  }
+  EXPECT_NEAR(s.acquisition, std::log(sum), 1e-9 * std::abs(std::log(sum)));
 }
 
 // With an exact gap prior the optimiser is the paper's model (one GP per prior); with a gap prior

@@ -35,11 +35,60 @@ TEST(BoxSearch, FindsTheEiMaximumOfA1dGpAndRespectsBounds) {
     best_grid =
         std::max(best_grid, acquisition::log_expected_improvement(p.mean, std::sqrt(p.variance), gp.best_reward()));
   }
-  BoxSearchResult r = maximize_box({&gp}, {prior}, space, {{0}, {0}}, {}, {}, 7, 1);
+  BoxSearchResult r = maximize_box(single_models({&gp}), {prior}, space, {{0}, {0}}, {}, {}, 7, 1);
   EXPECT_GE(r.u[0], 0.0);
   EXPECT_LE(r.u[0], 1.0);
   EXPECT_NEAR(r.best.acquisition, best_grid, 1e-4 * std::abs(best_grid));
   EXPECT_EQ(r.best.prior, 0);
+}
+
+// A prior's model as a mixture over gap values (bo::GapPrior): the box search maximises
+// log sum_k w_k EI_k, found to a fine grid's accuracy in 1-D, by both strategies; UCB refuses a
+// mixture.
+TEST(BoxSearch, MixtureOverGapValuesIsLogSumOfWeightedEi) {
+  auto prior = std::make_shared<prior::FunctionPrior>("slope", [](const Vector& x) { return 0.3 * x[0]; });
+  gp::Kernel k(gp::KernelType::kSquaredExponentialArd, 1);
+  k.set_log_params((Vector(2) << std::log(0.15), 0.0).finished());
+  const Box space(Vector::Constant(1, -2.0), Vector::Constant(1, 2.0));
+  const std::vector<double> gaps{0.0, 0.4, 1.0};
+  std::vector<gp::GaussianProcess> gps;
+  for (double g : gaps) gps.emplace_back(k, 1e-5, gp::PriorScaling{}, g * g);
+  for (double u : {0.1, 0.35, 0.6, 0.9}) {
+    const Vector uu = Vector::Constant(1, u);
+    for (auto& g : gps) g.add(uu, std::sin(3 * space.from_unit(uu)[0]), (*prior)(space.from_unit(uu)));
+  }
+  PriorModel model;
+  for (const auto& g : gps) model.components.push_back(&g);
+  model.log_weights = {std::log(0.2), std::log(0.5), std::log(0.3)};
+  const auto mixture = [&](double u) {
+    const Vector uu = Vector::Constant(1, u);
+    double sum = 0;
+    for (std::size_t c = 0; c < gps.size(); ++c) {
+      const gp::Prediction p = gps[c].predict(uu, (*prior)(space.from_unit(uu)));
+      sum += std::exp(model.log_weights[c]) *
+             acquisition::expected_improvement(p.mean, std::sqrt(p.variance), gps[c].best_reward());
+    }
+    return std::log(sum);
+  };
+  double best_grid = -INFINITY;
+  for (int i = 0; i <= 20000; ++i) best_grid = std::max(best_grid, mixture(i / 20000.0));
+  const BoxSearchResult r = maximize_box({model}, {prior}, space, {{0}, {-0.7}}, {}, {}, 7, 1);
+  EXPECT_NEAR(r.best.acquisition, mixture(r.u[0]), 1e-9 * std::abs(best_grid));
+  EXPECT_NEAR(r.best.acquisition, best_grid, 1e-4 * std::abs(best_grid));
+  EXPECT_NEAR(r.best.score, r.best.acquisition - 0.7, 1e-12);
+  BoxSearchOptions random;
+  random.strategy = BoxStrategy::kRandomCandidates;
+  for (int threads : {1, 2}) {
+    const BoxSearchResult q = maximize_box({model}, {prior}, space, {{0}, {0}}, {}, random, 3, threads);
+    EXPECT_NEAR(q.best.acquisition, mixture(q.u[0]), 1e-9 * std::abs(best_grid));
+    EXPECT_LE(q.best.acquisition, best_grid + 1e-9 * std::abs(best_grid));
+  }
+  acquisition::AcquisitionSpec ucb;
+  ucb.kind = acquisition::AcquisitionKind::kUcb;
+  EXPECT_THROW(maximize_box({model}, {prior}, space, {{0}, {0}}, ucb, {}, 7, 1), InputError);
+  PriorModel bad = model;
+  bad.log_weights.pop_back();
+  EXPECT_THROW(maximize_box({bad}, {prior}, space, {{0}, {0}}, {}, {}, 7, 1), InputError);
 }
 
 TEST(BoxSearch, PicksThePriorWithTheBestWeightedScore) {
@@ -51,9 +100,9 @@ TEST(BoxSearch, PicksThePriorWithTheBestWeightedScore) {
   b.add(x, 1.0, 0.0);
   Box space = Box::unit(2);
   // Same models: the weight alone decides.
-  BoxSearchResult r = maximize_box({&a, &b}, {zero, zero}, space, {{0, 1}, {-5.0, -1.0}}, {}, {}, 1, 2);
+  BoxSearchResult r = maximize_box(single_models({&a, &b}), {zero, zero}, space, {{0, 1}, {-5.0, -1.0}}, {}, {}, 1, 2);
   EXPECT_EQ(r.best.prior, 1);
-  BoxSearchResult again = maximize_box({&a, &b}, {zero, zero}, space, {{0, 1}, {-5.0, -1.0}}, {}, {}, 1, 1);
+  BoxSearchResult again = maximize_box(single_models({&a, &b}), {zero, zero}, space, {{0, 1}, {-5.0, -1.0}}, {}, {}, 1, 1);
   EXPECT_EQ(again.u, r.u);
 }
 
@@ -71,15 +120,15 @@ TEST(BoxSearch, RandomCandidatesAreSeededAndScoreTheirBest) {
   o.strategy = BoxStrategy::kRandomCandidates;
   o.random_candidates = 300;
   const Box space = Box::unit(3);
-  const BoxSearchResult a = maximize_box({&gp}, {prior}, space, {{0}, {0}}, {}, o, 11, 1);
-  const BoxSearchResult b = maximize_box({&gp}, {prior}, space, {{0}, {0}}, {}, o, 11, 2);
+  const BoxSearchResult a = maximize_box(single_models({&gp}), {prior}, space, {{0}, {0}}, {}, o, 11, 1);
+  const BoxSearchResult b = maximize_box(single_models({&gp}), {prior}, space, {{0}, {0}}, {}, o, 11, 2);
   EXPECT_EQ(a.u, b.u);
-  EXPECT_NE(maximize_box({&gp}, {prior}, space, {{0}, {0}}, {}, o, 12, 1).u, a.u);
+  EXPECT_NE(maximize_box(single_models({&gp}), {prior}, space, {{0}, {0}}, {}, o, 12, 1).u, a.u);
   EXPECT_TRUE((a.u.array() >= 0).all() && (a.u.array() <= 1).all());
   const gp::Prediction p = gp.predict(a.u, 0.0);
   EXPECT_NEAR(a.best.acquisition, acquisition::log_expected_improvement(p.mean, std::sqrt(p.variance), 1.0), 1e-12);
   // It cannot beat the exact search, and the exact one finds more than a few random points.
-  const BoxSearchResult exact = maximize_box({&gp}, {prior}, space, {{0}, {0}}, {}, {}, 11, 1);
+  const BoxSearchResult exact = maximize_box(single_models({&gp}), {prior}, space, {{0}, {0}}, {}, {}, 11, 1);
   EXPECT_GE(exact.best.acquisition, a.best.acquisition - 1e-12);
   // Local candidates sit around the best observation: with a prior that is poor everywhere
   // else, EI is highest next to it, and one uniform point cannot compete with 200 local ones.
@@ -90,13 +139,13 @@ TEST(BoxSearch, RandomCandidatesAreSeededAndScoreTheirBest) {
   o.random_candidates = 1;
   o.local_candidates = 200;
   o.local_scale = 0.01;
-  const BoxSearchResult local = maximize_box({&g2}, {bowl}, space, {{0}, {0}}, {}, o, 11, 1);
+  const BoxSearchResult local = maximize_box(single_models({&g2}), {bowl}, space, {{0}, {0}}, {}, o, 11, 1);
   EXPECT_LT((local.u - best).cwiseAbs().maxCoeff(), 0.06);
   EXPECT_EQ(parse_box_strategy("random"), BoxStrategy::kRandomCandidates);
   EXPECT_EQ(to_string(parse_box_strategy("direct-bobyqa")), "direct-bobyqa");
   EXPECT_THROW(parse_box_strategy("cmaes"), InputError);
   o.local_scale = 0;
-  EXPECT_THROW(maximize_box({&gp}, {prior}, space, {{0}, {0}}, {}, o, 11, 1), InputError);
+  EXPECT_THROW(maximize_box(single_models({&gp}), {prior}, space, {{0}, {0}}, {}, o, 11, 1), InputError);
 }
 
 namespace {
@@ -152,12 +201,12 @@ TEST(BoxSearch, APriorsExceptionNanAndAStopComeOut) {
       auto plain = std::make_shared<CountingPrior>([](const Vector& x) { return -x.squaredNorm(); });
       TwoDProblem p(*plain);
       seen = 0;
-      EXPECT_THROW(maximize_box({&p.gp, &p.gp}, {plain, failing}, p.space, {{0, 1}, {0, 0}}, {}, o, 3, threads), Lost)
+      EXPECT_THROW(maximize_box(single_models({&p.gp, &p.gp}), {plain, failing}, p.space, {{0, 1}, {0, 0}}, {}, o, 3, threads), Lost)
           << to_string(strategy) << ", " << threads << " threads";
       // A NaN: refused, naming the prior and the point.
       auto holey = std::make_shared<CountingPrior>([](const Vector& x) { return x[0] > 0.7 ? NAN : -x.squaredNorm(); });
       try {
-        maximize_box({&p.gp, &p.gp}, {plain, holey}, p.space, {{0, 1}, {0, 0}}, {}, o, 3, threads);
+        maximize_box(single_models({&p.gp, &p.gp}), {plain, holey}, p.space, {{0, 1}, {0, 0}}, {}, o, 3, threads);
         ADD_FAILURE() << "a NaN was taken for a value";
       } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("prior 'counting' gave nan at x = (0."), std::string::npos) << e.what();
@@ -172,7 +221,7 @@ TEST(BoxSearch, APriorsExceptionNanAndAStopComeOut) {
         return -x.squaredNorm();
       });
       StopScope scope(&stop);
-      EXPECT_THROW(maximize_box({&p.gp}, {stopping}, p.space, {{0}, {0}}, {}, o, 3, threads), Interrupted);
+      EXPECT_THROW(maximize_box(single_models({&p.gp}), {stopping}, p.space, {{0}, {0}}, {}, o, 3, threads), Interrupted);
       EXPECT_EQ(stopping->calls, 1);
     }
 }
@@ -184,8 +233,8 @@ TEST(BoxSearch, ThePriorIsEvaluatedInBatches) {
   auto function =
       std::make_shared<prior::FunctionPrior>("f", [](const Vector& x) { return -(x.array() - 0.6).square().sum(); });
   TwoDProblem p(*function);
-  const BoxSearchResult batched = maximize_box({&p.gp}, {counting}, p.space, {{0}, {0}}, {}, {}, 9, 1);
-  const BoxSearchResult plain = maximize_box({&p.gp}, {function}, p.space, {{0}, {0}}, {}, {}, 9, 1);
+  const BoxSearchResult batched = maximize_box(single_models({&p.gp}), {counting}, p.space, {{0}, {0}}, {}, {}, 9, 1);
+  const BoxSearchResult plain = maximize_box(single_models({&p.gp}), {function}, p.space, {{0}, {0}}, {}, {}, 9, 1);
   EXPECT_EQ(batched.u, plain.u);
   EXPECT_EQ(batched.best.acquisition, plain.best.acquisition);
   // 1000 DIRECT evaluations and 6 BOBYQA searches of up to 200: NLopt called a prior per point.

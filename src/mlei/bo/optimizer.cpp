@@ -125,8 +125,6 @@ Optimizer::Optimizer(Box space, std::vector<prior::PriorPtr> priors, Options opt
           "BO: selection 'average' (model averaging) needs a finite candidate set");
   require(options_.selection != acquisition::PriorSelection::kCombine,
           "BO: selection 'combine' (prior combination) needs a finite candidate set");
-  require(options_.gap.is_exact(), "BO: the gap prior is integrated over finite candidate sets only so far; a "
-                                   "continuous search needs gap = exact");
   // A continuous prior's value at x is about the policy x itself: there is no other policy there.
   for (double s : options_.policy_spread)
     require(s == 0, "BO: policy_spread is for finite candidate sets whose priors hold their own policies");
@@ -266,13 +264,6 @@ const gp::GaussianProcess& Optimizer::model(int p, int k) const {
           "BO: model(" + std::to_string(p) + ", " + std::to_string(k) + ") is not one of the " +
               std::to_string(priors_.size()) + " priors x " + std::to_string(components_) + " gap values");
   return gps_[gp_index(static_cast<std::size_t>(p), static_cast<std::size_t>(k))];
-}
-
-std::vector<const gp::GaussianProcess*> Optimizer::model_pointers() const {
-  require(components_ == 1, "BO: a prior's model is a mixture over its gaps here");
-  std::vector<const gp::GaussianProcess*> out;
-  for (const auto& g : gps_) out.push_back(&g);
-  return out;
 }
 
 std::vector<search::PriorModel> Optimizer::prior_models() const {
@@ -545,7 +536,7 @@ Suggestion Optimizer::search_step() {
       s.x = candidate_x_.col(r.candidate);
     } else {
       std::uint64_t seed = derive_seed(options_.seed, {kSearch, static_cast<std::uint64_t>(observations())});
-      search::BoxSearchResult b = search::maximize_box(model_pointers(), priors_, space_, choice, options_.acquisition,
+      search::BoxSearchResult b = search::maximize_box(prior_models(), priors_, space_, choice, options_.acquisition,
                                                        options_.box_search, seed, options_.threads);
       r = b.best;
       s.x = space_.from_unit(b.u).cwiseMax(space_.lower()).cwiseMin(space_.upper());

@@ -243,7 +243,6 @@ class Optimizer {
   Suggestion search_step();
   void withdraw(const Suggestion& s);
   void set_signal_std(std::size_t prior, double signal_std);
-  std::vector<const gp::GaussianProcess*> model_pointers() const;  // one GP per prior (an exact gap)
   std::vector<search::PriorModel> prior_models() const;             // every prior's mixture over its gaps
   /// After the fit: every prior's log-likelihood (marginal over its gap) and its group's, and the
   /// gaps' posteriors, into the suggestion and gap_log_weights_. Returns the groups' log marginals.

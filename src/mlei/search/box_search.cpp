@@ -3,8 +3,10 @@
 #include <cmath>
 #include <limits>
 
+#include "mlei/acquisition/expected_improvement.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/core/interrupt.hpp"
+#include "mlei/core/log_sum_exp.hpp"
 #include "mlei/core/parallel.hpp"
 #include "mlei/core/random.hpp"
 #include "mlei/search/direct.hpp"
@@ -19,9 +21,26 @@ constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 // finite values.
 constexpr double kFloor = -1e300;
 
+// The acquisition of a prior's model at one unit-cube point u whose prior value is v: its GP's, or
+// with a mixture over gap values log sum_k w_k EI_k (EI only).
+double model_acquisition(const PriorModel& model, const acquisition::AcquisitionSpec& acq, const Vector& u, double v) {
+  if (model.components.size() == 1) {
+    const gp::GaussianProcess& gp = model.data();
+    const gp::Prediction pr = gp.predict(u, v);
+    return acquisition::acquisition_value(acq, pr.mean, std::sqrt(pr.variance), gp.best_reward());
+  }
+  std::vector<double> terms(model.components.size());
+  for (std::size_t k = 0; k < terms.size(); ++k) {
+    const gp::Prediction pr = model.components[k]->predict(u, v);
+    terms[k] = model.log_weights[k] + acquisition::log_expected_improvement(pr.mean, std::sqrt(pr.variance),
+                                                                             model.data().best_reward(), acq.ei_jitter);
+  }
+  return log_sum_exp(terms);
+}
+
 // The acquisition of one prior at unit-cube points, its prior evaluated a batch at a time.
 struct Acquisition {
-  const gp::GaussianProcess* gp;
+  const PriorModel* model;
   const prior::Prior* prior;
   const Box* space;
   const acquisition::AcquisitionSpec* acq;
@@ -44,8 +63,7 @@ struct Acquisition {
     Vector out(U.cols());
     for (Eigen::Index i = 0; i < U.cols(); ++i) {
       // One point at a time, as NLopt asked for them: the same arithmetic, so the same maximiser.
-      const gp::Prediction pr = gp->predict(U.col(i), pv[i]);
-      out[i] = acquisition::acquisition_value(*acq, pr.mean, std::sqrt(pr.variance), gp->best_reward());
+      out[i] = model_acquisition(*model, *acq, U.col(i), pv[i]);
     }
     return out;
   }
@@ -64,10 +82,11 @@ struct BestPoint {
   }
 };
 
-BoxSearchResult search_one(const gp::GaussianProcess& gp, const prior::Prior& prior, const Box& space,
+BoxSearchResult search_one(const PriorModel& model, const prior::Prior& prior, const Box& space,
                            const acquisition::AcquisitionSpec& acq, const BoxSearchOptions& o, Rng& rng) {
+  const gp::GaussianProcess& gp = model.data();
   const int d = gp.dim();
-  const Acquisition a{&gp, &prior, &space, &acq};
+  const Acquisition a{&model, &prior, &space, &acq};
   BestPoint best;
   // DIRECT-L (NLopt's, batched: search/direct.hpp) minimises minus the acquisition.
   DirectOptions direct;
@@ -99,13 +118,13 @@ BoxSearchResult search_one(const gp::GaussianProcess& gp, const prior::Prior& pr
 }
 
 // The best of one shared set of random points, for every prior of the choice.
-BoxSearchResult random_search(const std::vector<const gp::GaussianProcess*>& gps,
-                              const std::vector<prior::PriorPtr>& priors, const Box& space,
-                              const acquisition::PriorChoice& choice, const acquisition::AcquisitionSpec& acq,
-                              const BoxSearchOptions& o, std::uint64_t seed, int threads) {
+BoxSearchResult random_search(const std::vector<PriorModel>& models, const std::vector<prior::PriorPtr>& priors,
+                              const Box& space, const acquisition::PriorChoice& choice,
+                              const acquisition::AcquisitionSpec& acq, const BoxSearchOptions& o, std::uint64_t seed,
+                              int threads) {
   const int d = space.dim();
   Rng rng(seed, {stream_tag("rand")});
-  const gp::GaussianProcess& any = *gps[static_cast<std::size_t>(choice.priors.front())];
+  const gp::GaussianProcess& any = models[static_cast<std::size_t>(choice.priors.front())].data();
   const int local = any.size() > 0 ? o.local_candidates : 0;
   const int count = o.random_candidates + local;
   Matrix U(d, count), X(d, count);
@@ -125,20 +144,32 @@ BoxSearchResult random_search(const std::vector<const gp::GaussianProcess*>& gps
   std::vector<BoxSearchResult> results(m);
   parallel_for(m, threads, [&](std::size_t c) {
     const auto p = static_cast<std::size_t>(choice.priors[c]);
-    const gp::GaussianProcess& gp = *gps[p];
+    const PriorModel& model = models[p];
     Vector prior_values = priors[p]->evaluate(X);
     require(prior_values.size() == X.cols(), "prior '" + priors[p]->name() + "' gave " +
                                                  std::to_string(prior_values.size()) + " values for " +
                                                  std::to_string(X.cols()) + " points");
     prior::require_finite_values(*priors[p], X, prior_values, "in the box search");
-    Vector mean, variance;
-    gp.predict(U, prior_values, mean, variance);
+    // Every point's acquisition under each of the model's GPs (one batch prediction each), then
+    // their mixture: the one GP's acquisition, or log sum_k w_k EI_k.
+    const std::size_t K = model.components.size();
+    std::vector<Vector> mean(K), variance(K);
+    for (std::size_t k = 0; k < K; ++k) model.components[k]->predict(U, prior_values, mean[k], variance[k]);
+    const double best_reward = model.data().best_reward();
     BoxSearchResult& r = results[c];
     r.best.prior = choice.priors[c];
     r.best.acquisition = kNegInf;
+    std::vector<double> terms(K);
     for (int i = 0; i < count; ++i) {
-      const double sigma = std::sqrt(variance[i]);
-      const double v = acquisition::acquisition_value(acq, mean[i], sigma, gp.best_reward());
+      double v;
+      if (K == 1) {
+        v = acquisition::acquisition_value(acq, mean[0][i], std::sqrt(variance[0][i]), best_reward);
+      } else {
+        for (std::size_t k = 0; k < K; ++k)
+          terms[k] = model.log_weights[k] + acquisition::log_expected_improvement(
+                                                mean[k][i], std::sqrt(variance[k][i]), best_reward, acq.ei_jitter);
+        v = log_sum_exp(terms);
+      }
       if (v > r.best.acquisition || r.u.size() == 0) {
         r.best.acquisition = v;
         r.u = U.col(i);
@@ -164,28 +195,34 @@ std::string to_string(BoxStrategy strategy) {
   return strategy == BoxStrategy::kDirectBobyqa ? "direct-bobyqa" : "random";
 }
 
-BoxSearchResult maximize_box(const std::vector<const gp::GaussianProcess*>& gps,
-                             const std::vector<prior::PriorPtr>& priors, const Box& space,
-                             const acquisition::PriorChoice& choice, const acquisition::AcquisitionSpec& acq,
-                             const BoxSearchOptions& options, std::uint64_t seed, int threads) {
-  require(priors.size() == gps.size(), "box search: one prior per GP is needed");
+BoxSearchResult maximize_box(const std::vector<PriorModel>& models, const std::vector<prior::PriorPtr>& priors,
+                             const Box& space, const acquisition::PriorChoice& choice,
+                             const acquisition::AcquisitionSpec& acq, const BoxSearchOptions& options,
+                             std::uint64_t seed, int threads) {
+  require(priors.size() == models.size(), "box search: one prior per model is needed");
+  for (const PriorModel& m : models) {
+    require(!m.components.empty() && m.components.size() == m.log_weights.size(),
+            "box search: a prior's model needs one log weight per component");
+    require(m.components.size() == 1 || acq.kind == acquisition::AcquisitionKind::kEi,
+            "box search: a mixture over gap values is searched by EI only");
+  }
   for (const auto& p : priors) require(p != nullptr, "box search: a prior is null");
   require(!choice.priors.empty(), "box search: no prior to search");
   require(options.global_evaluations > 0 && options.local_evaluations > 0 && options.local_restarts >= 0 &&
               options.random_candidates > 0 && options.local_candidates >= 0 && options.local_scale > 0,
           "box search: evaluation budgets must be positive");
   for (int p : choice.priors)
-    require(p >= 0 && p < static_cast<int>(gps.size()), "box search: prior index out of range");
+    require(p >= 0 && p < static_cast<int>(models.size()), "box search: prior index out of range");
   if (options.strategy == BoxStrategy::kRandomCandidates)
-    return random_search(gps, priors, space, choice, acq, options, seed, threads);
+    return random_search(models, priors, space, choice, acq, options, seed, threads);
   const std::size_t m = choice.priors.size();
   std::vector<BoxSearchResult> results(m);
   parallel_for(m, threads, [&](std::size_t c) {
     int p = choice.priors[c];
-    require(p >= 0 && p < static_cast<int>(gps.size()), "box search: prior index out of range");
-    require(gps[p]->dim() == space.dim(), "box search: GP and space dimensions differ");
+    const PriorModel& model = models[static_cast<std::size_t>(p)];
+    require(model.data().dim() == space.dim(), "box search: GP and space dimensions differ");
     Rng rng(seed, {static_cast<std::uint64_t>(p)});
-    results[c] = search_one(*gps[p], *priors[static_cast<std::size_t>(p)], space, acq, options, rng);
+    results[c] = search_one(model, *priors[static_cast<std::size_t>(p)], space, acq, options, rng);
     results[c].best.prior = p;
     results[c].best.score = choice.log_weights[c] + results[c].best.acquisition;
   });

@@ -20,6 +20,7 @@
 #include "mlei/core/box.hpp"
 #include "mlei/gp/gaussian_process.hpp"
 #include "mlei/prior/prior.hpp"
+#include "mlei/search/prior_model.hpp"
 #include "mlei/search/search_result.hpp"
 
 namespace mlei::search {
@@ -57,10 +58,12 @@ struct BoxSearchResult {
   Vector u;  ///< the maximiser in the unit cube
 };
 
-/// gps[p] is the GP of priors[p]; `space` maps unit-cube points to the priors' coordinates.
-BoxSearchResult maximize_box(const std::vector<const gp::GaussianProcess*>& gps,
-                             const std::vector<prior::PriorPtr>& priors, const Box& space,
-                             const acquisition::PriorChoice& choice, const acquisition::AcquisitionSpec& acq,
-                             const BoxSearchOptions& options, std::uint64_t seed, int threads);
+/// models[p] is the model of priors[p]: one GP, or a mixture of GPs over gap values (bo::GapPrior),
+/// whose acquisition is log sum_k w_k EI_k (EI only); `space` maps unit-cube points to the priors'
+/// coordinates.
+BoxSearchResult maximize_box(const std::vector<PriorModel>& models, const std::vector<prior::PriorPtr>& priors,
+                             const Box& space, const acquisition::PriorChoice& choice,
+                             const acquisition::AcquisitionSpec& acq, const BoxSearchOptions& options,
+                             std::uint64_t seed, int threads);
 
 }  // namespace mlei::search
