@@ -227,6 +227,15 @@ def test_the_gap_prior_learns_each_priors_gap_from_the_trials():
     opt.tell(s.x, float(np.interp(s.x[0], cells, truth)))
     trace = opt.trace
     assert {"gap_0", "gap_1"} <= set(trace.columns) and np.isnan(trace.gap_0.iloc[0])
+    # Over the box (no candidates), the same learned gaps: the continuous search maximises the
+    # mixture's EI.
+    box = mlei.Optimizer([(0, 1)], [lambda X: np.sin(6 * X[:, 0]), lambda X: -np.sin(6 * X[:, 0])], initial_samples=1,
+                         reward_unit="absolute", fit_hyperparameters=False, initial_length_scale=0.5,
+                         initial_signal_std=0.1, gap_stds=[0, 0.1, 0.3, 1], seed=2)
+    for x in rng.uniform(0, 1, 12):
+        box.tell([x], float(np.sin(6 * x)))
+    b = box.ask()
+    assert b.gap_stds[0] < 0.05 and b.gap_stds[1] > 0.3 and b.prior == 0
     with pytest.raises(ValueError, match="gap values must be increasing"):
         mlei.Optimizer([(0, 1)], [0.0], candidates=cells[:, None], gap_stds=[0.5, 0.1])
     with pytest.raises(ValueError, match="weights for 2 values"):
