@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "mlei/bo/gap_prior.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/io/map_file.hpp"
 #include "mlei/session/client.hpp"
@@ -284,9 +285,21 @@ TEST(Session, BoOptionsFromItsConfigurationAreKeptAndChecked) {
     session::Session s = session::Session::create(dir / "s", config);
     expected = run_to(s, 4);
   }
-  EXPECT_EQ(json::parse(test::read_text(dir / "s" / "session.json")).at("bo"), config.bo);
+  // Over maps the learned gap prior is the default, written into the configuration with the rest.
+  json written = config.bo;
+  written["gap_stds"] = bo::GapPrior::learned().stds;
+  EXPECT_EQ(json::parse(test::read_text(dir / "s" / "session.json")).at("bo"), written);
   session::Session resumed = session::Session::resume(dir / "s");
   EXPECT_EQ(call(resumed, {{"op", "status"}}).at("trace"), expected);
+  // A gap prior given, or UCB (which has none), is kept as it is.
+  config.selection = "fixed";  // UCB runs one prior
+  for (const json& given : {json{{"gap_stds", {0}}}, json{{"acquisition", "ucb"}}}) {
+    config.bo = given;
+    const fs::path other = dir / ("kept" + std::to_string(given.size()) + given.begin().key());
+    { session::Session s = session::Session::create(other, config); }
+    EXPECT_EQ(json::parse(test::read_text(other / "session.json")).at("bo"), given);
+  }
+  config.selection = "mlei";
   config.bo = {{"likelihood_groups", {0}}};  // one group for two maps
   EXPECT_THROW(session::Session::create(dir / "bad", config), InputError);
   config.bo = {{"warm_strat", true}};

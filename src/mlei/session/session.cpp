@@ -73,6 +73,22 @@ io::ArchiveImportOptions import_from_json(const json& j) {
 
 // `hashes`: the FNV-1a of each map file, then of the centroids file if any, as read when the
 // session was built.
+// A session over maps (simulated priors meeting a robot) learns each prior's gap to the robot
+// (bo::GapPrior::learned(), docs/trust.md) unless its BO options give a gap prior, or an
+// acquisition the gap does not apply to (UCB, the prior combination). Written into the session's
+// configuration when it starts, so a resume uses what the session started with, whatever the
+// default of the mlei that resumes it.
+void apply_default_gap(SessionConfig& c) {
+  if (c.maps.empty() || c.bo.contains("gap_stds") || c.bo.contains("gap_weights")) return;
+  const auto named = [&](const char* key, const std::string& fallback) {
+    return c.bo.contains(key) && c.bo.at(key).is_string() ? c.bo.at(key).get<std::string>() : fallback;
+  };
+  if (named("acquisition", "ei") != "ei" || named("selection", c.selection) == "combine") return;
+  const bo::GapPrior learned = bo::GapPrior::learned();
+  c.bo["gap_stds"] = learned.stds;
+  if (!learned.weights.empty()) c.bo["gap_weights"] = learned.weights;
+}
+
 json config_json(const SessionConfig& c, const std::vector<std::uint64_t>& hashes) {
   json maps = json::array();
   for (std::size_t k = 0; k < c.maps.size(); ++k) maps.push_back({{"path", c.maps[k].string()}, {"fnv1a", hashes[k]}});
@@ -424,6 +440,7 @@ Session Session::create(const std::filesystem::path& dir, const SessionConfig& c
   auto state = std::make_unique<State>();
   state->dir = dir;
   state->config = config;
+  apply_default_gap(state->config);
   for (auto& m : state->config.maps) m = std::filesystem::absolute(m);
   if (!state->config.centroids.empty()) state->config.centroids = std::filesystem::absolute(state->config.centroids);
   state->build();  // before the folder exists: bad maps or options leave nothing behind

@@ -46,7 +46,9 @@ struct SessionConfig {
   std::string kernel = "se";
   std::uint64_t seed = 1;
   /// Any other bo::Options fields, as bo::options_from_json reads them (e.g. {"likelihood_groups":
-  /// [0, 0, 1], "warm_start": true}); applied after the fields above, so its keys win.
+  /// [0, 0, 1], "warm_start": true}); applied after the fields above, so its keys win. Over maps,
+  /// without gap_stds / gap_weights here (and with EI, not the prior combination), create() adds
+  /// the learned gap prior (bo::GapPrior::learned()) to the configuration it writes.
   nlohmann::json bo = nlohmann::json::object();
 
   /// Throws InputError naming the first bad field.
