@@ -139,6 +139,12 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
   // mlei-max: the same 49 priors as mlei, each its own (the maximum over the situations).
   const std::string max_line = journal_of("mlei-max").substr(0, journal_of("mlei-max").find('\n'));
   EXPECT_EQ(nlohmann::json::parse(max_line).at("predictions").size(), 49u);
+  const auto bo_of = [&](const fs::path& sessions, const std::string& variant) {
+    return nlohmann::json::parse(test::read_text(sessions / "default" / one.runs.back().condition / variant /
+                                                 "replicate-0" / "bo.json"));
+  };
+  EXPECT_FALSE(bo_of(dir / "sessions_others", "mlei-max").at("policy_mixture").get<bool>());
+  EXPECT_TRUE(bo_of(dir / "sessions1", "mlei").at("policy_mixture").get<bool>());
   for (const auto& r : other.runs)
     for (std::size_t t = 0; t < r.trials.size(); ++t)
       EXPECT_EQ(std::isnan(r.trials[t].gap), (r.variant != "mlei-learned" && r.variant != "mlei-max") || t == 0)

@@ -523,7 +523,7 @@ Suggestion Optimizer::search_step() {
             if (!options_.policy_groups.empty() && options_.policy_mixture)
               return candidates_->maximize_average(prior_models(), choice, options_.acquisition, offered,
                                                    options_.threads, options_.policy_groups, false);
-            return candidates_->maximize(prior_models(), choice, options_.acquisition, offered, options_.threads);
+            [[fallthrough]];
           default:
             return candidates_->maximize(prior_models(), choice, options_.acquisition, offered, options_.threads);
         }

@@ -508,7 +508,8 @@ void write_reality_gap(const RealityGapResults& results, const RealityGapOptions
                 {"group_pooling", acquisition::to_string(o.group_pooling)},
                 {"prior_scale_std", o.prior_scaling.scale_std},
                 {"prior_offset_std", o.prior_scaling.offset_std},
-                {"bo", session_bo(o, find_variant(reality_variants(), "mlei", "reality gap"), 0, {})},  // less the per-map spreads
+                // mlei's, less the per-map spreads
+                {"bo", session_bo(o, find_variant(reality_variants(), "mlei", "reality gap"), 0, {})},
                 {"seconds", results.seconds}};
   // The tests of the only reality, or those of the realities pooled: what a figure annotates.
   setup["tests"] = tests_of(results.pooled.empty() ? results.comparisons.front() : results.pooled);

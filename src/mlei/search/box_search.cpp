@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "mlei/acquisition/expected_improvement.hpp"
 #include "mlei/core/error.hpp"
@@ -21,19 +22,21 @@ constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 // finite values.
 constexpr double kFloor = -1e300;
 
-// The acquisition of a prior's model at one unit-cube point u whose prior value is v: its GP's, or
-// with a mixture over gap values log sum_k w_k EI_k (EI only).
-double model_acquisition(const PriorModel& model, const acquisition::AcquisitionSpec& acq, const Vector& u, double v) {
+// A prior's acquisition at one point from its components' predictions, predicted(k) = (mean,
+// variance) of component k: its GP's acquisition, or with a mixture over gap values
+// log sum_k w_k EI_k (EI only).
+template <class Predicted>
+double mixture_acquisition(const PriorModel& model, const acquisition::AcquisitionSpec& acq, Predicted predicted) {
+  const double best = model.data().best_reward();
   if (model.components.size() == 1) {
-    const gp::GaussianProcess& gp = model.data();
-    const gp::Prediction pr = gp.predict(u, v);
-    return acquisition::acquisition_value(acq, pr.mean, std::sqrt(pr.variance), gp.best_reward());
+    const auto [mean, variance] = predicted(0);
+    return acquisition::acquisition_value(acq, mean, std::sqrt(variance), best);
   }
   std::vector<double> terms(model.components.size());
   for (std::size_t k = 0; k < terms.size(); ++k) {
-    const gp::Prediction pr = model.components[k]->predict(u, v);
-    terms[k] = model.log_weights[k] + acquisition::log_expected_improvement(pr.mean, std::sqrt(pr.variance),
-                                                                             model.data().best_reward(), acq.ei_jitter);
+    const auto [mean, variance] = predicted(k);
+    terms[k] = model.log_weights[k] +
+               acquisition::log_expected_improvement(mean, std::sqrt(variance), best, acq.ei_jitter);
   }
   return log_sum_exp(terms);
 }
@@ -63,7 +66,10 @@ struct Acquisition {
     Vector out(U.cols());
     for (Eigen::Index i = 0; i < U.cols(); ++i) {
       // One point at a time, as NLopt asked for them: the same arithmetic, so the same maximiser.
-      out[i] = model_acquisition(*model, *acq, U.col(i), pv[i]);
+      out[i] = mixture_acquisition(*model, *acq, [&](std::size_t k) {
+        const gp::Prediction pr = model->components[k]->predict(U.col(i), pv[i]);
+        return std::pair{pr.mean, pr.variance};
+      });
     }
     return out;
   }
@@ -155,21 +161,12 @@ BoxSearchResult random_search(const std::vector<PriorModel>& models, const std::
     const std::size_t K = model.components.size();
     std::vector<Vector> mean(K), variance(K);
     for (std::size_t k = 0; k < K; ++k) model.components[k]->predict(U, prior_values, mean[k], variance[k]);
-    const double best_reward = model.data().best_reward();
     BoxSearchResult& r = results[c];
     r.best.prior = choice.priors[c];
     r.best.acquisition = kNegInf;
-    std::vector<double> terms(K);
     for (int i = 0; i < count; ++i) {
-      double v;
-      if (K == 1) {
-        v = acquisition::acquisition_value(acq, mean[0][i], std::sqrt(variance[0][i]), best_reward);
-      } else {
-        for (std::size_t k = 0; k < K; ++k)
-          terms[k] = model.log_weights[k] + acquisition::log_expected_improvement(
-                                                mean[k][i], std::sqrt(variance[k][i]), best_reward, acq.ei_jitter);
-        v = log_sum_exp(terms);
-      }
+      const double v =
+          mixture_acquisition(model, acq, [&](std::size_t k) { return std::pair{mean[k][i], variance[k][i]}; });
       if (v > r.best.acquisition || r.u.size() == 0) {
         r.best.acquisition = v;
         r.u = U.col(i);

@@ -71,8 +71,6 @@ io::ArchiveImportOptions import_from_json(const json& j) {
   return o;
 }
 
-// `hashes`: the FNV-1a of each map file, then of the centroids file if any, as read when the
-// session was built.
 // A session over maps (simulated priors meeting a robot) learns each prior's gap to the robot
 // (bo::GapPrior::learned(), docs/trust.md) unless its BO options give a gap prior, or an
 // acquisition the gap does not apply to (UCB, the prior combination). Written into the session's
@@ -89,6 +87,8 @@ void apply_default_gap(SessionConfig& c) {
   if (!learned.weights.empty()) c.bo["gap_weights"] = learned.weights;
 }
 
+// `hashes`: the FNV-1a of each map file, then of the centroids file if any, as read when the
+// session was built.
 json config_json(const SessionConfig& c, const std::vector<std::uint64_t>& hashes) {
   json maps = json::array();
   for (std::size_t k = 0; k < c.maps.size(); ++k) maps.push_back({{"path", c.maps[k].string()}, {"fnv1a", hashes[k]}});
