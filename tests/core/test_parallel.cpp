@@ -1,6 +1,7 @@
 // parallel_for: every index once, whatever the thread count asked for, and nothing on stderr; a
 // stop request and a body's exception come through it. respell (core/error.hpp).
 #include <gtest/gtest.h>
+#include <tbb/task_group.h>
 
 #include <atomic>
 #include <chrono>
@@ -55,6 +56,41 @@ TEST(Parallel, AStopRequestReachesTheWorkersAndExceptionsComeOut) {
     EXPECT_NO_THROW(mlei::check_stop());
   }
   EXPECT_THROW(mlei::check_stop(), mlei::Interrupted);
+}
+
+// A body's own failure wins over a stop request raised at the same time, whichever TBB caught
+// first: with Ctrl-C in Python, the failure is the KeyboardInterrupt, and dropping it made the
+// interrupted call start over and run to its end.
+TEST(Parallel, AFailureComesOutRatherThanAStopRaisedMeanwhile) {
+  std::atomic<bool> stop{false};
+  mlei::StopScope scope(&stop);
+  for (int round = 0; round < 20; ++round) {
+    stop = false;
+    std::atomic<bool> stopped{false}, zero_ran{false};
+    try {
+      mlei::parallel_for(2, 2, [&](std::size_t i) {
+        if (i == 1) {
+          stop = true;
+          stopped = true;
+          mlei::check_stop();
+        }
+        zero_ran = true;
+        // Index 0 fails once the stop is out (and, when TBB runs both here, after index 1's
+        // exception has cancelled the loop): the order in which the two are caught that lost the
+        // failure. Bounded, for a TBB that runs index 0 alone first.
+        const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+        while (!(stopped && tbb::is_current_task_group_canceling()) && std::chrono::steady_clock::now() < give_up)
+          std::this_thread::yield();
+        throw mlei::InputError("index 0 failed");
+      });
+      ADD_FAILURE() << "nothing came out";
+    } catch (const mlei::InputError& e) {
+      EXPECT_STREQ(e.what(), "index 0 failed");
+    } catch (const mlei::Interrupted&) {
+      // Right when index 1's exception cancelled the loop before index 0 began.
+      if (zero_ran) ADD_FAILURE() << "round " << round << ": the stop came out and the failure was lost";
+    }
+  }
 }
 
 TEST(Errors, RespellReplacesWholeNamesOnly) {

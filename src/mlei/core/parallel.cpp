@@ -5,8 +5,11 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <exception>
+#include <mutex>
 #include <thread>
 
+#include "mlei/core/error.hpp"
 #include "mlei/core/interrupt.hpp"
 
 namespace mlei {
@@ -32,14 +35,34 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
   // The caller's stop request (core/interrupt.hpp) holds in the workers too: a body started after
   // it does not run, and the bodies' own checks see it.
   const std::atomic<bool>* stop = current_stop_flag();
+  // TBB rethrows the first exception it catches and drops the others. When a stop request and a
+  // real failure race (Ctrl-C, which Python turns into KeyboardInterrupt inside a prior running on
+  // the main thread while the workers see the stop flag), the failure must come out: it is the
+  // one that says what happened, and the stop's cause may exist nowhere else.
+  std::mutex failure_mutex;
+  std::exception_ptr failure;
+  std::size_t failure_index = n;
   tbb::task_arena arena(t);
-  arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
-      StopScope scope(stop);
-      check_stop();
-      body(i);
+  try {
+    arena.execute([&] {
+      tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+        StopScope scope(stop);
+        try {
+          check_stop();
+          body(i);
+        } catch (const Interrupted&) {
+          throw;
+        } catch (...) {
+          std::lock_guard lock(failure_mutex);
+          if (i < failure_index) failure = std::current_exception(), failure_index = i;
+          throw;
+        }
+      });
     });
-  });
+  } catch (...) {
+    if (failure) std::rethrow_exception(failure);
+    throw;
+  }
 }
 
 }  // namespace mlei
