@@ -235,3 +235,44 @@ def test_ctrl_c_stops_a_long_ask_at_once_and_leaves_the_optimiser_as_it_was(kind
     assert line[2] == ("300" if kind == "gp" else "400") and line[3] == "True"  # nothing told, the models as before
     print(f"Ctrl-C, {kind} prior, {threads} threads: stopped {latency:.3f} s after SIGINT")
     assert latency < 2.0  # 0.004-0.07 s measured on the loaded 2-core test machine; generous for a loaded CI
+
+
+SLOW_HANDLER = textwrap.dedent("""
+    import sys, time, numpy as np, mlei
+    def prior(X):
+        try:
+            time.sleep(0.02)  # Python code: on the main thread, this is where SIGINT is handled
+        except KeyboardInterrupt:
+            time.sleep(0.2)  # the KeyboardInterrupt reaches the C++ loop after the workers' stop
+            raise
+        return -((X - 0.6) ** 2).sum(axis=1)
+    opt = mlei.Optimizer([(0, 1)] * 2, [prior, prior], seed=1, threads=2, fit_hyperparameters=False,
+                         global_evaluations=20000)
+    for x in np.random.default_rng(3).random((20, 2)):
+        opt.tell(x, -float(((x - 0.3) ** 2).sum()))
+    print("asking", flush=True)
+    try:
+        opt.ask()
+        print("finished", flush=True)
+    except KeyboardInterrupt:
+        print("interrupted", opt.observations, flush=True)
+""")
+
+
+def test_ctrl_c_inside_a_python_prior_on_the_main_thread_wins_over_the_workers_stop(tmp_path):
+    # The race CI hit with two threads: Python raises KeyboardInterrupt inside the prior that the
+    # main thread runs while the worker sees the stop flag and throws first. The parallel loop
+    # used to let the worker's exception out; the KeyboardInterrupt was lost, the ask started
+    # over and finished. Here the handler's delay makes that order certain.
+    script = tmp_path / "child.py"
+    script.write_text(SLOW_HANDLER)
+    p = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, text=True, env=dict(os.environ))
+    try:
+        assert p.stdout.readline().strip() == "asking"
+        time.sleep(0.3)
+        p.send_signal(signal.SIGINT)
+        line = p.stdout.readline().split()
+        p.wait(timeout=120)
+    finally:
+        p.kill()
+    assert line == ["interrupted", "20"]
