@@ -114,7 +114,7 @@ TEST(ArmCli, EndToEndWithASmallBudget) {
 }
 
 // The paper protocol is the paper's code: sigma_f fixed at 1, warm starts, DIRECT-L + BOBYQA;
-// ours differs only where the README's arm table says why.
+// ours differs only where docs/arm-experiment.md says why.
 TEST(ArmProtocol, PresetsAndTheirRecord) {
   const bo::Options paper = arm_bo_options(Protocol::kPaper), ours = arm_bo_options(Protocol::kMlei);
   EXPECT_FALSE(paper.fit.fit_signal_variance);
@@ -161,10 +161,10 @@ TEST(ArmCli, BadUsageExitsWithTwo) {
 }
 
 // The exact trace of a short run, pinned: the results of the default build must be the same on
-// every CPU that runs it (README, "Results and machines"), so any change of arithmetic (compiler
+// every CPU that runs it (docs/reproducibility.md), so any change of arithmetic (compiler
 // flags, instruction set, the order of a sum) must show here. Only the builds with the fixed
 // instruction set promise that; a -march=native build skips it. A deliberate change of the
-// numbers updates the constant, and the README's tables with it.
+// numbers updates the constant, and the arm tables (README, docs/arm-experiment.md) with it.
 TEST(ArmExperiment, PinnedTraceOfTheReproducibleBuild) {
 #ifndef MLEI_PINNED_ARITHMETIC
   GTEST_SKIP() << "pinned for the default build (-march=x86-64-v3, no sanitizers); this one: -march="

@@ -38,7 +38,7 @@ bo::Options arm_bo_options(Protocol protocol) {
   o.fit.warm_start = true;
   o.reward_unit = bo::RewardUnit::kAbsolute;  // metres (a continuous search has no other unit)
   if (protocol == Protocol::kMlei) {
-    // Measured in the README's arm table: the exact EI maximiser keeps proposing new postures on
+    // Measured in docs/arm-experiment.md: the exact EI maximiser keeps proposing new postures on
     // the level set of a prior's optimum; the best of random points (uniform, and around the best
     // posture so far) does not, and the restarted fit keeps length scales from getting stuck.
     o.fit.restart_from_initial = true;

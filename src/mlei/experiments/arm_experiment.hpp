@@ -48,7 +48,7 @@ const std::vector<ArmVariant>& arm_variants();
 const ArmVariant& find_arm_variant(const std::string& name);
 
 /// The BO settings of a protocol on the arm: paper = the paper's code (sigma_f fixed at 1, warm
-/// starts, DIRECT-L + BOBYQA); mlei = see docs and the README's arm table.
+/// starts, DIRECT-L + BOBYQA); mlei = see docs/arm-experiment.md.
 bo::Options arm_bo_options(Protocol protocol);
 
 struct ArmExperimentOptions {
