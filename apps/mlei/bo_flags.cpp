@@ -14,4 +14,20 @@ void add_mlei_model_flags(CLI::App& cmd, bo::Options& options) {
       ->capture_default_str();
 }
 
+bo::GapPrior GapFlags::apply(const bo::GapPrior& preset) const {
+  if (stds) return bo::GapPrior{*stds, weights};
+  bo::GapPrior gap = preset;
+  if (!weights.empty()) gap.weights = weights;
+  return gap;
+}
+
+void add_gap_flags(CLI::App& cmd, GapFlags& flags, const std::string& what) {
+  cmd.add_option("--gap-stds", flags.stds,
+                 "The gap prior of every variant (bo::GapPrior, docs/trust.md): the values, in the models'\n"
+                 "unit, of " + what + ", integrated out (0: every prior exact; comma-separated)")
+      ->delimiter(',');
+  cmd.add_option("--gap-weights", flags.weights, "The gap values' prior probabilities (default: uniform)")
+      ->delimiter(',');
+}
+
 }  // namespace mlei::cli

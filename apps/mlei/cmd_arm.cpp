@@ -27,6 +27,7 @@ struct ArmArgs {
   std::optional<std::string> inner_search;
   std::optional<int> random_candidates, local_candidates;
   std::optional<double> local_scale;
+  GapFlags gap;
   bool no_plots = false, quiet = false;
 };
 
@@ -42,6 +43,7 @@ void run_arm(const ArmArgs& a) {
   o.bo.box_search.local_candidates = a.local_candidates.value_or(preset.box_search.local_candidates);
   o.bo.box_search.local_scale = a.local_scale.value_or(preset.box_search.local_scale);
   o.bo.kernel = gp::parse_kernel_type(a.kernel);
+  o.bo.gap = a.gap.apply(preset.gap);
   if (!a.quiet) o.progress = stderr_progress_bar();
   o.validate();
   std::filesystem::path out(a.out);
@@ -107,6 +109,7 @@ void add_arm_command(CLI::App& app) {
   cmd->add_option("--local-scale", a.local_scale,
                   "Standard deviation of those points in the unit cube of the joint angles (mlei: 0.02)");
   add_mlei_model_flags(*cmd, a.options.bo);
+  add_gap_flags(*cmd, a.gap, "each prior's gap to the arm that runs");
   cmd->add_option("--fit-sigma-f", a.fit_signal, "Fit the GP's signal variance too (true/false)");
   cmd->add_option("--warm-start", a.warm_start, "Start each hyper-parameter fit from the previous one (true/false)");
   cmd->add_option("--fit-restart", a.fit_restart,

@@ -29,9 +29,8 @@ struct AdaptArgs {
   std::optional<bool> fit_restart, fit_signal, pool_situations;
   std::optional<double> initial_length_scale, policy_spread;
   std::optional<std::string> signal_scale, reward_unit;
-  std::optional<std::vector<double>> gap_stds;
+  GapFlags gap;
   std::optional<std::string> group_pooling, priors;
-  std::vector<double> gap_weights;
   bool no_plots = false, quiet = false;
 };
 
@@ -51,11 +50,10 @@ void run_adapt(AdaptArgs a, bool variants_given) {
   o.bo.signal_scale = a.signal_scale ? bo::parse_signal_scale(*a.signal_scale) : preset.signal_scale;
   o.bo.reward_unit = a.reward_unit ? bo::parse_reward_unit(*a.reward_unit) : preset.reward_unit;
   o.bo.fit.restart_from_initial = a.fit_restart.value_or(preset.fit.restart_from_initial);
-  o.bo.gap = a.gap_stds ? bo::GapPrior{*a.gap_stds, a.gap_weights} : preset.gap;
+  o.bo.gap = a.gap.apply(preset.gap);
   o.bo.group_pooling = a.group_pooling ? acquisition::parse_group_pooling(*a.group_pooling) : preset.group_pooling;
   o.situations_predict_every_map =
       a.priors ? experiments::parse_adaptation_priors(*a.priors) : experiments::adaptation_priors(o.protocol);
-  if (!a.gap_stds && !a.gap_weights.empty()) o.bo.gap.weights = a.gap_weights;
   o.adaptation_case = experiments::paper_case(a.case_id);
   if (!variants_given) o.variants = experiments::default_variants(o.adaptation_case);
   if (!a.quiet) o.progress = stderr_progress_bar();
@@ -172,13 +170,7 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
                   "multiple of each map's spread")
       ->capture_default_str();
   cmd->add_option("--fit-sigma-f", a.fit_signal, "Fit sigma_f with the length scales (true/false; the paper: false)");
-  cmd->add_option("--gap-stds", a.gap_stds,
-                  "The gap prior of every variant (bo::GapPrior): the values, in the models' unit, of each\n"
-                  "situation's gap between its simulator and the robot, integrated out per situation (0: every\n"
-                  "map exact; comma-separated)")
-      ->delimiter(',');
-  cmd->add_option("--gap-weights", a.gap_weights, "The gap values' prior probabilities (default: uniform)")
-      ->delimiter(',');
+  add_gap_flags(*cmd, a.gap, "each situation's gap between its simulator and the robot, per situation");
   cmd->add_option("--fit-restart", a.fit_restart,
                   "Also fit the GP from the initial hyper-parameters and keep the likelier (true/false)");
   cmd->add_option("--maps", a.maps_dir, "Folder of the prior maps (built there when missing, reused after)")
