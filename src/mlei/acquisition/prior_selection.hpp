@@ -6,7 +6,7 @@
 //  - a random prior: EI under a prior drawn uniformly at each iteration;
 //  - model averaging (finite candidate sets): the EI of a candidate averaged over the priors that
 //    know it, each weighted by its (pooled) likelihood, i.e. the EI under the Bayesian model
-//    average of the priors' GPs; the gait run there is the one of the prior with the largest
+//    average of the priors' GPs; the policy run there is the one of the prior with the largest
 //    weighted EI. MLEI takes the max over the priors where this takes the mean;
 //  - posterior sampling: a prior group (a situation's maps, likelihood_groups; each prior alone
 //    without groups) drawn with the probability its likelihood gives it under a uniform prior
@@ -15,7 +15,7 @@
 //    maps until their own failures lower their likelihood;
 //  - prior combination (finite candidate sets): no choice at all, but one GP whose mean is a
 //    weighted sum of every prior plus an offset, the weights integrated out (bo::Optimizer's
-//    combined model, gp::GaussianProcess::with_basis); the gait run at a candidate is the one of
+//    combined model, gp::GaussianProcess::with_basis); the policy run at a candidate is the one of
 //    the prior the data weigh most.
 #include <string>
 #include <vector>

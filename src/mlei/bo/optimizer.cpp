@@ -331,13 +331,13 @@ Suggestion Optimizer::prior_best_suggestion() const {
   // The first maximiser throughout: deterministic ties.
   if (combined_) {
     for (Eigen::Index i = 0; i < values.rows(); ++i) {
-      // The mixture's mean (the priors' average), run with the gait of the most optimistic prior.
-      int gait = -1;
+      // The mixture's mean (the priors' average), run with the policy of the most optimistic prior.
+      int runner = -1;
       for (int p : choice.priors)
-        if (offered_(i, p) && (gait < 0 || values(i, p) > values(i, gait))) gait = p;
-      if (gait >= 0 && (s.candidate < 0 || combined_mean_[i] > best)) {
+        if (offered_(i, p) && (runner < 0 || values(i, p) > values(i, runner))) runner = p;
+      if (runner >= 0 && (s.candidate < 0 || combined_mean_[i] > best)) {
         best = combined_mean_[i];
-        s.prior = gait;
+        s.prior = runner;
         s.candidate = static_cast<long>(i);
       }
     }
@@ -346,9 +346,9 @@ Suggestion Optimizer::prior_best_suggestion() const {
   } else {
     for (Eigen::Index i = 0; i < values.rows(); ++i) {
       // Each offered (prior, candidate) pair by its prior's value; with model averaging, a candidate
-      // by the mean value of the priors that know it, run with the gait of the most optimistic one.
+      // by the mean value of the priors that know it, run with the policy of the most optimistic one.
       double sum = 0;
-      int count = 0, gait = -1;
+      int count = 0, runner = -1;
       for (int p : choice.priors) {
         if (average && known(i, p)) {
           sum += values(i, p);
@@ -360,11 +360,11 @@ Suggestion Optimizer::prior_best_suggestion() const {
           s.prior = p;
           s.candidate = static_cast<long>(i);
         }
-        if (gait < 0 || values(i, p) > values(i, gait)) gait = p;
+        if (runner < 0 || values(i, p) > values(i, runner)) runner = p;
       }
-      if (average && gait >= 0 && (s.candidate < 0 || sum / count > best)) {
+      if (average && runner >= 0 && (s.candidate < 0 || sum / count > best)) {
         best = sum / count;
-        s.prior = gait;
+        s.prior = runner;
         s.candidate = static_cast<long>(i);
       }
     }
@@ -385,16 +385,16 @@ void Optimizer::best_policy_mean(const acquisition::PriorChoice& choice, Suggest
   for (Eigen::Index i = 0; i < values.rows(); ++i)
     for (const auto& [group, members] : groups) {
       double sum = 0;
-      int count = 0, gait = -1;
+      int count = 0, runner = -1;
       for (int p : members) {
         if (!offered_(i, p)) continue;
         sum += values(i, p);
         ++count;
-        if (gait < 0 || values(i, p) > values(i, gait)) gait = p;
+        if (runner < 0 || values(i, p) > values(i, runner)) runner = p;
       }
       if (count > 0 && (s.candidate < 0 || sum / count > best)) {
         best = sum / count;
-        s.prior = gait;
+        s.prior = runner;
         s.candidate = static_cast<long>(i);
       }
     }
@@ -508,14 +508,14 @@ Suggestion Optimizer::search_step() {
             return candidates_->maximize_average(prior_models(), choice, options_.acquisition, offered,
                                                  options_.threads, options_.policy_groups);
           case acquisition::PriorSelection::kCombine: {
-            // The gait run at a candidate is the one of the prior the data weigh most, with the
+            // The policy run at a candidate is the one of the prior the data weigh most, with the
             // spread of policies within a candidate (policy_spread) on top of the mixture's variance.
-            Vector gait_variance = Vector::Zero(static_cast<Eigen::Index>(priors_.size()));
+            Vector policy_variance = Vector::Zero(static_cast<Eigen::Index>(priors_.size()));
             for (std::size_t p = 0; p < options_.policy_spread.size(); ++p)
-              gait_variance[static_cast<Eigen::Index>(p)] = std::pow(options_.policy_spread[p] / unit_, 2);
+              policy_variance[static_cast<Eigen::Index>(p)] = std::pow(options_.policy_spread[p] / unit_, 2);
             return candidates_->maximize_combined(*combined_, combined_mean_, combined_features_, combined_variance_,
                                                   combination_weights().head(static_cast<Eigen::Index>(priors_.size())),
-                                                  gait_variance, options_.acquisition, offered, options_.threads);
+                                                  policy_variance, options_.acquisition, offered, options_.threads);
           }
           case acquisition::PriorSelection::kMlei:
             // MLEI over the policy groups: a group of priors predicting the same policies is one
@@ -599,7 +599,7 @@ void Optimizer::tell(const Vector& x, double reward, const std::vector<double>& 
     for (std::size_t k = 0; k < static_cast<std::size_t>(components_); ++k)
       updated[gp_index(p, k)].add(u, reward / unit_, prior_values[p].value, prior_values[p].variance);
   if (combined_) {
-    // The mixture models a candidate, not one policy: the gait run differs from it by the spread
+    // The mixture models a candidate, not one policy: the policy run differs from it by the spread
     // of policies within a candidate (the running prior's, or their mean for an unasked point),
     // unless every prior's value of that very policy was told.
     const bool all_predicted =

@@ -68,7 +68,7 @@ std::vector<std::vector<MapRef>> shrunk_maps(const std::vector<std::vector<MapRe
     store.push_back(qd::shrink_to_cell_mean(archives, beta));
     out.emplace_back();
     for (std::size_t k = 0; k < siblings.size(); ++k)
-      out.back().push_back(MapRef{&store.back()[k], siblings[k].situation, siblings[k].index, siblings[k].map});
+      out.back().push_back(MapRef{&store.back()[k], siblings[k].situation, siblings[k].index, siblings[k].map, siblings[k].view});
   }
   return out;
 }
@@ -440,7 +440,7 @@ AdaptationResults run_adaptation(const AdaptationOptions& o,
       const auto& all = maps.at(s.name());
       std::vector<MapRef> chosen;
       for (int k : draw_map_indices(static_cast<int>(all.size()), o.maps_per_replicate, rng))
-        chosen.push_back(MapRef{&all[static_cast<std::size_t>(k)], s.name(), k});
+        chosen.push_back(MapRef{&all[static_cast<std::size_t>(k)], s.name(), k, nullptr, {}});
       drawn[static_cast<std::size_t>(r)].push_back(std::move(chosen));
     }
   }

@@ -301,7 +301,7 @@ SearchResult CandidateSearch::maximize_average(const std::vector<PriorModel>& mo
   double best_score = kNegInf;
   for (long i = 0; i < N; ++i) {
     for (const std::vector<std::size_t>& members : together) {
-      int gait = -1;
+      int runner = -1;
       double top = kNegInf, weight_top = kNegInf;
       for (std::size_t c : members) {
         const int p = choice.priors[c];
@@ -309,10 +309,10 @@ SearchResult CandidateSearch::maximize_average(const std::vector<PriorModel>& mo
         top = std::max(top, scores(i, static_cast<Eigen::Index>(c)));
         weight_top = std::max(weight_top, choice.log_weights[c]);
         if (offered(i, p) &&
-            (gait < 0 || scores(i, static_cast<Eigen::Index>(c)) > scores(i, static_cast<Eigen::Index>(gait))))
-          gait = static_cast<int>(c);
+            (runner < 0 || scores(i, static_cast<Eigen::Index>(c)) > scores(i, static_cast<Eigen::Index>(runner))))
+          runner = static_cast<int>(c);
       }
-      if (gait < 0 || top == kNegInf) continue;
+      if (runner < 0 || top == kNegInf) continue;
       double sum = 0, weights = 0, count = 0;
       for (std::size_t c : members) {
         if (!known_(i, choice.priors[c])) continue;
@@ -325,9 +325,9 @@ SearchResult CandidateSearch::maximize_average(const std::vector<PriorModel>& mo
       if (score > best_score || r.candidate < 0) {
         best_score = score;
         r.candidate = i;
-        r.prior = choice.priors[static_cast<std::size_t>(gait)];
+        r.prior = choice.priors[static_cast<std::size_t>(runner)];
         r.score = score;
-        r.acquisition = scores(i, gait) - choice.log_weights[static_cast<std::size_t>(gait)];
+        r.acquisition = scores(i, runner) - choice.log_weights[static_cast<std::size_t>(runner)];
       }
     }
   }
@@ -336,7 +336,7 @@ SearchResult CandidateSearch::maximize_average(const std::vector<PriorModel>& mo
 
 SearchResult CandidateSearch::maximize_combined(const gp::GaussianProcess& gp, const Vector& mean,
                                                 const Matrix& features, const Vector& extra_variance,
-                                                const Vector& gait_rank, const Vector& gait_variance,
+                                                const Vector& policy_rank, const Vector& policy_variance,
                                                 const acquisition::AcquisitionSpec& acq, const CandidateMask& offered,
                                                 int threads) const {
   require(acq.kind == acquisition::AcquisitionKind::kEi, "candidate search: the prior combination is searched by EI");
@@ -344,7 +344,7 @@ SearchResult CandidateSearch::maximize_combined(const gp::GaussianProcess& gp, c
   const Eigen::Index P = known_.cols();
   require(mean.size() == N && features.rows() == N && extra_variance.size() == N,
           "candidate search: the combination needs a mean, features and a variance per candidate");
-  require(gait_rank.size() == P && gait_variance.size() == P,
+  require(policy_rank.size() == P && policy_variance.size() == P,
           "candidate search: the combination needs a rank and a variance per prior");
   require(offered.rows() == known_.rows() && offered.cols() == P,
           "candidate search: the mask of offered candidates must be candidates x priors");
@@ -363,13 +363,13 @@ SearchResult CandidateSearch::maximize_combined(const gp::GaussianProcess& gp, c
     gp.predict_rows(Ut_.middleRows(start, len), mean.segment(start, len), features.middleRows(start, len), m, v);
     for (long k = 0; k < len; ++k) {
       const long i = start + k;
-      int gait = -1;
+      int runner = -1;
       for (Eigen::Index p = 0; p < P; ++p)
-        if (offered(i, p) && (gait < 0 || gait_rank[p] > gait_rank[gait])) gait = static_cast<int>(p);
-      if (gait < 0) continue;
-      const double sigma = std::sqrt(v[k] + extra_variance[i] + gait_variance[gait]);
+        if (offered(i, p) && (runner < 0 || policy_rank[p] > policy_rank[runner])) runner = static_cast<int>(p);
+      if (runner < 0) continue;
+      const double sigma = std::sqrt(v[k] + extra_variance[i] + policy_variance[runner]);
       const double a = acquisition::log_expected_improvement(m[k], sigma, best, acq.ei_jitter);
-      if (local[b].candidate < 0 || a > local[b].log_ei) local[b] = {a, i, gait};
+      if (local[b].candidate < 0 || a > local[b].log_ei) local[b] = {a, i, runner};
     }
   });
   Pick overall;

@@ -65,11 +65,11 @@ class CandidateSearch {
                                 const std::vector<int>& policy_groups = {}, bool normalize = true) const;
   /// Prior combination (PriorSelection::kCombine, EI only): one GP `gp` made with_basis, with
   /// each candidate's prior mean (N), features (N x q) and extra variance (N, the imputations').
-  /// A candidate competes if some prior offers it, and is run with the gait of the offering prior
-  /// of largest `gait_rank` (P values; ties to the lower index), whose EI adds that prior's
-  /// `gait_variance` to the model's variance. Ties go to the lowest candidate index.
+  /// A candidate competes if some prior offers it, and is run with the policy of the offering prior
+  /// of largest `policy_rank` (P values; ties to the lower index), whose EI adds that prior's
+  /// `policy_variance` to the model's variance. Ties go to the lowest candidate index.
   SearchResult maximize_combined(const gp::GaussianProcess& gp, const Vector& mean, const Matrix& features,
-                                 const Vector& extra_variance, const Vector& gait_rank, const Vector& gait_variance,
+                                 const Vector& extra_variance, const Vector& policy_rank, const Vector& policy_variance,
                                  const acquisition::AcquisitionSpec& acq, const CandidateMask& offered,
                                  int threads) const;
 
