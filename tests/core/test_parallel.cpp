@@ -75,9 +75,9 @@ TEST(Parallel, AFailureComesOutRatherThanAStopRaisedMeanwhile) {
           mlei::check_stop();
         }
         zero_ran = true;
-        // Index 0 fails once the stop is out (and, when TBB runs both here, after index 1's
-        // exception has cancelled the loop): the order in which the two are caught that lost the
-        // failure. Bounded, for a TBB that runs index 0 alone first.
+        // Index 0 fails only after index 1's stop has cancelled the loop, so TBB catches the stop
+        // first: the order that used to lose the failure. Bounded, for a TBB that runs index 0
+        // before index 1 has started.
         const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(5);
         while (!(stopped && tbb::is_current_task_group_canceling()) && std::chrono::steady_clock::now() < give_up)
           std::this_thread::yield();

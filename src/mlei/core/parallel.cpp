@@ -54,7 +54,10 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
           throw;
         } catch (...) {
           std::lock_guard lock(failure_mutex);
-          if (i < failure_index) failure = std::current_exception(), failure_index = i;
+          if (i < failure_index) {
+            failure = std::current_exception();
+            failure_index = i;
+          }
           throw;
         }
       });

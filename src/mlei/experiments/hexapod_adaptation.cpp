@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <utility>
 
 #include "mlei/core/error.hpp"
 #include "mlei/core/random.hpp"
@@ -67,8 +68,12 @@ std::vector<std::vector<MapRef>> shrunk_maps(const std::vector<std::vector<MapRe
     for (const MapRef& m : siblings) archives.push_back(m.map);
     store.push_back(qd::shrink_to_cell_mean(archives, beta));
     out.emplace_back();
-    for (std::size_t k = 0; k < siblings.size(); ++k)
-      out.back().push_back(MapRef{&store.back()[k], siblings[k].situation, siblings[k].index, siblings[k].map, siblings[k].view});
+    for (std::size_t k = 0; k < siblings.size(); ++k) {
+      MapRef shrunk = siblings[k];
+      shrunk.map = &store.back()[k];
+      shrunk.original = siblings[k].map;
+      out.back().push_back(std::move(shrunk));
+    }
   }
   return out;
 }
