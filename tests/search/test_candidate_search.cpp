@@ -6,6 +6,7 @@
 
 #include "mlei/acquisition/expected_improvement.hpp"
 #include "mlei/core/error.hpp"
+#include "mlei/core/grid.hpp"
 #include "mlei/core/random.hpp"
 #include "mlei/gp/gaussian_process.hpp"
 #include "mlei/search/candidate_search.hpp"
@@ -24,11 +25,12 @@ struct Problem {
   }
 };
 
-Problem make_problem(int dim, int n_candidates, int n_priors, int n_obs, std::uint64_t seed,
-                     gp::PriorScaling scaling = {}) {
+// Priors and GPs over the candidates U (d x N), the observations at candidates.
+Problem make_problem_on(Matrix U, int n_priors, int n_obs, std::uint64_t seed, gp::PriorScaling scaling = {}) {
   Problem pb;
   Rng rng(seed);
-  pb.U = (Matrix::Random(dim, n_candidates).array() * 0.5 + 0.5).matrix();
+  pb.U = std::move(U);
+  const int dim = static_cast<int>(pb.U.rows()), n_candidates = static_cast<int>(pb.U.cols());
   pb.values.resize(n_candidates, n_priors);
   for (int p = 0; p < n_priors; ++p)
     for (int i = 0; i < n_candidates; ++i) pb.values(i, p) = std::sin((p + 1) * pb.U(0, i)) - 0.2 * p;
@@ -44,6 +46,12 @@ Problem make_problem(int dim, int n_candidates, int n_priors, int n_obs, std::ui
     for (int p = 0; p < n_priors; ++p) pb.gps[p].add(pb.U.col(i), y, pb.values(i, p));
   }
   return pb;
+}
+
+Problem make_problem(int dim, int n_candidates, int n_priors, int n_obs, std::uint64_t seed,
+                     gp::PriorScaling scaling = {}) {
+  return make_problem_on((Matrix::Random(dim, n_candidates).array() * 0.5 + 0.5).matrix(), n_priors, n_obs, seed,
+                         scaling);
 }
 
 // Brute force over every offered (prior, candidate) with the single-point prediction.
@@ -316,4 +324,32 @@ TEST(CandidateSearch, MixtureOfGpsEqualsBruteForce) {
   acquisition::AcquisitionSpec ucb;
   ucb.kind = acquisition::AcquisitionKind::kUcb;
   EXPECT_THROW(search.maximize(models, choice, ucb, known, 1), InputError);
+}
+
+// Candidates that are a map's cell centres take their cross-covariances from the grid tables
+// (gp/grid_cross_covariance.hpp): the chosen (prior, candidate) is still the exact scan's, with
+// the GPs' likelihoods as weights, with equal weights (nothing pruned whole), with masks and with
+// the prior scaling's basis; scores agree to rounding.
+TEST(CandidateSearch, OnAGridTheTablesChooseWhatTheExactScanChooses) {
+  for (gp::PriorScaling scaling : {gp::PriorScaling{}, gp::PriorScaling{0.4, 0.3}}) {
+    Problem pb = make_problem_on(GridShape::uniform(6, 4).cell_centers(), 5, 9, 17, scaling);
+    Rng rng(5);
+    CandidateMask known(pb.U.cols(), 5);
+    for (Eigen::Index i = 0; i < known.size(); ++i) known(i) = rng.uniform() < 0.8;
+    CandidateSearch search(pb.U, pb.values, known);
+    ASSERT_TRUE(search.on_grid());
+    acquisition::PriorChoice fitted{{0, 1, 2, 3, 4}, {}};
+    for (const auto& g : pb.gps) fitted.log_weights.push_back(g.log_likelihood());
+    const acquisition::PriorChoice equal{{0, 1, 2, 3, 4}, std::vector<double>(5, 0.0)};
+    for (const acquisition::PriorChoice& choice : {fitted, equal})
+      for (int threads : {1, 2}) {
+        const SearchResult fast = search.maximize(pb.ptrs(), choice, {}, known, threads);
+        const SearchResult ref = brute_force(pb, choice, known);
+        EXPECT_EQ(fast.prior, ref.prior);
+        EXPECT_EQ(fast.candidate, ref.candidate);
+        EXPECT_NEAR(fast.score, ref.score, 1e-9 * std::abs(ref.score));
+      }
+  }
+  // Scattered candidates are searched with the kernel itself.
+  EXPECT_FALSE(CandidateSearch(make_problem(3, 500, 1, 0, 1).U, Matrix::Zero(500, 1)).on_grid());
 }

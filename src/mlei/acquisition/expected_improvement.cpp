@@ -60,14 +60,19 @@ double log_expected_improvement_bound(double mu, double sigma, double best, doub
 Eigen::ArrayXd log_expected_improvement_bound(const Eigen::ArrayXd& mu, const Eigen::ArrayXd& sigma, double best,
                                               double xi) {
   // One log per element (log1p is not vectorised by Eigen; log(1 + z^2) is exact enough for a bound).
-  // The selects are evaluated into arrays before the log: Eigen 3.4 does not vectorise select, and
-  // a log applied to a select expression runs one scalar log per element.
+  // Both branches are computed whole, then chosen in plain loops that only pick loaded values:
+  // those the compiler vectorises, while Eigen 3.4's select and a loop with the arithmetic inside
+  // the choice (a division it may not hoist out of the branch) run one element at a time, which
+  // cost more than the log itself in bench_bo's worst case.
   const Eigen::ArrayXd gain = mu - (xi + best);
   const Eigen::ArrayXd z2 = (gain / sigma).square();
-  const auto improves = gain >= 0.0;
-  Eigen::ArrayXd bound = improves.select(gain + kInvSqrt2Pi * sigma, sigma / (1.0 + z2));
+  const Eigen::ArrayXd above = gain + kInvSqrt2Pi * sigma, below = sigma / (1.0 + z2);
+  const Eigen::ArrayXd tail = 0.5 * z2 + kLogSqrt2Pi;
+  const Eigen::Index n = mu.size();
+  Eigen::ArrayXd bound(n);
+  for (Eigen::Index i = 0; i < n; ++i) bound[i] = gain[i] >= 0.0 ? above[i] : below[i];
   bound = bound.log();
-  bound -= improves.select(0.0, 0.5 * z2 + kLogSqrt2Pi);
+  for (Eigen::Index i = 0; i < n; ++i) bound[i] -= gain[i] >= 0.0 ? 0.0 : tail[i];
   return bound;
 }
 

@@ -1,1 +1,1 @@
-target_sources(mlei PRIVATE kernel.cpp gaussian_process.cpp marginal_likelihood.cpp fit.cpp)
+target_sources(mlei PRIVATE kernel.cpp grid_cross_covariance.cpp gaussian_process.cpp marginal_likelihood.cpp fit.cpp)

@@ -229,15 +229,29 @@ void GaussianProcess::predict_impl(const Eigen::Ref<const Matrix>& Pt, const Eig
     throw InputError("GP: prediction points have " + std::to_string(Pt.cols()) + " dimensions, expected " +
                      std::to_string(dim()));
   if (prior_values.size() != Pt.rows()) throw InputError("GP: one prior value per prediction point is needed");
+  // Scratch per thread: the searches call this for every block of candidates of every prior.
+  thread_local Matrix K;
+  if (size() > 0) kernel_.cross_rows(Pt, X_, K);  // m x n
+  posterior(K, prior_values, features, mean, variance);
+}
+
+void GaussianProcess::predict_from_cross(Matrix& K, const Eigen::Ref<const Vector>& prior_values,
+                                         Eigen::ArrayXd& mean, Eigen::ArrayXd& variance) const {
+  if (K.rows() != prior_values.size() || K.cols() != size())
+    throw InputError("GP: the cross-covariance must be one row per prediction point and one column per observation");
+  posterior(K, prior_values, scaling_features(prior_values), mean, variance);
+}
+
+void GaussianProcess::posterior(Matrix& K, const Eigen::Ref<const Vector>& prior_values,
+                                const Eigen::Ref<const Matrix>& features, Eigen::ArrayXd& mean,
+                                Eigen::ArrayXd& variance) const {
   const Eigen::Index n = size();
   const bool basis = basis_var_.size() > 0;
   mean = prior_values.array();
-  variance = Eigen::ArrayXd::Constant(Pt.rows(), kernel_.signal_variance() + gap_);
+  variance = Eigen::ArrayXd::Constant(prior_values.size(), kernel_.signal_variance() + gap_);
   if (basis) variance += (features.array().square().matrix() * basis_var_).array();
   if (n == 0) return;
-  // Scratch per thread: the searches call this for every block of candidates of every prior.
-  thread_local Matrix K, M;
-  kernel_.cross_rows(Pt, X_, K);                                                    // m x n
+  thread_local Matrix M;
   if (basis) K.noalias() += (features * basis_var_.asDiagonal()) * H_.transpose();  // + F B H^T
   M.noalias() = K * factors_;                                                       // m x (n + 1)
   mean += M.col(n).array();

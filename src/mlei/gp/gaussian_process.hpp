@@ -97,6 +97,12 @@ class GaussianProcess {
   void predict_rows(const Eigen::Ref<const Matrix>& Pt, const Eigen::Ref<const Vector>& prior_values,
                     const Eigen::Ref<const Matrix>& features, Eigen::ArrayXd& mean, Eigen::ArrayXd& variance) const;
 
+  /// The same from the cross-covariance K (m x n) of the points with the observations, computed
+  /// by the caller (e.g. GridCrossCovariance for points on a grid); K is overwritten. Not for a GP
+  /// made with_basis.
+  void predict_from_cross(Matrix& K, const Eigen::Ref<const Vector>& prior_values, Eigen::ArrayXd& mean,
+                          Eigen::ArrayXd& variance) const;
+
   /// log p(y | X, P) (eq. 6 in log form). 0 for an empty GP.
   double log_likelihood() const;
   /// Gradient of log_likelihood() with respect to the kernel's log-params and, last, the log
@@ -129,6 +135,9 @@ class GaussianProcess {
   void add_point(const Vector& u, double reward, double prior_value, double prior_variance, const Vector& features);
   void predict_impl(const Eigen::Ref<const Matrix>& Pt, const Eigen::Ref<const Vector>& prior_values,
                     const Eigen::Ref<const Matrix>& features, Eigen::ArrayXd& mean, Eigen::ArrayXd& variance) const;
+  /// Means and variances from the cross-covariance K (m x n; the basis term is added to it).
+  void posterior(Matrix& K, const Eigen::Ref<const Vector>& prior_values, const Eigen::Ref<const Matrix>& features,
+                 Eigen::ArrayXd& mean, Eigen::ArrayXd& variance) const;
   /// The prior scaling's features [p, 1] of points of prior values p (m x 2, or m x 0 when off).
   Matrix scaling_features(const Eigen::Ref<const Vector>& prior_values) const;
   /// H B F^T: the basis functions' covariance between the observations and points of features F.

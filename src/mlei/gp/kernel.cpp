@@ -8,15 +8,15 @@ namespace mlei::gp {
 
 namespace {
 constexpr double kSqrt5 = 2.23606797749978969640917366873;
-// Both kernels are exp(-t) times a polynomial of t. Correlations below kNegligible are set to exactly
-// 0: at that size they change no posterior in double precision, while letting exp underflow fills
-// the Gram and cross-covariance matrices with subnormal numbers (and their products with more),
-// each costing a microcode assist in every vector instruction that touches it on Intel CPUs
-// (measured: a 2x slower MLEI step and a 2x slower fit on an AVX-512 Xeon). The exponent is
-// clamped first so that exp itself never underflows (exp(-230) = 1.3e-100, and the Matern's
-// polynomial factor at t = 230 is below 2e4, so a clamped value always lies under kNegligible).
+// Both kernels are exp(-t) times a polynomial of t. Correlations below kNegligibleCorrelation are
+// set to exactly 0: at that size they change no posterior in double precision, while letting exp
+// underflow fills the Gram and cross-covariance matrices with subnormal numbers (and their
+// products with more), each costing a microcode assist in every vector instruction that touches
+// it on Intel CPUs (measured: a 2x slower MLEI step and a 2x slower fit on an AVX-512 Xeon). The
+// exponent is clamped first so that exp itself never underflows (exp(-230) = 1.3e-100, and the
+// Matern's polynomial factor at t = 230 is below 2e4, so a clamped value always lies under the
+// negligible correlation).
 constexpr double kMaxExponent = 230.0;
-constexpr double kNegligible = 1e-95;
 }  // namespace
 
 KernelType parse_kernel_type(const std::string& name) {
@@ -52,7 +52,7 @@ void correlations_inplace(KernelType type, Eigen::Ref<Eigen::ArrayXd> values, Ei
   // A plain loop rather than Eigen's select, which Eigen 3.4 does not vectorise.
   double* v = values.data();
   const Eigen::Index n = values.size();
-  for (Eigen::Index i = 0; i < n; ++i) v[i] = v[i] < kNegligible ? 0.0 : v[i];
+  for (Eigen::Index i = 0; i < n; ++i) v[i] = v[i] < kNegligibleCorrelation ? 0.0 : v[i];
   if (!derivative) return;
   if (type == KernelType::kSquaredExponentialArd) {
     *derivative = values;

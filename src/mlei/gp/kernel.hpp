@@ -48,6 +48,10 @@ class Kernel {
   Vector log_params_;
 };
 
+/// Correlations below this are exactly 0: they change no posterior in double precision, and
+/// letting them underflow would fill the matrices with subnormal numbers (kernel.cpp).
+constexpr double kNegligibleCorrelation = 1e-95;
+
 /// The correlation k / sf^2 of each scaled squared distance r^2 in values, in place, and, when
 /// derivative is given, -2 dk/d(r^2) / sf^2 (the factor of each length scale's gradient).
 /// Correlations below 1e-95 are exactly 0, and no subnormal number is ever produced (kernel.cpp).

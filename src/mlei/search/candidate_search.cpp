@@ -10,6 +10,7 @@
 #include "mlei/core/error.hpp"
 #include "mlei/core/interrupt.hpp"
 #include "mlei/core/parallel.hpp"
+#include "mlei/gp/grid_cross_covariance.hpp"
 
 namespace mlei::search {
 
@@ -61,6 +62,48 @@ PriorBound bound_of(const gp::GaussianProcess& gp, double max_prior, double max_
   return f;
 }
 
+// The posteriors of blocks of candidates under the models of the searched priors: through grid
+// tables (gp/grid_cross_covariance.hpp) where the candidates lie on a tensor grid and a GP's kernel
+// is the squared exponential, else through the kernel itself.
+class BlockPosterior {
+ public:
+  BlockPosterior(const std::optional<gp::TensorGrid>& grid, const Matrix& Ut, const Matrix& prior_values,
+                 const std::vector<PriorModel>& models, const std::vector<int>& priors)
+      : Ut_(Ut), prior_values_(prior_values), models_(models), tables_(models.size()) {
+    if (!grid) return;
+    for (int p : priors) {
+      auto& tables = tables_[static_cast<std::size_t>(p)];
+      if (!tables.empty()) continue;  // a prior listed twice
+      for (const gp::GaussianProcess* g : models[static_cast<std::size_t>(p)].components) {
+        if (g->kernel().type() == gp::KernelType::kSquaredExponentialArd && g->size() > 0)
+          tables.emplace_back(std::in_place, *grid, g->kernel(), g->points());
+        else
+          tables.emplace_back();
+      }
+    }
+  }
+
+  /// Means and variances of candidates [start, start + len) under component k of prior p's model.
+  void predict(int p, std::size_t k, long start, long len, Eigen::ArrayXd& mean, Eigen::ArrayXd& variance) const {
+    const auto P = static_cast<std::size_t>(p);
+    const gp::GaussianProcess& g = *models_[P].components[k];
+    const auto values = prior_values_.col(p).segment(start, len);
+    if (k < tables_[P].size() && tables_[P][k]) {
+      thread_local Matrix K;
+      tables_[P][k]->rows(start, len, K);
+      g.predict_from_cross(K, values, mean, variance);
+    } else {
+      g.predict_rows(Ut_.middleRows(start, len), values, mean, variance);
+    }
+  }
+
+ private:
+  const Matrix& Ut_;
+  const Matrix& prior_values_;
+  const std::vector<PriorModel>& models_;
+  std::vector<std::vector<std::optional<gp::GridCrossCovariance>>> tables_;  // [prior][component]
+};
+
 // log-sum-exp over a model's components of log w_k + log EI_k (or of the EI bound, `bound`), per
 // candidate of a block; with one component of weight log 1 = 0, that component's value bit for bit.
 Eigen::ArrayXd mixture_log_ei(const PriorModel& model, const std::vector<Eigen::ArrayXd>& mean,
@@ -87,7 +130,11 @@ Eigen::ArrayXd mixture_log_ei(const PriorModel& model, const std::vector<Eigen::
 }  // namespace
 
 CandidateSearch::CandidateSearch(Matrix U, Matrix prior_values, CandidateMask known)
-    : U_(std::move(U)), Ut_(U_.transpose()), prior_values_(std::move(prior_values)), known_(std::move(known)) {
+    : U_(std::move(U)),
+      Ut_(U_.transpose()),
+      prior_values_(std::move(prior_values)),
+      known_(std::move(known)),
+      grid_(gp::TensorGrid::of_rows(Ut_)) {
   require(U_.cols() > 0, "candidate search: no candidate given");
   require(prior_values_.rows() == U_.cols(), "candidate search: prior values for " +
                                                  std::to_string(prior_values_.rows()) + " candidates, but " +
@@ -151,6 +198,7 @@ SearchResult CandidateSearch::maximize(const std::vector<PriorModel>& models, co
                    [&](int a, int b) { return choice.log_weights[a] > choice.log_weights[b]; });
   std::vector<Best> local(static_cast<std::size_t>(positions * blocks));
   std::atomic<double> threshold(kNegInf);
+  const BlockPosterior posterior(grid_, Ut_, prior_values_, models, choice.priors);
 
   parallel_for(local.size(), threads, [&](std::size_t task) {
     const int c = order[task / static_cast<std::size_t>(blocks)];
@@ -170,8 +218,7 @@ SearchResult CandidateSearch::maximize(const std::vector<PriorModel>& models, co
     // Per component: the posterior (sigma holds the variance until its square root is taken in place).
     std::vector<Eigen::ArrayXd> mean(K), sigma(K);
     for (std::size_t k = 0; k < K; ++k) {
-      model.components[k]->predict_rows(Ut_.middleRows(start, len), prior_values_.col(p).segment(start, len), mean[k],
-                                        sigma[k]);
+      posterior.predict(p, k, start, len, mean[k], sigma[k]);
       sigma[k] = sigma[k].sqrt();
     }
 
@@ -189,7 +236,8 @@ SearchResult CandidateSearch::maximize(const std::vector<PriorModel>& models, co
     // A relative margin covers rounding: the bound is tight in the far tail, and it is computed
     // differently from the exact value. A candidate not offered gets NaN, which no test passes.
     bound += 1e-9 * (1.0 + bound.abs());
-    bound = offers.select(bound, std::numeric_limits<double>::quiet_NaN());
+    for (Eigen::Index i = 0; i < len; ++i)  // a plain loop: Eigen 3.4 does not vectorise select
+      bound[i] = offers[i] ? bound[i] : std::numeric_limits<double>::quiet_NaN();
     // Start from the block's most promising offered candidate so pruning bites at once.
     Eigen::Index first = 0;
     while (!offers[first]) ++first;
@@ -253,6 +301,7 @@ SearchResult CandidateSearch::maximize_average(const std::vector<PriorModel>& mo
   }
   // log(w_p EI_p(i)) for every prior of the choice and every candidate it knows (-inf elsewhere).
   Matrix scores = Matrix::Constant(N, static_cast<Eigen::Index>(P), kNegInf);
+  const BlockPosterior posterior(grid_, Ut_, prior_values_, models, choice.priors);
   parallel_for(P, threads, [&](std::size_t c) {
     const int p = choice.priors[c];
     const PriorModel& model = models[static_cast<std::size_t>(p)];
@@ -265,8 +314,7 @@ SearchResult CandidateSearch::maximize_average(const std::vector<PriorModel>& mo
       if (!knows.any()) continue;
       std::vector<Eigen::ArrayXd> mean(K), sigma(K);
       for (std::size_t k = 0; k < K; ++k) {
-        model.components[k]->predict_rows(Ut_.middleRows(start, len), prior_values_.col(p).segment(start, len),
-                                          mean[k], sigma[k]);
+        posterior.predict(p, k, start, len, mean[k], sigma[k]);
         sigma[k] = sigma[k].sqrt();
       }
       const Eigen::ArrayXd log_ei = mixture_log_ei(model, mean, sigma, best, acq.ei_jitter, false);

@@ -9,14 +9,19 @@
 // maximiser; ties go to the first prior of the choice, then the lowest candidate index, so the
 // answer does not depend on the number of threads.
 //
+// Candidates on a tensor grid (a map's cell centres) get their squared-exponential
+// cross-covariances from tables (gp/grid_cross_covariance.hpp): the same posteriors to the last bits.
+//
 // Each prior searches only the candidates it offers (a mask): a map offers the cells it fills,
 // and a candidate already evaluated with a prior is withdrawn from it (bo::RepeatRule).
+#include <optional>
 #include <vector>
 
 #include "mlei/acquisition/acquisition.hpp"
 #include "mlei/acquisition/prior_selection.hpp"
 #include "mlei/core/types.hpp"
 #include "mlei/gp/gaussian_process.hpp"
+#include "mlei/gp/grid_cross_covariance.hpp"
 #include "mlei/search/prior_model.hpp"
 #include "mlei/search/search_result.hpp"
 
@@ -36,6 +41,8 @@ class CandidateSearch {
   const Matrix& points() const { return U_; }
   const Matrix& prior_values() const { return prior_values_; }
   const CandidateMask& known() const { return known_; }
+  /// Whether the candidates lie on a tensor grid, whose tables then give the cross-covariances.
+  bool on_grid() const { return grid_.has_value(); }
 
   /// gps[p] is the GP of prior p (all holding the same observations); `offered` (N x P, within
   /// known()) says which candidates each prior may propose now. The result's candidate is -1 when
@@ -79,6 +86,9 @@ class CandidateSearch {
   Matrix prior_values_;
   CandidateMask known_;
   std::vector<double> prior_max_, prior_abs_max_;  // per prior, over the candidates it knows
+  // The tensor grid the candidates lie on (a map's cell centres), if any: the squared exponential's
+  // cross-covariances then come from per-grid tables, not one exponential per pair.
+  std::optional<gp::TensorGrid> grid_;
 };
 
 }  // namespace mlei::search
