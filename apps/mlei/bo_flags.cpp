@@ -21,10 +21,11 @@ bo::GapPrior GapFlags::apply(const bo::GapPrior& preset) const {
   return gap;
 }
 
-void add_gap_flags(CLI::App& cmd, GapFlags& flags, const std::string& what) {
+void add_gap_flags(CLI::App& cmd, GapFlags& flags, const std::string& what, const std::string& defaults) {
   cmd.add_option("--gap-stds", flags.stds,
                  "The gap prior of every variant (bo::GapPrior, docs/trust.md): the values, in the models'\n"
-                 "unit, of " + what + ", integrated out (0: every prior exact; comma-separated)")
+                 "unit, of " + what + ", integrated out\n(0: every prior exact; comma-separated; default: " +
+                     defaults + ")")
       ->delimiter(',');
   cmd.add_option("--gap-weights", flags.weights, "The gap values' prior probabilities (default: uniform)")
       ->delimiter(',');

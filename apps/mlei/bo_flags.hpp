@@ -21,7 +21,8 @@ struct GapFlags {
   bo::GapPrior apply(const bo::GapPrior& preset) const;
 };
 
-/// --gap-stds and --gap-weights (bo::GapPrior; `what` says what each gap is of), into `flags`.
-void add_gap_flags(CLI::App& cmd, GapFlags& flags, const std::string& what);
+/// --gap-stds and --gap-weights (bo::GapPrior; `what` says what each gap is of, `defaults` the
+/// command's default values), into `flags`.
+void add_gap_flags(CLI::App& cmd, GapFlags& flags, const std::string& what, const std::string& defaults);
 
 }  // namespace mlei::cli

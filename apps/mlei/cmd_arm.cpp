@@ -109,7 +109,7 @@ void add_arm_command(CLI::App& app) {
   cmd->add_option("--local-scale", a.local_scale,
                   "Standard deviation of those points in the unit cube of the joint angles (mlei: 0.02)");
   add_mlei_model_flags(*cmd, a.options.bo);
-  add_gap_flags(*cmd, a.gap, "each prior's gap to the arm that runs");
+  add_gap_flags(*cmd, a.gap, "each prior's gap to the arm that runs", "0");
   cmd->add_option("--fit-sigma-f", a.fit_signal, "Fit the GP's signal variance too (true/false)");
   cmd->add_option("--warm-start", a.warm_start, "Start each hyper-parameter fit from the previous one (true/false)");
   cmd->add_option("--fit-restart", a.fit_restart,

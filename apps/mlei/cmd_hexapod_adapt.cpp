@@ -107,7 +107,8 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
                   "sigma_f fixed at 1 m, warm-started length-scale fits, GP inputs on the scale of bins); mlei:\n"
                   "ours (each map searches its own cells, another map's gait in a cell is not the map's own,\n"
                   "a map is weighed by the likelihood of its situation, rewards in the unit of the maps'\n"
-                  "spread, and the fit also restarts from the initial values); the flags below override it")
+                  "spread, the fit also restarts from the initial values, every map as each situation\n"
+                  "predicts it, each situation's gap to the robot learned); the flags below override it")
       ->capture_default_str();
   cmd->add_option("--cells", a.cells, "Cells a map may propose: own (every cell it fills) or intersection");
   cmd->add_option("--imputation-variance", a.options.imputation_variance_scale,
@@ -140,8 +141,8 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
                   "of that situation's maps (true/false; mlei: true; paper: false, each map its own)");
   cmd->add_option("--priors", a.priors,
                   "The priors of the variants over all the maps: maps (each drawn map predicts its own gaits;\n"
-                  "both protocols) or situations (every drawn map as each prior situation predicts it: the maps'\n"
-                  "gaits simulated in every prior situation once, cached beside the maps)");
+                  "paper) or situations (every drawn map as each prior situation predicts it; mlei: the maps'\n"
+                  "gaits are simulated in every prior situation once, cached beside the maps)");
   cmd->add_option("--group-pooling", a.group_pooling,
                   "With --pool-situations: a situation's log-likelihood is the sum of its maps' (each an\n"
                   "independent witness) or their mean (one model: with simulated evidence its maps hold the\n"
@@ -170,7 +171,8 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
                   "multiple of each map's spread")
       ->capture_default_str();
   cmd->add_option("--fit-sigma-f", a.fit_signal, "Fit sigma_f with the length scales (true/false; the paper: false)");
-  add_gap_flags(*cmd, a.gap, "each situation's gap between its simulator and the robot, per situation");
+  add_gap_flags(*cmd, a.gap, "each situation's gap between its simulator and the robot",
+                "0,0.25,0.5,1,2 with --protocol mlei, 0 with paper");
   cmd->add_option("--fit-restart", a.fit_restart,
                   "Also fit the GP from the initial hyper-parameters and keep the likelier (true/false)");
   cmd->add_option("--maps", a.maps_dir, "Folder of the prior maps (built there when missing, reused after)")

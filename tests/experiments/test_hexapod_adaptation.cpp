@@ -51,6 +51,10 @@ AdaptationOptions small_options(const std::string& case_id) {
   o.maps_per_replicate = 2;
   o.test_iterations = {3};
   o.bo.fit.iterations = 50;
+  // The mechanics of map priors, each map predicting its own gaits exactly; the tests that need
+  // every situation's predictions or the learned gap set them.
+  o.situations_predict_every_map = false;
+  o.bo.gap = bo::GapPrior::exact();
   return o;
 }
 
@@ -122,6 +126,14 @@ TEST(HexapodAdaptation, PaperProtocolSearchesTheIntersectionForEveryVariant) {
   EXPECT_EQ(AdaptationOptions{}.cell_mean_shrinkage, 1.0);
   EXPECT_EQ(adaptation_gait_evidence(Protocol::kPaper), GaitEvidence::kMapValue);
   EXPECT_EQ(AdaptationOptions{}.gait_evidence, GaitEvidence::kSimulated);
+  // mlei: every situation predicts every map, each with its gap to the robot learned; the paper's
+  // code: each map its own gaits, exactly.
+  EXPECT_FALSE(adaptation_priors(Protocol::kPaper));
+  EXPECT_TRUE(adaptation_priors(Protocol::kMlei));
+  EXPECT_TRUE(AdaptationOptions{}.situations_predict_every_map);
+  EXPECT_TRUE(adaptation_bo_options(Protocol::kPaper).gap.is_exact());
+  EXPECT_EQ(adaptation_bo_options(Protocol::kMlei).gap.stds, bo::GapPrior::learned().stds);
+  EXPECT_EQ(AdaptationOptions{}.bo.gap.stds, bo::GapPrior::learned().stds);
 }
 
 // The shrinkage toward the cell mean changes what MLEI's models see, not the gaits nor random
@@ -485,6 +497,8 @@ TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
   EXPECT_NE(setup().find("\"cell_mean_shrinkage\": 1.0"), std::string::npos);
   EXPECT_NE(setup().find("\"reward_unit\": \"prior-spread\""), std::string::npos);
   EXPECT_NE(setup().find("\"gait_evidence\": \"simulated\""), std::string::npos);
+  EXPECT_NE(setup().find("\"priors\": \"situations\""), std::string::npos);
+  EXPECT_NE(setup().find("\"gap_stds\": [\n        0.0,\n        0.25,"), std::string::npos);  // the learned gap
   // One map per situation has no sibling to measure the policy spread by: refused, unless it is off.
   const std::string single =
       " --maps-per-situation 3 --map-evaluations 40 --maps-per-replicate 1 --replicates 2"
@@ -499,14 +513,16 @@ TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
   EXPECT_NE(setup().find("\"gait_evidence\": \"map\""), std::string::npos);
   EXPECT_EQ(adapt("--case B --protocol paper --cells own --pool-situations true" + tiny), 0);
   EXPECT_NE(setup().find("\"pool_situations\": true"), std::string::npos);  // a flag overrides the preset
-  EXPECT_EQ(adapt("--case B --shrinkage 0.5" + tiny), 0);
+  // Shrinkage and the maps' own values as evidence are for maps predicting their own gaits.
+  EXPECT_EQ(adapt("--case B --shrinkage 0.5" + tiny), 2);
+  EXPECT_EQ(adapt("--case B --priors maps --shrinkage 0.5" + tiny), 0);
   EXPECT_NE(setup().find("\"cell_mean_shrinkage\": 0.5"), std::string::npos);
   EXPECT_EQ(adapt("--case B --shrinkage 2" + tiny), 2);
   EXPECT_EQ(adapt("--case B --situations easy_stairs,hard_stairs" + tiny), 0);
   EXPECT_NE(setup().find("\"weighed_situations\": [\n      \"easy_stairs\",\n      \"hard_stairs\"\n    ]"),
             std::string::npos);
   EXPECT_EQ(adapt("--case B --situations medium_stairs" + tiny), 2);  // the target, not a prior of B
-  EXPECT_EQ(adapt("--case B --gait-evidence map" + tiny), 0);
+  EXPECT_EQ(adapt("--case B --priors maps --gait-evidence map" + tiny), 0);
   EXPECT_NE(setup().find("\"gait_evidence\": \"map\""), std::string::npos);
   EXPECT_EQ(adapt("--case B --gait-evidence simulation" + tiny), 2);
   EXPECT_EQ(adapt("--case Q"), 2);

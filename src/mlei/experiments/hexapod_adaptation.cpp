@@ -288,6 +288,10 @@ bo::Options adaptation_bo_options(Protocol protocol) {
   // (0.27-0.54 m): the likelihood then hardly tells the situations apart. Ours models them in the
   // unit of the maps' spread, the library's default.
   o.reward_unit = protocol == Protocol::kPaper ? bo::RewardUnit::kAbsolute : bo::RewardUnit::kPriorSpread;
+  // No situation's simulator is the robot: each prior's gap to it is integrated out (docs/trust.md).
+  // Measured with every situation predicting every map (adaptation_priors), over five runs of A-F
+  // (docs/hexapod-experiments.md); the paper's code trusts every map exactly.
+  o.gap = protocol == Protocol::kPaper ? bo::GapPrior::exact() : bo::GapPrior::learned();
   return o;
 }
 
@@ -308,7 +312,7 @@ GaitEvidence adaptation_gait_evidence(Protocol protocol) {
 
 bool adaptation_pools_situations(Protocol protocol) { return protocol == Protocol::kMlei; }
 
-bool adaptation_priors(Protocol) { return false; }
+bool adaptation_priors(Protocol protocol) { return protocol == Protocol::kMlei; }
 
 bool parse_adaptation_priors(const std::string& name) {
   if (name == "maps") return false;
@@ -404,7 +408,7 @@ void AdaptationOptions::validate() const {
           "per replicate (or policy spread 0, --policy-spread 0)");
   require(!situations_predict_every_map || (gait_evidence == GaitEvidence::kSimulated && cell_mean_shrinkage == 1),
           "hexapod adaptation: every map predicted by every situation needs the simulated gait evidence and no "
-          "shrinkage (--gait-evidence simulated --shrinkage 1)");
+          "shrinkage (--gait-evidence simulated --shrinkage 1); with --priors maps each map predicts its own gaits");
 }
 
 AdaptationResults run_adaptation(const AdaptationOptions& o,

@@ -99,8 +99,9 @@ MapEvaluations load_map_evaluations(const AdaptationCase& adaptation_case, const
 /// before every trial, sigma_f fixed at 1, warm-started fits, initial length scale 0.2 in the unit
 /// cube of cell centres, i.e. one cell (the paper's inputs are bin indices). paper: rewards in
 /// metres. mlei: rewards in the unit of the maps' spread (bo::RewardUnit::kPriorSpread, the
-/// library's default), so sigma_f = 1 is that spread rather than 1 m, and a fit also restarted
-/// from the initial values.
+/// library's default), so sigma_f = 1 is that spread rather than 1 m, a fit also restarted from
+/// the initial values, and each prior's gap to the robot learned (bo::GapPrior::learned(); paper:
+/// every prior exact).
 bo::Options adaptation_bo_options(Protocol protocol);
 /// The policy spread's scale (AdaptationOptions::policy_spread_scale): paper = 0, mlei = 1.
 double adaptation_policy_spread(Protocol protocol);
@@ -113,7 +114,7 @@ std::vector<double> situation_policy_spreads(const std::vector<std::vector<const
 GaitEvidence adaptation_gait_evidence(Protocol protocol);
 /// The cells of a protocol: paper = kIntersection, mlei = kOwn.
 CellSet adaptation_cells(Protocol protocol);
-/// AdaptationOptions::situations_predict_every_map of a protocol: false for both.
+/// AdaptationOptions::situations_predict_every_map of a protocol: paper = false, mlei = true.
 bool adaptation_priors(Protocol protocol);
 /// "maps" (false) / "situations" (true); throws InputError on anything else.
 bool parse_adaptation_priors(const std::string& name);
