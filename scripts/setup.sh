@@ -13,6 +13,7 @@ PACKAGES=(
   libopenmpi-dev openmpi-bin
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
   python3 python3-matplotlib python3-numpy python3-dev pybind11-dev python3-pandas python3-pytest
+  python3-venv python3-pip python3-setuptools python3-wheel
 )
 
 missing=()
