@@ -18,7 +18,7 @@
 #include "mlei/core/error.hpp"
 #include "mlei/core/parallel.hpp"
 #include "mlei/core/random.hpp"
-#include "mlei/experiments/statistics.hpp"
+#include "mlei/stats/statistics.hpp"
 #include "mlei/io/map_file.hpp"
 #include "mlei/tasks/hexapod/controller.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
@@ -119,8 +119,8 @@ int main(int argc, char** argv) {
     std::printf(
         "spearman_rho %.3f  alive_agreement %.0f %%  unstable %ld (reference %ld)  tripod %.3f m "
         "(reference %.3f m)  median_episode %.2f ms\n",
-        experiments::spearman_rho(cand.distance, ref.distance), 100.0 * agree / gaits.size(), cand.unstable(),
-        ref.unstable(), cand.tripod, ref.tripod, 1e3 * experiments::quantile(cand.seconds, 0.5));
+        stats::spearman_rho(cand.distance, ref.distance), 100.0 * agree / gaits.size(), cand.unstable(),
+        ref.unstable(), cand.tripod, ref.tripod, 1e3 * stats::quantile(cand.seconds, 0.5));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hexapod_fidelity: %s\n", e.what());
     return 2;

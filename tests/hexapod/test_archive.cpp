@@ -10,7 +10,7 @@
 
 #include "mlei/core/parallel.hpp"
 #include "mlei/core/random.hpp"
-#include "mlei/experiments/statistics.hpp"
+#include "mlei/stats/statistics.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
 
 using namespace mlei::tasks::hexapod;
@@ -44,7 +44,7 @@ std::vector<Gait> read_archive(const std::string& path) {
   return gaits;
 }
 
-double median(const std::vector<double>& v) { return mlei::experiments::quantile(v, 0.5); }
+double median(const std::vector<double>& v) { return mlei::stats::quantile(v, 0.5); }
 
 }  // namespace
 
@@ -71,7 +71,7 @@ TEST(HexapodArchive, BestNatureGaitsWalkForward) {
   const std::vector<double> rnd10(at10.begin() + 50, at10.end());
   const auto walking = std::count_if(top5.begin(), top5.end(), [](double d) { return d > 0.5; });
   const auto forward = std::count_if(top10.begin(), top10.end(), [](double d) { return d > 0.1; });
-  const double rho5 = mlei::experiments::spearman_rho(fitness, at5), rho10 = mlei::experiments::spearman_rho(fitness, at10);
+  const double rho5 = mlei::stats::spearman_rho(fitness, at5), rho10 = mlei::stats::spearman_rho(fitness, at10);
   std::printf("top 50: %ld walk > 0.5 m in 5 s, %ld go > 0.1 m forward in 10 s; median x %.3f m (5 s) / %.3f m (10 s)\n",
               static_cast<long>(walking), static_cast<long>(forward), median(top5), median(top10));
   std::printf("50 random: median x %.3f m (10 s); Spearman rho (stored fitness vs our distance, 100 gaits) "

@@ -5,7 +5,7 @@
 
 #include "mlei/core/csv.hpp"
 #include "mlei/core/error.hpp"
-#include "mlei/experiments/statistics.hpp"
+#include "mlei/stats/statistics.hpp"
 
 namespace mlei::experiments {
 
@@ -45,9 +45,9 @@ Comparison compare_variants(const std::vector<std::string>& variants, const Best
     std::vector<double> med, lo, hi;
     for (std::size_t s = 1; s <= steps; ++s) {
       const std::vector<double> v = at_step(replicates, static_cast<int>(s));
-      med.push_back(quantile(v, 0.5));
-      lo.push_back(quantile(v, 0.25));
-      hi.push_back(quantile(v, 0.75));
+      med.push_back(stats::quantile(v, 0.5));
+      lo.push_back(stats::quantile(v, 0.25));
+      hi.push_back(stats::quantile(v, 0.75));
     }
     c.median.push_back(med);
     c.q25.push_back(lo);
@@ -60,7 +60,7 @@ Comparison compare_variants(const std::vector<std::string>& variants, const Best
     if (v == r) continue;
     for (int s : test_steps) {
       const std::vector<double> x = at_step(best[r], s), y = at_step(best[v], s);
-      const MannWhitneyResult m = mann_whitney_u(x, y);
+      const stats::MannWhitneyResult m = stats::mann_whitney_u(x, y);
       const double null_mean = static_cast<double>(x.size() * y.size()) / 2.0;
       c.tests.push_back({variants[v], s, m.u, m.p_value, m.u > null_mean});
     }

@@ -10,7 +10,7 @@
 #include "mlei/core/atomic_file.hpp"
 #include "mlei/core/csv.hpp"
 #include "mlei/core/error.hpp"
-#include "mlei/experiments/statistics.hpp"
+#include "mlei/stats/statistics.hpp"
 
 namespace mlei::experiments {
 namespace {
@@ -112,7 +112,7 @@ std::string format_summary(const AdaptationResults& res, const AdaptationSummary
       pairs.push_back(static_cast<double>(r.pairs));
       for (const AdaptationTrial& t : r.trials) repeats += t.repeat;
     }
-    std::snprintf(line, sizeof line, " %s %.0f/%.0f, %d;", v.c_str(), quantile(cells, 0.5), quantile(pairs, 0.5),
+    std::snprintf(line, sizeof line, " %s %.0f/%.0f, %d;", v.c_str(), stats::quantile(cells, 0.5), stats::quantile(pairs, 0.5),
                   repeats);
     out << line;
   }

@@ -18,7 +18,7 @@
 #include "mlei/core/random.hpp"
 #include "mlei/experiments/hexapod_adaptation.hpp"
 #include "mlei/experiments/replicates.hpp"
-#include "mlei/experiments/statistics.hpp"
+#include "mlei/stats/statistics.hpp"
 #include "mlei/session/client.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
 #include "mlei/tasks/hexapod/reality.hpp"
@@ -190,17 +190,17 @@ GapMeasurement measure_reality_gap(const qd::GridArchive& map, const hexapod::Sc
   g.fell = static_cast<std::size_t>(std::count(fell.begin(), fell.end(), 1));
   std::vector<double> loss(n);
   for (std::size_t i = 0; i < n; ++i) loss[i] = g.simulator[i] - g.reality[i];
-  g.spearman = spearman_rho(g.simulator, g.reality);
-  g.median_simulator = quantile(g.simulator, 0.5);
-  g.median_reality = quantile(g.reality, 0.5);
-  g.median_loss = quantile(loss, 0.5);
+  g.spearman = stats::spearman_rho(g.simulator, g.reality);
+  g.median_simulator = stats::quantile(g.simulator, 0.5);
+  g.median_reality = stats::quantile(g.reality, 0.5);
+  g.median_loss = stats::quantile(loss, 0.5);
   std::vector<std::size_t> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return g.simulator[a] > g.simulator[b]; });
   std::vector<double> kept;
   for (std::size_t i = 0; i < std::max<std::size_t>(1, n / 10); ++i)
     if (g.simulator[order[i]] > 0) kept.push_back(g.reality[order[i]] / g.simulator[order[i]]);
-  g.best_tenth_kept = kept.empty() ? 0.0 : quantile(kept, 0.5);
+  g.best_tenth_kept = kept.empty() ? 0.0 : stats::quantile(kept, 0.5);
   g.seconds = seconds_since(start);
   return g;
 }

@@ -2,10 +2,10 @@
 #include <cmath>
 
 #include "mlei/core/error.hpp"
-#include "mlei/experiments/statistics.hpp"
+#include "mlei/stats/statistics.hpp"
 
 using namespace mlei;
-using namespace mlei::experiments;
+using namespace mlei::stats;
 
 // Reference p-values from SciPy 1.10: scipy.stats.mannwhitneyu(x, y, alternative="two-sided").
 TEST(MannWhitney, ExactSmallSamples) {

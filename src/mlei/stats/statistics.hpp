@@ -1,9 +1,10 @@
 #pragma once
-// Statistics for comparing variants: quantiles, the two-sided Mann-Whitney U test, and Spearman's
-// rank correlation (how well one simulator setting ranks gaits like another).
+// Statistics for comparing samples: quantiles, the two-sided Mann-Whitney U test, and Spearman's
+// rank correlation (e.g. how well one simulator setting ranks policies like another). Generic:
+// the experiments compare their variants with them, and so can any user of the library.
 #include <vector>
 
-namespace mlei::experiments {
+namespace mlei::stats {
 
 /// Quantile q in [0, 1] with linear interpolation between order statistics (numpy's default,
 /// "linear"). Throws InputError on an empty sample or q outside [0, 1].
@@ -30,4 +31,4 @@ std::vector<double> mid_ranks(const std::vector<double>& x);
 /// them is constant (rho is undefined).
 double spearman_rho(const std::vector<double>& x, const std::vector<double>& y);
 
-}  // namespace mlei::experiments
+}  // namespace mlei::stats

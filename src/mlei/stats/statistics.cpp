@@ -1,4 +1,4 @@
-#include "mlei/experiments/statistics.hpp"
+#include "mlei/stats/statistics.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "mlei/core/error.hpp"
 
-namespace mlei::experiments {
+namespace mlei::stats {
 
 double quantile(std::vector<double> sample, double q) {
   require(!sample.empty(), "quantile of an empty sample");
@@ -120,4 +120,4 @@ double spearman_rho(const std::vector<double>& x, const std::vector<double>& y) 
   return sxy / std::sqrt(sxx * syy);
 }
 
-}  // namespace mlei::experiments
+}  // namespace mlei::stats

@@ -1,0 +1,1 @@
+target_sources(mlei PRIVATE statistics.cpp)
