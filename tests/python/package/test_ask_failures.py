@@ -174,8 +174,12 @@ def test_a_nan_from_a_prior_is_refused_everywhere_naming_the_prior_and_the_point
 
 
 # Ctrl-C: a child process runs a long ask and reports; the test sends SIGINT and times the stop.
+# Each child makes Ctrl-C raise KeyboardInterrupt itself: a process started from a shell's
+# background job (e.g. `scripts/test.sh &`) inherits SIGINT ignored, and Python then installs no
+# handler of its own.
 CHILD = textwrap.dedent("""
-    import sys, time, numpy as np, mlei
+    import signal, sys, time, numpy as np, mlei
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     kind, threads = sys.argv[1], int(sys.argv[2])
     rng = np.random.default_rng(3)
     # 400 observations: with a C++ prior, the fit (RPROP's 300 iterations) takes seconds; with a
@@ -239,7 +243,8 @@ def test_ctrl_c_stops_a_long_ask_at_once_and_leaves_the_optimiser_as_it_was(kind
 
 
 SLOW_HANDLER = textwrap.dedent("""
-    import sys, time, numpy as np, mlei
+    import signal, sys, time, numpy as np, mlei
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     def prior(X):
         try:
             time.sleep(0.02)  # Python code: on the main thread, this is where SIGINT is handled

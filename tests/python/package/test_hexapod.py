@@ -80,11 +80,18 @@ def test_ctrl_c_stops_a_batch():
     import os
     import signal
     import time
+    # Ctrl-C raises KeyboardInterrupt even where this process inherited SIGINT ignored (started
+    # from a shell's background job).
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
     start = time.monotonic()
     timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        mlei.hexapod.simulate_batch(np.zeros((2000, 54)), duration=60.0, threads=1)  # about 4 min uninterrupted
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            mlei.hexapod.simulate_batch(np.zeros((2000, 54)), duration=60.0, threads=1)  # about 4 min uninterrupted
+    finally:
+        timer.cancel()
+        signal.signal(signal.SIGINT, previous)
     assert time.monotonic() - start < 60
 
 
