@@ -101,7 +101,7 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
           "map on the 2-core test machines, so 1.3-4.5 hours for the 60 maps of case A;\n"
           "--maps-per-situation 5 --map-evaluations 4000 takes 6-18 minutes), then, with --priors situations\n"
           "(the mlei protocol), each map's gaits simulated once in the case's other prior situations\n"
-          "(cached beside the maps; for the 15 x 4 000 maps of A-F about 40 minutes in all); writes trials.csv,\n"
+          "(cached beside the maps; for the 15 x 4 000 maps of A-F an estimated 40 minutes in all); writes trials.csv,\n"
           "a summary with Mann-Whitney U tests and the figure.");
   cmd->add_option("--case", a.case_id, "A, B, C, D, E or F (the panels of Fig. 4)")->capture_default_str();
   cmd->add_option("--protocol", a.protocol,

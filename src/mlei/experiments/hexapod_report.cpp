@@ -112,8 +112,8 @@ std::string format_summary(const AdaptationResults& res, const AdaptationSummary
       pairs.push_back(static_cast<double>(r.pairs));
       for (const AdaptationTrial& t : r.trials) repeats += t.repeat;
     }
-    std::snprintf(line, sizeof line, " %s %.0f/%.0f, %d;", v.c_str(), stats::quantile(cells, 0.5), stats::quantile(pairs, 0.5),
-                  repeats);
+    std::snprintf(line, sizeof line, " %s %.0f/%.0f, %d;", v.c_str(), stats::quantile(cells, 0.5),
+                  stats::quantile(pairs, 0.5), repeats);
     out << line;
   }
   out << "\n";

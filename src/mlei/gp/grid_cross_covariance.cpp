@@ -21,12 +21,6 @@ long combinations(const std::vector<Eigen::ArrayXd>& axes, int from, int to) {
   return count;
 }
 
-// Exactly 0 below the negligible correlation, as correlations_inplace does.
-void drop_negligible(Eigen::Ref<Matrix> values) {
-  double* v = values.data();
-  for (Eigen::Index i = 0; i < values.size(); ++i) v[i] = v[i] < kNegligibleCorrelation ? 0.0 : v[i];
-}
-
 }  // namespace
 
 std::optional<TensorGrid> TensorGrid::of_rows(const Eigen::Ref<const Matrix>& Pt, double min_mean_run) {
@@ -72,7 +66,8 @@ GridCrossCovariance::GridCrossCovariance(const TensorGrid& grid, const Kernel& k
     : grid_(&grid), signal_variance_(kernel.signal_variance()) {
   require(kernel.type() == KernelType::kSquaredExponentialArd,
           "grid cross-covariance: only the squared exponential is a product over the dimensions");
-  require(kernel.dim() == grid.dim() && X.rows() == grid.dim(), "grid cross-covariance: points have the wrong dimension");
+  require(kernel.dim() == grid.dim() && X.rows() == grid.dim(),
+          "grid cross-covariance: points have the wrong dimension");
   const Eigen::Index n = X.cols();
   const Eigen::ArrayXd inv_l2 = (-2.0 * kernel.log_params().head(grid.dim())).array().exp();
   // One group's table: rows are its combinations, row-major like TensorGrid's indices. Each step
@@ -92,7 +87,7 @@ GridCrossCovariance::GridCrossCovariance(const TensorGrid& grid, const Kernel& k
       for (Eigen::Index a = 0; a < t.rows(); ++a)
         for (Eigen::Index v = 0; v < factor.rows(); ++v)
           next.row(a * factor.rows() + v) = t.row(a).cwiseProduct(factor.row(v));
-      drop_negligible(next);
+      drop_negligible_correlations(Eigen::Map<Eigen::ArrayXd>(next.data(), next.size()));
       t = std::move(next);
     }
     return t;
@@ -119,8 +114,8 @@ void GridCrossCovariance::rows(long start, long len, Matrix& out) const {
   }
   const Eigen::Index n = inner_table_.cols();
   out.resize(len, n);
-  // sf^2 k / sf^2 is compared with sf^2 times the negligible correlation, so that one pass both
-  // scales and drops: a plain loop, which the compiler vectorises (Eigen's select it does not).
+  // One pass both scales by sf^2 and drops what is negligible (compared with sf^2 times the
+  // negligible correlation): a plain loop, which the compiler vectorises (Eigen's select it does not).
   const double negligible = signal_variance_ * kNegligibleCorrelation;
   for (Eigen::Index o = 0; o < n; ++o) {
     double* column = out.col(o).data();

@@ -51,8 +51,8 @@ class TensorGrid {
 class GridCrossCovariance {
  public:
   /// The tables of the correlations of every outer and inner combination of `grid` with the
-  /// columns of X (d x n) under `kernel`. Throws InputError unless the kernel is the squared
-  /// exponential of the grid's dimension.
+  /// columns of X (d x n) under `kernel`. Keeps a reference to `grid`, which must outlive it.
+  /// Throws InputError unless the kernel is the squared exponential of the grid's dimension.
   GridCrossCovariance(const TensorGrid& grid, const Kernel& kernel, const Matrix& X);
 
   /// Rows [start, start + len) of the cross-covariance of the grid's points with X (len x n):

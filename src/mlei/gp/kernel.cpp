@@ -40,6 +40,12 @@ void Kernel::set_log_params(const Vector& p) {
   log_params_ = p;
 }
 
+void drop_negligible_correlations(Eigen::Ref<Eigen::ArrayXd> values) {
+  // A plain loop rather than Eigen's select, which Eigen 3.4 does not vectorise.
+  double* v = values.data();
+  for (Eigen::Index i = 0; i < values.size(); ++i) v[i] = v[i] < kNegligibleCorrelation ? 0.0 : v[i];
+}
+
 void correlations_inplace(KernelType type, Eigen::Ref<Eigen::ArrayXd> values, Eigen::ArrayXd* derivative) {
   if (type == KernelType::kSquaredExponentialArd) {
     values = (-0.5 * values).max(-kMaxExponent).exp();
@@ -49,16 +55,14 @@ void correlations_inplace(KernelType type, Eigen::Ref<Eigen::ArrayXd> values, Ei
     values = (1 + t + t.square() / 3.0) * e;
     if (derivative) *derivative = (5.0 / 3.0) * (1 + t) * e;
   }
-  // A plain loop rather than Eigen's select, which Eigen 3.4 does not vectorise.
-  double* v = values.data();
-  const Eigen::Index n = values.size();
-  for (Eigen::Index i = 0; i < n; ++i) v[i] = v[i] < kNegligibleCorrelation ? 0.0 : v[i];
+  drop_negligible_correlations(values);
   if (!derivative) return;
   if (type == KernelType::kSquaredExponentialArd) {
     *derivative = values;
   } else {
+    const double* v = values.data();
     double* dv = derivative->data();
-    for (Eigen::Index i = 0; i < n; ++i) dv[i] = v[i] == 0.0 ? 0.0 : dv[i];
+    for (Eigen::Index i = 0; i < values.size(); ++i) dv[i] = v[i] == 0.0 ? 0.0 : dv[i];
   }
 }
 

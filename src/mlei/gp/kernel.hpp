@@ -51,6 +51,8 @@ class Kernel {
 /// Correlations below this are exactly 0: they change no posterior in double precision, and
 /// letting them underflow would fill the matrices with subnormal numbers (kernel.cpp).
 constexpr double kNegligibleCorrelation = 1e-95;
+/// Sets the values below kNegligibleCorrelation to exactly 0, in place.
+void drop_negligible_correlations(Eigen::Ref<Eigen::ArrayXd> values);
 
 /// The correlation k / sf^2 of each scaled squared distance r^2 in values, in place, and, when
 /// derivative is given, -2 dk/d(r^2) / sf^2 (the factor of each length scale's gradient).
