@@ -37,6 +37,8 @@ struct MapElitesArgs {
   std::string mutation = "grid";
   double rate = 0.05, eta = 15;
   int grid_steps = 20;
+  std::string emitters = "mutation";
+  std::optional<double> learning_rate, threshold_min;  ///< unset: the emitters' default, the task's QD offset
   std::size_t cvt = 0;  ///< 0: the task's grid
   std::size_t cvt_samples = qd::CvtOptions{}.samples;
   bool mpi = false;
@@ -44,8 +46,11 @@ struct MapElitesArgs {
   bool quiet = false;
 };
 
-qd::MapElitesOptions algorithm_options(const MapElitesArgs& a) {
+qd::MapElitesOptions algorithm_options(const MapElitesArgs& a, double qd_offset) {
   qd::MapElitesOptions o;
+  o.emitters = qd::parse_emitters(a.emitters, "--emitters");
+  o.archive_learning_rate = a.learning_rate.value_or(qd::default_archive_learning_rate(o.emitters));
+  o.threshold_min = a.threshold_min.value_or(qd_offset);
   o.initial = a.initial;
   o.batch = a.batch;
   o.variation.kind = qd::parse_mutation_kind(a.mutation, "--mutation");
@@ -143,8 +148,8 @@ void run(const MapElitesArgs& a) {
   require(a.evaluations >= 1, "--evaluations must be at least 1");
   require(a.checkpoint_every >= 1, "--checkpoint-every must be at least 1");
   check_cvt_args(a);
-  qd::MapElitesOptions options = algorithm_options(a);
   MapElitesTask task = make_map_elites_task(a.task);
+  qd::MapElitesOptions options = algorithm_options(a, task.qd_offset);
   describe_cvt(a, task);
   auto root = [&](const qd::BatchEvaluator& evaluate, int workers) {
     check_paths(a);
@@ -190,8 +195,10 @@ void add_map_elites_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "map-elites",
       "Build a behavior-performance map with MAP-Elites (the priors of the paper, section IV-B-3).\n"
-      "Starts with --initial random genomes, then evaluates batches of --batch mutants of elites\n"
-      "chosen uniformly, keeping in each cell of the descriptor grid the best genome found. With\n"
+      "Starts with --initial random genomes, then evaluates batches of --batch offspring, keeping in\n"
+      "each cell of the descriptor grid the best genome found. The offspring come from --emitters:\n"
+      "by default the paper's mutants of elites chosen uniformly; iso-line, cma-me and cma-mae are\n"
+      "the modern operators (several may share a batch, as pyribs' scheduler does). With\n"
       "--cvt K the cells are the Voronoi cells of K centroids of the descriptor box (CVT-MAP-Elites).\n"
       "The run depends only on --seed and the options (not on --threads or MPI ranks).\n\n"
       "Examples:\n"
@@ -199,6 +206,7 @@ void add_map_elites_command(CLI::App& app) {
       "  mlei map-elites --task hexapod --env flat --damage none --evaluations 20000000 \\\n"
       "      --out flat.bin --checkpoint flat.ckpt --checkpoint-every 50    # kill it, then add --resume\n"
       "  mlei map-elites --task hexapod --cvt 10000 --evaluations 1000000 --out cvt.bin   # CVT-MAP-Elites\n"
+      "  mlei map-elites --task arm --emitters cma-mae:15 --batch 540 --initial 0 --out arm.bin   # CMA-MAE\n"
       "  mpirun -np 64 --hostfile hosts mlei map-elites --mpi --task hexapod ... (docs/map-elites.md)");
   cmd->add_option("--task", args->task.task, "What to illuminate: arm (planar arm repertoire) or hexapod")
       ->capture_default_str();
@@ -208,8 +216,9 @@ void add_map_elites_command(CLI::App& app) {
   cmd->add_option("--batch", args->batch, "Offspring per batch after the first")
       ->check(at_least(1))
       ->capture_default_str();
-  cmd->add_option("--initial", args->initial, "Random genomes of the first batch")
-      ->check(at_least(1))
+  cmd->add_option("--initial", args->initial,
+                  "Random genomes of the first batch (0: the emitters start at once, CMA emitters from x0)")
+      ->check(at_least(0))
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of the run; the same seed gives the same map")->capture_default_str();
   cmd->add_option("--threads", args->threads,
@@ -228,6 +237,19 @@ void add_map_elites_command(CLI::App& app) {
   cmd->add_option("--stats", args->stats,
                   "Per-batch statistics CSV (evaluations, alive/dead/failed, cells filled, coverage, QD-score, "
                   "best reward, elapsed seconds)");
+  cmd->add_option("--emitters", args->emitters,
+                  "Where offspring come from, each emitter with its share of --batch: KIND[:COUNT],... with KIND "
+                  "mutation (the paper's: --mutation of a uniform elite), iso-line (Vassiliades & Mouret 2018), "
+                  "cma-me (Fontaine et al. 2020) or cma-mae (Fontaine & Nikolaidis 2023), e.g. cma-mae:15; or a "
+                  "JSON array of objects with kind, count, batch, sigma_iso (0.01), sigma_line (0.2), sigma0 (0.1) "
+                  "and x0 (0.5), in genome units (genomes are in [0, 1]). docs/map-elites.md")
+      ->capture_default_str();
+  cmd->add_option("--archive-learning-rate", args->learning_rate,
+                  "CMA-MAE's alpha: each cell's threshold moves by this fraction toward a reward beating it, and "
+                  "emitters rank by the improvement over it (default: 0.01 with a cma-mae emitter, else 1 = none)");
+  cmd->add_option("--threshold-min", args->threshold_min,
+                  "The threshold of an empty cell, with --archive-learning-rate below 1 (default: the task's "
+                  "QD-score offset, a lower bound of its reward)");
   cmd->add_option("--mutation", args->mutation,
                   "Variation operator: grid (genes on {0, 1/steps, ..., 1}, each redrawn with probability "
                   "--mutation-rate, as Sferes2) or polynomial (bounded polynomial mutation)")

@@ -18,8 +18,16 @@ namespace {
 class PyMapElites {
  public:
   PyMapElites(const PyArchive& archive, std::uint64_t seed, std::size_t initial, std::size_t batch,
-              const std::string& mutation, double rate, int grid_steps, double eta) {
+              const std::string& mutation, double rate, int grid_steps, double eta, const py::object& emitters,
+              std::optional<double> archive_learning_rate, double threshold_min) {
     qd::MapElitesOptions o;
+    // A list of dicts is the JSON form; a string is either form.
+    const std::string spec = py::isinstance<py::str>(emitters)
+                                 ? emitters.cast<std::string>()
+                                 : py::module_::import("json").attr("dumps")(emitters).cast<std::string>();
+    o.emitters = qd::parse_emitters(spec, "emitters");
+    o.archive_learning_rate = archive_learning_rate.value_or(qd::default_archive_learning_rate(o.emitters));
+    o.threshold_min = threshold_min;
     o.initial = initial;
     o.batch = batch;
     o.variation.kind = qd::parse_mutation_kind(mutation);
@@ -89,10 +97,12 @@ void bind_map_elites(py::module_& m) {
   const qd::MapElitesOptions d;
   py::class_<PyMapElites>(m, "MapElites")
       .def(py::init<const PyArchive&, std::uint64_t, std::size_t, std::size_t, const std::string&, double, int,
-                    double>(),
+                    double, const py::object&, std::optional<double>, double>(),
            py::arg("archive"), py::arg("seed") = 0, py::arg("initial") = d.initial, py::arg("batch") = d.batch,
            py::arg("mutation") = to_string(d.variation.kind), py::arg("rate") = d.variation.rate,
-           py::arg("grid_steps") = d.variation.grid_steps, py::arg("eta") = d.variation.eta)
+           py::arg("grid_steps") = d.variation.grid_steps, py::arg("eta") = d.variation.eta,
+           py::arg("emitters") = py::str("mutation"), py::arg("archive_learning_rate") = py::none(),
+           py::arg("threshold_min") = d.threshold_min)
       .def(py::init([](const std::filesystem::path& checkpoint, const std::string& task) {
              qd::Checkpoint c = qd::read_checkpoint(checkpoint);
              require(
@@ -112,7 +122,14 @@ void bind_map_elites(py::module_& m) {
       .def_property_readonly("batches", [](PyMapElites& me) { return me.get().batches(); })
       .def_property_readonly("pending", [](PyMapElites& me) { return me.get().pending(); })
       .def_property_readonly("seed", [](PyMapElites& me) { return me.get().state().seed; })
-      .def_property_readonly("next_batch_size", [](PyMapElites& me) { return me.get().next_batch_size(); });
+      .def_property_readonly("next_batch_size", [](PyMapElites& me) { return me.get().next_batch_size(); })
+      .def_property_readonly("emitters",
+                             [](PyMapElites& me) {
+                               return py::module_::import("json").attr("loads")(
+                                   qd::emitters_json(me.get().state().options.emitters));
+                             })
+      .def_property_readonly("archive_learning_rate",
+                             [](PyMapElites& me) { return me.get().state().options.archive_learning_rate; });
 }
 
 }  // namespace mlei::python

@@ -15,8 +15,12 @@ class MapElites(_mlei.MapElites):
         genomes = me.ask()                       # (n, genome_size), genes in [0, 1]
         me.tell(genomes, rewards, descriptors)   # (n,), (n, dims); alive=(n,) bools optional
 
-    The first batch has `initial` random genomes, the later ones `batch` mutants of uniformly
-    chosen elites (mutation "grid", the paper's code, or "polynomial"). A run depends only on its
+    The first batch has `initial` random genomes, the later ones `batch` offspring from the
+    emitters: by default mutants of uniformly chosen elites (mutation "grid", the paper's code, or
+    "polynomial"); emitters="iso-line", "cma-me:15", "cma-mae:15" or a list of dicts such as
+    [{"kind": "cma-mae", "count": 15, "sigma0": 0.05}] give the modern operators (docs/map-elites.md).
+    CMA-MAE's archive_learning_rate defaults to 0.01, with threshold_min (the threshold of an
+    empty cell) a lower bound of the reward. A run depends only on its
     seed and options. Alive results with a NaN reward or descriptor are counted as failed, dead
     ones (alive=False) are counted, neither enters the archive. me.save(path) writes a checkpoint;
     MapElites.load(path) continues it.

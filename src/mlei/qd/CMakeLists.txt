@@ -1,6 +1,7 @@
 # qd layer: MAP-Elites; sources are added to mlei_qd.
 find_package(ZLIB REQUIRED)
-target_sources(mlei_qd PRIVATE grid_archive.cpp archive_codec.cpp variation.cpp map_elites.cpp local_evaluation.cpp
+target_sources(mlei_qd PRIVATE grid_archive.cpp archive_codec.cpp variation.cpp emitter.cpp mutation_emitter.cpp
+                               iso_line_emitter.cpp cma_es.cpp cma_emitter.cpp map_elites.cpp local_evaluation.cpp
                                checkpoint.cpp run.cpp map_priors.cpp cvt.cpp)
 target_link_libraries(mlei_qd PRIVATE ZLIB::ZLIB)
 # CVT centroids are the same bits for a seed with every instruction set (MLEI_ARCH, native, other

@@ -1,5 +1,6 @@
 #include "mlei/qd/checkpoint.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 #include <fstream>
@@ -74,6 +75,38 @@ void write_options(Writer& w, const MapElitesOptions& o) {
   w.f64(o.variation.eta);
 }
 
+void write_doubles(Writer& w, const std::vector<double>& v) {
+  w.u64(v.size());
+  for (double x : v) w.f64(x);
+}
+
+std::vector<double> read_doubles(Reader& r, const char* what) {
+  const std::uint64_t n = r.u64();
+  if (n > (std::uint64_t{1} << 32)) r.fail(std::string("too many numbers in ") + what);
+  std::vector<double> v;
+  v.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(n, 1u << 20)));
+  for (std::uint64_t i = 0; i < n; ++i) v.push_back(r.f64());
+  return v;
+}
+
+// Version 2: the emitters (as their JSON), the archive learning rate and threshold_min.
+void write_emitter_options(Writer& w, const MapElitesOptions& o) {
+  w.str(emitters_json(o.emitters));
+  w.f64(o.archive_learning_rate);
+  w.f64(o.threshold_min);
+}
+
+void read_emitter_options(Reader& r, MapElitesOptions& o, const std::string& source) {
+  const std::string spec = r.str("the emitters");
+  try {
+    o.emitters = parse_emitters(spec, source + " (emitters)");
+  } catch (const InputError& e) {
+    r.fail(e.what());
+  }
+  o.archive_learning_rate = r.f64();
+  o.threshold_min = r.f64();
+}
+
 MapElitesOptions read_options(Reader& r) {
   MapElitesOptions o;
   o.initial = r.u64();
@@ -123,6 +156,10 @@ std::string serialize_checkpoint(const Checkpoint& cp) {
   w.u64(cp.budget);
   w.f64(cp.elapsed_seconds);
   w.str(encode_archive(s.archive));
+  write_emitter_options(w, s.options);
+  write_doubles(w, s.thresholds);
+  w.u64(s.emitters.size());
+  for (const std::vector<double>& e : s.emitters) write_doubles(w, e);
 
   std::string payload = std::move(w.bytes());
   Writer file;
@@ -139,8 +176,8 @@ Checkpoint parse_checkpoint(const std::string& bytes, const std::string& source)
     throw InputError(source + ": not an mlei MAP-Elites checkpoint (bad magic)");
   Reader head(bytes, sizeof kMagic, bytes.size(), source);
   std::uint64_t version = head.u64();
-  if (version != kCheckpointVersion)
-    throw InputError(source + ": checkpoint version " + std::to_string(version) + ", this mlei reads version " +
+  if (version < 1 || version > kCheckpointVersion)
+    throw InputError(source + ": checkpoint version " + std::to_string(version) + ", this mlei reads versions 1 to " +
                      std::to_string(kCheckpointVersion));
   std::uint64_t size = head.u64();
   std::size_t begin = sizeof kMagic + 16;
@@ -160,15 +197,30 @@ Checkpoint parse_checkpoint(const std::string& bytes, const std::string& source)
   std::uint64_t budget = r.u64();
   double elapsed = r.f64();
   const std::string archive = r.str("the archive");
-  if (!r.at_end()) r.fail("unexpected bytes after the archive");
+  std::vector<double> thresholds;
+  std::vector<std::vector<double>> emitters;
+  if (version >= 2) {  // version 1: one mutation emitter, no thresholds (the defaults)
+    read_emitter_options(r, options, source);
+    thresholds = read_doubles(r, "the thresholds");
+    const std::uint64_t n = r.u64();
+    if (n > (1u << 20)) r.fail("too many emitters");
+    for (std::uint64_t e = 0; e < n; ++e) emitters.push_back(read_doubles(r, "an emitter's state"));
+  }
+  if (!r.at_end()) r.fail("unexpected bytes after the emitters");
   GridArchive a = decode_archive(archive, source + " (archive)");
   try {
     options.validate();
   } catch (const InputError& e) {
     throw InputError(source + ": checkpoint holds invalid options: " + e.what());
   }
-  return Checkpoint{MapElites::State{std::move(a), options, seed, batches, std::move(counters)}, std::move(task),
-                    budget, elapsed};
+  MapElites::State state{std::move(a), options, seed, batches, std::move(counters), std::move(thresholds),
+                         std::move(emitters)};
+  try {
+    MapElites check(state);  // the emitter states and thresholds fit the options
+  } catch (const InputError& e) {
+    throw InputError(source + ": checkpoint does not hold a consistent run: " + e.what());
+  }
+  return Checkpoint{std::move(state), std::move(task), budget, elapsed};
 }
 
 void write_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint) {
@@ -207,6 +259,15 @@ void check_resumable(const Checkpoint& cp, const std::string& source, const std:
   if (o.batch != options.batch)
     refuse("it was made with batches of " + std::to_string(o.batch) + ", not " + std::to_string(options.batch));
   if (!(o.variation == options.variation)) refuse("it was made with other mutation options");
+  if (!(o.emitters == options.emitters))
+    refuse("it was made with the emitters " + emitters_json(o.emitters) + ", not " + emitters_json(options.emitters));
+  if (o.archive_learning_rate != options.archive_learning_rate)
+    refuse("it was made with the archive learning rate " + std::to_string(o.archive_learning_rate) + ", not " +
+           std::to_string(options.archive_learning_rate));
+  // threshold_min matters only where there are thresholds.
+  if (o.archive_learning_rate < 1 && o.threshold_min != options.threshold_min)
+    refuse("it was made with threshold_min " + std::to_string(o.threshold_min) + ", not " +
+           std::to_string(options.threshold_min));
   if (!(s.archive.shape() == shape) || s.archive.genome_size() != genome_size)
     refuse("its archive has another grid or genome size than the task");
 }

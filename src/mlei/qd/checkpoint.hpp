@@ -1,6 +1,7 @@
 #pragma once
 // Checkpoints of a MAP-Elites run: everything needed to continue it after a crash or a kill -9
-// (the archive, the batch counter, the counters, the options, the seed and the task), in a
+// (the archive, the batch counter, the counters, the options, the emitters' state, the seed and
+// the task), in a
 // versioned, checksummed, byte-order independent binary file written atomically. The format is
 // described in docs/map-elites.md.
 #include <cstdint>
@@ -21,7 +22,9 @@ struct Checkpoint {
   double elapsed_seconds = 0;
 };
 
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+/// Version 2 adds the emitters and their state, the archive learning rate and the thresholds;
+/// version 1 files (one mutation emitter) are still read.
+inline constexpr std::uint32_t kCheckpointVersion = 2;
 
 /// Writes atomically: the previous checkpoint stays intact until the new one is complete.
 void write_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);

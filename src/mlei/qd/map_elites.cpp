@@ -1,15 +1,27 @@
 #include "mlei/qd/map_elites.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "mlei/core/error.hpp"
 
 namespace mlei::qd {
 
 void MapElitesOptions::validate() const {
-  require(initial >= 1, "MAP-Elites: the initial batch needs at least 1 genome (MapElitesOptions::initial)");
   require(batch >= 1, "MAP-Elites: batches need at least 1 genome (MapElitesOptions::batch)");
   variation.validate();
+  require(!emitters.empty(), "MAP-Elites: at least one emitter (MapElitesOptions::emitters)");
+  for (const EmitterOptions& e : emitters) e.validate();
+  emitter_slots(emitters, batch);  // throws when a share would be empty
+  require(std::isfinite(archive_learning_rate) && archive_learning_rate > 0 && archive_learning_rate <= 1,
+          "MAP-Elites: the archive learning rate must be in (0, 1], got " + std::to_string(archive_learning_rate));
+  require(std::isfinite(threshold_min), "MAP-Elites: threshold_min must be finite");
+}
+
+double default_archive_learning_rate(const std::vector<EmitterOptions>& emitters) {
+  for (const EmitterOptions& e : emitters)
+    if (e.kind == EmitterKind::kCmaMae) return 0.01;
+  return 1;
 }
 
 void Counters::count_failure(const std::string& message) {
@@ -23,32 +35,83 @@ void Counters::count_failure(const std::string& message) {
 }
 
 MapElites::MapElites(GridArchive archive, MapElitesOptions options, std::uint64_t seed)
-    : MapElites(State{std::move(archive), std::move(options), seed, 0, {}}) {}
+    : MapElites(State{std::move(archive), std::move(options), seed, 0, {}, {}, {}}) {}
 
-MapElites::MapElites(State state) : state_(std::move(state)) { state_.options.validate(); }
-
-std::size_t MapElites::next_batch_size() const {
-  return state_.batches == 0 ? state_.options.initial : state_.options.batch;
+MapElites::MapElites(State state) : state_(std::move(state)) {
+  const MapElitesOptions& o = state_.options;
+  o.validate();
+  slots_ = emitter_slots(o.emitters, o.batch);
+  for (const EmitterSlot& slot : slots_)
+    emitters_.push_back(make_emitter(slot.options, o.variation, state_.archive.genome_size()));
+  const bool fresh = state_.batches == 0;
+  if (!state_.emitters.empty()) {
+    require(state_.emitters.size() == slots_.size(), "MAP-Elites: the state holds " +
+                                                          std::to_string(state_.emitters.size()) + " emitter states for " +
+                                                          std::to_string(slots_.size()) + " emitters");
+    for (std::size_t e = 0; e < slots_.size(); ++e) emitters_[e]->restore(state_.emitters[e]);
+  } else if (!fresh) {
+    for (const EmitterSlot& slot : slots_)
+      require(!uses_cma(slot.options.kind), "MAP-Elites: a run under way needs its CMA emitters' state");
+  }
+  state_.emitters.clear();
+  for (const auto& e : emitters_) state_.emitters.push_back(e->state());
+  if (o.archive_learning_rate < 1) {
+    if (state_.thresholds.empty()) {
+      require(fresh || state_.archive.empty(), "MAP-Elites: a run under way needs its cell thresholds");
+      state_.thresholds.assign(state_.archive.cells(), o.threshold_min);
+    }
+    require(state_.thresholds.size() == state_.archive.cells(), "MAP-Elites: one threshold per cell");
+  } else {
+    require(state_.thresholds.empty(), "MAP-Elites: thresholds without an archive learning rate below 1");
+  }
 }
 
-Vector MapElites::make_genome(const std::vector<const Elite*>& parents, Rng& rng) const {
-  const VariationOptions& v = state_.options.variation;
-  if (parents.empty()) return random_genome(state_.archive.genome_size(), v, rng);
-  const Elite* parent = parents[rng.index(parents.size())];
-  return mutate(parent->genome, v, rng);
+MapElites::MapElites(const MapElites& other) : MapElites(other.state_) {
+  asked_ = other.asked_;
+  pending_ = other.pending_;
+}
+
+MapElites& MapElites::operator=(const MapElites& other) {
+  if (this != &other) *this = MapElites(other);
+  return *this;
+}
+
+MapElites::MapElites(MapElites&&) noexcept = default;
+MapElites& MapElites::operator=(MapElites&&) noexcept = default;
+MapElites::~MapElites() = default;
+
+bool MapElites::random_batch() const { return state_.batches == 0 && state_.options.initial > 0; }
+
+std::size_t MapElites::next_batch_size() const {
+  if (random_batch()) return state_.options.initial;
+  std::size_t n = 0;
+  for (const EmitterSlot& slot : slots_) n += slot.batch;
+  return n;
+}
+
+// Emitter 0 draws from (seed, b) as mlei 0.4 and earlier did, so the paper's runs are unchanged.
+static Rng emitter_stream(std::uint64_t seed, std::uint64_t batch, std::size_t emitter) {
+  return emitter == 0 ? Rng(seed, {stream_tag("map"), batch}) : Rng(seed, {stream_tag("map"), batch, emitter});
 }
 
 const std::vector<Vector>& MapElites::ask(std::size_t max_size) {
   if (pending_) throw Error("MAP-Elites: ask() called twice; tell() the results of the previous batch first");
   std::size_t n = std::min(next_batch_size(), max_size);
   require(n >= 1, "MAP-Elites: ask() for an empty batch");
-  // Batch 0 is random even over a pre-filled archive: the paper's run starts with G random policies.
-  std::vector<const Elite*> parents;
-  if (state_.batches > 0) parents = state_.archive.elites();
-  Rng rng(state_.seed, {stream_tag("map"), state_.batches});
   asked_.clear();
   asked_.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) asked_.push_back(make_genome(parents, rng));
+  if (random_batch()) {
+    // Even over a pre-filled archive: the paper's run starts with G random policies.
+    Rng rng(state_.seed, {stream_tag("map"), state_.batches});
+    for (std::size_t i = 0; i < n; ++i)
+      asked_.push_back(random_genome(state_.archive.genome_size(), state_.options.variation, rng));
+  } else {
+    for (std::size_t e = 0; e < slots_.size() && asked_.size() < n; ++e) {
+      Rng rng = emitter_stream(state_.seed, state_.batches, e);
+      std::vector<Vector> share = emitters_[e]->ask(state_.archive, std::min(slots_[e].batch, n - asked_.size()), rng);
+      for (Vector& g : share) asked_.push_back(std::move(g));
+    }
+  }
   pending_ = true;
   return asked_;
 }
@@ -64,6 +127,40 @@ std::string invalid_reason(const EvaluationResult& r, int dims) {
 }
 }  // namespace
 
+Outcome MapElites::insert(const EvaluationResult& r, const Vector& genome, BatchSummary& s) {
+  constexpr double kNone = -std::numeric_limits<double>::infinity();
+  const std::string why = r.failed() ? r.error : (r.alive ? invalid_reason(r, state_.archive.dims()) : "");
+  if (!why.empty()) {
+    ++s.failed;
+    state_.counters.count_failure(why);
+    return {Outcome::Status::kNotViable, kNone};
+  }
+  if (!r.alive) {
+    ++s.dead;
+    return {Outcome::Status::kNotViable, kNone};
+  }
+  ++s.alive;
+  const std::size_t cell = state_.archive.cell_of(r.descriptor);
+  const Elite* before = state_.archive.at(cell);
+  const double previous = before ? before->reward : kNone;
+  const Insertion ins = state_.archive.insert(r.descriptor, r.reward, genome);
+  s.added += ins == Insertion::kNew;
+  s.improved += ins == Insertion::kImproved;
+  if (state_.thresholds.empty()) {
+    if (ins == Insertion::kNew) return {Outcome::Status::kNew, r.reward};
+    return {ins == Insertion::kImproved ? Outcome::Status::kImproved : Outcome::Status::kRejected,
+            r.reward - previous};
+  }
+  // CMA-MAE: the threshold moves toward every reward that beats it.
+  double& t = state_.thresholds[cell];
+  const double value = r.reward - t;
+  Outcome::Status status = ins == Insertion::kNew ? Outcome::Status::kNew
+                           : r.reward > t         ? Outcome::Status::kImproved
+                                                  : Outcome::Status::kRejected;
+  if (r.reward > t) t = (1 - state_.options.archive_learning_rate) * t + state_.options.archive_learning_rate * r.reward;
+  return {status, value};
+}
+
 BatchSummary MapElites::tell(const std::vector<EvaluationResult>& results) {
   if (!pending_) throw Error("MAP-Elites: tell() without a pending ask()");
   require(results.size() == asked_.size(), "MAP-Elites: tell() got " + std::to_string(results.size()) +
@@ -72,22 +169,22 @@ BatchSummary MapElites::tell(const std::vector<EvaluationResult>& results) {
   BatchSummary s;
   s.batch = state_.batches;
   s.size = results.size();
-  Counters& c = state_.counters;
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const EvaluationResult& r = results[i];
-    std::string why = r.failed() ? r.error : (r.alive ? invalid_reason(r, state_.archive.dims()) : "");
-    if (!why.empty()) {
-      ++s.failed;
-      c.count_failure(why);
-    } else if (!r.alive) {
-      ++s.dead;
-    } else {
-      ++s.alive;
-      Insertion ins = state_.archive.insert(r.descriptor, r.reward, asked_[i]);
-      s.added += ins == Insertion::kNew;
-      s.improved += ins == Insertion::kImproved;
+  std::vector<Outcome> outcomes;
+  outcomes.reserve(results.size());
+  for (std::size_t i = 0; i < results.size(); ++i) outcomes.push_back(insert(results[i], asked_[i], s));
+  if (!random_batch()) {
+    std::size_t begin = 0;
+    for (std::size_t e = 0; e < slots_.size() && begin < asked_.size(); ++e) {
+      const std::size_t end = std::min(begin + slots_[e].batch, asked_.size());
+      const std::vector<Vector> genomes(asked_.begin() + begin, asked_.begin() + end);
+      const std::vector<Outcome> own(outcomes.begin() + begin, outcomes.begin() + end);
+      Rng rng(state_.seed, {stream_tag("restart"), state_.batches, e});
+      emitters_[e]->tell(genomes, own, state_.archive, rng);
+      state_.emitters[e] = emitters_[e]->state();
+      begin = end;
     }
   }
+  Counters& c = state_.counters;
   c.evaluations += s.size;
   c.alive += s.alive;
   c.dead += s.dead;

@@ -1,0 +1,18 @@
+#pragma once
+// The paper's emitter: each genome a mutation of an elite drawn uniformly (random genomes while
+// the archive is empty). Stateless.
+#include "mlei/qd/emitter.hpp"
+
+namespace mlei::qd {
+
+class MutationEmitter : public Emitter {
+ public:
+  MutationEmitter(VariationOptions variation, int genome_size);
+  std::vector<Vector> ask(const GridArchive& archive, std::size_t n, Rng& rng) override;
+
+ private:
+  VariationOptions variation_;
+  int genome_size_;
+};
+
+}  // namespace mlei::qd
