@@ -9,7 +9,7 @@
 namespace mlei::qd {
 
 CmaEmitter::CmaEmitter(const EmitterOptions& options, int genome_size)
-    : kind_(options.kind), sigma0_(options.sigma0), es_(genome_size, options.sigma0, Vector::Constant(genome_size, options.x0)) {
+    : kind_(options.kind), sigma0_(options.sigma0), es_(genome_size, options.sigma0, Vector::Constant(genome_size, options.x0), options.separable) {
   require(uses_cma(kind_), "CmaEmitter: not a CMA emitter kind");
 }
 

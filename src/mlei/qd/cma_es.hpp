@@ -6,6 +6,12 @@
 // the archive), so the weights and learning rates are those of each generation's parents.
 // Samples stay inside [0, 1]^n: one that leaves is drawn again, up to kMaxResamples times, then
 // clipped.
+//
+// The separable variant (sep-CMA-ES, Ros & Hansen, PPSN 2008) keeps a diagonal C with the larger
+// learning rates of pycma: O(n) per sample instead of O(n^2), and no eigendecomposition.
+// Full C is decomposed every 0.5 lambda / ((c1 + cmu) n) evaluations, pyribs' lazy gap (Hansen's
+// tutorial suggests a tenth of that, which costs an O(n^3) decomposition almost every generation
+// in 100-D for no measurable gain in CMA-MAE's runs).
 #include <cstdint>
 #include <vector>
 
@@ -18,7 +24,7 @@ class CmaEs {
  public:
   static constexpr int kMaxResamples = 100;
 
-  CmaEs(int dims, double sigma0, Vector mean);
+  CmaEs(int dims, double sigma0, Vector mean, bool separable = false);
 
   /// `lambda` samples, one per column.
   Matrix ask(std::size_t lambda, Rng& rng) const;
@@ -34,7 +40,9 @@ class CmaEs {
   int dims() const { return n_; }
   const Vector& mean() const { return mean_; }
   double sigma() const { return sigma_; }
-  const Matrix& covariance() const { return C_; }
+  /// The covariance matrix C (diagonal for the separable variant).
+  Matrix covariance() const;
+  bool separable() const { return separable_; }
   std::uint64_t generation() const { return generation_; }
 
   /// Everything that carries over (mean, step, paths, C and its last eigendecomposition,
@@ -46,10 +54,11 @@ class CmaEs {
  private:
   void decompose();
   int n_;
+  bool separable_;
   Vector mean_;
   double sigma_;
-  Matrix C_, B_;  ///< C = B diag(D^2) B^T at the last decomposition
-  Vector D_;
+  Matrix C_, B_;  ///< full: C = B diag(D^2) B^T at the last decomposition; separable: unused
+  Vector D_;      ///< full: the root eigenvalues of C at the last decomposition; separable: sqrt(diag C)
   Vector pc_, ps_;
   std::uint64_t generation_ = 0;
   std::uint64_t evaluations_ = 0;          ///< offspring told since the start or last reset

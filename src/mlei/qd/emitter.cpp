@@ -71,6 +71,12 @@ std::size_t count_field(const json& v, const std::string& key, const std::string
   return v.get<std::size_t>();
 }
 
+bool parse_es(const json& v, const std::string& what) {
+  if (v.is_string() && v.get<std::string>() == "cma-es") return false;
+  if (v.is_string() && v.get<std::string>() == "sep-cma-es") return true;
+  throw InputError(what + ": \"es\" must be \"cma-es\" or \"sep-cma-es\"");
+}
+
 EmitterOptions parse_object(const json& o, const std::string& what) {
   if (!o.is_object()) throw InputError(what + ": each emitter must be a JSON object");
   EmitterOptions e;
@@ -90,9 +96,11 @@ EmitterOptions parse_object(const json& o, const std::string& what) {
       e.sigma0 = number(v, key, what);
     else if (key == "x0")
       e.x0 = number(v, key, what);
+    else if (key == "es")
+      e.separable = parse_es(v, what);
     else
       throw InputError(what + ": unknown emitter key \"" + key +
-                       "\" (known: kind, count, batch, sigma_iso, sigma_line, sigma0, x0)");
+                       "\" (known: kind, count, batch, sigma_iso, sigma_line, sigma0, x0, es)");
   }
   return e;
 }
@@ -200,7 +208,8 @@ std::string emitters_json(const std::vector<EmitterOptions>& emitters) {
                    {"sigma_iso", e.sigma_iso},
                    {"sigma_line", e.sigma_line},
                    {"sigma0", e.sigma0},
-                   {"x0", e.x0}});
+                   {"x0", e.x0},
+                   {"es", e.separable ? "sep-cma-es" : "cma-es"}});
   return out.dump();
 }
 

@@ -53,6 +53,10 @@ struct EmitterOptions {
   double sigma0 = 0.1;
   /// CMA-ME / CMA-MAE: every gene of the first mean (restarts start from a random elite).
   double x0 = 0.5;
+  /// CMA-ME / CMA-MAE: sep-CMA-ES (a diagonal covariance, O(n) per sample; pyribs' example's
+  /// choice for CMA-MAE since 2025) instead of the full CMA-ES of the papers. JSON: "es":
+  /// "sep-cma-es" (or "cma-es").
+  bool separable = false;
 
   /// Throws InputError naming the option.
   void validate() const;
@@ -102,7 +106,7 @@ std::vector<EmitterSlot> emitter_slots(const std::vector<EmitterOptions>& emitte
 
 /// `--emitters` text: comma-separated KIND[:COUNT] (e.g. "iso-line", "cma-mae:15",
 /// "mutation,iso-line:2"), or a JSON array of objects with the keys of EmitterOptions ("kind",
-/// "count", "batch", "sigma_iso", "sigma_line", "sigma0", "x0"). InputError names `what`.
+/// "count", "batch", "sigma_iso", "sigma_line", "sigma0", "x0", "es"). InputError names `what`.
 std::vector<EmitterOptions> parse_emitters(const std::string& text, const std::string& what = "--emitters");
 /// The JSON form of a list of emitters (what parse_emitters reads back).
 std::string emitters_json(const std::vector<EmitterOptions>& emitters);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "mlei/core/error.hpp"
 
@@ -107,8 +108,11 @@ const std::vector<Vector>& MapElites::ask(std::size_t max_size) {
       asked_.push_back(random_genome(state_.archive.genome_size(), state_.options.variation, rng));
   } else {
     for (std::size_t e = 0; e < slots_.size() && asked_.size() < n; ++e) {
+      // The whole share, then as much as the budget leaves: a cut batch is a prefix of the full one
+      // whatever the order in which an emitter draws.
       Rng rng = emitter_stream(state_.seed, state_.batches, e);
-      std::vector<Vector> share = emitters_[e]->ask(state_.archive, std::min(slots_[e].batch, n - asked_.size()), rng);
+      std::vector<Vector> share = emitters_[e]->ask(state_.archive, slots_[e].batch, rng);
+      share.resize(std::min(share.size(), n - asked_.size()));
       for (Vector& g : share) asked_.push_back(std::move(g));
     }
   }
@@ -127,38 +131,67 @@ std::string invalid_reason(const EvaluationResult& r, int dims) {
 }
 }  // namespace
 
-Outcome MapElites::insert(const EvaluationResult& r, const Vector& genome, BatchSummary& s) {
-  constexpr double kNone = -std::numeric_limits<double>::infinity();
+// What one result finds in the archive before its batch: emitters are told what each genome did
+// against the archive they drew from, as pyribs' batch insertion does, whatever the order
+// within the batch.
+struct MapElites::Before {
+  bool viable = false;
+  std::size_t cell = 0;
+  bool empty = true;
+  double elite = 0;
+  double threshold = 0;
+};
+
+MapElites::Before MapElites::look_up(const EvaluationResult& r, BatchSummary& s) {
   const std::string why = r.failed() ? r.error : (r.alive ? invalid_reason(r, state_.archive.dims()) : "");
+  Before b;
   if (!why.empty()) {
     ++s.failed;
     state_.counters.count_failure(why);
-    return {Outcome::Status::kNotViable, kNone};
+    return b;
   }
   if (!r.alive) {
     ++s.dead;
-    return {Outcome::Status::kNotViable, kNone};
+    return b;
   }
   ++s.alive;
-  const std::size_t cell = state_.archive.cell_of(r.descriptor);
-  const Elite* before = state_.archive.at(cell);
-  const double previous = before ? before->reward : kNone;
-  const Insertion ins = state_.archive.insert(r.descriptor, r.reward, genome);
-  s.added += ins == Insertion::kNew;
-  s.improved += ins == Insertion::kImproved;
+  b.viable = true;
+  b.cell = state_.archive.cell_of(r.descriptor);
+  const Elite* e = state_.archive.at(b.cell);
+  b.empty = e == nullptr;
+  b.elite = e ? e->reward : 0;
+  if (!state_.thresholds.empty()) b.threshold = state_.thresholds[b.cell];
+  return b;
+}
+
+Outcome MapElites::outcome(const EvaluationResult& r, const Before& b) const {
+  using S = Outcome::Status;
+  if (!b.viable) return {S::kNotViable, -std::numeric_limits<double>::infinity()};
   if (state_.thresholds.empty()) {
-    if (ins == Insertion::kNew) return {Outcome::Status::kNew, r.reward};
-    return {ins == Insertion::kImproved ? Outcome::Status::kImproved : Outcome::Status::kRejected,
-            r.reward - previous};
+    if (b.empty) return {S::kNew, r.reward};
+    return {r.reward > b.elite ? S::kImproved : S::kRejected, r.reward - b.elite};
   }
-  // CMA-MAE: the threshold moves toward every reward that beats it.
-  double& t = state_.thresholds[cell];
-  const double value = r.reward - t;
-  Outcome::Status status = ins == Insertion::kNew ? Outcome::Status::kNew
-                           : r.reward > t         ? Outcome::Status::kImproved
-                                                  : Outcome::Status::kRejected;
-  if (r.reward > t) t = (1 - state_.options.archive_learning_rate) * t + state_.options.archive_learning_rate * r.reward;
-  return {status, value};
+  const S status = !(r.reward > b.threshold) ? S::kRejected : b.empty ? S::kNew : S::kImproved;
+  return {status, r.reward - b.threshold};
+}
+
+// CMA-MAE's thresholds after a batch (Fontaine & Nikolaidis 2023, the batch form pyribs uses):
+// a cell that k rewards of mean f beat moves to (1 - alpha)^k t + (1 - (1 - alpha)^k) f.
+void MapElites::update_thresholds(const std::vector<EvaluationResult>& results, const std::vector<Before>& before) {
+  if (state_.thresholds.empty()) return;
+  std::map<std::size_t, std::pair<int, double>> beaten;  // cell -> (k, sum of rewards)
+  for (std::size_t i = 0; i < results.size(); ++i)
+    if (before[i].viable && results[i].reward > before[i].threshold) {
+      auto& [k, sum] = beaten[before[i].cell];
+      ++k;
+      sum += results[i].reward;
+    }
+  const double keep = 1 - state_.options.archive_learning_rate;
+  for (const auto& [cell, ks] : beaten) {
+    const double kept = std::pow(keep, ks.first);
+    double& t = state_.thresholds[cell];
+    t = kept * t + (1 - kept) * (ks.second / ks.first);
+  }
 }
 
 BatchSummary MapElites::tell(const std::vector<EvaluationResult>& results) {
@@ -169,9 +202,21 @@ BatchSummary MapElites::tell(const std::vector<EvaluationResult>& results) {
   BatchSummary s;
   s.batch = state_.batches;
   s.size = results.size();
+  std::vector<Before> before;
   std::vector<Outcome> outcomes;
+  before.reserve(results.size());
   outcomes.reserve(results.size());
-  for (std::size_t i = 0; i < results.size(); ++i) outcomes.push_back(insert(results[i], asked_[i], s));
+  for (const EvaluationResult& r : results) {
+    before.push_back(look_up(r, s));
+    outcomes.push_back(outcome(r, before.back()));
+  }
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    if (!before[i].viable) continue;
+    const Insertion ins = state_.archive.insert(results[i].descriptor, results[i].reward, asked_[i]);
+    s.added += ins == Insertion::kNew;
+    s.improved += ins == Insertion::kImproved;
+  }
+  update_thresholds(results, before);
   if (!random_batch()) {
     std::size_t begin = 0;
     for (std::size_t e = 0; e < slots_.size() && begin < asked_.size(); ++e) {

@@ -126,7 +126,10 @@ class MapElites {
 
  private:
   bool random_batch() const;
-  Outcome insert(const EvaluationResult& result, const Vector& genome, BatchSummary& summary);
+  struct Before;
+  Before look_up(const EvaluationResult& result, BatchSummary& summary);
+  Outcome outcome(const EvaluationResult& result, const Before& before) const;
+  void update_thresholds(const std::vector<EvaluationResult>& results, const std::vector<Before>& before);
   State state_;
   std::vector<EmitterSlot> slots_;
   std::vector<std::unique_ptr<Emitter>> emitters_;
