@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(
   cmake g++ ninja-build pkg-config
-  libeigen3-dev libnlopt-cxx-dev libcerf-dev libtbb-dev libcli11-dev nlohmann-json3-dev
+  libeigen3-dev libnlopt-cxx-dev libcerf-dev libtbb-dev libcli11-dev nlohmann-json3-dev libboost-dev
   libmujoco-dev libqhull-dev libosmesa6-dev libgif-dev zlib1g-dev
   libopenmpi-dev openmpi-bin
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev

@@ -208,7 +208,9 @@ void add_map_elites_command(CLI::App& app) {
       "  mlei map-elites --task hexapod --cvt 10000 --evaluations 1000000 --out cvt.bin   # CVT-MAP-Elites\n"
       "  mlei map-elites --task arm --emitters cma-mae:15 --batch 540 --initial 0 --out arm.bin   # CMA-MAE\n"
       "  mpirun -np 64 --hostfile hosts mlei map-elites --mpi --task hexapod ... (docs/map-elites.md)");
-  cmd->add_option("--task", args->task.task, "What to illuminate: arm (planar arm repertoire) or hexapod")
+  cmd->add_option("--task", args->task.task,
+                  "What to illuminate: arm (planar arm repertoire), hexapod, or the QD benchmarks sphere and "
+                  "rastrigin (linear projection, Fontaine et al. 2020: docs/map-elites.md)")
       ->capture_default_str();
   cmd->add_option("--evaluations", args->evaluations,
                   "Evaluation budget of the whole run (a resumed run may raise it to go on)")
@@ -264,6 +266,11 @@ void add_map_elites_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--arm-bins", args->task.arm_bins, "Arm task: bins per axis of the end-effector grid")
       ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  cmd->add_option("--projection-dims", args->task.projection_dims,
+                  "Sphere / rastrigin: dimension of the solution (genes mapped to [-10.24, 10.24])")
+      ->capture_default_str();
+  cmd->add_option("--projection-bins", args->task.projection_bins, "Sphere / rastrigin: bins per measure")
       ->capture_default_str();
   cmd->add_option("--env", args->task.env, "Hexapod task: flat, easy_stairs, medium_stairs or hard_stairs")
       ->capture_default_str();

@@ -16,6 +16,8 @@ struct MapElitesTaskArgs {
   std::string damage = "none";
   std::string ctrl = "54";
   std::string descriptor = "body-orientation";
+  int projection_dims = 100;  ///< sphere / rastrigin: solution dimension
+  int projection_bins = 100;  ///< sphere / rastrigin: bins per measure
 };
 
 struct MapElitesTask {

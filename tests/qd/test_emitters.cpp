@@ -113,7 +113,7 @@ TEST(IsoLine, OneEliteGivesIsotropicNoiseAroundIt) {
   Vector x(3);
   x << 0.3, 0.5, 0.7;
   a.insert(Vector::Constant(2, 0.1), 1.0, x);
-  IsoLineEmitter e(0.01, 0.2, 3);
+  IsoLineEmitter e(0.01, 0.2, 0.5, 3);
   Rng rng(5);
   auto children = e.ask(a, 4000, rng);
   Vector mean = Vector::Zero(3), sq = Vector::Zero(3);
@@ -136,7 +136,7 @@ TEST(IsoLine, WithoutIsotropicNoiseChildrenLieOnTheLineOfTwoElites) {
   y << 0.55, 0.52;
   a.insert(Vector::Constant(2, 0.1), 1.0, x);
   a.insert(Vector::Constant(2, 0.9), 1.0, y);
-  IsoLineEmitter e(0.0, 0.5, 2);
+  IsoLineEmitter e(0.0, 0.5, 0.5, 2);
   Rng rng(8);
   int off_parent = 0;
   for (const Vector& c : e.ask(a, 500, rng)) {

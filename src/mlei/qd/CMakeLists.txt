@@ -1,9 +1,11 @@
 # qd layer: MAP-Elites; sources are added to mlei_qd.
 find_package(ZLIB REQUIRED)
+# Boost.Random (header-only): the emitters' ziggurat normal numbers (normal_draws.hpp).
+find_package(Boost 1.74 REQUIRED)
 target_sources(mlei_qd PRIVATE grid_archive.cpp archive_codec.cpp variation.cpp emitter.cpp mutation_emitter.cpp
                                iso_line_emitter.cpp cma_es.cpp cma_emitter.cpp map_elites.cpp local_evaluation.cpp
                                checkpoint.cpp run.cpp map_priors.cpp cvt.cpp)
-target_link_libraries(mlei_qd PRIVATE ZLIB::ZLIB)
+target_link_libraries(mlei_qd PRIVATE ZLIB::ZLIB Boost::headers)
 # CVT centroids are the same bits for a seed with every instruction set (MLEI_ARCH, native, other
 # CPUs): no fused multiply-adds, which GCC and Clang otherwise make of a * b + c where FMA exists.
 set_source_files_properties(cvt.cpp TARGET_DIRECTORY mlei_qd PROPERTIES

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "mlei/core/error.hpp"
+#include "mlei/qd/normal_draws.hpp"
 
 namespace mlei::qd {
 namespace {
@@ -73,8 +74,7 @@ Matrix CmaEs::ask(std::size_t lambda, Rng& rng) const {
   // All the first draws at once (one matrix product), then the samples that left the box again.
   const auto cols = static_cast<Eigen::Index>(lambda);
   Matrix z(n_, cols);
-  for (Eigen::Index k = 0; k < cols; ++k)
-    for (int i = 0; i < n_; ++i) z(i, k) = rng.normal();
+  fill_normal(rng, z.data(), static_cast<std::size_t>(z.size()));
   Matrix out = separable_ ? Matrix((sigma_ * D_).asDiagonal() * z) : Matrix(sigma_ * (B_ * (D_.asDiagonal() * z)));
   out.colwise() += mean_;
   Vector zk(n_);
@@ -84,7 +84,7 @@ Matrix CmaEs::ask(std::size_t lambda, Rng& rng) const {
         out.col(k) = out.col(k).cwiseMax(0.0).cwiseMin(1.0);
         break;
       }
-      for (int i = 0; i < n_; ++i) zk[i] = rng.normal();
+      fill_normal(rng, zk.data(), static_cast<std::size_t>(n_));
       out.col(k) = mean_ + sigma_ * (separable_ ? Vector(D_.cwiseProduct(zk)) : Vector(B_ * D_.cwiseProduct(zk)));
     }
   }

@@ -140,7 +140,7 @@ std::unique_ptr<Emitter> make_emitter(const EmitterOptions& options, const Varia
     case EmitterKind::kMutation:
       return std::make_unique<MutationEmitter>(variation, genome_size);
     case EmitterKind::kIsoLine:
-      return std::make_unique<IsoLineEmitter>(options.sigma_iso, options.sigma_line, genome_size);
+      return std::make_unique<IsoLineEmitter>(options.sigma_iso, options.sigma_line, options.x0, genome_size);
     case EmitterKind::kCmaMe:
     case EmitterKind::kCmaMae:
       return std::make_unique<CmaEmitter>(options, genome_size);

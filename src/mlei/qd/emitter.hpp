@@ -51,7 +51,8 @@ struct EmitterOptions {
   double sigma_line = 0.2;
   /// CMA-ME / CMA-MAE: the CMA-ES's initial and restart step size, in genome units.
   double sigma0 = 0.1;
-  /// CMA-ME / CMA-MAE: every gene of the first mean (restarts start from a random elite).
+  /// Every gene of the starting point: CMA-ME / CMA-MAE's first mean (restarts start from a
+  /// random elite), iso+line's parent while the archive is empty.
   double x0 = 0.5;
   /// CMA-ME / CMA-MAE: sep-CMA-ES (a diagonal covariance, O(n) per sample; pyribs' example's
   /// choice for CMA-MAE since 2025) instead of the full CMA-ES of the papers. JSON: "es":

@@ -9,14 +9,15 @@ namespace mlei::qd {
 
 class IsoLineEmitter : public Emitter {
  public:
-  IsoLineEmitter(double sigma_iso, double sigma_line, int genome_size);
+  IsoLineEmitter(double sigma_iso, double sigma_line, double x0, int genome_size);
   /// x + sigma_iso N(0, I) + sigma_line N(0, 1) (y - x) for elites x, y drawn uniformly and
-  /// independently (they may be the same), clipped to [0, 1]; uniform genomes while the archive
-  /// is empty.
+  /// independently (they may be the same), clipped to [0, 1]; while the archive is empty, x = y =
+  /// the point whose genes are all x0 (as pyribs). With sigma_line = 0 this is pyribs'
+  /// GaussianEmitter, the MAP-Elites of its examples.
   std::vector<Vector> ask(const GridArchive& archive, std::size_t n, Rng& rng) override;
 
  private:
-  double sigma_iso_, sigma_line_;
+  double sigma_iso_, sigma_line_, x0_;
   int genome_size_;
 };
 
