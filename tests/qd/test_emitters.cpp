@@ -115,7 +115,8 @@ TEST(IsoLine, OneEliteGivesIsotropicNoiseAroundIt) {
   a.insert(Vector::Constant(2, 0.1), 1.0, x);
   IsoLineEmitter e(0.01, 0.2, 0.5, 3);
   Rng rng(5);
-  auto children = e.ask(a, 4000, rng);
+  std::vector<Vector> children;
+  e.ask(a, 4000, rng, children);
   Vector mean = Vector::Zero(3), sq = Vector::Zero(3);
   for (const Vector& c : children) {
     mean += c;
@@ -139,7 +140,9 @@ TEST(IsoLine, WithoutIsotropicNoiseChildrenLieOnTheLineOfTwoElites) {
   IsoLineEmitter e(0.0, 0.5, 0.5, 2);
   Rng rng(8);
   int off_parent = 0;
-  for (const Vector& c : e.ask(a, 500, rng)) {
+  std::vector<Vector> children;
+  e.ask(a, 500, rng, children);
+  for (const Vector& c : children) {
     const Vector d = c - x;
     const Vector line = y - x;
     EXPECT_NEAR(d[0] * line[1] - d[1] * line[0], 0.0, 1e-12);  // collinear with x and y
@@ -266,7 +269,8 @@ TEST(CmaEmitter, CmaMeRestartsFromAnEliteWhenNothingEnteredTheArchive) {
   GridArchive a(GridShape::uniform(2, 4), 2);
   a.insert(Vector::Constant(2, 0.1), 1.0, Vector::Constant(2, 0.25));
   Rng rng(1);
-  auto genomes = e.ask(a, 4, rng);
+  std::vector<Vector> genomes;
+  e.ask(a, 4, rng, genomes);
   e.tell(genomes, std::vector<Outcome>(4, outcome(Outcome::Status::kRejected, -1)), a, rng);
   EXPECT_EQ(e.restarts(), 1u);
   EXPECT_EQ(e.es().mean(), Vector::Constant(2, 0.25));

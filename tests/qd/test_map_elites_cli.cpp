@@ -67,7 +67,7 @@ TEST(MapElitesCli, WritesMapStatsAndCheckpointAndRefusesToOverwriteACheckpoint) 
   EXPECT_GT(map.size(), 10u);
   std::string csv = test::read_text(stats);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "batch,evaluations,alive,dead,failed,added,improved,cells_filled,coverage,qd_score,best_reward,elapsed_s");
+            "batch,evaluations,alive,dead,failed,added,improved,cells_filled,coverage,qd_score,best_reward,elapsed_s,evaluation_s");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 9);  // batch 0 of 200, then 8 of 100
   EXPECT_NE(o.log.find("1000 evaluations"), std::string::npos) << o.log;
   // Running again without --resume would destroy the saved run.

@@ -13,12 +13,10 @@ CmaEmitter::CmaEmitter(const EmitterOptions& options, int genome_size)
   require(uses_cma(kind_), "CmaEmitter: not a CMA emitter kind");
 }
 
-std::vector<Vector> CmaEmitter::ask(const GridArchive&, std::size_t n, Rng& rng) {
+void CmaEmitter::ask(const GridArchive&, std::size_t n, Rng& rng, std::vector<Vector>& out) {
   const Matrix x = es_.ask(n, rng);
-  std::vector<Vector> out;
-  out.reserve(n);
-  for (Eigen::Index k = 0; k < x.cols(); ++k) out.push_back(x.col(k));
-  return out;
+  out.resize(n);
+  for (std::size_t k = 0; k < n; ++k) out[k] = x.col(static_cast<Eigen::Index>(k));
 }
 
 std::vector<std::size_t> CmaEmitter::ranking(const std::vector<Outcome>& outcomes, std::size_t& parents) const {

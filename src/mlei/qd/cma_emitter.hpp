@@ -20,7 +20,7 @@ namespace mlei::qd {
 class CmaEmitter : public Emitter {
  public:
   CmaEmitter(const EmitterOptions& options, int genome_size);
-  std::vector<Vector> ask(const GridArchive& archive, std::size_t n, Rng& rng) override;
+  void ask(const GridArchive& archive, std::size_t n, Rng& rng, std::vector<Vector>& out) override;
   void tell(const std::vector<Vector>& genomes, const std::vector<Outcome>& outcomes, const GridArchive& archive,
             Rng& rng) override;
   /// The CMA-ES state and the number of restarts.

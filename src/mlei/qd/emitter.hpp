@@ -78,8 +78,10 @@ struct Outcome {
 class Emitter {
  public:
   virtual ~Emitter() = default;
-  /// `n` genomes, drawn from `rng` and the archive as it is before this batch.
-  virtual std::vector<Vector> ask(const GridArchive& archive, std::size_t n, Rng& rng) = 0;
+  /// `n` genomes into `out` (resized to n), drawn from `rng` and the archive as it is before this
+  /// batch. `out` holds the previous batch's genomes: writing over them reuses their storage, so
+  /// a run does not allocate per offspring.
+  virtual void ask(const GridArchive& archive, std::size_t n, Rng& rng, std::vector<Vector>& out) = 0;
   /// The outcomes of the last ask's genomes, in order (fewer than asked when a budget cut the
   /// batch short). `rng` is a stream of its own, for restarts.
   virtual void tell(const std::vector<Vector>& genomes, const std::vector<Outcome>& outcomes,

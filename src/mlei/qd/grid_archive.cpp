@@ -21,10 +21,16 @@ Insertion GridArchive::insert(const Vector& descriptor, double reward, const Vec
   std::size_t cell = cell_of(descriptor);
   std::optional<Elite>& slot = cells_[cell];
   if (slot && !(reward > slot->reward)) return Insertion::kRejected;
-  Insertion result = slot ? Insertion::kImproved : Insertion::kNew;
-  if (!slot) ++occupied_;
+  if (slot) {
+    // In place: the vectors keep their storage (no allocation per improvement).
+    slot->descriptor = descriptor;
+    slot->reward = reward;
+    slot->genome = genome;
+    return Insertion::kImproved;
+  }
+  ++occupied_;
   slot = Elite{cell, descriptor, reward, genome};
-  return result;
+  return Insertion::kNew;
 }
 
 const Elite* GridArchive::at(std::size_t cell) const {

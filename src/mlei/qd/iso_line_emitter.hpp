@@ -14,7 +14,7 @@ class IsoLineEmitter : public Emitter {
   /// independently (they may be the same), clipped to [0, 1]; while the archive is empty, x = y =
   /// the point whose genes are all x0 (as pyribs). With sigma_line = 0 this is pyribs'
   /// GaussianEmitter, the MAP-Elites of its examples.
-  std::vector<Vector> ask(const GridArchive& archive, std::size_t n, Rng& rng) override;
+  void ask(const GridArchive& archive, std::size_t n, Rng& rng, std::vector<Vector>& out) override;
 
  private:
   double sigma_iso_, sigma_line_, x0_;

@@ -42,6 +42,7 @@ MapElites::MapElites(State state) : state_(std::move(state)) {
   const MapElitesOptions& o = state_.options;
   o.validate();
   slots_ = emitter_slots(o.emitters, o.batch);
+  shares_.resize(slots_.size());
   for (const EmitterSlot& slot : slots_)
     emitters_.push_back(make_emitter(slot.options, o.variation, state_.archive.genome_size()));
   const bool fresh = state_.batches == 0;
@@ -67,7 +68,13 @@ MapElites::MapElites(State state) : state_(std::move(state)) {
   }
 }
 
-MapElites::MapElites(const MapElites& other) : MapElites(other.state_) {
+const MapElites::State& MapElites::state() const {
+  for (std::size_t e = 0; e < emitters_.size(); ++e) state_.emitters[e] = emitters_[e]->state();
+  return state_;
+}
+
+MapElites::MapElites(const MapElites& other) : MapElites(other.state()) {
+  shares_ = other.shares_;
   asked_ = other.asked_;
   pending_ = other.pending_;
 }
@@ -99,21 +106,22 @@ const std::vector<Vector>& MapElites::ask(std::size_t max_size) {
   if (pending_) throw Error("MAP-Elites: ask() called twice; tell() the results of the previous batch first");
   std::size_t n = std::min(next_batch_size(), max_size);
   require(n >= 1, "MAP-Elites: ask() for an empty batch");
-  asked_.clear();
-  asked_.reserve(n);
+  asked_.resize(n);
   if (random_batch()) {
     // Even over a pre-filled archive: the paper's run starts with G random policies.
     Rng rng(state_.seed, {stream_tag("map"), state_.batches});
-    for (std::size_t i = 0; i < n; ++i)
-      asked_.push_back(random_genome(state_.archive.genome_size(), state_.options.variation, rng));
+    for (Vector& g : asked_) {
+      g.resize(state_.archive.genome_size());
+      fill_random_genome(g, state_.options.variation, rng);
+    }
   } else {
-    for (std::size_t e = 0; e < slots_.size() && asked_.size() < n; ++e) {
+    std::size_t filled = 0;
+    for (std::size_t e = 0; e < slots_.size() && filled < n; ++e) {
       // The whole share, then as much as the budget leaves: a cut batch is a prefix of the full one
       // whatever the order in which an emitter draws.
       Rng rng = emitter_stream(state_.seed, state_.batches, e);
-      std::vector<Vector> share = emitters_[e]->ask(state_.archive, slots_[e].batch, rng);
-      share.resize(std::min(share.size(), n - asked_.size()));
-      for (Vector& g : share) asked_.push_back(std::move(g));
+      emitters_[e]->ask(state_.archive, slots_[e].batch, rng, shares_[e]);
+      for (std::size_t i = 0; i < shares_[e].size() && filled < n; ++i) asked_[filled++] = shares_[e][i];
     }
   }
   pending_ = true;
@@ -221,11 +229,10 @@ BatchSummary MapElites::tell(const std::vector<EvaluationResult>& results) {
     std::size_t begin = 0;
     for (std::size_t e = 0; e < slots_.size() && begin < asked_.size(); ++e) {
       const std::size_t end = std::min(begin + slots_[e].batch, asked_.size());
-      const std::vector<Vector> genomes(asked_.begin() + begin, asked_.begin() + end);
+      shares_[e].resize(end - begin);  // what a budget cut left of the share
       const std::vector<Outcome> own(outcomes.begin() + begin, outcomes.begin() + end);
       Rng rng(state_.seed, {stream_tag("restart"), state_.batches, e});
-      emitters_[e]->tell(genomes, own, state_.archive, rng);
-      state_.emitters[e] = emitters_[e]->state();
+      emitters_[e]->tell(shares_[e], own, state_.archive, rng);
       begin = end;
     }
   }
@@ -238,7 +245,6 @@ BatchSummary MapElites::tell(const std::vector<EvaluationResult>& results) {
   c.improved += s.improved;
   ++state_.batches;
   pending_ = false;
-  asked_.clear();
   return s;
 }
 

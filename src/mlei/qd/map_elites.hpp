@@ -119,7 +119,9 @@ class MapElites {
   /// Size of the next full batch.
   std::size_t next_batch_size() const;
   bool pending() const { return pending_; }
-  const State& state() const { return state_; }
+  /// The run's state; the emitters' part is brought up to date here, not after every batch (a
+  /// CMA emitter's state is O(n^2) numbers).
+  const State& state() const;
   const GridArchive& archive() const { return state_.archive; }
   const Counters& counters() const { return state_.counters; }
   std::uint64_t batches() const { return state_.batches; }
@@ -130,10 +132,11 @@ class MapElites {
   Before look_up(const EvaluationResult& result, BatchSummary& summary);
   Outcome outcome(const EvaluationResult& result, const Before& before) const;
   void update_thresholds(const std::vector<EvaluationResult>& results, const std::vector<Before>& before);
-  State state_;
+  mutable State state_;  ///< mutable: state() refreshes the emitters' part
   std::vector<EmitterSlot> slots_;
   std::vector<std::unique_ptr<Emitter>> emitters_;
-  std::vector<Vector> asked_;
+  std::vector<std::vector<Vector>> shares_;  ///< each emitter's last genomes (storage reused)
+  std::vector<Vector> asked_;                ///< the pending batch (storage reused)
   bool pending_ = false;
 };
 

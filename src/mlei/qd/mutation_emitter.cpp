@@ -5,18 +5,19 @@ namespace mlei::qd {
 MutationEmitter::MutationEmitter(VariationOptions variation, int genome_size)
     : variation_(std::move(variation)), genome_size_(genome_size) {}
 
-std::vector<Vector> MutationEmitter::ask(const GridArchive& archive, std::size_t n, Rng& rng) {
+void MutationEmitter::ask(const GridArchive& archive, std::size_t n, Rng& rng, std::vector<Vector>& out) {
   // The draws are those of mlei 0.4 and earlier, in the same order: a seed's maps stay the same.
   const std::vector<const Elite*> parents = archive.elites();
-  std::vector<Vector> out;
-  out.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (parents.empty())
-      out.push_back(random_genome(genome_size_, variation_, rng));
-    else
-      out.push_back(mutate(parents[rng.index(parents.size())]->genome, variation_, rng));
+  out.resize(n);
+  for (Vector& child : out) {
+    if (parents.empty()) {
+      child.resize(genome_size_);
+      fill_random_genome(child, variation_, rng);
+    } else {
+      child = parents[rng.index(parents.size())]->genome;
+      mutate_in_place(child, variation_, rng);
+    }
   }
-  return out;
 }
 
 }  // namespace mlei::qd

@@ -8,7 +8,7 @@ namespace mlei::qd {
 class MutationEmitter : public Emitter {
  public:
   MutationEmitter(VariationOptions variation, int genome_size);
-  std::vector<Vector> ask(const GridArchive& archive, std::size_t n, Rng& rng) override;
+  void ask(const GridArchive& archive, std::size_t n, Rng& rng, std::vector<Vector>& out) override;
 
  private:
   VariationOptions variation_;

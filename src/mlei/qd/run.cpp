@@ -17,7 +17,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-BatchStats make_stats(const MapElites& me, const BatchSummary& batch, double qd_offset, double elapsed) {
+BatchStats make_stats(const MapElites& me, const BatchSummary& batch, double qd_offset, double elapsed,
+                      double evaluating) {
   BatchStats s;
   s.batch = batch;
   s.evaluations = me.counters().evaluations;
@@ -27,6 +28,7 @@ BatchStats make_stats(const MapElites& me, const BatchSummary& batch, double qd_
   const Elite* best = me.archive().best();
   s.best_reward = best ? best->reward : std::numeric_limits<double>::quiet_NaN();
   s.elapsed_seconds = elapsed;
+  s.evaluation_seconds = evaluating;
   return s;
 }
 
@@ -62,7 +64,7 @@ class StatsLog {
 
 std::vector<std::string> stats_header() {
   return {"batch",    "evaluations", "alive",    "dead",     "failed",      "added",
-          "improved", "cells_filled", "coverage", "qd_score", "best_reward", "elapsed_s"};
+          "improved", "cells_filled", "coverage", "qd_score", "best_reward", "elapsed_s", "evaluation_s"};
 }
 
 std::vector<std::string> stats_row(const BatchStats& s) {
@@ -71,7 +73,7 @@ std::vector<std::string> stats_row(const BatchStats& s) {
           n(s.batch.dead),   n(s.batch.failed), n(s.batch.added),
           n(s.batch.improved), n(s.cells_filled), CsvWriter::number(s.coverage),
           CsvWriter::number(s.qd_score), CsvWriter::number(s.best_reward),
-          CsvWriter::number(s.elapsed_seconds)};
+          CsvWriter::number(s.elapsed_seconds), CsvWriter::number(s.evaluation_seconds)};
 }
 
 void trim_stats_file(const std::filesystem::path& path, std::uint64_t batches) {
@@ -111,13 +113,16 @@ RunSummary run_map_elites(MapElites& me, const BatchEvaluator& evaluate, const R
   };
 
   RunSummary summary;
+  double evaluating = 0;
   while (me.counters().evaluations < options.evaluations) {
     const std::vector<Vector>& genomes = me.ask(options.evaluations - me.counters().evaluations);
+    const Clock::time_point evaluation_start = Clock::now();
     std::vector<EvaluationResult> results = evaluate(genomes);
+    evaluating += std::chrono::duration<double>(Clock::now() - evaluation_start).count();
     BatchSummary batch = me.tell(results);
     ++summary.batches_run;
     summary.evaluations_run += batch.size;
-    log.add(make_stats(me, batch, options.qd_offset, elapsed()));
+    log.add(make_stats(me, batch, options.qd_offset, elapsed(), evaluating));
     bar.advance(batch.size);
     bool last = me.counters().evaluations >= options.evaluations;
     if (!last && options.stop_requested && options.stop_requested()) {

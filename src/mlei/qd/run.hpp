@@ -55,6 +55,9 @@ struct BatchStats {
   double qd_score = 0;
   double best_reward = 0;  ///< NaN while the archive is empty
   double elapsed_seconds = 0;
+  /// Wall-clock seconds spent in the evaluator in this session (elapsed minus this is what the
+  /// algorithm itself cost: asking, inserting, the emitters' updates, the statistics).
+  double evaluation_seconds = 0;
 };
 
 /// The CSV header of the statistics file.

@@ -52,22 +52,30 @@ bool on_grid(double v, int steps) {
   return grid_value(k, steps) == v;
 }
 
-Vector random_genome(int size, const VariationOptions& options, Rng& rng) {
-  Vector g(size);
-  for (int i = 0; i < size; ++i)
+void fill_random_genome(Vector& g, const VariationOptions& options, Rng& rng) {
+  for (Eigen::Index i = 0; i < g.size(); ++i)
     g[i] = options.kind == MutationKind::kGrid ? grid_value(random_grid_index(options.grid_steps, rng), options.grid_steps)
                                               : rng.uniform();
+}
+
+Vector random_genome(int size, const VariationOptions& options, Rng& rng) {
+  Vector g(size);
+  fill_random_genome(g, options, rng);
   return g;
 }
 
-Vector mutate(const Vector& parent, const VariationOptions& options, Rng& rng) {
-  Vector child = parent;
+void mutate_in_place(Vector& child, const VariationOptions& options, Rng& rng) {
   for (Eigen::Index i = 0; i < child.size(); ++i) {
     if (!(rng.uniform() < options.rate)) continue;
     child[i] = options.kind == MutationKind::kGrid
                    ? grid_value(random_grid_index(options.grid_steps, rng), options.grid_steps)
                    : polynomial_step(std::clamp(child[i], 0.0, 1.0), options.eta, rng);
   }
+}
+
+Vector mutate(const Vector& parent, const VariationOptions& options, Rng& rng) {
+  Vector child = parent;
+  mutate_in_place(child, options, rng);
   return child;
 }
 

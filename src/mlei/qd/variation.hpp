@@ -49,5 +49,8 @@ bool on_grid(double v, int steps);
 Vector random_genome(int size, const VariationOptions& options, Rng& rng);
 /// A mutated copy of `parent` (which must lie in [0, 1]).
 Vector mutate(const Vector& parent, const VariationOptions& options, Rng& rng);
+/// The same two in place, with the same draws (no allocation).
+void fill_random_genome(Vector& genome, const VariationOptions& options, Rng& rng);
+void mutate_in_place(Vector& genome, const VariationOptions& options, Rng& rng);
 
 }  // namespace mlei::qd
