@@ -19,6 +19,7 @@ void bind_bo(py::module_& m);
 void bind_maps(py::module_& m);
 void bind_map_elites(py::module_& m);
 void bind_arm(py::module_& m);
+void bind_qd_benchmarks(py::module_& m);
 void bind_hexapod(py::module_& m);
 
 /// A map as Python sees it: shared, so a prior or a MAP-Elites run built from it keeps it alive.

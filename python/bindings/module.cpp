@@ -130,6 +130,7 @@ PYBIND11_MODULE(_mlei, m) {
   bind_bo(m);
   bind_map_elites(m);
   bind_arm(m);
+  bind_qd_benchmarks(m);
 #ifdef MLEI_PYTHON_HEXAPOD
   bind_hexapod(m);
   m.attr("has_hexapod") = true;

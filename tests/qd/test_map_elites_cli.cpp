@@ -44,6 +44,11 @@ TEST(MapElitesCli, BadOptionsAreUsageErrorsNamingTheOption) {
       {{"--out", out, "--cvt", "many"}, "--cvt"},
       {{"--out", out, "--cvt", "100", "--cvt-samples", "50"}, "--cvt-samples"},
       {{"--out", out, "--cvt-samples", "0"}, "--cvt-samples"},
+      {{"--out", out, "--emitters", "cma"}, "--emitters: emitter 'cma' is unknown"},
+      {{"--out", out, "--emitters", "cma-me:15", "--batch", "10"}, "cannot be shared among 15 emitters"},
+      {{"--out", out, "--emitters", "[{\"kind\": \"iso-line\", \"sigma\": 1}]"}, "unknown emitter key"},
+      {{"--out", out, "--emitters", "cma-mae", "--archive-learning-rate", "1.5"}, "archive learning rate"},
+      {{"--out", out, "--task", "sphere", "--projection-dims", "7"}, "must be even"},
   };
   for (const Case& c : cases) {
     Outcome o = mlei_run(dir, c.args);

@@ -17,18 +17,25 @@ using test::kMlei;
 
 namespace {
 
-// The statistics without the elapsed-time column, which differs between runs.
-std::string without_elapsed(const std::string& csv) {
+// The statistics without the two time columns (elapsed_s, evaluation_s), which differ between runs.
+std::string without_times(const std::string& csv) {
   std::istringstream in(csv);
   std::string line, out;
-  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  while (std::getline(in, line)) {
+    line = line.substr(0, line.rfind(','));
+    out += line.substr(0, line.rfind(',')) + "\n";
+  }
   return out;
 }
+
+// The emitters of the run: the paper's mutation by default; the CMA-MAE test sets three CMA-MAE
+// emitters, whose CMA-ES states the checkpoint must carry across the kill.
+std::string emitters = "mutation";
 
 std::vector<std::string> common(const fs::path& dir, const std::string& budget, const std::string& name) {
   return {"map-elites", "--task", "arm", "--arm-bins", "30", "--batch", "100", "--initial", "150", "--seed", "11",
           "--threads", "2", "--quiet", "--evaluations", budget, "--out", (dir / (name + ".bin")).string(),
-          "--stats", (dir / (name + ".csv")).string()};
+          "--stats", (dir / (name + ".csv")).string(), "--emitters", emitters};
 }
 
 // Starts a run with a budget it cannot finish, checkpointing every `every` batches.
@@ -45,11 +52,9 @@ void wait_until(const std::function<bool()>& done) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
 }
 
-}  // namespace
-
-TEST(ResumeAfterKill, EqualsUninterruptedRun) {
+void kill_and_resume(const std::string& name) {
   ASSERT_TRUE(fs::exists(kMlei)) << kMlei;
-  fs::path dir = test::fresh_dir("mlei_resume");
+  fs::path dir = test::fresh_dir(name);
   fs::path ckpt = dir / "run.ckpt";
 
   // Checkpointing every batch, killed once it has a few.
@@ -75,7 +80,7 @@ TEST(ResumeAfterKill, EqualsUninterruptedRun) {
   qd::GridArchive resumed = io::load_map(dir / "run.bin"), whole = io::load_map(dir / "whole.bin");
   EXPECT_GT(whole.size(), 100u);
   EXPECT_TRUE(resumed == whole);
-  EXPECT_EQ(without_elapsed(test::read_text(dir / "run.csv")), without_elapsed(test::read_text(dir / "whole.csv")));
+  EXPECT_EQ(without_times(test::read_text(dir / "run.csv")), without_times(test::read_text(dir / "whole.csv")));
   EXPECT_EQ(qd::read_checkpoint(ckpt).state.counters.evaluations, std::stoull(budget));
 
   // Another seed cannot resume this checkpoint.
@@ -86,6 +91,16 @@ TEST(ResumeAfterKill, EqualsUninterruptedRun) {
   EXPECT_NE(test::read_text(dir / "wrong.log").find("seed 11"), std::string::npos)
       << test::read_text(dir / "wrong.log");
   fs::remove_all(dir);
+}
+
+}  // namespace
+
+TEST(ResumeAfterKill, EqualsUninterruptedRun) { kill_and_resume("mlei_resume"); }
+
+TEST(ResumeAfterKill, CmaMaeEmittersResumeWithTheirState) {
+  emitters = "cma-mae:3";
+  kill_and_resume("mlei_resume_cma");
+  emitters = "mutation";
 }
 
 // SIGTERM (and SIGINT) stop the run after the batch in progress: the checkpoint and the map so far

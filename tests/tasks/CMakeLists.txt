@@ -1,1 +1,2 @@
 mlei_add_test(test_arm SOURCES test_arm.cpp LIBS mlei_tasks)
+mlei_add_test(test_linear_projection SOURCES test_linear_projection.cpp LIBS mlei_tasks)

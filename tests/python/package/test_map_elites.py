@@ -89,3 +89,42 @@ def test_map_elites_on_cvt_cells():
     assert archive.is_cvt and 0 < len(archive) <= 50
     a = archive.as_arrays()
     np.testing.assert_array_equal(archive.cell_of(a["measures"]), a["index"])
+
+
+@pytest.mark.parametrize("emitters", [[{"kind": "iso-line", "sigma_iso": 0.05}], "cma-me:3", "cma-mae:3",
+                                      [{"kind": "cma-mae", "count": 2, "sigma0": 0.05, "es": "sep-cma-es"}]])
+def test_every_emitter_resumes_from_a_checkpoint_as_if_uninterrupted(tmp_path, emitters):
+    task = mlei.qd_benchmarks.LinearProjection("rastrigin", dims=10, bins=20)
+    kwargs = dict(seed=4, initial=0, batch=60, emitters=emitters)
+    whole = run(mlei.MapElites(task.archive(), **kwargs), task, 1800)
+    me = mlei.MapElites(task.archive(), **kwargs)
+    run(me, task, 900)
+    me.save(tmp_path / "run.ckpt", task=task.task)
+    resumed = mlei.MapElites.load(tmp_path / "run.ckpt", task=task.task)
+    assert resumed.emitters == me.emitters and resumed.archive_learning_rate == me.archive_learning_rate
+    assert run(resumed, task, 1800) == whole
+    assert len(whole) > 40
+
+
+def test_emitter_defaults_and_bad_specs():
+    task = mlei.qd_benchmarks.LinearProjection(dims=4, bins=10)
+    me = mlei.MapElites(task.archive(), emitters="cma-mae:15", batch=540)
+    assert me.archive_learning_rate == 0.01  # CMA-MAE's published alpha
+    assert [e["kind"] for e in me.emitters] == ["cma-mae"] and me.emitters[0]["count"] == 15
+    assert mlei.MapElites(task.archive()).archive_learning_rate == 1.0
+    with pytest.raises(ValueError, match="emitter 'cma' is unknown"):
+        mlei.MapElites(task.archive(), emitters="cma")
+    with pytest.raises(ValueError, match="unknown emitter key"):
+        mlei.MapElites(task.archive(), emitters=[{"kind": "cma-me", "sigma": 0.1}])
+    with pytest.raises(ValueError, match="cannot be shared among 15 emitters"):
+        mlei.MapElites(task.archive(), emitters="cma-me:15", batch=10)
+    with pytest.raises(ValueError, match="learning rate"):
+        mlei.MapElites(task.archive(), emitters="cma-mae", archive_learning_rate=0)
+
+
+def test_the_linear_projection_matches_its_definition():
+    task = mlei.qd_benchmarks.LinearProjection("sphere")
+    assert task.genome_scale == 20.48 and task.genome_size == 100
+    rewards, descriptors = task.evaluate(np.full((2, 100), [[0.5], [0.6]]))  # x = 0 and x = 2.048
+    assert rewards[0] == pytest.approx(91.8367, abs=1e-4) and rewards[1] == pytest.approx(100.0)
+    assert descriptors[0] == pytest.approx([0.5, 0.5])
