@@ -1,5 +1,6 @@
 // MAP-Elites costs: archive insertion, the overhead of ask + tell per evaluation (everything but
-// the evaluation itself), batch evaluation throughput on 1 and 2 threads, and the k-means of the
+// the evaluation itself) with the paper's mutation and with each emitter on the 100-D sphere of
+// the QD benchmarks, batch evaluation throughput on 1 and 2 threads, and the k-means of the
 // centroids of a CVT archive.
 #include <benchmark/benchmark.h>
 
@@ -9,6 +10,7 @@
 #include "mlei/qd/cvt.hpp"
 #include "mlei/qd/local_evaluation.hpp"
 #include "mlei/qd/map_elites.hpp"
+#include "mlei/tasks/linear_projection.hpp"
 
 using namespace mlei;
 using namespace mlei::qd;
@@ -71,6 +73,48 @@ void BM_MapElitesOverheadPerEvaluation(benchmark::State& state) {
   state.counters["cells"] = static_cast<double>(me.archive().size());
 }
 BENCHMARK(BM_MapElitesOverheadPerEvaluation)->Unit(benchmark::kMicrosecond);
+
+// The emitters on the linear-projection sphere (100-D, 100 x 100 cells, pyribs' settings: 540
+// per batch, sigma 0.5 in solution units), evaluation excluded from the timing. After 200 batches
+// (108 000 evaluations) the archive and the CMA-ES are as they are early in a run; the CMA
+// emitters' cost is dominated by the 100 x 100 eigendecompositions, which does not change later.
+// Time per item = the algorithm's cost per evaluation.
+const char* const kEmitterSpecs[] = {
+    R"([{"kind": "iso-line", "sigma_iso": 0.0244140625, "sigma_line": 0}])",
+    R"([{"kind": "iso-line", "sigma_iso": 0.0244140625, "sigma_line": 0.2}])",
+    R"([{"kind": "cma-me", "count": 15, "sigma0": 0.0244140625}])",
+    R"([{"kind": "cma-mae", "count": 15, "sigma0": 0.0244140625}])",
+    R"([{"kind": "cma-mae", "count": 15, "sigma0": 0.0244140625, "es": "sep-cma-es"}])",
+};
+
+void BM_EmitterOverheadPerEvaluation(benchmark::State& state) {
+  const tasks::LinearProjection sphere;
+  MapElitesOptions o;
+  o.initial = 0;
+  o.batch = 540;
+  o.emitters = parse_emitters(kEmitterSpecs[state.range(0)]);
+  o.archive_learning_rate = default_archive_learning_rate(o.emitters);
+  MapElites me(GridArchive(sphere.grid(), sphere.genome_size()), o, 1);
+  std::vector<EvaluationResult> results(540);
+  auto evaluate = [&](const std::vector<Vector>& genomes) {
+    for (std::size_t i = 0; i < genomes.size(); ++i) results[i] = sphere.evaluate(genomes[i]);
+  };
+  for (int i = 0; i < 200; ++i) {
+    evaluate(me.ask());
+    me.tell(results);
+  }
+  for (auto _ : state) {
+    const std::vector<Vector>& genomes = me.ask();
+    state.PauseTiming();
+    evaluate(genomes);
+    state.ResumeTiming();
+    me.tell(results);
+  }
+  state.SetItemsProcessed(state.iterations() * 540);
+  state.SetLabel(std::string(to_string(o.emitters[0].kind)) + (o.emitters[0].separable ? " sep" : "") +
+                 (o.emitters[0].kind == EmitterKind::kIsoLine && o.emitters[0].sigma_line == 0 ? " (gaussian)" : ""));
+}
+BENCHMARK(BM_EmitterOverheadPerEvaluation)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
 
 // A batch of 200 evaluations of ~1 ms each on 1 and 2 threads: evaluations/s and speed-up.
 void BM_EvaluateBatch1ms(benchmark::State& state) {
