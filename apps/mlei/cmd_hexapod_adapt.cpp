@@ -9,6 +9,7 @@
 
 #include "bo_flags.hpp"
 #include "commands.hpp"
+#include "map_flags.hpp"
 #include "figures.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/core/progress.hpp"
@@ -184,6 +185,7 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
   cmd->add_option("--map-evaluations", a.maps.evaluations, "MAP-Elites evaluations per map")->capture_default_str();
   cmd->add_option("--map-seed", a.maps.seed, "Seed of the maps (map k of a situation uses a stream derived from it)")
       ->capture_default_str();
+  add_map_emitter_flag(*cmd, a.maps);
   cmd->add_option("--replicates", a.options.replicates, "Replicates per variant")->capture_default_str();
   cmd->add_option("--iterations", a.options.iterations, "Trials on the robot per replicate")->capture_default_str();
   cmd->add_option("--maps-per-replicate", a.options.maps_per_replicate,

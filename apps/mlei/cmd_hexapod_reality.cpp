@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "map_flags.hpp"
 #include "figures.hpp"
 #include "mlei/core/atomic_file.hpp"
 #include "mlei/core/csv.hpp"
@@ -199,6 +200,7 @@ void add_hexapod_reality_commands(CLI::App& hexapod) {
   gap_cmd->add_option("--map-evaluations", g->o.prior_maps.evaluations, "MAP-Elites evaluations per map")
       ->capture_default_str();
   gap_cmd->add_option("--map-seed", g->o.prior_maps.seed, "Seed of the maps")->capture_default_str();
+  add_map_emitter_flag(*gap_cmd, g->o.prior_maps);
   gap_cmd
       ->add_option("--reality", g->realities,
                    "The realities, comma-separated, each a preset (default, simulator), random:SEED (random:A..B\n"

@@ -474,6 +474,17 @@ TEST(HexapodPriorMaps, CachedMapsAreReusedAndOtherSettingsRefused) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("flat-none-0.bin"), std::string::npos) << e.what();
   }
+  // Maps of other emitters are other settings too; the paper's mutation needs no entry in the
+  // record, so maps cached before emitters existed stay valid.
+  EXPECT_EQ(test::read_text(dir / "flat-none-0.json").find("emitters"), std::string::npos);
+  PriorMapOptions iso = o;
+  iso.map_elites.emitters = qd::parse_emitters("iso-line");
+  EXPECT_THROW(prior_maps(flat, iso, dir), InputError);
+  const auto iso_dir = test::fresh_dir("test_hexapod_prior_maps_iso");
+  const std::vector<qd::GridArchive> iso_maps = prior_maps(flat, iso, iso_dir);
+  EXPECT_FALSE(iso_maps[0] == built[0]);
+  EXPECT_NE(test::read_text(iso_dir / "flat-none-0.json").find("\"iso-line\""), std::string::npos);
+  EXPECT_TRUE(prior_maps(flat, iso, iso_dir)[1] == iso_maps[1]);
   std::ofstream(dir / "flat-none-0.json") << "{ not json";
   EXPECT_THROW(prior_maps(flat, o, dir), InputError);
   std::filesystem::remove(dir / "flat-none-0.json");

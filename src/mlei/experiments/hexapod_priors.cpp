@@ -24,7 +24,7 @@ constexpr int kGenomeSize = 54;  // the paper's controller, with the knee-2 cons
 
 nlohmann::json build_record(const Situation& situation, const PriorMapOptions& o, int index) {
   const auto& me = o.map_elites;
-  return {{"situation", situation.name()},
+  nlohmann::json record = {{"situation", situation.name()},
           {"index", index},
           {"evaluations", o.evaluations},
           {"seed", o.seed},
@@ -42,6 +42,13 @@ nlohmann::json build_record(const Situation& situation, const PriorMapOptions& o
           {"stairs", "five-steps-plateau"},
           {"max_distance", 3.0},
           {"turned_over_reward", tasks::hexapod::kTurnedOverReward}};
+  // Only maps of other emitters say so: the paper's maps, cached before emitters existed, stay valid.
+  if (!(me.emitters == qd::MapElitesOptions{}.emitters)) {
+    record["emitters"] = nlohmann::json::parse(qd::emitters_json(me.emitters));
+    record["archive_learning_rate"] = me.archive_learning_rate;
+    if (me.archive_learning_rate < 1) record["threshold_min"] = me.threshold_min;
+  }
+  return record;
 }
 
 // The cached map at `path`, or nothing if it is not there yet; a map built differently is an error.
