@@ -12,7 +12,8 @@ session, and writes into --out-dir:
   qd_<bench>.png  normalised QD score against evaluations, medians over the seeds
 
 The algorithms are pyribs' example settings (docs/qd-benchmarks.md) in mlei's terms: genomes
-in [0, 1] map to x = (2 g - 1) 10.24, so pyribs' sigma 0.5 is 0.5 / 20.48 in genome units.
+in [0, 1] map to x = (2 g - 1) 10.24, so pyribs' sigma 0.5 is 0.5 / 20.48 in genome units; the
+arm's joints are (2 g - 1) pi, so its sigma 0.1 is 0.1 / (2 pi).
 
   bench/qd/compare.py --mlei build/release/mlei \\
       --pyribs-python /work/ext/pyribs-venv/bin/python --seeds 1-5 --out-dir /tmp/qd
@@ -37,9 +38,21 @@ FIELDS = ("library", "algorithm", "benchmark", "seed", "evaluations", "qd_score"
           "coverage", "best", "wall_s")
 
 
-def mlei_emitters(algorithm):
-    """The emitters and extra flags of `mlei map-elites` for one of pyribs' example settings."""
-    sigma = 0.5 / SCALE
+# The arm repertoire of the CMA-MAE paper is `--task arm` with 100 joints and 100 x 100 cells:
+# angles (2 g - 1) pi, reward -Var(theta) = objective / 100 - 1; sigma 0.1 rad is 0.1 / (2 pi).
+ARM_SCALE = 2 * math.pi
+ARM_OFFSET = -math.pi ** 2  # the QD-score offset of mlei's arm task
+
+
+def task_flags(benchmark):
+    if benchmark == "arm":  # CMA-MAE's threshold_min 0 is Var(theta) = 1, a reward of -1
+        return ["--task", "arm", "--arm-dofs", "100", "--arm-bins", "100", "--threshold-min", "-1"]
+    return ["--task", benchmark]
+
+
+def mlei_emitters(algorithm, benchmark="sphere"):
+    """The emitters of `mlei map-elites` for one of pyribs' example settings."""
+    sigma = 0.1 / ARM_SCALE if benchmark == "arm" else 0.5 / SCALE
     if algorithm == "map-elites":  # pyribs' GaussianEmitter = iso+line without the line term
         return [{"kind": "iso-line", "sigma_iso": sigma, "sigma_line": 0.0}]
     if algorithm == "map-elites-line":
@@ -59,8 +72,8 @@ ALGORITHMS = ("map-elites", "map-elites-line", "cma-me", "cma-mae", "cma-mae-sep
 def run_mlei(mlei, algorithm, benchmark, seed, evaluations, log_every, writer):
     with tempfile.TemporaryDirectory() as tmp:
         stats = os.path.join(tmp, "stats.csv")
-        cmd = [mlei, "map-elites", "--task", benchmark, "--evaluations", str(evaluations), "--batch", str(BATCH),
-               "--initial", "0", "--emitters", json.dumps(mlei_emitters(algorithm)), "--seed", str(seed),
+        cmd = [mlei, "map-elites", *task_flags(benchmark), "--evaluations", str(evaluations), "--batch", str(BATCH),
+               "--initial", "0", "--emitters", json.dumps(mlei_emitters(algorithm, benchmark)), "--seed", str(seed),
                "--threads", "1", "--quiet", "--stats", stats, "--out", os.path.join(tmp, "map.bin")]
         subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
         with open(stats) as fh:
@@ -70,9 +83,14 @@ def run_mlei(mlei, algorithm, benchmark, seed, evaluations, log_every, writer):
         if (i + 1) % log_every and i + 1 != len(rows):
             continue
         qd = float(r["qd_score"])  # offset 0: the sum of the elites' objectives, as pyribs reports it
+        best = float(r["best_reward"])
+        if benchmark == "arm":  # back to the paper's objective 100 (1 - Var) = 100 (1 + reward)
+            filled = int(r["cells_filled"])
+            qd = 100 * (filled + qd + filled * ARM_OFFSET)
+            best = 100 * (1 + best)
         last = {"library": "mlei", "algorithm": algorithm, "benchmark": benchmark, "seed": seed,
                 "evaluations": int(r["evaluations"]), "qd_score": qd, "norm_qd_score": qd / CELLS,
-                "coverage": float(r["coverage"]), "best": float(r["best_reward"]),
+                "coverage": float(r["coverage"]), "best": best,
                 "wall_s": float(r["elapsed_s"]) - float(r["evaluation_s"])}
         writer.writerow(last)
     return last
@@ -170,7 +188,8 @@ def figures(rows, out_dir):
                             label=f"{algo} ({lib})")
         ax.set_xlabel("evaluations")
         ax.set_ylabel("normalised QD score (median over seeds)")
-        ax.set_title(f"linear-projection {bench}, 100-D, 100 x 100 cells")
+        ax.set_title("arm repertoire, 100 joints" if bench == "arm" else f"linear-projection {bench}, 100-D" +
+                     ", 100 x 100 cells")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7, ncol=2)
         fig.tight_layout()
@@ -196,7 +215,8 @@ def main(argv=None):
                    help="the mlei binary (default: the release build)")
     p.add_argument("--pyribs-python", help="an interpreter that imports ribs (pyribs 0.8.3); none: mlei only")
     p.add_argument("--algorithms", default=",".join(ALGORITHMS), help="comma list (default: %(default)s)")
-    p.add_argument("--benchmarks", default="sphere,rastrigin", help="comma list (default: %(default)s)")
+    p.add_argument("--benchmarks", default="sphere,rastrigin,arm",
+                   help="comma list of sphere, rastrigin, arm (default: %(default)s)")
     p.add_argument("--seeds", default="1-5", help="e.g. 1-5 (default: %(default)s)")
     p.add_argument("--evaluations", type=int, default=5_400_000,
                    help="per run (default: %(default)s = 10 000 iterations of 540, the papers' budget)")

@@ -59,7 +59,7 @@ from ribs.schedulers import Scheduler  # noqa: E402
 
 ALGORITHMS = ("map-elites", "map-elites-line", "cma-me", "cma-me-basic", "cma-mae", "cma-mae-sep")
 DEFAULT_ALGORITHMS = ("map-elites", "map-elites-line", "cma-me", "cma-mae", "cma-mae-sep")
-BENCHMARKS = ("sphere", "rastrigin")
+BENCHMARKS = ("sphere", "rastrigin", "arm")
 
 LIMIT = 5.12  # the range [-5.12, 5.12] of the classic sphere/Rastrigin domain
 SHIFT = 0.4 * LIMIT  # optimum moved to x_i = 2.048
@@ -108,17 +108,33 @@ def rastrigin_objective(x):
     return 100.0 * (1.0 - raw / worst)
 
 
-OBJECTIVES = {"sphere": sphere_objective, "rastrigin": rastrigin_objective}
+def arm_evaluate(theta):
+    """The arm repertoire of the CMA-MAE paper: unit links, objective 100 (1 - Var(theta)), measures
+    the end effector.  Here the joints are bounded to [-pi, pi] (the emitters are given the bounds),
+    as mlei's genomes are; the paper leaves them unbounded, which only admits worse postures."""
+    angles = np.cumsum(theta, axis=1)
+    measures = np.stack((np.cos(angles).sum(axis=1), np.sin(angles).sum(axis=1)), axis=1)
+    return 100.0 * (1.0 - np.var(theta, axis=1)), measures
+
+
+def evaluate(benchmark, x):
+    if benchmark == "arm":
+        return arm_evaluate(x)
+    objective = sphere_objective if benchmark == "sphere" else rastrigin_objective
+    return objective(x), projected_measures(x)
 
 
 # --- algorithms -------------------------------------------------------------------
 
 
-def make_scheduler(algorithm, dim, seed, learning_rate=0.01):
-    """Builds the pyribs archive(s), emitters and scheduler for one run."""
-    bound = dim / 2 * LIMIT
+def make_scheduler(algorithm, dim, seed, learning_rate=0.01, benchmark="sphere"):
+    """Builds the pyribs archive(s), emitters and scheduler for one run.  The arm (CMA-MAE paper)
+    uses sigma 0.1 everywhere and joint bounds [-pi, pi]; the projections sigma 0.5, no bounds."""
+    bound = float(dim) if benchmark == "arm" else dim / 2 * LIMIT
     ranges = [(-bound, bound), (-bound, bound)]
     x0 = np.zeros(dim)
+    sigma = 0.1 if benchmark == "arm" else 0.5
+    bounds = [(-np.pi, np.pi)] * dim if benchmark == "arm" else None
 
     def grid(**kwargs):
         return GridArchive(
@@ -135,13 +151,14 @@ def make_scheduler(algorithm, dim, seed, learning_rate=0.01):
     seeds = np.random.SeedSequence(seed)
     if algorithm == "map-elites":
         emitters = [
-            GaussianEmitter(archive, sigma=0.5, x0=x0, batch_size=540, seed=s)
+            GaussianEmitter(archive, sigma=sigma, x0=x0, bounds=bounds, batch_size=540, seed=s)
             for s in seeds.spawn(1)
         ]
     elif algorithm == "map-elites-line":
         emitters = [
             IsoLineEmitter(
-                archive, iso_sigma=0.5, line_sigma=0.2, x0=x0, batch_size=540, seed=s
+                archive, iso_sigma=sigma, line_sigma=0.2, x0=x0, bounds=bounds, batch_size=540,
+                seed=s
             )
             for s in seeds.spawn(1)
         ]
@@ -158,7 +175,7 @@ def make_scheduler(algorithm, dim, seed, learning_rate=0.01):
         }[algorithm]
         emitters = [
             EvolutionStrategyEmitter(
-                archive, x0=x0, sigma0=0.5, batch_size=36, seed=s, **es_settings
+                archive, x0=x0, sigma0=sigma, bounds=bounds, batch_size=36, seed=s, **es_settings
             )
             for s in seeds.spawn(15)
         ]
@@ -169,18 +186,19 @@ def make_scheduler(algorithm, dim, seed, learning_rate=0.01):
 
 
 def run_one(algorithm, benchmark, seed, evaluations, dim, log_every, writer, args):
-    scheduler = make_scheduler(algorithm, dim, seed, args.learning_rate)
-    objective_fn = OBJECTIVES[benchmark]
+    dim = 100 if benchmark == "arm" else dim
+    scheduler = make_scheduler(algorithm, dim, seed, args.learning_rate, benchmark)
     per_iteration = sum(e.batch_size for e in scheduler.emitters)
     iterations = max(1, evaluations // per_iteration)
     result = scheduler.result_archive
+    sg = 0.1 if benchmark == "arm" else 0.5
     settings = {
-        "map-elites": "sigma=0.5;1x540",
-        "map-elites-line": "iso_sigma=0.5;line_sigma=0.2;1x540",
-        "cma-me": "cma_es;2imp;filter;no_improvement;sigma0=0.5;15x36",
-        "cma-me-basic": "cma_es;2imp;mu;basic;sigma0=0.5;15x36",
-        "cma-mae": f"cma_es;imp;mu;basic;sigma0=0.5;15x36;lr={args.learning_rate};threshold_min=0",
-        "cma-mae-sep": f"sep_cma_es;imp;mu;basic;sigma0=0.5;15x36;lr={args.learning_rate};"
+        "map-elites": f"sigma={sg};1x540",
+        "map-elites-line": f"iso_sigma={sg};line_sigma=0.2;1x540",
+        "cma-me": f"cma_es;2imp;filter;no_improvement;sigma0={sg};15x36",
+        "cma-me-basic": f"cma_es;2imp;mu;basic;sigma0={sg};15x36",
+        "cma-mae": f"cma_es;imp;mu;basic;sigma0={sg};15x36;lr={args.learning_rate};threshold_min=0",
+        "cma-mae-sep": f"sep_cma_es;imp;mu;basic;sigma0={sg};15x36;lr={args.learning_rate};"
                        "threshold_min=0",
     }[algorithm]
 
@@ -192,8 +210,7 @@ def run_one(algorithm, benchmark, seed, evaluations, dim, log_every, writer, arg
         t0 = time.perf_counter()
         x = scheduler.ask()
         t1 = time.perf_counter()
-        obj = objective_fn(x)
-        meas = projected_measures(x)
+        obj, meas = evaluate(benchmark, x)
         t2 = time.perf_counter()
         scheduler.tell(obj, meas)
         t3 = time.perf_counter()
