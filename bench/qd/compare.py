@@ -222,7 +222,18 @@ def main(argv=None):
                    help="per run (default: %(default)s = 10 000 iterations of 540, the papers' budget)")
     p.add_argument("--log-every", type=int, default=100, help="iterations between logged points")
     p.add_argument("--out-dir", required=True)
+    p.add_argument("--from-csv", nargs="+", metavar="CSV",
+                   help="run nothing: summarise and draw these runs.csv / run_pyribs.py files together")
     args = p.parse_args(argv)
+    os.makedirs(args.out_dir, exist_ok=True)
+    if args.from_csv:
+        rows = []
+        for path in args.from_csv:
+            with open(path) as fh:
+                rows += [{k: r[k] for k in FIELDS if k in r} for r in csv.DictReader(fh)]
+        print(summary(rows, os.path.join(args.out_dir, "summary.md")))
+        figures(rows, args.out_dir)
+        return 0
     algorithms = [a for a in args.algorithms.split(",") if a]
     for a in algorithms:
         mlei_emitters(a)

@@ -5,6 +5,7 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
+#include "qd_task.hpp"
 #include "mlei/bo/options_json.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/experiments/arm_experiment.hpp"
@@ -62,35 +63,16 @@ void bind_arm(py::module_& parent) {
       },
       py::arg("protocol") = "mlei", "The BO options `mlei arm --protocol` runs with, as a dict.");
 
-  py::class_<tasks::ArmRepertoire>(m, "ArmRepertoire",
-                                   "The arm repertoire task of `mlei map-elites --task arm`: a genome of joint angles\n"
-                                   "in [0, 1], descriptor = the end effector, reward = minus the joints' variance.")
-      .def(py::init([](int dofs, int bins) {
-             return tasks::ArmRepertoire({dofs, bins});
-           }),
-           py::arg("dofs") = 5, py::arg("bins") = 50)
-      .def_property_readonly("genome_size", &tasks::ArmRepertoire::genome_size)
-      .def_property_readonly("task", &tasks::ArmRepertoire::describe, "How checkpoints name the task.")
-      .def(
-          "archive",
-          [](const tasks::ArmRepertoire& r) {
-            return PyArchive{std::make_shared<qd::GridArchive>(r.grid(), r.genome_size())};
-          },
-          "An empty archive on the task's grid.")
-      .def(
-          "evaluate",
-          [](const tasks::ArmRepertoire& r, const py::handle& genomes) {
-            const Matrix g = to_points(genomes, "genomes", r.genome_size());
-            Vector rewards(g.cols());
-            Matrix descriptors(2, g.cols());
-            for (Eigen::Index i = 0; i < g.cols(); ++i) {
-              const qd::EvaluationResult e = r.evaluate(g.col(i));
-              rewards[i] = e.reward;
-              descriptors.col(i) = e.descriptor;
-            }
-            return py::make_tuple(to_numpy(rewards), points_to_numpy(descriptors));
-          },
-          py::arg("genomes"), "(rewards (n,), descriptors (n, 2)) of the rows of an (n, genome_size) array.");
+  auto repertoire =
+      py::class_<tasks::ArmRepertoire>(m, "ArmRepertoire",
+                                       "The arm repertoire task of `mlei map-elites --task arm`: a genome of joint\n"
+                                       "angles in [0, 1], descriptor = the end effector, reward = minus the joints' "
+                                       "variance.")
+          .def(py::init([](int dofs, int bins) { return tasks::ArmRepertoire({dofs, bins}); }), py::arg("dofs") = 5,
+               py::arg("bins") = 50)
+          .def_property_readonly("genome_size", &tasks::ArmRepertoire::genome_size)
+          .def_property_readonly("task", &tasks::ArmRepertoire::describe, "How checkpoints name the task.");
+  add_task_methods<tasks::ArmRepertoire>(repertoire);
 }
 
 }  // namespace mlei::python
