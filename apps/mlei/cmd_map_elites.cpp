@@ -210,7 +210,7 @@ void add_map_elites_command(CLI::App& app) {
       "  mpirun -np 64 --hostfile hosts mlei map-elites --mpi --task hexapod ... (docs/map-elites.md)");
   cmd->add_option("--task", args->task.task,
                   "What to illuminate: arm (planar arm repertoire), hexapod, or the QD benchmarks sphere and "
-                  "rastrigin (linear projection, Fontaine et al. 2020: docs/map-elites.md)")
+                  "rastrigin (linear projection, Fontaine et al. 2020: docs/qd-benchmarks.md)")
       ->capture_default_str();
   cmd->add_option("--evaluations", args->evaluations,
                   "Evaluation budget of the whole run (a resumed run may raise it to go on)")
@@ -238,13 +238,14 @@ void add_map_elites_command(CLI::App& app) {
                 "uninterrupted run would give");
   cmd->add_option("--stats", args->stats,
                   "Per-batch statistics CSV (evaluations, alive/dead/failed, cells filled, coverage, QD-score, "
-                  "best reward, elapsed seconds)");
+                  "best reward, elapsed seconds, seconds spent evaluating)");
   cmd->add_option("--emitters", args->emitters,
                   "Where offspring come from, each emitter with its share of --batch: KIND[:COUNT],... with KIND "
                   "mutation (the paper's: --mutation of a uniform elite), iso-line (Vassiliades & Mouret 2018), "
                   "cma-me (Fontaine et al. 2020) or cma-mae (Fontaine & Nikolaidis 2023), e.g. cma-mae:15; or a "
-                  "JSON array of objects with kind, count, batch, sigma_iso (0.01), sigma_line (0.2), sigma0 (0.1) "
-                  "and x0 (0.5), in genome units (genomes are in [0, 1]). docs/map-elites.md")
+                  "JSON array of objects with kind, count, batch, sigma_iso (0.01), sigma_line (0.2), sigma0 (0.1), "
+                  "x0 (0.5), in genome units (genomes are in [0, 1]), and es (cma-es, or sep-cma-es for a diagonal "
+                  "covariance). docs/map-elites.md")
       ->capture_default_str();
   cmd->add_option("--archive-learning-rate", args->learning_rate,
                   "CMA-MAE's alpha: each cell's threshold moves by this fraction toward a reward beating it, and "

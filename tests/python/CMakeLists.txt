@@ -31,7 +31,10 @@ if(TARGET mlei_python AND TARGET mlei_cli)
   file(GLOB package_tests ${CMAKE_CURRENT_SOURCE_DIR}/package/test_*.py)
   foreach(test_file ${package_tests})
     get_filename_component(name ${test_file} NAME_WE)
-    add_test(NAME python.package.${name} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
+    # A temporary folder of its own: pytest sessions that ctest -j runs at once would otherwise share
+    # /tmp/pytest-of-<user>, where each one's cleanup of the older numbered folders can race the others.
+    add_test(NAME python.package.${name} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                                                 --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-${name} ${test_file}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/package)
     set_tests_properties(python.package.${name} PROPERTIES
       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MLEI_BINARY=$<TARGET_FILE:mlei_cli>;MLEI_SHARED_DIR=${MLEI_SHARED_DIR}"
