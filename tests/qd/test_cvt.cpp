@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "expect_input_error.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/core/grid.hpp"
 #include "mlei/qd/cvt.hpp"
@@ -31,14 +32,7 @@ CvtOptions small(std::size_t samples, int threads = 1) {
   return o;
 }
 
-void expect_input_error(const std::function<void()>& f, const std::string& fragment) {
-  try {
-    f();
-    ADD_FAILURE() << "no InputError; expected one naming " << fragment;
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
-}
+using test::expect_input_error;
 
 }  // namespace
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "expect_input_error.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/core/hash.hpp"
 #include "mlei/qd/checkpoint.hpp"
@@ -22,14 +23,7 @@ using namespace mlei::qd;
 
 namespace {
 
-void expect_input_error(const std::function<void()>& f, const std::string& fragment) {
-  try {
-    f();
-    FAIL() << "no error, expected one about " << fragment;
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
-}
+using test::expect_input_error;
 
 Outcome outcome(Outcome::Status s, double v) { return {s, v}; }
 

@@ -9,9 +9,9 @@
 //
 // The separable variant (sep-CMA-ES, Ros & Hansen, PPSN 2008) keeps a diagonal C with the larger
 // learning rates of pycma: O(n) per sample instead of O(n^2), and no eigendecomposition.
-// Full C is decomposed every 0.5 lambda / ((c1 + cmu) n) evaluations, pyribs' lazy gap (Hansen's
-// tutorial suggests a tenth of that, which costs an O(n^3) decomposition almost every generation
-// in 100-D for no measurable gain in CMA-MAE's runs).
+// Full C is decomposed every 0.5 lambda / ((c1 + cmu) n) evaluations, pyribs' lazy gap, so that
+// both libraries decompose equally often (Hansen's tutorial suggests a fifth of that gap; in 100-D
+// that is a decomposition every generation, and its effect on the maps was not measured).
 #include <cstdint>
 #include <vector>
 

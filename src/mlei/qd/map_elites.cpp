@@ -55,8 +55,7 @@ MapElites::MapElites(State state) : state_(std::move(state)) {
     for (const EmitterSlot& slot : slots_)
       require(!uses_cma(slot.options.kind), "MAP-Elites: a run under way needs its CMA emitters' state");
   }
-  state_.emitters.clear();
-  for (const auto& e : emitters_) state_.emitters.push_back(e->state());
+  state_.emitters.assign(emitters_.size(), {});  // state() fills them in when asked
   if (o.archive_learning_rate < 1) {
     if (state_.thresholds.empty()) {
       require(fresh || state_.archive.empty(), "MAP-Elites: a run under way needs its cell thresholds");
