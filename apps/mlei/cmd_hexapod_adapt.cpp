@@ -29,6 +29,7 @@ struct AdaptArgs {
   std::optional<std::string> cells, repeats, gait_evidence;
   std::optional<bool> fit_restart, fit_signal, pool_situations;
   std::optional<double> initial_length_scale, policy_spread;
+  double combination_weight_std = 0.5, combination_offset_std = 0.5;  // ei-combined's options
   std::optional<std::string> signal_scale, reward_unit;
   GapFlags gap;
   std::optional<std::string> group_pooling, priors;
@@ -52,6 +53,8 @@ void run_adapt(AdaptArgs a, bool variants_given) {
   o.bo.reward_unit = a.reward_unit ? bo::parse_reward_unit(*a.reward_unit) : preset.reward_unit;
   o.bo.fit.restart_from_initial = a.fit_restart.value_or(preset.fit.restart_from_initial);
   o.bo.gap = a.gap.apply(preset.gap);
+  o.bo.selection_options["combination_weight_std"] = a.combination_weight_std;
+  o.bo.selection_options["combination_offset_std"] = a.combination_offset_std;
   o.bo.group_pooling = a.group_pooling ? acquisition::parse_group_pooling(*a.group_pooling) : preset.group_pooling;
   o.situations_predict_every_map =
       a.priors ? experiments::parse_adaptation_priors(*a.priors) : experiments::adaptation_priors(o.protocol);
@@ -154,10 +157,10 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
                   "pair (never run an evaluated (map, cell) pair again, both protocols), candidate (never the\n"
                   "same cell again) or allow (the paper's code as published)");
   add_mlei_model_flags(*cmd, a.options.bo);
-  cmd->add_option("--combination-weight-std", a.options.bo.combination_weight_std,
+  cmd->add_option("--combination-weight-std", a.combination_weight_std,
                   "ei-combined: each map's weight in the mixture is N(1/maps, s^2), integrated out")
       ->capture_default_str();
-  cmd->add_option("--combination-offset-std", a.options.bo.combination_offset_std,
+  cmd->add_option("--combination-offset-std", a.combination_offset_std,
                   "ei-combined: the mixture's offset is N(0, s^2), in the models' unit")
       ->capture_default_str();
   cmd->add_option("--initial-length-scale", a.initial_length_scale,

@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "import_flags.hpp"
 #include "mlei/core/error.hpp"
+#include "mlei/selection/registry.hpp"
 #include "mlei/session/session.hpp"
 
 namespace mlei::cli {
@@ -110,8 +111,10 @@ void add_session_command(CLI::App& app) {
       cmd->add_option("--prior", a->config.prior, "Without maps: zero or constant")->capture_default_str());
   config_flags.push_back(cmd->add_option("--constant-prior", a->config.constant_prior, "The constant prior's value")
                              ->capture_default_str());
+  std::string rules;  // the registered prior-selection rules, as the registry describes them
+  for (const selection::StrategyInfo& r : selection::strategies()) rules += "\n  " + r.name + ": " + r.help;
   config_flags.push_back(cmd->add_option("--selection", a->config.selection,
-                                         "How a trial's prior is chosen: mlei, random, fixed (--fixed-prior), average, combine or sample")
+                                         "How a trial's prior is chosen (their options go in --bo-config):" + rules)
                              ->capture_default_str());
   config_flags.push_back(
       cmd->add_option("--fixed-prior", a->config.fixed_prior, "The prior of --selection fixed (0-based)")

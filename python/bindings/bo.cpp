@@ -10,6 +10,7 @@
 #include "mlei/bo/optimizer.hpp"
 #include "mlei/bo/options_json.hpp"
 #include "mlei/core/error.hpp"
+#include "mlei/selection/combine.hpp"
 #include "mlei/prior/map_prior.hpp"
 #include "mlei/qd/map_priors.hpp"
 
@@ -295,7 +296,10 @@ void bind_bo(py::module_& m) {
                              })
       .def_property_readonly(
           "combination_weights",
-          [](PyOptimizer& o) { return to_numpy(o.get().combination_weights()); },
+          [](PyOptimizer& o) {
+            const auto* combine = dynamic_cast<const selection::Combine*>(&o.get().strategy());
+            return to_numpy(combine ? combine->weights() : Vector());
+          },
           "selection='combine': each prior's weight in the mixture now, then the offset (empty otherwise)")
       .def(
           "model",

@@ -19,16 +19,12 @@ class Optimizer(_mlei.Optimizer):
         likelihood_weight: float = 1.0,
         likelihood_groups: Sequence[int] = (),
         policy_groups: Sequence[int] = (),
-        policy_mixture: bool = True,
         first_trial: str = 'best',
         group_pooling: str = 'sum',
         policy_spread: Sequence[float] = (),
         prediction_std: float = 0.0,
         gap_stds: Sequence[float] = (0.0,),
         gap_weights: Sequence[float] = (),
-        combination_weight_std: float = 0.5,
-        combination_offset_std: float = 0.5,
-        fixed_prior: int = 0,
         acquisition: str = 'ei',
         ei_jitter: float = 0.0,
         ucb_kappa: float = 2.0,
@@ -57,6 +53,11 @@ class Optimizer(_mlei.Optimizer):
         repeats: str = 'pair',
         threads: int = 0,
         seed: int = 0,
+        # The prior-selection rules' own options (selection/registry.hpp), in their rules' order.
+        policy_mixture: bool = True,
+        fixed_prior: int = 0,
+        combination_weight_std: float = 0.5,
+        combination_offset_std: float = 0.5,
     ) -> None: ...
     def run(self, objective: Callable[[np.ndarray], float], budget: int) -> Any: ...
     @property

@@ -79,11 +79,11 @@ TEST(GapPrior, WeightsAndBadValues) {
   Options ucb;
   ucb.gap = GapPrior::learned();
   ucb.acquisition.kind = acquisition::AcquisitionKind::kUcb;
-  ucb.selection = acquisition::PriorSelection::kFixed;
+  ucb.selection = "fixed";
   EXPECT_THROW(ucb.validate(1), InputError);
   Options combine;
   combine.gap = GapPrior::learned();
-  combine.selection = acquisition::PriorSelection::kCombine;
+  combine.selection = "combine";
   EXPECT_THROW(combine.validate(1), InputError);
 }
 

@@ -11,6 +11,7 @@
 #include "mlei/core/error.hpp"
 #include "mlei/core/interrupt.hpp"
 #include "mlei/prior/map_prior.hpp"
+#include "mlei/selection/combine.hpp"
 
 using namespace mlei;
 using namespace mlei::bo;
@@ -89,7 +90,7 @@ TEST(Optimizer, DeterministicForASeedWhateverTheThreads) {
     Options o;
     o.seed = seed;
     o.threads = threads;
-    o.selection = acquisition::PriorSelection::kRandom;
+    o.selection = "random";
     Optimizer opt =
         finite ? Optimizer(Box::unit(2), grid_candidates(21), priors, o) : Optimizer(Box::unit(2), priors, o);
     opt.run(objective, 7);
@@ -112,8 +113,8 @@ TEST(Optimizer, TraceRecordsEveryIteration) {
   std::vector<Vector> centres = three_centres();
   Options o;
   o.initial_samples = 2;
-  o.selection = acquisition::PriorSelection::kFixed;
-  o.fixed_prior = 2;
+  o.selection = "fixed";
+  o.selection_options["fixed_prior"] = 2;
   Optimizer opt(Box::unit(2), bump_priors(centres), o);
   opt.run([](const Vector& x) { return x.sum(); }, 5);
   const Trace& t = opt.trace();
@@ -154,8 +155,8 @@ TEST(Optimizer, RefusesBadInputAndKeepsItsState) {
   EXPECT_EQ(opt.model(0).size(), 1);
 
   Options bad;
-  bad.selection = acquisition::PriorSelection::kFixed;
-  bad.fixed_prior = 7;
+  bad.selection = "fixed";
+  bad.selection_options["fixed_prior"] = 7;
   EXPECT_THROW(Optimizer(Box::unit(2), bump_priors(centres), bad), InputError);
   Options ucb;
   ucb.acquisition.kind = acquisition::AcquisitionKind::kUcb;
@@ -194,8 +195,8 @@ TEST(Optimizer, PriorBestFirstTrialWithoutRandomSamples) {
   EXPECT_TRUE(first.x.isApprox(centres[2]));
   EXPECT_DOUBLE_EQ(first.acquisition, 0.5);  // the prior's value there
 
-  o.selection = acquisition::PriorSelection::kFixed;
-  o.fixed_prior = 1;
+  o.selection = "fixed";
+  o.selection_options["fixed_prior"] = 1;
   Optimizer fixed(Box::unit(2), grid_candidates(41), priors, o);
   first = fixed.ask();
   EXPECT_EQ(first.prior, 1);
@@ -211,7 +212,7 @@ TEST(Optimizer, PriorBestFirstTrialWithoutRandomSamples) {
   EXPECT_THROW(Optimizer(Box::unit(2), priors, box), InputError);
   // Model averaging is over candidates the priors know: a continuous search has none.
   Options average;
-  average.selection = acquisition::PriorSelection::kAverage;
+  average.selection = "average";
   EXPECT_THROW(Optimizer(Box::unit(2), priors, average), InputError);
 }
 
@@ -385,7 +386,7 @@ TEST(Optimizer, SampleDrawsAGroupByItsLikelihoodThenMleiWithinIt) {
     o.fit_hyperparameters = false;
     o.fit.initial_length_scale = 0.05;
     o.likelihood_groups = {0, 0, 1};
-    o.selection = acquisition::PriorSelection::kSample;
+    o.selection = "sample";
     o.seed = static_cast<std::uint64_t>(seed);
     Optimizer opt(Box::unit(1), line_centres(6), {a1, a2, b}, o);
     const Suggestion first = opt.ask();
@@ -519,16 +520,17 @@ TEST(Optimizer, ToldPredictionsReplaceThePriorsValuesExactly) {
 TEST(Optimizer, CombinationIsOneBasisFunctionGpOverThePriors) {
   const auto a = line_map("a", {0, 1, 4, 2}), b = line_map("b", {3, NAN, 1, 0});  // b lacks cell 1
   Options o;
-  o.selection = acquisition::PriorSelection::kCombine;
+  o.selection = "combine";
   o.initial_samples = 0;
   o.fit_hyperparameters = false;
   o.reward_unit = RewardUnit::kAbsolute;
   o.policy_spread = {0.5, 0.2};
-  o.combination_weight_std = 0.5;
-  o.combination_offset_std = 0.3;
+  o.selection_options["combination_weight_std"] = 0.5;
+  o.selection_options["combination_offset_std"] = 0.3;
   const Matrix cells = line_centres(4);
   Optimizer opt(Box::unit(1), cells, {a, b}, o);
-  ASSERT_NE(opt.combined_model(), nullptr);
+  const auto* combine = dynamic_cast<const selection::Combine*>(&opt.strategy());
+  ASSERT_NE(combine, nullptr);
   const prior::PriorValue imputed = b->value_at(cells.col(1));  // the nearest cells' mean, 2
   ASSERT_NEAR(imputed.value, 2.0, 1e-12);
   // The first trial: the best mean of the mixture, (4 + 1) / 2 in cell 2, with a's gait (the higher).
@@ -538,11 +540,12 @@ TEST(Optimizer, CombinationIsOneBasisFunctionGpOverThePriors) {
   opt.tell(first.x, 1.5);
   opt.tell(cells.col(0), 2.5);  // told without being asked: some other policy
   gp::GaussianProcess by_hand =
-      gp::GaussianProcess::with_basis(opt.combined_model()->kernel(), o.noise_variance, Vector{{0.25, 0.25, 0.09}});
+      gp::GaussianProcess::with_basis(combine->model().kernel(), o.noise_variance, Vector{{0.25, 0.25, 0.09}});
   by_hand.add(cells.col(2), 1.5, 2.5, 0.25, Vector{{4.0, 1.0, 1.0}});               // a's own spread
   by_hand.add(cells.col(0), 2.5, 1.5, (0.25 + 0.04) / 2, Vector{{0.0, 3.0, 1.0}});  // the mean spread
-  EXPECT_NEAR(opt.combined_model()->log_likelihood(), by_hand.log_likelihood(), 1e-12);
-  const Vector weights = opt.combination_weights();
+  combine = dynamic_cast<const selection::Combine*>(&opt.strategy());  // tell() replaced the rule's state
+  EXPECT_NEAR(combine->model().log_likelihood(), by_hand.log_likelihood(), 1e-12);
+  const Vector weights = combine->weights();
   ASSERT_EQ(weights.size(), 3);
   EXPECT_LT((weights - (Vector{{0.5, 0.5, 0.0}} + by_hand.basis_weight_shift())).norm(), 1e-12);
   // The next trial by hand: per cell, the offering prior of larger weight runs, with its spread.
@@ -574,22 +577,22 @@ TEST(Optimizer, CombinationIsOneBasisFunctionGpOverThePriors) {
 TEST(Optimizer, CombinationWeighsThePriorTheDataFollow) {
   const auto a = line_map("a", {0, 1, 4, 2}), b = line_map("b", {3, 0, 1, 0});
   Options o;
-  o.selection = acquisition::PriorSelection::kCombine;
+  o.selection = "combine";
   o.initial_samples = 0;
   o.fit_hyperparameters = false;
   o.reward_unit = RewardUnit::kAbsolute;
   Optimizer opt(Box::unit(1), line_centres(4), {a, b}, o);
   const std::vector<double> follows_a{0, 1, 4, 2};
   for (int i = 0; i < 4; ++i) opt.tell(line_centres(4).col(i), follows_a[static_cast<std::size_t>(i)]);
-  const Vector w = opt.combination_weights();
+  const Vector w = dynamic_cast<const selection::Combine&>(opt.strategy()).weights();
   EXPECT_GT(w[0], 0.8);
   EXPECT_LT(w[1], 0.2);
   EXPECT_EQ(opt.ask().prior, 0);  // a's gaits now, wherever both offer one
   Options bad = o;
-  bad.combination_weight_std = -1;
+  bad.selection_options["combination_weight_std"] = -1;
   EXPECT_THROW(bad.validate(2), InputError);
   bad = o;
-  bad.combination_offset_std = NAN;
+  bad.selection_options["combination_offset_std"] = NAN;
   EXPECT_THROW(bad.validate(2), InputError);
   bad = o;
   bad.acquisition.kind = acquisition::AcquisitionKind::kUcb;
@@ -599,8 +602,8 @@ TEST(Optimizer, CombinationWeighsThePriorTheDataFollow) {
   continuous.initial_samples = 3;
   EXPECT_THROW(Optimizer(Box::unit(2), bump_priors(centres), continuous), InputError);  // refused
   Optimizer other(Box::unit(1), line_centres(4), {a, b}, Options{});
-  EXPECT_EQ(other.combined_model(), nullptr);
-  EXPECT_EQ(other.combination_weights().size(), 0);
+  EXPECT_EQ(dynamic_cast<const selection::Combine*>(&other.strategy()), nullptr);
+  EXPECT_EQ(other.strategy().name(), "mlei");
 }
 
 // sigma_f from the spread of each prior's values over the candidates it knows.
@@ -737,7 +740,7 @@ TEST(Optimizer, PolicyGroupsShareTheirTrialsAndTheFirstTrialTakesTheBestMean) {
   Options best = o;
   Optimizer by_best(Box::unit(1), line_centres(4), {a, a2, b}, best);
   EXPECT_EQ(by_best.ask().candidate, 1);  // a's 3.0, whatever a' says of that gait
-  o.first_trial = FirstTrial::kMean;
+  o.first_trial = selection::FirstTrial::kMean;
   Optimizer opt(Box::unit(1), line_centres(4), {a, a2, b}, o);
   const Suggestion first = opt.ask();
   // Means: a's gaits 0, 1, 1.7, 0.45; b's 2.5 alone: b's cell 3.
@@ -784,6 +787,4 @@ TEST(Optimizer, PolicyGroupsShareTheirTrialsAndTheFirstTrialTakesTheBestMean) {
   EXPECT_THROW(bad.validate(3), InputError);
   bad.policy_groups = {0, -1, 1};
   EXPECT_THROW(bad.validate(3), InputError);
-  EXPECT_EQ(parse_first_trial("mean"), FirstTrial::kMean);
-  EXPECT_THROW(parse_first_trial("median"), InputError);
 }

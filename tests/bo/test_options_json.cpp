@@ -24,19 +24,19 @@ std::string error_of(const json& config) {
 TEST(OptionsJson, EveryFieldRoundTrips) {
   bo::Options o;
   o.initial_samples = 0;
-  o.selection = acquisition::PriorSelection::kRandom;
+  o.selection = "random";
   o.likelihood_weight = 0.5;
   o.likelihood_groups = {0, 0, 1};
   o.policy_groups = {0, 1, 1};
-  o.policy_mixture = false;
-  o.first_trial = bo::FirstTrial::kMean;
+  o.selection_options["policy_mixture"] = false;
+  o.first_trial = selection::FirstTrial::kMean;
   o.group_pooling = acquisition::GroupPooling::kMean;
   o.gap = bo::GapPrior{{0, 0.5, 1.5}, {2, 1, 1}};
   o.policy_spread = {0.25, 0.5, 0};
   o.prediction_std = 0.3;
-  o.combination_weight_std = 0.2;
-  o.combination_offset_std = 0.1;
-  o.fixed_prior = 2;
+  o.selection_options["combination_weight_std"] = 0.2;
+  o.selection_options["combination_offset_std"] = 0.1;
+  o.selection_options["fixed_prior"] = 2;
   o.acquisition.kind = acquisition::AcquisitionKind::kUcb;
   o.acquisition.ei_jitter = 0.01;
   o.acquisition.ucb_kappa = 3;
@@ -94,6 +94,12 @@ TEST(OptionsJson, BadConfigurationsNameTheKey) {
             std::string::npos);
   EXPECT_NE(error_of({{"policy_spread", {0.1, "0.2"}}}).find("'policy_spread' has the wrong type"), std::string::npos);
   EXPECT_NE(error_of(json::array({1, 2})).find("must be a JSON object"), std::string::npos);
+  // The rules' names and options, declared by the rules (selection/registry.hpp).
+  EXPECT_NE(error_of({{"selection", "mixture"}}).find("'selection': unknown prior selection 'mixture' (expected mlei"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"selection", 3}}).find("'selection' has the wrong type"), std::string::npos);
+  EXPECT_NE(error_of({{"fixed_prior", 1.5}}).find("'fixed_prior' has the wrong type"), std::string::npos);
+  EXPECT_NE(error_of({{"policy_mixture", "no"}}).find("'policy_mixture' has the wrong type"), std::string::npos);
 }
 
 TEST(OptionsJson, EveryKeyHasADescription) {

@@ -29,12 +29,12 @@ TEST(Replicates, RunReplicatesCoversEveryPairInOrderWhateverTheThreads) {
 TEST(Replicates, RunBoOptionsSetTheRunsOwnFieldsOnly) {
   bo::Options base;
   base.threads = 8;
-  base.fixed_prior = 3;
+  base.selection_options["fixed_prior"] = 3;
   base.initial_samples = 7;
   base.likelihood_weight = 0.5;
-  const bo::Options run = run_bo_options(base, acquisition::PriorSelection::kRandom, 42);
-  EXPECT_EQ(run.selection, acquisition::PriorSelection::kRandom);
-  EXPECT_EQ(run.fixed_prior, 0);
+  const bo::Options run = run_bo_options(base, "random", 42);
+  EXPECT_EQ(run.selection, "random");
+  EXPECT_EQ(run.selection_options.at("fixed_prior"), 0);
   EXPECT_EQ(run.threads, 1);
   EXPECT_EQ(run.seed, 42u);
   EXPECT_EQ(run.initial_samples, 7);

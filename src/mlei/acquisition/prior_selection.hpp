@@ -1,34 +1,10 @@
 #pragma once
-// How a BO iteration chooses among its priors (paper section III and IV-A):
-//  - MLEI: every prior, weighted by its likelihood: maximise log EI_p(x) + log p(data | P_p)
-//    over x and p (eq. 10-11);
-//  - a fixed prior: EI under one prior (EI with the zero / constant / flat-ground prior);
-//  - a random prior: EI under a prior drawn uniformly at each iteration;
-//  - model averaging (finite candidate sets): the EI of a candidate averaged over the priors that
-//    know it, each weighted by its (pooled) likelihood, i.e. the EI under the Bayesian model
-//    average of the priors' GPs; the policy run there is the one of the prior with the largest
-//    weighted EI. MLEI takes the max over the priors where this takes the mean;
-//  - posterior sampling: a prior group (a situation's maps, likelihood_groups; each prior alone
-//    without groups) drawn with the probability its likelihood gives it under a uniform prior
-//    over the groups, then MLEI among its priors. It separates which situation to try from how
-//    much a map promises: MLEI's maximum over every prior otherwise runs the most optimistic
-//    maps until their own failures lower their likelihood;
-//  - prior combination (finite candidate sets): no choice at all, but one GP whose mean is a
-//    weighted sum of every prior plus an offset, the weights integrated out (bo::Optimizer's
-//    combined model, gp::GaussianProcess::with_basis); the policy run at a candidate is the one of
-//    the prior the data weigh most.
+// What the prior-selection rules (selection/) share below the search: the priors a step searches
+// with their log weights, and how a group's log-likelihoods make the group's.
 #include <string>
 #include <vector>
 
-#include "mlei/core/random.hpp"
-
 namespace mlei::acquisition {
-
-enum class PriorSelection { kMlei, kFixed, kRandom, kAverage, kCombine, kSample };
-
-/// "mlei" / "fixed" / "random" / "average" / "combine" / "sample"; throws InputError on anything else.
-PriorSelection parse_prior_selection(const std::string& name);
-std::string to_string(PriorSelection s);
 
 /// The priors an iteration optimises over, each with the log weight added to its log EI.
 struct PriorChoice {
@@ -55,11 +31,5 @@ std::string to_string(GroupPooling pooling);
 /// the same situation that were not tried yet.
 std::vector<double> pool_log_likelihoods(const std::vector<double>& log_likelihoods, const std::vector<int>& groups,
                                          GroupPooling pooling = GroupPooling::kSum);
-
-/// `log_likelihoods` has one entry per prior. Fixed uses `fixed_prior`; Random and Sample draw
-/// from rng. Sample draws a group of `groups` (one per prior; empty: each prior its own) with
-/// probability proportional to the mean of its priors' likelihoods, and returns its priors.
-PriorChoice choose_priors(PriorSelection selection, const std::vector<double>& log_likelihoods, int fixed_prior,
-                          Rng& rng, const std::vector<int>& groups = {});
 
 }  // namespace mlei::acquisition

@@ -4,12 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <string>
 
 #include "mlei/core/error.hpp"
 #include "mlei/core/parallel.hpp"
 #include "mlei/core/random.hpp"
+#include "mlei/selection/registry.hpp"
 
 namespace mlei::bo {
 
@@ -62,14 +62,6 @@ RewardUnit parse_reward_unit(const std::string& name) {
 
 std::string to_string(RewardUnit unit) { return unit == RewardUnit::kAbsolute ? "absolute" : "prior-spread"; }
 
-FirstTrial parse_first_trial(const std::string& name) {
-  if (name == "best") return FirstTrial::kBest;
-  if (name == "mean") return FirstTrial::kMean;
-  throw InputError("unknown first trial '" + name + "' (expected best or mean)");
-}
-
-std::string to_string(FirstTrial rule) { return rule == FirstTrial::kBest ? "best" : "mean"; }
-
 void Options::validate(int num_priors) const {
   require(num_priors > 0, "BO: at least one prior is needed (use a zero prior for plain BO)");
   require(initial_samples >= 0, "BO: initial_samples must be >= 0");
@@ -79,20 +71,8 @@ void Options::validate(int num_priors) const {
           "BO: prior_scaling's scale_std and offset_std must be finite and >= 0");
   require(fit.iterations >= 0, "BO: fit iterations must be >= 0");
   gp::initial_log_params(1, fit);  // throws on bad initial hyper-parameters
-  if (selection == acquisition::PriorSelection::kFixed)
-    require(fixed_prior >= 0 && fixed_prior < num_priors, "BO: fixed prior " + std::to_string(fixed_prior) +
-                                                              " is not one of the " + std::to_string(num_priors) +
-                                                              " priors");
+  selection::make_strategy(selection, selection_options)->check(num_priors, acquisition, gap.is_exact());
   const bool ucb = acquisition.kind == acquisition::AcquisitionKind::kUcb;
-  require(!(ucb && selection == acquisition::PriorSelection::kMlei),
-          "BO: MLEI multiplies EI by the likelihood; it cannot be used with UCB");
-  require(!(ucb && selection == acquisition::PriorSelection::kAverage),
-          "BO: model averaging averages EI; it cannot be used with UCB");
-  require(!(ucb && selection == acquisition::PriorSelection::kCombine),
-          "BO: the prior combination is searched by EI; it cannot be used with UCB");
-  require(std::isfinite(combination_weight_std) && combination_weight_std >= 0 &&
-              std::isfinite(combination_offset_std) && combination_offset_std >= 0,
-          "BO: combination_weight_std and combination_offset_std must be finite and >= 0");
   require(threads >= 0, "BO: threads must be >= 0");
   require(std::isfinite(likelihood_weight) && likelihood_weight >= 0, "BO: likelihood_weight must be finite and >= 0");
   require(likelihood_groups.empty() || static_cast<int>(likelihood_groups.size()) == num_priors,
@@ -111,8 +91,6 @@ void Options::validate(int num_priors) const {
   gap.validate();
   if (!gap.is_exact()) {
     require(!ucb, "BO: the gap prior integrates the gap into EI; it cannot be used with UCB (use gap = exact)");
-    require(selection != acquisition::PriorSelection::kCombine,
-            "BO: the prior combination has no per-prior gap; use gap = exact with selection 'combine'");
   }
 }
 
@@ -121,13 +99,11 @@ Optimizer::Optimizer(Box space, std::vector<prior::PriorPtr> priors, Options opt
   make_models();
   require(options_.initial_samples >= 1,
           "BO: a continuous search needs initial_samples >= 1 (starting from the prior's best needs candidates)");
-  require(options_.selection != acquisition::PriorSelection::kAverage,
-          "BO: selection 'average' (model averaging) needs a finite candidate set");
-  require(options_.selection != acquisition::PriorSelection::kCombine,
-          "BO: selection 'combine' (prior combination) needs a finite candidate set");
+  require(!strategy_->needs_candidates(), "BO: selection '" + options_.selection + "' needs a finite candidate set");
   // A continuous prior's value at x is about the policy x itself: there is no other policy there.
   for (double s : options_.policy_spread)
     require(s == 0, "BO: policy_spread is for finite candidate sets whose priors hold their own policies");
+  strategy_->prepare(problem());
 }
 
 Optimizer::Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> priors, Options options)
@@ -183,13 +159,14 @@ Optimizer::Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> 
     }
   }
   candidate_x_ = std::move(candidates);
-  if (options_.selection == acquisition::PriorSelection::kCombine) make_combination(values, known);
   offered_ = known;
   candidates_.emplace(std::move(U), std::move(values), std::move(known));
+  strategy_->prepare(problem());
 }
 
 void Optimizer::make_models() {
   options_.validate(static_cast<int>(priors_.size()));
+  strategy_ = selection::make_strategy(options_.selection, options_.selection_options);
   components_ = options_.gap.size();
   for (const auto& p : priors_) {
     require(p != nullptr, "BO: a prior is null");
@@ -203,46 +180,27 @@ void Optimizer::make_models() {
   }
 }
 
-void Optimizer::make_combination(const Matrix& values, const search::CandidateMask& known) {
-  const Eigen::Index N = values.rows(), P = values.cols();
-  combined_features_.resize(N, P + 1);
-  combined_features_.leftCols(P) = values;
-  combined_features_.col(P).setOnes();
-  // The mixture needs every prior at every candidate: where a prior does not know one (a map's
-  // empty cell), its imputation and that imputation's variance.
-  Matrix imputation_variance = Matrix::Zero(N, P);
-  parallel_for(priors_.size(), options_.threads, [&](std::size_t p) {
-    const auto j = static_cast<Eigen::Index>(p);
-    for (Eigen::Index i = 0; i < N; ++i) {
-      if (known(i, j)) continue;
-      const prior::PriorValue v = priors_[p]->value_at(candidate_x_.col(i));
-      require(std::isfinite(v.value) && std::isfinite(v.variance) && v.variance >= 0,
-              "BO: prior '" + priors_[p]->name() + "' is not finite at candidate " + std::to_string(i));
-      combined_features_(i, j) = v.value / unit_;
-      imputation_variance(i, j) = v.variance / (unit_ * unit_);
-    }
-  });
-  const double sw2 = options_.combination_weight_std * options_.combination_weight_std;
-  combination_prior_ = Vector::Constant(P + 1, 1.0 / static_cast<double>(P));
-  combination_prior_[P] = 0;
-  combined_mean_ = combined_features_ * combination_prior_;
-  combined_variance_ = imputation_variance * combination_second_moments();
-  Vector basis = Vector::Constant(P + 1, sw2);
-  basis[P] = options_.combination_offset_std * options_.combination_offset_std;
-  combined_.emplace(gp::GaussianProcess::with_basis(gp::Kernel(options_.kernel, space_.dim()), options_.noise_variance,
-                                                    std::move(basis)));
-  combined_->set_hyperparameters(gp::initial_log_params(space_.dim(), options_.fit), options_.noise_variance);
-}
-
-// Var(w_p P_p) from an uncertain P_p, with w_p independent of it, is E[w_p^2] v_p.
-Vector Optimizer::combination_second_moments() const {
-  const Eigen::Index P = static_cast<Eigen::Index>(priors_.size());
-  return (combination_prior_.head(P).array().square() + std::pow(options_.combination_weight_std, 2)).matrix();
-}
-
-Vector Optimizer::combination_weights() const {
-  if (!combined_) return Vector();
-  return combination_prior_ + combined_->basis_weight_shift();
+selection::Problem Optimizer::problem() const {
+  selection::Problem p;
+  p.num_priors = static_cast<int>(priors_.size());
+  p.acquisition = options_.acquisition;
+  p.likelihood_groups = &options_.likelihood_groups;
+  p.policy_groups = &options_.policy_groups;
+  p.first_trial = options_.first_trial;
+  p.threads = options_.threads;
+  if (candidates_) {
+    p.candidates = &*candidates_;
+    p.candidate_points = &candidate_x_;
+  }
+  p.space = &space_;
+  p.priors = &priors_;
+  p.box_search = options_.box_search;
+  p.kernel = options_.kernel;
+  p.noise_variance = options_.noise_variance;
+  p.fit = options_.fit;
+  p.unit = unit_;
+  p.policy_spread = &options_.policy_spread;
+  return p;
 }
 
 void Optimizer::set_signal_std(std::size_t p, double sf) {
@@ -316,88 +274,18 @@ Suggestion Optimizer::random_suggestion() {
 }
 
 // With no observation EI has no incumbent: like Intelligent Trial & Error, the first trial is the
-// candidate the prior predicts best (over every prior MLEI may choose, which all have likelihood 1).
+// candidate the priors predict best, as the rule defines it (every prior has likelihood 1).
 Suggestion Optimizer::prior_best_suggestion() const {
   Suggestion s;
   s.log_likelihoods.assign(priors_.size(), 0.0);
-  Rng rng(options_.seed, {kSelection, 0});
-  const acquisition::PriorChoice choice = acquisition::choose_priors(
-      options_.selection, s.log_likelihoods, options_.fixed_prior, rng, options_.likelihood_groups);
-  const Matrix& values = candidates_->prior_values();
-  const search::CandidateMask& known = candidates_->known();
-  const bool average = options_.selection == acquisition::PriorSelection::kAverage ||
-                       options_.first_trial == FirstTrial::kMean;
-  double best = -std::numeric_limits<double>::infinity();
-  // The first maximiser throughout: deterministic ties.
-  if (combined_) {
-    for (Eigen::Index i = 0; i < values.rows(); ++i) {
-      // The mixture's mean (the priors' average), run with the policy of the most optimistic prior.
-      int runner = -1;
-      for (int p : choice.priors)
-        if (offered_(i, p) && (runner < 0 || values(i, p) > values(i, runner))) runner = p;
-      if (runner >= 0 && (s.candidate < 0 || combined_mean_[i] > best)) {
-        best = combined_mean_[i];
-        s.prior = runner;
-        s.candidate = static_cast<long>(i);
-      }
-    }
-  } else if (average && !options_.policy_groups.empty()) {
-    best_policy_mean(choice, s, best);
-  } else {
-    for (Eigen::Index i = 0; i < values.rows(); ++i) {
-      // Each offered (prior, candidate) pair by its prior's value; with model averaging, a candidate
-      // by the mean value of the priors that know it, run with the policy of the most optimistic one.
-      double sum = 0;
-      int count = 0, runner = -1;
-      for (int p : choice.priors) {
-        if (average && known(i, p)) {
-          sum += values(i, p);
-          ++count;
-        }
-        if (!offered_(i, p)) continue;
-        if (!average && (s.candidate < 0 || values(i, p) > best || (values(i, p) == best && i < s.candidate))) {
-          best = values(i, p);
-          s.prior = p;
-          s.candidate = static_cast<long>(i);
-        }
-        if (runner < 0 || values(i, p) > values(i, runner)) runner = p;
-      }
-      if (average && runner >= 0 && (s.candidate < 0 || sum / count > best)) {
-        best = sum / count;
-        s.prior = runner;
-        s.candidate = static_cast<long>(i);
-      }
-    }
-  }
-  require(s.candidate >= 0, "BO: the chosen prior offers no candidate");
+  const search::SearchResult r = strategy_->first_trial(problem(), offered_, Rng(options_.seed, {kSelection, 0}));
+  require(r.candidate >= 0, "BO: the chosen prior offers no candidate");
+  s.prior = r.prior;
+  s.candidate = r.candidate;
   s.x = candidate_x_.col(s.candidate);
-  s.acquisition = best * unit_;  // the prior's prediction, in rewards
+  s.acquisition = r.acquisition * unit_;  // the prior's prediction, in rewards
   s.score = s.acquisition;
   return s;
-}
-
-// Each (candidate, policy group) by the mean value of the group's priors of the choice that know it,
-// run with the group's most optimistic prior (they all hold that policy); the first maximum wins.
-void Optimizer::best_policy_mean(const acquisition::PriorChoice& choice, Suggestion& s, double& best) const {
-  const Matrix& values = candidates_->prior_values();
-  std::map<int, std::vector<int>> groups;  // policy group -> its priors in the choice
-  for (int p : choice.priors) groups[options_.policy_groups[static_cast<std::size_t>(p)]].push_back(p);
-  for (Eigen::Index i = 0; i < values.rows(); ++i)
-    for (const auto& [group, members] : groups) {
-      double sum = 0;
-      int count = 0, runner = -1;
-      for (int p : members) {
-        if (!offered_(i, p)) continue;
-        sum += values(i, p);
-        ++count;
-        if (runner < 0 || values(i, p) > values(i, runner)) runner = p;
-      }
-      if (count > 0 && (s.candidate < 0 || sum / count > best)) {
-        best = sum / count;
-        s.prior = runner;
-        s.candidate = static_cast<long>(i);
-      }
-    }
 }
 
 std::vector<std::size_t> Optimizer::identical_fits() const {
@@ -454,7 +342,7 @@ void Optimizer::fit_models() {
       if (first[j] != j) gps_[j].set_hyperparameters(gps_[first[j]].kernel().log_params(), gps_[first[j]].noise_variance());
     });
   }
-  if (combined_) gp::fit_hyperparameters(*combined_, options_.fit);
+  strategy_->fit(problem());
   fitted_ = true;
 }
 
@@ -471,14 +359,14 @@ Suggestion Optimizer::ask() {
     // after them throws (a prior's exception in the search, Ctrl-C from Python: Interrupted), so
     // that a failed ask leaves the optimiser exactly as it was.
     std::vector<gp::GaussianProcess> gps = gps_;
-    std::optional<gp::GaussianProcess> combined = combined_;
+    selection::StrategyPtr strategy = strategy_->clone();
     std::vector<std::vector<double>> gap_log_weights = gap_log_weights_;
     const bool fitted = fitted_;
     try {
       s = search_step();
     } catch (...) {
       gps_.swap(gps);
-      combined_.swap(combined);
+      strategy_.swap(strategy);
       gap_log_weights_.swap(gap_log_weights);
       fitted_ = fitted;
       throw;
@@ -491,61 +379,32 @@ Suggestion Optimizer::ask() {
 
 Suggestion Optimizer::search_step() {
   Suggestion s;
-  {
-    fit_models();
-    // MLEI: log EI + w log-likelihood (of the prior's group when priors are pooled), the gap
-    // integrated out of both
-    std::vector<double> weights = weigh_priors(s);
-    for (double& w : weights) w *= options_.likelihood_weight;
-    Rng rng(options_.seed, {kSelection, static_cast<std::uint64_t>(observations())});
-    acquisition::PriorChoice choice =
-        acquisition::choose_priors(options_.selection, weights, options_.fixed_prior, rng, options_.likelihood_groups);
-    search::SearchResult r;
-    if (finite()) {
-      auto search = [&](const search::CandidateMask& offered) {
-        switch (options_.selection) {
-          case acquisition::PriorSelection::kAverage:
-            return candidates_->maximize_average(prior_models(), choice, options_.acquisition, offered,
-                                                 options_.threads, options_.policy_groups);
-          case acquisition::PriorSelection::kCombine: {
-            // The policy run at a candidate is the one of the prior the data weigh most, with the
-            // spread of policies within a candidate (policy_spread) on top of the mixture's variance.
-            Vector policy_variance = Vector::Zero(static_cast<Eigen::Index>(priors_.size()));
-            for (std::size_t p = 0; p < options_.policy_spread.size(); ++p)
-              policy_variance[static_cast<Eigen::Index>(p)] = std::pow(options_.policy_spread[p] / unit_, 2);
-            return candidates_->maximize_combined(*combined_, combined_mean_, combined_features_, combined_variance_,
-                                                  combination_weights().head(static_cast<Eigen::Index>(priors_.size())),
-                                                  policy_variance, options_.acquisition, offered, options_.threads);
-          }
-          case acquisition::PriorSelection::kMlei:
-            // MLEI over the policy groups: a group of priors predicting the same policies is one
-            // prior, their mixture by likelihood (acquisition::GroupPooling does not enter).
-            if (!options_.policy_groups.empty() && options_.policy_mixture)
-              return candidates_->maximize_average(prior_models(), choice, options_.acquisition, offered,
-                                                   options_.threads, options_.policy_groups, false);
-            [[fallthrough]];
-          default:
-            return candidates_->maximize(prior_models(), choice, options_.acquisition, offered, options_.threads);
-        }
-      };
-      r = search(offered_);
-      if (r.candidate < 0) {  // every pair the chosen priors know was evaluated: allow repeats
-        r = search(candidates_->known());
-        s.repeat = true;
-      }
-      s.x = candidate_x_.col(r.candidate);
-    } else {
-      std::uint64_t seed = derive_seed(options_.seed, {kSearch, static_cast<std::uint64_t>(observations())});
-      search::BoxSearchResult b = search::maximize_box(prior_models(), priors_, space_, choice, options_.acquisition,
-                                                       options_.box_search, seed, options_.threads);
-      r = b.best;
-      s.x = space_.from_unit(b.u).cwiseMax(space_.lower()).cwiseMin(space_.upper());
+  fit_models();
+  // log EI + w log-likelihood (of the prior's group when priors are pooled), the gap integrated out
+  // of both; what the weights mean is the rule's.
+  std::vector<double> weights = weigh_priors(s);
+  for (double& w : weights) w *= options_.likelihood_weight;
+  const std::vector<search::PriorModel> models = prior_models();
+  const auto t = static_cast<std::uint64_t>(observations());
+  selection::Step step{models, weights, &offered_, Rng(options_.seed, {kSelection, t}),
+                       derive_seed(options_.seed, {kSearch, t})};
+  const selection::Problem problem = this->problem();
+  Vector u;
+  search::SearchResult r = strategy_->select(problem, step, u);
+  if (finite()) {
+    if (r.candidate < 0) {  // every pair the chosen priors know was evaluated: allow repeats
+      step.offered = &candidates_->known();
+      r = strategy_->select(problem, step, u);
+      s.repeat = true;
     }
-    s.prior = r.prior;
-    s.candidate = r.candidate;
-    s.acquisition = r.acquisition;
-    s.score = r.score;
+    s.x = candidate_x_.col(r.candidate);
+  } else {
+    s.x = space_.from_unit(u).cwiseMax(space_.lower()).cwiseMin(space_.upper());
   }
+  s.prior = r.prior;
+  s.candidate = r.candidate;
+  s.acquisition = r.acquisition;
+  s.score = r.score;
   return s;
 }
 
@@ -568,9 +427,10 @@ void Optimizer::tell(const Vector& x, double reward, const std::vector<double>& 
   // The values are in the models' unit (the candidate set's are already).
   const bool asked = pending_ && pending_->x == x;
   std::vector<prior::PriorValue> prior_values(priors_.size());
-  // kCombine: the point's features (every prior's value, then 1) and the priors' variances there.
-  Vector features = Vector::Ones(static_cast<Eigen::Index>(priors_.size()) + 1);
-  Vector feature_variances(static_cast<Eigen::Index>(priors_.size()));
+  // For a rule with a model of its own: every prior's value and its variance there.
+  selection::Observation observed;
+  observed.values.resize(static_cast<Eigen::Index>(priors_.size()));
+  observed.variances.resize(static_cast<Eigen::Index>(priors_.size()));
   for (std::size_t p = 0; p < priors_.size(); ++p) {
     const auto j = static_cast<Eigen::Index>(p);
     const bool predicted = !std::isnan(predictions[p]);
@@ -586,8 +446,8 @@ void Optimizer::tell(const Vector& x, double reward, const std::vector<double>& 
       prior_values[p].value /= unit_;
       prior_values[p].variance /= unit_ * unit_;
     }
-    features[j] = prior_values[p].value;
-    feature_variances[j] = prior_values[p].variance;
+    observed.values[j] = prior_values[p].value;
+    observed.variances[j] = prior_values[p].variance;
     const bool own_policy = asked && same_policy(pending_->prior, static_cast<int>(p));
     if (!own_policy && !predicted && !options_.policy_spread.empty())
       prior_values[p].variance += options_.policy_spread[p] * options_.policy_spread[p] / (unit_ * unit_);
@@ -598,24 +458,13 @@ void Optimizer::tell(const Vector& x, double reward, const std::vector<double>& 
   for (std::size_t p = 0; p < priors_.size(); ++p)
     for (std::size_t k = 0; k < static_cast<std::size_t>(components_); ++k)
       updated[gp_index(p, k)].add(u, reward / unit_, prior_values[p].value, prior_values[p].variance);
-  if (combined_) {
-    // The mixture models a candidate, not one policy: the policy run differs from it by the spread
-    // of policies within a candidate (the running prior's, or their mean for an unasked point),
-    // unless every prior's value of that very policy was told.
-    const bool all_predicted =
-        std::none_of(predictions.begin(), predictions.end(), [](double v) { return std::isnan(v); });
-    double spread2 = 0;
-    if (!all_predicted && !options_.policy_spread.empty()) {
-      if (asked && pending_->prior >= 0)
-        spread2 = std::pow(options_.policy_spread[static_cast<std::size_t>(pending_->prior)], 2);
-      else
-        for (double s : options_.policy_spread) spread2 += s * s / static_cast<double>(options_.policy_spread.size());
-    }
-    gp::GaussianProcess grown = *combined_;
-    grown.add(u, reward / unit_, features.dot(combination_prior_),
-              combination_second_moments().dot(feature_variances) + spread2 / (unit_ * unit_), features);
-    combined_.emplace(std::move(grown));
-  }
+  observed.u = u;
+  observed.reward = reward / unit_;
+  observed.asked_prior = asked ? pending_->prior : -1;
+  observed.all_predicted = std::none_of(predictions.begin(), predictions.end(), [](double v) { return std::isnan(v); });
+  selection::StrategyPtr strategy = strategy_->clone();
+  strategy->observe(problem(), observed);
+  strategy_.swap(strategy);
   gps_.swap(updated);
   if (asked) withdraw(*pending_);
 

@@ -20,7 +20,6 @@
 #include <vector>
 
 #include "mlei/acquisition/acquisition.hpp"
-#include "mlei/acquisition/prior_selection.hpp"
 #include "mlei/bo/gap_prior.hpp"
 #include "mlei/bo/trace.hpp"
 #include "mlei/core/box.hpp"
@@ -30,6 +29,7 @@
 #include "mlei/search/box_search.hpp"
 #include "mlei/search/candidate_search.hpp"
 #include "mlei/search/prior_model.hpp"
+#include "mlei/selection/strategy.hpp"
 
 namespace mlei::bo {
 
@@ -70,25 +70,19 @@ enum class RewardUnit {
 RewardUnit parse_reward_unit(const std::string& name);
 std::string to_string(RewardUnit unit);
 
-/// How the first trial is chosen when there are no random trials (Options::initial_samples = 0).
-enum class FirstTrial {
-  kBest,  ///< the candidate some prior values most (Intelligent Trial & Error, the paper's code)
-  kMean,  ///< the policy whose priors' mean value is the highest: the reward expected when every
-          ///< prior is as likely (the priors of its policy group, Options::policy_groups; without
-          ///< groups, the priors that know the candidate, run with the most optimistic one's policy)
-};
-/// "best" / "mean"; throws InputError on anything else.
-FirstTrial parse_first_trial(const std::string& name);
-std::string to_string(FirstTrial rule);
-
 struct Options {
   /// Random trials before BO starts (the arm experiment's 3). 0 (finite candidate sets only):
   /// the first trial is the candidate the priors predict best, as in Intelligent Trial & Error
   /// and the paper's hexapod experiments.
   int initial_samples = 3;
-  /// How a trial's prior is chosen (acquisition/prior_selection.hpp); kSample draws a group of
-  /// likelihood_groups (each prior alone without them) by its likelihood, then runs MLEI in it.
-  acquisition::PriorSelection selection = acquisition::PriorSelection::kMlei;
+  /// How a trial's prior is chosen: the name of a prior-selection rule (selection/registry.hpp:
+  /// mlei, fixed, random, sample, average, combine, or one registered by the program).
+  std::string selection = "mlei";
+  /// The rules' options, one flat JSON object of key: value (fixed_prior, policy_mixture,
+  /// combination_weight_std, ...; selection::strategies() lists every rule's with its default). A
+  /// rule reads its own keys and takes its defaults for the others; keys of other rules may be
+  /// there too, so that one configuration serves every variant of an experiment.
+  nlohmann::json selection_options = nlohmann::json::object();
   /// MLEI maximises log EI + likelihood_weight x log-likelihood: 1 is the paper's EI x likelihood;
   /// below 1 the likelihood counts for less against EI (0: the most optimistic prior wins).
   double likelihood_weight = 1.0;
@@ -103,13 +97,9 @@ struct Options {
   /// a trial of that policy for all of them: each takes it as its own policy (no policy spread), the
   /// repeat rule withdraws it from all, and FirstTrial::kMean averages over them.
   std::vector<int> policy_groups;
-  /// MLEI with policy groups: true, a group is one prior whose predictive distribution is the mixture
-  /// of its members' by their likelihoods (its likelihood their mean): the score of a policy is the log
-  /// of the mean over the group of likelihood x EI; false, every prior on its own (the maximum over
-  /// them).
-  bool policy_mixture = true;
-  /// The first trial without random trials (FirstTrial); kMean with model averaging whatever this says.
-  FirstTrial first_trial = FirstTrial::kBest;
+  /// The first trial without random trials (selection::FirstTrial) of the rules that do not decide it
+  /// themselves (model averaging and the combination take the mean).
+  selection::FirstTrial first_trial = selection::FirstTrial::kBest;
   /// How a group's log-likelihoods make its own (acquisition::GroupPooling): kSum, the product of
   /// the likelihoods (each prior an independent witness), or kMean (the group one model, e.g. maps
   /// all told their situation's simulated predictions). The gap of the group is learned from it too.
@@ -133,15 +123,6 @@ struct Options {
   /// likelihood and uses the EI of the matching posterior mixture. exact() (delta = 0) is the
   /// paper's model. Not with UCB, the prior combination or a continuous search (yet).
   GapPrior gap = GapPrior::exact();
-  /// PriorSelection::kCombine (finite candidate sets, EI): one GP whose mean is sum_p w_p P_p(x) + c,
-  /// with w_p ~ N(1/P, s_w^2) and c ~ N(0, s_c^2) integrated out (Rasmussen & Williams 2.7). A
-  /// prior's value at a candidate it does not know is its imputation (Prior::value_at), whose
-  /// variance enters as sum_p E[w_p^2] v_p. s_w is dimensionless (1/P apart from the prior mean
-  /// weight lets one prior carry the whole mean); s_c is in reward_unit.
-  double combination_weight_std = 0.5;
-  double combination_offset_std = 0.5;
-  /// The prior of PriorSelection::kFixed.
-  int fixed_prior = 0;
   acquisition::AcquisitionSpec acquisition;
   gp::KernelType kernel = gp::KernelType::kSquaredExponentialArd;
   /// The unit of rewards and priors inside the models (and so of noise_variance, sigma_f, the prior
@@ -215,25 +196,18 @@ class Optimizer {
   const gp::GaussianProcess& model(int p, int k) const;
   /// log p(delta_k | data) of prior p's group at the last ask() (the hyper-prior before any).
   const std::vector<double>& gap_log_weights(int p) const { return gap_log_weights_.at(static_cast<std::size_t>(p)); }
-  /// PriorSelection::kCombine's GP (its prior values are the mixture's mean, its features every
-  /// prior's value and 1); null for the other selections.
-  const gp::GaussianProcess* combined_model() const { return combined_ ? &*combined_ : nullptr; }
-  /// The mixture's weights now: their prior mean plus what the data moved (P + 1 values, the
-  /// offset last); empty for the other selections.
-  Vector combination_weights() const;
+  /// The prior-selection rule (e.g. dynamic_cast to selection::Combine for the mixture's weights).
+  const selection::Strategy& strategy() const { return *strategy_; }
   /// What one unit of the models is in rewards (1 with RewardUnit::kAbsolute).
   double reward_unit() const { return unit_; }
   bool finite() const { return candidates_.has_value(); }
 
  private:
   void make_models();
-  void make_combination(const Matrix& values, const search::CandidateMask& known);
-  /// kCombine: E[w_p^2] per prior, the factor of prior p's value's variance in the mixture's.
-  Vector combination_second_moments() const;
+  /// What the rule sees of this optimiser (it points into it).
+  selection::Problem problem() const;
   Suggestion random_suggestion();
   Suggestion prior_best_suggestion() const;
-  /// FirstTrial::kMean with policy groups: the (candidate, group) of the best mean over the group's priors.
-  void best_policy_mean(const acquisition::PriorChoice& choice, Suggestion& s, double& best) const;
   bool same_policy(int p, int q) const;
   /// Per GP, the first GP whose fit it would repeat exactly (itself when none).
   std::vector<std::size_t> identical_fits() const;
@@ -260,12 +234,7 @@ class Optimizer {
   std::optional<search::CandidateSearch> candidates_;
   Matrix candidate_x_;             // candidates in the space's units
   search::CandidateMask offered_;  // N x P: known and, by the repeat rule, not yet evaluated
-  // kCombine: the mixture's GP and, per candidate, its features (every prior's value, imputed
-  // where the prior does not know it, then 1), its prior mean and the imputations' variance.
-  std::optional<gp::GaussianProcess> combined_;
-  Vector combination_prior_;  // P + 1: the weights' prior mean
-  Matrix combined_features_;  // N x (P + 1)
-  Vector combined_mean_, combined_variance_;
+  selection::StrategyPtr strategy_;
   Trace trace_;
   std::optional<Suggestion> pending_;
   bool fitted_ = false;

@@ -4,6 +4,7 @@
 #include <type_traits>
 
 #include "mlei/core/error.hpp"
+#include "mlei/selection/registry.hpp"
 
 namespace mlei::bo {
 namespace {
@@ -11,8 +12,8 @@ namespace {
 using nlohmann::json;
 
 struct Field {
-  const char* key;
-  const char* help;
+  std::string key;
+  std::string help;
   std::function<json(const Options&)> get;
   std::function<void(Options&, const json&)> set;
 };
@@ -48,18 +49,16 @@ Field named(const char* key, const char* help, Member member, Parse parse) {
           [member, parse](Options& o, const json& v) { member(o) = parse(v.get<std::string>()); }};
 }
 
-const std::vector<Field>& fields() {
+const std::vector<Field>& options_fields() {
   static const std::vector<Field> table = {
       plain<int>("initial_samples",
                  "random trials before BO starts (0, finite candidates only: start from the prior's best)",
                  [](Options& o) -> int& { return o.initial_samples; }),
-      named(
-          "selection",
-          "prior selection: mlei (EI x likelihood), fixed (fixed_prior), random, average (EI averaged over the "
-          "priors by likelihood; finite candidates), combine (one GP over a weighted sum of the priors; finite "
-          "candidates)",
-          [](Options & o) -> auto& { return o.selection; },
-          [](const std::string& s) { return acquisition::parse_prior_selection(s); }),
+      {"selection", "", [](const Options& o) { return json(o.selection); },
+       [](Options& o, const json& v) {
+         selection::require_strategy(v.get<std::string>());
+         o.selection = v.get<std::string>();
+       }},
       plain<double>("likelihood_weight",
                     "MLEI maximises log EI + this x log-likelihood (1: the paper's EI x likelihood)",
                     [](Options& o) -> double& { return o.likelihood_weight; }),
@@ -72,15 +71,11 @@ const std::vector<Field>& fields() {
           "finite candidates, one per prior: priors that hold the same policies (e.g. one map re-evaluated in "
           "several situations) share their trials (empty: each prior its own)",
           [](Options& o) -> std::vector<int>& { return o.policy_groups; }),
-      plain<bool>("policy_mixture",
-                  "MLEI with policy_groups: a group is one prior, the mixture of its members by likelihood "
-                  "(false: each member on its own)",
-                  [](Options& o) -> bool& { return o.policy_mixture; }),
       named(
           "first_trial",
           "without random trials: best (the candidate some prior values most, IT&E) or mean (the policy whose "
           "priors' mean value is highest)",
-          [](Options & o) -> auto& { return o.first_trial; }, [](const std::string& s) { return parse_first_trial(s); }),
+          [](Options & o) -> auto& { return o.first_trial; }, [](const std::string& s) { return selection::parse_first_trial(s); }),
       named(
           "group_pooling",
           "a group's log-likelihood from its priors': sum (the product of their likelihoods) or mean (the group "
@@ -104,13 +99,6 @@ const std::vector<Field>& fields() {
       plain<std::vector<double>>("gap_weights",
                                  "the gap prior's probabilities, one per gap_stds value (empty: uniform)",
                                  [](Options& o) -> std::vector<double>& { return o.gap.weights; }),
-      plain<double>("combination_weight_std",
-                    "selection=combine: sd s_w of each prior's weight w_p ~ N(1/P, s_w^2), integrated out",
-                    [](Options& o) -> double& { return o.combination_weight_std; }),
-      plain<double>("combination_offset_std",
-                    "selection=combine: sd of the mixture's offset c ~ N(0, s_c^2), in reward_unit",
-                    [](Options& o) -> double& { return o.combination_offset_std; }),
-      plain<int>("fixed_prior", "the prior of selection=fixed", [](Options& o) -> int& { return o.fixed_prior; }),
       named(
           "acquisition", "ei (expected improvement) or ucb (upper confidence bound)",
           [](Options & o) -> auto& { return o.acquisition.kind; },
@@ -185,6 +173,35 @@ const std::vector<Field>& fields() {
   return table;
 }
 
+// The selection's help lists the registered rules; each rule's options follow the BO options, as
+// their rule declares them (selection/registry.hpp).
+std::vector<Field> fields() {
+  const std::vector<selection::StrategyInfo> rules = selection::strategies();
+  std::vector<Field> out = options_fields();
+  for (Field& f : out) {
+    if (f.key != "selection") continue;
+    std::string help = "prior selection:";
+    for (const selection::StrategyInfo& r : rules) help += " " + r.name + " (" + r.help + "),";
+    help.back() = ' ';
+    f.help = help + "-- each rule's options follow";
+  }
+  for (const selection::StrategyInfo& r : rules)
+    for (const selection::OptionInfo& option : r.options) {
+      const std::string key = option.key;
+      out.push_back({key, option.help,
+                     [key](const Options& o) { return selection::option_value(o.selection_options, key); },
+                     [key](Options& o, const json& v) {
+                       try {
+                         selection::check_option(key, v);
+                       } catch (const InputError&) {  // reported as every other field's wrong type
+                         throw json::type_error::create(302, "wrong type", &v);
+                       }
+                       o.selection_options[key] = v;
+                     }});
+    }
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> option_help() {
@@ -207,9 +224,10 @@ json options_to_json(const Options& options) {
 
 Options options_from_json(const json& config, Options base) {
   require(config.is_object(), "BO options: the configuration must be a JSON object of option: value");
+  const std::vector<Field> all = fields();
   for (auto it = config.begin(); it != config.end(); ++it) {
     const Field* field = nullptr;
-    for (const Field& f : fields())
+    for (const Field& f : all)
       if (it.key() == f.key) field = &f;
     if (!field) {
       std::string known;

@@ -52,10 +52,10 @@ bo::Options arm_bo_options(Protocol protocol) {
 
 const std::vector<ArmVariant>& arm_variants() {
   static const std::vector<ArmVariant> variants = {
-      {"ei-zero", "EI, null prior", ArmVariant::Priors::kZero, acquisition::PriorSelection::kFixed},
-      {"ei-constant", "EI, constant prior", ArmVariant::Priors::kConstant, acquisition::PriorSelection::kFixed},
-      {"ei-random", "EI, random prior", ArmVariant::Priors::kPapersTen, acquisition::PriorSelection::kRandom},
-      {"mlei", "MLEI", ArmVariant::Priors::kPapersTen, acquisition::PriorSelection::kMlei},
+      {"ei-zero", "EI, null prior", ArmVariant::Priors::kZero, "fixed"},
+      {"ei-constant", "EI, constant prior", ArmVariant::Priors::kConstant, "fixed"},
+      {"ei-random", "EI, random prior", ArmVariant::Priors::kPapersTen, "random"},
+      {"mlei", "MLEI", ArmVariant::Priors::kPapersTen, "mlei"},
   };
   return variants;
 }
@@ -89,7 +89,7 @@ namespace {
 
 struct VariantConfig {
   std::vector<prior::PriorPtr> priors;
-  acquisition::PriorSelection selection;
+  std::string selection;  ///< the prior-selection rule (selection/registry.hpp)
 };
 
 VariantConfig configure(const std::string& name, const ArmSetup& setup, const ArmExperimentOptions& o) {

@@ -39,7 +39,7 @@ struct ArmVariant {
   std::string name;         ///< e.g. "mlei"
   std::string description;  ///< for tables and legends
   Priors priors;
-  acquisition::PriorSelection selection;
+  std::string selection;  ///< the prior-selection rule (selection/registry.hpp)
 };
 
 /// The paper's four variants, in the order of Fig. 3: ei-zero, ei-constant, ei-random, mlei.

@@ -141,7 +141,7 @@ std::vector<MapRef> every_map_as_predicted(const std::vector<std::vector<MapRef>
       bo.policy_groups.push_back(static_cast<int>(m));
     }
   bo.group_pooling = acquisition::GroupPooling::kMean;
-  bo.first_trial = bo::FirstTrial::kMean;
+  bo.first_trial = selection::FirstTrial::kMean;
   bo.policy_spread.clear();  // every trial's value is told to every prior (the simulated evidence)
   return priors;
 }
@@ -155,7 +155,7 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
   std::vector<std::vector<MapRef>> weighed;  // maps, situation by situation (the variants over all the maps)
   const AdaptationVariant& v = find_adaptation_variant(variant);
   // Only the variants that weigh the maps against each other (below) model them as siblings.
-  const bool weighs = v.maps == AdaptationVariant::Maps::kAll && v.selection != acquisition::PriorSelection::kRandom;
+  const bool weighs = v.maps == AdaptationVariant::Maps::kAll && v.selection != "random";
   std::vector<std::vector<qd::GridArchive>> shrunk;
   shrunk.reserve(drawn_maps.size());  // the MapRefs point into it
   const std::vector<std::vector<MapRef>> drawn =
@@ -165,8 +165,8 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
   if (v.maps == AdaptationVariant::Maps::kAll) {
     weighed = situations_kept(drawn, o.weighed_situations);
     maps = all_maps(weighed);
-    if ((v.selection == acquisition::PriorSelection::kMlei || v.selection == acquisition::PriorSelection::kAverage ||
-         v.selection == acquisition::PriorSelection::kSample) &&
+    if ((v.selection == "mlei" || v.selection == "average" ||
+         v.selection == "sample") &&
         o.pool_situations)  // only MLEI (its model average, its posterior sampling) weighs its maps
       for (std::size_t s = 0; s < weighed.size(); ++s)
         bo.likelihood_groups.insert(bo.likelihood_groups.end(), weighed[s].size(), static_cast<int>(s));
@@ -236,22 +236,21 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
 }  // namespace
 
 const std::vector<AdaptationVariant>& adaptation_variants() {
-  using acquisition::PriorSelection;
   using Maps = AdaptationVariant::Maps;
   static const std::vector<AdaptationVariant> variants = {
-      {"ei-flat", "EI, one map of the intact robot on flat ground (IT&E)", Maps::kFlat, PriorSelection::kFixed},
+      {"ei-flat", "EI, one map of the intact robot on flat ground (IT&E)", Maps::kFlat, "fixed"},
       {"ei-random", "EI, a map drawn at random among the replicate's at every trial", Maps::kAll,
-       PriorSelection::kRandom},
-      {"ei-right", "EI, one map of the actual stairs or damage", Maps::kRight, PriorSelection::kFixed},
-      {"mlei", "MLEI over all the replicate's maps", Maps::kAll, PriorSelection::kMlei},
+       "random"},
+      {"ei-right", "EI, one map of the actual stairs or damage", Maps::kRight, "fixed"},
+      {"mlei", "MLEI over all the replicate's maps", Maps::kAll, "mlei"},
       {"mlei-sampled",
        "MLEI over the maps of one situation drawn at every trial with the probability its likelihood gives it",
-       Maps::kAll, PriorSelection::kSample},
+       Maps::kAll, "sample"},
       {"mlei-average", "EI averaged over all the replicate's maps, weighted by their likelihoods (model averaging)",
-       Maps::kAll, PriorSelection::kAverage},
+       Maps::kAll, "average"},
       {"ei-combined",
        "EI under one GP whose mean is a weighted sum of all the replicate's maps (weights integrated out)", Maps::kAll,
-       PriorSelection::kCombine},
+       "combine"},
   };
   return variants;
 }

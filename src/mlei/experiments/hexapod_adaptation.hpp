@@ -55,7 +55,7 @@ struct AdaptationVariant {
   std::string name;         ///< e.g. "mlei"
   std::string description;  ///< for tables and the help
   Maps maps;
-  acquisition::PriorSelection selection;
+  std::string selection;  ///< the prior-selection rule (selection/registry.hpp)
 };
 
 /// ei-flat, ei-random, ei-right, mlei (the header comment says what each does).
@@ -167,7 +167,7 @@ struct AdaptationOptions {
   /// each prior situation predicts it (run_adaptation's evaluations), a situation's priors pooled by
   /// the mean of their log-likelihoods (they are told the same predictions), a map's sharing its
   /// gaits (bo::Options::policy_groups), the first trial the gait of the best mean prediction over
-  /// the situations (bo::FirstTrial::kMean). Needs the simulated gait evidence and no shrinkage.
+  /// the situations (selection::FirstTrial::kMean). Needs the simulated gait evidence and no shrinkage.
   bool situations_predict_every_map = adaptation_priors(Protocol::kMlei);
   /// MLEI weighs each map by the likelihood of its prior situation (the sum of the log-likelihoods
   /// of that situation's maps, bo::Options::likelihood_groups) instead of its own.

@@ -46,7 +46,7 @@ const std::vector<Situation>& prior_situations() { return paper_case("E").priors
 // session, MLEI's likelihood pooled over each situation's maps and, per map, its policy spread.
 json session_bo(const RealityGapOptions& o, const RealityVariant& v, int replicate, const std::vector<double>& spreads) {
   bo::Options bo = run_bo_options(adaptation_bo_options(Protocol::kMlei),
-                                  v.all_maps ? acquisition::PriorSelection::kMlei : acquisition::PriorSelection::kFixed,
+                                  v.all_maps ? "mlei" : "fixed",
                                   derive_seed(o.seed, {stream_tag("reality"), static_cast<std::uint64_t>(replicate)}));
   bo.initial_samples = 0;
   bo.reward_unit = o.reward_unit;
@@ -59,8 +59,8 @@ json session_bo(const RealityGapOptions& o, const RealityVariant& v, int replica
         bo.policy_groups.push_back(static_cast<int>(m));
       }
     bo.group_pooling = acquisition::GroupPooling::kMean;  // a situation's priors hold the same data
-    bo.first_trial = bo::FirstTrial::kMean;
-    bo.policy_mixture = !v.each_situation_alone;
+    bo.first_trial = selection::FirstTrial::kMean;
+    bo.selection_options["policy_mixture"] = !v.each_situation_alone;
   } else if (v.all_maps) {
     for (std::size_t s = 0; s < S; ++s)
       bo.likelihood_groups.insert(bo.likelihood_groups.end(), static_cast<std::size_t>(o.maps_per_replicate),

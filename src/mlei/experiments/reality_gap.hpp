@@ -62,11 +62,11 @@ struct RealityVariant {
   /// The priors are every drawn map as each prior situation predicts it (the map's gaits simulated in
   /// that situation, hexapod_priors' prior_map_evaluation): a situation's priors stand or fall
   /// together, a map's share its gaits (bo::Options::policy_groups), and the first trial is the gait
-  /// of the best mean prediction over the situations (bo::FirstTrial::kMean).
+  /// of the best mean prediction over the situations (selection::FirstTrial::kMean).
   bool situations_predict_every_map = false;
   /// With situations_predict_every_map: each map's priors (one per situation) on their own, MLEI
   /// taking the maximum over them, instead of one prior per map whose predictions are the mixture of
-  /// its situations' by their likelihoods (bo::Options::policy_mixture).
+  /// its situations' by their likelihoods (the mlei rule's policy_mixture).
   bool each_situation_alone = false;
 };
 /// ei-intact (IT&E: EI, one intact map), mlei-map (MLEI, no simulated evidence, exact maps),

@@ -43,7 +43,7 @@ ReplicateRuns<Run> run_replicates(const std::string& label, std::size_t variants
 /// The BO settings of one run: `base` with the variant's prior selection (the first prior where
 /// it is fixed), one thread (the runs are what runs in parallel) and the run's seed (derived from
 /// its replicate only, see above).
-bo::Options run_bo_options(bo::Options base, acquisition::PriorSelection selection, std::uint64_t seed);
+bo::Options run_bo_options(bo::Options base, const std::string& selection, std::uint64_t seed);
 
 /// The entry called `name` of a table of variants (anything with a `name`); throws InputError
 /// "<what>: unknown variant '<name>' (known: ...)".

@@ -17,7 +17,7 @@
 // its features h(x) (q values) and, as its prior value, the mean's h(x)^T b; the weights
 // beta ~ N(b, diag(basis variances)) are integrated out, which adds h(x)^T B h(x') to the
 // covariance (R&W eq. 2.39-2.41 with a Gaussian prior on beta). The prior scaling is the case
-// h = [P, 1], B = diag(s_a^2, s_b^2); a mixture of priors (bo's PriorSelection::kCombine) has
+// h = [P, 1], B = diag(s_a^2, s_b^2); a mixture of priors (selection/combine.hpp) has
 // h = [P_1, ..., P_K, 1].
 //
 // The prior's gap (optional): each value the prior gives, at an observation or at a candidate, is

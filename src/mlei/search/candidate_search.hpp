@@ -53,7 +53,7 @@ class CandidateSearch {
   /// several components): the score of (p, i) is the choice's log weight + log sum_k w_k EI_k(i).
   SearchResult maximize(const std::vector<PriorModel>& models, const acquisition::PriorChoice& choice,
                         const acquisition::AcquisitionSpec& acq, const CandidateMask& offered, int threads) const;
-  /// Model averaging (PriorSelection::kAverage, EI only): the candidate maximising the EI averaged
+  /// Model averaging (selection "average", EI only): the candidate maximising the EI averaged
   /// over the priors of the choice that know it, each weighted by exp(log weight), i.e. log of
   /// sum_p w_p EI_p(i) / sum_p w_p over the p knowing i; only candidates some prior offers compete,
   /// and the prior returned is the offering one with the largest w_p EI_p(i). No pruning: every
@@ -70,7 +70,7 @@ class CandidateSearch {
   SearchResult maximize_average(const std::vector<PriorModel>& models, const acquisition::PriorChoice& choice,
                                 const acquisition::AcquisitionSpec& acq, const CandidateMask& offered, int threads,
                                 const std::vector<int>& policy_groups = {}, bool normalize = true) const;
-  /// Prior combination (PriorSelection::kCombine, EI only): one GP `gp` made with_basis, with
+  /// Prior combination (selection "combine", EI only): one GP `gp` made with_basis, with
   /// each candidate's prior mean (N), features (N x q) and extra variance (N, the imputations').
   /// A candidate competes if some prior offers it, and is run with the policy of the offering prior
   /// of largest `policy_rank` (P values; ties to the lower index), whose EI adds that prior's

@@ -20,6 +20,7 @@
 #include "mlei/core/hash.hpp"
 #include "mlei/io/map_file.hpp"
 #include "mlei/qd/map_priors.hpp"
+#include "mlei/selection/registry.hpp"
 #include "mlei/session/folder_lock.hpp"
 #include "mlei/session/request.hpp"
 
@@ -256,7 +257,7 @@ void SessionConfig::validate() const {
   require(import.descriptor_dims >= 0, "session: import.descriptor_dims must be >= 0");
   require(import.reward_column >= 0, "session: import.reward_column must be >= 0");
   require(centroids.empty() || !maps.empty(), "session: centroids are for maps; a box has none");
-  acquisition::parse_prior_selection(selection);
+  selection::require_strategy(selection);
   gp::parse_kernel_type(kernel);
   require(initial_samples >= -1, "session: initial_samples must be >= 0 (or -1 for the default)");
   require(fixed_prior >= 0, "session: fixed_prior must be >= 0");
@@ -283,8 +284,8 @@ struct Session::State {
   void build(const std::vector<std::uint64_t>& started_with = {}) {
     config.validate();
     bo::Options o;
-    o.selection = acquisition::parse_prior_selection(config.selection);
-    o.fixed_prior = config.fixed_prior;
+    o.selection = config.selection;
+    o.selection_options["fixed_prior"] = config.fixed_prior;
     o.kernel = gp::parse_kernel_type(config.kernel);
     o.seed = config.seed;
     const json& extra = config.bo;

@@ -39,7 +39,7 @@ struct SessionConfig {
   /// The box's prior: "zero" or "constant" (of value constant_prior).
   std::string prior = "zero";
   double constant_prior = 0;
-  std::string selection = "mlei";  ///< mlei, random or fixed (acquisition::PriorSelection)
+  std::string selection = "mlei";  ///< a prior-selection rule (selection/registry.hpp)
   int fixed_prior = 0;
   /// Random trials first; -1: none over maps (the first trial is the maps' best cell), 3 in a box.
   int initial_samples = -1;
