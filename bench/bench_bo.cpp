@@ -12,7 +12,7 @@
 #include <memory>
 
 #include "mlei/bo/optimizer.hpp"
-#include "mlei/core/grid.hpp"
+#include "mlei/core/cell_layout.hpp"
 #include "mlei/core/parallel.hpp"
 #include "mlei/core/random.hpp"
 #include "mlei/experiments/arm_experiment.hpp"
@@ -41,7 +41,7 @@ struct HexapodSizedProblem {
 // MAP-Elites maps of different quality.
 HexapodSizedProblem make_problem(bool fit) {
   HexapodSizedProblem pb;
-  GridShape grid = GridShape::uniform(6, 5);
+  CellLayout grid = CellLayout::uniform(6, 5);
   pb.U = grid.cell_centers();
   const Eigen::Index N = pb.U.cols();
   Rng rng(2018);
@@ -118,7 +118,7 @@ void BM_ArmBoIteration(benchmark::State& state) {
 BENCHMARK(BM_ArmBoIteration)->Arg(1)->Arg(0)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_KernelCrossRows(benchmark::State& state) {
-  const Matrix Ut = GridShape::uniform(6, 5).cell_centers().transpose();  // 15625 x 6
+  const Matrix Ut = CellLayout::uniform(6, 5).cell_centers().transpose();  // 15625 x 6
   Rng rng(7);
   Matrix X(6, 10);
   for (Eigen::Index i = 0; i < X.cols(); ++i) X.col(i) = rng.uniform(Vector::Zero(6), Vector::Ones(6));

@@ -15,7 +15,7 @@
 #include <limbo/opt/rprop.hpp>
 #include <vector>
 
-#include "mlei/core/grid.hpp"
+#include "mlei/core/cell_layout.hpp"
 #include "mlei/core/random.hpp"
 #include "mlei/gp/fit.hpp"
 
@@ -36,7 +36,7 @@ using LimboGp =
 // The data of bench_bo's 35-map problem: 10 observed cells of a 5^6 grid, a reward and each map's
 // prior value there.
 std::vector<gp::GaussianProcess> our_gps() {
-  const Matrix U = GridShape::uniform(6, 5).cell_centers();
+  const Matrix U = CellLayout::uniform(6, 5).cell_centers();
   Rng rng(2018);
   std::vector<gp::GaussianProcess> gps;
   for (int p = 0; p < 35; ++p) {

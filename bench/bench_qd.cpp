@@ -18,7 +18,7 @@ using namespace mlei::qd;
 namespace {
 
 // The paper's hexapod map: 6 dimensions x 5 bins, 54 parameters.
-GridArchive hexapod_archive() { return GridArchive(GridShape::uniform(6, 5), 54); }
+GridArchive hexapod_archive() { return GridArchive(CellLayout::uniform(6, 5), 54); }
 
 EvaluationResult trivial(const Vector& g) {
   EvaluationResult r;

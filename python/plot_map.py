@@ -15,7 +15,7 @@ the levels can be told apart.
 
 A CVT is drawn in descriptor units: for 2 dimensions, the Voronoi cells of its centroids clipped to
 the descriptor range (each pixel takes the colour of its nearest centroid, in the range-normalised
-space as GridShape::cell_of measures it); for 1 dimension the same as a strip; for more, the
+space as CellLayout::cell_of measures it); for 1 dimension the same as a strip; for more, the
 centroids as points, projected on descriptor dimensions 0 and 1.
 
 Filled cells are coloured by reward (viridis), empty ones light grey.
@@ -116,7 +116,7 @@ def read_cvt(path, lines):
                            f"found {len(body)} lines in all")
     centroids = np.array([numbers(path, number, text.split(), dims, f"values (centroid {i})")
                           for i, (number, text) in enumerate(body[:k])])
-    # GridShape::validate refuses a centroid outside the range: it would own no part of the drawn box.
+    # CellLayout::validate refuses a centroid outside the range: it would own no part of the drawn box.
     outside = ((centroids < lower) | (centroids > upper)).any(axis=1)
     if outside.any():
         i = int(np.argmax(outside))
@@ -134,7 +134,7 @@ def read_cvt(path, lines):
 
 
 def bin_indices(cell, bins):
-    """Bin indices of a cell index, the last dimension varying fastest (GridShape's order); of an
+    """Bin indices of a cell index, the last dimension varying fastest (CellLayout's order); of an
     array of cell indices, one array per dimension."""
     index = np.unravel_index(cell, bins)
     return [int(i) for i in index] if np.isscalar(cell) else np.array(index)
@@ -246,7 +246,7 @@ def render_cvt(cvt, rewards, scale=None, pixels=600, tile=16):
     # pixel of a tile is no farther from its nearest centroid than the centroid whose farthest
     # distance to the tile is least, so only the centroids whose least distance to the tile is
     # within that bound can own one of its pixels: a few dozen per tile on a CVT. The bounds are
-    # taken in the range-normalised space, where GridShape::cell_of measures distances.
+    # taken in the range-normalised space, where CellLayout::cell_of measures distances.
     c = (centroids - lower) / span
 
     def near_far(axis, coord):  # tiles along one axis x centroids: their least and greatest distance on it
@@ -262,7 +262,7 @@ def render_cvt(cvt, rewards, scale=None, pixels=600, tile=16):
         rows, cols = slice(i * tile, (i + 1) * tile), slice(j * tile, (j + 1) * tile)
         points = np.stack(np.meshgrid(x[cols], y[rows]), axis=-1)
         k = np.flatnonzero(candidates[i, j])  # increasing: argmin's ties go to the lower index
-        # The distance as GridShape::nearest_centroid computes it, so that ties fall the same way.
+        # The distance as CellLayout::nearest_centroid computes it, so that ties fall the same way.
         d2 = (((centroids[k] - points[..., None, :]) * (1.0 / span)) ** 2).sum(axis=-1)
         cell[rows, cols] = k[np.argmin(d2, axis=-1)]
     return colours[cell], scale

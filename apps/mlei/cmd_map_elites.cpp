@@ -89,7 +89,7 @@ void use_cvt(const MapElitesArgs& a, MapElitesTask& task) {
   qd::CvtSummary summary;
   Matrix centroids = qd::cvt_centroids(a.cvt, task.grid.lower, task.grid.upper, cvt_options(a),
                                        derive_seed(a.seed, {stream_tag("cvt_map")}), &summary);
-  task.grid = GridShape::cvt(std::move(centroids), task.grid.lower, task.grid.upper);
+  task.grid = CellLayout::cvt(std::move(centroids), task.grid.lower, task.grid.upper);
   if (!a.quiet)
     std::fprintf(stderr, "CVT of %zu cells: k-means on %zu samples, %d iterations (%s) in %.2f s\n", a.cvt,
                  a.cvt_samples, summary.iterations, summary.converged ? "converged" : "iteration limit",

@@ -3,7 +3,7 @@
 // evaluation callable. A new task plugs in here and nowhere else.
 #include <string>
 
-#include "mlei/core/grid.hpp"
+#include "mlei/core/cell_layout.hpp"
 #include "mlei/qd/evaluation.hpp"
 
 namespace mlei::cli {
@@ -23,7 +23,7 @@ struct MapElitesTaskArgs {
 struct MapElitesTask {
   /// Identifies the task and its settings in checkpoints (a resume for another is refused).
   std::string description;
-  GridShape grid;
+  CellLayout grid;
   int genome_size = 0;
   qd::Evaluator evaluate;  ///< thread-safe
   double qd_offset = 0;    ///< a lower bound of the reward, for the QD-score

@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
       priors.push_back(qd::archive_prior(maps[k], files[k]));
     }
     const std::vector<std::size_t> cells = qd::filled_cells(archives, qd::CellsFilled::kInAny);
-    const GridShape& grid = maps.front().shape();
+    const CellLayout& grid = maps.front().shape();
     bo::Options options;  // MLEI; the first trial is the cell the maps predict best
     options.initial_samples = 0;
     bo::Optimizer optimizer(Box::unit(grid.dims()), qd::cell_centers(grid, cells), priors, options);

@@ -8,6 +8,7 @@
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "mlei/core/error.hpp"
+#include "mlei/experiments/map_shrinkage.hpp"
 #include "mlei/io/map_file.hpp"
 #include "mlei/qd/map_priors.hpp"
 
@@ -61,7 +62,7 @@ PyArchive grid_archive(const py::handle& bins, int dims, const py::handle& lower
   }
   require(!b.empty(), "Archive.grid: no dimension");
   const int d = static_cast<int>(b.size());
-  GridShape shape;
+  CellLayout shape;
   shape.bins = b;
   shape.lower = range_bound(lower, d, "lower");
   shape.upper = range_bound(upper, d, "upper");
@@ -74,7 +75,7 @@ PyArchive grid_archive(const py::handle& bins, int dims, const py::handle& lower
 PyArchive cvt_archive(const py::handle& centroids, const py::handle& lower, const py::handle& upper, int genome_size) {
   Matrix c = to_points(centroids, "centroids");
   const int d = static_cast<int>(c.rows());
-  GridShape shape = GridShape::cvt(std::move(c), range_bound(lower, d, "lower"), range_bound(upper, d, "upper"));
+  CellLayout shape = CellLayout::cvt(std::move(c), range_bound(lower, d, "lower"), range_bound(upper, d, "upper"));
   shape.validate();
   require(genome_size >= 0, "Archive.cvt: genome_size must be at least 0");
   return {std::make_shared<qd::GridArchive>(shape, genome_size)};
@@ -264,7 +265,7 @@ void bind_maps(py::module_& m) {
         std::vector<const qd::GridArchive*> a;
         for (const PyArchive& p : maps) a.push_back(p.archive.get());
         std::vector<PyArchive> out;
-        for (qd::GridArchive& s : qd::shrink_to_cell_mean(a, beta))
+        for (qd::GridArchive& s : experiments::shrink_to_cell_mean(a, beta))
           out.push_back(PyArchive{std::make_shared<qd::GridArchive>(std::move(s))});
         return out;
       },

@@ -23,7 +23,7 @@ namespace {
 
 // A prior over a 1-D line of `values.size()` cells, a value per cell.
 prior::PriorPtr line_prior(const std::string& name, const Vector& values) {
-  return std::make_shared<prior::MapPrior>(name, GridShape::uniform(1, static_cast<int>(values.size())), values);
+  return std::make_shared<prior::MapPrior>(name, CellLayout::uniform(1, static_cast<int>(values.size())), values);
 }
 
 // The optimiser's fixed GP (no fit): SE with length scale ell and sigma_f over the unit line.
@@ -110,7 +110,7 @@ TEST(GapPrior, MarginalLikelihoodEqualsTheDensitiesSummedOverTheGap) {
   Vector a(cells), b(cells);
   a << 0.1, 0.5, 0.9, 0.4, 0.2, 0.8, 0.3, 0.6;
   b << 0.6, 0.2, 0.1, 0.7, 0.5, 0.3, 0.9, 0.4;
-  const Matrix centres = GridShape::uniform(1, cells).cell_centers();
+  const Matrix centres = CellLayout::uniform(1, cells).cell_centers();
   const double ell = 0.3, sf = 0.4, noise = 1e-4;
   const GapPrior gap{{0, 0.2, 0.6}, {1, 2, 1}};
   Options o = fixed_model(ell, sf, gap);
@@ -179,7 +179,7 @@ TEST(GapPrior, MarginalLikelihoodEqualsTheDensitiesSummedOverTheGap) {
 // and the likelihoods order them exact > noisy > wrong.
 TEST(GapPrior, TheTrialsLearnEachPriorsGap) {
   const int cells = 200;
-  const Matrix centres = GridShape::uniform(1, cells).cell_centers();
+  const Matrix centres = CellLayout::uniform(1, cells).cell_centers();
   Vector truth(cells), noisy(cells), wrong(cells);
   Rng rng(17);
   for (int i = 0; i < cells; ++i) {
@@ -255,7 +255,7 @@ TEST(GapPrior, TheTrialsLearnEachPriorsGapOverABox) {
 // it is deterministic for a seed whatever the threads, fits included.
 TEST(GapPrior, DeterministicWhateverTheThreads) {
   const int cells = 60;
-  const Matrix centres = GridShape::uniform(1, cells).cell_centers();
+  const Matrix centres = CellLayout::uniform(1, cells).cell_centers();
   Vector a(cells), b(cells);
   for (int i = 0; i < cells; ++i) a[i] = std::cos(5 * centres(0, i)), b[i] = centres(0, i);
   auto run = [&](int threads) {

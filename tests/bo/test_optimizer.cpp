@@ -220,9 +220,9 @@ namespace {
 // A map prior over a 1-D grid of `cells` cells: `values` per cell, NaN = not filled.
 prior::PriorPtr line_map(const std::string& name, const std::vector<double>& values) {
   Vector v = Eigen::Map<const Vector>(values.data(), static_cast<Eigen::Index>(values.size()));
-  return std::make_shared<prior::MapPrior>(name, GridShape::uniform(1, static_cast<int>(values.size())), v);
+  return std::make_shared<prior::MapPrior>(name, CellLayout::uniform(1, static_cast<int>(values.size())), v);
 }
-Matrix line_centres(int cells) { return GridShape::uniform(1, cells).cell_centers(); }
+Matrix line_centres(int cells) { return CellLayout::uniform(1, cells).cell_centers(); }
 }  // namespace
 
 // The paper's code re-ran the gait it had just run when EI collapsed; our finite search never
@@ -634,7 +634,7 @@ TEST(Optimizer, SignalScaleFromThePriorsSpread) {
 namespace {
 // Four maps over a 6 x 6 grid and the true reward, all multiplied by `scale`; MLEI runs 8 trials.
 std::vector<std::pair<int, long>> scaled_run(double scale, RewardUnit unit, std::vector<double>* log_likelihoods) {
-  const GridShape grid = GridShape::uniform(2, 6);
+  const CellLayout grid = CellLayout::uniform(2, 6);
   const Matrix centres = grid.cell_centers();
   auto bump = [&](double cx, double cy, double height) {
     Vector v(centres.cols());

@@ -1,4 +1,4 @@
-mlei_add_test(test_experiments SOURCES test_comparison.cpp test_replicates.cpp test_arm_experiment.cpp
+mlei_add_test(test_experiments SOURCES test_comparison.cpp test_replicates.cpp test_arm_experiment.cpp test_map_shrinkage.cpp
               LIBS mlei_experiments)
 target_compile_definitions(test_experiments PRIVATE MLEI_ARCH_NAME="${MLEI_ARCH}")
 # The pinned trace holds for the fixed instruction set only (CMakeLists.txt, MLEI_ARCH), and is

@@ -5,7 +5,7 @@
 #include <numeric>
 
 #include "mlei/core/error.hpp"
-#include "mlei/core/grid.hpp"
+#include "mlei/core/cell_layout.hpp"
 #include "mlei/core/random.hpp"
 #include "mlei/gp/gaussian_process.hpp"
 #include "mlei/gp/grid_cross_covariance.hpp"
@@ -58,7 +58,7 @@ void expect_equal_to_kernel(const TensorGrid& grid, const Matrix& Pt, const Kern
 }  // namespace
 
 TEST(TensorGrid, FindsTheCellCentresOfAMap) {
-  const Matrix Pt = GridShape::uniform(6, 5).cell_centers().transpose();
+  const Matrix Pt = CellLayout::uniform(6, 5).cell_centers().transpose();
   const auto grid = TensorGrid::of_rows(Pt);
   ASSERT_TRUE(grid.has_value());
   EXPECT_EQ(grid->dim(), 6);
@@ -90,7 +90,7 @@ TEST(TensorGrid, ScatteredPointsAreNoGrid) {
 }
 
 TEST(GridCrossCovariance, EqualsTheKernelOnAMap) {
-  const Matrix Pt = GridShape::uniform(5, 4).cell_centers().transpose();
+  const Matrix Pt = CellLayout::uniform(5, 4).cell_centers().transpose();
   const auto grid = TensorGrid::of_rows(Pt);
   ASSERT_TRUE(grid.has_value());
   const Matrix X = observations(Pt, 6, 5, 11);
@@ -103,7 +103,7 @@ TEST(GridCrossCovariance, EqualsTheKernelOnAMap) {
 }
 
 TEST(GridCrossCovariance, EqualsTheKernelOnScatteredCellsInAnyOrder) {
-  Matrix all = GridShape::uniform(3, 7, Binning::kRound).cell_centers().transpose();
+  Matrix all = CellLayout::uniform(3, 7, Binning::kRound).cell_centers().transpose();
   std::vector<Eigen::Index> order(static_cast<std::size_t>(all.rows()));
   std::iota(order.begin(), order.end(), 0);
   Rng rng(8);
@@ -118,7 +118,7 @@ TEST(GridCrossCovariance, EqualsTheKernelOnScatteredCellsInAnyOrder) {
 }
 
 TEST(GridCrossCovariance, RejectsWhatItCannotCompute) {
-  const Matrix Pt = GridShape::uniform(2, 4).cell_centers().transpose();
+  const Matrix Pt = CellLayout::uniform(2, 4).cell_centers().transpose();
   const auto grid = TensorGrid::of_rows(Pt, 1.0);
   ASSERT_TRUE(grid.has_value());
   const Matrix X = Matrix::Constant(2, 3, 0.3);
@@ -134,7 +134,7 @@ TEST(GridCrossCovariance, RejectsWhatItCannotCompute) {
 // The GP's posterior from a given cross-covariance is the one it computes itself, the prior
 // scaling's basis included.
 TEST(GaussianProcess, PredictionFromAGivenCrossCovarianceEqualsItsOwn) {
-  const Matrix Pt = GridShape::uniform(3, 6).cell_centers().transpose();
+  const Matrix Pt = CellLayout::uniform(3, 6).cell_centers().transpose();
   const Kernel k = se_kernel(3, -1.0, 0.2);
   GaussianProcess gp(k, 1e-4, PriorScaling{0.3, 0.2}, 0.05);
   const Matrix X = observations(Pt, 5, 2, 4);

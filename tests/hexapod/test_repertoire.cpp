@@ -42,7 +42,7 @@ TEST(HexapodRepertoire, TurnedOverGaitsAreStoredWithMinusOneAndFailedSimulations
 }
 
 TEST(HexapodRepertoire, GridsAndNames) {
-  const mlei::GridShape orientation = descriptor_grid(DescriptorKind::kBodyOrientation);
+  const mlei::CellLayout orientation = descriptor_grid(DescriptorKind::kBodyOrientation);
   EXPECT_EQ(orientation.cells(), 15625u);
   // Each binned body-orientation value k / 5 has its own cell along a dimension.
   for (int k = 0; k < 5; ++k) {

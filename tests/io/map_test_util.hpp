@@ -12,7 +12,7 @@ namespace mlei::io::testing {
 
 inline qd::GridArchive sample_archive(int dims, int bins, int genome, qd::Binning binning, unsigned seed,
                                       int insertions = 40) {
-  qd::GridShape shape = qd::GridShape::uniform(dims, bins, binning);
+  qd::CellLayout shape = qd::CellLayout::uniform(dims, bins, binning);
   shape.lower[0] = -1.5;  // a range other than [0, 1] must survive too
   shape.upper[0] = 2.25;
   qd::GridArchive archive(shape, genome);

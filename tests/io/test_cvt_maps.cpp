@@ -24,7 +24,7 @@ using mlei::io::testing::bit_identical;
 namespace {
 
 // K centroids drawn in [lower, upper] = [-1, 3] x [0, 0.5] (unequal ranges, so the normalisation shows).
-qd::GridShape random_cvt(int k, unsigned seed) {
+qd::CellLayout random_cvt(int k, unsigned seed) {
   std::mt19937_64 gen(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   Vector lower(2), upper(2);
@@ -33,11 +33,11 @@ qd::GridShape random_cvt(int k, unsigned seed) {
   Matrix c(2, k);
   for (int j = 0; j < k; ++j)
     for (int d = 0; d < 2; ++d) c(d, j) = lower[d] + u(gen) * (upper[d] - lower[d]);
-  return qd::GridShape::cvt(c, lower, upper);
+  return qd::CellLayout::cvt(c, lower, upper);
 }
 
 qd::GridArchive cvt_archive(int k, int insertions, unsigned seed) {
-  const qd::GridShape shape = random_cvt(k, seed);
+  const qd::CellLayout shape = random_cvt(k, seed);
   qd::GridArchive a(shape, 3);
   std::mt19937_64 gen(seed + 1);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -64,7 +64,7 @@ std::string error_of(F&& f) {
 }  // namespace
 
 TEST(CvtShape, ADescriptorsCellIsItsNearestCentroidInTheNormalisedSpace) {
-  const qd::GridShape shape = random_cvt(40, 1);
+  const qd::CellLayout shape = random_cvt(40, 1);
   std::mt19937_64 gen(7);
   std::uniform_real_distribution<double> u(-0.2, 1.2);  // some outside the range: clamped first
   for (int i = 0; i < 500; ++i) {
@@ -88,7 +88,7 @@ TEST(CvtShape, ADescriptorsCellIsItsNearestCentroidInTheNormalisedSpace) {
 TEST(CvtShape, TiesGoToTheLowerCentroidAndBinsAreRefused) {
   Matrix c(1, 2);
   c << 0.25, 0.75;
-  const qd::GridShape shape = qd::GridShape::cvt(c, Vector::Zero(1), Vector::Ones(1));
+  const qd::CellLayout shape = qd::CellLayout::cvt(c, Vector::Zero(1), Vector::Ones(1));
   EXPECT_EQ(shape.cell_of(Vector::Constant(1, 0.5)), 0u);
   EXPECT_EQ(shape.cell_of(Vector::Constant(1, 0.51)), 1u);
   EXPECT_NE(error_of([&] { shape.bin_indices(0); }).find("a CVT map has no bins"), std::string::npos);
@@ -100,14 +100,14 @@ TEST(CvtShape, BadCentroidsAreRefused) {
   Matrix outside(1, 2);
   outside << 0.5, 1.5;
   EXPECT_NE(error_of([&] {
-              qd::GridShape::cvt(outside, Vector::Zero(1), Vector::Ones(1));
+              qd::CellLayout::cvt(outside, Vector::Zero(1), Vector::Ones(1));
             }).find("centroid 1 is not finite or outside the descriptor range in dimension 0"),
             std::string::npos);
   Matrix nan = Matrix::Constant(1, 1, std::nan(""));
-  EXPECT_NE(error_of([&] { qd::GridShape::cvt(nan, Vector::Zero(1), Vector::Ones(1)); }).find("centroid 0"),
+  EXPECT_NE(error_of([&] { qd::CellLayout::cvt(nan, Vector::Zero(1), Vector::Ones(1)); }).find("centroid 0"),
             std::string::npos);
   EXPECT_NE(error_of([&] {
-              qd::GridShape::cvt(Matrix::Constant(2, 1, 0.5), Vector::Zero(1), Vector::Ones(1));
+              qd::CellLayout::cvt(Matrix::Constant(2, 1, 0.5), Vector::Zero(1), Vector::Ones(1));
             }).find("descriptor range has 1 dimensions, the grid 2"),
             std::string::npos);
 }
@@ -115,8 +115,8 @@ TEST(CvtShape, BadCentroidsAreRefused) {
 // A CVT whose centroids are a grid's cell centres is that grid: the same cells, and a map prior
 // whose empty cells take the same imputed values (cell_coordinates are bin indices plus 1/2).
 TEST(CvtShape, CentroidsOnAGridsCentresBehaveAsTheGrid) {
-  const qd::GridShape grid = qd::GridShape::uniform(2, 4, Binning::kFloor);
-  const qd::GridShape cvt = qd::GridShape::cvt(grid.cell_centers(), grid.lower, grid.upper);
+  const qd::CellLayout grid = qd::CellLayout::uniform(2, 4, Binning::kFloor);
+  const qd::CellLayout cvt = qd::CellLayout::cvt(grid.cell_centers(), grid.lower, grid.upper);
   Vector values = Vector::Constant(16, std::nan(""));
   values[0] = 1.0;
   values[5] = -2.0;
@@ -289,7 +289,7 @@ PymapRun pymap_run(int k, int filled, unsigned seed, int genes = 5) {
     run.centroids += io::detail::shortest(run.centroid_matrix(0, j)) + " " +
                      io::detail::shortest(run.centroid_matrix(1, j)) + "\n";
   }
-  const qd::GridArchive cells(qd::GridShape::cvt(run.centroid_matrix, Vector::Zero(2), Vector::Ones(2)), genes);
+  const qd::GridArchive cells(qd::CellLayout::cvt(run.centroid_matrix, Vector::Zero(2), Vector::Ones(2)), genes);
   std::vector<bool> taken(static_cast<std::size_t>(k), false);
   for (int lines = 0; lines < filled;) {
     Vector d(2);
@@ -400,7 +400,7 @@ TEST(CvtMaps, SavingToAFormatWithoutCellsWritesTheCentroidsToo) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   Matrix c(2, 12);
   for (Eigen::Index j = 0; j < c.cols(); ++j) c.col(j) << u(gen), u(gen);
-  qd::GridArchive a(qd::GridShape::cvt(c, Vector::Zero(2), Vector::Ones(2)), 3);
+  qd::GridArchive a(qd::CellLayout::cvt(c, Vector::Zero(2), Vector::Ones(2)), 3);
   for (int i = 0; i < 40; ++i) {
     Vector d(2), g(3);
     d << u(gen), u(gen);

@@ -68,7 +68,7 @@ TEST(MapBinary, RoundTripsBitIdentical) {
 }
 
 TEST(MapBinary, EmptyArchiveRoundTrips) {
-  qd::GridArchive a(qd::GridShape::uniform(2, 3), 4);
+  qd::GridArchive a(qd::CellLayout::uniform(2, 3), 4);
   qd::GridArchive b = from_binary(to_binary(a));
   EXPECT_TRUE(b == a);
   EXPECT_EQ(b.size(), 0u);
@@ -76,7 +76,7 @@ TEST(MapBinary, EmptyArchiveRoundTrips) {
 
 TEST(MapBinary, LayoutIsLittleEndianAsDocumented) {
   // A hand-built 1-D map: 2 bins over [0, 1], floor, genome 1, one elite in cell 1.
-  qd::GridArchive a(qd::GridShape::uniform(1, 2), 1);
+  qd::GridArchive a(qd::CellLayout::uniform(1, 2), 1);
   a.insert(Vector::Constant(1, 0.75), 2.0, Vector::Constant(1, 0.5));
   std::string b = to_binary(a);
   ASSERT_EQ(b.size(), 32u + 20u + (8u + 8u * 3u) + 4u);
@@ -174,7 +174,7 @@ TEST(MapBinary, AbsurdSizesAreRefusedBeforeAllocating) {
 }
 
 TEST(MapBinary, NanAndInconsistentElitesAreErrors) {
-  qd::GridArchive a(qd::GridShape::uniform(1, 2), 1);
+  qd::GridArchive a(qd::CellLayout::uniform(1, 2), 1);
   a.insert(Vector::Constant(1, 0.75), 2.0, Vector::Constant(1, 0.5));
   std::string good = to_binary(a);
   std::string nan_reward = good;

@@ -37,7 +37,7 @@ TEST(MapFile, SavesByExtensionAndLoadsBack) {
   fs::path dir = temp_dir("ext");
   qd::GridArchive a = io::testing::sample_archive(2, 5, 3, qd::Binning::kRound, 2);
   // Sferes files keep no shape: give it one the importer's defaults reproduce.
-  qd::GridArchive sferes_like(qd::GridShape::uniform(2, 5, qd::Binning::kRound), 3);
+  qd::GridArchive sferes_like(qd::CellLayout::uniform(2, 5, qd::Binning::kRound), 3);
   for (const qd::Elite* e : a.elites()) {
     Vector d = e->descriptor;
     d[0] = 0.5;  // into [0, 1]

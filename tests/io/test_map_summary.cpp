@@ -11,7 +11,7 @@ TEST(MapSummary, QuantilesAndBestByHand) {
   EXPECT_DOUBLE_EQ(io::quantile_sorted({7}, 0.75), 7.0);
   EXPECT_THROW(io::quantile_sorted({}, 0.5), InputError);
 
-  qd::GridArchive a(qd::GridShape::uniform(2, 2), 1);
+  qd::GridArchive a(qd::CellLayout::uniform(2, 2), 1);
   Vector g = Vector::Zero(1), d(2);
   d << 0.2, 0.2;
   a.insert(d, 3.0, g);
@@ -33,5 +33,5 @@ TEST(MapSummary, QuantilesAndBestByHand) {
   EXPECT_DOUBLE_EQ(q[2], 2.0);
   EXPECT_DOUBLE_EQ(q[3], 2.5);
   EXPECT_DOUBLE_EQ(q[4], 3.0);
-  EXPECT_FALSE(io::summarize(qd::GridArchive(qd::GridShape::uniform(1, 3), 1)).best_reward);
+  EXPECT_FALSE(io::summarize(qd::GridArchive(qd::CellLayout::uniform(1, 3), 1)).best_reward);
 }

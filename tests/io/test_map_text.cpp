@@ -64,7 +64,7 @@ TEST(MapText, RoundTripsBitIdentical) {
 }
 
 TEST(MapText, WritesTheDocumentedLayout) {
-  qd::GridShape shape{{2, 3}, Vector::Zero(2), Vector::Ones(2), qd::Binning::kRound, {}};
+  qd::CellLayout shape{{2, 3}, Vector::Zero(2), Vector::Ones(2), qd::Binning::kRound, {}};
   qd::GridArchive a(shape, 2);
   Vector d(2), g(2);
   d << 0.9, 1.0;

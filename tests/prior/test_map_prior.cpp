@@ -14,7 +14,7 @@ namespace {
 
 // A 5 x 5 grid over [0, 1]^2 (Floor bins) with three filled cells.
 struct Map {
-  GridShape grid = GridShape::uniform(2, 5);
+  CellLayout grid = CellLayout::uniform(2, 5);
   Vector values = Vector::Constant(25, NAN);
   Map() {
     values[grid.cell_from_bins({0, 0})] = 1.0;

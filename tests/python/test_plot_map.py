@@ -76,7 +76,7 @@ class Layout(unittest.TestCase):
         self.assertEqual(plot_map.NestedLayout([7]).width, 14)
 
     def test_cell_order_is_the_grids(self):
-        # GridShape: the last dimension varies fastest.
+        # CellLayout: the last dimension varies fastest.
         self.assertEqual(plot_map.bin_indices(5, [2, 3]), [1, 2])
         self.assertEqual(plot_map.bin_indices(1, [2, 3]), [0, 1])
 

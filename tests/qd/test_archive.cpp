@@ -15,7 +15,7 @@ Vector v2(double a, double b) { return (Vector(2) << a, b).finished(); }
 }  // namespace
 
 TEST(GridArchive, HexapodShapeHas15625Cells) {
-  GridArchive a(GridShape::uniform(6, 5), 54);
+  GridArchive a(CellLayout::uniform(6, 5), 54);
   EXPECT_EQ(a.cells(), 15625u);
   // The paper's descriptor values {0, 0.2, ..., 0.8} each get their own bin with Floor binning.
   Vector d = Vector::Constant(6, 0.8);
@@ -25,7 +25,7 @@ TEST(GridArchive, HexapodShapeHas15625Cells) {
 }
 
 TEST(GridArchive, KeepsOneElitePerCellTheBetterOne) {
-  GridArchive a(GridShape::uniform(2, 4), 1);
+  GridArchive a(CellLayout::uniform(2, 4), 1);
   Vector g1 = Vector::Constant(1, 0.1), g2 = Vector::Constant(1, 0.2), g3 = Vector::Constant(1, 0.3);
   EXPECT_EQ(a.insert(v2(0.1, 0.1), 1.0, g1), Insertion::kNew);
   EXPECT_EQ(a.insert(v2(0.2, 0.05), 0.5, g2), Insertion::kRejected);  // same cell (0, 0), worse
@@ -39,7 +39,7 @@ TEST(GridArchive, KeepsOneElitePerCellTheBetterOne) {
 }
 
 TEST(GridArchive, CoverageQdScoreBestAndNearest) {
-  GridArchive a(GridShape::uniform(2, 4), 1);  // 16 cells
+  GridArchive a(CellLayout::uniform(2, 4), 1);  // 16 cells
   Vector g = Vector::Zero(1);
   a.insert(v2(0.1, 0.1), -1.0, g);   // cell (0, 0)
   a.insert(v2(0.9, 0.9), -3.0, g);   // cell (3, 3)
@@ -59,7 +59,7 @@ TEST(GridArchive, CoverageQdScoreBestAndNearest) {
 }
 
 TEST(GridArchive, RandomInsertionsKeepTheMaximumOfEachCell) {
-  GridArchive a(GridShape::uniform(2, 5), 2);
+  GridArchive a(CellLayout::uniform(2, 5), 2);
   Rng rng(3);
   std::vector<double> best(25, -INFINITY);
   for (int i = 0; i < 2000; ++i) {
@@ -78,7 +78,7 @@ TEST(GridArchive, RandomInsertionsKeepTheMaximumOfEachCell) {
 }
 
 TEST(GridArchive, RejectsBadInput) {
-  GridArchive a(GridShape::uniform(2, 4), 3);
+  GridArchive a(CellLayout::uniform(2, 4), 3);
   EXPECT_THROW(a.insert(v2(0.5, 0.5), 1.0, Vector::Zero(2)), InputError);       // genome size
   EXPECT_THROW(a.insert(Vector::Zero(3), 1.0, Vector::Zero(3)), InputError);    // descriptor size
   EXPECT_THROW(a.insert(v2(0.5, 0.5), NAN, Vector::Zero(3)), InputError);       // reward

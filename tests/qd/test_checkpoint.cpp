@@ -83,7 +83,7 @@ TEST(Checkpoint, DamagedFilesAreRefused) {
 TEST(Checkpoint, ResumeRefusesAnotherTaskOrOptions) {
   Checkpoint cp = sample();
   const MapElitesOptions& o = cp.state.options;
-  const GridShape& g = cp.state.archive.shape();
+  const CellLayout& g = cp.state.archive.shape();
   EXPECT_NO_THROW(check_resumable(cp, "ck", cp.task, o, 99, g, 4));
   auto refused = [&](const std::string& task, const MapElitesOptions& opt, std::uint64_t seed, int genome,
                      const std::string& fragment) {

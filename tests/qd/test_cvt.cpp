@@ -10,7 +10,7 @@
 
 #include "expect_input_error.hpp"
 #include "mlei/core/error.hpp"
-#include "mlei/core/grid.hpp"
+#include "mlei/core/cell_layout.hpp"
 #include "mlei/qd/cvt.hpp"
 
 using namespace mlei;
@@ -77,7 +77,7 @@ TEST(Cvt, EachCentroidIsTheMeanOfItsSamplesAtConvergence) {
   ASSERT_TRUE(summary.converged);
   EXPECT_LT(summary.iterations, 1000);
   EXPECT_EQ(summary.last_shift, 0);
-  const GridShape shape = GridShape::cvt(c, lower, upper);
+  const CellLayout shape = CellLayout::cvt(c, lower, upper);
   const Matrix unit = cvt_samples(2, o, 3);
   Matrix sums = Matrix::Zero(2, 12);
   std::vector<int> counts(12, 0);
@@ -114,7 +114,7 @@ TEST(Cvt, EqualCellsOnALine) {
   for (int i = 0; i < k; ++i) EXPECT_NEAR(x[i], (i + 0.5) / k, 0.01) << i;
 }
 
-TEST(Cvt, CentroidsAreInsideTheBoxAndMakeAGridShape) {
+TEST(Cvt, CentroidsAreInsideTheBoxAndMakeACellLayout) {
   const Vector lower = vec({-0.1, 0.7}), upper = vec({0.3, 0.70001});
   const Matrix c = cvt_centroids(200, lower, upper, small(2000, 2), 9);
   for (Eigen::Index k = 0; k < c.cols(); ++k)
@@ -122,7 +122,7 @@ TEST(Cvt, CentroidsAreInsideTheBoxAndMakeAGridShape) {
       EXPECT_GE(c(d, k), lower[d]);
       EXPECT_LE(c(d, k), upper[d]);
     }
-  const GridShape shape = GridShape::cvt(c, lower, upper);
+  const CellLayout shape = CellLayout::cvt(c, lower, upper);
   EXPECT_EQ(shape.cells(), 200u);
   EXPECT_EQ(shape.dims(), 2);
 }

@@ -93,7 +93,7 @@ TEST(EmitterSlots, TheBatchIsSharedAndAddsUp) {
   EXPECT_EQ(slots[2].batch, 50u);
   expect_input_error([] { emitter_slots(parse_emitters("cma-me:15"), 10); }, "cannot be shared among 15 emitters");
 
-  MapElites me(GridArchive(GridShape::uniform(2, 10), 3), with_emitters("mutation,iso-line:2", 200), 1);
+  MapElites me(GridArchive(CellLayout::uniform(2, 10), 3), with_emitters("mutation,iso-line:2", 200), 1);
   EXPECT_EQ(me.next_batch_size(), 40u);  // the random first batch
   const std::vector<Vector>& first = me.ask();
   std::vector<EvaluationResult> r(40);
@@ -103,7 +103,7 @@ TEST(EmitterSlots, TheBatchIsSharedAndAddsUp) {
 }
 
 TEST(IsoLine, OneEliteGivesIsotropicNoiseAroundIt) {
-  GridArchive a(GridShape::uniform(2, 4), 3);
+  GridArchive a(CellLayout::uniform(2, 4), 3);
   Vector x(3);
   x << 0.3, 0.5, 0.7;
   a.insert(Vector::Constant(2, 0.1), 1.0, x);
@@ -125,7 +125,7 @@ TEST(IsoLine, OneEliteGivesIsotropicNoiseAroundIt) {
 }
 
 TEST(IsoLine, WithoutIsotropicNoiseChildrenLieOnTheLineOfTwoElites) {
-  GridArchive a(GridShape::uniform(2, 4), 2);
+  GridArchive a(CellLayout::uniform(2, 4), 2);
   Vector x(2), y(2);
   x << 0.45, 0.48;  // close enough that no child is clipped
   y << 0.55, 0.52;
@@ -260,7 +260,7 @@ TEST(CmaEmitter, CmaMeRestartsFromAnEliteWhenNothingEnteredTheArchive) {
   o.kind = EmitterKind::kCmaMe;
   o.sigma0 = 0.05;
   CmaEmitter e(o, 2);
-  GridArchive a(GridShape::uniform(2, 4), 2);
+  GridArchive a(CellLayout::uniform(2, 4), 2);
   a.insert(Vector::Constant(2, 0.1), 1.0, Vector::Constant(2, 0.25));
   Rng rng(1);
   std::vector<Vector> genomes;
@@ -279,7 +279,7 @@ TEST(Thresholds, CmaMaeThresholdsMoveByTheLearningRateAndElitesStayTheBest) {
   o.emitters = parse_emitters("cma-mae");
   o.archive_learning_rate = 0.5;
   o.threshold_min = 0;
-  MapElites me(GridArchive(GridShape::uniform(1, 2), 2), o, 1);
+  MapElites me(GridArchive(CellLayout::uniform(1, 2), 2), o, 1);
   auto tell = [&](std::vector<double> rewards) {
     me.ask();
     std::vector<EvaluationResult> r(rewards.size());

@@ -50,7 +50,7 @@ TEST(MapElites, DefaultsAreThePapers) {
 }
 
 TEST(MapElites, TellWithoutAskOrTwiceIsAnError) {
-  MapElites me(GridArchive(GridShape::uniform(2, 10), 4), small_options(), 1);
+  MapElites me(GridArchive(CellLayout::uniform(2, 10), 4), small_options(), 1);
   EXPECT_THROW(me.tell({}), Error);
   const auto& g = me.ask();
   EXPECT_THROW(me.ask(), Error);
@@ -64,7 +64,7 @@ TEST(MapElites, TellWithoutAskOrTwiceIsAnError) {
 }
 
 TEST(MapElites, FirstBatchRandomThenMutantsOfElites) {
-  MapElites me(GridArchive(GridShape::uniform(2, 10), 6), small_options(), 7);
+  MapElites me(GridArchive(CellLayout::uniform(2, 10), 6), small_options(), 7);
   const auto& first = me.ask();
   EXPECT_EQ(first.size(), 50u);
   for (const Vector& g : first)
@@ -86,7 +86,7 @@ TEST(MapElites, FirstBatchRandomThenMutantsOfElites) {
 }
 
 TEST(MapElites, DeadAndFailedResultsAreCountedNotInserted) {
-  MapElites me(GridArchive(GridShape::uniform(2, 10), 4), small_options(), 3);
+  MapElites me(GridArchive(CellLayout::uniform(2, 10), 4), small_options(), 3);
   const auto& g = me.ask();
   std::vector<EvaluationResult> results = evaluate_all(g);
   results[0] = EvaluationResult::dead();
@@ -123,7 +123,7 @@ TEST(MapElites, ExceptionsInEvaluationsBecomeFailures) {
 }
 
 TEST(MapElites, AllDeadKeepsDrawingRandomGenomes) {
-  MapElites me(GridArchive(GridShape::uniform(2, 10), 4), small_options(), 5);
+  MapElites me(GridArchive(CellLayout::uniform(2, 10), 4), small_options(), 5);
   me.ask();
   me.tell(std::vector<EvaluationResult>(50, EvaluationResult::dead()));
   const auto& g = me.ask();
@@ -134,7 +134,7 @@ TEST(MapElites, AllDeadKeepsDrawingRandomGenomes) {
 }
 
 TEST(MapElites, CutBatchIsAPrefixOfTheFullBatch) {
-  MapElites a(GridArchive(GridShape::uniform(2, 10), 4), small_options(), 9);
+  MapElites a(GridArchive(CellLayout::uniform(2, 10), 4), small_options(), 9);
   MapElites b = a;
   std::vector<Vector> full = a.ask();
   std::vector<Vector> cut = b.ask(7);
@@ -202,5 +202,5 @@ TEST(MapElites, ResumingFromStateEqualsUninterrupted) {
 TEST(MapElites, BadOptions) {
   MapElitesOptions o;
   o.batch = 0;
-  EXPECT_THROW(MapElites(GridArchive(GridShape::uniform(2, 10), 4), o, 1), InputError);
+  EXPECT_THROW(MapElites(GridArchive(CellLayout::uniform(2, 10), 4), o, 1), InputError);
 }

@@ -43,7 +43,7 @@ session::SessionConfig box_config() {
 session::SessionConfig maps_config(const fs::path& dir) {
   session::SessionConfig c;
   for (int k = 0; k < 2; ++k) {
-    qd::GridArchive a(GridShape::uniform(2, 5), 3);
+    qd::GridArchive a(CellLayout::uniform(2, 5), 3);
     for (int i = 0; i < 5; ++i)
       for (int j = 0; j < 5; ++j) {
         Vector d(2);

@@ -10,6 +10,7 @@
 
 #include "mlei/core/error.hpp"
 #include "mlei/core/random.hpp"
+#include "mlei/experiments/map_shrinkage.hpp"
 #include "mlei/experiments/replicates.hpp"
 #include "mlei/prior/map_prior.hpp"
 #include "mlei/qd/map_priors.hpp"
@@ -66,7 +67,7 @@ std::vector<std::vector<MapRef>> shrunk_maps(const std::vector<std::vector<MapRe
   for (const std::vector<MapRef>& siblings : drawn) {
     std::vector<const qd::GridArchive*> archives;
     for (const MapRef& m : siblings) archives.push_back(m.map);
-    store.push_back(qd::shrink_to_cell_mean(archives, beta));
+    store.push_back(shrink_to_cell_mean(archives, beta));
     out.emplace_back();
     for (std::size_t k = 0; k < siblings.size(); ++k) {
       MapRef shrunk = siblings[k];
@@ -188,7 +189,7 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
                                              : filled_cells(all_maps(drawn), qd::CellsFilled::kInAll);
   require(!cells.empty(), "hexapod adaptation: the maps of replicate " + std::to_string(replicate) +
                               " share no filled cell; build the maps with more evaluations or use the own cells");
-  const GridShape& grid = maps.front().map->shape();
+  const CellLayout& grid = maps.front().map->shape();
   const Matrix candidates = qd::cell_centers(grid, cells);
   std::vector<prior::PriorPtr> priors;
   for (const MapRef& m : maps) priors.push_back(map_prior(m, o.imputation_variance_scale));

@@ -151,7 +151,7 @@ struct AdaptationOptions {
   GaitEvidence gait_evidence = adaptation_gait_evidence(Protocol::kMlei);
   /// The variants that weigh the replicate's maps (mlei, mlei-average, ei-combined) see each
   /// map's rewards shrunk toward the mean of its situation's drawn maps at the cell,
-  /// m + beta (r - m) (qd::shrink_to_cell_mean): MLEI's maximum over many maps favours the gaits
+  /// m + beta (r - m) (experiments::shrink_to_cell_mean): MLEI's maximum over many maps favours the gaits
   /// whose own share r - m, the part of the promise their siblings do not confirm, is largest.
   /// The gaits run are unchanged; the policy spread is measured on the shrunk maps, and a simulated
   /// prediction (GaitEvidence::kSimulated) is shrunk toward its situation's cell mean alike.

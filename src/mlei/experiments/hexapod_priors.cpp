@@ -38,7 +38,7 @@ nlohmann::json build_record(const Situation& situation, const PriorMapOptions& o
           {"descriptor", "body-orientation"},
           // The robot of the paper's code (issue 8): a map built before these is refused.
           {"knee2_signal", "plus-zero"},
-          {"orientation_binning", "round"},  // the descriptor's round(5 p) bins, not a GridShape binning
+          {"orientation_binning", "round"},  // the descriptor's round(5 p) bins, not a CellLayout binning
           {"stairs", "five-steps-plateau"},
           {"max_distance", 3.0},
           {"turned_over_reward", tasks::hexapod::kTurnedOverReward}};
@@ -103,7 +103,9 @@ void PriorMapOptions::validate() const {
   map_elites.validate();
 }
 
-GridShape prior_map_grid() { return tasks::hexapod::descriptor_grid(tasks::hexapod::DescriptorKind::kBodyOrientation); }
+CellLayout prior_map_grid() {
+  return tasks::hexapod::descriptor_grid(tasks::hexapod::DescriptorKind::kBodyOrientation);
+}
 
 qd::GridArchive build_prior_map(const Situation& situation, const PriorMapOptions& o, int index) {
   o.validate();

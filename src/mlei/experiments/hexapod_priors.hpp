@@ -52,7 +52,7 @@ struct PriorMapOptions {
 };
 
 /// The grid of every prior map: 6-D body orientation, 5 Floor bins per dimension (the paper's).
-GridShape prior_map_grid();
+CellLayout prior_map_grid();
 
 /// The maps of `situation`, loaded from `dir` or, for the missing ones, built and saved there.
 /// A cached map built with other settings (evaluations, seed, batch sizes) is refused with an

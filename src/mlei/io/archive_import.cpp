@@ -24,7 +24,7 @@ void check_grid_options(const ArchiveImportOptions& o, std::string_view format) 
 }
 
 std::string cells_description(const qd::GridArchive& archive) {
-  const qd::GridShape& s = archive.shape();
+  const qd::CellLayout& s = archive.shape();
   if (s.is_cvt()) return "a CVT of " + std::to_string(archive.cells()) + " centroids";
   return "a grid of " + std::to_string(archive.dims()) + " dimensions of " + std::to_string(s.bins.front()) +
          " bins (" + to_string(s.binning) + " binning)";
@@ -40,11 +40,12 @@ qd::GridArchive grid_archive(const MapReadOptions& options, int dims, int genome
       throw InputError(source + ": " + std::to_string(o.centroids.cols()) +
                        " centroids, more than the limit given (max_cells)");
     return qd::GridArchive(
-        qd::GridShape::cvt(o.centroids, Vector::Constant(dims, o.lower), Vector::Constant(dims, o.upper)), genome_size);
+        qd::CellLayout::cvt(o.centroids, Vector::Constant(dims, o.lower), Vector::Constant(dims, o.upper)),
+        genome_size);
   }
   qd::checked_cells(std::vector<long long>(static_cast<std::size_t>(dims), o.bins), options.max_cells,
                     source + ": " + std::to_string(dims) + " dimensions of " + std::to_string(o.bins) + " bins");
-  qd::GridShape shape{std::vector<int>(static_cast<std::size_t>(dims), o.bins),
+  qd::CellLayout shape{std::vector<int>(static_cast<std::size_t>(dims), o.bins),
                       Vector::Constant(dims, o.lower),
                       Vector::Constant(dims, o.upper),
                       o.binning,

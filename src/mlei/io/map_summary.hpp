@@ -16,7 +16,7 @@ struct MapSummary {
   int dims = 0, genome_size = 0;
   std::vector<int> bins;  ///< empty for a CVT
   qd::Binning binning = qd::Binning::kFloor;
-  bool cvt = false;  ///< the cells are centroids (GridShape::is_cvt)
+  bool cvt = false;  ///< the cells are centroids (CellLayout::is_cvt)
   /// Set when the map has at least one elite.
   std::optional<double> best_reward;
   std::size_t best_cell = 0;

@@ -40,7 +40,7 @@ void expect_count(const std::vector<std::string_view>& values, std::size_t n, co
 }
 
 struct TextHeader {
-  qd::GridShape shape;
+  qd::CellLayout shape;
   int genome_size = 0;
   unsigned long long elites = 0;
 };
@@ -138,7 +138,7 @@ TextHeader read_header(LineReader& lines, const MapReadOptions& options) {
 }  // namespace
 
 void write_map_text(std::ostream& out, const qd::GridArchive& archive) {
-  const qd::GridShape& s = archive.shape();
+  const qd::CellLayout& s = archive.shape();
   auto row = [&](std::string_view key, auto&& values) {
     out << key << ':';
     for (auto x : values) out << ' ' << detail::shortest(static_cast<double>(x));

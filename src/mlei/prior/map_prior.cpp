@@ -7,7 +7,7 @@
 
 namespace mlei::prior {
 
-MapPrior::MapPrior(std::string name, GridShape grid, Vector values, EmptyCells empty)
+MapPrior::MapPrior(std::string name, CellLayout grid, Vector values, EmptyCells empty)
     : name_(std::move(name)), grid_(std::move(grid)), values_(std::move(values)), empty_(empty) {
   require(std::isfinite(empty_.value), "map prior '" + name_ + "': the value of empty cells must be finite");
   require(std::isfinite(empty_.variance_scale) && empty_.variance_scale >= 0,

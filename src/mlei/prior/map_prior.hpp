@@ -6,7 +6,7 @@
 // search never offers that cell for this map, and the value the likelihood needs there (the cell
 // was run with another map's gait) comes from the map's empty-cell rule:
 //   - Nearest (the default): the mean of the filled cells nearest to it (Euclidean distance in
-//     cells: in bin indices on a grid, GridShape::cell_coordinates on a CVT), with the variance k s^2 (1 - exp(-d^2)), where d is that
+//     cells: in bin indices on a grid, CellLayout::cell_coordinates on a CVT), with the variance k s^2 (1 - exp(-d^2)), where d is that
 //     distance and s^2 the variance of the map's rewards: with k = 1, what a GP over the map with
 //     unit length scale (one cell) knows at distance d from one filled cell. One cell away that is
 //     63 % of s^2, so an imputed value counts for less, and a sparse map does not look likely for
@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "mlei/core/grid.hpp"
+#include "mlei/core/cell_layout.hpp"
 #include "mlei/prior/prior.hpp"
 
 namespace mlei::prior {
@@ -34,10 +34,10 @@ struct EmptyCells {
 
 class MapPrior final : public Prior {
  public:
-  /// `values` holds one reward per cell of `grid` (row-major, see GridShape::cell_of); a NaN marks
+  /// `values` holds one reward per cell of `grid` (row-major, see CellLayout::cell_of); a NaN marks
   /// an empty cell, answered by `empty`. Throws InputError on a size mismatch, an infinite value,
   /// a map with no filled cell, or a non-finite or negative rule parameter.
-  MapPrior(std::string name, GridShape grid, Vector values, EmptyCells empty = EmptyCells::nearest());
+  MapPrior(std::string name, CellLayout grid, Vector values, EmptyCells empty = EmptyCells::nearest());
 
   double operator()(const Vector& x) const override { return value_at(x).value; }
   PriorValue value_at(const Vector& x) const override;
@@ -46,7 +46,7 @@ class MapPrior final : public Prior {
   }
   std::string name() const override { return name_; }
 
-  const GridShape& grid() const { return grid_; }
+  const CellLayout& grid() const { return grid_; }
   /// Raw per-cell values (NaN = empty).
   const Vector& values() const { return values_; }
   /// The prediction at a cell (filled, or by the empty-cell rule).
@@ -59,12 +59,12 @@ class MapPrior final : public Prior {
   PriorValue nearest(std::size_t cell) const;
 
   std::string name_;
-  GridShape grid_;
+  CellLayout grid_;
   Vector values_;
   EmptyCells empty_;
   double reward_variance_ = 0;
   std::vector<std::size_t> filled_;  // the filled cells, increasing
-  Matrix filled_coordinates_;        // theirs (GridShape::cell_coordinates), one column per cell
+  Matrix filled_coordinates_;        // theirs (CellLayout::cell_coordinates), one column per cell
 };
 
 }  // namespace mlei::prior

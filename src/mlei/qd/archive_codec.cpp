@@ -95,7 +95,7 @@ std::uint32_t crc32_of(std::string_view bytes) {
 struct Header {
   std::uint32_t dims = 0, genome_size = 0;
   std::uint64_t elites = 0;
-  GridShape shape;
+  CellLayout shape;
   std::size_t cells = 0;
   std::size_t size = 0;  // bytes before the elites
 };
@@ -217,7 +217,7 @@ void read_elites(const Decoder& dec, const Header& h, GridArchive& archive) {
 }  // namespace
 
 std::string encode_archive(const GridArchive& archive) {
-  const GridShape& s = archive.shape();
+  const CellLayout& s = archive.shape();
   Encoder enc;
   const std::size_t dims = static_cast<std::size_t>(s.dims());
   enc.reserve((s.is_cvt() ? cvt_header_size(dims, archive.cells()) : header_size(dims)) +

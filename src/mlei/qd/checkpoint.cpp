@@ -244,7 +244,7 @@ void check_checkpoint_file(const std::filesystem::path& path, bool resume) {
 }
 
 void check_resumable(const Checkpoint& cp, const std::string& source, const std::string& task,
-                     const MapElitesOptions& options, std::uint64_t seed, const GridShape& shape, int genome_size) {
+                     const MapElitesOptions& options, std::uint64_t seed, const CellLayout& shape, int genome_size) {
   const MapElites::State& s = cp.state;
   auto refuse = [&](const std::string& what) {
     throw InputError("cannot resume from " + source + ": " + what +

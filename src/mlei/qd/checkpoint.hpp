@@ -42,6 +42,6 @@ void check_checkpoint_file(const std::filesystem::path& path, bool resume);
 /// Throws InputError, naming the checkpoint and what differs, unless the checkpoint was made
 /// for the same task, options, seed and grid as the run about to resume it.
 void check_resumable(const Checkpoint& checkpoint, const std::string& source, const std::string& task,
-                     const MapElitesOptions& options, std::uint64_t seed, const GridShape& shape, int genome_size);
+                     const MapElitesOptions& options, std::uint64_t seed, const CellLayout& shape, int genome_size);
 
 }  // namespace mlei::qd

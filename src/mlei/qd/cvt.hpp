@@ -2,7 +2,7 @@
 // The centroids of a centroidal Voronoi tessellation (CVT) of a box of descriptor space, the cells
 // of CVT-MAP-Elites (Vassiliades et al. 2018): k-means (Lloyd's algorithm) on uniform random
 // samples of the box, as pymap_elites' cvt() (sklearn KMeans on 25 000 samples) and pyribs'
-// CVTArchive (k-means on 100 000 samples) make them. The result goes to GridShape::cvt.
+// CVTArchive (k-means on 100 000 samples) make them. The result goes to CellLayout::cvt.
 //
 // Determinism: the samples and the initial centroids come from streams derived from the seed, the
 // raw 64-bit draws are turned into numbers by explicit bit arithmetic (not by the standard
@@ -47,7 +47,7 @@ struct CvtSummary {
 /// assigns every sample to its nearest centroid (range-normalised Euclidean distance, ties to the
 /// lower index) and moves each centroid to the mean of its samples (a centroid without samples
 /// stays where it is). Returns the dims x k centroids in descriptor units, inside the box, ready
-/// for GridShape::cvt(centroids, lower, upper). Throws InputError for k < 1, a box without
+/// for CellLayout::cvt(centroids, lower, upper). Throws InputError for k < 1, a box without
 /// dimensions, of mismatched sizes, empty or not finite in a dimension, or bad options.
 Matrix cvt_centroids(std::size_t k, const Vector& lower, const Vector& upper, const CvtOptions& options,
                      std::uint64_t seed, CvtSummary* summary = nullptr);

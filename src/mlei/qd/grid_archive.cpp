@@ -8,7 +8,7 @@
 
 namespace mlei::qd {
 
-GridArchive::GridArchive(GridShape shape, int genome_size) : shape_(std::move(shape)), genome_size_(genome_size) {
+GridArchive::GridArchive(CellLayout shape, int genome_size) : shape_(std::move(shape)), genome_size_(genome_size) {
   shape_.validate();
   require(genome_size > 0, "archive: genome size must be positive");
   cells_.resize(shape_.cells());

@@ -5,14 +5,14 @@
 #include <optional>
 #include <vector>
 
-#include "mlei/core/grid.hpp"
+#include "mlei/core/cell_layout.hpp"
 #include "mlei/core/types.hpp"
 
 namespace mlei::qd {
 
 // The grid geometry lives in core (the map priors use it too).
 using mlei::Binning;
-using mlei::GridShape;
+using mlei::CellLayout;
 
 struct Elite {
   std::size_t cell = 0;
@@ -25,9 +25,9 @@ enum class Insertion { kNew, kImproved, kRejected };
 
 class GridArchive {
  public:
-  GridArchive(GridShape shape, int genome_size);
+  GridArchive(CellLayout shape, int genome_size);
 
-  const GridShape& shape() const { return shape_; }
+  const CellLayout& shape() const { return shape_; }
   int dims() const { return shape_.dims(); }
   int genome_size() const { return genome_size_; }
   std::size_t cells() const { return cells_.size(); }
@@ -64,7 +64,7 @@ class GridArchive {
   bool operator==(const GridArchive& other) const;
 
  private:
-  GridShape shape_;
+  CellLayout shape_;
   int genome_size_;
   std::vector<std::optional<Elite>> cells_;
   std::size_t occupied_ = 0;

@@ -19,7 +19,7 @@ prior::PriorPtr archive_prior(const GridArchive& archive, std::string name, prio
 
 std::vector<std::size_t> filled_cells(const std::vector<const GridArchive*>& archives, CellsFilled which) {
   require(!archives.empty(), "filled cells: no archive given");
-  const GridShape& grid = archives.front()->shape();
+  const CellLayout& grid = archives.front()->shape();
   for (const GridArchive* a : archives)
     require(a->shape() == grid, "filled cells: the archives' grids differ (bins, range or binning)");
   std::vector<std::size_t> cells;
@@ -50,32 +50,7 @@ double within_cell_spread(const std::vector<const GridArchive*>& archives) {
   return std::sqrt(sum / (2.0 * static_cast<double>(pairs)));
 }
 
-std::vector<GridArchive> shrink_to_cell_mean(const std::vector<const GridArchive*>& archives, double beta) {
-  require(std::isfinite(beta) && beta >= 0 && beta <= 1,
-          "shrinkage toward the cell mean: beta must be in [0, 1], got " + std::to_string(beta));
-  require(!archives.empty(), "shrinkage toward the cell mean: no archive given");
-  for (const GridArchive* a : archives)
-    require(a->shape() == archives.front()->shape(),
-            "shrinkage toward the cell mean: the archives' grids differ (bins, range or binning)");
-  std::vector<GridArchive> out;
-  for (const GridArchive* a : archives) {
-    GridArchive shrunk(a->shape(), a->genome_size());
-    for (const Elite* e : a->elites()) {
-      double sum = 0;
-      int n = 0;
-      for (const GridArchive* b : archives)
-        if (const Elite* f = b->at(e->cell)) sum += f->reward, ++n;
-      const double mean = sum / n;
-      shrunk.insert(e->descriptor, mean + beta * (e->reward - mean), e->genome);
-      require(shrunk.at(e->cell) != nullptr,
-              "shrinkage toward the cell mean: an elite's descriptor lies outside its cell");
-    }
-    out.push_back(std::move(shrunk));
-  }
-  return out;
-}
-
-Matrix cell_centers(const GridShape& grid, const std::vector<std::size_t>& cells) {
+Matrix cell_centers(const CellLayout& grid, const std::vector<std::size_t>& cells) {
   Matrix out(grid.dims(), static_cast<Eigen::Index>(cells.size()));
   for (std::size_t i = 0; i < cells.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = grid.cell_center(cells[i]);
   return out;

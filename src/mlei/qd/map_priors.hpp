@@ -38,15 +38,7 @@ std::vector<std::size_t> filled_cells(const std::vector<const GridArchive*>& arc
 /// or no two of them share a cell (fewer than two archives included).
 double within_cell_spread(const std::vector<const GridArchive*>& archives);
 
-/// Copies of the archives with each elite's reward r shrunk toward m, the mean reward of the
-/// archives that fill its cell: m + beta (r - m), beta in [0, 1] (1: unchanged; a cell only one
-/// archive fills is unchanged). For maps of one situation, m is what they agree on for that
-/// behavior and r - m the gait's own share: a maximum over many maps of r picks that share's lucky
-/// draws, which beta discounts (docs/hexapod-experiments.md).
-/// Throws InputError when beta is outside [0, 1], no archive is given or their grids differ.
-std::vector<GridArchive> shrink_to_cell_mean(const std::vector<const GridArchive*>& archives, double beta);
-
 /// The centres of these cells, one column each: the candidate set of a bo::Optimizer.
-Matrix cell_centers(const GridShape& grid, const std::vector<std::size_t>& cells);
+Matrix cell_centers(const CellLayout& grid, const std::vector<std::size_t>& cells);
 
 }  // namespace mlei::qd

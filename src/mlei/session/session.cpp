@@ -322,7 +322,7 @@ struct Session::State {
       priors.push_back(qd::archive_prior(maps[k], config.maps[k].filename().string()));
     }
     cells = qd::filled_cells(archives, qd::CellsFilled::kInAny);
-    const GridShape& grid = maps.front().shape();
+    const CellLayout& grid = maps.front().shape();
     o.initial_samples = config.initial_samples < 0 ? 0 : config.initial_samples;
     o = bo::options_from_json(extra, o);
     o.validate(static_cast<int>(priors.size()));

@@ -16,7 +16,7 @@ void ArmRepertoireOptions::validate() const {
 ArmRepertoire::ArmRepertoire(ArmRepertoireOptions options)
     : options_((options.validate(), options)), arm_(Vector::Ones(options.dofs)) {}
 
-GridShape ArmRepertoire::grid() const { return GridShape::uniform(2, options_.bins, Binning::kFloor); }
+CellLayout ArmRepertoire::grid() const { return CellLayout::uniform(2, options_.bins, Binning::kFloor); }
 
 Vector ArmRepertoire::joint_angles(const Vector& genome) const {
   require(genome.size() == options_.dofs, "arm repertoire: genome has " + std::to_string(genome.size()) +

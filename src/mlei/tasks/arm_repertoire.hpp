@@ -4,7 +4,7 @@
 // the posture is: `mlei map-elites --task arm`, a task that runs in seconds beside the hexapod.
 #include <string>
 
-#include "mlei/core/grid.hpp"
+#include "mlei/core/cell_layout.hpp"
 #include "mlei/qd/evaluation.hpp"
 #include "mlei/tasks/arm.hpp"
 
@@ -24,7 +24,7 @@ class ArmRepertoire {
 
   int genome_size() const { return options_.dofs; }
   /// 2-D grid over [0, 1]^2, Floor binning.
-  GridShape grid() const;
+  CellLayout grid() const;
   /// Joint angles: gene g in [0, 1] -> (2 g - 1) pi in [-pi, pi].
   Vector joint_angles(const Vector& genome) const;
   /// reward = minus the variance of the joint angles (0 for a straight arm, never below -pi^2);

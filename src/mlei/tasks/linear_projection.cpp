@@ -39,7 +39,7 @@ LinearProjection::LinearProjection(LinearProjectionOptions options)
     : options_((options.validate(), options)),
       worst_(raw(options.function, Vector::Constant(options.dims, -kDomain))) {}
 
-GridShape LinearProjection::grid() const { return GridShape::uniform(2, options_.bins, Binning::kFloor); }
+CellLayout LinearProjection::grid() const { return CellLayout::uniform(2, options_.bins, Binning::kFloor); }
 
 Vector LinearProjection::solution(const Vector& genome) const {
   require(genome.size() == options_.dims, "linear projection: genome has " + std::to_string(genome.size()) +

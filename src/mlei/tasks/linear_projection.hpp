@@ -11,7 +11,7 @@
 // sigma in the papers' solution units is sigma / 20.48 in genome units (genome_scale()).
 #include <string>
 
-#include "mlei/core/grid.hpp"
+#include "mlei/core/cell_layout.hpp"
 #include "mlei/qd/evaluation.hpp"
 
 namespace mlei::tasks {
@@ -37,7 +37,7 @@ class LinearProjection {
   explicit LinearProjection(LinearProjectionOptions options = {});
   int genome_size() const { return options_.dims; }
   /// The measures' box scaled to [0, 1]^2, Floor binning (pyribs' GridArchive cells).
-  GridShape grid() const;
+  CellLayout grid() const;
   Vector solution(const Vector& genome) const;
   /// The normalised objective of a solution (not clipped: far outside the domain it is negative).
   double objective(const Vector& x) const;

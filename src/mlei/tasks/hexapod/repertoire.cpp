@@ -14,8 +14,8 @@ std::string to_string(DescriptorKind kind) {
   return kind == DescriptorKind::kBodyOrientation ? "body-orientation" : "duty-cycle";
 }
 
-GridShape descriptor_grid(DescriptorKind kind) {
-  return GridShape::uniform(6, 5, kind == DescriptorKind::kBodyOrientation ? Binning::kFloor : Binning::kRound);
+CellLayout descriptor_grid(DescriptorKind kind) {
+  return CellLayout::uniform(6, 5, kind == DescriptorKind::kBodyOrientation ? Binning::kFloor : Binning::kRound);
 }
 
 qd::EvaluationResult to_evaluation(const EpisodeResult& episode, DescriptorKind kind) {

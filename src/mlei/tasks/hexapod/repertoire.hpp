@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "mlei/core/grid.hpp"
+#include "mlei/core/cell_layout.hpp"
 #include "mlei/qd/evaluation.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
 #include "mlei/tasks/hexapod/scenario.hpp"
@@ -26,7 +26,7 @@ std::string to_string(DescriptorKind kind);
 /// values {0, 0.2, ..., 0.8} (already binned by the episode), so Floor bins give each value its
 /// own cell; duty cycles lie in [0, 1] and Round bins centred on {0, 0.25, ..., 1} are how the
 /// Sferes2 maps of Intelligent Trial & Error binned them.
-GridShape descriptor_grid(DescriptorKind kind);
+CellLayout descriptor_grid(DescriptorKind kind);
 
 /// A lower bound of the reward, the QD-score offset: no gait walks 10 m backwards in 10 s.
 inline constexpr double kRewardLowerBound = -10.0;

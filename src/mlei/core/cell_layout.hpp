@@ -26,7 +26,7 @@ enum class Binning {
 std::string to_string(Binning binning);
 Binning parse_binning(const std::string& name, const std::string& what = "binning");
 
-struct GridShape {
+struct CellLayout {
   std::vector<int> bins;  ///< bins per dimension (a regular grid; empty for a CVT)
   Vector lower, upper;    ///< descriptor range per dimension
   Binning binning = Binning::kFloor;
@@ -36,9 +36,9 @@ struct GridShape {
   Matrix centroids;
 
   /// `dims` dimensions of `bins` bins each over [0, 1].
-  static GridShape uniform(int dims, int bins, Binning binning = Binning::kFloor);
+  static CellLayout uniform(int dims, int bins, Binning binning = Binning::kFloor);
   /// The Voronoi cells of `centroids` (dims x K) over [lower, upper].
-  static GridShape cvt(Matrix centroids, Vector lower, Vector upper);
+  static CellLayout cvt(Matrix centroids, Vector lower, Vector upper);
   bool is_cvt() const { return centroids.size() > 0; }
   int dims() const { return is_cvt() ? static_cast<int>(centroids.rows()) : static_cast<int>(bins.size()); }
   std::size_t cells() const;
@@ -61,7 +61,7 @@ struct GridShape {
   /// Distances between cells (MapPrior's empty-cell rule) use these.
   Vector cell_coordinates(std::size_t cell) const;
 
-  bool operator==(const GridShape& o) const;
+  bool operator==(const CellLayout& o) const;
 
  private:
   std::size_t nearest_centroid(const Vector& descriptor) const;

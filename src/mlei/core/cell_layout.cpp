@@ -1,4 +1,4 @@
-#include "mlei/core/grid.hpp"
+#include "mlei/core/cell_layout.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,13 +17,13 @@ Binning parse_binning(const std::string& name, const std::string& what) {
   throw InputError(what + ": binning '" + name + "' is unknown (expected floor or round)");
 }
 
-GridShape GridShape::uniform(int dims, int bins, Binning binning) {
+CellLayout CellLayout::uniform(int dims, int bins, Binning binning) {
   require(dims > 0, "grid: needs at least one dimension");
-  return GridShape{std::vector<int>(dims, bins), Vector::Zero(dims), Vector::Ones(dims), binning, {}};
+  return CellLayout{std::vector<int>(dims, bins), Vector::Zero(dims), Vector::Ones(dims), binning, {}};
 }
 
-GridShape GridShape::cvt(Matrix centroids, Vector lower, Vector upper) {
-  GridShape shape;
+CellLayout CellLayout::cvt(Matrix centroids, Vector lower, Vector upper) {
+  CellLayout shape;
   shape.centroids = std::move(centroids);
   shape.lower = std::move(lower);
   shape.upper = std::move(upper);
@@ -31,21 +31,21 @@ GridShape GridShape::cvt(Matrix centroids, Vector lower, Vector upper) {
   return shape;
 }
 
-bool GridShape::operator==(const GridShape& o) const {
+bool CellLayout::operator==(const CellLayout& o) const {
   const bool same_centroids =
       centroids.rows() == o.centroids.rows() && centroids.cols() == o.centroids.cols() && centroids == o.centroids;
   return bins == o.bins && binning == o.binning && lower.size() == o.lower.size() && lower == o.lower &&
          upper.size() == o.upper.size() && upper == o.upper && same_centroids;
 }
 
-std::size_t GridShape::cells() const {
+std::size_t CellLayout::cells() const {
   if (is_cvt()) return static_cast<std::size_t>(centroids.cols());
   std::size_t n = 1;
   for (int b : bins) n *= static_cast<std::size_t>(b);
   return n;
 }
 
-void GridShape::validate() const {
+void CellLayout::validate() const {
   require(dims() > 0, "grid: needs at least one dimension");
   require(
       lower.size() == dims() && upper.size() == dims(),
@@ -71,7 +71,7 @@ void GridShape::validate() const {
   require(total <= 1e9, "grid: more than 1e9 cells");
 }
 
-std::size_t GridShape::cell_of(const Vector& descriptor) const {
+std::size_t CellLayout::cell_of(const Vector& descriptor) const {
   require(descriptor.size() == dims(), "grid: descriptor has " + std::to_string(descriptor.size()) +
                                            " dimensions, the grid " + std::to_string(dims()));
   for (int d = 0; d < dims(); ++d)
@@ -90,7 +90,7 @@ std::size_t GridShape::cell_of(const Vector& descriptor) const {
 
 // A plain scan in a fixed order: the same cell on every machine. Linear in K (about 2 us at
 // K = 1000, docs/map-elites.md), small beside a hexapod episode.
-std::size_t GridShape::nearest_centroid(const Vector& descriptor) const {
+std::size_t CellLayout::nearest_centroid(const Vector& descriptor) const {
   const Eigen::Index dims = centroids.rows();
   Vector scale(dims), x(dims);
   for (Eigen::Index d = 0; d < dims; ++d) {
@@ -113,7 +113,7 @@ std::size_t GridShape::nearest_centroid(const Vector& descriptor) const {
   return best;
 }
 
-std::vector<int> GridShape::bin_indices(std::size_t cell) const {
+std::vector<int> CellLayout::bin_indices(std::size_t cell) const {
   require(!is_cvt(), "grid: a CVT map has no bins (its cells are centroids)");
   require(cell < cells(), "grid: cell " + std::to_string(cell) + " is out of range");
   std::vector<int> out(dims());
@@ -124,7 +124,7 @@ std::vector<int> GridShape::bin_indices(std::size_t cell) const {
   return out;
 }
 
-std::size_t GridShape::cell_from_bins(const std::vector<int>& b) const {
+std::size_t CellLayout::cell_from_bins(const std::vector<int>& b) const {
   require(!is_cvt(), "grid: a CVT map has no bins (its cells are centroids)");
   require(static_cast<int>(b.size()) == dims(), "grid: wrong number of bin indices");
   std::size_t cell = 0;
@@ -135,7 +135,7 @@ std::size_t GridShape::cell_from_bins(const std::vector<int>& b) const {
   return cell;
 }
 
-Vector GridShape::cell_center(std::size_t cell) const {
+Vector CellLayout::cell_center(std::size_t cell) const {
   if (is_cvt()) {
     require(cell < cells(), "grid: cell " + std::to_string(cell) + " is out of range");
     return centroids.col(static_cast<Eigen::Index>(cell));
@@ -150,7 +150,7 @@ Vector GridShape::cell_center(std::size_t cell) const {
   return c;
 }
 
-Vector GridShape::cell_coordinates(std::size_t cell) const {
+Vector CellLayout::cell_coordinates(std::size_t cell) const {
   if (!is_cvt()) {
     const std::vector<int> b = bin_indices(cell);
     Vector out(dims());
@@ -161,7 +161,7 @@ Vector GridShape::cell_coordinates(std::size_t cell) const {
   return ((cell_center(cell) - lower).array() / (upper - lower).array() * cells_per_side).matrix();
 }
 
-Matrix GridShape::cell_centers() const {
+Matrix CellLayout::cell_centers() const {
   Matrix out(dims(), static_cast<Eigen::Index>(cells()));
   for (std::size_t c = 0; c < cells(); ++c) out.col(static_cast<Eigen::Index>(c)) = cell_center(c);
   return out;
