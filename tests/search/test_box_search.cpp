@@ -241,3 +241,31 @@ TEST(BoxSearch, ThePriorIsEvaluatedInBatches) {
   EXPECT_GT(counting->points, 1000);
   EXPECT_LT(counting->calls, counting->points / 4) << counting->calls << " calls for " << counting->points << " points";
 }
+
+// The box search's optimiser takes any batched objective: a shifted quadratic's maximum is found,
+// a region of -infinity is avoided, and the run depends only on the seed.
+TEST(BoxSearch, AnyObjectiveIsMaximisedInTheUnitCube) {
+  const Vector centre = (Vector(3) << 0.3, 0.71, 0.55).finished();
+  int batches = 0;
+  const BatchObjective f = [&](const Matrix& U) {
+    ++batches;
+    Vector v(U.cols());
+    for (Eigen::Index i = 0; i < U.cols(); ++i)
+      v[i] = U(0, i) > 0.9 ? -INFINITY : 2.0 - (U.col(i) - centre).squaredNorm();
+    return v;
+  };
+  Rng rng(4), again(4);
+  const BoxOptimum best = maximize_in_unit_cube(3, f, BoxSearchOptions{}, {Vector::Constant(3, 0.95)}, rng);
+  EXPECT_LT((best.u - centre).norm(), 1e-4);
+  EXPECT_NEAR(best.value, 2.0, 1e-8);
+  EXPECT_GT(batches, 1);  // DIRECT's iterations and the refinements come in batches
+  const BoxOptimum same = maximize_in_unit_cube(3, f, BoxSearchOptions{}, {Vector::Constant(3, 0.95)}, again);
+  EXPECT_EQ(same.u, best.u);
+  // Bad input is refused.
+  Rng r(1);
+  EXPECT_THROW(maximize_in_unit_cube(0, f, {}, {}, r), InputError);
+  EXPECT_THROW(maximize_in_unit_cube(3, f, {}, {Vector::Constant(2, 0.5)}, r), InputError);
+  BoxSearchOptions none;
+  none.global_evaluations = 0;
+  EXPECT_THROW(maximize_in_unit_cube(3, f, none, {}, r), InputError);
+}

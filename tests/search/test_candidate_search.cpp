@@ -6,7 +6,7 @@
 
 #include "mlei/acquisition/expected_improvement.hpp"
 #include "mlei/core/error.hpp"
-#include "mlei/core/grid.hpp"
+#include "mlei/core/cell_layout.hpp"
 #include "mlei/core/random.hpp"
 #include "mlei/gp/gaussian_process.hpp"
 #include "mlei/search/candidate_search.hpp"
@@ -332,7 +332,7 @@ TEST(CandidateSearch, MixtureOfGpsEqualsBruteForce) {
 // the prior scaling's basis; scores agree to rounding.
 TEST(CandidateSearch, OnAGridTheTablesChooseWhatTheExactScanChooses) {
   for (gp::PriorScaling scaling : {gp::PriorScaling{}, gp::PriorScaling{0.4, 0.3}}) {
-    Problem pb = make_problem_on(GridShape::uniform(6, 4).cell_centers(), 5, 9, 17, scaling);
+    Problem pb = make_problem_on(CellLayout::uniform(6, 4).cell_centers(), 5, 9, 17, scaling);
     Rng rng(5);
     CandidateMask known(pb.U.cols(), 5);
     for (Eigen::Index i = 0; i < known.size(); ++i) known(i) = rng.uniform() < 0.8;
@@ -352,4 +352,77 @@ TEST(CandidateSearch, OnAGridTheTablesChooseWhatTheExactScanChooses) {
   }
   // Scattered candidates are searched with the kernel itself.
   EXPECT_FALSE(CandidateSearch(make_problem(3, 500, 1, 0, 1).U, Matrix::Zero(500, 1)).on_grid());
+}
+
+namespace {
+// An objective written here: arm a scores candidate i as offset[a] - |u_i - target| (u 1-D), which
+// a plain scan maximises; it declares a bound (its offset) that lets the search skip arms.
+class Distance : public CandidateObjective {
+ public:
+  Distance(const Matrix& U, std::vector<double> offsets, bool candidate_major, std::atomic<int>& scored)
+      : U_(U), offsets_(std::move(offsets)), candidate_major_(candidate_major), scored_(scored) {}
+  int arms() const override { return static_cast<int>(offsets_.size()); }
+  double bound(int arm) const override { return offsets_[static_cast<std::size_t>(arm)]; }
+  bool candidate_major() const override { return candidate_major_; }
+  std::vector<int> order() const override {  // the highest offset first
+    std::vector<int> o(offsets_.size());
+    for (std::size_t a = 0; a < o.size(); ++a) o[a] = static_cast<int>(a);
+    std::stable_sort(o.begin(), o.end(), [&](int a, int b) { return offsets_[a] > offsets_[b]; });
+    return o;
+  }
+  void score(int arm, long start, long len, BlockScores& out) const override {
+    ++scored_;
+    for (long i = start; i < start + len; ++i) {
+      const double s = offsets_[static_cast<std::size_t>(arm)] - std::abs(std::round(U_(0, i) * 8) / 8 - 0.5);
+      out.offer(i, s, s, 10 + arm);
+    }
+  }
+
+ private:
+  const Matrix& U_;
+  std::vector<double> offsets_;
+  bool candidate_major_;
+  std::atomic<int>& scored_;
+};
+}  // namespace
+
+// The exhaustive search takes any objective: its best (arm, candidate), ties broken as declared,
+// arms pruned by their bounds, the same answer on any number of threads.
+TEST(CandidateSearch, AnyObjectiveIsMaximisedWithItsTieRule) {
+  const int N = 3000;  // several blocks
+  Matrix U(1, N);
+  for (int i = 0; i < N; ++i) U(0, i) = static_cast<double>(i) / (N - 1);
+  const CandidateSearch search(U, Matrix::Zero(N, 1));
+  // Rounding to eighths makes every candidate near 0.5 tie: the lowest such candidate is the first
+  // whose u rounds to 0.5, i.e. the first u >= 0.4375.
+  long first_tie = 0;
+  while (std::round(U(0, first_tie) * 8) / 8 != 0.5) ++first_tie;
+  for (int threads : {1, 2}) {
+    std::atomic<int> scored{0};
+    // Arm 1 and 2 tie (offset 1); arm 0 is lower. Arm-major: the earlier arm (1), then the lowest candidate.
+    const SearchResult r = search.maximize(Distance(U, {0.0, 1.0, 1.0}, false, scored), threads);
+    EXPECT_EQ(r.prior, 11);
+    EXPECT_EQ(r.candidate, first_tie);
+    EXPECT_DOUBLE_EQ(r.score, 1.0);
+    // Arm 0 (bound 0 < 1 once a block of arm 1 is scored) is skipped whole on one thread.
+    if (threads == 1) {
+      EXPECT_EQ(scored.load(), 2 * ((N + 511) / 512));
+    }
+    // Candidate-major ties: the lowest candidate among the best, then the earlier arm.
+    std::atomic<int> unused{0};
+    const SearchResult c = search.maximize(Distance(U, {1.0, 0.0, 1.0}, true, unused), threads);
+    EXPECT_EQ(c.candidate, first_tie);
+    EXPECT_EQ(c.prior, 10);
+  }
+  // An objective that scores nothing: no candidate.
+  struct Nothing : CandidateObjective {
+    int arms() const override { return 2; }
+    void score(int, long, long, BlockScores&) const override {}
+  };
+  EXPECT_EQ(search.maximize(Nothing{}, 2).candidate, -1);
+  // An order that is not one of the arms is refused.
+  struct BadOrder : Nothing {
+    std::vector<int> order() const override { return {0}; }
+  };
+  EXPECT_THROW(search.maximize(BadOrder{}, 1), InputError);
 }

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "mlei/acquisition/expected_improvement.hpp"
+#include "mlei/core/enum_names.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/core/interrupt.hpp"
 #include "mlei/core/log_sum_exp.hpp"
@@ -91,32 +92,14 @@ struct BestPoint {
 BoxSearchResult search_one(const PriorModel& model, const prior::Prior& prior, const Box& space,
                            const acquisition::AcquisitionSpec& acq, const BoxSearchOptions& o, Rng& rng) {
   const gp::GaussianProcess& gp = model.data();
-  const int d = gp.dim();
   const Acquisition a{&model, &prior, &space, &acq};
-  BestPoint best;
-  // DIRECT-L (NLopt's, batched: search/direct.hpp) minimises minus the acquisition.
-  DirectOptions direct;
-  direct.max_evaluations = o.global_evaluations;
-  direct.x_tolerance = 1e-8;
-  const auto minus_acquisition = [&](const Matrix& U) -> Vector {
-    return a.values(U).unaryExpr([](double v) { return std::isfinite(v) ? -v : -kFloor; });
-  };
-  for (const DirectEvaluation& e : direct_l(d, direct, minus_acquisition))
-    best.see(e.point, e.value == -kFloor ? kNegInf : -e.value);
   std::vector<Vector> starts;
-  if (best.u.size() > 0) starts.push_back(best.u);
   if (gp.size() > 0) {  // the best observation: EI is often highest close to it
     Eigen::Index i;
     gp.rewards().maxCoeff(&i);
     starts.push_back(gp.points().col(i));
   }
-  for (int r = 0; r < o.local_restarts; ++r) starts.push_back(rng.uniform(Vector::Zero(d), Vector::Ones(d)));
-  // BOBYQA needs at least 2 dimensions; a 1-D problem is refined with Sbplx. The refinements run
-  // side by side (search/local_searches.hpp): their points come to the prior together.
-  const LocalAlgorithm local = d >= 2 ? LocalAlgorithm::kBobyqa : LocalAlgorithm::kSbplx;
-  for (const auto& log :
-       maximize_from_starts(local, starts, o.local_evaluations, [&](const Matrix& U) { return a.values(U); }))
-    for (const LocalEvaluation& e : log) best.see(e.point, e.value);
+  const BoxOptimum best = maximize_in_unit_cube(gp.dim(), [&](const Matrix& U) { return a.values(U); }, o, starts, rng);
   BoxSearchResult r;
   r.u = best.u;
   r.best.acquisition = best.value;
@@ -182,15 +165,39 @@ BoxSearchResult random_search(const std::vector<PriorModel>& models, const std::
 
 }  // namespace
 
-BoxStrategy parse_box_strategy(const std::string& name) {
-  if (name == "direct-bobyqa") return BoxStrategy::kDirectBobyqa;
-  if (name == "random") return BoxStrategy::kRandomCandidates;
-  throw InputError("unknown box search '" + name + "' (expected direct-bobyqa or random)");
+BoxOptimum maximize_in_unit_cube(int d, const BatchObjective& objective, const BoxSearchOptions& o,
+                                 const std::vector<Vector>& starts, Rng& rng) {
+  require(d >= 1, "box search: the cube needs at least one dimension");
+  require(o.global_evaluations > 0 && o.local_evaluations > 0 && o.local_restarts >= 0,
+          "box search: evaluation budgets must be positive");
+  for (const Vector& s : starts) require(s.size() == d, "box search: a start point has the wrong dimension");
+  BestPoint best;
+  // DIRECT-L (NLopt's, batched: search/direct.hpp) minimises minus the objective.
+  DirectOptions direct;
+  direct.max_evaluations = o.global_evaluations;
+  direct.x_tolerance = 1e-8;
+  const auto minus_objective = [&](const Matrix& U) -> Vector {
+    return objective(U).unaryExpr([](double v) { return std::isfinite(v) ? -v : -kFloor; });
+  };
+  for (const DirectEvaluation& e : direct_l(d, direct, minus_objective))
+    best.see(e.point, e.value == -kFloor ? kNegInf : -e.value);
+  std::vector<Vector> all;
+  if (best.u.size() > 0) all.push_back(best.u);
+  all.insert(all.end(), starts.begin(), starts.end());
+  for (int r = 0; r < o.local_restarts; ++r) all.push_back(rng.uniform(Vector::Zero(d), Vector::Ones(d)));
+  // BOBYQA needs at least 2 dimensions; a 1-D problem is refined with Sbplx. The refinements run
+  // side by side (search/local_searches.hpp): their points come to the objective together.
+  const LocalAlgorithm local = d >= 2 ? LocalAlgorithm::kBobyqa : LocalAlgorithm::kSbplx;
+  for (const auto& log : maximize_from_starts(local, all, o.local_evaluations, objective))
+    for (const LocalEvaluation& e : log) best.see(e.point, e.value);
+  return {best.u, best.value};
 }
 
-std::string to_string(BoxStrategy strategy) {
-  return strategy == BoxStrategy::kDirectBobyqa ? "direct-bobyqa" : "random";
-}
+constexpr NameTable<BoxStrategy, 2> kBoxStrategies{
+    {{BoxStrategy::kDirectBobyqa, "direct-bobyqa"}, {BoxStrategy::kRandomCandidates, "random"}}};
+
+BoxStrategy parse_box_strategy(const std::string& name) { return parse_name(kBoxStrategies, name, "box search"); }
+std::string to_string(BoxStrategy strategy) { return name_of(kBoxStrategies, strategy); }
 
 BoxSearchResult maximize_box(const std::vector<PriorModel>& models, const std::vector<prior::PriorPtr>& priors,
                              const Box& space, const acquisition::PriorChoice& choice,

@@ -12,12 +12,15 @@
 // maximize_box unchanged, a value that is not finite is an InputError naming the prior and the
 // point, and check_stop() is polled before every batch (core/interrupt.hpp).
 #include <cstdint>
+#include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "mlei/acquisition/acquisition.hpp"
 #include "mlei/acquisition/prior_selection.hpp"
 #include "mlei/core/box.hpp"
+#include "mlei/core/random.hpp"
 #include "mlei/gp/gaussian_process.hpp"
 #include "mlei/prior/prior.hpp"
 #include "mlei/search/prior_model.hpp"
@@ -57,6 +60,22 @@ struct BoxSearchResult {
   SearchResult best;
   Vector u;  ///< the maximiser in the unit cube
 };
+
+/// A batched objective over the unit cube: its values at the columns of U (d x n), higher is
+/// better; -infinity is allowed (the optimisers see a very low finite floor instead).
+using BatchObjective = std::function<Vector(const Matrix& U)>;
+
+struct BoxOptimum {
+  Vector u;  ///< the maximiser found, in the unit cube
+  double value = -std::numeric_limits<double>::infinity();
+};
+
+/// Any batched objective's maximiser over [0, 1]^d: NLopt's DIRECT-L (options.global_evaluations),
+/// then local refinements (BOBYQA; Sbplx in 1-D) of options.local_evaluations each, from DIRECT's
+/// best point, from `starts`, and from options.local_restarts points drawn from `rng`. The first
+/// maximum in the order the points are evaluated wins. What maximize_box does per prior.
+BoxOptimum maximize_in_unit_cube(int d, const BatchObjective& objective, const BoxSearchOptions& options,
+                                 const std::vector<Vector>& starts, Rng& rng);
 
 /// models[p] is the model of priors[p]: one GP, or a mixture of GPs over gap values (bo::GapPrior),
 /// whose acquisition is log sum_k w_k EI_k (EI only); `space` maps unit-cube points to the priors'

@@ -19,19 +19,6 @@ namespace {
 constexpr long kBlock = 512;
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 
-// Better = higher score; ties to the earlier (choice position, candidate).
-struct Best {
-  double score = kNegInf;
-  double acquisition = kNegInf;
-  int position = std::numeric_limits<int>::max();
-  long candidate = std::numeric_limits<long>::max();
-  bool beats(const Best& o) const {
-    if (score != o.score) return score > o.score;
-    if (position != o.position) return position < o.position;
-    return candidate < o.candidate;
-  }
-};
-
 void raise_to(std::atomic<double>& target, double value) {
   double cur = target.load(std::memory_order_relaxed);
   while (value > cur && !target.compare_exchange_weak(cur, value, std::memory_order_relaxed)) {
@@ -127,6 +114,203 @@ Eigen::ArrayXd mixture_log_ei(const PriorModel& model, const std::vector<Eigen::
   return (top == kNegInf).select(top, top + sum.log());
 }
 
+
+bool beats(const BlockScores::Best& a, const BlockScores::Best& b, bool candidate_major) {
+  if (a.score != b.score) return a.score > b.score;
+  if (candidate_major && a.candidate != b.candidate) return a.candidate < b.candidate;
+  if (a.arm != b.arm) return a.arm < b.arm;
+  return a.candidate < b.candidate;
+}
+
+// MLEI's objective (and every rule's that searches a choice of priors): arm c is prior
+// choice.priors[c], its score the choice's log weight + the log EI of its model (or its UCB). Each
+// block prunes with a cheap bound of log EI before computing the exact value.
+class WeightedAcquisition : public CandidateObjective {
+ public:
+  WeightedAcquisition(const std::vector<PriorModel>& models, const acquisition::PriorChoice& choice,
+                      const acquisition::AcquisitionSpec& acq, const CandidateMask& offered,
+                      const BlockPosterior& posterior, std::vector<double> mixture_bound)
+      : models_(models), choice_(choice), acq_(acq), offered_(offered), posterior_(posterior),
+        mixture_bound_(std::move(mixture_bound)) {}
+  int arms() const override { return static_cast<int>(choice_.priors.size()); }
+  double bound(int c) const override {
+    return acq_.kind == acquisition::AcquisitionKind::kEi ? choice_.log_weights[c] + mixture_bound_[c]
+                                                          : std::numeric_limits<double>::infinity();
+  }
+  // Likeliest priors first: the pruning threshold then rises early.
+  std::vector<int> order() const override {
+    std::vector<int> order(choice_.priors.size());
+    for (std::size_t c = 0; c < order.size(); ++c) order[c] = static_cast<int>(c);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return choice_.log_weights[a] > choice_.log_weights[b]; });
+    return order;
+  }
+  void score(int c, long start, long len, BlockScores& out) const override {
+    const int p = choice_.priors[c];
+    const PriorModel& model = models_[static_cast<std::size_t>(p)];
+    const std::size_t K = model.components.size();
+    const double w = choice_.log_weights[c];
+    const auto offers = offered_.col(p).segment(start, len);
+    if (!offers.any()) return;
+    // Per component: the posterior (sigma holds the variance until its square root is taken in place).
+    std::vector<Eigen::ArrayXd> mean(K), sigma(K);
+    for (std::size_t k = 0; k < K; ++k) {
+      posterior_.predict(p, k, start, len, mean[k], sigma[k]);
+      sigma[k] = sigma[k].sqrt();
+    }
+    if (acq_.kind == acquisition::AcquisitionKind::kUcb) {
+      const Eigen::ArrayXd ucb = offers.select(mean[0] + acq_.ucb_kappa * sigma[0], kNegInf);
+      Eigen::Index i = 0;
+      while (!offers[i]) ++i;
+      for (Eigen::Index j = i + 1; j < len; ++j)
+        if (offers[j] && ucb[j] > ucb[i]) i = j;  // the first maximum
+      out.offer(start + static_cast<long>(i), w + ucb[i], ucb[i], p);
+      return;
+    }
+    const double incumbent = model.data().best_reward();
+    Eigen::ArrayXd bound = mixture_log_ei(model, mean, sigma, incumbent, acq_.ei_jitter, true) + w;
+    // A relative margin covers rounding: the bound is tight in the far tail, and it is computed
+    // differently from the exact value. A candidate not offered gets NaN, which no test passes.
+    bound += 1e-9 * (1.0 + bound.abs());
+    for (Eigen::Index i = 0; i < len; ++i)  // a plain loop: Eigen 3.4 does not vectorise select
+      bound[i] = offers[i] ? bound[i] : std::numeric_limits<double>::quiet_NaN();
+    // Start from the block's most promising offered candidate so pruning bites at once.
+    Eigen::Index first = 0;
+    while (!offers[first]) ++first;
+    for (Eigen::Index i = first + 1; i < len; ++i)
+      if (bound[i] > bound[first]) first = i;
+    std::vector<double> terms(K);
+    auto score_one = [&](Eigen::Index i) {
+      for (std::size_t k = 0; k < K; ++k)
+        terms[k] = model.log_weights[k] +
+                   acquisition::log_expected_improvement(mean[k][i], sigma[k][i], incumbent, acq_.ei_jitter);
+      const double a = log_sum_exp(terms);
+      out.offer(start + static_cast<long>(i), w + a, a, p);
+    };
+    score_one(first);
+    for (Eigen::Index i = 0; i < len; ++i)
+      if (i != first && bound[i] >= out.threshold()) score_one(i);
+  }
+
+ private:
+  const std::vector<PriorModel>& models_;
+  const acquisition::PriorChoice& choice_;
+  const acquisition::AcquisitionSpec& acq_;
+  const CandidateMask& offered_;
+  const BlockPosterior& posterior_;
+  std::vector<double> mixture_bound_;
+};
+
+// Model averaging's objective: an arm is a group of the choice's priors (a policy group, or all of
+// them), its score at a candidate log sum_p w_p EI_p / sum_p w_p over the group's priors that know
+// it (or, not normalised, log of the mean of w_p EI_p), run with the offering prior of largest
+// w_p EI_p. Ties go to the lower candidate, as a scan of the candidates would.
+class AveragedAcquisition : public CandidateObjective {
+ public:
+  AveragedAcquisition(const std::vector<PriorModel>& models, const acquisition::PriorChoice& choice,
+                      const acquisition::AcquisitionSpec& acq, const CandidateMask& offered,
+                      const CandidateMask& known, const BlockPosterior& posterior,
+                      std::vector<std::vector<std::size_t>> together, bool normalize)
+      : models_(models), choice_(choice), acq_(acq), offered_(offered), known_(known), posterior_(posterior),
+        together_(std::move(together)), normalize_(normalize) {}
+  int arms() const override { return static_cast<int>(together_.size()); }
+  bool candidate_major() const override { return true; }
+  void score(int g, long start, long len, BlockScores& out) const override {
+    const std::vector<std::size_t>& members = together_[static_cast<std::size_t>(g)];
+    // log(w_p EI_p(i)) for every member and every candidate of the block it knows (-inf elsewhere).
+    Matrix scores = Matrix::Constant(len, static_cast<Eigen::Index>(members.size()), kNegInf);
+    for (std::size_t m = 0; m < members.size(); ++m) {
+      const int p = choice_.priors[members[m]];
+      const auto knows = known_.col(p).segment(start, len);
+      if (!knows.any()) continue;
+      const PriorModel& model = models_[static_cast<std::size_t>(p)];
+      const std::size_t K = model.components.size();
+      std::vector<Eigen::ArrayXd> mean(K), sigma(K);
+      for (std::size_t k = 0; k < K; ++k) {
+        posterior_.predict(p, k, start, len, mean[k], sigma[k]);
+        sigma[k] = sigma[k].sqrt();
+      }
+      const Eigen::ArrayXd log_ei =
+          mixture_log_ei(model, mean, sigma, model.data().best_reward(), acq_.ei_jitter, false);
+      for (long i = 0; i < len; ++i)
+        if (knows[i]) scores(i, static_cast<Eigen::Index>(m)) = choice_.log_weights[members[m]] + log_ei[i];
+    }
+    // Per candidate: log sum_p exp(score) - log sum_p w_p over the knowing priors.
+    for (long i = 0; i < len; ++i) {
+      const long candidate = start + i;
+      int runner = -1;
+      double top = kNegInf, weight_top = kNegInf;
+      for (std::size_t m = 0; m < members.size(); ++m) {
+        const int p = choice_.priors[members[m]];
+        if (!known_(candidate, p)) continue;
+        const double s = scores(i, static_cast<Eigen::Index>(m));
+        top = std::max(top, s);
+        weight_top = std::max(weight_top, choice_.log_weights[members[m]]);
+        if (offered_(candidate, p) && (runner < 0 || s > scores(i, runner))) runner = static_cast<int>(m);
+      }
+      if (runner < 0 || top == kNegInf) continue;
+      double sum = 0, weights = 0, count = 0;
+      for (std::size_t m = 0; m < members.size(); ++m) {
+        if (!known_(candidate, choice_.priors[members[m]])) continue;
+        sum += std::exp(scores(i, static_cast<Eigen::Index>(m)) - top);
+        weights += std::exp(choice_.log_weights[members[m]] - weight_top);
+        count += 1;
+      }
+      const double score =
+          normalize_ ? top + std::log(sum) - weight_top - std::log(weights) : top + std::log(sum / count);
+      const std::size_t chosen = members[static_cast<std::size_t>(runner)];
+      out.offer(candidate, score, scores(i, runner) - choice_.log_weights[chosen], choice_.priors[chosen]);
+    }
+  }
+
+ private:
+  const std::vector<PriorModel>& models_;
+  const acquisition::PriorChoice& choice_;
+  const acquisition::AcquisitionSpec& acq_;
+  const CandidateMask& offered_;
+  const CandidateMask& known_;
+  const BlockPosterior& posterior_;
+  std::vector<std::vector<std::size_t>> together_;  // per arm, its members' positions in the choice
+  bool normalize_;
+};
+
+// The prior combination's objective: one arm, the mixture's log EI, each candidate run with the
+// offering prior of largest policy rank, whose policy variance adds to the mixture's.
+class CombinedAcquisition : public CandidateObjective {
+ public:
+  CombinedAcquisition(const gp::GaussianProcess& gp, const Matrix& Ut, const Vector& mean, const Matrix& features,
+                      const Vector& extra_variance, const Vector& policy_rank, const Vector& policy_variance,
+                      const acquisition::AcquisitionSpec& acq, const CandidateMask& offered)
+      : gp_(gp), Ut_(Ut), mean_(mean), features_(features), extra_variance_(extra_variance),
+        policy_rank_(policy_rank), policy_variance_(policy_variance), acq_(acq), offered_(offered) {}
+  int arms() const override { return 1; }
+  void score(int, long start, long len, BlockScores& out) const override {
+    if (!offered_.middleRows(start, len).any()) return;
+    Eigen::ArrayXd m, v;
+    gp_.predict_rows(Ut_.middleRows(start, len), mean_.segment(start, len), features_.middleRows(start, len), m, v);
+    const double best = gp_.best_reward();
+    for (long k = 0; k < len; ++k) {
+      const long i = start + k;
+      int runner = -1;
+      for (Eigen::Index p = 0; p < offered_.cols(); ++p)
+        if (offered_(i, p) && (runner < 0 || policy_rank_[p] > policy_rank_[runner])) runner = static_cast<int>(p);
+      if (runner < 0) continue;
+      const double sigma = std::sqrt(v[k] + extra_variance_[i] + policy_variance_[runner]);
+      const double a = acquisition::log_expected_improvement(m[k], sigma, best, acq_.ei_jitter);
+      out.offer(i, a, a, runner);
+    }
+  }
+
+ private:
+  const gp::GaussianProcess& gp_;
+  const Matrix& Ut_;
+  const Vector &mean_;
+  const Matrix& features_;
+  const Vector &extra_variance_, &policy_rank_, &policy_variance_;
+  const acquisition::AcquisitionSpec& acq_;
+  const CandidateMask& offered_;
+};
+
 }  // namespace
 
 CandidateSearch::CandidateSearch(Matrix U, Matrix prior_values, CandidateMask known)
@@ -161,6 +345,51 @@ SearchResult CandidateSearch::maximize(const std::vector<const gp::GaussianProce
   return maximize(single_models(gps), choice, acq, offered, threads);
 }
 
+void BlockScores::offer(long candidate, double score, double acquisition, int prior) {
+  const Best b{score, acquisition, arm_, prior, candidate};
+  if (beats(b, *best_, candidate_major_)) *best_ = b;
+  raise_to(*threshold_, best_->score);
+}
+
+std::vector<int> CandidateObjective::order() const {
+  std::vector<int> order(static_cast<std::size_t>(arms()));
+  for (std::size_t a = 0; a < order.size(); ++a) order[a] = static_cast<int>(a);
+  return order;
+}
+
+SearchResult CandidateSearch::maximize(const CandidateObjective& objective, int threads) const {
+  const int arms = objective.arms();
+  const std::vector<int> order = objective.order();
+  require(static_cast<int>(order.size()) == arms, "candidate search: the objective's order is not one of its arms");
+  const bool candidate_major = objective.candidate_major();
+  const long N = size();
+  const long blocks = (N + kBlock - 1) / kBlock;
+  constexpr long kNone = std::numeric_limits<long>::max();
+  std::vector<BlockScores::Best> local(static_cast<std::size_t>(arms) * static_cast<std::size_t>(blocks),
+                                       BlockScores::Best{kNegInf, kNegInf, 0, -1, kNone});
+  std::atomic<double> threshold(kNegInf);
+  parallel_for(local.size(), threads, [&](std::size_t task) {
+    check_stop();
+    const int arm = order[task / static_cast<std::size_t>(blocks)];
+    const long start = static_cast<long>(task % static_cast<std::size_t>(blocks)) * kBlock;
+    BlockScores::Best& best = local[task];
+    best.arm = arm;
+    if (objective.bound(arm) < threshold.load(std::memory_order_relaxed)) return;
+    BlockScores out(&threshold, &best, arm, candidate_major);
+    objective.score(arm, start, std::min(kBlock, N - start), out);
+  });
+  BlockScores::Best overall{kNegInf, kNegInf, std::numeric_limits<int>::max(), -1, kNone};
+  for (const BlockScores::Best& b : local)
+    if (b.candidate != kNone && beats(b, overall, candidate_major)) overall = b;  // skip empty blocks
+  SearchResult r;
+  if (overall.candidate == kNone) return r;  // nothing scored
+  r.prior = overall.prior;
+  r.candidate = overall.candidate;
+  r.score = overall.score;
+  r.acquisition = overall.acquisition;
+  return r;
+}
+
 SearchResult CandidateSearch::maximize(const std::vector<PriorModel>& models, const acquisition::PriorChoice& choice,
                                        const acquisition::AcquisitionSpec& acq, const CandidateMask& offered,
                                        int threads) const {
@@ -189,88 +418,8 @@ SearchResult CandidateSearch::maximize(const std::vector<PriorModel>& models, co
     }
     mixture_bound[c] = log_sum_exp(terms);
   }
-  const long N = size();
-  const long blocks = (N + kBlock - 1) / kBlock;
-  // Likeliest priors first: the pruning threshold then rises early.
-  std::vector<int> order(positions);
-  for (int c = 0; c < positions; ++c) order[c] = c;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return choice.log_weights[a] > choice.log_weights[b]; });
-  std::vector<Best> local(static_cast<std::size_t>(positions * blocks));
-  std::atomic<double> threshold(kNegInf);
   const BlockPosterior posterior(grid_, Ut_, prior_values_, models, choice.priors);
-
-  parallel_for(local.size(), threads, [&](std::size_t task) {
-    const int c = order[task / static_cast<std::size_t>(blocks)];
-    const long start = static_cast<long>(task % static_cast<std::size_t>(blocks)) * kBlock;
-    const long len = std::min(kBlock, N - start);
-    const int p = choice.priors[c];
-    const PriorModel& model = models[static_cast<std::size_t>(p)];
-    const std::size_t K = model.components.size();
-    const double w = choice.log_weights[c];
-    Best& best = local[task];
-    best.position = c;
-    if (acq.kind == acquisition::AcquisitionKind::kEi && w + mixture_bound[c] < threshold.load(std::memory_order_relaxed))
-      return;
-    const auto offers = offered.col(p).segment(start, len);
-    if (!offers.any()) return;
-
-    // Per component: the posterior (sigma holds the variance until its square root is taken in place).
-    std::vector<Eigen::ArrayXd> mean(K), sigma(K);
-    for (std::size_t k = 0; k < K; ++k) {
-      posterior.predict(p, k, start, len, mean[k], sigma[k]);
-      sigma[k] = sigma[k].sqrt();
-    }
-
-    if (acq.kind == acquisition::AcquisitionKind::kUcb) {
-      const Eigen::ArrayXd ucb = offers.select(mean[0] + acq.ucb_kappa * sigma[0], kNegInf);
-      Eigen::Index i = 0;
-      while (!offers[i]) ++i;
-      for (Eigen::Index j = i + 1; j < len; ++j)
-        if (offers[j] && ucb[j] > ucb[i]) i = j;  // the first maximum
-      best = {w + ucb[i], ucb[i], c, start + static_cast<long>(i)};
-      return;
-    }
-    const double incumbent = model.data().best_reward();
-    Eigen::ArrayXd bound = mixture_log_ei(model, mean, sigma, incumbent, acq.ei_jitter, true) + w;
-    // A relative margin covers rounding: the bound is tight in the far tail, and it is computed
-    // differently from the exact value. A candidate not offered gets NaN, which no test passes.
-    bound += 1e-9 * (1.0 + bound.abs());
-    for (Eigen::Index i = 0; i < len; ++i)  // a plain loop: Eigen 3.4 does not vectorise select
-      bound[i] = offers[i] ? bound[i] : std::numeric_limits<double>::quiet_NaN();
-    // Start from the block's most promising offered candidate so pruning bites at once.
-    Eigen::Index first = 0;
-    while (!offers[first]) ++first;
-    for (Eigen::Index i = first + 1; i < len; ++i)
-      if (bound[i] > bound[first]) first = i;
-    std::vector<double> terms(K);
-    auto score_one = [&](Eigen::Index i) {
-      for (std::size_t k = 0; k < K; ++k)
-        terms[k] = model.log_weights[k] +
-                   acquisition::log_expected_improvement(mean[k][i], sigma[k][i], incumbent, acq.ei_jitter);
-      const double a = log_sum_exp(terms);
-      Best b{w + a, a, c, start + static_cast<long>(i)};
-      if (b.beats(best)) best = b;
-    };
-    score_one(first);
-    raise_to(threshold, best.score);
-    for (Eigen::Index i = 0; i < len; ++i) {
-      if (i == first || !(bound[i] >= threshold.load(std::memory_order_relaxed))) continue;
-      score_one(i);
-      raise_to(threshold, best.score);
-    }
-  });
-
-  Best overall;
-  for (const Best& b : local)
-    if (b.candidate != std::numeric_limits<long>::max() && b.beats(overall)) overall = b;  // skip empty blocks
-  SearchResult r;
-  if (overall.candidate == std::numeric_limits<long>::max()) return r;  // nothing offered
-  r.prior = choice.priors[overall.position];
-  r.candidate = overall.candidate;
-  r.score = overall.score;
-  r.acquisition = overall.acquisition;
-  return r;
+  return maximize(WeightedAcquisition(models, choice, acq, offered, posterior, std::move(mixture_bound)), threads);
 }
 
 SearchResult CandidateSearch::maximize_average(const std::vector<const gp::GaussianProcess*>& gps,
@@ -289,7 +438,6 @@ SearchResult CandidateSearch::maximize_average(const std::vector<PriorModel>& mo
   require(!choice.priors.empty(), "candidate search: no prior to search");
   require(offered.rows() == known_.rows() && offered.cols() == known_.cols(),
           "candidate search: the mask of offered candidates must be candidates x priors");
-  const long N = size();
   const auto P = choice.priors.size();
   require(policy_groups.empty() || policy_groups.size() == models.size(),
           "candidate search: one policy group per prior is needed");
@@ -299,31 +447,6 @@ SearchResult CandidateSearch::maximize_average(const std::vector<PriorModel>& mo
     require(!m.components.empty() && m.components.size() == m.log_weights.size(),
             "candidate search: a prior's model needs one log weight per component");
   }
-  // log(w_p EI_p(i)) for every prior of the choice and every candidate it knows (-inf elsewhere).
-  Matrix scores = Matrix::Constant(N, static_cast<Eigen::Index>(P), kNegInf);
-  const BlockPosterior posterior(grid_, Ut_, prior_values_, models, choice.priors);
-  parallel_for(P, threads, [&](std::size_t c) {
-    const int p = choice.priors[c];
-    const PriorModel& model = models[static_cast<std::size_t>(p)];
-    const std::size_t K = model.components.size();
-    const double best = model.data().best_reward();
-    for (long start = 0; start < N; start += kBlock) {
-      check_stop();
-      const long len = std::min(kBlock, N - start);
-      const auto knows = known_.col(p).segment(start, len);
-      if (!knows.any()) continue;
-      std::vector<Eigen::ArrayXd> mean(K), sigma(K);
-      for (std::size_t k = 0; k < K; ++k) {
-        posterior.predict(p, k, start, len, mean[k], sigma[k]);
-        sigma[k] = sigma[k].sqrt();
-      }
-      const Eigen::ArrayXd log_ei = mixture_log_ei(model, mean, sigma, best, acq.ei_jitter, false);
-      for (long i = 0; i < len; ++i) {
-        if (!knows[i]) continue;
-        scores(start + i, static_cast<Eigen::Index>(c)) = choice.log_weights[c] + log_ei[i];
-      }
-    }
-  });
   // The priors averaged together: those of one policy group (they predict the same policy at a
   // candidate), or every prior of the choice without groups. Groups in the order they first appear.
   std::vector<std::vector<std::size_t>> together;
@@ -343,43 +466,9 @@ SearchResult CandidateSearch::maximize_average(const std::vector<PriorModel>& mo
       }
     }
   }
-  // Per candidate and group, in a fixed order: log sum_p exp(score) - log sum_p w_p over the
-  // knowing priors.
-  SearchResult r;
-  double best_score = kNegInf;
-  for (long i = 0; i < N; ++i) {
-    for (const std::vector<std::size_t>& members : together) {
-      int runner = -1;
-      double top = kNegInf, weight_top = kNegInf;
-      for (std::size_t c : members) {
-        const int p = choice.priors[c];
-        if (!known_(i, p)) continue;
-        top = std::max(top, scores(i, static_cast<Eigen::Index>(c)));
-        weight_top = std::max(weight_top, choice.log_weights[c]);
-        if (offered(i, p) &&
-            (runner < 0 || scores(i, static_cast<Eigen::Index>(c)) > scores(i, static_cast<Eigen::Index>(runner))))
-          runner = static_cast<int>(c);
-      }
-      if (runner < 0 || top == kNegInf) continue;
-      double sum = 0, weights = 0, count = 0;
-      for (std::size_t c : members) {
-        if (!known_(i, choice.priors[c])) continue;
-        sum += std::exp(scores(i, static_cast<Eigen::Index>(c)) - top);
-        weights += std::exp(choice.log_weights[c] - weight_top);
-        count += 1;
-      }
-      const double score =
-          normalize ? top + std::log(sum) - weight_top - std::log(weights) : top + std::log(sum / count);
-      if (score > best_score || r.candidate < 0) {
-        best_score = score;
-        r.candidate = i;
-        r.prior = choice.priors[static_cast<std::size_t>(runner)];
-        r.score = score;
-        r.acquisition = scores(i, runner) - choice.log_weights[static_cast<std::size_t>(runner)];
-      }
-    }
-  }
-  return r;
+  const BlockPosterior posterior(grid_, Ut_, prior_values_, models, choice.priors);
+  return maximize(AveragedAcquisition(models, choice, acq, offered, known_, posterior, std::move(together), normalize),
+                  threads);
 }
 
 SearchResult CandidateSearch::maximize_combined(const gp::GaussianProcess& gp, const Vector& mean,
@@ -396,39 +485,9 @@ SearchResult CandidateSearch::maximize_combined(const gp::GaussianProcess& gp, c
           "candidate search: the combination needs a rank and a variance per prior");
   require(offered.rows() == known_.rows() && offered.cols() == P,
           "candidate search: the mask of offered candidates must be candidates x priors");
-  struct Pick {
-    double log_ei = kNegInf;
-    long candidate = -1;
-    int prior = -1;
-  };
-  const long blocks = (N + kBlock - 1) / kBlock;
-  std::vector<Pick> local(static_cast<std::size_t>(blocks));
-  const double best = gp.best_reward();
-  parallel_for(local.size(), threads, [&](std::size_t b) {
-    const long start = static_cast<long>(b) * kBlock, len = std::min(kBlock, N - start);
-    if (!offered.middleRows(start, len).any()) return;
-    Eigen::ArrayXd m, v;
-    gp.predict_rows(Ut_.middleRows(start, len), mean.segment(start, len), features.middleRows(start, len), m, v);
-    for (long k = 0; k < len; ++k) {
-      const long i = start + k;
-      int runner = -1;
-      for (Eigen::Index p = 0; p < P; ++p)
-        if (offered(i, p) && (runner < 0 || policy_rank[p] > policy_rank[runner])) runner = static_cast<int>(p);
-      if (runner < 0) continue;
-      const double sigma = std::sqrt(v[k] + extra_variance[i] + policy_variance[runner]);
-      const double a = acquisition::log_expected_improvement(m[k], sigma, best, acq.ei_jitter);
-      if (local[b].candidate < 0 || a > local[b].log_ei) local[b] = {a, i, runner};
-    }
-  });
-  Pick overall;
-  for (const Pick& p : local)  // blocks in candidate order: the first maximum wins ties
-    if (p.candidate >= 0 && (overall.candidate < 0 || p.log_ei > overall.log_ei)) overall = p;
-  SearchResult r;
-  if (overall.candidate < 0) return r;
-  r.candidate = overall.candidate;
-  r.prior = overall.prior;
-  r.score = r.acquisition = overall.log_ei;
-  return r;
+  return maximize(CombinedAcquisition(gp, Ut_, mean, features, extra_variance, policy_rank, policy_variance, acq,
+                                      offered),
+                  threads);
 }
 
 }  // namespace mlei::search

@@ -14,6 +14,11 @@
 //
 // Each prior searches only the candidates it offers (a mask): a map offers the cells it fills,
 // and a candidate already evaluated with a prior is withdrawn from it (bo::RepeatRule).
+//
+// The search itself takes any objective (CandidateObjective: a score per (arm, candidate), a block
+// at a time); MLEI's weighted acquisition, model averaging and the prior combination are three.
+#include <atomic>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -30,6 +35,53 @@ namespace mlei::search {
 /// offered(i, p): prior p may propose candidate i.
 using CandidateMask = Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>;
 
+/// Where an objective puts the scores of one block of candidates (CandidateObjective::score).
+class BlockScores {
+ public:
+  /// The best score found so far by any block: a candidate the objective can show to score below
+  /// it need not be offered.
+  double threshold() const { return threshold_->load(std::memory_order_relaxed); }
+  /// One scored candidate: its score, its acquisition (the score without the arm's weight) and the
+  /// prior whose policy it runs.
+  void offer(long candidate, double score, double acquisition, int prior);
+
+  /// A block's best so far (kept by the search).
+  struct Best {
+    double score, acquisition;
+    int arm, prior;
+    long candidate;
+  };
+
+ private:
+  friend class CandidateSearch;
+  BlockScores(std::atomic<double>* threshold, Best* best, int arm, bool candidate_major)
+      : threshold_(threshold), best_(best), arm_(arm), candidate_major_(candidate_major) {}
+  std::atomic<double>* threshold_;
+  Best* best_;
+  int arm_;
+  bool candidate_major_;
+};
+
+/// What the exhaustive search maximises: a score for each (arm, candidate) pair, computed a block
+/// of consecutive candidates at a time, the blocks in parallel. An arm is what competes at a
+/// candidate: one prior (MLEI), a group of priors (model averaging), one mixture (the prior
+/// combination). Ties go to the earlier arm, then to the lower candidate; with candidate_major(),
+/// to the lower candidate, then to the earlier arm.
+class CandidateObjective {
+ public:
+  virtual ~CandidateObjective() = default;
+  virtual int arms() const = 0;
+  /// An upper bound of arm a's scores (+infinity: none known). An arm whose bound is below the best
+  /// score found so far is skipped.
+  virtual double bound(int /*arm*/) const { return std::numeric_limits<double>::infinity(); }
+  /// The order the arms are searched in, a permutation of 0..arms()-1: the most promising first
+  /// makes the threshold rise early. The result does not depend on it.
+  virtual std::vector<int> order() const;
+  virtual bool candidate_major() const { return false; }
+  /// Scores arm a at the candidates [start, start + len) into `out`.
+  virtual void score(int arm, long start, long len, BlockScores& out) const = 0;
+};
+
 class CandidateSearch {
  public:
   /// U: d x N candidates in the unit cube; prior_values: N x P, the value of prior p at candidate
@@ -43,6 +95,9 @@ class CandidateSearch {
   const CandidateMask& known() const { return known_; }
   /// Whether the candidates lie on a tensor grid, whose tables then give the cross-covariances.
   bool on_grid() const { return grid_.has_value(); }
+
+  /// The best (arm, candidate) of any objective; the result's candidate is -1 when it scored none.
+  SearchResult maximize(const CandidateObjective& objective, int threads) const;
 
   /// gps[p] is the GP of prior p (all holding the same observations); `offered` (N x P, within
   /// known()) says which candidates each prior may propose now. The result's candidate is -1 when
