@@ -1,17 +1,15 @@
 #include "mlei/acquisition/acquisition.hpp"
 
 #include "mlei/acquisition/expected_improvement.hpp"
+#include "mlei/core/enum_names.hpp"
 #include "mlei/core/error.hpp"
 
 namespace mlei::acquisition {
 
-AcquisitionKind parse_acquisition(const std::string& name) {
-  if (name == "ei") return AcquisitionKind::kEi;
-  if (name == "ucb") return AcquisitionKind::kUcb;
-  throw InputError("unknown acquisition '" + name + "' (expected ei or ucb)");
-}
+constexpr NameTable<AcquisitionKind, 2> kKinds{{{AcquisitionKind::kEi, "ei"}, {AcquisitionKind::kUcb, "ucb"}}};
 
-std::string to_string(AcquisitionKind kind) { return kind == AcquisitionKind::kEi ? "ei" : "ucb"; }
+AcquisitionKind parse_acquisition(const std::string& name) { return parse_name(kKinds, name, "acquisition"); }
+std::string to_string(AcquisitionKind kind) { return name_of(kKinds, kind); }
 
 double acquisition_value(const AcquisitionSpec& spec, double mean, double sigma, double best) {
   return spec.kind == AcquisitionKind::kUcb ? upper_confidence_bound(mean, sigma, spec.ucb_kappa)

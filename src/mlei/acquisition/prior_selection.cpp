@@ -4,17 +4,15 @@
 #include <cmath>
 #include <map>
 
+#include "mlei/core/enum_names.hpp"
 #include "mlei/core/error.hpp"
 
 namespace mlei::acquisition {
 
-GroupPooling parse_group_pooling(const std::string& name) {
-  if (name == "sum") return GroupPooling::kSum;
-  if (name == "mean") return GroupPooling::kMean;
-  throw InputError("unknown group pooling '" + name + "' (expected sum or mean)");
-}
+constexpr NameTable<GroupPooling, 2> kPoolings{{{GroupPooling::kSum, "sum"}, {GroupPooling::kMean, "mean"}}};
 
-std::string to_string(GroupPooling pooling) { return pooling == GroupPooling::kSum ? "sum" : "mean"; }
+GroupPooling parse_group_pooling(const std::string& name) { return parse_name(kPoolings, name, "group pooling"); }
+std::string to_string(GroupPooling pooling) { return name_of(kPoolings, pooling); }
 
 std::vector<double> pool_log_likelihoods(const std::vector<double>& log_likelihoods, const std::vector<int>& groups,
                                          GroupPooling pooling) {

@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "mlei/core/enum_names.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/core/parallel.hpp"
 #include "mlei/core/random.hpp"
@@ -27,40 +28,19 @@ double known_spread(const Matrix& values, const search::CandidateMask& known, Ei
 }
 }  // namespace
 
-RepeatRule parse_repeat_rule(const std::string& name) {
-  if (name == "pair") return RepeatRule::kNewPair;
-  if (name == "candidate") return RepeatRule::kNewCandidate;
-  if (name == "allow") return RepeatRule::kAllow;
-  throw InputError("unknown repeat rule '" + name + "' (expected pair, candidate or allow)");
-}
+constexpr NameTable<RepeatRule, 3> kRepeatRules{
+    {{RepeatRule::kNewPair, "pair"}, {RepeatRule::kNewCandidate, "candidate"}, {RepeatRule::kAllow, "allow"}}};
+constexpr NameTable<SignalScale, 2> kSignalScales{
+    {{SignalScale::kAbsolute, "absolute"}, {SignalScale::kPriorSpread, "prior-spread"}}};
+constexpr NameTable<RewardUnit, 2> kRewardUnits{
+    {{RewardUnit::kAbsolute, "absolute"}, {RewardUnit::kPriorSpread, "prior-spread"}}};
 
-std::string to_string(RepeatRule rule) {
-  switch (rule) {
-    case RepeatRule::kNewPair:
-      return "pair";
-    case RepeatRule::kNewCandidate:
-      return "candidate";
-    case RepeatRule::kAllow:
-      return "allow";
-  }
-  return "?";
-}
-
-SignalScale parse_signal_scale(const std::string& name) {
-  if (name == "absolute") return SignalScale::kAbsolute;
-  if (name == "prior-spread") return SignalScale::kPriorSpread;
-  throw InputError("unknown signal scale '" + name + "' (expected absolute or prior-spread)");
-}
-
-std::string to_string(SignalScale scale) { return scale == SignalScale::kAbsolute ? "absolute" : "prior-spread"; }
-
-RewardUnit parse_reward_unit(const std::string& name) {
-  if (name == "absolute") return RewardUnit::kAbsolute;
-  if (name == "prior-spread") return RewardUnit::kPriorSpread;
-  throw InputError("unknown reward unit '" + name + "' (expected absolute or prior-spread)");
-}
-
-std::string to_string(RewardUnit unit) { return unit == RewardUnit::kAbsolute ? "absolute" : "prior-spread"; }
+RepeatRule parse_repeat_rule(const std::string& name) { return parse_name(kRepeatRules, name, "repeat rule"); }
+std::string to_string(RepeatRule rule) { return name_of(kRepeatRules, rule); }
+SignalScale parse_signal_scale(const std::string& name) { return parse_name(kSignalScales, name, "signal scale"); }
+std::string to_string(SignalScale scale) { return name_of(kSignalScales, scale); }
+RewardUnit parse_reward_unit(const std::string& name) { return parse_name(kRewardUnits, name, "reward unit"); }
+std::string to_string(RewardUnit unit) { return name_of(kRewardUnits, unit); }
 
 void Options::validate(int num_priors) const {
   require(num_priors > 0, "BO: at least one prior is needed (use a zero prior for plain BO)");

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "mlei/core/enum_names.hpp"
 #include "mlei/core/error.hpp"
 
 namespace mlei::gp {
@@ -19,15 +20,13 @@ constexpr double kSqrt5 = 2.23606797749978969640917366873;
 constexpr double kMaxExponent = 230.0;
 }  // namespace
 
-KernelType parse_kernel_type(const std::string& name) {
-  if (name == "se" || name == "squared-exponential") return KernelType::kSquaredExponentialArd;
-  if (name == "matern52" || name == "matern-5/2") return KernelType::kMatern52Ard;
-  throw InputError("unknown kernel '" + name + "' (expected se or matern52)");
-}
+constexpr NameTable<KernelType, 4> kKernels{{{KernelType::kSquaredExponentialArd, "se"},
+                                             {KernelType::kSquaredExponentialArd, "squared-exponential"},
+                                             {KernelType::kMatern52Ard, "matern52"},
+                                             {KernelType::kMatern52Ard, "matern-5/2"}}};
 
-std::string to_string(KernelType type) {
-  return type == KernelType::kSquaredExponentialArd ? "se" : "matern52";
-}
+KernelType parse_kernel_type(const std::string& name) { return parse_name(kKernels, name, "kernel"); }
+std::string to_string(KernelType type) { return name_of(kKernels, type); }
 
 Kernel::Kernel(KernelType type, int dim) : type_(type), dim_(dim), log_params_(Vector::Zero(dim + 1)) {
   require(dim > 0, "kernel: dimension must be at least 1");

@@ -3,17 +3,15 @@
 #include <limits>
 #include <map>
 
+#include "mlei/core/enum_names.hpp"
 #include "mlei/core/error.hpp"
 
 namespace mlei::selection {
 
-FirstTrial parse_first_trial(const std::string& name) {
-  if (name == "best") return FirstTrial::kBest;
-  if (name == "mean") return FirstTrial::kMean;
-  throw InputError("unknown first trial '" + name + "' (expected best or mean)");
-}
+constexpr NameTable<FirstTrial, 2> kFirstTrials{{{FirstTrial::kBest, "best"}, {FirstTrial::kMean, "mean"}}};
 
-std::string to_string(FirstTrial rule) { return rule == FirstTrial::kBest ? "best" : "mean"; }
+FirstTrial parse_first_trial(const std::string& name) { return parse_name(kFirstTrials, name, "first trial"); }
+std::string to_string(FirstTrial rule) { return name_of(kFirstTrials, rule); }
 
 void Strategy::check(int, const acquisition::AcquisitionSpec&, bool) const {}
 void Strategy::prepare(const Problem&) {}
