@@ -543,7 +543,7 @@ TEST(Optimizer, CombinationIsOneBasisFunctionGpOverThePriors) {
       gp::GaussianProcess::with_basis(combine->model().kernel(), o.noise_variance, Vector{{0.25, 0.25, 0.09}});
   by_hand.add(cells.col(2), 1.5, 2.5, 0.25, Vector{{4.0, 1.0, 1.0}});               // a's own spread
   by_hand.add(cells.col(0), 2.5, 1.5, (0.25 + 0.04) / 2, Vector{{0.0, 3.0, 1.0}});  // the mean spread
-  combine = dynamic_cast<const selection::Combine*>(&opt.strategy());  // tell() replaced the rule's state
+  EXPECT_EQ(combine, dynamic_cast<const selection::Combine*>(&opt.strategy()));  // the same rule, updated
   EXPECT_NEAR(combine->model().log_likelihood(), by_hand.log_likelihood(), 1e-12);
   const Vector weights = combine->weights();
   ASSERT_EQ(weights.size(), 3);

@@ -339,7 +339,7 @@ Suggestion Optimizer::ask() {
     // after them throws (a prior's exception in the search, Ctrl-C from Python: Interrupted), so
     // that a failed ask leaves the optimiser exactly as it was.
     std::vector<gp::GaussianProcess> gps = gps_;
-    selection::StrategyPtr strategy = strategy_->clone();
+    selection::StrategyPtr strategy = strategy_;
     std::vector<std::vector<double>> gap_log_weights = gap_log_weights_;
     const bool fitted = fitted_;
     try {
@@ -442,9 +442,14 @@ void Optimizer::tell(const Vector& x, double reward, const std::vector<double>& 
   observed.reward = reward / unit_;
   observed.asked_prior = asked ? pending_->prior : -1;
   observed.all_predicted = std::none_of(predictions.begin(), predictions.end(), [](double v) { return std::isnan(v); });
-  selection::StrategyPtr strategy = strategy_->clone();
-  strategy->observe(problem(), observed);
-  strategy_.swap(strategy);
+  // The rule takes it in place (a reference to it stays valid), and is put back if it throws.
+  selection::StrategyPtr before = strategy_;
+  try {
+    strategy_->observe(problem(), observed);
+  } catch (...) {
+    strategy_.swap(before);
+    throw;
+  }
   gps_.swap(updated);
   if (asked) withdraw(*pending_);
 

@@ -196,7 +196,9 @@ class Optimizer {
   const gp::GaussianProcess& model(int p, int k) const;
   /// log p(delta_k | data) of prior p's group at the last ask() (the hyper-prior before any).
   const std::vector<double>& gap_log_weights(int p) const { return gap_log_weights_.at(static_cast<std::size_t>(p)); }
-  /// The prior-selection rule (e.g. dynamic_cast to selection::Combine for the mixture's weights).
+  /// The prior-selection rule (e.g. dynamic_cast to selection::Combine for the mixture's weights),
+  /// with the state of the last ask() or tell(); the reference stays valid while the optimiser lives
+  /// (a failed ask or tell, which restores the rule, excepted).
   const selection::Strategy& strategy() const { return *strategy_; }
   /// What one unit of the models is in rewards (1 with RewardUnit::kAbsolute).
   double reward_unit() const { return unit_; }

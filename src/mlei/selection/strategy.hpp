@@ -114,8 +114,8 @@ class Strategy {
   virtual void prepare(const Problem& problem);
   /// With the optimiser's fit of its models, before a step.
   virtual void fit(const Problem& problem);
-  /// Every observation, after the optimiser's models took it. All or nothing: the optimiser calls it
-  /// on a clone and keeps the clone only if nothing threw.
+  /// Every observation, after the optimiser's models took it. All or nothing: the optimiser keeps a
+  /// clone from before the call and puts it back if the call throws.
   virtual void observe(const Problem& problem, const Observation& observation);
   /// The first trial on a finite candidate set, with no observation: the (prior, candidate) it runs
   /// and, as `acquisition`, the value it expects there in the models' unit; `offered` as in Step.
