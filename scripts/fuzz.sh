@@ -26,7 +26,7 @@ build() {
 }
 build fuzz_map_readers fuzz/fuzz_map_readers.cpp src/mlei/io/text_numbers.cpp src/mlei/qd/archive_codec.cpp \
   src/mlei/io/map_text.cpp src/mlei/io/sferes_archive.cpp src/mlei/io/map_file.cpp src/mlei/qd/grid_archive.cpp \
-  src/mlei/core/grid.cpp src/mlei/core/atomic_file.cpp src/mlei/io/pyribs_csv.cpp src/mlei/io/archive_import.cpp
+  src/mlei/core/cell_layout.cpp src/mlei/core/atomic_file.cpp src/mlei/io/pyribs_csv.cpp src/mlei/io/archive_import.cpp
 build fuzz_session_requests fuzz/fuzz_session_requests.cpp src/mlei/session/request.cpp
 
 # Seeds: a 2-D map in the text format, the same in Sferes form, and a binary one built here with
