@@ -2,24 +2,18 @@
 
 #include <cmath>
 
+#include "line_archive.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/experiments/map_shrinkage.hpp"
 #include "mlei/qd/map_priors.hpp"
 
 using namespace mlei;
 
-namespace {
-// A 1-D grid of 4 cells (floor binning: centres 0.125, 0.375, 0.625, 0.875).
-qd::GridArchive archive(std::initializer_list<std::pair<double, double>> elites) {
-  qd::GridArchive a(CellLayout::uniform(1, 4), 1);
-  for (auto [x, reward] : elites) a.insert(Vector::Constant(1, x), reward, Vector::Constant(1, 0.5));
-  return a;
-}
-}  // namespace
+using mlei::test::line_archive;
 
 TEST(MapShrinkage, TowardTheCellMean) {
-  const qd::GridArchive a = archive({{0.1, 2.0}, {0.9, -1.0}}), b = archive({{0.1, 1.0}, {0.4, 5.0}, {0.9, 0.0}}),
-                        c = archive({{0.1, 3.0}, {0.6, 9.0}});
+  const qd::GridArchive a = line_archive({{0.1, 2.0}, {0.9, -1.0}}), b = line_archive({{0.1, 1.0}, {0.4, 5.0}, {0.9, 0.0}}),
+                        c = line_archive({{0.1, 3.0}, {0.6, 9.0}});
   const std::vector<qd::GridArchive> half = experiments::shrink_to_cell_mean({&a, &b, &c}, 0.5);
   ASSERT_EQ(half.size(), 3u);
   // Cell 0: mean 2 of {2, 1, 3}; cell 3: mean -0.5 of {-1, 0}; cells 1 and 2 have one map each.

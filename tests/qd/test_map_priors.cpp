@@ -3,22 +3,16 @@
 #include <cmath>
 
 #include "mlei/bo/optimizer.hpp"
+#include "line_archive.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/qd/map_priors.hpp"
 
 using namespace mlei;
 
-namespace {
-// A 1-D grid of 4 cells (floor binning: centres 0.125, 0.375, 0.625, 0.875).
-qd::GridArchive archive(std::initializer_list<std::pair<double, double>> elites) {
-  qd::GridArchive a(CellLayout::uniform(1, 4), 1);
-  for (auto [x, reward] : elites) a.insert(Vector::Constant(1, x), reward, Vector::Constant(1, 0.5));
-  return a;
-}
-}  // namespace
+using mlei::test::line_archive;
 
 TEST(MapPriors, AnArchivesPriorHoldsItsRewardsAndImputesTheRest) {
-  const qd::GridArchive a = archive({{0.1, 2.0}, {0.9, -1.0}});
+  const qd::GridArchive a = line_archive({{0.1, 2.0}, {0.9, -1.0}});
   const prior::PriorPtr p = qd::archive_prior(a, "a");
   EXPECT_EQ(p->name(), "a");
   EXPECT_EQ((*p)(Vector::Constant(1, 0.125)), 2.0);
@@ -32,7 +26,7 @@ TEST(MapPriors, AnArchivesPriorHoldsItsRewardsAndImputesTheRest) {
 }
 
 TEST(MapPriors, CellsFilledInAllOrAnyAndTheirCentres) {
-  const qd::GridArchive a = archive({{0.1, 1.0}, {0.4, 1.0}}), b = archive({{0.4, 1.0}, {0.9, 1.0}});
+  const qd::GridArchive a = line_archive({{0.1, 1.0}, {0.4, 1.0}}), b = line_archive({{0.4, 1.0}, {0.9, 1.0}});
   EXPECT_EQ(qd::filled_cells({&a, &b}, qd::CellsFilled::kInAll), (std::vector<std::size_t>{1}));
   EXPECT_EQ(qd::filled_cells({&a, &b}, qd::CellsFilled::kInAny), (std::vector<std::size_t>{0, 1, 3}));
   const Matrix centres = qd::cell_centers(a.shape(), {0, 3});
@@ -48,13 +42,13 @@ TEST(MapPriors, CellsFilledInAllOrAnyAndTheirCentres) {
 // The within-cell spread, by hand: a and b share cells 0 (2 vs 1) and 3 (-1 vs 0), a and c share
 // cell 0 (2 vs 3), b and c cell 0 (1 vs 3): differences 1, -1, -1, -2, so sqrt((1+1+1+4) / (2 x 4)).
 TEST(MapPriors, WithinCellSpreadOfIndependentMaps) {
-  const qd::GridArchive a = archive({{0.1, 2.0}, {0.9, -1.0}}), b = archive({{0.1, 1.0}, {0.4, 5.0}, {0.9, 0.0}}),
-                        c = archive({{0.1, 3.0}, {0.6, 9.0}});
+  const qd::GridArchive a = line_archive({{0.1, 2.0}, {0.9, -1.0}}), b = line_archive({{0.1, 1.0}, {0.4, 5.0}, {0.9, 0.0}}),
+                        c = line_archive({{0.1, 3.0}, {0.6, 9.0}});
   EXPECT_DOUBLE_EQ(qd::within_cell_spread({&a, &b, &c}), std::sqrt(7.0 / 8.0));
   EXPECT_DOUBLE_EQ(qd::within_cell_spread({&a, &a}), 0.0);  // the same map twice: no spread
   // No two maps to compare, or none sharing a cell, or different grids: refused.
   EXPECT_THROW(qd::within_cell_spread({&a}), InputError);
-  const qd::GridArchive d = archive({{0.4, 1.0}});
+  const qd::GridArchive d = line_archive({{0.4, 1.0}});
   EXPECT_THROW(qd::within_cell_spread({&a, &d}), InputError);
   qd::GridArchive e(CellLayout::uniform(1, 5), 1);
   e.insert(Vector::Constant(1, 0.1), 1.0, Vector::Constant(1, 0.5));

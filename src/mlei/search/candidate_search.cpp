@@ -84,6 +84,17 @@ class BlockPosterior {
     }
   }
 
+  /// Every component's mean and standard deviation (not variance) at those candidates.
+  void predict_all(int p, std::size_t components, long start, long len, std::vector<Eigen::ArrayXd>& mean,
+                   std::vector<Eigen::ArrayXd>& sigma) const {
+    mean.resize(components);
+    sigma.resize(components);
+    for (std::size_t k = 0; k < components; ++k) {
+      predict(p, k, start, len, mean[k], sigma[k]);
+      sigma[k] = sigma[k].sqrt();
+    }
+  }
+
  private:
   const Matrix& Ut_;
   const Matrix& prior_values_;
@@ -139,8 +150,7 @@ class WeightedAcquisition : public CandidateObjective {
   }
   // Likeliest priors first: the pruning threshold then rises early.
   std::vector<int> order() const override {
-    std::vector<int> order(choice_.priors.size());
-    for (std::size_t c = 0; c < order.size(); ++c) order[c] = static_cast<int>(c);
+    std::vector<int> order = CandidateObjective::order();
     std::stable_sort(order.begin(), order.end(),
                      [&](int a, int b) { return choice_.log_weights[a] > choice_.log_weights[b]; });
     return order;
@@ -152,12 +162,8 @@ class WeightedAcquisition : public CandidateObjective {
     const double w = choice_.log_weights[c];
     const auto offers = offered_.col(p).segment(start, len);
     if (!offers.any()) return;
-    // Per component: the posterior (sigma holds the variance until its square root is taken in place).
-    std::vector<Eigen::ArrayXd> mean(K), sigma(K);
-    for (std::size_t k = 0; k < K; ++k) {
-      posterior_.predict(p, k, start, len, mean[k], sigma[k]);
-      sigma[k] = sigma[k].sqrt();
-    }
+    std::vector<Eigen::ArrayXd> mean, sigma;
+    posterior_.predict_all(p, K, start, len, mean, sigma);
     if (acq_.kind == acquisition::AcquisitionKind::kUcb) {
       const Eigen::ArrayXd ucb = offers.select(mean[0] + acq_.ucb_kappa * sigma[0], kNegInf);
       Eigen::Index i = 0;
@@ -225,11 +231,8 @@ class AveragedAcquisition : public CandidateObjective {
       if (!knows.any()) continue;
       const PriorModel& model = models_[static_cast<std::size_t>(p)];
       const std::size_t K = model.components.size();
-      std::vector<Eigen::ArrayXd> mean(K), sigma(K);
-      for (std::size_t k = 0; k < K; ++k) {
-        posterior_.predict(p, k, start, len, mean[k], sigma[k]);
-        sigma[k] = sigma[k].sqrt();
-      }
+      std::vector<Eigen::ArrayXd> mean, sigma;
+      posterior_.predict_all(p, K, start, len, mean, sigma);
       const Eigen::ArrayXd log_ei =
           mixture_log_ei(model, mean, sigma, model.data().best_reward(), acq_.ei_jitter, false);
       for (long i = 0; i < len; ++i)
