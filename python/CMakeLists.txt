@@ -5,7 +5,8 @@
 set(MLEI_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/mlei)
 
 set(binding_sources bindings/module.cpp bindings/convert.cpp bindings/bo.cpp bindings/gp.cpp
-                    bindings/maps.cpp bindings/map_elites.cpp bindings/arm.cpp bindings/qd_benchmarks.cpp)
+                    bindings/maps.cpp bindings/map_elites.cpp bindings/arm.cpp bindings/qd_benchmarks.cpp
+                    bindings/test_functions.cpp bindings/stats.cpp)
 if(MLEI_WITH_HEXAPOD)
   list(APPEND binding_sources bindings/hexapod.cpp)
 endif()

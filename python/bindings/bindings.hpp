@@ -20,6 +20,8 @@ void bind_maps(py::module_& m);
 void bind_map_elites(py::module_& m);
 void bind_arm(py::module_& m);
 void bind_qd_benchmarks(py::module_& m);
+void bind_test_functions(py::module_& m);
+void bind_stats(py::module_& m);
 void bind_hexapod(py::module_& m);
 
 /// A map as Python sees it: shared, so a prior or a MAP-Elites run built from it keeps it alive.

@@ -131,6 +131,8 @@ PYBIND11_MODULE(_mlei, m) {
   bind_map_elites(m);
   bind_arm(m);
   bind_qd_benchmarks(m);
+  bind_test_functions(m);
+  bind_stats(m);
 #ifdef MLEI_PYTHON_HEXAPOD
   bind_hexapod(m);
   m.attr("has_hexapod") = true;

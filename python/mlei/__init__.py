@@ -15,7 +15,7 @@ from ._mlei import (Archive, ConstantPrior, Error, FunctionPrior, GaussianProces
                     Kernel, MapPrior, NumericalError, Prior, Suggestion, ZeroPrior, default_options, derive_seed,
                     filled_cells, option_help, option_keys, read_centroids, read_map, shrink_to_cell_mean, within_cell_spread, write_centroids,
                     write_map)
-from . import arm, qd_benchmarks
+from . import arm, qd_benchmarks, stats, test_functions
 from .map_elites import MapElites
 from .optimizer import Optimizer
 
@@ -27,7 +27,7 @@ __version__ = "0.6.0"
 
 __all__ = [
     "Archive", "ConstantPrior", "Error", "FunctionPrior", "GaussianProcess", "InputError", "Interrupted", "Kernel",
-    "MapElites", "MapPrior", "NumericalError", "Optimizer", "Prior", "Suggestion", "ZeroPrior", "arm", "qd_benchmarks",
+    "MapElites", "MapPrior", "NumericalError", "Optimizer", "Prior", "Suggestion", "ZeroPrior", "arm", "qd_benchmarks", "stats", "test_functions",
     "as_pandas", "default_options", "derive_seed", "filled_cells", "has_hexapod", "option_help", "option_keys", "read_centroids",
     "read_map", "shrink_to_cell_mean", "within_cell_spread", "write_centroids", "write_map",
 ]
