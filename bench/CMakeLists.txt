@@ -25,4 +25,25 @@ if(MLEI_LIMBO_DIR)
   find_package(Boost REQUIRED)
   mlei_add_benchmark(bench_fit_vs_limbo SOURCES bench_fit_vs_limbo.cpp LIBS mlei)
   target_include_directories(bench_fit_vs_limbo SYSTEM PRIVATE ${MLEI_LIMBO_DIR} ${Boost_INCLUDE_DIRS})
+  # The BO suite's Limbo runner (docs/bo-benchmarks.md): Limbo's BOptimizer with EI. USE_NLOPT as
+  # Limbo's own build defines it (its default inner optimiser is NLopt's DIRECT-L-RAND; without it,
+  # a grid search); no USE_TBB: one thread.
+  add_executable(bo_suite_limbo bo/run_limbo.cpp)
+  target_include_directories(bo_suite_limbo SYSTEM PRIVATE ${MLEI_LIMBO_DIR} ${Boost_INCLUDE_DIRS})
+  target_compile_definitions(bo_suite_limbo PRIVATE USE_NLOPT)
+  # Limbo's random seeding hashes the address of a freed block on purpose (tools/rand_utils.hpp).
+  target_compile_options(bo_suite_limbo PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-use-after-free>)
+  target_link_libraries(bo_suite_limbo PRIVATE mlei_tasks NLopt::nlopt mlei_warnings)
+  # Limbo's optimiser would make its results folder with Boost.Filesystem; the runner turns its
+  # statistics off, and an optimised build drops the call, but an unoptimised one still links it:
+  # Debian's runtime package has only the versioned file (the -dev package has the .so link).
+  find_library(MLEI_BOOST_FILESYSTEM NAMES boost_filesystem libboost_filesystem.so.${Boost_VERSION_STRING})
+  if(MLEI_BOOST_FILESYSTEM)
+    target_link_libraries(bo_suite_limbo PRIVATE ${MLEI_BOOST_FILESYSTEM})
+  endif()
 endif()
+# The BO benchmark suite's runners (docs/bo-benchmarks.md; bench/bo/compare.py drives them).
+add_library(mlei_bo_suite STATIC bo/suite_run.cpp)
+target_link_libraries(mlei_bo_suite PUBLIC mlei_tasks mlei_warnings)
+add_executable(bo_suite_mlei bo/run_mlei.cpp)
+target_link_libraries(bo_suite_mlei PRIVATE mlei_bo_suite mlei mlei_warnings)

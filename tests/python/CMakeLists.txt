@@ -41,3 +41,12 @@ if(TARGET mlei_python AND TARGET mlei_cli)
       LABELS no-sanitize TIMEOUT 600)
   endforeach()
 endif()
+
+# The BO benchmark suite's driver (bench/bo/compare.py) with mlei's runner, on a small budget.
+if(TARGET mlei_python AND MLEI_BUILD_BENCHMARKS AND MLEI_SYSTEM_PYTHON)  # bench/ comes after tests/
+  add_test(NAME python.bo_suite COMMAND ${MLEI_SYSTEM_PYTHON} -m unittest -v test_bo_suite
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(python.bo_suite PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MLEI_BO_SUITE_RUNNER=$<TARGET_FILE:bo_suite_mlei>"
+    LABELS no-sanitize TIMEOUT 600)
+endif()
