@@ -16,7 +16,7 @@ if(MLEI_WITH_HEXAPOD)
   get_filename_component(MLEI_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
   target_compile_definitions(hexapod_fidelity PRIVATE MLEI_SHARED_DIR="${MLEI_SHARED_DIR}")
 endif()
-mlei_add_benchmark(bench_bo SOURCES bench_bo.cpp LIBS mlei_experiments)
+mlei_add_benchmark(bench_bo SOURCES bench_bo.cpp LIBS mlei_experiments mlei_tasks)
 # The hyper-parameter fit against the paper's code's GP library, in one run (issue 11's goal: ours
 # in at most half Limbo's time). Limbo is not a Debian package: give the src/ folder of a Limbo
 # v1.0.0 checkout (github.com/resibots/limbo, tag v1.0.0) with -DMLEI_LIMBO_DIR=... to build it.

@@ -3,6 +3,8 @@
 //    hexapod's behavior grid) in 6-D with 10 observations, one thread and all cores.
 //  - Hyper-parameter fitting of those 35 GPs (RPROP, 300 iterations each).
 //  - One BO iteration of the arm experiment (10 priors, continuous 5-D box, NLopt).
+//  - One EI iteration on Hartmann-6 after 50 observations (the BO suite's size, docs/bo-benchmarks.md),
+//    one thread: what bench/bo/compare.py times against Limbo and BoTorch.
 //  - The kernel's cross-covariance of those candidates with 10 points, at a length scale that
 //    makes almost every value underflow and at one that makes none: the two must take about the
 //    same time (subnormal numbers cost a microcode assist each on Intel CPUs; kernel.cpp).
@@ -19,6 +21,7 @@
 #include "mlei/gp/fit.hpp"
 #include "mlei/prior/map_prior.hpp"
 #include "mlei/search/candidate_search.hpp"
+#include "mlei/tasks/test_functions.hpp"
 
 using namespace mlei;
 
@@ -116,6 +119,22 @@ void BM_ArmBoIteration(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ArmBoIteration)->Arg(1)->Arg(0)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_TestFunctionEiIteration(benchmark::State& state) {
+  const tasks::TestFunction& f = tasks::test_function("hartmann6");
+  bo::Options o;
+  o.threads = 1;
+  o.seed = 1;
+  o.initial_samples = 10;
+  bo::Optimizer base(f.domain(), {std::make_shared<prior::ConstantPrior>(-0.3)}, o);
+  base.run([&](const Vector& x) { return -f(x); }, static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    bo::Optimizer opt = base;
+    bo::Suggestion s = opt.ask();
+    benchmark::DoNotOptimize(s);
+  }
+}
+BENCHMARK(BM_TestFunctionEiIteration)->Arg(50)->Arg(300)->ArgName("observations")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_KernelCrossRows(benchmark::State& state) {
   const Matrix Ut = CellLayout::uniform(6, 5).cell_centers().transpose();  // 15625 x 6

@@ -5,9 +5,11 @@
 //   ei-constant  a constant prior at the mean of the initial design's observations
 // With --noisy 1 the GP fits its noise variance too: the user knows the evaluations are noisy.
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 #include "mlei/bo/optimizer.hpp"
+#include "mlei/bo/options_json.hpp"
 #include "suite_run.hpp"
 
 namespace mlei::bench {
@@ -15,8 +17,9 @@ namespace {
 
 class MleiRun final : public SuiteOptimizer {
  public:
-  MleiRun(const tasks::TestFunction& f, std::uint64_t seed, bool constant_prior, bool standardize, bool noisy)
-      : domain_(f.domain()), constant_prior_(constant_prior), standardize_(standardize) {
+  MleiRun(const tasks::TestFunction& f, std::uint64_t seed, bool constant_prior, bool standardize, bool noisy,
+          const bo::Options& options)
+      : domain_(f.domain()), constant_prior_(constant_prior), standardize_(standardize), options_(options) {
     options_.seed = seed;
     options_.threads = 1;
     options_.fit.fit_noise = noisy;
@@ -65,8 +68,19 @@ int main(int argc, char** argv) {
   CLI::App app("mlei's runner of the BO benchmark suite (docs/bo-benchmarks.md)");
   SuiteArgs args;
   add_suite_flags(app, args, {"ei-constant", "ei-zero", "ei-standardized"});
+  std::string patch;
+  app.add_option("--bo-options", patch,
+                 "A JSON object of BO options (docs/session.md) over the defaults, e.g. '{\"kernel\": \"matern52\"}'");
   CLI11_PARSE(app, argc, argv);
+  mlei::bo::Options options;
+  try {
+    if (!patch.empty()) options = mlei::bo::options_from_json(nlohmann::json::parse(patch));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: --bo-options: %s\n", e.what());
+    return 2;
+  }
   return run_suite(args, "mlei", [&](const mlei::tasks::TestFunction& f, std::uint64_t seed) {
-    return std::make_unique<MleiRun>(f, seed, args.method != "ei-zero", args.method == "ei-standardized", args.noisy);
+    return std::make_unique<MleiRun>(f, seed, args.method != "ei-zero", args.method == "ei-standardized", args.noisy,
+                                     options);
   });
 }

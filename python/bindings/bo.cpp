@@ -31,6 +31,8 @@ class PythonPrior final : public prior::Prior {
     f_.reset();
   }
   double operator()(const Vector& x) const override { return evaluate(Matrix(x))[0]; }
+  // Every call takes the GIL; a vectorised f computes a batch in one Python call.
+  bool prefers_batches() const override { return vectorized_; }
   Vector evaluate(const Matrix& X) const override {
     check_stop();
     py::gil_scoped_acquire gil;

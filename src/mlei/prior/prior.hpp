@@ -30,6 +30,9 @@ class Prior {
   virtual bool knows(const Vector&) const { return true; }
   /// Predictions at the columns of X; the default calls operator() per column.
   virtual Vector evaluate(const Matrix& X) const;
+  /// Whether one evaluate() of many points costs far less than one call per point (a simulator, a
+  /// vectorised Python function): the box search then batches its local refinements' points.
+  virtual bool prefers_batches() const { return false; }
   virtual std::string name() const = 0;
 };
 

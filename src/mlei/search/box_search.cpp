@@ -99,7 +99,11 @@ BoxSearchResult search_one(const PriorModel& model, const prior::Prior& prior, c
     gp.rewards().maxCoeff(&i);
     starts.push_back(gp.points().col(i));
   }
-  const BoxOptimum best = maximize_in_unit_cube(gp.dim(), [&](const Matrix& U) { return a.values(U); }, o, starts, rng);
+  // A prior that is cheap per point gains nothing from batches, and side by side would cost two
+  // thread switches per evaluation.
+  const LocalSchedule schedule = prior.prefers_batches() ? LocalSchedule::kSideBySide : LocalSchedule::kOneAfterAnother;
+  const BoxOptimum best =
+      maximize_in_unit_cube(gp.dim(), [&](const Matrix& U) { return a.values(U); }, o, starts, rng, schedule);
   BoxSearchResult r;
   r.u = best.u;
   r.best.acquisition = best.value;
@@ -166,7 +170,7 @@ BoxSearchResult random_search(const std::vector<PriorModel>& models, const std::
 }  // namespace
 
 BoxOptimum maximize_in_unit_cube(int d, const BatchObjective& objective, const BoxSearchOptions& o,
-                                 const std::vector<Vector>& starts, Rng& rng) {
+                                 const std::vector<Vector>& starts, Rng& rng, LocalSchedule schedule) {
   require(d >= 1, "box search: the cube needs at least one dimension");
   require(o.global_evaluations > 0 && o.local_evaluations > 0 && o.local_restarts >= 0,
           "box search: evaluation budgets must be positive");
@@ -185,10 +189,9 @@ BoxOptimum maximize_in_unit_cube(int d, const BatchObjective& objective, const B
   if (best.u.size() > 0) all.push_back(best.u);
   all.insert(all.end(), starts.begin(), starts.end());
   for (int r = 0; r < o.local_restarts; ++r) all.push_back(rng.uniform(Vector::Zero(d), Vector::Ones(d)));
-  // BOBYQA needs at least 2 dimensions; a 1-D problem is refined with Sbplx. The refinements run
-  // side by side (search/local_searches.hpp): their points come to the objective together.
+  // BOBYQA needs at least 2 dimensions; a 1-D problem is refined with Sbplx.
   const LocalAlgorithm local = d >= 2 ? LocalAlgorithm::kBobyqa : LocalAlgorithm::kSbplx;
-  for (const auto& log : maximize_from_starts(local, all, o.local_evaluations, objective))
+  for (const auto& log : maximize_from_starts(local, all, o.local_evaluations, objective, schedule))
     for (const LocalEvaluation& e : log) best.see(e.point, e.value);
   return {best.u, best.value};
 }

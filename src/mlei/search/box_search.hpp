@@ -23,6 +23,7 @@
 #include "mlei/core/random.hpp"
 #include "mlei/gp/gaussian_process.hpp"
 #include "mlei/prior/prior.hpp"
+#include "mlei/search/local_searches.hpp"
 #include "mlei/search/prior_model.hpp"
 #include "mlei/search/search_result.hpp"
 
@@ -73,9 +74,13 @@ struct BoxOptimum {
 /// Any batched objective's maximiser over [0, 1]^d: NLopt's DIRECT-L (options.global_evaluations),
 /// then local refinements (BOBYQA; Sbplx in 1-D) of options.local_evaluations each, from DIRECT's
 /// best point, from `starts`, and from options.local_restarts points drawn from `rng`. The first
-/// maximum in the order the points are evaluated wins. What maximize_box does per prior.
+/// maximum in the order the points are evaluated wins. The refinements run side by side (their
+/// points come to the objective in batches) or one after another (search/local_searches.hpp):
+/// the same maximiser when the objective computes each point alone. What maximize_box does per
+/// prior, side by side only for a prior that prefers batches (Prior::prefers_batches).
 BoxOptimum maximize_in_unit_cube(int d, const BatchObjective& objective, const BoxSearchOptions& options,
-                                 const std::vector<Vector>& starts, Rng& rng);
+                                 const std::vector<Vector>& starts, Rng& rng,
+                                 LocalSchedule schedule = LocalSchedule::kSideBySide);
 
 /// models[p] is the model of priors[p]: one GP, or a mixture of GPs over gap values (bo::GapPrior),
 /// whose acquisition is log sum_k w_k EI_k (EI only); `space` maps unit-cube points to the priors'

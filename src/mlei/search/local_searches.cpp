@@ -52,20 +52,25 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
   return std::isfinite(search->reply) ? search->reply : -1e300;
 }
 
+// One NLopt search from `start` with `f` as its objective (NLopt's signature, `data` its context).
+void optimize(LocalAlgorithm algorithm, int max_evaluations, const Vector& start, nlopt::func f, void* data) {
+  const auto d = static_cast<unsigned>(start.size());
+  nlopt::opt opt(algorithm == LocalAlgorithm::kBobyqa ? nlopt::LN_BOBYQA : nlopt::LN_SBPLX, d);
+  opt.set_lower_bounds(std::vector<double>(d, 0.0));
+  opt.set_upper_bounds(std::vector<double>(d, 1.0));
+  opt.set_max_objective(f, data);
+  opt.set_maxeval(max_evaluations);
+  opt.set_xtol_rel(1e-8);
+  std::vector<double> x(start.data(), start.data() + d);
+  for (double& v : x) v = std::clamp(v, 0.0, 1.0);
+  double value = 0;
+  opt.optimize(x, value);
+}
+
 void run_search(LocalAlgorithm algorithm, int max_evaluations, Search& search, Exchange& exchange) {
   try {
-    const auto d = static_cast<unsigned>(search.start.size());
-    nlopt::opt opt(algorithm == LocalAlgorithm::kBobyqa ? nlopt::LN_BOBYQA : nlopt::LN_SBPLX, d);
-    opt.set_lower_bounds(std::vector<double>(d, 0.0));
-    opt.set_upper_bounds(std::vector<double>(d, 1.0));
     Context context{&search, &exchange};
-    opt.set_max_objective(objective, &context);
-    opt.set_maxeval(max_evaluations);
-    opt.set_xtol_rel(1e-8);
-    std::vector<double> x(search.start.data(), search.start.data() + d);
-    for (double& v : x) v = std::clamp(v, 0.0, 1.0);
-    double f = 0;
-    opt.optimize(x, f);
+    optimize(algorithm, max_evaluations, search.start, objective, &context);
   } catch (...) {
     // Roundoff-limited, a forced stop, or NLopt out of memory: the log holds what was seen, and an
     // abort's cause is the calling thread's to report.
@@ -75,12 +80,55 @@ void run_search(LocalAlgorithm algorithm, int max_evaluations, Search& search, E
   exchange.changed.notify_all();
 }
 
+// One after another: the objective is called directly, one point at a time. NLopt's C++ wrapper
+// turns an exception of the objective into its own failure, so the exception is kept here, NLopt
+// is stopped, and the exception comes out after.
+struct DirectSearch {
+  const std::function<Vector(const Matrix&)>* values;
+  std::vector<LocalEvaluation> log;
+  std::exception_ptr failure;
+};
+
+double direct_objective(unsigned n, const double* x, double* grad, void* data) {
+  (void)grad;
+  auto& search = *static_cast<DirectSearch*>(data);
+  Matrix point = Eigen::Map<const Vector>(x, n);
+  double value = 0;
+  try {
+    const Vector v = (*search.values)(point);
+    require(v.size() == 1, "local search: the objective gave " + std::to_string(v.size()) + " values for 1 point");
+    value = v[0];
+  } catch (...) {
+    search.failure = std::current_exception();
+    throw nlopt::forced_stop();
+  }
+  search.log.push_back({point.col(0), value});
+  return std::isfinite(value) ? value : -1e300;
+}
+
+std::vector<std::vector<LocalEvaluation>> one_after_another(LocalAlgorithm algorithm, const std::vector<Vector>& starts,
+                                                            int max_evaluations,
+                                                            const std::function<Vector(const Matrix&)>& values) {
+  std::vector<std::vector<LocalEvaluation>> logs;
+  for (const Vector& start : starts) {
+    DirectSearch search{&values, {}, nullptr};
+    try {
+      optimize(algorithm, max_evaluations, start, direct_objective, &search);
+    } catch (...) {  // as side by side: NLopt's own failures end only this search
+    }
+    if (search.failure) std::rethrow_exception(search.failure);
+    logs.push_back(std::move(search.log));
+  }
+  return logs;
+}
+
 }  // namespace
 
 std::vector<std::vector<LocalEvaluation>> maximize_from_starts(
     LocalAlgorithm algorithm, const std::vector<Vector>& starts, int max_evaluations,
-    const std::function<Vector(const Matrix& points)>& values) {
+    const std::function<Vector(const Matrix& points)>& values, LocalSchedule schedule) {
   require(max_evaluations > 0, "local search: the evaluation budget must be positive");
+  if (schedule == LocalSchedule::kOneAfterAnother) return one_after_another(algorithm, starts, max_evaluations, values);
   std::vector<Search> searches(starts.size());
   for (std::size_t i = 0; i < starts.size(); ++i) searches[i].start = starts[i];
   Exchange exchange;
