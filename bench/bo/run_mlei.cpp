@@ -1,12 +1,12 @@
 // mlei's runner of the BO benchmark suite (docs/bo-benchmarks.md): EI through mlei::bo::Optimizer
 // with the library's defaults (squared-exponential ARD GP, hyper-parameters fitted by RPROP at every
 // iteration, DIRECT-L then BOBYQA on log EI), on one thread.
-//   ei-zero      the zero prior (plain BO)
 //   ei-constant  a constant prior at the mean of the initial design's observations
+//   ei-zero      the zero prior (plain BO)
+//   ei-matern    ei-constant with the Matern 5/2 ARD kernel (BoTorch's and Limbo's kernel family)
 // With --noisy 1 the GP fits its noise variance too: the user knows the evaluations are noisy.
-#include <cmath>
+// --bo-options sets any other option (the JSON keys of docs/session.md) over these.
 #include <cstdio>
-#include <numeric>
 
 #include "mlei/bo/optimizer.hpp"
 #include "mlei/bo/options_json.hpp"
@@ -17,16 +17,11 @@ namespace {
 
 class MleiRun final : public SuiteOptimizer {
  public:
-  MleiRun(const tasks::TestFunction& f, std::uint64_t seed, bool constant_prior, bool standardize, bool noisy,
-          const bo::Options& options)
-      : domain_(f.domain()), constant_prior_(constant_prior), standardize_(standardize), options_(options) {
-    options_.seed = seed;
-    options_.threads = 1;
-    options_.fit.fit_noise = noisy;
-  }
+  MleiRun(const tasks::TestFunction& f, bool constant_prior, bo::Options options)
+      : domain_(f.domain()), constant_prior_(constant_prior), options_(std::move(options)) {}
   void tell(const Vector& x, double observed) override {
     if (opt_)
-      opt_->tell(x, -observed / scale_);
+      opt_->tell(x, -observed);
     else
       design_.emplace_back(x, -observed);
   }
@@ -40,21 +35,14 @@ class MleiRun final : public SuiteOptimizer {
   void start() {
     double mean = 0;
     for (const auto& [x, reward] : design_) mean += reward / static_cast<double>(design_.size());
-    if (standardize_) {
-      double ss = 0;
-      for (const auto& [x, reward] : design_) ss += (reward - mean) * (reward - mean);
-      scale_ = std::sqrt(ss / static_cast<double>(design_.size() - 1));
-      mean /= scale_;
-    }
     const prior::PriorPtr prior = constant_prior_ ? prior::PriorPtr(std::make_shared<prior::ConstantPrior>(mean))
                                                   : prior::PriorPtr(std::make_shared<prior::ZeroPrior>());
     opt_ = std::make_unique<bo::Optimizer>(domain_, std::vector<prior::PriorPtr>{prior}, options_);
-    for (const auto& [x, reward] : design_) opt_->tell(x, reward / scale_);
+    for (const auto& [x, reward] : design_) opt_->tell(x, reward);
   }
 
   Box domain_;
-  bool constant_prior_, standardize_;
-  double scale_ = 1;
+  bool constant_prior_;
   bo::Options options_;
   std::vector<std::pair<Vector, double>> design_;
   std::unique_ptr<bo::Optimizer> opt_;
@@ -64,23 +52,28 @@ class MleiRun final : public SuiteOptimizer {
 }  // namespace mlei::bench
 
 int main(int argc, char** argv) {
+  using namespace mlei;
   using namespace mlei::bench;
   CLI::App app("mlei's runner of the BO benchmark suite (docs/bo-benchmarks.md)");
   SuiteArgs args;
-  add_suite_flags(app, args, {"ei-constant", "ei-zero", "ei-standardized"});
+  add_suite_flags(app, args, {"ei-constant", "ei-zero", "ei-matern"});
   std::string patch;
   app.add_option("--bo-options", patch,
-                 "A JSON object of BO options (docs/session.md) over the defaults, e.g. '{\"kernel\": \"matern52\"}'");
+                 "A JSON object of BO options (docs/session.md) over the method's, e.g. '{\"ei_jitter\": 0.01}'");
   CLI11_PARSE(app, argc, argv);
-  mlei::bo::Options options;
+  bo::Options options;
+  options.threads = 1;
+  options.fit.fit_noise = args.noisy;
+  if (args.method == "ei-matern") options.kernel = gp::KernelType::kMatern52Ard;
   try {
-    if (!patch.empty()) options = mlei::bo::options_from_json(nlohmann::json::parse(patch));
+    if (!patch.empty()) options = bo::options_from_json(nlohmann::json::parse(patch), options);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: --bo-options: %s\n", e.what());
     return 2;
   }
-  return run_suite(args, "mlei", [&](const mlei::tasks::TestFunction& f, std::uint64_t seed) {
-    return std::make_unique<MleiRun>(f, seed, args.method != "ei-zero", args.method == "ei-standardized", args.noisy,
-                                     options);
+  return run_suite(args, "mlei", [&](const tasks::TestFunction& f, std::uint64_t seed) {
+    bo::Options o = options;
+    o.seed = seed;
+    return std::make_unique<MleiRun>(f, args.method != "ei-zero", o);
   });
 }
