@@ -11,6 +11,10 @@ function, written first). Each (library, method, function, noise) runs all seeds
 quartiles of the simple regret against evaluations, the time per iteration, Mann-Whitney U tests of
 mlei's final regret against each other library's, a figure per function, summary.csv and
 summary.md. `--from-csv` only summarises the runs already in --out-dir/runs.
+
+`--growth 50,100,200,300` instead times how a proposal's cost grows with the data: for each n, n
+uniform points of --growth-function (one seed), then 3 proposals per library, their median time in
+growth.csv and growth.md.
 """
 from __future__ import annotations
 
@@ -104,6 +108,44 @@ def run_all(args, mlei_module) -> None:
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
         for message in pool.map(run, jobs):
             print(message, file=sys.stderr)
+
+
+def growth(args, mlei_module) -> None:
+    """Median seconds of 3 proposals after n observations, per library and n."""
+    import pandas as pd
+    out = args.out_dir / "growth"
+    out.mkdir(parents=True, exist_ok=True)
+    f = mlei_module.test_functions.get(args.growth_function)
+    env = dict(os.environ, OMP_NUM_THREADS="1", MKL_NUM_THREADS="1",
+               PYTHONPATH=os.pathsep.join([str(Path(mlei_module.__file__).parent.parent),
+                                           os.environ.get("PYTHONPATH", "")]))
+    rows = []
+    for n in [int(v) for v in args.growth.split(",")]:
+        design = out / f"design_{n}.csv"
+        write_design(f, [1], n, n + 3, design)
+        for library, method, command in methods(args):
+            csv_path = out / f"{library}_{method}_{n}.csv"
+            done = subprocess.run(["nice"] + command + [
+                "--function", f.name, "--design", str(design), "--initial", str(n), "--evaluations", str(n + 3),
+                "--noisy", "0", "--method", method, "--out", str(csv_path)], env=env, capture_output=True, text=True)
+            if done.returncode != 0:
+                print(f"FAILED {library} {method} n={n}\n{done.stderr[-2000:]}", file=sys.stderr)
+                continue
+            t = pd.read_csv(csv_path)
+            rows.append({"library": library, "method": method, "observations": n,
+                         "seconds": float(t[t["seconds"] > 0]["seconds"].median())})
+            print(f"{library} {method} n={n}: {rows[-1]['seconds']:.4g} s", file=sys.stderr)
+    table = pd.DataFrame(rows)
+    table.to_csv(args.out_dir / "growth.csv", index=False)
+    wide = table.pivot_table(index=["library", "method"], columns="observations", values="seconds", sort=False)
+    lines = [f"Median seconds per proposal after n observations ({f.name}, one thread)", "",
+             "| library method | " + " | ".join(f"n = {n}" for n in wide.columns) + " | growth |",
+             "| --- |" + " --- |" * (len(wide.columns) + 1)]
+    for (library, method), r in wide.iterrows():
+        lines.append(f"| {library} {method} | " + " | ".join(f"{v:.3g} s" for v in r) +
+                     f" | {r.iloc[-1] / r.iloc[0]:.1f}x |")
+    (args.out_dir / "growth.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
 
 
 def load_runs(run_dir: Path):
@@ -218,6 +260,8 @@ def main() -> None:
     p.add_argument("--jobs", type=int, default=2, help="runs at once, each on one thread")
     p.add_argument("--rerun", action="store_true", help="run again what --out-dir/runs already has")
     p.add_argument("--from-csv", action="store_true", help="only summarise --out-dir/runs")
+    p.add_argument("--growth", help="observation counts (e.g. 50,100,200,300): time proposals instead")
+    p.add_argument("--growth-function", default="hartmann6")
     args = p.parse_args()
     try:
         import mlei
@@ -228,6 +272,9 @@ def main() -> None:
     args.noise = [int(n) for n in args.noise.split(",")]
     args.libraries = args.libraries.split(",")
     args.out_dir.mkdir(parents=True, exist_ok=True)
+    if args.growth:
+        growth(args, mlei)
+        return
     if not args.from_csv:
         run_all(args, mlei)
     runs = load_runs(args.out_dir / "runs")
