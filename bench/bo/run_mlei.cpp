@@ -4,6 +4,7 @@
 //   ei-constant  a constant prior at the mean of the initial design's observations
 //   ei-zero      the zero prior (plain BO)
 //   ei-matern    ei-constant with the Matern 5/2 ARD kernel (BoTorch's and Limbo's kernel family)
+//   ei-lsprior   ei-constant with BoTorch's Gamma(3, 6) hyper-prior on the length scales (MAP-II)
 // With --noisy 1 the GP fits its noise variance too: the user knows the evaluations are noisy.
 // --bo-options sets any other option (the JSON keys of docs/session.md) over these.
 #include <cstdio>
@@ -56,7 +57,7 @@ int main(int argc, char** argv) {
   using namespace mlei::bench;
   CLI::App app("mlei's runner of the BO benchmark suite (docs/bo-benchmarks.md)");
   SuiteArgs args;
-  add_suite_flags(app, args, {"ei-constant", "ei-zero", "ei-matern"});
+  add_suite_flags(app, args, {"ei-constant", "ei-zero", "ei-matern", "ei-lsprior"});
   std::string patch;
   app.add_option("--bo-options", patch,
                  "A JSON object of BO options (docs/session.md) over the method's, e.g. '{\"ei_jitter\": 0.01}'");
@@ -65,6 +66,10 @@ int main(int argc, char** argv) {
   options.threads = 1;
   options.fit.fit_noise = args.noisy;
   if (args.method == "ei-matern") options.kernel = gp::KernelType::kMatern52Ard;
+  if (args.method == "ei-lsprior") {
+    options.fit.length_scale_prior_shape = 3;
+    options.fit.length_scale_prior_rate = 6;
+  }
   try {
     if (!patch.empty()) options = bo::options_from_json(nlohmann::json::parse(patch), options);
   } catch (const std::exception& e) {

@@ -2,6 +2,8 @@
 // bad configuration is an InputError naming the key.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "mlei/bo/options_json.hpp"
 #include "mlei/core/error.hpp"
 
@@ -50,6 +52,8 @@ TEST(OptionsJson, EveryFieldRoundTrips) {
   o.fit.iterations = 50;
   o.fit.fit_signal_variance = false;
   o.fit.fit_noise = true;
+  o.fit.length_scale_prior_shape = 3;
+  o.fit.length_scale_prior_rate = 6;
   o.fit.warm_start = true;
   o.fit.restart_from_initial = true;
   o.fit.initial_length_scale = 0.2;
@@ -110,4 +114,16 @@ TEST(OptionsJson, EveryKeyHasADescription) {
     EXPECT_EQ(help[i].first, keys[i]);
     EXPECT_GT(help[i].second.size(), 10u) << keys[i];
   }
+}
+
+TEST(OptionsJson, ALengthScaleHyperPriorNeedsAPositiveRate) {
+  bo::Options o;
+  o.fit.length_scale_prior_shape = 3;
+  EXPECT_THROW(o.validate(1), InputError);  // rate 0
+  o.fit.length_scale_prior_rate = 6;
+  EXPECT_NO_THROW(o.validate(1));
+  o.fit.length_scale_prior_shape = -1;
+  EXPECT_THROW(o.validate(1), InputError);
+  o.fit.length_scale_prior_shape = NAN;
+  EXPECT_THROW(o.validate(1), InputError);
 }

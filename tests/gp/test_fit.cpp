@@ -216,3 +216,30 @@ TEST(Fit, SharedFitWithDifferentPriorVariances) {
   EXPECT_EQ(a.kernel().log_params(), b.kernel().log_params());
   EXPECT_GT(a.log_likelihood() + b.log_likelihood(), before);
 }
+
+TEST(Fit, ALengthScaleHyperPriorAddsItsLogDensityAndPullsTowardsItsMode) {
+  // The objective is log p(r | theta) + sum_i (a - 1) log l_i - b l_i: at the initial l = 1 with no
+  // iteration, exactly -b per dimension above the likelihood.
+  GaussianProcess plain = make_gp(KernelType::kSquaredExponentialArd, 3, 12, 21);
+  GaussianProcess with_prior = plain;
+  FitOptions o;
+  o.iterations = 0;
+  const FitSummary ml = fit_hyperparameters(plain, o);
+  o.length_scale_prior_shape = 3;
+  o.length_scale_prior_rate = 6;
+  const FitSummary map = fit_hyperparameters(with_prior, o);
+  EXPECT_NEAR(map.initial_log_likelihood - ml.initial_log_likelihood, -3 * 6.0, 1e-9);
+  // A prior sharply peaked at l = 0.1 (Gamma(1001, 10000): mode 0.1, sd about 0.003) puts every
+  // fitted length scale near it, whatever the data; without it the fit goes elsewhere.
+  GaussianProcess free_fit = make_gp(KernelType::kSquaredExponentialArd, 3, 12, 21);
+  GaussianProcess held = free_fit;
+  fit_hyperparameters(free_fit);
+  FitOptions peaked;
+  peaked.length_scale_prior_shape = 1001;
+  peaked.length_scale_prior_rate = 10000;
+  fit_hyperparameters(held, peaked);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(std::exp(held.kernel().log_params()[i]), 0.1, 0.01) << i;
+    EXPECT_GT(std::abs(std::exp(free_fit.kernel().log_params()[i]) - 0.1), 0.05) << i;
+  }
+}

@@ -50,6 +50,11 @@ void Options::validate(int num_priors) const {
               std::isfinite(prior_scaling.offset_std) && prior_scaling.offset_std >= 0,
           "BO: prior_scaling's scale_std and offset_std must be finite and >= 0");
   require(fit.iterations >= 0, "BO: fit iterations must be >= 0");
+  require(std::isfinite(fit.length_scale_prior_shape) && fit.length_scale_prior_shape >= 0 &&
+              (fit.length_scale_prior_shape == 0 ||
+               (std::isfinite(fit.length_scale_prior_rate) && fit.length_scale_prior_rate > 0)),
+          "BO: length_scale_prior_shape must be finite and >= 0 (0: no hyper-prior), and with a shape > 0 "
+          "length_scale_prior_rate finite and > 0");
   gp::initial_log_params(1, fit);  // throws on bad initial hyper-parameters
   selection::make_strategy(selection, selection_options)->check(num_priors, acquisition, gap.is_exact());
   const bool ucb = acquisition.kind == acquisition::AcquisitionKind::kUcb;

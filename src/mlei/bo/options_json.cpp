@@ -133,6 +133,12 @@ const std::vector<Field>& options_fields() {
                   "fit sigma_f too (false: sigma_f stays initial_signal_std, as the paper's code)",
                   [](Options& o) -> bool& { return o.fit.fit_signal_variance; }),
       plain<bool>("fit_noise", "fit the noise variance too", [](Options& o) -> bool& { return o.fit.fit_noise; }),
+      plain<double>("length_scale_prior_shape",
+                    "a Gamma(shape, rate) hyper-prior on each length scale, fitted with the likelihood (0: none, the "
+                    "paper; BoTorch: 3)",
+                    [](Options& o) -> double& { return o.fit.length_scale_prior_shape; }),
+      plain<double>("length_scale_prior_rate", "the rate of that Gamma hyper-prior, per unit-cube length (BoTorch: 6)",
+                    [](Options& o) -> double& { return o.fit.length_scale_prior_rate; }),
       plain<bool>("warm_start", "start each fit from the previous one (the paper's code)",
                   [](Options& o) -> bool& { return o.fit.warm_start; }),
       plain<bool>("restart_from_initial", "with warm_start, also fit from the initial values and keep the likelier",

@@ -99,8 +99,20 @@ FitSummary fit(const std::vector<GaussianProcess*>& gps, const FitOptions& o) {
   const int n = first.size();
   for (const GaussianProcess* g : gps)
     require(g->size() == n && g->dim() == d, "shared fit: the GPs must hold the same points");
-  const SharedObjective objective(gps, o.fit_noise);
-  const int params = objective.parts().front().num_params();
+  const SharedObjective likelihood(gps, o.fit_noise);
+  // With a Gamma(a, b) hyper-prior on each length scale l = e^theta: + (a - 1) theta - b e^theta.
+  const auto objective = [&](const Vector& theta, Vector* gradient) {
+    double value = likelihood(theta, gradient);
+    if (o.length_scale_prior_shape > 0 && std::isfinite(value)) {
+      const double a = o.length_scale_prior_shape, b = o.length_scale_prior_rate;
+      for (int i = 0; i < d; ++i) {
+        value += (a - 1) * theta[i] - b * std::exp(theta[i]);
+        if (gradient) (*gradient)[i] += (a - 1) - b * std::exp(theta[i]);
+      }
+    }
+    return value;
+  };
+  const int params = likelihood.parts().front().num_params();
   Vector lo = Vector::Constant(params, o.log_min), hi = Vector::Constant(params, o.log_max);
   Eigen::Array<bool, Eigen::Dynamic, 1> free = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(params, true);
   free[d] = o.fit_signal_variance;
@@ -134,7 +146,7 @@ FitSummary fit(const std::vector<GaussianProcess*>& gps, const FitOptions& o) {
       best_theta = theta;
     }
   }
-  const double noise = objective.parts().front().noise_variance(best_theta);
+  const double noise = likelihood.parts().front().noise_variance(best_theta);
   for (GaussianProcess* gp : gps) gp->set_hyperparameters(best_theta.head(d + 1), noise);
   return summary;
 }

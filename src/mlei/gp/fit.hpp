@@ -34,6 +34,10 @@ struct FitOptions {
   double log_min = -6.907755, log_max = 6.907755;
   /// Range of log(noise variance) when it is fitted.
   double log_noise_min = -23.0, log_noise_max = 2.0;
+  /// A Gamma(shape, rate) hyper-prior on every length scale (over the unit cube), maximised with the
+  /// likelihood (MAP-II): shape 0 (the default, the paper's code) fits by maximum likelihood alone.
+  /// BoTorch's SingleTaskGP uses Gamma(3, 6), whose mode is a third of the cube.
+  double length_scale_prior_shape = 0.0, length_scale_prior_rate = 0.0;
 };
 
 struct FitSummary {
