@@ -182,10 +182,46 @@ def summarise(runs, out_dir: Path, mlei_module) -> None:
                 tests.append({"function": function, "noisy": noisy, "mlei": ours, "other": other,
                               "mlei_median": np.median(a), "other_median": np.median(b), "p": p,
                               "mlei_regret_is": direction})
+    (out_dir / "headline.md").write_text(headline(summary, pd.DataFrame(tests)))
     summary.to_csv(out_dir / "summary.csv", index=False)
     pd.DataFrame(tests).to_csv(out_dir / "tests.csv", index=False)
     (out_dir / "summary.md").write_text(markdown(summary, pd.DataFrame(tests)))
-    print(markdown(summary, pd.DataFrame(tests)))
+    print(headline(summary, pd.DataFrame(tests)))
+
+
+def headline(summary, tests) -> str:
+    """Per function and noise: the best other library's median final regret, each mlei method's with
+    its p against that one, and the median seconds per proposal of mlei's first method and BoTorch."""
+    lines = []
+    ours = [v for v in dict.fromkeys(summary["variant"]) if v.startswith("mlei ")]
+    for noisy in sorted(summary["noisy"].unique()):
+        lines += [f"\n{'Noisy' if noisy else 'Noiseless'}: median final regret; p: two-sided Mann-Whitney U against the "
+                  "best other library (lower / higher: mlei's regret)", "",
+                  "| function | evals | best other | " + " | ".join(ours) + " | s per proposal: " + ours[0] +
+                  " / botorch |", "| --- | --- | --- |" + " --- |" * (len(ours) + 1)]
+        for function, g in summary[summary["noisy"] == noisy].groupby("function", sort=False):
+            others = g[~g["variant"].str.startswith("mlei ")]
+            if others.empty:
+                continue
+            best = others.loc[others["median"].idxmin()]
+            cells = []
+            for v in ours:
+                r = g[g["variant"] == v]
+                t = tests[(tests["function"] == function) & (tests["noisy"] == noisy) & (tests["mlei"] == v) &
+                          (tests["other"] == best["variant"])] if len(tests) else tests
+                if r.empty or t.empty:
+                    cells.append("")
+                    continue
+                t = t.iloc[0]
+                cells.append(f"{r.iloc[0]['median']:.3g} (p {t['p']:.2g}, {t['mlei_regret_is']})")
+            times = ""
+            mine, botorch = g[g["variant"] == ours[0]], g[g["variant"].str.startswith("botorch")]
+            if not mine.empty and not botorch.empty:
+                times = (f"{mine.iloc[0]['seconds_per_iteration']:.3g} / {botorch.iloc[0]['seconds_per_iteration']:.3g}"
+                         f" ({botorch.iloc[0]['seconds_per_iteration'] / mine.iloc[0]['seconds_per_iteration']:.0f}x)")
+            lines.append(f"| {function} | {g['evaluations'].iloc[0]} | {best['variant']}: {best['median']:.3g} | " +
+                         " | ".join(cells) + f" | {times} |")
+    return "\n".join(lines) + "\n"
 
 
 def markdown(summary, tests) -> str:
