@@ -23,7 +23,7 @@ has_hexapod = _mlei.has_hexapod
 if has_hexapod:
     from . import hexapod
 
-__version__ = "0.6.0"
+__version__ = "0.7.0"
 
 __all__ = [
     "Archive", "ConstantPrior", "Error", "FunctionPrior", "GaussianProcess", "InputError", "Interrupted", "Kernel",
