@@ -288,7 +288,7 @@ def main() -> None:
     p.add_argument("--evaluations-10d", type=int, default=100, help="per run in 10-D")
     p.add_argument("--libraries", default="mlei,limbo,botorch")
     p.add_argument("--mlei-runner", type=Path, default=ROOT / "build/release/bench/bo_suite_mlei")
-    p.add_argument("--mlei-methods", default="ei-constant,ei-lsprior,ei-matern,ei-zero")
+    p.add_argument("--mlei-methods", default="ei-constant,ei-lsprior,ei-lsprior-noise,ei-matern,ei-zero")
     p.add_argument("--limbo-runner", type=Path, help="bo_suite_limbo (bench/CMakeLists.txt, MLEI_LIMBO_DIR)")
     p.add_argument("--limbo-methods", default="ei")
     p.add_argument("--botorch-python", type=Path, help="a Python that imports botorch (bench/bo/setup_botorch.sh)")

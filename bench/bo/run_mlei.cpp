@@ -5,6 +5,8 @@
 //   ei-zero      the zero prior (plain BO)
 //   ei-matern    ei-constant with the Matern 5/2 ARD kernel (BoTorch's and Limbo's kernel family)
 //   ei-lsprior   ei-constant with BoTorch's Gamma(3, 6) hyper-prior on the length scales (MAP-II)
+//   ei-lsprior-noise  ei-lsprior with the noise variance fitted even when the function is noiseless
+//                (as BoTorch always does): the fixed 1e-5 otherwise limits how close EI gets
 // With --noisy 1 the GP fits its noise variance too: the user knows the evaluations are noisy.
 // --bo-options sets any other option (the JSON keys of docs/session.md) over these.
 #include <cstdio>
@@ -57,16 +59,16 @@ int main(int argc, char** argv) {
   using namespace mlei::bench;
   CLI::App app("mlei's runner of the BO benchmark suite (docs/bo-benchmarks.md)");
   SuiteArgs args;
-  add_suite_flags(app, args, {"ei-constant", "ei-zero", "ei-matern", "ei-lsprior"});
+  add_suite_flags(app, args, {"ei-constant", "ei-zero", "ei-matern", "ei-lsprior", "ei-lsprior-noise"});
   std::string patch;
   app.add_option("--bo-options", patch,
                  "A JSON object of BO options (docs/session.md) over the method's, e.g. '{\"ei_jitter\": 0.01}'");
   CLI11_PARSE(app, argc, argv);
   bo::Options options;
   options.threads = 1;
-  options.fit.fit_noise = args.noisy;
+  options.fit.fit_noise = args.noisy || args.method == "ei-lsprior-noise";
   if (args.method == "ei-matern") options.kernel = gp::KernelType::kMatern52Ard;
-  if (args.method == "ei-lsprior") {
+  if (args.method == "ei-lsprior" || args.method == "ei-lsprior-noise") {
     options.fit.length_scale_prior_shape = 3;
     options.fit.length_scale_prior_rate = 6;
   }

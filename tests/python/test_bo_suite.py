@@ -46,7 +46,7 @@ class BoSuite(unittest.TestCase):
             f = self.mlei.test_functions.get(name)
             design = rows(self.dir / "a/designs" / f"{name}.csv")
             for noisy in [0, 1]:
-                for method in ["ei-constant", "ei-lsprior", "ei-matern", "ei-zero"]:
+                for method in ["ei-constant", "ei-lsprior", "ei-lsprior-noise", "ei-matern", "ei-zero"]:
                     run = rows(self.dir / "a/runs" / f"mlei_{method}_{name}_{noisy}.csv")
                     self.assertEqual(len(run), 2 * 13)
                     for seed in ["1", "2"]:
