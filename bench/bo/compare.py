@@ -2,8 +2,9 @@
 """The BO benchmark suite: mlei, Limbo and BoTorch side by side on the standard test functions
 (docs/bo-benchmarks.md).
 
-    /usr/bin/python3 bench/bo/compare.py --out-dir results/bo \
-        --limbo-runner /work/limbo-build/bo_suite_limbo --botorch-python /work/ext/botorch-venv/bin/python
+    /usr/bin/python3 bench/bo/compare.py --out-dir results/bo
+        --limbo-runner build/limbo/bench/bo_suite_limbo --botorch-python /opt/botorch-venv/bin/python
+(docs/bo-benchmarks.md says how to build the Limbo runner and set up BoTorch; without them, mlei alone.)
 
 Every library gets the same initial design and the same noise draws per seed (one design file per
 function, written first). Each (library, method, function, noise) runs all seeds in one process;
@@ -279,11 +280,11 @@ def figures(runs, out_dir: Path) -> None:
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--out-dir", type=Path, default=Path("results/bo"))
+    p.add_argument("--out-dir", type=Path, default=Path("results/bo"), help="where runs/, designs/, the summaries go")
     p.add_argument("--functions", default="all", help="comma-separated names, or all (mlei.test_functions.names())")
-    p.add_argument("--seeds", default="1-20")
+    p.add_argument("--seeds", default="1-20", help="e.g. 1-20 or 1,3,5")
     p.add_argument("--noise", default="0,1", help="0 (noiseless), 1 (noisy) or both")
-    p.add_argument("--initial", type=int, default=10)
+    p.add_argument("--initial", type=int, default=10, help="uniform initial points per run")
     p.add_argument("--evaluations", type=int, default=50, help="per run below 10-D, the initial ones included")
     p.add_argument("--evaluations-10d", type=int, default=100, help="per run in 10-D")
     p.add_argument("--libraries", default="mlei,limbo,botorch")
