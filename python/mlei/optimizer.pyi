@@ -38,6 +38,7 @@ class Optimizer(_mlei.Optimizer):
         fit_iterations: int = 300,
         fit_signal_variance: bool = True,
         fit_noise: bool = False,
+        fit_tolerance: float = 0.0,
         length_scale_prior_shape: float = 0.0,
         length_scale_prior_rate: float = 0.0,
         warm_start: bool = False,

@@ -52,6 +52,7 @@ TEST(OptionsJson, EveryFieldRoundTrips) {
   o.fit.iterations = 50;
   o.fit.fit_signal_variance = false;
   o.fit.fit_noise = true;
+  o.fit.relative_tolerance = 1e-4;
   o.fit.length_scale_prior_shape = 3;
   o.fit.length_scale_prior_rate = 6;
   o.fit.warm_start = true;

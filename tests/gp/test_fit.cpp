@@ -243,3 +243,20 @@ TEST(Fit, ALengthScaleHyperPriorAddsItsLogDensityAndPullsTowardsItsMode) {
     EXPECT_GT(std::abs(std::exp(free_fit.kernel().log_params()[i]) - 0.1), 0.05) << i;
   }
 }
+
+TEST(Fit, ARelativeToleranceStopsOnceTheLikelihoodStopsGaining) {
+  GaussianProcess full = make_gp(KernelType::kSquaredExponentialArd, 3, 40, 31);
+  GaussianProcess early = full;
+  const FitSummary all = fit_hyperparameters(full);
+  FitOptions o;
+  o.relative_tolerance = 1e-4;
+  const FitSummary stopped = fit_hyperparameters(early, o);
+  EXPECT_EQ(all.iterations, 300);  // the default never stops on the likelihood
+  EXPECT_LT(stopped.iterations, all.iterations);
+  EXPECT_GE(stopped.iterations, 10);
+  // Within the tolerance's reach of the full fit: at most 1e-4 x |L| per 10 iterations it skipped.
+  const double skipped_windows = (all.iterations - stopped.iterations) / 10.0 + 1;
+  EXPECT_GE(stopped.final_log_likelihood,
+            all.final_log_likelihood - skipped_windows * 1e-4 * std::abs(all.final_log_likelihood) - 1e-6);
+  EXPECT_NEAR(early.log_likelihood(), stopped.final_log_likelihood, 1e-8);
+}

@@ -50,6 +50,8 @@ void Options::validate(int num_priors) const {
               std::isfinite(prior_scaling.offset_std) && prior_scaling.offset_std >= 0,
           "BO: prior_scaling's scale_std and offset_std must be finite and >= 0");
   require(fit.iterations >= 0, "BO: fit iterations must be >= 0");
+  require(std::isfinite(fit.relative_tolerance) && fit.relative_tolerance >= 0,
+          "BO: fit_tolerance must be finite and >= 0 (0: always fit_iterations)");
   require(std::isfinite(fit.length_scale_prior_shape) && fit.length_scale_prior_shape >= 0 &&
               (fit.length_scale_prior_shape == 0 ||
                (std::isfinite(fit.length_scale_prior_rate) && fit.length_scale_prior_rate > 0)),

@@ -133,6 +133,10 @@ const std::vector<Field>& options_fields() {
                   "fit sigma_f too (false: sigma_f stays initial_signal_std, as the paper's code)",
                   [](Options& o) -> bool& { return o.fit.fit_signal_variance; }),
       plain<bool>("fit_noise", "fit the noise variance too", [](Options& o) -> bool& { return o.fit.fit_noise; }),
+      plain<double>("fit_tolerance",
+                    "stop a fit once its log-likelihood gained less than this x max(1, |value|) in 10 iterations (0: "
+                    "always fit_iterations, the paper)",
+                    [](Options& o) -> double& { return o.fit.relative_tolerance; }),
       plain<double>("length_scale_prior_shape",
                     "a Gamma(shape, rate) hyper-prior on each length scale, fitted with the likelihood (0: none, the "
                     "paper; BoTorch: 3)",

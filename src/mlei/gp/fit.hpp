@@ -27,6 +27,10 @@ struct FitOptions {
   double initial_signal_std = 1.0;
   /// Stop early once every |gradient| component is below this.
   double gradient_tolerance = 1e-9;
+  /// Stop early once the best log-likelihood has gained less than this x max(1, |its value|) over
+  /// the last 10 iterations: a fit of many observations then costs the iterations it needs rather
+  /// than all `iterations` O(n^3) steps. 0 (the default, the paper's code): always `iterations`.
+  double relative_tolerance = 0.0;
   // RPROP step sizes (in log space) and factors; Limbo's defaults.
   double delta0 = 0.1, delta_min = 1e-6, delta_max = 50, eta_minus = 0.5, eta_plus = 1.2;
   /// Log hyper-parameters are kept in [log_min, log_max] (length scales and sf in [1e-3, 1e3]
