@@ -3,8 +3,8 @@
 //    hexapod's behavior grid) in 6-D with 10 observations, one thread and all cores.
 //  - Hyper-parameter fitting of those 35 GPs (RPROP, 300 iterations each).
 //  - One BO iteration of the arm experiment (10 priors, continuous 5-D box, NLopt).
-//  - One EI iteration on Hartmann-6 after 50 observations (the BO suite's size, docs/bo-benchmarks.md),
-//    one thread: what bench/bo/compare.py times against Limbo and BoTorch.
+//  - One EI iteration on Hartmann-6 after 50 and after 300 observations (the BO suite's sizes,
+//    docs/bo-benchmarks.md), one thread: what bench/bo/compare.py times against Limbo and BoTorch.
 //  - The kernel's cross-covariance of those candidates with 10 points, at a length scale that
 //    makes almost every value underflow and at one that makes none: the two must take about the
 //    same time (subnormal numbers cost a microcode assist each on Intel CPUs; kernel.cpp).

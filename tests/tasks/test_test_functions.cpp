@@ -14,15 +14,6 @@
 using namespace mlei;
 using namespace mlei::tasks;
 
-namespace {
-Vector point(std::initializer_list<double> values) {
-  Vector v(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index i = 0;
-  for (double value : values) v[i++] = value;
-  return v;
-}
-}  // namespace
-
 TEST(TestFunctions, TheSuiteHasTheIssuesFunctionsWithTheirDimensions) {
   const std::vector<std::pair<std::string, int>> expected = {
       {"branin", 2},  {"six-hump-camel", 2},    {"goldstein-price", 2}, {"hartmann3", 3}, {"hartmann6", 6},
@@ -53,11 +44,11 @@ TEST(TestFunctions, EveryPublishedMinimiserIsInTheDomainAndGivesTheMinimum) {
 
 TEST(TestFunctions, ValuesWorkedByHand) {
   // Branin at 0: (0 - 6)^2 + 10 (1 - 1/(8 pi)) + 10.
-  EXPECT_NEAR(test_function("branin")(point({0, 0})), 56 - 10 / (8 * std::numbers::pi), 1e-12);
+  EXPECT_NEAR(test_function("branin")(Vector{{0, 0}}), 56 - 10 / (8 * std::numbers::pi), 1e-12);
   // Six-Hump Camel at (1, 1): (4 - 2.1 + 1/3) + 1 + 0.
-  EXPECT_NEAR(test_function("six-hump-camel")(point({1, 1})), 4 - 2.1 + 1.0 / 3 + 1, 1e-12);
+  EXPECT_NEAR(test_function("six-hump-camel")(Vector{{1, 1}}), 4 - 2.1 + 1.0 / 3 + 1, 1e-12);
   // Goldstein-Price at 0: (1 + 19) (30 + 0).
-  EXPECT_NEAR(test_function("goldstein-price")(point({0, 0})), 600, 1e-12);
+  EXPECT_NEAR(test_function("goldstein-price")(Vector{{0, 0}}), 600, 1e-12);
   // Ackley at (1, ..., 1): -20 e^-0.2 - e^1 + 20 + e.
   EXPECT_NEAR(test_function("ackley5")(Vector::Ones(5)), 20 * (1 - std::exp(-0.2)), 1e-12);
   // Rosenbrock at 0: d - 1 terms of (0 - 1)^2.
@@ -99,7 +90,7 @@ TEST(TestFunctions, BadInputIsRefusedNamingWhatIsWrong) {
     EXPECT_NE(std::string(e.what()).find("hartmann6"), std::string::npos);
   }
   EXPECT_THROW(test_function("branin")(Vector::Zero(3)), InputError);
-  EXPECT_THROW(test_function("hartmann3")(point({0.5, NAN, 0.5})), InputError);
+  EXPECT_THROW(test_function("hartmann3")(Vector{{0.5, NAN, 0.5}}), InputError);
   std::set<std::string> names;
   for (const TestFunction& f : test_functions()) EXPECT_TRUE(names.insert(f.name()).second) << f.name();
 }

@@ -30,13 +30,13 @@ FitSummary rprop(const Objective& f, Vector& theta, const Vector& lo, const Vect
   Vector best_theta = theta;
   double best = value;
   constexpr int kWindow = 10;
-  std::vector<double> best_history;  // best after each iteration, for relative_tolerance
+  std::vector<double> best_history;  // relative_tolerance: [k] is the best before iteration k
   int it = 0;
   for (; it < o.iterations; ++it) {
     check_stop();  // an iteration of a large GP takes a few milliseconds: Ctrl-C is seen at once
     if (grad.cwiseAbs().maxCoeff() < o.gradient_tolerance) break;
     if (o.relative_tolerance > 0) {
-      best_history.push_back(best);  // best_history[k]: the best before iteration k
+      best_history.push_back(best);
       if (it >= kWindow) {
         const double gained = best - best_history[static_cast<std::size_t>(it - kWindow)];
         if (std::isfinite(best) && gained < o.relative_tolerance * std::max(1.0, std::abs(best))) break;

@@ -18,7 +18,7 @@ namespace {
 struct Search {
   Vector start;
   std::vector<LocalEvaluation> log;
-  Vector request;      // the point it waits for
+  Vector request;  // the point it waits for
   bool asking = false;
   double reply = 0;
   bool done = false;
@@ -83,15 +83,15 @@ void run_search(LocalAlgorithm algorithm, int max_evaluations, Search& search, E
 // One after another: the objective is called directly, one point at a time. NLopt's C++ wrapper
 // turns an exception of the objective into its own failure, so the exception is kept here, NLopt
 // is stopped, and the exception comes out after.
-struct DirectSearch {
+struct InlineSearch {
   const std::function<Vector(const Matrix&)>* values;
   std::vector<LocalEvaluation> log;
   std::exception_ptr failure;
 };
 
-double direct_objective(unsigned n, const double* x, double* grad, void* data) {
+double inline_objective(unsigned n, const double* x, double* grad, void* data) {
   (void)grad;
-  auto& search = *static_cast<DirectSearch*>(data);
+  auto& search = *static_cast<InlineSearch*>(data);
   Matrix point = Eigen::Map<const Vector>(x, n);
   double value = 0;
   try {
@@ -111,9 +111,9 @@ std::vector<std::vector<LocalEvaluation>> one_after_another(LocalAlgorithm algor
                                                             const std::function<Vector(const Matrix&)>& values) {
   std::vector<std::vector<LocalEvaluation>> logs;
   for (const Vector& start : starts) {
-    DirectSearch search{&values, {}, nullptr};
+    InlineSearch search{&values, {}, nullptr};
     try {
-      optimize(algorithm, max_evaluations, start, direct_objective, &search);
+      optimize(algorithm, max_evaluations, start, inline_objective, &search);
     } catch (...) {  // as side by side: NLopt's own failures end only this search
     }
     if (search.failure) std::rethrow_exception(search.failure);

@@ -83,13 +83,6 @@ double rosenbrock(const Vector& x) {
 
 Box cube(int d, double lower, double upper) { return Box(Vector::Constant(d, lower), Vector::Constant(d, upper)); }
 
-Vector point(std::initializer_list<double> values) {
-  Vector v(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index i = 0;
-  for (double value : values) v[i++] = value;
-  return v;
-}
-
 }  // namespace
 
 TestFunction::TestFunction(std::string name, Kind kind, Box domain, double noise_std)
@@ -119,15 +112,15 @@ std::vector<Vector> TestFunction::minimizers() const {
   const int d = dim();
   switch (kind_) {
     case Kind::kBranin:
-      return {point({-kPi, 12.275}), point({kPi, 2.275}), point({3 * kPi, 2.475})};
+      return {Vector{{-kPi, 12.275}}, Vector{{kPi, 2.275}}, Vector{{3 * kPi, 2.475}}};
     case Kind::kSixHumpCamel:
-      return {point({0.0898420131003180, -0.7126564030207400}), point({-0.0898420131003180, 0.7126564030207400})};
+      return {Vector{{0.0898420131003180, -0.7126564030207400}}, Vector{{-0.0898420131003180, 0.7126564030207400}}};
     case Kind::kGoldsteinPrice:
-      return {point({0, -1})};
+      return {Vector{{0, -1}}};
     case Kind::kHartmann3:  // refined from the quoted (0.114614, 0.555649, 0.852547)
-      return {point({0.11458888144, 0.55564888717, 0.852546977245})};
+      return {Vector{{0.11458888144, 0.55564888717, 0.852546977245}}};
     case Kind::kHartmann6:
-      return {point({0.20168952, 0.15001069, 0.47687398, 0.27533243, 0.31165162, 0.65730054})};
+      return {Vector{{0.20168952, 0.15001069, 0.47687398, 0.27533243, 0.31165162, 0.65730054}}};
     case Kind::kAckley:
       return {Vector::Zero(d)};
     case Kind::kLevy:
@@ -165,8 +158,8 @@ double TestFunction::operator()(const Vector& x) const {
 const std::vector<TestFunction>& test_functions() {
   using K = TestFunction::Kind;
   static const std::vector<TestFunction> suite = {
-      {"branin", K::kBranin, Box(point({-5, 0}), point({10, 15})), 0.1},
-      {"six-hump-camel", K::kSixHumpCamel, Box(point({-3, -2}), point({3, 2})), 0.01},
+      {"branin", K::kBranin, Box(Vector{{-5, 0}}, Vector{{10, 15}}), 0.1},
+      {"six-hump-camel", K::kSixHumpCamel, Box(Vector{{-3, -2}}, Vector{{3, 2}}), 0.01},
       {"goldstein-price", K::kGoldsteinPrice, cube(2, -2, 2), 1.0},
       {"hartmann3", K::kHartmann3, cube(3, 0, 1), 0.01},
       {"hartmann6", K::kHartmann6, cube(6, 0, 1), 0.01},
