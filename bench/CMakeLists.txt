@@ -17,6 +17,11 @@ if(MLEI_WITH_HEXAPOD)
   target_compile_definitions(hexapod_fidelity PRIVATE MLEI_SHARED_DIR="${MLEI_SHARED_DIR}")
 endif()
 mlei_add_benchmark(bench_bo SOURCES bench_bo.cpp LIBS mlei_experiments mlei_tasks)
+# The BO benchmark suite's runners (docs/bo-benchmarks.md; bench/bo/compare.py drives them).
+add_library(mlei_bo_suite STATIC bo/suite_run.cpp)
+target_link_libraries(mlei_bo_suite PUBLIC mlei_tasks mlei_warnings)
+add_executable(bo_suite_mlei bo/run_mlei.cpp)
+target_link_libraries(bo_suite_mlei PRIVATE mlei_bo_suite mlei mlei_warnings)
 # The hyper-parameter fit against the paper's code's GP library, in one run (issue 11's goal: ours
 # in at most half Limbo's time). Limbo is not a Debian package: give the src/ folder of a Limbo
 # v1.0.0 checkout (github.com/resibots/limbo, tag v1.0.0) with -DMLEI_LIMBO_DIR=... to build it.
@@ -33,7 +38,7 @@ if(MLEI_LIMBO_DIR)
   target_compile_definitions(bo_suite_limbo PRIVATE USE_NLOPT)
   # Limbo's random seeding hashes the address of a freed block on purpose (tools/rand_utils.hpp).
   target_compile_options(bo_suite_limbo PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-use-after-free>)
-  target_link_libraries(bo_suite_limbo PRIVATE mlei_tasks NLopt::nlopt mlei_warnings)
+  target_link_libraries(bo_suite_limbo PRIVATE mlei_bo_suite NLopt::nlopt mlei_warnings)
   # Limbo's optimiser would make its results folder with Boost.Filesystem; the runner turns its
   # statistics off, and an optimised build drops the call, but an unoptimised one still links it:
   # Debian's runtime package has only the versioned file (the -dev package has the .so link).
@@ -42,8 +47,3 @@ if(MLEI_LIMBO_DIR)
     target_link_libraries(bo_suite_limbo PRIVATE ${MLEI_BOOST_FILESYSTEM})
   endif()
 endif()
-# The BO benchmark suite's runners (docs/bo-benchmarks.md; bench/bo/compare.py drives them).
-add_library(mlei_bo_suite STATIC bo/suite_run.cpp)
-target_link_libraries(mlei_bo_suite PUBLIC mlei_tasks mlei_warnings)
-add_executable(bo_suite_mlei bo/run_mlei.cpp)
-target_link_libraries(bo_suite_mlei PRIVATE mlei_bo_suite mlei mlei_warnings)

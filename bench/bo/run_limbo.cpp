@@ -7,6 +7,7 @@
 //
 //   bo_suite_limbo --function NAME --design FILE [--initial 10] [--evaluations 50] [--noisy 0|1]
 //                  [--seeds 1,2,3] [--method ei|ei-hpopt] --out FILE.csv
+// (the suite's command line and rows: suite_run.hpp, shared with mlei's runner)
 //
 // Methods (Limbo's defaults as v1.0.0's code defines them, bayes_opt/bo_base.hpp and
 // bayes_opt/boptimizer.hpp; note that bo_base.hpp's comment names SquaredExpARD and KernelLFOpt
@@ -54,18 +55,7 @@
 // clang-format on
 #include <nlopt.h>
 
-#include <algorithm>
-#include <charconv>
 #include <chrono>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <exception>
-#include <fstream>
-#include <iostream>
-#include <limits>
-#include <map>
-#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -83,6 +73,7 @@
 #include <limbo/stop/max_iterations.hpp>
 
 #include "mlei/tasks/test_functions.hpp"
+#include "suite_run.hpp"
 
 namespace {
 
@@ -151,73 +142,43 @@ using HpModel = FitOnCompute<limbo::model::GP<HpParams, limbo::kernel::SquaredEx
                                               limbo::mean::Data<HpParams>, limbo::model::gp::KernelLFOpt<HpParams>>>;
 using NoStats = boost::fusion::vector<>;
 
-// One row of the design file.
-struct DesignRow {
-  int index = 0;
-  double noise = 0;
-  std::vector<double> x;  // empty: no initial point
-};
-
-// One evaluation of a run, as the output CSV has it.
-struct Record {
-  double value, observed, best_value, regret, seconds;
-};
-
-// The state of one seed's run, shared by the objective and the init functor.
-struct Run {
-  const mlei::tasks::TestFunction* function = nullptr;
-  const std::vector<DesignRow>* design = nullptr;  // rows 0..N-1 of the seed
-  int n_initial = 0;
-  bool noisy = false;
-  std::vector<Record> records;
-  int best_at = -1;  // the evaluation with the lowest observed value so far
-  Clock::time_point last_end;
-
-  // Evaluates x (the function's units) as evaluation records.size(); returns the observed value.
-  double observe(const mlei::Vector& x, double seconds) {
-    const std::size_t i = records.size();
-    if (i >= design->size()) throw std::runtime_error("Limbo asked for more evaluations than the design file has rows");
-    const double value = (*function)(x);
-    const double observed = noisy ? value + function->noise_std() * (*design)[i].noise : value;
-    if (best_at < 0 || observed < records[static_cast<std::size_t>(best_at)].observed) best_at = static_cast<int>(i);
-    const double best_value = best_at == static_cast<int>(i) ? value : records[static_cast<std::size_t>(best_at)].value;
-    records.push_back({value, observed, best_value, best_value - function->minimum(), seconds});
-    return observed;
-  }
-};
-
-// The function Limbo maximises: -observed at the unit-cube point's image in the domain.
+// The function Limbo maximises: -observed at the unit-cube point's image in the domain, recorded as
+// the seed's next evaluation with the time since the previous one ended (Limbo's proposal).
 struct Objective {
   // Limbo reads StateFunction::dim_in where it needs the input size (the acquisition optimiser's
   // starting point); a run-time value here, set before each run (one run at a time).
   static int dim_in;
   static constexpr int dim_out = 1;
-  Run* run;
+  mlei::bench::SeedRecord* record;
+  const mlei::tasks::TestFunction* function;
+  Clock::time_point* last_end;
 
   Eigen::VectorXd operator()(const Eigen::VectorXd& u) const {
-    const double seconds = std::chrono::duration<double>(Clock::now() - run->last_end).count();
-    const double observed = run->observe(run->function->domain().from_unit(u), seconds);
-    run->last_end = Clock::now();
+    const double seconds = std::chrono::duration<double>(Clock::now() - *last_end).count();
+    const double observed = record->observe(function->domain().from_unit(u), seconds);
+    *last_end = Clock::now();
     return limbo::tools::make_vector(-observed);
   }
 };
 int Objective::dim_in = 0;
 
-// Limbo's init functor (the initfun slot, instead of init::RandomSampling): the design file's
+// Limbo's init functor (the initfun slot, instead of init::RandomSampling): the design's initial
 // points, through the optimiser's add_new_sample. The clock of the first proposal starts here.
 struct DesignInit {
+  static const mlei::bench::SeedDesign* design;
+  static int count;
   template <typename StateFunction, typename AggregatorFunction, typename Opt>
   void operator()(const StateFunction& objective, const AggregatorFunction&, Opt& opt) const {
-    Run& run = *objective.run;
-    for (int i = 0; i < run.n_initial; ++i) {
-      const std::vector<double>& xs = (*run.design)[static_cast<std::size_t>(i)].x;
-      const mlei::Vector x = Eigen::Map<const Eigen::VectorXd>(xs.data(), static_cast<Eigen::Index>(xs.size()));
-      const double observed = run.observe(x, 0.0);
-      opt.add_new_sample(run.function->domain().to_unit(x), limbo::tools::make_vector(-observed));
+    for (int i = 0; i < count; ++i) {
+      const mlei::Vector& x = design->initial[static_cast<std::size_t>(i)];
+      const double observed = objective.record->observe(x, 0.0);
+      opt.add_new_sample(objective.function->domain().to_unit(x), limbo::tools::make_vector(-observed));
     }
-    run.last_end = Clock::now();
+    *objective.last_end = Clock::now();
   }
 };
+const mlei::bench::SeedDesign* DesignInit::design = nullptr;
+int DesignInit::count = 0;
 
 using EiOptimizer =
     limbo::bayes_opt::BOptimizer<Params, limbo::acquifun<limbo::acqui::EI<Params, EiModel>>,
@@ -227,219 +188,30 @@ using HpOptimizer =
                                  limbo::initfun<DesignInit>, limbo::statsfun<NoStats>>;
 
 template <class Optimizer>
-std::vector<Record> run_seed(const mlei::tasks::TestFunction& function, const std::vector<DesignRow>& design,
-                             int seed, int n_initial, bool noisy) {
-  Run run;
-  run.function = &function;
-  run.design = &design;
-  run.n_initial = n_initial;
-  run.noisy = noisy;
-  Params::stop_maxiterations::set_iterations(static_cast<int>(design.size()) - n_initial);
+void run_seed(const mlei::tasks::TestFunction& function, const mlei::bench::SeedDesign& design,
+              mlei::bench::SeedRecord& record, const mlei::bench::SuiteArgs& args) {
+  Params::stop_maxiterations::set_iterations(args.evaluations - args.initial);
   Objective::dim_in = function.dim();
-  nlopt_srand(static_cast<unsigned long>(seed));
+  DesignInit::design = &design;
+  DesignInit::count = args.initial;
+  nlopt_srand(static_cast<unsigned long>(design.seed));
+  Clock::time_point last_end = Clock::now();
   Optimizer optimizer;
-  optimizer.optimize(Objective{&run});
-  if (run.records.size() != design.size())
-    throw std::runtime_error("Limbo made " + std::to_string(run.records.size()) + " evaluations, not " +
-                             std::to_string(design.size()));
-  return run.records;
-}
-
-// --- the design file ---------------------------------------------------------------------------
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
-
-double number(const std::string& cell, const std::string& where) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(cell, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || cell.find_first_not_of(" ", used) != std::string::npos || !std::isfinite(v))
-    throw std::runtime_error(where + ": '" + cell + "' is not a number");
-  return v;
-}
-
-// Every seed's rows 0..N-1 (in the order of the file's seeds), with the initial points checked.
-std::vector<std::pair<int, std::vector<DesignRow>>> read_design(const std::string& path, int dim, int n_initial,
-                                                                int evaluations) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open the design file " + path);
-  std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(path + ": empty");
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  const std::vector<std::string> header = split(line);
-  std::vector<std::string> expected = {"seed", "index", "noise"};
-  for (int j = 0; j < dim; ++j) expected.push_back("x" + std::to_string(j));
-  if (header != expected)
-    throw std::runtime_error(path + ": the header must be seed,index,noise,x0,...,x" + std::to_string(dim - 1) +
-                             " for this " + std::to_string(dim) + "-D function");
-  std::vector<int> order;
-  std::map<int, std::map<int, DesignRow>> rows;
-  for (int line_no = 2; std::getline(in, line); ++line_no) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    const std::string where = path + ":" + std::to_string(line_no);
-    const std::vector<std::string> cells = split(line);
-    if (cells.size() != header.size())
-      throw std::runtime_error(where + ": " + std::to_string(cells.size()) + " cells, the header has " +
-                               std::to_string(header.size()));
-    const int seed = static_cast<int>(number(cells[0], where));
-    DesignRow row;
-    row.index = static_cast<int>(number(cells[1], where));
-    row.noise = number(cells[2], where);
-    const bool empty = std::all_of(cells.begin() + 3, cells.end(), [](const std::string& c) { return c.empty(); });
-    if (!empty)
-      for (int j = 0; j < dim; ++j) row.x.push_back(number(cells[static_cast<std::size_t>(3 + j)], where));
-    if (rows.find(seed) == rows.end()) order.push_back(seed);
-    if (!rows[seed].emplace(row.index, row).second)
-      throw std::runtime_error(where + ": seed " + std::to_string(seed) + " has index " + std::to_string(row.index) +
-                               " twice");
-  }
-  std::vector<std::pair<int, std::vector<DesignRow>>> out;
-  for (int seed : order) {
-    std::vector<DesignRow> design;
-    for (int i = 0; i < evaluations; ++i) {
-      const auto it = rows[seed].find(i);
-      if (it == rows[seed].end())
-        throw std::runtime_error(path + ": seed " + std::to_string(seed) + " has no row of index " + std::to_string(i) +
-                                 " (--evaluations " + std::to_string(evaluations) + ")");
-      if (i < n_initial && it->second.x.empty())
-        throw std::runtime_error(path + ": seed " + std::to_string(seed) + ", index " + std::to_string(i) +
-                                 " has no initial point (--initial " + std::to_string(n_initial) + ")");
-      design.push_back(it->second);
-    }
-    out.emplace_back(seed, std::move(design));
-  }
-  return out;
-}
-
-// The shortest text that reads back as the same double (as mlei's CsvWriter writes numbers).
-std::string shortest(double v) {
-  char buf[32];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, end);
-}
-
-// --- the command line --------------------------------------------------------------------------
-
-struct Options {
-  std::string function, design, method = "ei", out;
-  int initial = 10, evaluations = 50;
-  bool noisy = false;
-  std::vector<int> seeds;  // empty: every seed of the design file
-};
-
-const char* const kUsage =
-    "usage: bo_suite_limbo --function NAME --design FILE [--initial 10] [--evaluations 50] [--noisy 0|1]\n"
-    "                      [--seeds 1,2,3] [--method ei|ei-hpopt] --out FILE.csv\n";
-
-int integer(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
-  int v = 0;
-  try {
-    v = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size()) throw std::runtime_error(flag + ": '" + text + "' is not an integer");
-  return v;
-}
-
-Options parse(int argc, char** argv) {
-  Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "--help" || flag == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    }
-    if (i + 1 >= argc) throw std::runtime_error(flag + " needs a value");
-    const std::string value = argv[++i];
-    if (flag == "--function") {
-      o.function = value;
-    } else if (flag == "--design") {
-      o.design = value;
-    } else if (flag == "--initial") {
-      o.initial = integer(flag, value);
-    } else if (flag == "--evaluations") {
-      o.evaluations = integer(flag, value);
-    } else if (flag == "--noisy") {
-      if (value != "0" && value != "1") throw std::runtime_error("--noisy must be 0 or 1, not '" + value + "'");
-      o.noisy = value == "1";
-    } else if (flag == "--seeds") {
-      std::istringstream in(value);
-      for (std::string s; std::getline(in, s, ',');) o.seeds.push_back(integer(flag, s));
-      if (o.seeds.empty()) throw std::runtime_error("--seeds: no seed");
-    } else if (flag == "--method") {
-      o.method = value;
-    } else if (flag == "--out") {
-      o.out = value;
-    } else {
-      throw std::runtime_error("unknown option " + flag);
-    }
-  }
-  if (o.function.empty() || o.design.empty() || o.out.empty())
-    throw std::runtime_error("--function, --design and --out are required");
-  if (o.method != "ei" && o.method != "ei-hpopt")
-    throw std::runtime_error("--method must be ei or ei-hpopt, not '" + o.method + "'");
-  if (o.initial < 1 || o.evaluations < o.initial)
-    throw std::runtime_error("need 1 <= --initial <= --evaluations");
-  return o;
+  optimizer.optimize(Objective{&record, &function, &last_end});
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options o;
-  try {
-    o = parse(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "bo_suite_limbo: " << e.what() << "\n" << kUsage;
-    return 2;
-  }
-  try {
-    const mlei::tasks::TestFunction& function = mlei::tasks::test_function(o.function);
-    const auto designs = read_design(o.design, function.dim(), o.initial, o.evaluations);
-    std::vector<int> seeds = o.seeds;
-    if (seeds.empty())
-      for (const auto& d : designs) seeds.push_back(d.first);
-    std::ofstream out(o.out);
-    if (!out) throw std::runtime_error("cannot write " + o.out);
-    out << "library,method,function,noisy,seed,evaluation,value,observed,best_value,regret,seconds\n";
-    for (int seed : seeds) {
-      const auto it = std::find_if(designs.begin(), designs.end(), [&](const auto& d) { return d.first == seed; });
-      if (it == designs.end()) throw std::runtime_error(o.design + " has no seed " + std::to_string(seed));
-      const std::vector<Record> records =
-          o.method == "ei" ? run_seed<EiOptimizer>(function, it->second, seed, o.initial, o.noisy)
-                           : run_seed<HpOptimizer>(function, it->second, seed, o.initial, o.noisy);
-      double proposing = 0;
-      for (std::size_t i = 0; i < records.size(); ++i) {
-        const Record& r = records[i];
-        out << "limbo," << o.method << ',' << function.name() << ',' << (o.noisy ? 1 : 0) << ',' << seed << ','
-            << i + 1 << ',' << shortest(r.value) << ',' << shortest(r.observed) << ',' << shortest(r.best_value) << ','
-            << shortest(r.regret) << ',' << shortest(r.seconds) << '\n';
-        proposing += r.seconds;
-      }
-      out.flush();
-      const int proposals = o.evaluations - o.initial;
-      std::printf("limbo %s %s noisy=%d seed %d: final regret %.6g, %.4g s per proposal\n", o.method.c_str(),
-                  function.name().c_str(), o.noisy ? 1 : 0, seed, records.back().regret,
-                  proposals > 0 ? proposing / proposals : 0.0);
-    }
-    if (!out) throw std::runtime_error("error writing " + o.out);
-  } catch (const std::exception& e) {
-    std::cerr << "bo_suite_limbo: " << e.what() << "\n";
-    return 2;  // as the other runners (suite_run.cpp) for bad input
-  }
-  return 0;
+  CLI::App app("Limbo v1.0.0's runner of the BO benchmark suite (docs/bo-benchmarks.md)");
+  mlei::bench::SuiteArgs args;
+  mlei::bench::add_suite_flags(app, args, {"ei", "ei-hpopt"});
+  CLI11_PARSE(app, argc, argv);
+  return mlei::bench::run_suite(args, "limbo", [&](const mlei::tasks::TestFunction& f,
+                                                   const mlei::bench::SeedDesign& d, mlei::bench::SeedRecord& r) {
+    if (args.method == "ei")
+      run_seed<EiOptimizer>(f, d, r, args);
+    else
+      run_seed<HpOptimizer>(f, d, r, args);
+  });
 }

@@ -78,9 +78,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: --bo-options: %s\n", e.what());
     return 2;
   }
-  return run_suite(args, "mlei", [&](const tasks::TestFunction& f, std::uint64_t seed) {
-    bo::Options o = options;
-    o.seed = seed;
-    return std::make_unique<MleiRun>(f, args.method != "ei-zero", o);
-  });
+  return run_suite(args, "mlei", ask_tell(args, [&](const tasks::TestFunction& f, std::uint64_t seed) {
+                     bo::Options o = options;
+                     o.seed = seed;
+                     return std::make_unique<MleiRun>(f, args.method != "ei-zero", o);
+                   }));
 }

@@ -84,7 +84,44 @@ void add_suite_flags(CLI::App& app, SuiteArgs& a, const std::vector<std::string>
   app.add_option("--out", a.out, "Output CSV")->required();
 }
 
-int run_suite(const SuiteArgs& a, const std::string& library, const OptimizerFactory& make) {
+SeedRecord::SeedRecord(CsvWriter& csv, const SuiteArgs& args, const std::string& library, const tasks::TestFunction& f,
+                       const SeedDesign& design)
+    : csv_(csv),
+      args_(args),
+      library_(library),
+      f_(f),
+      design_(design),
+      best_observed_(std::numeric_limits<double>::infinity()) {}
+
+double SeedRecord::observe(const Vector& x, double seconds) {
+  require(count_ < args_.evaluations,
+          "the library asked for more than --evaluations " + std::to_string(args_.evaluations) + " evaluations");
+  const double value = f_(x);
+  const double noise = args_.noisy ? f_.noise_std() * design_.noise[static_cast<std::size_t>(count_)] : 0.0;
+  const double observed = value + noise;
+  if (observed < best_observed_) best_observed_ = observed, best_value_ = value;
+  ++count_;
+  csv_.row({library_, args_.method, f_.name(), args_.noisy ? "1" : "0", std::to_string(design_.seed),
+            std::to_string(count_), CsvWriter::number(value), CsvWriter::number(observed),
+            CsvWriter::number(best_value_), CsvWriter::number(best_value_ - f_.minimum()), CsvWriter::number(seconds)});
+  return observed;
+}
+
+SeedRun ask_tell(const SuiteArgs& args, OptimizerFactory make) {
+  return [&args, make = std::move(make)](const tasks::TestFunction& f, const SeedDesign& d, SeedRecord& record) {
+    std::unique_ptr<SuiteOptimizer> opt = make(f, d.seed);
+    for (int i = 0; i < args.initial; ++i)
+      opt->tell(d.initial[static_cast<std::size_t>(i)], record.observe(d.initial[static_cast<std::size_t>(i)], 0.0));
+    while (record.evaluations() < args.evaluations) {
+      const auto start = std::chrono::steady_clock::now();
+      const Vector x = opt->ask();
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      opt->tell(x, record.observe(x, seconds));
+    }
+  };
+}
+
+int run_suite(const SuiteArgs& a, const std::string& library, const SeedRun& run) {
   try {
     const tasks::TestFunction& f = tasks::test_function(a.function);
     require(a.initial >= 1 && a.evaluations > a.initial, "--evaluations must exceed --initial >= 1");
@@ -104,32 +141,21 @@ int run_suite(const SuiteArgs& a, const std::string& library, const OptimizerFac
     CsvWriter csv(out, {"library", "method", "function", "noisy", "seed", "evaluation", "value", "observed",
                         "best_value", "regret", "seconds"});
     for (const SeedDesign& d : designs) {
-      std::unique_ptr<SuiteOptimizer> opt = make(f, d.seed);
-      double best_observed = std::numeric_limits<double>::infinity(), best_value = 0;
-      for (int i = 0; i < a.evaluations; ++i) {
-        double seconds = 0;
-        Vector x;
-        if (i < a.initial) {
-          x = d.initial[static_cast<std::size_t>(i)];
-        } else {
-          const auto start = std::chrono::steady_clock::now();
-          x = opt->ask();
-          seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        }
-        const double value = f(x);
-        const double observed = value + (a.noisy ? f.noise_std() * d.noise[static_cast<std::size_t>(i)] : 0.0);
-        opt->tell(x, observed);
-        if (observed < best_observed) best_observed = observed, best_value = value;
-        csv.row({library, a.method, f.name(), a.noisy ? "1" : "0", std::to_string(d.seed), std::to_string(i + 1),
-                 CsvWriter::number(value), CsvWriter::number(observed), CsvWriter::number(best_value),
-                 CsvWriter::number(best_value - f.minimum()), CsvWriter::number(seconds)});
-      }
+      SeedRecord record(csv, a, library, f, d);
+      run(f, d, record);
+      require(record.evaluations() == a.evaluations, library + " made " + std::to_string(record.evaluations()) +
+                                                         " evaluations for seed " + std::to_string(d.seed) +
+                                                         ", not --evaluations " + std::to_string(a.evaluations));
       out.flush();
     }
+    require(static_cast<bool>(out), "--out " + a.out + ": error writing it");
     return 0;
   } catch (const InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s failed: %s\n", library.c_str(), e.what());
+    return 1;
   }
 }
 

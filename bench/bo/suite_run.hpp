@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "mlei/core/csv.hpp"
 #include "mlei/core/types.hpp"
 #include "mlei/tasks/test_functions.hpp"
 
@@ -34,8 +35,33 @@ struct SeedDesign {
 /// with fewer than `initial` points or `evaluations` noise draws for a seed.
 std::vector<SeedDesign> read_design(const std::string& path, int dim, int initial, int evaluations);
 
-/// A library's optimiser for one run: told every evaluation (x, observed value to minimise), asked
-/// for the next point.
+/// One seed's evaluations, in order, as the suite records them: observe(x) evaluates x, adds the
+/// design's noise draw when the run is noisy, tracks the best observed value and writes the row.
+class SeedRecord {
+ public:
+  SeedRecord(CsvWriter& csv, const SuiteArgs& args, const std::string& library, const tasks::TestFunction& f,
+             const SeedDesign& design);
+  /// Records the next evaluation (`seconds`: the time its proposal took, 0 for a design point) and
+  /// returns its observed value (to minimise). Throws InputError past args.evaluations.
+  double observe(const Vector& x, double seconds);
+  int evaluations() const { return count_; }
+
+ private:
+  CsvWriter& csv_;
+  const SuiteArgs& args_;
+  const std::string& library_;
+  const tasks::TestFunction& f_;
+  const SeedDesign& design_;
+  int count_ = 0;
+  double best_observed_, best_value_ = 0;
+};
+
+/// How a library runs one seed: it observes the design's args.initial points first (seconds 0),
+/// then its own proposals, through `record`, up to args.evaluations.
+using SeedRun = std::function<void(const tasks::TestFunction&, const SeedDesign&, SeedRecord& record)>;
+
+/// A library's optimiser for one run with ask and tell: told every evaluation (x, observed value
+/// to minimise), asked for the next point.
 class SuiteOptimizer {
  public:
   virtual ~SuiteOptimizer() = default;
@@ -44,11 +70,15 @@ class SuiteOptimizer {
 };
 using OptimizerFactory = std::function<std::unique_ptr<SuiteOptimizer>(const tasks::TestFunction&, std::uint64_t seed)>;
 
+/// The SeedRun of an ask/tell library: the design's points, then ask (timed) and tell.
+SeedRun ask_tell(const SuiteArgs& args, OptimizerFactory make);
+
 /// Adds the suite's flags (and --method with `methods` as its choices) to `app`.
 void add_suite_flags(CLI::App& app, SuiteArgs& args, const std::vector<std::string>& methods);
 
-/// Runs every seed: the design's points, then ask/tell to `evaluations`, writing the rows of
-/// `library`/`method` to args.out. Returns 0 (or 2 with a message on stderr on bad input).
-int run_suite(const SuiteArgs& args, const std::string& library, const OptimizerFactory& make);
+/// Runs every seed of the design (or args.seeds) with `run`, writing the rows of `library` to
+/// args.out. Returns 0, or 2 with a message on stderr on bad input (InputError) and 1 when the
+/// library fails otherwise.
+int run_suite(const SuiteArgs& args, const std::string& library, const SeedRun& run);
 
 }  // namespace mlei::bench
