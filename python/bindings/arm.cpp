@@ -8,7 +8,7 @@
 #include "qd_task.hpp"
 #include "mlei/bo/options_json.hpp"
 #include "mlei/core/error.hpp"
-#include "mlei/experiments/arm_experiment.hpp"
+#include "mlei/experiments/arm_options.hpp"
 #include "mlei/tasks/arm_repertoire.hpp"
 
 namespace mlei::python {
@@ -59,7 +59,7 @@ void bind_arm(py::module_& parent) {
   m.def(
       "bo_options",
       [](const std::string& protocol) {
-        return options_dict(experiments::arm_bo_options(experiments::parse_protocol(protocol)));
+        return options_dict(experiments::arm_options(experiments::parse_protocol(protocol)).bo);
       },
       py::arg("protocol") = "mlei", "The BO options `mlei arm --protocol` runs with, as a dict.");
 

@@ -5,6 +5,7 @@
 
 #include "mlei/core/error.hpp"
 #include "mlei/core/hash.hpp"
+#include "mlei/experiments/arm_options.hpp"
 #include "mlei/experiments/arm_report.hpp"
 #include "run_mlei.hpp"
 
@@ -116,7 +117,7 @@ TEST(ArmCli, EndToEndWithASmallBudget) {
 // The paper protocol is the paper's code: sigma_f fixed at 1, warm starts, DIRECT-L + BOBYQA;
 // ours differs only where docs/arm-experiment.md says why.
 TEST(ArmProtocol, PresetsAndTheirRecord) {
-  const bo::Options paper = arm_bo_options(Protocol::kPaper), ours = arm_bo_options(Protocol::kMlei);
+  const bo::Options paper = arm_options(Protocol::kPaper).bo, ours = arm_options(Protocol::kMlei).bo;
   EXPECT_FALSE(paper.fit.fit_signal_variance);
   EXPECT_TRUE(paper.fit.warm_start);
   EXPECT_FALSE(paper.fit.restart_from_initial);
@@ -174,7 +175,7 @@ TEST(ArmExperiment, PinnedTraceOfTheReproducibleBuild) {
   Fnv1a hash;
   for (Protocol protocol : {Protocol::kMlei, Protocol::kPaper}) {
     o.protocol = protocol;
-    o.bo = arm_bo_options(protocol);
+    o.bo = arm_options(protocol).bo;
     o.bo.box_search.global_evaluations = 200;
     o.bo.box_search.local_evaluations = 50;
     o.bo.fit.iterations = 50;

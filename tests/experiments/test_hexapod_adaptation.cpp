@@ -10,10 +10,12 @@
 #include <iterator>
 #include <map>
 #include <set>
+#include <sstream>
 #include <utility>
 
 #include "mlei/core/error.hpp"
 #include "mlei/core/random.hpp"
+#include "mlei/experiments/adaptation_options.hpp"
 #include "mlei/experiments/hexapod_report.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
 #include "run_mlei.hpp"
@@ -41,6 +43,14 @@ std::map<std::string, std::vector<qd::GridArchive>> random_maps(const Adaptation
   for (const Situation& s : c.priors)
     for (int k = 0; k < per_situation; ++k) maps[s.name()].push_back(random_map(seed++, 40));
   return maps;
+}
+
+// A CSV without its last column (a timing).
+std::string without_last_column(const std::string& csv) {
+  std::string out, line;
+  std::istringstream in(csv);
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
 }
 
 AdaptationOptions small_options(const std::string& case_id) {
@@ -92,9 +102,10 @@ TEST(HexapodCases, ThePapersSixPanels) {
 // The paper's code: every variant searches the cells that all the replicate's maps fill.
 TEST(HexapodAdaptation, PaperProtocolSearchesTheIntersectionForEveryVariant) {
   AdaptationOptions o = small_options("A");
-  o.protocol = Protocol::kPaper;
-  o.cells = adaptation_cells(Protocol::kPaper);
-  o.bo = adaptation_bo_options(Protocol::kPaper);
+  const AdaptationOptions paper = adaptation_options(Protocol::kPaper);
+  o.protocol = paper.protocol;
+  o.cells = paper.cells;
+  o.bo = paper.bo;
   const auto maps = random_maps(o.adaptation_case, 3);
   const AdaptationResults res = run_adaptation(o, maps);
   for (int replicate = 0; replicate < o.replicates; ++replicate) {
@@ -113,27 +124,7 @@ TEST(HexapodAdaptation, PaperProtocolSearchesTheIntersectionForEveryVariant) {
     }
     EXPECT_GT(candidates, 0u);
   }
-  EXPECT_FALSE(adaptation_bo_options(Protocol::kPaper).fit.fit_signal_variance);
-  EXPECT_TRUE(adaptation_bo_options(Protocol::kPaper).fit.warm_start);
-  EXPECT_EQ(adaptation_cells(Protocol::kMlei), CellSet::kOwn);
-  EXPECT_FALSE(adaptation_pools_situations(Protocol::kPaper));
-  EXPECT_TRUE(adaptation_pools_situations(Protocol::kMlei));
-  EXPECT_TRUE(AdaptationOptions{}.pool_situations);
-  EXPECT_EQ(adaptation_bo_options(Protocol::kPaper).reward_unit, bo::RewardUnit::kAbsolute);
-  EXPECT_EQ(adaptation_bo_options(Protocol::kMlei).reward_unit, bo::RewardUnit::kPriorSpread);
-  EXPECT_EQ(adaptation_policy_spread(Protocol::kPaper), 0.0);
-  EXPECT_EQ(AdaptationOptions{}.policy_spread_scale, adaptation_policy_spread(Protocol::kMlei));
-  EXPECT_EQ(AdaptationOptions{}.cell_mean_shrinkage, 1.0);
-  EXPECT_EQ(adaptation_gait_evidence(Protocol::kPaper), GaitEvidence::kMapValue);
-  EXPECT_EQ(AdaptationOptions{}.gait_evidence, GaitEvidence::kSimulated);
-  // mlei: every situation predicts every map, each with its gap to the robot learned; the paper's
-  // code: each map its own gaits, exactly.
-  EXPECT_FALSE(adaptation_priors(Protocol::kPaper));
-  EXPECT_TRUE(adaptation_priors(Protocol::kMlei));
-  EXPECT_TRUE(AdaptationOptions{}.situations_predict_every_map);
-  EXPECT_TRUE(adaptation_bo_options(Protocol::kPaper).gap.is_exact());
-  EXPECT_EQ(adaptation_bo_options(Protocol::kMlei).gap.stds, bo::GapPrior::learned().stds);
-  EXPECT_EQ(AdaptationOptions{}.bo.gap.stds, bo::GapPrior::learned().stds);
+  // The protocols' values are checked in test_adaptation_options.cpp.
 }
 
 // The shrinkage toward the cell mean changes what MLEI's models see, not the gaits nor random
@@ -510,6 +501,23 @@ TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
   EXPECT_NE(setup().find("\"gait_evidence\": \"simulated\""), std::string::npos);
   EXPECT_NE(setup().find("\"priors\": \"situations\""), std::string::npos);
   EXPECT_NE(setup().find("\"gap_stds\": [\n        0.0,\n        0.25,"), std::string::npos);  // the learned gap
+  // The run again from its setup.json alone: the same trials (but for the time each took).
+  std::filesystem::copy_file(dir / "out" / "setup.json", dir / "first_setup.json");
+  const std::string first_trials = without_last_column(test::read_text(dir / "out" / "trials.csv"));
+  EXPECT_EQ(test::run_mlei("hexapod adapt --config " + (dir / "first_setup.json").string() + " --maps " +
+                           (dir / "maps").string() + " --out " + (dir / "again").string() + " --no-plots --quiet")
+                .code,
+            0);
+  EXPECT_EQ(without_last_column(test::read_text(dir / "again" / "trials.csv")), first_trials);
+  // --protocol over that file switches every protocol setting, another flag only its own.
+  EXPECT_EQ(adapt("--config " + (dir / "first_setup.json").string() + " --protocol paper --cells own --iterations 3"), 0);
+  EXPECT_NE(setup().find("\"gait_evidence\": \"map\""), std::string::npos);
+  EXPECT_NE(setup().find("\"iterations\": 3,"), std::string::npos);
+  EXPECT_NE(setup().find("\"replicates\": 2,"), std::string::npos);  // the file's
+  std::ofstream(dir / "bad.json") << "{\"replicate\": 2}";
+  EXPECT_EQ(adapt("--config " + (dir / "bad.json").string()), 2);
+  EXPECT_EQ(adapt("--config " + (dir / "missing.json").string()), 2);
+  EXPECT_EQ(adapt("--case B --fit-sigma-f maybe" + tiny), 2);
   // One map per situation has no sibling to measure the policy spread by: refused, unless it is off.
   const std::string single =
       " --maps-per-situation 3 --map-evaluations 40 --maps-per-replicate 1 --replicates 2"

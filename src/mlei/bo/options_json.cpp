@@ -1,8 +1,5 @@
 #include "mlei/bo/options_json.hpp"
 
-#include <functional>
-#include <type_traits>
-
 #include "mlei/core/error.hpp"
 #include "mlei/selection/registry.hpp"
 
@@ -11,42 +8,16 @@ namespace {
 
 using nlohmann::json;
 
-struct Field {
-  std::string key;
-  std::string help;
-  std::function<json(const Options&)> get;
-  std::function<void(Options&, const json&)> set;
-};
+using Field = OptionField<Options>;
 
-// A field of a JSON type T, read and written as is.
 template <class T, class Member>
 Field plain(const char* key, const char* help, Member member) {
-  return {key, help, [member](const Options& o) { return json(member(const_cast<Options&>(o))); },
-          [member](Options& o, const json& v) {
-            // nlohmann converts 2.5 to the int 2 and -1 to a huge unsigned: refuse both as wrong types.
-            if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
-              if (!v.is_number_integer() || (std::is_unsigned_v<T> && !v.is_number_unsigned()))
-                throw json::type_error::create(302, "not an integer", &v);
-            }
-            if constexpr (std::is_same_v<T, std::vector<int>>) {
-              if (!v.is_array()) throw json::type_error::create(302, "not an array", &v);
-              for (const json& e : v)
-                if (!e.is_number_integer()) throw json::type_error::create(302, "not an integer", &e);
-            }
-            if constexpr (std::is_same_v<T, std::vector<double>>) {
-              if (!v.is_array()) throw json::type_error::create(302, "not an array", &v);
-              for (const json& e : v)
-                if (!e.is_number()) throw json::type_error::create(302, "not a number", &e);
-            }
-            member(o) = v.get<T>();
-          }};
+  return plain_option<Options, T>(key, help, member);
 }
 
-// An enum field, written with to_string and read with its parser.
 template <class Member, class Parse>
 Field named(const char* key, const char* help, Member member, Parse parse) {
-  return {key, help, [member](const Options& o) { return json(to_string(member(const_cast<Options&>(o)))); },
-          [member, parse](Options& o, const json& v) { member(o) = parse(v.get<std::string>()); }};
+  return named_option<Options>(key, help, member, parse);
 }
 
 const std::vector<Field>& options_fields() {
@@ -54,11 +25,12 @@ const std::vector<Field>& options_fields() {
       plain<int>("initial_samples",
                  "random trials before BO starts (0, finite candidates only: start from the prior's best)",
                  [](Options& o) -> int& { return o.initial_samples; }),
-      {"selection", "", [](const Options& o) { return json(o.selection); },
+      {"selection", "", OptionKind::kText, [](const Options& o) { return json(o.selection); },
        [](Options& o, const json& v) {
          selection::require_strategy(v.get<std::string>());
          o.selection = v.get<std::string>();
-       }},
+       },
+       {}},
       plain<double>("likelihood_weight",
                     "MLEI maximises log EI + this x log-likelihood (1: the paper's EI x likelihood)",
                     [](Options& o) -> double& { return o.likelihood_weight; }),
@@ -183,6 +155,15 @@ const std::vector<Field>& options_fields() {
   return table;
 }
 
+// A rule option's kind, from the JSON type of its default.
+OptionKind kind_of(const json& value) {
+  if (value.is_boolean()) return OptionKind::kBool;
+  if (value.is_number_unsigned()) return OptionKind::kUnsigned;
+  if (value.is_number_integer()) return OptionKind::kInt;
+  if (value.is_number()) return OptionKind::kNumber;
+  return OptionKind::kText;
+}
+
 // The selection's help lists the registered rules; each rule's options follow the BO options, as
 // their rule declares them (selection/registry.hpp).
 std::vector<Field> fields() {
@@ -198,7 +179,7 @@ std::vector<Field> fields() {
   for (const selection::StrategyInfo& r : rules)
     for (const selection::OptionInfo& option : r.options) {
       const std::string key = option.key;
-      out.push_back({key, option.help,
+      out.push_back({key, option.help, kind_of(option.default_value),
                      [key](const Options& o) { return selection::option_value(o.selection_options, key); },
                      [key](Options& o, const json& v) {
                        try {
@@ -207,12 +188,15 @@ std::vector<Field> fields() {
                          throw json::type_error::create(302, "wrong type", &v);
                        }
                        o.selection_options[key] = v;
-                     }});
+                     },
+                     {}});
     }
   return out;
 }
 
 }  // namespace
+
+OptionTable<Options> option_table() { return OptionTable<Options>("BO options", fields()); }
 
 std::vector<std::pair<std::string, std::string>> option_help() {
   std::vector<std::pair<std::string, std::string>> out;
@@ -220,40 +204,10 @@ std::vector<std::pair<std::string, std::string>> option_help() {
   return out;
 }
 
-std::vector<std::string> option_keys() {
-  std::vector<std::string> keys;
-  for (const Field& f : fields()) keys.emplace_back(f.key);
-  return keys;
-}
+std::vector<std::string> option_keys() { return option_table().keys(); }
 
-json options_to_json(const Options& options) {
-  json out = json::object();
-  for (const Field& f : fields()) out[f.key] = f.get(options);
-  return out;
-}
+json options_to_json(const Options& options) { return option_table().to_json(options); }
 
-Options options_from_json(const json& config, Options base) {
-  require(config.is_object(), "BO options: the configuration must be a JSON object of option: value");
-  const std::vector<Field> all = fields();
-  for (auto it = config.begin(); it != config.end(); ++it) {
-    const Field* field = nullptr;
-    for (const Field& f : all)
-      if (it.key() == f.key) field = &f;
-    if (!field) {
-      std::string known;
-      for (const std::string& k : option_keys()) known += (known.empty() ? "" : ", ") + k;
-      throw InputError("BO options: unknown option '" + it.key() + "' (known: " + known + ")");
-    }
-    try {
-      field->set(base, it.value());
-    } catch (const json::exception&) {
-      throw InputError("BO options: '" + it.key() + "' has the wrong type (" + it.value().dump() + "; it is " +
-                       field->get(Options{}).type_name() + ", e.g. " + field->get(Options{}).dump() + ")");
-    } catch (const InputError& e) {
-      throw InputError("BO options: '" + it.key() + "': " + e.what());
-    }
-  }
-  return base;
-}
+Options options_from_json(const json& config, Options base) { return option_table().from_json(config, base); }
 
 }  // namespace mlei::bo

@@ -8,8 +8,13 @@
 #include <vector>
 
 #include "mlei/bo/optimizer.hpp"
+#include "mlei/core/option_table.hpp"
 
 namespace mlei::bo {
+
+/// The description of every option (the registered rules' options included; built anew on each
+/// call, since a rule may be registered at run time).
+OptionTable<Options> option_table();
 
 /// Every key, with the value `options` has.
 nlohmann::json options_to_json(const Options& options);

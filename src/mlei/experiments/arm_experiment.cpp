@@ -32,21 +32,19 @@ std::vector<prior::PriorPtr> ArmSetup::priors() const {
   return out;
 }
 
-bo::Options arm_bo_options(Protocol protocol) {
+bo::Options arm_bo_options() {
   bo::Options o;
   o.fit.fit_signal_variance = false;  // sigma_f^2 = 1, as Limbo's SquaredExpARD in the paper's code
   o.fit.warm_start = true;
   o.reward_unit = bo::RewardUnit::kAbsolute;  // metres (a continuous search has no other unit)
-  if (protocol == Protocol::kMlei) {
-    // Measured in docs/arm-experiment.md: the exact EI maximiser keeps proposing new postures on
-    // the level set of a prior's optimum; the best of random points (uniform, and around the best
-    // posture so far) does not, and the restarted fit keeps length scales from getting stuck.
-    o.fit.restart_from_initial = true;
-    o.box_search.strategy = search::BoxStrategy::kRandomCandidates;
-    o.box_search.random_candidates = 2000;
-    o.box_search.local_candidates = 2000;
-    o.box_search.local_scale = 0.02;
-  }
+  // Measured in docs/arm-experiment.md: the exact EI maximiser keeps proposing new postures on
+  // the level set of a prior's optimum; the best of random points (uniform, and around the best
+  // posture so far) does not, and the restarted fit keeps length scales from getting stuck.
+  o.fit.restart_from_initial = true;
+  o.box_search.strategy = search::BoxStrategy::kRandomCandidates;
+  o.box_search.random_candidates = 2000;
+  o.box_search.local_candidates = 2000;
+  o.box_search.local_scale = 0.02;
   return o;
 }
 

@@ -47,9 +47,11 @@ const std::vector<ArmVariant>& arm_variants();
 /// Throws InputError for an unknown name, listing the known ones.
 const ArmVariant& find_arm_variant(const std::string& name);
 
-/// The BO settings of a protocol on the arm: paper = the paper's code (sigma_f fixed at 1, warm
-/// starts, DIRECT-L + BOBYQA); mlei = see docs/arm-experiment.md.
-bo::Options arm_bo_options(Protocol protocol);
+/// The BO settings of the mlei protocol on the arm (ArmExperimentOptions::bo's default; the
+/// paper's are arm_options(Protocol::kPaper).bo, arm_options.hpp): sigma_f fixed at 1 and warm-started
+/// fits as the paper's code, plus a fit restarted from the initial values and the best of random
+/// points as the inner search (docs/arm-experiment.md).
+bo::Options arm_bo_options();
 
 struct ArmExperimentOptions {
   int replicates = 30;
@@ -69,7 +71,7 @@ struct ArmExperimentOptions {
   /// Which preset `bo` came from (recorded in setup.json; the settings themselves are in `bo`).
   Protocol protocol = Protocol::kMlei;
   /// BO settings shared by every variant (selection and priors are set per variant).
-  bo::Options bo = arm_bo_options(Protocol::kMlei);
+  bo::Options bo = arm_bo_options();
 
   void validate() const;
   int episodes() const { return initial_samples + iterations; }

@@ -9,6 +9,7 @@
 #include "mlei/core/atomic_file.hpp"
 #include "mlei/core/csv.hpp"
 #include "mlei/core/error.hpp"
+#include "mlei/experiments/arm_options.hpp"
 
 namespace mlei::experiments {
 
@@ -71,15 +72,7 @@ nlohmann::json setup_json(const ArmResults& res, const ArmSummary& s) {
                       {"target", {res.setup.prior_targets[k].x(), res.setup.prior_targets[k].y()}},
                       {"drawn", k >= 4}});
   j["priors"] = priors;
-  j["options"] = {{"replicates", o.replicates},
-                  {"initial_samples", o.initial_samples},
-                  {"iterations", o.iterations},
-                  {"variants", o.variants},
-                  {"seed", o.seed},
-                  {"constant_prior", o.constant_prior},
-                  {"reach_threshold", o.reach_threshold},
-                  {"protocol", to_string(o.protocol)},
-                  {"bo", bo::options_to_json(o.bo)}};
+  j["options"] = arm_option_table().to_json(o);
   nlohmann::json variants = nlohmann::json::array();
   for (std::size_t v = 0; v < s.variants.size(); ++v)
     variants.push_back({{"name", s.variants[v]},

@@ -276,26 +276,24 @@ GaitEvidence parse_gait_evidence(const std::string& name) {
 
 std::string to_string(GaitEvidence evidence) { return evidence == GaitEvidence::kMapValue ? "map" : "simulated"; }
 
-bo::Options adaptation_bo_options(Protocol protocol) {
+bo::Options adaptation_bo_options() {
   bo::Options o;
   o.fit.fit_signal_variance = false;  // sigma_f^2 = 1 (Limbo's SquaredExpARD in the paper's code)
   o.fit.warm_start = true;
   // The paper's GP inputs are bin indices 0..4, ours the cell centres (k + 0.5) / 5: a length
   // scale of one bin is 0.2 here.
   o.fit.initial_length_scale = 0.2;
-  o.fit.restart_from_initial = protocol == Protocol::kMlei;
+  o.fit.restart_from_initial = true;
   // The paper's code models rewards in metres, so its sigma_f = 1 m exceeds the spread of any map
   // (0.27-0.54 m): the likelihood then hardly tells the situations apart. Ours models them in the
   // unit of the maps' spread, the library's default.
-  o.reward_unit = protocol == Protocol::kPaper ? bo::RewardUnit::kAbsolute : bo::RewardUnit::kPriorSpread;
+  o.reward_unit = bo::RewardUnit::kPriorSpread;
   // No situation's simulator is the robot: each prior's gap to it is integrated out (docs/trust.md).
-  // Measured with every situation predicting every map (adaptation_priors), over five runs of A-F
+  // Measured with every situation predicting every map, over five runs of A-F
   // (docs/hexapod-experiments.md); the paper's code trusts every map exactly.
-  o.gap = protocol == Protocol::kPaper ? bo::GapPrior::exact() : bo::GapPrior::learned();
+  o.gap = bo::GapPrior::learned();
   return o;
 }
-
-double adaptation_policy_spread(Protocol protocol) { return protocol == Protocol::kPaper ? 0.0 : 1.0; }
 
 std::vector<double> situation_policy_spreads(const std::vector<std::vector<const qd::GridArchive*>>& situations,
                                              double scale) {
@@ -306,22 +304,10 @@ std::vector<double> situation_policy_spreads(const std::vector<std::vector<const
   return spreads;
 }
 
-GaitEvidence adaptation_gait_evidence(Protocol protocol) {
-  return protocol == Protocol::kPaper ? GaitEvidence::kMapValue : GaitEvidence::kSimulated;
-}
-
-bool adaptation_pools_situations(Protocol protocol) { return protocol == Protocol::kMlei; }
-
-bool adaptation_priors(Protocol protocol) { return protocol == Protocol::kMlei; }
-
 bool parse_adaptation_priors(const std::string& name) {
   if (name == "maps") return false;
   if (name == "situations") return true;
   throw InputError("unknown priors '" + name + "' (expected maps or situations)");
-}
-
-CellSet adaptation_cells(Protocol protocol) {
-  return protocol == Protocol::kPaper ? CellSet::kIntersection : CellSet::kOwn;
 }
 
 const std::vector<AdaptationCase>& paper_cases() {

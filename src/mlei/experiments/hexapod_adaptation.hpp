@@ -95,31 +95,21 @@ using MapEvaluations = std::map<std::string, std::vector<std::vector<qd::GridArc
 MapEvaluations load_map_evaluations(const AdaptationCase& adaptation_case, const PriorMapOptions& options,
                                     const std::filesystem::path& dir);
 
-/// The BO settings of a protocol (protocol.hpp). Both: SE-ARD, noise 1e-5, RPROP 300 iterations
-/// before every trial, sigma_f fixed at 1, warm-started fits, initial length scale 0.2 in the unit
-/// cube of cell centres, i.e. one cell (the paper's inputs are bin indices). paper: rewards in
-/// metres. mlei: rewards in the unit of the maps' spread (bo::RewardUnit::kPriorSpread, the
+/// The BO settings of the mlei protocol (AdaptationOptions::bo's default; the paper's are
+/// adaptation_options(Protocol::kPaper).bo, adaptation_options.hpp). Both protocols: SE-ARD, noise
+/// 1e-5, RPROP 300 iterations before every trial, sigma_f fixed at 1, warm-started fits, initial
+/// length scale 0.2 in the unit cube of cell centres, i.e. one cell (the paper's inputs are bin
+/// indices). mlei: rewards in the unit of the maps' spread (bo::RewardUnit::kPriorSpread, the
 /// library's default), so sigma_f = 1 is that spread rather than 1 m, a fit also restarted from
-/// the initial values, and each prior's gap to the robot learned (bo::GapPrior::learned(); paper:
-/// every prior exact).
-bo::Options adaptation_bo_options(Protocol protocol);
-/// The policy spread's scale (AdaptationOptions::policy_spread_scale): paper = 0, mlei = 1.
-double adaptation_policy_spread(Protocol protocol);
+/// the initial values, and each prior's gap to the robot learned (bo::GapPrior::learned()); the
+/// paper's code models metres and trusts every map exactly.
+bo::Options adaptation_bo_options();
 /// bo::Options::policy_spread for maps listed situation by situation: each map gets `scale` x the
 /// within-cell spread of its situation's maps (qd::within_cell_spread). Empty when scale is 0.
 std::vector<double> situation_policy_spreads(const std::vector<std::vector<const qd::GridArchive*>>& situations,
                                              double scale);
-/// What a map learns from another map's gait (AdaptationOptions::gait_evidence): paper = kMapValue,
-/// mlei = kSimulated.
-GaitEvidence adaptation_gait_evidence(Protocol protocol);
-/// The cells of a protocol: paper = kIntersection, mlei = kOwn.
-CellSet adaptation_cells(Protocol protocol);
-/// AdaptationOptions::situations_predict_every_map of a protocol: paper = false, mlei = true.
-bool adaptation_priors(Protocol protocol);
 /// "maps" (false) / "situations" (true); throws InputError on anything else.
 bool parse_adaptation_priors(const std::string& name);
-/// Whether MLEI pools the likelihoods of each situation's maps: paper = false, mlei = true.
-bool adaptation_pools_situations(Protocol protocol);
 
 struct AdaptationOptions {
   AdaptationCase adaptation_case;
@@ -134,7 +124,9 @@ struct AdaptationOptions {
   ProgressSink progress;
   /// Which preset the settings below came from (recorded in setup.json).
   Protocol protocol = Protocol::kMlei;
-  CellSet cells = adaptation_cells(Protocol::kMlei);
+  /// The settings below that a protocol fixes default to the mlei protocol's
+  /// (adaptation_protocol_settings, adaptation_options.hpp).
+  CellSet cells = CellSet::kOwn;
   /// A map's value at a cell it does not fill, for the likelihood (prior::MapPrior): its nearest
   /// filled cells, with this multiple of the documented variance.
   double imputation_variance_scale = 1.0;
@@ -143,12 +135,12 @@ struct AdaptationOptions {
   /// gait, d the within-cell spread of the replicate's maps of its situation
   /// (qd::within_cell_spread). 0: every gait of a cell counts as the map's own (the paper).
   /// Single-map variants run only their map's gaits: it does not change them.
-  double policy_spread_scale = adaptation_policy_spread(Protocol::kMlei);
+  double policy_spread_scale = 1.0;
   /// The variants over all the maps (ei-random included): what a map's GP learns from a trial of
   /// another map's gait. With kSimulated the policy spread no longer enters (every trial's value
   /// is known to every map); an episode the simulator cannot run (thrown, unstable) falls back to
   /// kMapValue for that trial.
-  GaitEvidence gait_evidence = adaptation_gait_evidence(Protocol::kMlei);
+  GaitEvidence gait_evidence = GaitEvidence::kSimulated;
   /// The variants that weigh the replicate's maps (mlei, mlei-average, ei-combined) see each
   /// map's rewards shrunk toward the mean of its situation's drawn maps at the cell,
   /// m + beta (r - m) (experiments::shrink_to_cell_mean): MLEI's maximum over many maps favours the gaits
@@ -168,13 +160,16 @@ struct AdaptationOptions {
   /// the mean of their log-likelihoods (they are told the same predictions), a map's sharing its
   /// gaits (bo::Options::policy_groups), the first trial the gait of the best mean prediction over
   /// the situations (selection::FirstTrial::kMean). Needs the simulated gait evidence and no shrinkage.
-  bool situations_predict_every_map = adaptation_priors(Protocol::kMlei);
+  bool situations_predict_every_map = true;
   /// MLEI weighs each map by the likelihood of its prior situation (the sum of the log-likelihoods
   /// of that situation's maps, bo::Options::likelihood_groups) instead of its own.
-  bool pool_situations = adaptation_pools_situations(Protocol::kMlei);
+  bool pool_situations = true;
   /// GP, fit and search settings; initial_samples is forced to 0, selection and threads are set
   /// per variant.
-  bo::Options bo = adaptation_bo_options(Protocol::kMlei);
+  bo::Options bo = adaptation_bo_options();
+  /// How the prior maps are built where missing (the maps themselves are run_adaptation's
+  /// argument; recorded in setup.json so that a run can be repeated from it).
+  PriorMapOptions maps;
 
   /// Throws InputError naming the first bad field (unknown variant, ei-right without a target
   /// prior, test iterations outside 1..iterations, ...).

@@ -103,6 +103,35 @@ void PriorMapOptions::validate() const {
   map_elites.validate();
 }
 
+void set_prior_map_emitters(PriorMapOptions& options, const std::string& spec, const std::string& what) {
+  qd::MapElitesOptions& o = options.map_elites;
+  o.emitters = qd::parse_emitters(spec, what);
+  o.archive_learning_rate = qd::default_archive_learning_rate(o.emitters);
+  o.threshold_min = tasks::hexapod::kRewardLowerBound;
+}
+
+const OptionTable<PriorMapOptions>& prior_map_option_table() {
+  using O = PriorMapOptions;
+  static const OptionTable<O> table(
+      "prior map options",
+      {plain_option<O, int>("maps_per_situation", "maps built per prior situation (the paper: 15)",
+                            [](O& o) -> auto& { return o.maps_per_situation; }),
+       plain_option<O, std::uint64_t>("evaluations", "MAP-Elites evaluations per map",
+                                      [](O& o) -> auto& { return o.evaluations; }),
+       plain_option<O, std::uint64_t>("seed", "seed of the maps (map k of a situation uses a stream derived from it)",
+                                      [](O& o) -> auto& { return o.seed; }),
+       {"emitters",
+        "emitters of the maps' MAP-Elites, sharing its batches of 200 (as mlei map-elites --emitters; the paper: "
+        "mutation)",
+        OptionKind::kText,
+        [](const O& o) { return nlohmann::json::parse(qd::emitters_json(o.map_elites.emitters)); },
+        [](O& o, const nlohmann::json& v) {
+          set_prior_map_emitters(o, v.is_string() ? v.get<std::string>() : v.dump(), "prior maps' emitters");
+        },
+        {}}});
+  return table;
+}
+
 CellLayout prior_map_grid() {
   return tasks::hexapod::descriptor_grid(tasks::hexapod::DescriptorKind::kBodyOrientation);
 }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "mlei/core/option_table.hpp"
 #include "mlei/core/progress.hpp"
 #include "mlei/core/random.hpp"
 #include "mlei/qd/grid_archive.hpp"
@@ -50,6 +51,14 @@ struct PriorMapOptions {
   /// Throws InputError naming the first bad field.
   void validate() const;
 };
+
+/// `options`' MAP-Elites run with the emitters of `spec` (qd::parse_emitters: "mutation",
+/// "cma-mae:5", a JSON array), with their archive learning rate and the hexapod's reward floor as
+/// the threshold of a CMA-MAE archive. InputError names `what`.
+void set_prior_map_emitters(PriorMapOptions& options, const std::string& spec, const std::string& what);
+
+/// PriorMapOptions as data (setup.json's "maps"): maps_per_situation, evaluations, seed, emitters.
+const OptionTable<PriorMapOptions>& prior_map_option_table();
 
 /// The grid of every prior map: 6-D body orientation, 5 Floor bins per dimension (the paper's).
 CellLayout prior_map_grid();

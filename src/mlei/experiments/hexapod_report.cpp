@@ -10,6 +10,7 @@
 #include "mlei/core/atomic_file.hpp"
 #include "mlei/core/csv.hpp"
 #include "mlei/core/error.hpp"
+#include "mlei/experiments/adaptation_options.hpp"
 #include "mlei/stats/statistics.hpp"
 
 namespace mlei::experiments {
@@ -43,23 +44,7 @@ nlohmann::json setup_json(const AdaptationResults& res, const AdaptationSummary&
           {"description", c.description},
           {"target", c.target.name()},
           {"prior_situations", priors},
-          {"options",
-           {{"variants", o.variants},
-            {"replicates", o.replicates},
-            {"iterations", o.iterations},
-            {"maps_per_replicate", o.maps_per_replicate},
-            {"test_iterations", o.test_iterations},
-            {"seed", o.seed},
-            {"protocol", to_string(o.protocol)},
-            {"cells", to_string(o.cells)},
-            {"imputation_variance_scale", o.imputation_variance_scale},
-            {"policy_spread_scale", o.policy_spread_scale},
-            {"gait_evidence", to_string(o.gait_evidence)},
-            {"cell_mean_shrinkage", o.cell_mean_shrinkage},
-            {"pool_situations", o.pool_situations},
-            {"priors", o.situations_predict_every_map ? "situations" : "maps"},
-            {"weighed_situations", o.weighed_situations},
-            {"bo", bo::options_to_json(o.bo)}}},
+          {"options", adaptation_option_table().to_json(o)},
           {"tests", tests_json(s.tests, "iteration")},
           {"map_cells", res.map_cells},
           {"seconds", res.seconds}};

@@ -45,7 +45,7 @@ const std::vector<Situation>& prior_situations() { return paper_case("E").priors
 // The BO of `mlei hexapod adapt --protocol mlei`, for the session: its settings, one thread per
 // session, MLEI's likelihood pooled over each situation's maps and, per map, its policy spread.
 json session_bo(const RealityGapOptions& o, const RealityVariant& v, int replicate, const std::vector<double>& spreads) {
-  bo::Options bo = run_bo_options(adaptation_bo_options(Protocol::kMlei),
+  bo::Options bo = run_bo_options(adaptation_bo_options(),
                                   v.all_maps ? "mlei" : "fixed",
                                   derive_seed(o.seed, {stream_tag("reality"), static_cast<std::uint64_t>(replicate)}));
   bo.initial_samples = 0;

@@ -99,8 +99,8 @@ struct RealityGapOptions {
   std::uint64_t seed = 1;
   /// MLEI's model, as `mlei hexapod adapt --protocol mlei` (its defaults): the policy spread's
   /// scale (AdaptationOptions::policy_spread_scale) and the models' reward unit.
-  double policy_spread_scale = adaptation_policy_spread(Protocol::kMlei);
-  bo::RewardUnit reward_unit = adaptation_bo_options(Protocol::kMlei).reward_unit;
+  double policy_spread_scale = AdaptationOptions{}.policy_spread_scale;
+  bo::RewardUnit reward_unit = adaptation_bo_options().reward_unit;
   /// The variants to run (reality_variants() names), in this order; "mlei" is the reference of the
   /// tests. With simulated evidence the robot's program also runs each gait in the map simulator of
   /// every prior situation and tells the session those distances as the maps' predictions
@@ -114,7 +114,7 @@ struct RealityGapOptions {
   double likelihood_weight = 1.0;
   gp::PriorScaling prior_scaling;
   /// How the MLEI variants make a situation's log-likelihood from its maps' (bo::Options::group_pooling).
-  acquisition::GroupPooling group_pooling = adaptation_bo_options(Protocol::kMlei).group_pooling;
+  acquisition::GroupPooling group_pooling = adaptation_bo_options().group_pooling;
   /// How each reality's gap is measured, on the gaits of the first intact map (its seed is `seed`).
   std::size_t gap_gaits = 200;
   int threads = 0;  ///< sessions run at once (0 = all cores); the results do not depend on it
