@@ -102,7 +102,7 @@ void add_arm_command(CLI::App& app) {
            "One set of GP hyper-parameters for all priors (default: one per prior, as the paper's code)", true},
           {"--threads", "threads"},
       });
-  add_config_flag(*cmd, a.config, "docs/arm-experiment.md lists the keys");
+  add_config_flag(*cmd, a.config, "docs/arm-experiment.md lists the keys", true);
   cmd->add_option("--out", a.out, "Output folder")->capture_default_str();
   cmd->add_flag("--no-plots", a.no_plots, "Do not draw the figures (they need python3 with matplotlib)");
   cmd->add_flag("--quiet", a.quiet, "No progress bar");

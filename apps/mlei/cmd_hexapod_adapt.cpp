@@ -150,7 +150,7 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
                   {"--seed", "seed"},
                   {"--threads", "threads"},
               });
-  add_config_flag(*cmd, a.config, "docs/hexapod-experiments.md lists the keys");
+  add_config_flag(*cmd, a.config, "docs/hexapod-experiments.md lists the keys", true);
   cmd->add_option("--maps", a.maps_dir, "Folder of the prior maps (built there when missing, reused after)")
       ->capture_default_str();
   cmd->add_option("--out", a.out, "Output folder (default: results/hexapod_<case>)");

@@ -8,14 +8,14 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "map_flags.hpp"
 #include "figures.hpp"
 #include "mlei/core/atomic_file.hpp"
 #include "mlei/core/csv.hpp"
 #include "mlei/core/error.hpp"
-#include "mlei/experiments/reality_gap.hpp"
+#include "mlei/experiments/reality_gap_options.hpp"
 #include "mlei/io/map_file.hpp"
 #include "mlei/tasks/hexapod/reality.hpp"
+#include "option_flags.hpp"
 
 namespace mlei::cli {
 namespace {
@@ -54,10 +54,11 @@ void print_table(const CheckArgs& a, const std::vector<std::string>& specs,
   for (const experiments::GapMeasurement& g : gaps) seconds += g.seconds;
   int width = 7;  // "reality"
   for (const std::string& s : specs) width = std::max(width, static_cast<int>(s.size()));
-  std::printf("%zu gaits of %s (%s, %s, %s controller) in %zu realities, %.1f s; median distance in the simulator "
-              "%.3f m\n",
-              gaps[0].simulator.size(), a.map.c_str(), a.env.c_str(), a.damage.c_str(), a.ctrl.c_str(), specs.size(),
-              seconds, gaps[0].median_simulator);
+  std::printf(
+      "%zu gaits of %s (%s, %s, %s controller) in %zu realities, %.1f s; median distance in the simulator "
+      "%.3f m\n",
+      gaps[0].simulator.size(), a.map.c_str(), a.env.c_str(), a.damage.c_str(), a.ctrl.c_str(), specs.size(), seconds,
+      gaps[0].median_simulator);
   std::printf("%-*s  Spearman rho  median distance (m)  median loss (m)  fell only in reality  best tenth kept\n",
               width, "reality");
   for (std::size_t r = 0; r < specs.size(); ++r) {
@@ -115,32 +116,31 @@ void check(CheckArgs& a) {
 }
 
 struct GapArgs {
-  experiments::RealityGapOptions o;
+  std::string maps = "results/hexapod_maps";
   std::string out = "results/hexapod_reality_gap";
-  std::size_t gap_gaits = 200;
-  std::string reward_unit = bo::to_string(experiments::RealityGapOptions{}.reward_unit);
-  std::string realities = "default";
-  std::vector<double> gap_stds = experiments::RealityGapOptions{}.gap.stds;
-  std::vector<double> gap_weights;
-  std::string group_pooling = acquisition::to_string(experiments::RealityGapOptions{}.group_pooling);
+  std::string config;
+  OptionFlags flags{experiments::reality_gap_option_table().describe(), [](experiments::Protocol) {
+                      return experiments::reality_gap_option_table().to_json(experiments::RealityGapOptions{});
+                    }};
   bool no_plots = false, quiet = false;
 };
 
-void gap(GapArgs& a) {
-  a.o.reward_unit = bo::parse_reward_unit(a.reward_unit);
-  a.o.realities = hexapod::expand_reality_list(a.realities);
-  a.o.gap = bo::GapPrior{a.gap_stds, a.gap_weights};
-  a.o.group_pooling = acquisition::parse_group_pooling(a.group_pooling);
-  a.o.session_executable = this_executable();
-  a.o.work_dir = std::filesystem::path(a.out) / "sessions";
+void gap(const GapArgs& a) {
+  nlohmann::json given = a.flags.given();
+  if (given.contains("gap_stds") && !given.contains("gap_weights")) given["gap_weights"] = nlohmann::json::array();
+  nlohmann::json config = a.config.empty() ? nlohmann::json::object() : read_configuration(a.config);
+  config.merge_patch(given);
+  experiments::RealityGapOptions o = experiments::configure_reality_gap(config);
+  o.maps = a.maps;
+  o.session_executable = this_executable();
+  o.work_dir = std::filesystem::path(a.out) / "sessions";
   if (!a.quiet) {
-    a.o.progress = stderr_progress_bar();
-    a.o.prior_maps.progress = stderr_progress_bar();
+    o.progress = stderr_progress_bar();
+    o.prior_maps.progress = stderr_progress_bar();
   }
-  a.o.gap_gaits = a.gap_gaits;
-  const experiments::RealityGapResults results = experiments::run_reality_gap(a.o);
-  experiments::write_reality_gap(results, a.o, a.out);
-  std::printf("%s", experiments::format_reality_gap(results, a.o).c_str());
+  const experiments::RealityGapResults results = experiments::run_reality_gap(o);
+  experiments::write_reality_gap(results, o, a.out);
+  std::printf("%s", experiments::format_reality_gap(results, o).c_str());
   std::printf("wrote %s/{trials.csv, gap.csv, summary.txt, setup.json} in %.0f s\n", a.out.c_str(), results.seconds);
   if (a.no_plots) return;
   const PythonRun run = run_python("plot_reality_gap.py", {a.out + "/trials.csv", a.out + "/reality_gap"});
@@ -192,72 +192,37 @@ void add_hexapod_reality_commands(CLI::App& hexapod) {
       "all the replicate's maps against EI with one map of the intact robot (IT&E). Every replicate is a\n"
       "`mlei session` driven over pipes as a robot's program would drive it. Missing maps are built first (as\n"
       "mlei hexapod adapt --case E). Writes trials.csv, gap.csv, summary.txt, setup.json and the figure.");
-  gap_cmd->add_option("--maps", g->o.maps, "Folder of the prior maps (built there when missing)")
-      ->capture_default_str();
-  gap_cmd->add_option("--maps-per-situation", g->o.prior_maps.maps_per_situation, "Maps per prior situation")
-      ->check(at_least(1))
-      ->capture_default_str();
-  gap_cmd->add_option("--map-evaluations", g->o.prior_maps.evaluations, "MAP-Elites evaluations per map")
-      ->capture_default_str();
-  gap_cmd->add_option("--map-seed", g->o.prior_maps.seed, "Seed of the maps")->capture_default_str();
-  add_map_emitter_flag(*gap_cmd, g->o.prior_maps);
-  gap_cmd
-      ->add_option("--reality", g->realities,
-                   "The realities, comma-separated, each a preset (default, simulator), random:SEED (random:A..B\n"
-                   "for several) or a JSON file of factors (as mlei hexapod run --reality): a table each, and\n"
-                   "with several their replicates pooled")
-      ->capture_default_str();
-  gap_cmd->add_option("--replicates", g->o.replicates, "Replicates per robot and variant")
-      ->check(at_least(1))
-      ->capture_default_str();
-  gap_cmd->add_option("--iterations", g->o.iterations, "Trials per replicate")
-      ->check(at_least(1))
-      ->capture_default_str();
-  gap_cmd->add_option("--maps-per-replicate", g->o.maps_per_replicate, "Maps each replicate draws per prior situation")
-      ->check(at_least(1))
-      ->capture_default_str();
-  gap_cmd->add_option("--test-iterations", g->o.test_iterations, "Trials after which MLEI is compared with EI")
-      ->capture_default_str();
-  gap_cmd->add_option("--gap-gaits", g->gap_gaits, "Gaits of an intact map on which the gap is measured")
-      ->check(at_least(2))
-      ->capture_default_str();
-  gap_cmd
-      ->add_option("--policy-spread", g->o.policy_spread_scale,
-                   "MLEI: another map's gait in a cell counts with this x the within-cell spread of its\n"
-                   "situation's maps (as mlei hexapod adapt; 0: as the map's own gait)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  gap_cmd
-      ->add_option("--reward-unit", g->reward_unit,
-                   "The models' unit: prior-spread (the maps' spread, as mlei hexapod adapt) or absolute (metres)")
-      ->capture_default_str();
-  std::string variants_help = "Variants, in order (mlei is compared with each other one):";
-  for (const auto& v : experiments::reality_variants()) variants_help += "\n  " + v.name + ": " + v.description;
-  gap_cmd->add_option("--variants", g->o.variants, variants_help)->delimiter(',')->capture_default_str();
-  gap_cmd
-      ->add_option("--gap-stds", g->gap_stds,
-                   "The gap prior of mlei: the values of each situation's gap delta, integrated out, in the\n"
-                   "models' unit (the maps' spread with --reward-unit prior-spread)")
-      ->delimiter(',')
-      ->capture_default_str();
-  gap_cmd->add_option("--gap-weights", g->gap_weights, "Their prior probabilities (default: uniform)")
-      ->delimiter(',');
-  gap_cmd->add_option("--group-pooling", g->group_pooling,
-                      "The MLEI variants: a situation's log-likelihood is the sum of its maps' (each an independent\n"
-                      "witness) or their mean (one model; with simulated evidence its maps hold the same data)")
-      ->capture_default_str();
-  gap_cmd->add_option("--likelihood-weight", g->o.likelihood_weight,
-                      "The MLEI variants maximise log EI + w x log-likelihood (1: the paper's EI x likelihood)")
-      ->capture_default_str();
-  gap_cmd->add_option("--prior-scale-std", g->o.prior_scaling.scale_std,
-                      "The MLEI variants: integrate each map's scale a ~ N(1, s^2) out of its GP (0: off)")
-      ->capture_default_str();
-  gap_cmd->add_option("--prior-offset-std", g->o.prior_scaling.offset_std,
-                      "The MLEI variants: integrate each map's offset b ~ N(0, s^2) out of its GP, in the models'\n"
-                      "unit (0: off)")
-      ->capture_default_str();
-  gap_cmd->add_option("--seed", g->o.seed, "Seed of the runs")->capture_default_str();
-  gap_cmd->add_option("--threads", g->o.threads, "Sessions run at once (0 = all cores)")->check(at_least(0));
+  gap_cmd->add_option("--maps", g->maps, "Folder of the prior maps (built there when missing)")->capture_default_str();
+  const std::string variants_text =
+      variants_help("Variants, in order (mlei is compared with each other one):", experiments::reality_variants(), 13);
+  g->flags.add(*gap_cmd, {
+                             {"--maps-per-situation", "maps.maps_per_situation", "Maps per prior situation"},
+                             {"--map-evaluations", "maps.evaluations"},
+                             {"--map-seed", "maps.seed"},
+                             {"--map-emitters", "maps.emitters",
+                              "Emitters of the prior maps' MAP-Elites, sharing its batches of 200 (as mlei "
+                              "map-elites --emitters; the paper's: mutation). A maps folder holds maps of one "
+                              "setting: give each its own --maps",
+                              false, "mutation"},
+                             {"--reality", "realities"},
+                             {"--replicates", "replicates"},
+                             {"--iterations", "iterations"},
+                             {"--maps-per-replicate", "maps_per_replicate"},
+                             {"--test-iterations", "test_iterations"},
+                             {"--gap-gaits", "gap_gaits"},
+                             {"--policy-spread", "policy_spread_scale"},
+                             {"--reward-unit", "reward_unit"},
+                             {"--variants", "variants", variants_text},
+                             {"--gap-stds", "gap_stds"},
+                             {"--gap-weights", "gap_weights"},
+                             {"--group-pooling", "group_pooling"},
+                             {"--likelihood-weight", "likelihood_weight"},
+                             {"--prior-scale-std", "prior_scale_std"},
+                             {"--prior-offset-std", "prior_offset_std"},
+                             {"--seed", "seed"},
+                             {"--threads", "threads"},
+                         });
+  add_config_flag(*gap_cmd, g->config, "the flags above, as their keys in setup.json", false);
   gap_cmd->add_option("--out", g->out, "Output folder")->capture_default_str();
   gap_cmd->add_flag("--no-plots", g->no_plots, "Do not draw the figure");
   gap_cmd->add_flag("--quiet", g->quiet, "No progress bars");

@@ -148,14 +148,13 @@ nlohmann::json read_configuration(const std::string& path) {
   return j;
 }
 
-void add_config_flag(CLI::App& cmd, std::string& path, const std::string& what) {
-  cmd.add_option("--config", path,
-                 wrapped("Run with the options of this file: a setup.json this command wrote (its \"options\"), or a "
-                         "JSON object of some of them (" +
-                             what +
-                             "); a flag given beside it replaces the file's "
-                             "value, and --protocol first replaces every setting the protocols differ on",
-                         100));
+void add_config_flag(CLI::App& cmd, std::string& path, const std::string& keys, bool has_protocols) {
+  std::string help =
+      "Run with the options of this file: a setup.json this command wrote (its \"options\"), or a JSON "
+      "object of some of them (" +
+      keys + "); a flag given beside it replaces the file's value";
+  if (has_protocols) help += ", and --protocol first replaces every setting the protocols differ on";
+  cmd.add_option("--config", path, wrapped(help, 100));
 }
 
 }  // namespace mlei::cli

@@ -63,7 +63,8 @@ class OptionFlags {
 /// is a plain object of options. Throws InputError naming the file when it cannot be read or parsed.
 nlohmann::json read_configuration(const std::string& path);
 
-/// `--config FILE` on `cmd`, into `path`.
-void add_config_flag(CLI::App& cmd, std::string& path, const std::string& what);
+/// `--config FILE` on `cmd`, into `path`; `keys` says where the keys are listed, `has_protocols`
+/// whether the command has a --protocol.
+void add_config_flag(CLI::App& cmd, std::string& path, const std::string& keys, bool has_protocols);
 
 }  // namespace mlei::cli

@@ -9,7 +9,7 @@ endif()
 # The CLI tests run the mlei binary.
 add_dependencies(test_experiments mlei_cli)
 if(MLEI_WITH_HEXAPOD)
-  mlei_add_test(test_hexapod_adaptation SOURCES test_hexapod_adaptation.cpp test_adaptation_options.cpp LIBS mlei_experiments)
+  mlei_add_test(test_hexapod_adaptation SOURCES test_hexapod_adaptation.cpp test_experiment_options.cpp LIBS mlei_experiments)
   add_dependencies(test_hexapod_adaptation mlei_cli)
   # Its tests share the maps they build (test_reality_gap.cpp, shared_maps).
   mlei_add_test(test_reality_gap SOURCES test_reality_gap.cpp LIBS mlei_experiments LOCK reality_gap_maps)

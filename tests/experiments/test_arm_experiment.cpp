@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "mlei/core/error.hpp"
 #include "mlei/core/hash.hpp"
@@ -111,7 +113,45 @@ TEST(ArmCli, EndToEndWithASmallBudget) {
   EXPECT_EQ(std::count(episodes.begin(), episodes.end(), '\n'), 1 + 4 * 2 * 5);  // header + rows
   EXPECT_EQ(episodes.rfind("variant,replicate,episode,reward,distance,best_distance", 0), 0u);
   EXPECT_NE(test::read_text(out / "setup.json").find("\"targets_seed\": 5"), std::string::npos);
+  // The run again from its setup.json: the same episodes (but for the time each step took).
+  const fs::path again = out.string() + "_again";
+  fs::remove_all(again);
+  fs::copy_file(out / "setup.json", out.string() + "_setup.json", fs::copy_options::overwrite_existing);
+  ASSERT_EQ(
+      test::run_mlei("arm --config " + out.string() + "_setup.json --no-plots --quiet --out " + again.string()).code,
+      0);
+  const auto without_seconds = [](const std::string& csv) {  // the ask_seconds column, the 12th
+    std::istringstream in(csv);
+    std::string out_text, line;
+    while (std::getline(in, line)) {
+      int field = 1;
+      bool quoted = false;
+      for (char c : line) {
+        if (c == '"') quoted = !quoted;
+        if (c == ',' && !quoted) ++field;
+        if (field != 12) out_text += c;
+      }
+      out_text += "\n";
+    }
+    return out_text;
+  };
+  EXPECT_EQ(without_seconds(test::read_text(again / "episodes.csv")), without_seconds(episodes));
+  // A flag beside the file replaces its value; --protocol all the protocol's settings.
+  ASSERT_EQ(test::run_mlei("arm --config " + out.string() +
+                           "_setup.json --protocol paper --replicates 1 --no-plots "
+                           "--quiet --out " +
+                           again.string())
+                .code,
+            0);
+  const std::string setup = test::read_text(again / "setup.json");
+  EXPECT_NE(setup.find("\"box_search\": \"direct-bobyqa\""), std::string::npos);
+  EXPECT_NE(setup.find("\"replicates\": 1,"), std::string::npos);
+  EXPECT_NE(setup.find("\"fit_iterations\": 30,"), std::string::npos);  // the file's
+  std::ofstream(out.string() + "_bad.json") << "{\"bo\": {\"kernel\": \"rbf\"}}";
+  EXPECT_EQ(test::run_mlei("arm --config " + out.string() + "_bad.json --no-plots --quiet --out /tmp/mlei_never").code,
+            2);
   fs::remove_all(out);
+  fs::remove_all(again);
 }
 
 // The paper protocol is the paper's code: sigma_f fixed at 1, warm starts, DIRECT-L + BOBYQA;
@@ -126,6 +166,20 @@ TEST(ArmProtocol, PresetsAndTheirRecord) {
   EXPECT_TRUE(ours.fit.restart_from_initial);
   EXPECT_GT(ours.box_search.local_candidates, 0);
   EXPECT_EQ(ArmExperimentOptions{}.protocol, Protocol::kMlei);
+  // The protocols as settings: the same keys, each switching every setting of the other.
+  const nlohmann::json paper_settings = arm_protocol_settings(Protocol::kPaper);
+  const nlohmann::json our_settings = arm_protocol_settings(Protocol::kMlei);
+  EXPECT_EQ(paper_settings["bo"].size(), our_settings["bo"].size());
+  for (auto it = paper_settings["bo"].begin(); it != paper_settings["bo"].end(); ++it)
+    EXPECT_TRUE(our_settings["bo"].contains(it.key())) << it.key();
+  const OptionTable<ArmExperimentOptions>& table = arm_option_table();
+  EXPECT_EQ(table.to_json(table.from_json(paper_settings, arm_options(Protocol::kMlei))),
+            table.to_json(arm_options(Protocol::kPaper)));
+  const nlohmann::json config = {{"protocol", "paper"}, {"bo", {{"local_scale", 0.1}}}};
+  const ArmExperimentOptions configured = configure_arm(config);
+  EXPECT_EQ(configured.bo.box_search.local_scale, 0.1);
+  EXPECT_EQ(configured.bo.box_search.strategy, search::BoxStrategy::kDirectBobyqa);
+  EXPECT_EQ(table.to_json(configure_arm(nullptr)), table.to_json(ArmExperimentOptions{}));
   EXPECT_EQ(parse_protocol("paper"), Protocol::kPaper);
   EXPECT_THROW(parse_protocol("limbo"), InputError);
   fs::path out = fs::temp_directory_path() / "mlei_test_arm_protocol";
@@ -168,8 +222,7 @@ TEST(ArmCli, BadUsageExitsWithTwo) {
 // numbers updates the constant, and the arm tables (README, docs/arm-experiment.md) with it.
 TEST(ArmExperiment, PinnedTraceOfTheReproducibleBuild) {
 #ifndef MLEI_PINNED_ARITHMETIC
-  GTEST_SKIP() << "pinned for the default build (-march=x86-64-v3, no sanitizers); this one: -march="
-               << MLEI_ARCH_NAME;
+  GTEST_SKIP() << "pinned for the default build (-march=x86-64-v3, no sanitizers); this one: -march=" << MLEI_ARCH_NAME;
 #else
   ArmExperimentOptions o = small_options();
   Fnv1a hash;

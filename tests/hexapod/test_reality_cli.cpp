@@ -46,8 +46,9 @@ TEST(RealityCli, RunTakesAFileOfFactors) {
       run_mlei({"hexapod", "run", "--ctrl", "36", "--params", tripod_text(), "--duration", "2", "--reality", file});
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_TRUE(has(r, "reality: " + file + "\n")) << r.out;
-  EXPECT_TRUE(has(r, "physics: friction 0.8, joint_offset rms 0.012 rad, max 0.05 (hip0), leg_strength 0.9 0.9 0.9 "
-                     "0.9 0.9 0.9\n"))
+  EXPECT_TRUE(has(r,
+                  "physics: friction 0.8, joint_offset rms 0.012 rad, max 0.05 (hip0), leg_strength 0.9 0.9 0.9 "
+                  "0.9 0.9 0.9\n"))
       << r.out;
   hx::EpisodeOptions o;
   o.duration = 2;
@@ -100,12 +101,14 @@ TEST(RealityCli, BadSpecsFilesAndFactorsAreUsageErrors) {
 TEST(RealityCli, RealityCheckOfSeveralRealitiesIsOneTable) {
   const fs::path dir = mlei::test::fresh_dir("mlei_reality_cli_check");
   const std::string csv = (dir / "gaps.csv").string();
-  const CliResult many = run_mlei({"hexapod", "reality-check", "--map", kFixture, "--ctrl", "36", "--gaits", "4",
-                                   "--quiet", "--reality", "simulator,random:1..2", "--reality", "default", "--out", csv});
+  const CliResult many =
+      run_mlei({"hexapod", "reality-check", "--map", kFixture, "--ctrl", "36", "--gaits", "4", "--quiet", "--reality",
+                "simulator,random:1..2", "--reality", "default", "--out", csv});
   ASSERT_EQ(many.code, 0) << many.out;
   EXPECT_TRUE(has(many, "4 gaits of " + kFixture + " (flat, none, 36 controller) in 4 realities")) << many.out;
-  EXPECT_TRUE(has(many, "reality    Spearman rho  median distance (m)  median loss (m)  fell only in reality  best tenth "
-                        "kept\n"))
+  EXPECT_TRUE(has(many,
+                  "reality    Spearman rho  median distance (m)  median loss (m)  fell only in reality  best tenth "
+                  "kept\n"))
       << many.out;
   // The simulator against itself: no gap, whatever the gaits.
   EXPECT_TRUE(has(many, "\nsimulator         1.000")) << many.out;
@@ -119,5 +122,37 @@ TEST(RealityCli, RealityCheckOfSeveralRealitiesIsOneTable) {
   EXPECT_TRUE(has(one, "reality 'default': dt 0.002, servo_kp 20,")) << one.out;
   EXPECT_TRUE(has(one, "Spearman rho between the two: ")) << one.out;
   EXPECT_TRUE(has(one, "fell only in the reality: ")) << one.out;
+  fs::remove_all(dir);
+}
+
+// A tiny reality gap, then the same run from its setup.json: the same trials; a bad file is refused.
+TEST(RealityCli, RealityGapRunsAgainFromItsSetup) {
+  const fs::path dir = mlei::test::fresh_dir("mlei_reality_cli_gap");
+  const std::vector<std::string> tiny = {"--maps-per-situation", "3",
+                                         "--map-evaluations",    "40",
+                                         "--maps-per-replicate", "2",
+                                         "--replicates",         "2",
+                                         "--iterations",         "2",
+                                         "--test-iterations",    "2",
+                                         "--variants",           "ei-intact,mlei",
+                                         "--no-plots",           "--quiet"};
+  std::vector<std::string> first = {"hexapod", "reality-gap",           "--maps", (dir / "maps").string(),
+                                    "--out",   (dir / "first").string()};
+  first.insert(first.end(), tiny.begin(), tiny.end());
+  const CliResult run = run_mlei(first);
+  ASSERT_EQ(run.code, 0) << run.out;
+  fs::copy_file(dir / "first" / "setup.json", dir / "setup.json");
+  const CliResult again =
+      run_mlei({"hexapod", "reality-gap", "--config", (dir / "setup.json").string(), "--maps", (dir / "maps").string(),
+                "--out", (dir / "again").string(), "--no-plots", "--quiet"});
+  ASSERT_EQ(again.code, 0) << again.out;
+  EXPECT_EQ(mlei::test::read_text(dir / "again" / "trials.csv"), mlei::test::read_text(dir / "first" / "trials.csv"));
+  const std::string setup = mlei::test::read_text(dir / "again" / "setup.json");
+  EXPECT_NE(setup.find("\"replicates\": 2,"), std::string::npos) << setup;
+  std::ofstream(dir / "bad.json") << "{\"realities\": [\"random:2..1\"]}";
+  const CliResult bad = run_mlei({"hexapod", "reality-gap", "--config", (dir / "bad.json").string(), "--maps",
+                                  (dir / "maps").string(), "--out", (dir / "bad").string(), "--quiet"});
+  EXPECT_EQ(bad.code, 2) << bad.out;
+  EXPECT_TRUE(has(bad, "reality gap options: 'realities':")) << bad.out;
   fs::remove_all(dir);
 }

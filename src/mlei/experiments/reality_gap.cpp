@@ -17,6 +17,7 @@
 #include "mlei/core/parallel.hpp"
 #include "mlei/core/random.hpp"
 #include "mlei/experiments/hexapod_adaptation.hpp"
+#include "mlei/experiments/reality_gap_options.hpp"
 #include "mlei/experiments/replicates.hpp"
 #include "mlei/stats/statistics.hpp"
 #include "mlei/session/client.hpp"
@@ -493,21 +494,7 @@ void write_reality_gap(const RealityGapResults& results, const RealityGapOptions
   json setup = {{"experiment", "reality gap (the paper's experiment 3)"},
                 {"realities", realities},
                 {"conditions", json::array()},
-                {"replicates", o.replicates},
-                {"iterations", o.iterations},
-                {"maps_per_replicate", o.maps_per_replicate},
-                {"maps_per_situation", o.prior_maps.maps_per_situation},
-                {"map_evaluations", o.prior_maps.evaluations},
-                {"map_seed", o.prior_maps.seed},
-                {"seed", o.seed},
-                {"policy_spread_scale", o.policy_spread_scale},
-                {"variants", o.variants},
-                {"gap_stds", o.gap.stds},
-                {"gap_weights", o.gap.weights},
-                {"likelihood_weight", o.likelihood_weight},
-                {"group_pooling", acquisition::to_string(o.group_pooling)},
-                {"prior_scale_std", o.prior_scaling.scale_std},
-                {"prior_offset_std", o.prior_scaling.offset_std},
+                {"options", reality_gap_option_table().to_json(o)},
                 // mlei's, less the per-map spreads
                 {"bo", session_bo(o, find_variant(reality_variants(), "mlei", "reality gap"), 0, {})},
                 {"seconds", results.seconds}};

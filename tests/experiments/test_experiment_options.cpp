@@ -10,6 +10,7 @@
 #include "expect_input_error.hpp"
 #include "mlei/core/option_table.hpp"
 #include "mlei/experiments/adaptation_options.hpp"
+#include "mlei/experiments/reality_gap_options.hpp"
 
 namespace mlei::experiments {
 namespace {
@@ -192,6 +193,47 @@ TEST(AdaptationOptions, BadConfigurationsNameTheKey) {
         protocol_settings(Protocol::kMlei, {{"cells", "own"}}, {{"cell", "intersection"}});
       },
       "'cell' is not an option");
+}
+
+// The reality gap's options: every field round-trips, a list of realities is expanded as on the
+// command line, and bad values are refused by name.
+TEST(RealityGapOptions, EveryFieldRoundTripsAndRealityListsExpand) {
+  const OptionTable<RealityGapOptions>& table = reality_gap_option_table();
+  RealityGapOptions o =
+      configure_reality_gap({{"realities", {"default", "random:2..4"}},
+                             {"variants", {"ei-intact", "mlei"}},
+                             {"replicates", 4},
+                             {"iterations", 6},
+                             {"maps_per_replicate", 2},
+                             {"test_iterations", {3, 6}},
+                             {"seed", 8},
+                             {"gap_gaits", 50},
+                             {"policy_spread_scale", 0.5},
+                             {"reward_unit", "absolute"},
+                             {"gap_stds", {0, 1}},
+                             {"gap_weights", {2, 1}},
+                             {"group_pooling", "mean"},
+                             {"likelihood_weight", 0.5},
+                             {"prior_scale_std", 0.2},
+                             {"prior_offset_std", 0.3},
+                             {"threads", 1},
+                             {"maps", {{"maps_per_situation", 4}, {"evaluations", 100}, {"seed", 2}}}});
+  EXPECT_EQ(o.realities, (std::vector<std::string>{"default", "random:2", "random:3", "random:4"}));
+  EXPECT_EQ(o.gap.stds, (std::vector<double>{0, 1}));
+  EXPECT_EQ(o.group_pooling, acquisition::GroupPooling::kMean);
+  EXPECT_EQ(o.prior_maps.evaluations, 100u);
+  const json written = table.to_json(o);
+  EXPECT_EQ(table.to_json(table.from_json(written, RealityGapOptions{})), written);
+  const json defaults = table.to_json(RealityGapOptions{});
+  for (const std::string& key : table.keys()) EXPECT_NE(written[key], defaults[key]) << key;
+  o.session_executable = "mlei";  // set by the command, not options of the run
+  o.work_dir = "sessions";
+  o.validate();
+  using test::expect_input_error;
+  expect_input_error([] { configure_reality_gap({{"realites", {"default"}}}); }, "unknown option 'realites'");
+  expect_input_error([] { configure_reality_gap({{"realities", {"random:x"}}}); }, "'realities':");
+  expect_input_error([] { configure_reality_gap({{"reward_unit", "metres"}}); }, "'reward_unit':");
+  expect_input_error([] { configure_reality_gap({{"gap_gaits", -2}}); }, "'gap_gaits' has the wrong type");
 }
 
 // A flag's text read by its option's kind, and refused naming the flag.
