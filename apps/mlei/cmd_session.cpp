@@ -1,6 +1,7 @@
 // `mlei session`: BO for a robot driven from any language, one JSON request per line on stdin and
 // one response per line on stdout; the state lives in a folder and survives crashes
 // (session/session.hpp, docs/session.md).
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -23,7 +24,8 @@ struct SessionArgs {
   bool resume = false;
   std::vector<std::string> maps;
   std::vector<double> lower, upper;
-  std::string bo_config;  ///< a JSON file of bo::Options fields
+  std::vector<std::string> densities;  ///< each "MEANS:STDS"
+  std::string bo_config;               ///< a JSON file of bo::Options fields
   ImportFlags import;
   session::SessionConfig config;
 };
@@ -46,6 +48,40 @@ nlohmann::json read_bo_config(const std::string& path, const std::vector<const C
   return j;
 }
 
+// "--density 0.3,0.7:0.1,0.2": the means, then the standard deviations (one for all, or one per
+// dimension), comma-separated.
+session::SessionConfig::Belief parse_belief(const std::string& text, Eigen::Index dims) {
+  const std::size_t colon = text.find(':');
+  if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos)
+    throw InputError("--density " + text + ": expected MEANS:STDS, e.g. 0.3,0.7:0.1");
+  const auto numbers = [&text](const std::string& part) {
+    std::vector<double> out;
+    std::size_t start = 0;
+    while (start <= part.size()) {
+      const std::size_t comma = std::min(part.find(',', start), part.size());
+      const std::string item = part.substr(start, comma - start);
+      std::size_t used = 0;
+      double v = 0;
+      try {
+        v = std::stod(item, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (item.empty() || used != item.size())
+        throw InputError("--density " + text + ": '" + item + "' is not a number");
+      out.push_back(v);
+      start = comma + 1;
+    }
+    return out;
+  };
+  const std::vector<double> mean = numbers(text.substr(0, colon)), std = numbers(text.substr(colon + 1));
+  session::SessionConfig::Belief b;
+  b.mean = Eigen::Map<const Vector>(mean.data(), static_cast<Eigen::Index>(mean.size()));
+  b.std = std.size() == 1 ? Vector::Constant(dims, std[0])
+                          : Vector(Eigen::Map<const Vector>(std.data(), static_cast<Eigen::Index>(std.size())));
+  return b;
+}
+
 void run_session(const SessionArgs& a, const std::vector<const CLI::Option*>& config_flags) {
   session::Session s = [&] {
     if (!a.resume) {
@@ -56,6 +92,7 @@ void run_session(const SessionArgs& a, const std::vector<const CLI::Option*>& co
       if (!a.bo_config.empty()) c.bo = read_bo_config(a.bo_config, config_flags);
       c.lower = Eigen::Map<const Vector>(a.lower.data(), static_cast<Eigen::Index>(a.lower.size()));
       c.upper = Eigen::Map<const Vector>(a.upper.data(), static_cast<Eigen::Index>(a.upper.size()));
+      for (const std::string& d : a.densities) c.densities.push_back(parse_belief(d, c.lower.size()));
       return session::Session::create(a.dir, c);
     }
     for (const CLI::Option* o : config_flags)
@@ -84,7 +121,8 @@ void add_session_command(CLI::App& app) {
       "  $ mlei session --dir run1 --maps intact.bin damaged.bin\n"
       "  -> {\"op\": \"ask\"}\n"
       "  <- "
-      "{\"cell\":10416,\"genome\":[0.95,0.1,...],\"id\":1,\"ok\":true,\"predicted\":1.0929,\"prior\":\"damaged.bin\",..."
+      "{\"cell\":10416,\"genome\":[0.95,0.1,...],\"id\":1,\"ok\":true,\"predicted\":1.0929,\"prior\":\"damaged.bin\",.."
+      "."
       "}\n"
       "  -> {\"op\": \"tell\", \"id\": 1, \"reward\": 1.093}\n"
       "  <- {\"best\":1.093,\"id\":1,\"ok\":true}\n"
@@ -107,6 +145,13 @@ void add_session_command(CLI::App& app) {
       cmd->add_option("--lower", a->lower, "Without maps: the box's lower bounds, one per dimension")->delimiter(','));
   config_flags.push_back(
       cmd->add_option("--upper", a->upper, "Without maps: the box's upper bounds, one per dimension")->delimiter(','));
+  config_flags.push_back(cmd->add_option("--density", a->densities,
+                                         "Without maps: a belief of where the optimum lies, MEANS:STDS (e.g. "
+                                         "0.3,0.7:0.1; one std for all dimensions or one each), a normal per\n"
+                                         "coordinate truncated to the box, for --selection pibo (its options "
+                                         "pibo_beta, pibo_prior, pibo_initial in --bo-config); give it\n"
+                                         "again for more (their equal mixture)")
+                             ->take_all());
   config_flags.push_back(
       cmd->add_option("--prior", a->config.prior, "Without maps: zero or constant")->capture_default_str());
   config_flags.push_back(cmd->add_option("--constant-prior", a->config.constant_prior, "The constant prior's value")
@@ -127,9 +172,10 @@ void add_session_command(CLI::App& app) {
   config_flags.push_back(cmd->add_option("--kernel", a->config.kernel, "se or matern52")->capture_default_str());
   config_flags.push_back(cmd->add_option("--seed", a->config.seed, "Seed")->capture_default_str());
   config_flags.push_back(
-      cmd->add_option("--bo-config", a->bo_config,
-                      "A JSON file of any other BO options (bo::Options fields, e.g. {\"likelihood_groups\": [0, 0, 1],\n"
-                      "\"warm_start\": true}; docs/session.md lists the keys); kept in DIR/session.json")
+      cmd->add_option(
+             "--bo-config", a->bo_config,
+             "A JSON file of any other BO options (bo::Options fields, e.g. {\"likelihood_groups\": [0, 0, 1],\n"
+             "\"warm_start\": true}; docs/session.md lists the keys); kept in DIR/session.json")
           ->check(CLI::ExistingFile));
   cmd->callback([a, config_flags] { run_session(*a, config_flags); });
 }

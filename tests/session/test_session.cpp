@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,8 +11,10 @@
 #include <vector>
 
 #include "mlei/bo/gap_prior.hpp"
+#include "mlei/bo/optimizer.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/io/map_file.hpp"
+#include "mlei/prior/density.hpp"
 #include "mlei/session/client.hpp"
 #include "mlei/session/session.hpp"
 #include "run_mlei.hpp"
@@ -362,4 +365,65 @@ TEST(SessionCli, KilledAtRandomPointsAndResumedGivesTheUninterruptedTrace) {
   EXPECT_EQ(refused.code, 2);
   EXPECT_NE(refused.out.find("--seed is not for --resume"), std::string::npos) << refused.out;
   EXPECT_EQ(test::run_mlei(std::vector<std::string>{"session", "--dir", (dir / "none").string(), "--resume"}).code, 2);
+}
+
+// A box session with beliefs of where the optimum lies runs piBO as the library does in process,
+// keeps the beliefs in session.json for --resume, and refuses bad ones by name.
+TEST(Session, ABoxSessionRunsPiboOverItsBeliefs) {
+  const fs::path dir = test::fresh_dir("mlei_session_pibo");
+  session::SessionConfig config = box_config();
+  config.selection = "pibo";
+  Vector mean(2), std(2);
+  mean << 0.3, 0.35;
+  std << 0.05, 0.1;
+  config.densities = {{mean, std}};
+  json trace;
+  {
+    session::Session s = session::Session::create(dir / "s", config);
+    trace = run_to(s, 6);
+  }
+  // The same optimiser in process: the same six trials.
+  bo::Options o;
+  o.selection = "pibo";
+  o.selection_options["fixed_prior"] = 0;
+  o.seed = config.seed;
+  o.initial_samples = 3;
+  const Box box(config.lower, config.upper);
+  bo::Optimizer opt(box, {std::make_shared<prior::ZeroPrior>()}, o,
+                    {std::make_shared<prior::GaussianDensity>(box, mean, std)});
+  ASSERT_EQ(trace.size(), 6u);
+  for (const json& t : trace) {
+    const bo::Suggestion s = opt.ask();
+    ASSERT_EQ(t.at("x").size(), 2u);
+    for (int i = 0; i < 2; ++i) EXPECT_EQ(t.at("x")[i].get<double>(), s.x[i]);
+    opt.tell(s.x, robot(t));
+  }
+  // The initial design is drawn from the belief: within 5 of its standard deviations.
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < 2; ++i) EXPECT_LT(std::abs(trace[k].at("x")[i].get<double>() - mean[i]), 5 * std[i]) << k;
+  session::Session resumed = session::Session::resume(dir / "s");
+  EXPECT_EQ(call(resumed, {{"op", "status"}}).at("trace"), trace);
+  EXPECT_EQ(json::parse(test::read_text(dir / "s" / "session.json")).at("densities")[0].at("std"), json({0.05, 0.1}));
+  // Bad beliefs: the wrong size, a std of 0, over maps.
+  const auto refused = [&](session::SessionConfig c, const std::string& fragment, const std::string& name) {
+    try {
+      session::Session::create(dir / name, c);
+      ADD_FAILURE() << "accepted: " << fragment;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  };
+  session::SessionConfig wrong = config;
+  wrong.densities[0].mean = Vector::Constant(3, 0.5);
+  refused(wrong, "session: density 0:", "bad1");
+  wrong = config;
+  wrong.densities[0].std[1] = 0;
+  refused(wrong, "session: density 0:", "bad2");
+  session::SessionConfig over_maps = maps_config(dir);
+  over_maps.densities = config.densities;
+  refused(over_maps, "densities are beliefs over a box", "bad3");
+  // piBO without a belief names the fix.
+  wrong = config;
+  wrong.densities.clear();
+  refused(wrong, "densit", "bad4");
 }

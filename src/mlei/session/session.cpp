@@ -19,6 +19,7 @@
 #include "mlei/core/error.hpp"
 #include "mlei/core/hash.hpp"
 #include "mlei/io/map_file.hpp"
+#include "mlei/prior/density.hpp"
 #include "mlei/qd/map_priors.hpp"
 #include "mlei/selection/registry.hpp"
 #include "mlei/session/folder_lock.hpp"
@@ -88,6 +89,23 @@ void apply_default_gap(SessionConfig& c) {
   if (!learned.weights.empty()) c.bo["gap_weights"] = learned.weights;
 }
 
+json densities_json(const std::vector<SessionConfig::Belief>& beliefs) {
+  json out = json::array();
+  for (const SessionConfig::Belief& b : beliefs) out.push_back({{"mean", to_vector(b.mean)}, {"std", to_vector(b.std)}});
+  return out;
+}
+
+std::vector<SessionConfig::Belief> densities_from_json(const json& j) {
+  require(j.is_array(), "session: \"densities\" must be an array of {\"mean\": [...], \"std\": [...]}");
+  std::vector<SessionConfig::Belief> out;
+  for (const json& b : j) {
+    require(b.is_object() && b.contains("mean") && b.contains("std"),
+            "session: each density is an object {\"mean\": [...], \"std\": [...]}");
+    out.push_back({from_json_vector(b.at("mean"), "densities' mean"), from_json_vector(b.at("std"), "densities' std")});
+  }
+  return out;
+}
+
 // `hashes`: the FNV-1a of each map file, then of the centroids file if any, as read when the
 // session was built.
 json config_json(const SessionConfig& c, const std::vector<std::uint64_t>& hashes) {
@@ -103,6 +121,7 @@ json config_json(const SessionConfig& c, const std::vector<std::uint64_t>& hashe
           {"upper", to_vector(c.upper)},
           {"prior", c.prior},
           {"constant_prior", c.constant_prior},
+          {"densities", densities_json(c.densities)},
           {"selection", c.selection},
           {"fixed_prior", c.fixed_prior},
           {"initial_samples", c.initial_samples},
@@ -131,6 +150,7 @@ SessionConfig config_from_json(const json& j, const std::filesystem::path& file,
   c.upper = from_json_vector(j.at("upper"), "upper");
   c.prior = j.at("prior").get<std::string>();
   c.constant_prior = j.at("constant_prior").get<double>();
+  if (j.contains("densities")) c.densities = densities_from_json(j.at("densities"));  // none before 0.8.0
   c.selection = j.at("selection").get<std::string>();
   c.fixed_prior = j.at("fixed_prior").get<int>();
   c.initial_samples = j.at("initial_samples").get<int>();
@@ -251,8 +271,16 @@ void SessionConfig::validate() const {
     Box check(lower, upper);
     require(prior == "zero" || prior == "constant", "session: unknown prior '" + prior + "' (zero or constant)");
     require(std::isfinite(constant_prior), "session: the constant prior must be finite");
+    for (std::size_t k = 0; k < densities.size(); ++k) {
+      try {
+        prior::GaussianDensity(Box(lower, upper), densities[k].mean, densities[k].std);  // refuses a bad one
+      } catch (const InputError& e) {
+        throw InputError("session: density " + std::to_string(k) + ": " + e.what());
+      }
+    }
   } else {
     require(lower.size() == 0 && upper.size() == 0, "session: give maps or a box, not both");
+    require(densities.empty(), "session: densities are beliefs over a box; over maps there are none");
   }
   require(import.descriptor_dims >= 0, "session: import.descriptor_dims must be >= 0");
   require(import.reward_column >= 0, "session: import.reward_column must be >= 0");
@@ -295,7 +323,13 @@ struct Session::State {
       o.initial_samples = config.initial_samples < 0 ? 3 : config.initial_samples;
       o = bo::options_from_json(extra, o);
       o.validate(static_cast<int>(priors.size()));
-      optimizer.emplace(Box(config.lower, config.upper), priors, o);
+      const Box box(config.lower, config.upper);
+      std::vector<prior::DensityPtr> densities;
+      for (std::size_t k = 0; k < config.densities.size(); ++k)
+        densities.push_back(std::make_shared<prior::GaussianDensity>(box, config.densities[k].mean,
+                                                                     config.densities[k].std,
+                                                                     "belief " + std::to_string(k)));
+      optimizer.emplace(box, priors, o, densities);
       return;
     }
     io::MapReadOptions read;

@@ -39,6 +39,13 @@ struct SessionConfig {
   /// The box's prior: "zero" or "constant" (of value constant_prior).
   std::string prior = "zero";
   double constant_prior = 0;
+  /// Without maps: beliefs of where the optimum lies, for rules that weigh the search by them
+  /// (`selection` "pibo", docs/bo-benchmarks.md): each an independent normal per coordinate,
+  /// truncated to the box (prior::GaussianDensity). Empty: none.
+  struct Belief {
+    Vector mean, std;
+  };
+  std::vector<Belief> densities;
   std::string selection = "mlei";  ///< a prior-selection rule (selection/registry.hpp)
   int fixed_prior = 0;
   /// Random trials first; -1: none over maps (the first trial is the maps' best cell), 3 in a box.
