@@ -76,8 +76,8 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
   const fs::path dir = test::fresh_dir("mlei_reality_gap_run");
   const experiments::RealityGapResults one = experiments::run_reality_gap(tiny(dir, 1));
   const experiments::RealityGapResults two = experiments::run_reality_gap(tiny(dir, 2));
-  ASSERT_EQ(one.runs.size(), 2u * 2u * 2u);  // conditions x variants x replicates
-  ASSERT_EQ(one.comparisons.size(), 1u);  // one reality
+  ASSERT_EQ(one.runs.size(), 2u * 2u * 2u);       // conditions x variants x replicates
+  ASSERT_EQ(one.comparisons.size(), 1u);          // one reality
   ASSERT_EQ(one.comparisons.front().size(), 2u);  // its two robots
   for (std::size_t i = 0; i < one.runs.size(); ++i) {
     const experiments::RealityRun &a = one.runs[i], &b = two.runs[i];
@@ -122,14 +122,14 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
   // The other MLEI variants: no predictions told without the simulated evidence, exact ones, and the
   // maps as priors with their situation's gap learned.
   experiments::RealityGapOptions others = tiny(dir, 1);
-  others.variants = {"mlei-map", "mlei-exact", "mlei-learned", "mlei-max"};
+  others.variants = {"mlei-map", "mlei-exact", "mlei-learned", "mlei-max", "mlei-flat"};
   others.replicates = 1;
   others.work_dir = dir / "sessions_others";
   const experiments::RealityGapResults other = experiments::run_reality_gap(others);
   EXPECT_TRUE(other.comparisons.front().front().tests.empty());  // mlei, the reference, did not run
   const auto journal_of = [&](const std::string& variant) {
-    return test::read_text(dir / "sessions_others" / "default" / one.runs.back().condition / variant / "replicate-0" / "session" /
-                           "journal.jsonl");
+    return test::read_text(dir / "sessions_others" / "default" / one.runs.back().condition / variant / "replicate-0" /
+                           "session" / "journal.jsonl");
   };
   EXPECT_EQ(journal_of("mlei-map").find("predictions"), std::string::npos);
   for (const std::string v : {"mlei-exact", "mlei-learned"}) {  // a prediction per map: 7
@@ -139,15 +139,32 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
   // mlei-max: the same 49 priors as mlei, each its own (the maximum over the situations).
   const std::string max_line = journal_of("mlei-max").substr(0, journal_of("mlei-max").find('\n'));
   EXPECT_EQ(nlohmann::json::parse(max_line).at("predictions").size(), 49u);
+  // mlei-flat: an eighth situation per map, every gait at one constant, told with every trial and
+  // its own likelihood group.
+  const std::string flat_line = journal_of("mlei-flat").substr(0, journal_of("mlei-flat").find('\n'));
+  const nlohmann::json flat_predictions = nlohmann::json::parse(flat_line).at("predictions");
+  ASSERT_EQ(flat_predictions.size(), 56u);  // 7 maps x 8 situations
+  const double constant = flat_predictions[7].get<double>();
+  for (std::size_t m = 0; m < 7; ++m) EXPECT_EQ(flat_predictions[8 * m + 7].get<double>(), constant) << m;
+  double sum = 0;  // the constant is the mean of every map's values
+  std::size_t n = 0;
+  for (const experiments::Situation& situation : experiments::paper_case("E").priors)
+    for (const qd::GridArchive& m : experiments::prior_maps(situation, others.prior_maps, others.maps))
+      for (const qd::Elite* e : m.elites()) sum += e->reward, ++n;
+  EXPECT_NEAR(constant, sum / static_cast<double>(n), 1e-12);
   const auto bo_of = [&](const fs::path& sessions, const std::string& variant) {
-    return nlohmann::json::parse(test::read_text(sessions / "default" / one.runs.back().condition / variant /
-                                                 "replicate-0" / "bo.json"));
+    return nlohmann::json::parse(
+        test::read_text(sessions / "default" / one.runs.back().condition / variant / "replicate-0" / "bo.json"));
   };
   EXPECT_FALSE(bo_of(dir / "sessions_others", "mlei-max").at("policy_mixture").get<bool>());
+  const nlohmann::json flat_groups = bo_of(dir / "sessions_others", "mlei-flat").at("likelihood_groups");
+  EXPECT_EQ(flat_groups.size(), 56u);
+  EXPECT_EQ(*std::max_element(flat_groups.begin(), flat_groups.end()), 7);
   EXPECT_TRUE(bo_of(dir / "sessions1", "mlei").at("policy_mixture").get<bool>());
   for (const auto& r : other.runs)
     for (std::size_t t = 0; t < r.trials.size(); ++t)
-      EXPECT_EQ(std::isnan(r.trials[t].gap), (r.variant != "mlei-learned" && r.variant != "mlei-max") || t == 0)
+      EXPECT_EQ(std::isnan(r.trials[t].gap),
+                (r.variant != "mlei-learned" && r.variant != "mlei-max" && r.variant != "mlei-flat") || t == 0)
           << r.variant;
   experiments::RealityGapOptions bad = tiny(dir, 1);
   bad.maps_per_replicate = 3;  // of 2 maps per situation

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -19,8 +21,9 @@
 #include "mlei/experiments/hexapod_adaptation.hpp"
 #include "mlei/experiments/reality_gap_options.hpp"
 #include "mlei/experiments/replicates.hpp"
-#include "mlei/stats/statistics.hpp"
+#include "mlei/io/map_file.hpp"
 #include "mlei/session/client.hpp"
+#include "mlei/stats/statistics.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
 #include "mlei/tasks/hexapod/reality.hpp"
 
@@ -42,16 +45,16 @@ double walked(const hexapod::EpisodeResult& r) { return r.alive ? r.reward : 0.0
 // priors); the intact robot first.
 const std::vector<Situation>& prior_situations() { return paper_case("E").priors; }
 
-
 // The BO of `mlei hexapod adapt --protocol mlei`, for the session: its settings, one thread per
 // session, MLEI's likelihood pooled over each situation's maps and, per map, its policy spread.
-json session_bo(const RealityGapOptions& o, const RealityVariant& v, int replicate, const std::vector<double>& spreads) {
-  bo::Options bo = run_bo_options(adaptation_bo_options(),
-                                  v.all_maps ? "mlei" : "fixed",
+json session_bo(const RealityGapOptions& o, const RealityVariant& v, int replicate,
+                const std::vector<double>& spreads) {
+  bo::Options bo = run_bo_options(adaptation_bo_options(), v.all_maps ? "mlei" : "fixed",
                                   derive_seed(o.seed, {stream_tag("reality"), static_cast<std::uint64_t>(replicate)}));
   bo.initial_samples = 0;
   bo.reward_unit = o.reward_unit;
-  const std::size_t S = prior_situations().size(), M = S * static_cast<std::size_t>(o.maps_per_replicate);
+  const std::size_t M = prior_situations().size() * static_cast<std::size_t>(o.maps_per_replicate);
+  const std::size_t S = prior_situations().size() + (v.flat_situation ? 1 : 0);  // the flat one last
   if (v.situations_predict_every_map) {
     // Map-major: the drawn map m as situation s predicts it is prior m S + s.
     for (std::size_t m = 0; m < M; ++m)
@@ -63,7 +66,7 @@ json session_bo(const RealityGapOptions& o, const RealityVariant& v, int replica
     bo.first_trial = selection::FirstTrial::kMean;
     bo.selection_options["policy_mixture"] = !v.each_situation_alone;
   } else if (v.all_maps) {
-    for (std::size_t s = 0; s < S; ++s)
+    for (std::size_t s = 0; s < prior_situations().size(); ++s)
       bo.likelihood_groups.insert(bo.likelihood_groups.end(), static_cast<std::size_t>(o.maps_per_replicate),
                                   static_cast<int>(s));
   }
@@ -85,13 +88,15 @@ json session_bo(const RealityGapOptions& o, const RealityVariant& v, int replica
 // simulation failed.
 // With situations_predict_every_map the priors are map-major (map m as situation s is m S + s), so
 // the situations' predictions repeat once per map instead.
+// `flat`: with RealityVariant::flat_situation, the flat situation's constant, told last per map.
 json simulated_predictions(const std::vector<hexapod::Scenario>& simulators, int maps, bool map_major,
-                           const Vector& genome) {
+                           const Vector& genome, std::optional<double> flat = std::nullopt) {
   json per_situation = json::array();
   for (const hexapod::Scenario& simulator : simulators) {
     const hexapod::EpisodeResult r = hexapod::evaluate(simulator, genome);
     per_situation.push_back(r.simulation_failed() ? json(nullptr) : json(r.reward));
   }
+  if (flat) per_situation.push_back(*flat);
   json predictions = json::array();
   if (map_major) {
     for (int m = 0; m < maps; ++m)
@@ -106,7 +111,8 @@ json simulated_predictions(const std::vector<hexapod::Scenario>& simulators, int
 // A reality's folder name: a file's stem, else the spec itself with anything but letters, digits and
 // "-_.:" made "_".
 std::string reality_label(const std::string& spec) {
-  if (spec.find('/') != std::string::npos || spec.ends_with(".json")) return std::filesystem::path(spec).stem().string();
+  if (spec.find('/') != std::string::npos || spec.ends_with(".json"))
+    return std::filesystem::path(spec).stem().string();
   std::string out = spec;
   for (char& ch : out)
     if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_' && ch != '.' && ch != ':') ch = '_';
@@ -116,9 +122,9 @@ std::string reality_label(const std::string& spec) {
 RealityRun run_one(const RealityGapOptions& o, const std::string& reality_spec, const RealityCondition& c,
                    const RealityVariant& v, int replicate, const std::vector<std::filesystem::path>& maps,
                    const std::vector<double>& spreads, const hexapod::Scenario& reality,
-                   const std::vector<hexapod::Scenario>& simulators, Progress& progress) {
-  const std::filesystem::path dir = o.work_dir / reality_label(reality_spec) / c.name / v.name /
-                                    ("replicate-" + std::to_string(replicate));
+                   const std::vector<hexapod::Scenario>& simulators, double flat, Progress& progress) {
+  const std::filesystem::path dir =
+      o.work_dir / reality_label(reality_spec) / c.name / v.name / ("replicate-" + std::to_string(replicate));
   std::filesystem::create_directories(dir);
   const std::filesystem::path config = dir / "bo.json";
   std::ofstream(config) << session_bo(o, v, replicate, spreads).dump(2) << "\n";
@@ -138,11 +144,12 @@ RealityRun run_one(const RealityGapOptions& o, const std::string& reality_spec, 
     const double reward = hexapod::evaluate(reality, genome).reward;
     json tell = {{"op", "tell"}, {"id", trial.at("id")}, {"reward", reward}};
     if (v.all_maps && v.evidence == GaitEvidence::kSimulated)
-      tell["predictions"] = v.situations_predict_every_map
-                                ? simulated_predictions(simulators, static_cast<int>(maps.size()) /
-                                                                        static_cast<int>(simulators.size()),
-                                                        true, genome)
-                                : simulated_predictions(simulators, o.maps_per_replicate, false, genome);
+      tell["predictions"] =
+          v.situations_predict_every_map
+              ? simulated_predictions(simulators,
+                                      static_cast<int>(maps.size() / (simulators.size() + (v.flat_situation ? 1 : 0))),
+                                      true, genome, v.flat_situation ? std::optional<double>(flat) : std::nullopt)
+              : simulated_predictions(simulators, o.maps_per_replicate, false, genome);
     const json told = client.call(tell);
     require(told.value("ok", false), "reality gap: the session refused a tell: " + told.dump());
     best = std::max(best, reward);
@@ -220,6 +227,9 @@ const std::vector<RealityVariant>& reality_variants() {
        true, GaitEvidence::kSimulated, true, true},
       {"mlei-max", "as mlei, each (map, situation) its own prior (the maximum over the situations)", true,
        GaitEvidence::kSimulated, true, true, true},
+      {"mlei-flat",
+       "as mlei, with one more situation, none of the simulators, predicting every gait at the maps' mean value", true,
+       GaitEvidence::kSimulated, true, true, false, true},
   };
   return variants;
 }
@@ -238,7 +248,8 @@ void RealityGapOptions::validate() const {
   require(!realities.empty(), "reality gap: no reality to run in");
   for (const std::string& r : realities) {
     hexapod::reality_model(r);
-    require(std::count(realities.begin(), realities.end(), r) == 1, "reality gap: the reality '" + r + "' is named twice");
+    require(std::count(realities.begin(), realities.end(), r) == 1,
+            "reality gap: the reality '" + r + "' is named twice");
   }
   require(gap_gaits >= 2, "reality gap: gap_gaits must be >= 2");
   require(replicates >= 1, "reality gap: replicates must be >= 1");
@@ -264,7 +275,8 @@ void RealityGapOptions::validate() const {
   require(!variants.empty(), "reality gap: no variant to run");
   for (const std::string& v : variants) {
     find_variant(reality_variants(), v, "reality gap");
-    require(std::count(variants.begin(), variants.end(), v) == 1, "reality gap: the variant '" + v + "' is named twice");
+    require(std::count(variants.begin(), variants.end(), v) == 1,
+            "reality gap: the variant '" + v + "' is named twice");
   }
   gap.validate();
   require(!session_executable.empty(), "reality gap: session_executable (the mlei program) is not set");
@@ -300,7 +312,34 @@ RealityGapResults run_reality_gap(const RealityGapOptions& o) {
   }
   // situations_predict_every_map: per replicate, every drawn map as each situation predicts it
   // (map-major), each evaluation built once and cached beside its map.
-  std::vector<std::vector<std::filesystem::path>> predicted(R);
+  std::vector<std::vector<std::filesystem::path>> predicted(R), predicted_flat(R);
+  // flat_situation: every map's gaits at one constant, the mean of all the maps' values, written
+  // once per map into the work folder (the constant depends on the whole set of maps).
+  const bool flat_needed =
+      std::any_of(variants.begin(), variants.end(), [](const RealityVariant* v) { return v->flat_situation; });
+  double flat = 0;
+  {
+    double sum = 0;
+    std::size_t n = 0;
+    for (const auto& maps : archives)
+      for (const qd::GridArchive& m : maps)
+        for (const qd::Elite* e : m.elites()) sum += e->reward, ++n;
+    flat = n > 0 ? sum / static_cast<double>(n) : 0.0;
+  }
+  std::map<std::pair<std::size_t, int>, std::filesystem::path> flat_files;
+  const auto flat_map_file = [&](std::size_t s, int k) {
+    auto [it, fresh] = flat_files.try_emplace({s, k});
+    if (fresh) {
+      const qd::GridArchive& m = archives[s][static_cast<std::size_t>(k)];
+      qd::GridArchive constant(m.shape(), m.genome_size());
+      for (const qd::Elite* e : m.elites()) constant.insert(e->descriptor, flat, e->genome);
+      std::filesystem::create_directories(o.work_dir / "flat");
+      it->second = std::filesystem::absolute(o.work_dir / "flat" /
+                                             (prior_map_path({}, prior_situations()[s], k).stem().string() + ".bin"));
+      io::save_map(it->second, constant);
+    }
+    return it->second;
+  };
   if (std::any_of(variants.begin(), variants.end(),
                   [](const RealityVariant* v) { return v->situations_predict_every_map; })) {
     std::set<std::pair<std::size_t, int>> needed;
@@ -313,11 +352,16 @@ RealityGapResults run_reality_gap(const RealityGapOptions& o) {
     }
     evaluating.finish();
     for (std::size_t r = 0; r < R; ++r)
-      for (const auto& [s, k] : drawn_maps[r])
+      for (const auto& [s, k] : drawn_maps[r]) {
         for (const Situation& in : prior_situations())
           predicted[r].push_back(std::filesystem::absolute(
               in == prior_situations()[s] ? prior_map_path(o.maps, in, k)
                                           : prior_map_evaluation_path(o.maps, prior_situations()[s], k, in)));
+        predicted_flat[r].insert(predicted_flat[r].end(),
+                                 predicted[r].end() - static_cast<std::ptrdiff_t>(prior_situations().size()),
+                                 predicted[r].end());
+        if (flat_needed) predicted_flat[r].push_back(flat_map_file(s, k));
+      }
   }
   // Per reality, its robot in each condition.
   std::vector<std::vector<hexapod::Scenario>> robots;
@@ -351,12 +395,13 @@ RealityGapResults run_reality_gap(const RealityGapOptions& o) {
         const std::size_t q = job / (C * V), c = job / V % C;
         const RealityVariant& v = *variants[job % V];
         const std::size_t rr = static_cast<std::size_t>(r);
-        const std::vector<std::filesystem::path> maps =
-            v.situations_predict_every_map ? predicted[rr]
-            : v.all_maps                   ? drawn[rr]
-                                           : std::vector<std::filesystem::path>{drawn[rr].front()};
+        const std::vector<std::filesystem::path> maps = v.flat_situation                 ? predicted_flat[rr]
+                                                        : v.situations_predict_every_map ? predicted[rr]
+                                                        : v.all_maps
+                                                            ? drawn[rr]
+                                                            : std::vector<std::filesystem::path>{drawn[rr].front()};
         return run_one(o, o.realities[q], reality_conditions()[c], v, r, maps, spreads[static_cast<std::size_t>(r)],
-                       robots[q][c], simulators, progress);
+                       robots[q][c], simulators, flat, progress);
       });
   results.runs = runs.runs;
   const BestCurves best =
@@ -365,8 +410,8 @@ RealityGapResults run_reality_gap(const RealityGapOptions& o) {
     results.comparisons.emplace_back();
     for (std::size_t c = 0; c < C; ++c) {
       const auto first = best.begin() + static_cast<std::ptrdiff_t>((q * C + c) * V);
-      results.comparisons.back().push_back(
-          compare_variants(results.variants, BestCurves(first, first + static_cast<std::ptrdiff_t>(V)), o.test_iterations));
+      results.comparisons.back().push_back(compare_variants(
+          results.variants, BestCurves(first, first + static_cast<std::ptrdiff_t>(V)), o.test_iterations));
     }
   }
   if (Q > 1)  // every reality's replicates of a (condition, variant) together

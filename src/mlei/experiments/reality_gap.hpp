@@ -68,12 +68,18 @@ struct RealityVariant {
   /// taking the maximum over them, instead of one prior per map whose predictions are the mixture of
   /// its situations' by their likelihoods (the mlei rule's policy_mixture).
   bool each_situation_alone = false;
+  /// With situations_predict_every_map: one more situation, "none of the simulators", that predicts
+  /// every gait of every map at one constant (the mean of all the maps' values), its gap learned as
+  /// the others'. When no simulator explains the trials its likelihood wins and the trials alone
+  /// steer the search (the GP's residual over the behaviour space), as EI with an uninformative
+  /// prior would; when one does, it loses. The BO suite's "MLEI + flat" (docs/bo-benchmarks.md).
+  bool flat_situation = false;
 };
 /// ei-intact (IT&E: EI, one intact map), mlei-map (MLEI, no simulated evidence, exact maps),
 /// mlei-exact (MLEI, simulated evidence told as exact), mlei-learned (MLEI, simulated evidence, the gap
 /// learned from the trials), mlei (each map's gaits predicted by every prior situation, integrated out
 /// by their likelihoods, the gap learned: the default model) and mlei-max (the same, each (map,
-/// situation) its own prior).
+/// situation) its own prior) and mlei-flat (mlei with the situation "none of the simulators", flat_situation).
 const std::vector<RealityVariant>& reality_variants();
 
 /// A robot the reality-gap experiment adapts.
