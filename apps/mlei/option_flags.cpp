@@ -124,8 +124,10 @@ nlohmann::json OptionFlags::given() const {
       set_option_at(out, e->spec.key, e->on);
       continue;
     }
-    std::string text;
-    for (const std::string& v : e->values) text += (text.empty() ? "" : ",") + v;
+    const bool list = e->kind == OptionKind::kInts || e->kind == OptionKind::kNumbers || e->kind == OptionKind::kTexts;
+    std::string text = list || e->values.empty() ? "" : e->values.back();  // a flag given twice: the last
+    if (list)
+      for (const std::string& v : e->values) text += (text.empty() ? "" : ",") + v;
     set_option_at(out, e->spec.key, option_value_from_text(e->kind, text, e->spec.flag));
   }
   return out;
