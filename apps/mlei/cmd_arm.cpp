@@ -32,7 +32,7 @@ void run_arm(const ArmArgs& a) {
   if (option_at(given, "bo.gap_stds").is_array() && option_at(given, "bo.gap_weights").is_null())
     set_option_at(given, "bo.gap_weights", nlohmann::json::array());  // new values, uniform unless given
   experiments::ArmExperimentOptions o = experiments::configure_arm(
-      experiments::layer_configuration(a.config.empty() ? nlohmann::json::object() : read_configuration(a.config),
+      experiments::layer_configuration(a.config.empty() ? nlohmann::json::object() : read_configuration(a.config, experiments::arm_option_table().keys()),
                                        given, experiments::arm_protocol_settings));
   if (!a.quiet) o.progress = stderr_progress_bar();
   o.validate();

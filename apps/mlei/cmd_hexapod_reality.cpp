@@ -128,7 +128,7 @@ struct GapArgs {
 void gap(const GapArgs& a) {
   nlohmann::json given = a.flags.given();
   if (given.contains("gap_stds") && !given.contains("gap_weights")) given["gap_weights"] = nlohmann::json::array();
-  nlohmann::json config = a.config.empty() ? nlohmann::json::object() : read_configuration(a.config);
+  nlohmann::json config = a.config.empty() ? nlohmann::json::object() : read_configuration(a.config, experiments::reality_gap_option_table().keys());
   config.merge_patch(given);
   experiments::RealityGapOptions o = experiments::configure_reality_gap(config);
   o.maps = a.maps;

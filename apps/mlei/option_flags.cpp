@@ -133,7 +133,7 @@ nlohmann::json OptionFlags::given() const {
   return out;
 }
 
-nlohmann::json read_configuration(const std::string& path) {
+nlohmann::json read_configuration(const std::string& path, const std::vector<std::string>& keys) {
   std::ifstream in(path);
   require(in.good(), "--config " + path + ": cannot read the file");
   nlohmann::json j;
@@ -143,11 +143,17 @@ nlohmann::json read_configuration(const std::string& path) {
     throw InputError("--config " + path + ": not JSON (" + e.what() + ")");
   }
   require(j.is_object(), "--config " + path + ": expected a JSON object (a setup.json, or an object of options)");
-  if (j.contains("options")) {
-    require(j["options"].is_object(), "--config " + path + ": \"options\" must be an object");
-    return j["options"];
-  }
-  return j;
+  if (!j.contains("options")) return j;
+  require(j["options"].is_object(), "--config " + path + ": \"options\" must be an object");
+  // A setup.json holds every option of its run; one written before 0.8.0 lacks some (the case, the
+  // prior maps' settings), and running it with their defaults would silently be another run.
+  std::string missing;
+  for (const std::string& key : keys)
+    if (!j["options"].contains(key)) missing += (missing.empty() ? "" : ", ") + key;
+  require(missing.empty(), "--config " + path + ": this setup.json lacks options (" + missing +
+                               "): it was written before mlei 0.8.0; give them as flags, or its options without "
+                               "the \"options\" wrapper to use the defaults for them");
+  return j["options"];
 }
 
 void add_config_flag(CLI::App& cmd, std::string& path, const std::string& keys, bool has_protocols) {

@@ -59,9 +59,10 @@ class OptionFlags {
   std::vector<std::unique_ptr<Entry>> entries_;
 };
 
-/// The run's configuration file: a setup.json's "options" (its object), or the file itself when it
-/// is a plain object of options. Throws InputError naming the file when it cannot be read or parsed.
-nlohmann::json read_configuration(const std::string& path);
+/// The run's configuration file: a setup.json's "options" (its object), which must hold every one of
+/// `keys` (the table's), or the file itself when it is a plain object of some options. Throws
+/// InputError naming the file when it cannot be read or parsed, or a setup.json lacks keys.
+nlohmann::json read_configuration(const std::string& path, const std::vector<std::string>& keys);
 
 /// `--config FILE` on `cmd`, into `path`; `keys` says where the keys are listed, `has_protocols`
 /// whether the command has a --protocol.

@@ -514,6 +514,12 @@ TEST(HexapodAdaptCli, EndToEndWithATinyBudgetAndBadUsage) {
   EXPECT_NE(setup().find("\"gait_evidence\": \"map\""), std::string::npos);
   EXPECT_NE(setup().find("\"iterations\": 3,"), std::string::npos);
   EXPECT_NE(setup().find("\"replicates\": 2,"), std::string::npos);  // the file's
+  // A plain object of some options; a setup.json that lacks some (written before 0.8.0) is refused.
+  std::ofstream(dir / "partial.json") << "{\"case\": \"B\", \"seed\": 2}";
+  EXPECT_EQ(adapt("--config " + (dir / "partial.json").string() + tiny), 0);
+  EXPECT_NE(setup().find("\"seed\": 2,"), std::string::npos);
+  std::ofstream(dir / "old_setup.json") << "{\"case\": \"B\", \"options\": {\"replicates\": 2}}";
+  EXPECT_EQ(adapt("--config " + (dir / "old_setup.json").string()), 2);
   std::ofstream(dir / "bad.json") << "{\"replicate\": 2}";
   EXPECT_EQ(adapt("--config " + (dir / "bad.json").string()), 2);
   EXPECT_EQ(adapt("--config " + (dir / "missing.json").string()), 2);
