@@ -108,7 +108,10 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
                    "unchanged"},
                   {"--pool-situations", "pool_situations"},
                   {"--priors", "priors"},
-                  {"--group-pooling", "bo.group_pooling"},
+                  {"--group-pooling", "bo.group_pooling",
+                   "With --priors maps and --pool-situations: a situation's log-likelihood is the sum of its maps' "
+                   "(each an independent witness) or their mean (one model); with --priors situations its priors "
+                   "hold the same data and are pooled by their mean, whatever this says"},
                   {"--repeats", "bo.repeats"},
                   {"--likelihood-weight", "bo.likelihood_weight"},
                   {"--prior-scale-std", "bo.prior_scale_std"},
