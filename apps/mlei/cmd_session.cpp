@@ -145,13 +145,13 @@ void add_session_command(CLI::App& app) {
       cmd->add_option("--lower", a->lower, "Without maps: the box's lower bounds, one per dimension")->delimiter(','));
   config_flags.push_back(
       cmd->add_option("--upper", a->upper, "Without maps: the box's upper bounds, one per dimension")->delimiter(','));
-  config_flags.push_back(cmd->add_option("--density", a->densities,
-                                         "Without maps: a belief of where the optimum lies, MEANS:STDS (e.g. "
-                                         "0.3,0.7:0.1; one std for all dimensions or one each), a normal per\n"
-                                         "coordinate truncated to the box, for --selection pibo (its options "
-                                         "pibo_beta, pibo_prior, pibo_initial in --bo-config); give it\n"
-                                         "again for more (their equal mixture)")
-                             ->take_all());
+  config_flags.push_back(
+      cmd->add_option("--density", a->densities,
+                      "Without maps: a belief of where the optimum lies, MEANS:STDS (e.g. 0.3,0.7:0.1; one std\n"
+                      "for all dimensions or one each), a normal per coordinate truncated to the box, for\n"
+                      "--selection pibo (its options pibo_beta, pibo_prior, pibo_initial go in --bo-config);\n"
+                      "give it again for more (their equal mixture)")
+          ->take_all());
   config_flags.push_back(
       cmd->add_option("--prior", a->config.prior, "Without maps: zero or constant")->capture_default_str());
   config_flags.push_back(cmd->add_option("--constant-prior", a->config.constant_prior, "The constant prior's value")
