@@ -28,12 +28,8 @@ struct ArmArgs {
 };
 
 void run_arm(const ArmArgs& a) {
-  nlohmann::json given = a.flags.given();
-  if (option_at(given, "bo.gap_stds").is_array() && option_at(given, "bo.gap_weights").is_null())
-    set_option_at(given, "bo.gap_weights", nlohmann::json::array());  // new values, uniform unless given
   experiments::ArmExperimentOptions o = experiments::configure_arm(
-      experiments::layer_configuration(a.config.empty() ? nlohmann::json::object() : read_configuration(a.config, experiments::arm_option_table().keys()),
-                                       given, experiments::arm_protocol_settings));
+      a.flags.configuration(a.config, experiments::arm_option_table().keys(), experiments::arm_protocol_settings));
   if (!a.quiet) o.progress = stderr_progress_bar();
   o.validate();
   std::filesystem::path out(a.out);

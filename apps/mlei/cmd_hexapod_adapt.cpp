@@ -29,12 +29,8 @@ struct AdaptArgs {
 };
 
 void run_adapt(const AdaptArgs& a) {
-  nlohmann::json given = a.flags.given();
-  if (option_at(given, "bo.gap_stds").is_array() && option_at(given, "bo.gap_weights").is_null())
-    set_option_at(given, "bo.gap_weights", nlohmann::json::array());  // new values, uniform unless given
-  const nlohmann::json config =
-      experiments::layer_configuration(a.config.empty() ? nlohmann::json::object() : read_configuration(a.config, experiments::adaptation_option_table().keys()),
-                                       given, experiments::adaptation_protocol_settings);
+  const nlohmann::json config = a.flags.configuration(a.config, experiments::adaptation_option_table().keys(),
+                                                      experiments::adaptation_protocol_settings);
   experiments::AdaptationOptions o = experiments::configure_adaptation(config);
   if (!a.quiet) o.progress = stderr_progress_bar();
   o.validate();

@@ -126,10 +126,7 @@ struct GapArgs {
 };
 
 void gap(const GapArgs& a) {
-  nlohmann::json given = a.flags.given();
-  if (given.contains("gap_stds") && !given.contains("gap_weights")) given["gap_weights"] = nlohmann::json::array();
-  nlohmann::json config = a.config.empty() ? nlohmann::json::object() : read_configuration(a.config, experiments::reality_gap_option_table().keys());
-  config.merge_patch(given);
+  const nlohmann::json config = a.flags.configuration(a.config, experiments::reality_gap_option_table().keys(), {});
   experiments::RealityGapOptions o = experiments::configure_reality_gap(config);
   o.maps = a.maps;
   o.session_executable = this_executable();

@@ -1,7 +1,6 @@
 // `mlei session`: BO for a robot driven from any language, one JSON request per line on stdin and
 // one response per line on stdout; the state lives in a folder and survives crashes
 // (session/session.hpp, docs/session.md).
-#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -13,6 +12,7 @@
 #include "commands.hpp"
 #include "import_flags.hpp"
 #include "mlei/core/error.hpp"
+#include "mlei/core/option_table.hpp"
 #include "mlei/selection/registry.hpp"
 #include "mlei/session/session.hpp"
 
@@ -55,24 +55,7 @@ session::SessionConfig::Belief parse_belief(const std::string& text, Eigen::Inde
   if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos)
     throw InputError("--density " + text + ": expected MEANS:STDS, e.g. 0.3,0.7:0.1");
   const auto numbers = [&text](const std::string& part) {
-    std::vector<double> out;
-    std::size_t start = 0;
-    while (start <= part.size()) {
-      const std::size_t comma = std::min(part.find(',', start), part.size());
-      const std::string item = part.substr(start, comma - start);
-      std::size_t used = 0;
-      double v = 0;
-      try {
-        v = std::stod(item, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (item.empty() || used != item.size())
-        throw InputError("--density " + text + ": '" + item + "' is not a number");
-      out.push_back(v);
-      start = comma + 1;
-    }
-    return out;
+    return option_value_from_text(OptionKind::kNumbers, part, "--density " + text).get<std::vector<double>>();
   };
   const std::vector<double> mean = numbers(text.substr(0, colon)), std = numbers(text.substr(colon + 1));
   session::SessionConfig::Belief b;

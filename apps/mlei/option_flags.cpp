@@ -133,6 +133,19 @@ nlohmann::json OptionFlags::given() const {
   return out;
 }
 
+nlohmann::json OptionFlags::configuration(const std::string& path, const std::vector<std::string>& keys,
+                                          const std::function<nlohmann::json(experiments::Protocol)>& settings) const {
+  nlohmann::json flags = given();
+  for (const auto& e : entries_) {
+    const std::string& key = e->spec.key;
+    if (e->option->count() == 0 || !key.ends_with("gap_stds")) continue;
+    const std::string weights = key.substr(0, key.size() - 4) + "weights";  // "...gap_stds" -> "...gap_weights"
+    if (option_at(flags, weights).is_null()) set_option_at(flags, weights, nlohmann::json::array());
+  }
+  return experiments::layer_configuration(path.empty() ? nlohmann::json::object() : read_configuration(path, keys),
+                                          flags, settings);
+}
+
 nlohmann::json read_configuration(const std::string& path, const std::vector<std::string>& keys) {
   std::ifstream in(path);
   require(in.good(), "--config " + path + ": cannot read the file");

@@ -46,6 +46,13 @@ class OptionFlags {
   /// flag for a value its kind cannot read.
   nlohmann::json given() const;
 
+  /// A run's configuration: the --config file at `path` (empty: none; read_configuration, with the
+  /// table's `keys`), then the flags given over it (experiments::layer_configuration, `settings` the
+  /// protocols' or empty for an experiment without). Gap values given without their weights get
+  /// uniform ones, not the weights the file or a protocol had for other values.
+  nlohmann::json configuration(const std::string& path, const std::vector<std::string>& keys,
+                               const std::function<nlohmann::json(experiments::Protocol)>& settings) const;
+
  private:
   struct Entry {
     FlagSpec spec;

@@ -1,6 +1,5 @@
 #include "mlei/experiments/adaptation_options.hpp"
 
-
 namespace mlei::experiments {
 namespace {
 

@@ -34,7 +34,8 @@ nlohmann::json protocol_settings(Protocol protocol, const nlohmann::json& defaul
 
 /// A run's configuration from a file's (e.g. a setup.json's "options"; may be empty) and the flags
 /// given over it: a "protocol" among the flags first replaces every setting the protocols differ
-/// on by its own (`settings`), then every flag replaces the file's value.
+/// on by its own (`settings`; may be empty for an experiment without protocols, whose flags have
+/// none), then every flag replaces the file's value.
 nlohmann::json layer_configuration(nlohmann::json file, const nlohmann::json& flags,
                                    const std::function<nlohmann::json(Protocol)>& settings);
 

@@ -318,7 +318,7 @@ RealityGapResults run_reality_gap(const RealityGapOptions& o) {
   const bool flat_needed =
       std::any_of(variants.begin(), variants.end(), [](const RealityVariant* v) { return v->flat_situation; });
   double flat = 0;
-  {
+  if (flat_needed) {
     double sum = 0;
     std::size_t n = 0;
     for (const auto& maps : archives)
@@ -357,10 +357,11 @@ RealityGapResults run_reality_gap(const RealityGapOptions& o) {
           predicted[r].push_back(std::filesystem::absolute(
               in == prior_situations()[s] ? prior_map_path(o.maps, in, k)
                                           : prior_map_evaluation_path(o.maps, prior_situations()[s], k, in)));
+        if (!flat_needed) continue;
         predicted_flat[r].insert(predicted_flat[r].end(),
                                  predicted[r].end() - static_cast<std::ptrdiff_t>(prior_situations().size()),
                                  predicted[r].end());
-        if (flat_needed) predicted_flat[r].push_back(flat_map_file(s, k));
+        predicted_flat[r].push_back(flat_map_file(s, k));
       }
   }
   // Per reality, its robot in each condition.
