@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(mlei VERSION 0.8.0 LANGUAGES C CXX)
+project(mlei VERSION 0.8.1 LANGUAGES C CXX)
 
 # Options --------------------------------------------------------------------
 option(MLEI_BUILD_TESTS "Build the test suite" ON)

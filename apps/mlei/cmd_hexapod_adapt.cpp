@@ -130,6 +130,7 @@ void add_hexapod_adapt_command(CLI::App& hexapod) {
                    "of each situation's gap between its simulator and the robot, integrated out (0: every prior "
                    "exact; comma-separated)"},
                   {"--gap-weights", "bo.gap_weights"},
+                  {"--gap-shrinkage", "bo.gap_shrinkage"},
                   {"--fit-restart", "bo.restart_from_initial"},
                   {"--maps-per-situation", "maps.maps_per_situation"},
                   {"--map-evaluations", "maps.evaluations"},

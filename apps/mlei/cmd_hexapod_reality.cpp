@@ -212,6 +212,7 @@ void add_hexapod_reality_commands(CLI::App& hexapod) {
                              {"--variants", "variants", variants_text},
                              {"--gap-stds", "gap_stds"},
                              {"--gap-weights", "gap_weights"},
+                             {"--gap-shrinkage", "gap_shrinkage"},
                              {"--group-pooling", "group_pooling"},
                              {"--likelihood-weight", "likelihood_weight"},
                              {"--prior-scale-std", "prior_scale_std"},

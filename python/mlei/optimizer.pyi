@@ -26,6 +26,7 @@ class Optimizer(_mlei.Optimizer):
         prediction_std: float = 0.0,
         gap_stds: Sequence[float] = (0.0,),
         gap_weights: Sequence[float] = (),
+        gap_shrinkage: bool = False,
         acquisition: str = 'ei',
         ei_jitter: float = 0.0,
         ucb_kappa: float = 2.0,

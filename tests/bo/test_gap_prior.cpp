@@ -61,9 +61,9 @@ TEST(GapPrior, WeightsAndBadValues) {
   EXPECT_NEAR(std::exp(w[0]), 0.25, 1e-15);
   EXPECT_NEAR(std::exp(w[1]), 0.5, 1e-15);
   EXPECT_NEAR(std::exp(GapPrior{{0, 1, 2, 3}, {}}.log_weights()[2]), 0.25, 1e-15);
-  for (const GapPrior& bad : {GapPrior{{}, {}}, GapPrior{{-0.1, 1}, {}}, GapPrior{{0, 1, 1}, {}},
-                              GapPrior{{0, 2, 1}, {}}, GapPrior{{0, NAN}, {}}, GapPrior{{0, 1}, {1}},
-                              GapPrior{{0, 1}, {1, 0}}, GapPrior{{0, 1}, {1, INFINITY}}})
+  for (const GapPrior& bad :
+       {GapPrior{{}, {}}, GapPrior{{-0.1, 1}, {}}, GapPrior{{0, 1, 1}, {}}, GapPrior{{0, 2, 1}, {}},
+        GapPrior{{0, NAN}, {}}, GapPrior{{0, 1}, {1}}, GapPrior{{0, 1}, {1, 0}}, GapPrior{{0, 1}, {1, INFINITY}}})
     EXPECT_THROW(bad.validate(), InputError);
   // Through the options and their JSON: named by key.
   Options o;
@@ -190,8 +190,8 @@ TEST(GapPrior, TheTrialsLearnEachPriorsGap) {
   }
   const GapPrior gap{{0, 0.05, 0.1, 0.2, 0.3, 0.45, 0.7, 1, 1.5}, {}};
   Options o = fixed_model(0.5, 0.1, gap);
-  Optimizer opt(Box::unit(1), centres, {line_prior("exact", truth), line_prior("noisy", noisy), line_prior("wrong", wrong)},
-                o);
+  Optimizer opt(Box::unit(1), centres,
+                {line_prior("exact", truth), line_prior("noisy", noisy), line_prior("wrong", wrong)}, o);
   for (int t = 0; t < 25; ++t) {
     const int i = static_cast<int>(rng.index(cells));
     opt.tell(centres.col(i), truth[i]);
@@ -277,4 +277,50 @@ TEST(GapPrior, DeterministicWhateverTheThreads) {
   }
   EXPECT_TRUE(one[0].gap_stds.empty());  // the first trial is the priors' best: no data yet
   EXPECT_EQ(one[1].gap_stds.size(), 2u);
+}
+
+// With gap_shrinkage, under gap value delta a prior's values regress to their mean c over the
+// candidates by s = V / (V + delta^2) (V their variance there) and the gap is s delta^2: the
+// log-likelihoods are the densities of the residuals from the shrunk values, summed over the gap.
+TEST(GapPrior, ShrinkageRegressesEachPriorsValuesToItsMeanByTheGap) {
+  const int cells = 8;
+  Vector a(cells);
+  a << 0.1, 0.5, 0.9, 0.4, 0.2, 0.8, 0.3, 0.6;
+  const Matrix centres = CellLayout::uniform(1, cells).cell_centers();
+  const double ell = 0.3, sf = 0.4, noise = 1e-4;
+  GapPrior gap{{0, 0.2, 0.6}, {1, 2, 1}};
+  gap.shrink = true;
+  Optimizer opt(Box::unit(1), centres, {line_prior("a", a)}, fixed_model(ell, sf, gap));
+  const std::vector<int> told{1, 4, 6};
+  const std::vector<double> rewards{0.7, 0.1, 0.5};
+  for (int t = 0; t < 3; ++t) opt.tell(centres.col(told[t]), rewards[t]);
+  const double c = a.mean(), V = (a.array() - c).square().mean();
+  const std::vector<double> log_pi = gap.log_weights();
+  std::vector<double> joint;
+  Vector u(3), r(3);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double d2 = gap.stds[k] * gap.stds[k], s = V / (V + d2);
+    for (int t = 0; t < 3; ++t) u[t] = centres(0, told[t]), r[t] = rewards[t] - (c + s * (a[told[t]] - c));
+    joint.push_back(log_pi[k] + log_density(u, r, ell, sf, noise, s * d2));
+    EXPECT_NEAR(opt.model(0, static_cast<int>(k)).prior_shrinkage().factor, s, 1e-14);
+  }
+  const double top = *std::max_element(joint.begin(), joint.end());
+  double sum = 0;
+  for (double x : joint) sum += std::exp(x - top);
+  EXPECT_NEAR(opt.ask().log_likelihoods[0], top + std::log(sum), 1e-9);
+
+  // Off, the same trials give the unshrunk model; an exact gap shrinks nothing.
+  gap.shrink = false;
+  Optimizer plain(Box::unit(1), centres, {line_prior("a", a)}, fixed_model(ell, sf, gap));
+  EXPECT_FALSE(plain.model(0, 2).prior_shrinkage().active());
+  GapPrior exact = GapPrior::exact();
+  exact.shrink = true;
+  Optimizer same(Box::unit(1), centres, {line_prior("a", a)}, fixed_model(ell, sf, exact));
+  EXPECT_FALSE(same.model(0, 0).prior_shrinkage().active());
+  // The JSON key, and a continuous search (no candidates to take the mean over) refused.
+  EXPECT_TRUE(options_from_json(nlohmann::json{{"gap_shrinkage", true}}).gap.shrink);
+  EXPECT_THROW(options_from_json(nlohmann::json{{"gap_shrinkage", "yes"}}), InputError);
+  Options box = fixed_model(ell, sf, GapPrior{{0, 0.5}, {}, true});
+  box.initial_samples = 1;
+  EXPECT_THROW(Optimizer(Box::unit(1), {line_prior("a", a)}, box), InputError);
 }

@@ -33,7 +33,7 @@ TEST(OptionsJson, EveryFieldRoundTrips) {
   o.selection_options["policy_mixture"] = false;
   o.first_trial = selection::FirstTrial::kMean;
   o.group_pooling = acquisition::GroupPooling::kMean;
-  o.gap = bo::GapPrior{{0, 0.5, 1.5}, {2, 1, 1}};
+  o.gap = bo::GapPrior{{0, 0.5, 1.5}, {2, 1, 1}, true};
   o.policy_spread = {0.25, 0.5, 0};
   o.prediction_std = 0.3;
   o.selection_options["combination_weight_std"] = 0.2;

@@ -212,6 +212,7 @@ TEST(RealityGapOptions, EveryFieldRoundTripsAndRealityListsExpand) {
                              {"reward_unit", "absolute"},
                              {"gap_stds", {0, 1}},
                              {"gap_weights", {2, 1}},
+                             {"gap_shrinkage", true},
                              {"group_pooling", "mean"},
                              {"likelihood_weight", 0.5},
                              {"prior_scale_std", 0.2},

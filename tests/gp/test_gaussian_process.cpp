@@ -303,3 +303,54 @@ TEST(GaussianProcess, GapVarianceJoinsTheDiagonalAndEveryPrediction) {
   EXPECT_THROW(GaussianProcess(Kernel(KernelType::kSquaredExponentialArd, 1), s, {}, -1.0), InputError);
   EXPECT_THROW(GaussianProcess(Kernel(KernelType::kSquaredExponentialArd, 1), s, {}, NAN), InputError);
 }
+
+// Regression to the mean: with truths T ~ N(c, V) and values P = T + e, e ~ N(0, g), the truth
+// given P is N(c + s (P - c), s g), s = V / (V + g) (the bivariate normal's conditional, written
+// here from its moments). An empty shrunk GP predicts exactly that on top of its sigma_f^2; with
+// data it is the plain GP given the shrunk values, their variances x s^2 and the gap s g.
+TEST(GaussianProcess, ShrinkToMeanIsTheTruthsConditionalGivenThePrediction) {
+  const double noise = 0.01, g = 0.36, c = 0.4, V = 0.64;
+  const Kernel kernel(KernelType::kSquaredExponentialArd, 1);
+  GaussianProcess shrunk(kernel, noise, {}, g);
+  shrunk.shrink_to_mean(c, V);
+  const double cov_tp = V, var_p = V + g;  // Cov(T, P) and Var(P)
+  const double P = 1.9, s = cov_tp / var_p;
+  EXPECT_NEAR(shrunk.prior_shrinkage().factor, s, 1e-15);
+  EXPECT_NEAR(shrunk.gap_variance(), V - cov_tp * cov_tp / var_p, 1e-15);  // Var(T | P)
+  const Prediction empty = shrunk.predict(v1(0.3), P);
+  EXPECT_NEAR(empty.mean, c + cov_tp / var_p * (P - c), 1e-15);
+  EXPECT_NEAR(empty.variance, 1.0 + V - cov_tp * cov_tp / var_p, 1e-15);
+
+  GaussianProcess plain(kernel, noise, {}, s * g);
+  const double p1 = 1.2, p2 = -0.3, v2 = 0.05;
+  shrunk.add(v1(0.2), 1.0, p1);
+  shrunk.add(v1(0.7), -0.5, p2, v2);
+  plain.add(v1(0.2), 1.0, c + s * (p1 - c));
+  plain.add(v1(0.7), -0.5, c + s * (p2 - c), s * s * v2);
+  for (double x : {0.0, 0.45, 0.9}) {
+    const Prediction a = shrunk.predict(v1(x), P), b = plain.predict(v1(x), c + s * (P - c));
+    EXPECT_NEAR(a.mean, b.mean, 1e-13);
+    EXPECT_NEAR(a.variance, b.variance, 1e-13);
+  }
+  EXPECT_NEAR(shrunk.log_likelihood(), plain.log_likelihood(), 1e-13);
+  // The batched path the candidate search takes shrinks the same way.
+  Eigen::ArrayXd m, var;
+  shrunk.predict_rows(Matrix{{0.45}, {0.9}}, Vector{{P, p1}}, m, var);
+  EXPECT_NEAR(m[0], shrunk.predict(v1(0.45), P).mean, 1e-13);
+  EXPECT_NEAR(m[1], shrunk.predict(v1(0.9), p1).mean, 1e-13);
+}
+
+TEST(GaussianProcess, ShrinkToMeanKeepsAnExactPriorAndRefusesWhatItCannotShrink) {
+  const Kernel kernel(KernelType::kSquaredExponentialArd, 1);
+  GaussianProcess exact(kernel, 0.01);
+  exact.shrink_to_mean(0.0, 1.0);
+  EXPECT_FALSE(exact.prior_shrinkage().active());  // no gap: the values are the truths' means
+  EXPECT_EQ(exact.predict(v1(0.5), 2.5).mean, 2.5);
+  GaussianProcess gap(kernel, 0.01, {}, 0.5);
+  EXPECT_THROW(gap.shrink_to_mean(0.0, 0.0), InputError);
+  EXPECT_THROW(gap.shrink_to_mean(NAN, 1.0), InputError);
+  gap.add(v1(0.2), 1.0, 0.5);
+  EXPECT_THROW(gap.shrink_to_mean(0.0, 1.0), InputError);  // after an observation
+  GaussianProcess basis = GaussianProcess::with_basis(kernel, 0.01, Vector{{1.0}});
+  EXPECT_THROW(basis.shrink_to_mean(0.0, 1.0), InputError);
+}

@@ -26,6 +26,11 @@ struct GapPrior {
   std::vector<double> stds{0.0};
   /// Their prior probabilities, one per value (any positive scale; empty: uniform).
   std::vector<double> weights;
+  /// Regression to the mean (gp::PriorShrinkage): under gap value delta each prior's values are
+  /// shrunk toward their mean by V / (V + delta^2), V the variance of its values over the
+  /// candidates, and the gap is V delta^2 / (V + delta^2). Off (false): a value is the prior's mean
+  /// whatever the gap, as in the model above. Needs a finite candidate set.
+  bool shrink = false;
 
   /// The paper's model: every prior exact up to its GP (the single value 0).
   static GapPrior exact() { return GapPrior{}; }

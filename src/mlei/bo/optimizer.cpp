@@ -88,6 +88,9 @@ Optimizer::Optimizer(Box space, std::vector<prior::PriorPtr> priors, Options opt
   require(options_.initial_samples >= 1,
           "BO: a continuous search needs initial_samples >= 1 (starting from the prior's best needs candidates)");
   require(!strategy_->needs_candidates(), "BO: selection '" + options_.selection + "' needs a finite candidate set");
+  require(!options_.gap.shrink,
+          "BO: gap_shrinkage shrinks the priors' values on a finite candidate set; a continuous "
+          "search has none");
   // A continuous prior's value at x is about the policy x itself: there is no other policy there.
   for (double s : options_.policy_spread)
     require(s == 0, "BO: policy_spread is for finite candidate sets whose priors hold their own policies");
@@ -147,6 +150,7 @@ Optimizer::Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> 
       if (spread > 0) set_signal_std(static_cast<std::size_t>(p), options_.fit.initial_signal_std * spread);
     }
   }
+  if (options_.gap.shrink) shrink_priors_to_mean(values, known);
   candidate_x_ = std::move(candidates);
   offered_ = known;
   candidates_.emplace(std::move(U), std::move(values), std::move(known));
@@ -171,6 +175,18 @@ void Optimizer::make_models() {
       gps_.back().set_hyperparameters(gp::initial_log_params(space_.dim(), options_.fit), options_.noise_variance);
     }
     gap_log_weights_.push_back(options_.gap.log_weights());
+  }
+}
+
+void Optimizer::shrink_priors_to_mean(const Matrix& values, const search::CandidateMask& known) {
+  for (Eigen::Index p = 0; p < values.cols(); ++p) {
+    const double spread = known_spread(values, known, p, 1);
+    if (!(spread > 0)) continue;  // a constant prior ranks nothing: shrunk it would be the same
+    double sum = 0, n = 0;
+    for (Eigen::Index i = 0; i < values.rows(); ++i)
+      if (known(i, p)) sum += values(i, p), n += 1;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(components_); ++k)
+      gps_[gp_index(static_cast<std::size_t>(p), k)].shrink_to_mean(sum / n, spread * spread);
   }
 }
 
@@ -222,7 +238,8 @@ const gp::GaussianProcess& Optimizer::model(int p, int k) const {
 std::vector<search::PriorModel> Optimizer::prior_models() const {
   std::vector<search::PriorModel> out(priors_.size());
   for (std::size_t p = 0; p < priors_.size(); ++p) {
-    for (std::size_t k = 0; k < static_cast<std::size_t>(components_); ++k) out[p].components.push_back(&gps_[gp_index(p, k)]);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(components_); ++k)
+      out[p].components.push_back(&gps_[gp_index(p, k)]);
     out[p].log_weights = gap_log_weights_[p];
   }
   return out;
@@ -335,7 +352,8 @@ void Optimizer::fit_models() {
     parallel_for(distinct.size(), options_.threads,
                  [&](std::size_t i) { gp::fit_hyperparameters(gps_[distinct[i]], fits_[distinct[i]]); });
     parallel_for(gps_.size(), options_.threads, [&](std::size_t j) {
-      if (first[j] != j) gps_[j].set_hyperparameters(gps_[first[j]].kernel().log_params(), gps_[first[j]].noise_variance());
+      if (first[j] != j)
+        gps_[j].set_hyperparameters(gps_[first[j]].kernel().log_params(), gps_[first[j]].noise_variance());
     });
   }
   strategy_->fit(problem());

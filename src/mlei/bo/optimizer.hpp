@@ -224,7 +224,9 @@ class Optimizer {
   Suggestion search_step();
   void withdraw(const Suggestion& s);
   void set_signal_std(std::size_t prior, double signal_std);
-  std::vector<search::PriorModel> prior_models() const;             // every prior's mixture over its gaps
+  /// With gap.shrink: each prior's GPs regress its values to their mean over the candidates it knows.
+  void shrink_priors_to_mean(const Matrix& values, const search::CandidateMask& known);
+  std::vector<search::PriorModel> prior_models() const;  // every prior's mixture over its gaps
   /// After the fit: every prior's log-likelihood (marginal over its gap) and its group's, and the
   /// gaps' posteriors, into the suggestion and gap_log_weights_. Returns the groups' log marginals.
   std::vector<double> weigh_priors(Suggestion& s);
@@ -235,9 +237,9 @@ class Optimizer {
   std::vector<prior::DensityPtr> densities_;
   Options options_;
   double unit_ = 1.0;
-  int components_ = 1;                  // the gap prior's values: GPs per prior
-  std::vector<gp::GaussianProcess> gps_;  // prior-major: prior p's GP under gap value k is gps_[p K + k]
-  std::vector<gp::FitOptions> fits_;    // per GP: the fit options with that GP's initial sigma_f
+  int components_ = 1;                                // the gap prior's values: GPs per prior
+  std::vector<gp::GaussianProcess> gps_;              // prior-major: prior p's GP under gap value k is gps_[p K + k]
+  std::vector<gp::FitOptions> fits_;                  // per GP: the fit options with that GP's initial sigma_f
   std::vector<std::vector<double>> gap_log_weights_;  // per prior: log p(delta_k | data) at the last ask
   std::optional<search::CandidateSearch> candidates_;
   Matrix candidate_x_;             // candidates in the space's units

@@ -25,7 +25,10 @@ const std::vector<Field>& options_fields() {
       plain<int>("initial_samples",
                  "random trials before BO starts (0, finite candidates only: start from the prior's best)",
                  [](Options& o) -> int& { return o.initial_samples; }),
-      {"selection", "", OptionKind::kText, [](const Options& o) { return json(o.selection); },
+      {"selection",
+       "",
+       OptionKind::kText,
+       [](const Options& o) { return json(o.selection); },
        [](Options& o, const json& v) {
          selection::require_strategy(v.get<std::string>());
          o.selection = v.get<std::string>();
@@ -47,7 +50,8 @@ const std::vector<Field>& options_fields() {
           "first_trial",
           "without random trials: best (the candidate some prior values most, IT&E) or mean (the policy whose "
           "priors' mean value is highest)",
-          [](Options & o) -> auto& { return o.first_trial; }, [](const std::string& s) { return selection::parse_first_trial(s); }),
+          [](Options & o) -> auto& { return o.first_trial; },
+          [](const std::string& s) { return selection::parse_first_trial(s); }),
       named(
           "group_pooling",
           "a group's log-likelihood from its priors': sum (the product of their likelihoods) or mean (the group "
@@ -71,6 +75,10 @@ const std::vector<Field>& options_fields() {
       plain<std::vector<double>>("gap_weights",
                                  "the gap prior's probabilities, one per gap_stds value (empty: uniform)",
                                  [](Options& o) -> std::vector<double>& { return o.gap.weights; }),
+      plain<bool>("gap_shrinkage",
+                  "finite candidates: under each gap value shrink every prior's values toward their mean by V / (V + "
+                  "delta^2), V their variance (false: a value is the prior mean whatever the gap)",
+                  [](Options& o) -> bool& { return o.gap.shrink; }),
       named(
           "acquisition", "ei (expected improvement) or ucb (upper confidence bound)",
           [](Options & o) -> auto& { return o.acquisition.kind; },
@@ -179,7 +187,9 @@ std::vector<Field> fields() {
   for (const selection::StrategyInfo& r : rules)
     for (const selection::OptionInfo& option : r.options) {
       const std::string key = option.key;
-      out.push_back({key, option.help, kind_of(option.default_value),
+      out.push_back({key,
+                     option.help,
+                     kind_of(option.default_value),
                      [key](const Options& o) { return selection::option_value(o.selection_options, key); },
                      [key](Options& o, const json& v) {
                        try {

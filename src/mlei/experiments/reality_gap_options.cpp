@@ -68,6 +68,11 @@ const OptionTable<RealityGapOptions>& reality_gap_option_table() {
           plain<std::vector<double>>(
               "gap_weights", "their prior probabilities (empty: uniform)",
               [](Options & o) -> auto& { return o.gap.weights; }),
+          plain<bool>(
+              "gap_shrinkage",
+              "the variants that learn the gap: under each gap value shrink every map's values toward their mean "
+              "by V / (V + delta^2), V their variance (bo gap_shrinkage)",
+              [](Options & o) -> auto& { return o.gap.shrink; }),
           named_option<Options>(
               "group_pooling",
               "the MLEI variants: a situation's log-likelihood is the sum of its maps' (each an independent witness) "

@@ -79,8 +79,29 @@ Matrix GaussianProcess::extra_covariance() const {
   return C;
 }
 
+void GaussianProcess::shrink_to_mean(double center, double truth_variance) {
+  require(size() == 0, "GP: the prior's values are shrunk toward their mean before the first observation");
+  require(!explicit_basis_, "GP: a GP with explicit basis functions cannot shrink its prior's values");
+  require(std::isfinite(center), "GP: the centre the prior's values shrink to must be finite");
+  require(std::isfinite(truth_variance) && truth_variance > 0,
+          "GP: the variance of the truths the prior predicts must be finite and > 0");
+  const double s = truth_variance / (truth_variance + gap_);
+  shrinkage_ = {center, s};
+  gap_ *= s;
+}
+
+Eigen::Ref<const Vector> GaussianProcess::shrunk(const Eigen::Ref<const Vector>& prior_values) const {
+  if (!shrinkage_.active()) return prior_values;
+  thread_local Vector out;
+  out = shrinkage_.center + shrinkage_.factor * (prior_values.array() - shrinkage_.center);
+  return out;
+}
+
 void GaussianProcess::add(const Vector& u, double reward, double prior_value, double prior_variance) {
-  add_point(u, reward, prior_value, prior_variance, scaling_features(Vector::Constant(1, prior_value)).row(0));
+  require(std::isfinite(prior_value), "GP: the prior's value is not finite");
+  const double value = shrinkage_.apply(prior_value);
+  const double variance = shrinkage_.factor * shrinkage_.factor * prior_variance;
+  add_point(u, reward, value, variance, scaling_features(Vector::Constant(1, value)).row(0));
 }
 
 void GaussianProcess::add(const Vector& u, double reward, double prior_value, double prior_variance,
@@ -208,7 +229,8 @@ void GaussianProcess::predict(const Matrix& U, const Vector& prior_values, Vecto
 void GaussianProcess::predict_rows(const Eigen::Ref<const Matrix>& Pt, const Eigen::Ref<const Vector>& prior_values,
                                    Eigen::ArrayXd& mean, Eigen::ArrayXd& variance) const {
   // Without scaling the features are m x 0: no allocation worth the name in the hot loop.
-  predict_impl(Pt, prior_values, scaling_features(prior_values), mean, variance);
+  const Eigen::Ref<const Vector> values = shrunk(prior_values);
+  predict_impl(Pt, values, scaling_features(values), mean, variance);
 }
 
 void GaussianProcess::predict_rows(const Eigen::Ref<const Matrix>& Pt, const Eigen::Ref<const Vector>& prior_values,
@@ -235,11 +257,12 @@ void GaussianProcess::predict_impl(const Eigen::Ref<const Matrix>& Pt, const Eig
   posterior(K, prior_values, features, mean, variance);
 }
 
-void GaussianProcess::predict_from_cross(Matrix& K, const Eigen::Ref<const Vector>& prior_values,
-                                         Eigen::ArrayXd& mean, Eigen::ArrayXd& variance) const {
+void GaussianProcess::predict_from_cross(Matrix& K, const Eigen::Ref<const Vector>& prior_values, Eigen::ArrayXd& mean,
+                                         Eigen::ArrayXd& variance) const {
   if (K.rows() != prior_values.size() || K.cols() != size())
     throw InputError("GP: the cross-covariance must be one row per prediction point and one column per observation");
-  posterior(K, prior_values, scaling_features(prior_values), mean, variance);
+  const Eigen::Ref<const Vector> values = shrunk(prior_values);
+  posterior(K, values, scaling_features(values), mean, variance);
 }
 
 void GaussianProcess::posterior(Matrix& K, const Eigen::Ref<const Vector>& prior_values,

@@ -55,6 +55,20 @@ struct PriorScaling {
   bool operator==(const PriorScaling&) const = default;
 };
 
+/// Regression to the mean (optional, GaussianProcess::shrink_to_mean): the prior's values are taken
+/// as predictions P = T + e of truths spread across the policies as T ~ N(center, V), e ~ N(0, g)
+/// the gap. Given its prediction a policy's truth is then N(center + s (P - center), s g) with
+/// s = V / (V + g): the GP's prior mean is the shrunk value and its gap s g. Why: a search takes
+/// the highest of many predictions, and across a gap the highest is the most optimistic (the
+/// winner's curse); shrunk by the gap they rank the policies by what they can be expected to give.
+struct PriorShrinkage {
+  double center = 0;
+  double factor = 1;  ///< s; 1: the values as they are
+  bool active() const { return factor != 1; }
+  double apply(double value) const { return center + factor * (value - center); }
+  bool operator==(const PriorShrinkage&) const = default;
+};
+
 class GaussianProcess {
  public:
   /// `noise_variance` is sigma_n^2 added to the diagonal. The paper's value 1e-5 is what its
@@ -81,6 +95,15 @@ class GaussianProcess {
   void add(const Vector& u, double reward, double prior_value, double prior_variance = 0.0);
   /// The same with the point's features (q values; for a GP made with_basis).
   void add(const Vector& u, double reward, double prior_value, double prior_variance, const Vector& features);
+  /// Takes the prior's values as noisy predictions of truths ~ N(center, truth_variance) (see
+  /// PriorShrinkage above): every value given from now on is shrunk by s = truth_variance /
+  /// (truth_variance + gap variance) toward center, its uncertainty by s^2, and the gap variance
+  /// becomes s x gap. Only before the first observation and not for a GP made with_basis; a GP
+  /// without a gap keeps its values (s = 1). Throws InputError otherwise or on a truth variance
+  /// that is not finite and > 0.
+  void shrink_to_mean(double center, double truth_variance);
+  const PriorShrinkage& prior_shrinkage() const { return shrinkage_; }
+
   /// Replaces the hyper-parameters (kernel log-params, and the noise variance) and refactorises.
   void set_hyperparameters(const Vector& kernel_log_params, double noise_variance);
 
@@ -138,6 +161,8 @@ class GaussianProcess {
   /// Means and variances from the cross-covariance K (m x n; the basis term is added to it).
   void posterior(Matrix& K, const Eigen::Ref<const Vector>& prior_values, const Eigen::Ref<const Matrix>& features,
                  Eigen::ArrayXd& mean, Eigen::ArrayXd& variance) const;
+  /// The values the GP uses for the prior's values given (shrunk toward the mean, or as they are).
+  Eigen::Ref<const Vector> shrunk(const Eigen::Ref<const Vector>& prior_values) const;
   /// The prior scaling's features [p, 1] of points of prior values p (m x 2, or m x 0 when off).
   Matrix scaling_features(const Eigen::Ref<const Vector>& prior_values) const;
   /// H B F^T: the basis functions' covariance between the observations and points of features F.
@@ -150,6 +175,7 @@ class GaussianProcess {
   double noise_;
   PriorScaling scaling_;
   double gap_ = 0;
+  PriorShrinkage shrinkage_;
   bool explicit_basis_ = false;
   Vector basis_var_;  // q
   double jitter_ = 0;
