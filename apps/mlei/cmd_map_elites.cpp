@@ -18,7 +18,9 @@
 #include "mlei/qd/checkpoint.hpp"
 #include "mlei/qd/cvt.hpp"
 #include "mlei/qd/local_evaluation.hpp"
+#include "mlei/qd/map_elites_options.hpp"
 #include "mlei/qd/run.hpp"
+#include "option_flags.hpp"
 
 namespace mlei::cli {
 namespace {
@@ -28,38 +30,21 @@ namespace fs = std::filesystem;
 struct MapElitesArgs {
   MapElitesTaskArgs task;
   std::uint64_t evaluations = 100000;
-  std::size_t batch = 200, initial = 200;
+  /// The algorithm's options (qd/map_elites_options.hpp): their flags come from the table.
+  OptionFlags algorithm{qd::map_elites_option_table().describe(), [](experiments::Protocol) {
+                          return qd::map_elites_option_table().to_json(qd::MapElitesOptions{});
+                        }};
   std::uint64_t seed = 1;
   int threads = 0;
   std::string out, checkpoint, stats;
   std::uint64_t checkpoint_every = 10;
   bool resume = false;
-  std::string mutation = "grid";
-  double rate = 0.05, eta = 15;
-  int grid_steps = 20;
-  std::string emitters = "mutation";
-  std::optional<double> learning_rate, threshold_min;  ///< unset: the emitters' default, the task's QD offset
   std::size_t cvt = 0;  ///< 0: the task's grid
   std::size_t cvt_samples = qd::CvtOptions{}.samples;
   bool mpi = false;
   std::size_t mpi_chunk = 0;
   bool quiet = false;
 };
-
-qd::MapElitesOptions algorithm_options(const MapElitesArgs& a, double qd_offset) {
-  qd::MapElitesOptions o;
-  o.emitters = qd::parse_emitters(a.emitters, "--emitters");
-  o.archive_learning_rate = a.learning_rate.value_or(qd::default_archive_learning_rate(o.emitters));
-  o.threshold_min = a.threshold_min.value_or(qd_offset);
-  o.initial = a.initial;
-  o.batch = a.batch;
-  o.variation.kind = qd::parse_mutation_kind(a.mutation, "--mutation");
-  o.variation.rate = a.rate;
-  o.variation.eta = a.eta;
-  o.variation.grid_steps = a.grid_steps;
-  o.validate();
-  return o;
-}
 
 qd::CvtOptions cvt_options(const MapElitesArgs& a) {
   qd::CvtOptions o;
@@ -149,7 +134,7 @@ void run(const MapElitesArgs& a) {
   require(a.checkpoint_every >= 1, "--checkpoint-every must be at least 1");
   check_cvt_args(a);
   MapElitesTask task = make_map_elites_task(a.task);
-  qd::MapElitesOptions options = algorithm_options(a, task.qd_offset);
+  qd::MapElitesOptions options = qd::configure_map_elites(a.algorithm.given(), task.qd_offset);
   describe_cvt(a, task);
   auto root = [&](const qd::BatchEvaluator& evaluate, int workers) {
     check_paths(a);
@@ -215,19 +200,16 @@ void add_map_elites_command(CLI::App& app) {
   cmd->add_option("--evaluations", args->evaluations,
                   "Evaluation budget of the whole run (a resumed run may raise it to go on)")
       ->capture_default_str();
-  cmd->add_option("--batch", args->batch, "Offspring per batch after the first")
-      ->check(at_least(1))
-      ->capture_default_str();
-  cmd->add_option("--initial", args->initial,
-                  "Random genomes of the first batch (0: the emitters start at once, CMA emitters from x0)")
-      ->check(at_least(0))
-      ->capture_default_str();
+  args->algorithm.add(*cmd, {{"--batch", "batch"},
+                             {"--initial", "initial",
+                              "Random genomes of the first batch (0: the emitters start at "
+                              "once: CMA emitters from their x0, the others from random "
+                              "genomes while the archive is empty)"}});
   cmd->add_option("--seed", args->seed, "Seed of the run; the same seed gives the same map")->capture_default_str();
   cmd->add_option("--threads", args->threads,
                   "Threads evaluating on this machine (0 = all cores); with --mpi, threads per worker rank (0 = 1)")
       ->capture_default_str();
-  cmd->add_option("--out", args->out, "Map file written at the end (.bin binary, .txt text, .dat Sferes2)")
-      ->required();
+  cmd->add_option("--out", args->out, "Map file written at the end (.bin binary, .txt text, .dat Sferes2)")->required();
   cmd->add_option("--checkpoint", args->checkpoint,
                   "Checkpoint file, rewritten atomically every --checkpoint-every batches and at the end");
   cmd->add_option("--checkpoint-every", args->checkpoint_every, "Batches between checkpoints")
@@ -239,29 +221,15 @@ void add_map_elites_command(CLI::App& app) {
   cmd->add_option("--stats", args->stats,
                   "Per-batch statistics CSV (evaluations, alive/dead/failed, cells filled, coverage, QD-score, "
                   "best reward, elapsed seconds, seconds spent evaluating)");
-  cmd->add_option("--emitters", args->emitters,
-                  "Where offspring come from, each emitter with its share of --batch: KIND[:COUNT],... with KIND "
-                  "mutation (the paper's: --mutation of a uniform elite), iso-line (Vassiliades & Mouret 2018), "
-                  "cma-me (Fontaine et al. 2020) or cma-mae (Fontaine & Nikolaidis 2023), e.g. cma-mae:15; or a "
-                  "JSON array of objects with kind, count, batch, sigma_iso (0.01), sigma_line (0.2), sigma0 (0.1), "
-                  "x0 (0.5), in genome units (genomes are in [0, 1]), and es (cma-es, or sep-cma-es for a diagonal "
-                  "covariance). docs/map-elites.md")
-      ->capture_default_str();
-  cmd->add_option("--archive-learning-rate", args->learning_rate,
-                  "CMA-MAE's alpha: each cell's threshold moves by this fraction toward a reward beating it, and "
-                  "emitters rank by the improvement over it (default: 0.01 with a cma-mae emitter, else 1 = none)");
-  cmd->add_option("--threshold-min", args->threshold_min,
-                  "The threshold of an empty cell, with --archive-learning-rate below 1 (default: the task's "
-                  "QD-score offset, a lower bound of its reward)");
-  cmd->add_option("--mutation", args->mutation,
-                  "Variation operator: grid (genes on {0, 1/steps, ..., 1}, each redrawn with probability "
-                  "--mutation-rate, as Sferes2) or polynomial (bounded polynomial mutation)")
-      ->capture_default_str();
-  cmd->add_option("--mutation-rate", args->rate, "Per-gene mutation probability")->capture_default_str();
-  cmd->add_option("--grid-steps", args->grid_steps, "Grid mutation: genes take grid-steps + 1 values")
-      ->capture_default_str();
-  cmd->add_option("--eta", args->eta, "Polynomial mutation: distribution index (larger = smaller steps)")
-      ->capture_default_str();
+  args->algorithm.add(
+      *cmd,
+      {{"--emitters", "emitters", "", false, "mutation"},
+       {"--archive-learning-rate", "archive_learning_rate", "", false, "0.01 with a cma-mae emitter, else 1 = none"},
+       {"--threshold-min", "threshold_min", "", false, "the task's QD-score offset, a lower bound of its reward"},
+       {"--mutation", "mutation"},
+       {"--mutation-rate", "mutation_rate"},
+       {"--grid-steps", "grid_steps"},
+       {"--eta", "eta"}});
   cmd->add_option("--arm-dofs", args->task.arm_dofs, "Arm task: number of joints (links of 1 m)")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();

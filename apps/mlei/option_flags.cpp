@@ -53,7 +53,7 @@ std::string capitalised(std::string help) {
   const std::size_t end = help.find(' ');
   const std::string word = help.substr(0, end);
   bool plain = !word.empty();
-  for (char c : word) plain = plain && std::isalpha(static_cast<unsigned char>(c));
+  for (char c : word) plain = plain && (std::isalpha(static_cast<unsigned char>(c)) || c == '-');
   const std::string rest = end == std::string::npos ? "" : help.substr(end);
   const bool names_a_value = rest.rfind(" (", 0) == 0 || rest.rfind(" or ", 0) == 0;
   if (plain && !names_a_value) help[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(help[0])));
@@ -94,7 +94,7 @@ void OptionFlags::add(CLI::App& cmd, const std::vector<FlagSpec>& flags) {
     for (const OptionInfo& o : options_)
       if (o.key == spec.key) info = &o;
     if (!info) throw std::logic_error("flag " + spec.flag + ": no option '" + spec.key + "'");
-    auto entry = std::make_unique<Entry>(Entry{spec, info->kind, nullptr, {}, false});
+    auto entry = std::make_unique<Entry>(Entry{spec, info->kind, nullptr, {}, "", false});
     std::string help = capitalised(spec.help.empty() ? info->help : spec.help);
     const nlohmann::json ours_value = option_at(ours, spec.key), paper_value = option_at(paper, spec.key);
     if (!spec.is_switch && !ours_value.is_null()) {
@@ -110,7 +110,10 @@ void OptionFlags::add(CLI::App& cmd, const std::vector<FlagSpec>& flags) {
                info->kind == OptionKind::kTexts) {
       entry->option = cmd.add_option(spec.flag, entry->values, help)->delimiter(',')->type_name(type_name(info->kind));
     } else {
-      entry->option = cmd.add_option(spec.flag, entry->values, help)->expected(1)->type_name(type_name(info->kind));
+      // A string, not a vector: CLI11 would read a value in brackets ("[{...}]", a JSON array) as a list.
+      entry->option = cmd.add_option(spec.flag, entry->text, help)
+                          ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast)
+                          ->type_name(type_name(info->kind));
     }
     entries_.push_back(std::move(entry));
   }
@@ -125,7 +128,7 @@ nlohmann::json OptionFlags::given() const {
       continue;
     }
     const bool list = e->kind == OptionKind::kInts || e->kind == OptionKind::kNumbers || e->kind == OptionKind::kTexts;
-    std::string text = list || e->values.empty() ? "" : e->values.back();  // a flag given twice: the last
+    std::string text = list ? "" : e->text;  // a flag given twice: the last
     if (list)
       for (const std::string& v : e->values) text += (text.empty() ? "" : ",") + v;
     set_option_at(out, e->spec.key, option_value_from_text(e->kind, text, e->spec.flag));

@@ -58,7 +58,8 @@ class OptionFlags {
     FlagSpec spec;
     OptionKind kind;
     CLI::Option* option = nullptr;
-    std::vector<std::string> values;
+    std::vector<std::string> values;  ///< a list's
+    std::string text;                 ///< a single value's
     bool on = false;
   };
   std::vector<OptionInfo> options_;

@@ -4,7 +4,7 @@ find_package(ZLIB REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 target_sources(mlei_qd PRIVATE grid_archive.cpp archive_codec.cpp variation.cpp emitter.cpp mutation_emitter.cpp
                                iso_line_emitter.cpp cma_es.cpp cma_emitter.cpp map_elites.cpp local_evaluation.cpp
-                               checkpoint.cpp run.cpp map_priors.cpp cvt.cpp)
+                               checkpoint.cpp run.cpp map_priors.cpp cvt.cpp map_elites_options.cpp)
 target_link_libraries(mlei_qd PRIVATE ZLIB::ZLIB Boost::headers)
 # CVT centroids are the same bits for a seed with every instruction set (MLEI_ARCH, native, other
 # CPUs): no fused multiply-adds, which GCC and Clang otherwise make of a * b + c where FMA exists.
