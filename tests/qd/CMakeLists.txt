@@ -1,5 +1,5 @@
 mlei_add_test(test_qd SOURCES test_archive.cpp test_variation.cpp test_map_elites.cpp test_map_priors.cpp
-                      test_cvt.cpp test_emitters.cpp LIBS mlei_qd mlei_tasks)
+                      test_cvt.cpp test_emitters.cpp test_map_elites_options.cpp LIBS mlei_qd mlei_tasks)
 
 # MPI: rank 0 owns the archive, two workers evaluate; the archive must equal the single-process one.
 if(TARGET mlei_qd_mpi)
