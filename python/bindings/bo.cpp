@@ -10,10 +10,11 @@
 #include "mlei/bo/optimizer.hpp"
 #include "mlei/bo/options_json.hpp"
 #include "mlei/core/error.hpp"
-#include "mlei/selection/combine.hpp"
 #include "mlei/prior/density.hpp"
 #include "mlei/prior/map_prior.hpp"
 #include "mlei/qd/map_priors.hpp"
+#include "mlei/selection/combine.hpp"
+#include "mlei/selection/registry.hpp"
 
 namespace mlei::python {
 namespace {
@@ -131,8 +132,8 @@ Box to_box(const py::handle& bounds) {
 
 class PyOptimizer {
  public:
-  PyOptimizer(const py::handle& bounds, const py::handle& priors, const py::handle& candidates,
-              const py::dict& options, const py::handle& densities) {
+  PyOptimizer(const py::handle& bounds, const py::handle& priors, const py::handle& candidates, const py::dict& options,
+              const py::handle& densities) {
     Box space = to_box(bounds);
     std::vector<prior::PriorPtr> list;
     require(py::isinstance<py::sequence>(priors) && !py::isinstance<py::str>(priors),
@@ -371,6 +372,24 @@ void bind_bo(py::module_& m) {
       "default_options", [] { return options_dict(bo::Options{}); }, "Every BO option with its default, as a dict.");
   m.def("option_keys", &bo::option_keys, "The names of the BO options.");
   m.def("option_help", &bo::option_help, "(name, one-line description) of every BO option.");
+  m.def(
+      "option_kinds",
+      [] {
+        std::vector<std::pair<std::string, std::string>> out;
+        const OptionTable<bo::Options> table = bo::option_table();  // built anew: keep it while iterating
+        for (const auto& f : table.fields()) out.emplace_back(f.key, to_string(f.kind));
+        return out;
+      },
+      "(name, kind) of every BO option, the kind one of bool, int, unsigned, number, text, ints, numbers, texts.");
+  m.def(
+      "rule_option_keys",
+      [] {
+        std::vector<std::string> out;
+        for (const auto& rule : selection::strategies())
+          for (const auto& o : rule.options) out.push_back(o.key);
+        return out;
+      },
+      "The BO options that the prior-selection rules declare (selection/registry.hpp), in their order.");
   m.def(
       "check_options", [](const py::dict& options) { return options_dict(to_options(options)); }, py::arg("options"),
       "The options with the defaults filled in; ValueError naming a bad one.");

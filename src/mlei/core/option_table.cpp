@@ -38,6 +38,12 @@ long long integer(const std::string& text, const std::string& flag) {
 
 }  // namespace
 
+std::string to_string(OptionKind kind) {
+  static const char* const names[] = {"bool", "int",     "unsigned", "number", "text",
+                                      "ints", "numbers", "texts",    "object"};
+  return names[static_cast<int>(kind)];
+}
+
 nlohmann::json option_value_from_text(OptionKind kind, const std::string& text, const std::string& flag) {
   switch (kind) {
     case OptionKind::kBool:

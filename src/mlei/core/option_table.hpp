@@ -24,6 +24,8 @@ namespace mlei {
 
 /// What a value of an option is; a command-line flag's text is read by its kind.
 enum class OptionKind { kBool, kInt, kUnsigned, kNumber, kText, kInts, kNumbers, kTexts, kObject };
+/// "bool", "int", "unsigned", "number", "text", "ints", "numbers", "texts" or "object".
+std::string to_string(OptionKind kind);
 
 /// One option's key, help and kind, with the nested options' under `key.inner_key`.
 struct OptionInfo {

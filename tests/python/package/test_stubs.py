@@ -23,6 +23,22 @@ def test_the_stub_lists_every_option_with_its_default():
         assert stub[k] == (tuple(v) if isinstance(v, list) else v), k
 
 
+def test_the_stub_is_what_the_generator_writes():
+    from mlei import _stubgen
+    # If this fails after adding an option: python3 -m mlei._stubgen > python/mlei/optimizer.pyi
+    assert (PACKAGE / "optimizer.pyi").read_text() == _stubgen.optimizer_stub()
+
+
+def test_the_kinds_cover_every_option():
+    kinds = dict(mlei._mlei.option_kinds())
+    assert list(kinds) == mlei.option_keys()
+    defaults = mlei.default_options()
+    expected = {bool: ("bool",), int: ("int", "unsigned"), float: ("number",), str: ("text",), list: ("ints", "numbers")}
+    for key, kind in kinds.items():
+        assert kind in expected[type(defaults[key])], key
+    assert set(mlei._mlei.rule_option_keys()) <= set(kinds)
+
+
 def test_help_shows_every_option():
     sig = inspect.signature(mlei.Optimizer.__init__)
     assert [p for p in sig.parameters][:5] == ["self", "bounds", "priors", "candidates", "densities"]
