@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(mlei VERSION 0.8.1 LANGUAGES C CXX)
+project(mlei VERSION 0.9.0 LANGUAGES C CXX)
 
 # Options --------------------------------------------------------------------
 option(MLEI_BUILD_TESTS "Build the test suite" ON)
@@ -107,7 +107,7 @@ target_link_libraries(mlei_tasks PUBLIC mlei PRIVATE mlei_warnings)
 # mlei_experiments: the paper's protocols, statistics and reports.
 add_library(mlei_experiments)
 add_library(mlei::experiments ALIAS mlei_experiments)
-target_link_libraries(mlei_experiments PUBLIC mlei mlei_tasks mlei_qd PRIVATE mlei_session mlei_warnings)
+target_link_libraries(mlei_experiments PUBLIC mlei mlei_tasks mlei_qd mlei_session PRIVATE mlei_warnings)
 
 # mlei_session: a crash-safe BO session over JSON lines, for a robot in any language (`mlei session`).
 add_library(mlei_session)

@@ -1,7 +1,7 @@
 # The `mlei` command line: one file per subcommand, registered in main.cpp.
 add_executable(mlei_cli main.cpp)
 target_sources(mlei_cli PRIVATE cmd_arm.cpp figures.cpp option_flags.cpp)
-target_sources(mlei_cli PRIVATE cmd_hexapod.cpp cmd_hexapod_adapt.cpp cmd_hexapod_reality.cpp)
+target_sources(mlei_cli PRIVATE cmd_hexapod.cpp cmd_hexapod_adapt.cpp cmd_hexapod_reality.cpp session_process.cpp)
 target_sources(mlei_cli PRIVATE cmd_map.cpp cmd_session.cpp import_flags.cpp)
 target_sources(mlei_cli PRIVATE cmd_map_elites.cpp map_elites_task.cpp)
 if(TARGET mlei_hexapod)

@@ -16,6 +16,7 @@
 #include "mlei/io/map_file.hpp"
 #include "mlei/tasks/hexapod/reality.hpp"
 #include "option_flags.hpp"
+#include "session_process.hpp"
 
 namespace mlei::cli {
 namespace {
@@ -122,14 +123,14 @@ struct GapArgs {
   OptionFlags flags{experiments::reality_gap_option_table().describe(), [](experiments::Protocol) {
                       return experiments::reality_gap_option_table().to_json(experiments::RealityGapOptions{});
                     }};
-  bool no_plots = false, quiet = false;
+  bool no_plots = false, quiet = false, in_process = false;
 };
 
 void gap(const GapArgs& a) {
   const nlohmann::json config = a.flags.configuration(a.config, experiments::reality_gap_option_table().keys(), {});
   experiments::RealityGapOptions o = experiments::configure_reality_gap(config);
   o.maps = a.maps;
-  o.session_executable = this_executable();
+  if (!a.in_process) o.open_session = session_process_opener(this_executable());
   o.work_dir = std::filesystem::path(a.out) / "sessions";
   if (!a.quiet) {
     o.progress = stderr_progress_bar();
@@ -222,6 +223,9 @@ void add_hexapod_reality_commands(CLI::App& hexapod) {
                          });
   add_config_flag(*gap_cmd, g->config, "the flags above, as their keys in setup.json", false);
   gap_cmd->add_option("--out", g->out, "Output folder")->capture_default_str();
+  gap_cmd->add_flag("--in-process", g->in_process,
+                    "Run each replicate's session in this process instead of a `mlei session` process driven over "
+                    "pipes (the same trials, without the processes)");
   gap_cmd->add_flag("--no-plots", g->no_plots, "Do not draw the figure");
   gap_cmd->add_flag("--quiet", g->quiet, "No progress bars");
   gap_cmd->callback([g] { gap(*g); });

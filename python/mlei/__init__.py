@@ -23,7 +23,7 @@ has_hexapod = _mlei.has_hexapod
 if has_hexapod:
     from . import hexapod
 
-__version__ = "0.8.1"
+__version__ = "0.9.0"
 
 __all__ = [
     "Archive", "ConstantPrior", "Density", "Error", "FunctionDensity", "FunctionPrior", "GaussianDensity",

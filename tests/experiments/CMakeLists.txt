@@ -12,6 +12,8 @@ if(MLEI_WITH_HEXAPOD)
   mlei_add_test(test_hexapod_adaptation SOURCES test_hexapod_adaptation.cpp test_experiment_options.cpp LIBS mlei_experiments)
   add_dependencies(test_hexapod_adaptation mlei_cli)
   # Its tests share the maps they build (test_reality_gap.cpp, shared_maps).
-  mlei_add_test(test_reality_gap SOURCES test_reality_gap.cpp LIBS mlei_experiments LOCK reality_gap_maps)
+  mlei_add_test(test_reality_gap SOURCES test_reality_gap.cpp ${PROJECT_SOURCE_DIR}/apps/mlei/session_process.cpp
+                LIBS mlei_experiments LOCK reality_gap_maps)
+  target_include_directories(test_reality_gap PRIVATE ${PROJECT_SOURCE_DIR}/apps/mlei)
   add_dependencies(test_reality_gap mlei_cli)
 endif()

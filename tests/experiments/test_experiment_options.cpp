@@ -227,8 +227,7 @@ TEST(RealityGapOptions, EveryFieldRoundTripsAndRealityListsExpand) {
   EXPECT_EQ(table.to_json(table.from_json(written, RealityGapOptions{})), written);
   const json defaults = table.to_json(RealityGapOptions{});
   for (const std::string& key : table.keys()) EXPECT_NE(written[key], defaults[key]) << key;
-  o.session_executable = "mlei";  // set by the command, not options of the run
-  o.work_dir = "sessions";
+  o.work_dir = "sessions";  // set by the command, not an option of the run
   o.validate();
   using test::expect_input_error;
   expect_input_error([] { configure_reality_gap({{"realites", {"default"}}}); }, "unknown option 'realites'");

@@ -1,6 +1,7 @@
 // The simulated reality gap at a tiny budget: the gap of a reality with itself is none, the
-// experiment runs every replicate through a real `mlei session` (its journal holds the trials),
-// and its results depend only on the seed, not on how many sessions run at once.
+// experiment runs every replicate as a session (its journal holds the trials), the same trials in
+// this process and through real `mlei session` processes, and its results depend only on the seed,
+// not on how many sessions run at once.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include "mlei/experiments/reality_gap.hpp"
 #include "mlei/tasks/hexapod/reality.hpp"
 #include "run_mlei.hpp"
+#include "session_process.hpp"
 
 using namespace mlei;
 namespace fs = std::filesystem;
@@ -35,7 +37,6 @@ experiments::RealityGapOptions tiny(const fs::path& dir, int threads) {
   o.policy_spread_scale = 0;  // one map per situation: no sibling to measure the spread by
   o.test_iterations = {3};
   o.threads = threads;
-  o.session_executable = test::kMlei;
   o.work_dir = dir / ("sessions" + std::to_string(threads));
   return o;
 }
@@ -74,8 +75,10 @@ TEST(RealityGap, ARealityHasNoGapWithItselfAndTheDefaultOneHasSome) {
 
 TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
   const fs::path dir = test::fresh_dir("mlei_reality_gap_run");
-  const experiments::RealityGapResults one = experiments::run_reality_gap(tiny(dir, 1));
-  const experiments::RealityGapResults two = experiments::run_reality_gap(tiny(dir, 2));
+  experiments::RealityGapOptions processes = tiny(dir, 1);
+  processes.open_session = cli::session_process_opener(test::kMlei);  // as the command line runs them
+  const experiments::RealityGapResults one = experiments::run_reality_gap(processes);
+  const experiments::RealityGapResults two = experiments::run_reality_gap(tiny(dir, 2));  // in this process
   ASSERT_EQ(one.runs.size(), 2u * 2u * 2u);       // conditions x variants x replicates
   ASSERT_EQ(one.comparisons.size(), 1u);          // one reality
   ASSERT_EQ(one.comparisons.front().size(), 2u);  // its two robots
@@ -89,7 +92,7 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
       for (const auto& t : a.trials) EXPECT_EQ(t.prior.rfind("flat-none-", 0), 0u) << t.prior;
     }
     const fs::path journal = dir / "sessions1" / "default" / a.condition / a.variant /
-                             ("replicate-" + std::to_string(a.replicate)) / "session" / "journal.jsonl";
+                             ("replicate-" + std::to_string(a.replicate)) / "journal.jsonl";
     EXPECT_EQ(lines(journal), 3u);
     // MLEI's priors are the 7 drawn maps as each of the 7 situations predicts them (the maps
     // evaluated in every situation, beside them); its tells carry each one's simulated distance for
@@ -129,7 +132,7 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
   EXPECT_TRUE(other.comparisons.front().front().tests.empty());  // mlei, the reference, did not run
   const auto journal_of = [&](const std::string& variant) {
     return test::read_text(dir / "sessions_others" / "default" / one.runs.back().condition / variant / "replicate-0" /
-                           "session" / "journal.jsonl");
+                           "journal.jsonl");
   };
   EXPECT_EQ(journal_of("mlei-map").find("predictions"), std::string::npos);
   for (const std::string v : {"mlei-exact", "mlei-learned"}) {  // a prediction per map: 7
@@ -153,9 +156,14 @@ TEST(RealityGap, EveryReplicateIsASessionAndTheResultsDependOnlyOnTheSeed) {
       for (const qd::Elite* e : m.elites()) sum += e->reward, ++n;
   EXPECT_NEAR(constant, sum / static_cast<double>(n), 1e-12);
   const auto bo_of = [&](const fs::path& sessions, const std::string& variant) {
-    return nlohmann::json::parse(
-        test::read_text(sessions / "default" / one.runs.back().condition / variant / "replicate-0" / "bo.json"));
+    return nlohmann::json::parse(test::read_text(sessions / "default" / one.runs.back().condition / variant /
+                                                 "replicate-0" / "session.json"))
+        .at("bo");
   };
+  // The process was given the same BO options, as the file it read.
+  EXPECT_EQ(nlohmann::json::parse(test::read_text(dir / "sessions1" / "default" / one.runs.back().condition / "mlei" /
+                                                  "replicate-0" / "bo.json")),
+            bo_of(dir / "sessions1", "mlei"));
   EXPECT_FALSE(bo_of(dir / "sessions_others", "mlei-max").at("policy_mixture").get<bool>());
   const nlohmann::json flat_groups = bo_of(dir / "sessions_others", "mlei-flat").at("likelihood_groups");
   EXPECT_EQ(flat_groups.size(), 56u);

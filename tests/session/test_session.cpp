@@ -15,9 +15,9 @@
 #include "mlei/core/error.hpp"
 #include "mlei/io/map_file.hpp"
 #include "mlei/prior/density.hpp"
-#include "mlei/session/client.hpp"
 #include "mlei/session/session.hpp"
 #include "run_mlei.hpp"
+#include "session_process.hpp"
 
 using namespace mlei;
 using nlohmann::json;
@@ -247,8 +247,8 @@ TEST(Session, OverACvtArchiveWithItsCentroidsFile) {
   const fs::path dir = test::fresh_dir("mlei_session_cvt");
   std::ofstream(dir / "centroids_4_2.dat") << "0.2 0.2\n0.8 0.2\n0.2 0.8\n0.8 0.8\n";
   std::ofstream(dir / "archive_100.dat") << "-0.5 0.2 0.2 0.25 0.15 0.1 0.2\n"
-                                           "2.5 0.8 0.8 0.75 0.9 0.3 0.4\n"
-                                           "1.5 0.2 0.8 0.1 0.7 0.5 0.6\n";
+                                            "2.5 0.8 0.8 0.75 0.9 0.3 0.4\n"
+                                            "1.5 0.2 0.8 0.1 0.7 0.5 0.6\n";
   session::SessionConfig config;
   config.maps = {dir / "archive_100.dat"};
   config.centroids = dir / "centroids_4_2.dat";
@@ -316,7 +316,7 @@ TEST(Session, BoOptionsFromItsConfigurationAreKeptAndChecked) {
 
 namespace {
 // `mlei session` as a child process with its stdin and stdout piped to the test.
-using session::SessionClient;
+using cli::SessionClient;
 
 json drive(SessionClient& p, int trials, int stop_after, bool* stopped) {
   for (int told = 0; told < trials;) {

@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "mlei/session/client.hpp"
 #include "run_mlei.hpp"
+#include "session_process.hpp"
 
 using namespace mlei;
+using cli::SessionClient;
 using nlohmann::json;
-using session::SessionClient;
 namespace fs = std::filesystem;
 
 namespace {

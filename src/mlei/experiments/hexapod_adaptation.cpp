@@ -12,6 +12,7 @@
 #include "mlei/core/random.hpp"
 #include "mlei/experiments/map_shrinkage.hpp"
 #include "mlei/experiments/replicates.hpp"
+#include "mlei/experiments/simulated_predictions.hpp"
 #include "mlei/prior/map_prior.hpp"
 #include "mlei/qd/map_priors.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
@@ -88,6 +89,15 @@ double cell_mean(const std::vector<MapRef>& siblings, std::size_t cell) {
   return n ? sum / n : std::numeric_limits<double>::quiet_NaN();
 }
 
+// The simulators of the weighed situations, in their order.
+std::vector<const tasks::hexapod::Scenario*> weighed_simulators(
+    const std::vector<std::vector<MapRef>>& weighed,
+    const std::map<std::string, tasks::hexapod::Scenario>& simulators) {
+  std::vector<const tasks::hexapod::Scenario*> out;
+  for (const std::vector<MapRef>& siblings : weighed) out.push_back(&simulators.at(siblings.front().situation));
+  return out;
+}
+
 // GaitEvidence::kSimulated: what each map, situation by situation as in `groups`, predicts for
 // `genome` run in `cell`: the gait simulated in the map's situation, shrunk toward that
 // situation's cell mean as the map's own values are (m + beta (r - m)). NaN where the
@@ -95,32 +105,15 @@ double cell_mean(const std::vector<MapRef>& siblings, std::size_t cell) {
 std::vector<double> simulated_predictions(const std::vector<std::vector<MapRef>>& groups,
                                           const std::map<std::string, tasks::hexapod::Scenario>& simulators,
                                           const Vector& genome, std::size_t cell, double beta) {
-  std::vector<double> predictions;
-  for (const std::vector<MapRef>& siblings : groups) {
-    const tasks::hexapod::EpisodeResult r = tasks::hexapod::evaluate(simulators.at(siblings.front().situation), genome);
-    double value = r.simulation_failed() ? std::numeric_limits<double>::quiet_NaN() : r.reward;
-    if (siblings.front().original) {  // shrunk maps (a situation's are shrunk together)
-      const double mean = cell_mean(siblings, cell);
-      if (!std::isnan(mean)) value = mean + beta * (value - mean);
-    }
-    predictions.insert(predictions.end(), siblings.size(), value);
+  std::vector<double> per_situation = simulate_in_each(weighed_simulators(groups, simulators), genome);
+  std::vector<std::size_t> counts;
+  for (std::size_t s = 0; s < groups.size(); ++s) {
+    counts.push_back(groups[s].size());
+    if (!groups[s].front().original) continue;  // shrunk maps (a situation's are shrunk together)
+    const double mean = cell_mean(groups[s], cell);
+    if (!std::isnan(mean)) per_situation[s] = mean + beta * (per_situation[s] - mean);
   }
-  return predictions;
-}
-
-// situations_predict_every_map: what each weighed situation simulates for `genome` (NaN where it
-// cannot run it), repeated for every map's prior of it: map-major, as the priors are.
-std::vector<double> every_map_predictions(const std::vector<std::vector<MapRef>>& weighed, std::size_t maps,
-                                          const std::map<std::string, tasks::hexapod::Scenario>& simulators,
-                                          const Vector& genome) {
-  std::vector<double> per_situation;
-  for (const std::vector<MapRef>& siblings : weighed) {
-    const tasks::hexapod::EpisodeResult r = tasks::hexapod::evaluate(simulators.at(siblings.front().situation), genome);
-    per_situation.push_back(r.simulation_failed() ? std::numeric_limits<double>::quiet_NaN() : r.reward);
-  }
-  std::vector<double> predictions;
-  for (std::size_t m = 0; m < maps; ++m) predictions.insert(predictions.end(), per_situation.begin(), per_situation.end());
-  return predictions;
+  return situation_major_predictions(per_situation, counts);
 }
 
 // situations_predict_every_map: the priors of the variants over all the maps, every weighed map as each
@@ -134,7 +127,8 @@ std::vector<MapRef> every_map_as_predicted(const std::vector<std::vector<MapRef>
   for (std::size_t m = 0; m < maps.size(); ++m)
     for (std::size_t j = 0; j < weighed.size(); ++j) {
       const std::string& view = weighed[j].front().situation;
-      const auto in = std::find_if(c.priors.begin(), c.priors.end(), [&](const Situation& s) { return s.name() == view; });
+      const auto in =
+          std::find_if(c.priors.begin(), c.priors.end(), [&](const Situation& s) { return s.name() == view; });
       const auto& of_map = evaluations.at(maps[m].situation).at(static_cast<std::size_t>(maps[m].index));
       priors.push_back(MapRef{&of_map.at(static_cast<std::size_t>(in - c.priors.begin())), maps[m].situation,
                               maps[m].index, nullptr, view});
@@ -166,8 +160,7 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
   if (v.maps == AdaptationVariant::Maps::kAll) {
     weighed = situations_kept(drawn, o.weighed_situations);
     maps = all_maps(weighed);
-    if ((v.selection == "mlei" || v.selection == "average" ||
-         v.selection == "sample") &&
+    if ((v.selection == "mlei" || v.selection == "average" || v.selection == "sample") &&
         o.pool_situations)  // only MLEI (its model average, its posterior sampling) weighs its maps
       for (std::size_t s = 0; s < weighed.size(); ++s)
         bo.likelihood_groups.insert(bo.likelihood_groups.end(), weighed[s].size(), static_cast<int>(s));
@@ -222,7 +215,8 @@ AdaptationRun run_one(const AdaptationOptions& o, const std::string& variant, in
     trial.best = best;
     if (o.situations_predict_every_map && !weighed.empty())
       opt.tell(s.x, trial.reward,
-               every_map_predictions(weighed, maps.size() / weighed.size(), simulators, elite->genome));
+               map_major_predictions(simulate_in_each(weighed_simulators(weighed, simulators), elite->genome),
+                                     maps.size() / weighed.size()));
     else if (o.gait_evidence == GaitEvidence::kSimulated && !weighed.empty())
       opt.tell(s.x, trial.reward,
                simulated_predictions(weighed, simulators, elite->genome, cell, o.cell_mean_shrinkage));
@@ -240,8 +234,7 @@ const std::vector<AdaptationVariant>& adaptation_variants() {
   using Maps = AdaptationVariant::Maps;
   static const std::vector<AdaptationVariant> variants = {
       {"ei-flat", "EI, one map of the intact robot on flat ground (IT&E)", Maps::kFlat, "fixed"},
-      {"ei-random", "EI, a map drawn at random among the replicate's at every trial", Maps::kAll,
-       "random"},
+      {"ei-random", "EI, a map drawn at random among the replicate's at every trial", Maps::kAll, "random"},
       {"ei-right", "EI, one map of the actual stairs or damage", Maps::kRight, "fixed"},
       {"mlei", "MLEI over all the replicate's maps", Maps::kAll, "mlei"},
       {"mlei-sampled",
@@ -462,7 +455,8 @@ AdaptationResults run_adaptation(const AdaptationOptions& o,
   return results;
 }
 
-MapEvaluations load_map_evaluations(const AdaptationCase& c, const PriorMapOptions& o, const std::filesystem::path& dir) {
+MapEvaluations load_map_evaluations(const AdaptationCase& c, const PriorMapOptions& o,
+                                    const std::filesystem::path& dir) {
   MapEvaluations evaluations;
   Progress progress("prior maps evaluated in every prior situation",
                     c.priors.size() * static_cast<std::size_t>(o.maps_per_situation), o.progress);

@@ -21,8 +21,8 @@
 #include "mlei/experiments/hexapod_adaptation.hpp"
 #include "mlei/experiments/reality_gap_options.hpp"
 #include "mlei/experiments/replicates.hpp"
+#include "mlei/experiments/simulated_predictions.hpp"
 #include "mlei/io/map_file.hpp"
-#include "mlei/session/client.hpp"
 #include "mlei/stats/statistics.hpp"
 #include "mlei/tasks/hexapod/episode.hpp"
 #include "mlei/tasks/hexapod/reality.hpp"
@@ -91,20 +91,16 @@ json session_bo(const RealityGapOptions& o, const RealityVariant& v, int replica
 // `flat`: with RealityVariant::flat_situation, the flat situation's constant, told last per map.
 json simulated_predictions(const std::vector<hexapod::Scenario>& simulators, int maps, bool map_major,
                            const Vector& genome, std::optional<double> flat = std::nullopt) {
-  json per_situation = json::array();
-  for (const hexapod::Scenario& simulator : simulators) {
-    const hexapod::EpisodeResult r = hexapod::evaluate(simulator, genome);
-    per_situation.push_back(r.simulation_failed() ? json(nullptr) : json(r.reward));
-  }
+  std::vector<const hexapod::Scenario*> each;
+  for (const hexapod::Scenario& s : simulators) each.push_back(&s);
+  std::vector<double> per_situation = simulate_in_each(each, genome);
   if (flat) per_situation.push_back(*flat);
+  const std::vector<double> values =
+      map_major ? map_major_predictions(per_situation, static_cast<std::size_t>(maps))
+                : situation_major_predictions(
+                      per_situation, std::vector<std::size_t>(per_situation.size(), static_cast<std::size_t>(maps)));
   json predictions = json::array();
-  if (map_major) {
-    for (int m = 0; m < maps; ++m)
-      for (const json& p : per_situation) predictions.push_back(p);
-  } else {
-    for (const json& p : per_situation)
-      for (int k = 0; k < maps; ++k) predictions.push_back(p);
-  }
+  for (double v : values) predictions.push_back(std::isnan(v) ? json(nullptr) : json(v));
   return predictions;
 }
 
@@ -125,16 +121,14 @@ RealityRun run_one(const RealityGapOptions& o, const std::string& reality_spec, 
                    const std::vector<hexapod::Scenario>& simulators, double flat, Progress& progress) {
   const std::filesystem::path dir =
       o.work_dir / reality_label(reality_spec) / c.name / v.name / ("replicate-" + std::to_string(replicate));
-  std::filesystem::create_directories(dir);
-  const std::filesystem::path config = dir / "bo.json";
-  std::ofstream(config) << session_bo(o, v, replicate, spreads).dump(2) << "\n";
-  std::vector<std::string> args{"--dir", (dir / "session").string(), "--bo-config", config.string(), "--maps"};
-  for (const auto& m : maps) args.push_back(m.string());
-  session::SessionClient client(o.session_executable, args, dir / "session.log");
+  session::SessionConfig config;
+  config.maps = maps;
+  config.bo = session_bo(o, v, replicate, spreads);
+  const std::unique_ptr<session::Channel> client = o.open_session(dir, config);
   RealityRun run{reality_spec, c.name, v.name, replicate, {}, {}};
   double best = -std::numeric_limits<double>::infinity();
   for (int t = 0; t < o.iterations; ++t) {
-    const json trial = client.call({{"op", "ask"}});
+    const json trial = client->call({{"op", "ask"}});
     require(trial.value("ok", false), "reality gap: the session refused an ask: " + trial.dump());
     const std::vector<double> values = trial.at("genome").get<std::vector<double>>();
     const Vector genome = Eigen::Map<const Vector>(values.data(), static_cast<Eigen::Index>(values.size()));
@@ -150,7 +144,7 @@ RealityRun run_one(const RealityGapOptions& o, const std::string& reality_spec, 
                                       static_cast<int>(maps.size() / (simulators.size() + (v.flat_situation ? 1 : 0))),
                                       true, genome, v.flat_situation ? std::optional<double>(flat) : std::nullopt)
               : simulated_predictions(simulators, o.maps_per_replicate, false, genome);
-    const json told = client.call(tell);
+    const json told = client->call(tell);
     require(told.value("ok", false), "reality gap: the session refused a tell: " + told.dump());
     best = std::max(best, reward);
     run.trials.push_back({trial.at("prior").get<std::string>(), trial.at("cell").get<std::size_t>(),
@@ -159,7 +153,7 @@ RealityRun run_one(const RealityGapOptions& o, const std::string& reality_spec, 
     run.best.push_back(best);
     progress.advance();
   }
-  require(client.finish() == 0, "reality gap: the session of " + dir.string() + " did not end well (see its log)");
+  client->close();
   return run;
 }
 
@@ -279,7 +273,7 @@ void RealityGapOptions::validate() const {
             "reality gap: the variant '" + v + "' is named twice");
   }
   gap.validate();
-  require(!session_executable.empty(), "reality gap: session_executable (the mlei program) is not set");
+  require(static_cast<bool>(open_session), "reality gap: open_session is not set");
   require(!work_dir.empty(), "reality gap: work_dir is not set");
 }
 

@@ -7,8 +7,9 @@
 //   - run_reality_gap: the adaptation of experiment 3 with the damage maps of experiment 2 (the
 //     intact robot and each leg removed, on flat ground), for the rear leg removed (a damage among
 //     the priors) and shortened (not among them), MLEI against EI with one map of the intact robot.
-//     Every replicate is a `mlei session` process driven over pipes (session::SessionClient), as a
-//     robot's program drives it, so the experiment runs the real interface end to end.
+//     Every replicate is a session (docs/session.md) driven over its protocol, as a robot's program
+//     drives it: in this process, or (the command line's default) a `mlei session` process over
+//     pipes, so the experiment runs the real interface end to end (RealityGapOptions::open_session).
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -20,6 +21,7 @@
 #include "mlei/experiments/hexapod_adaptation.hpp"
 #include "mlei/experiments/hexapod_priors.hpp"
 #include "mlei/qd/grid_archive.hpp"
+#include "mlei/session/channel.hpp"
 #include "mlei/tasks/hexapod/scenario.hpp"
 
 namespace mlei::experiments {
@@ -56,9 +58,9 @@ GapMeasurement measure_reality_gap(const qd::GridArchive& map, const tasks::hexa
 struct RealityVariant {
   std::string name;  ///< e.g. "mlei"
   std::string description;
-  bool all_maps;                ///< MLEI over every drawn map, or EI over the first intact map drawn
-  GaitEvidence evidence;        ///< MLEI's tells: with kSimulated, each map's simulated distance for the gait
-  bool learned_gap;             ///< the gap prior RealityGapOptions::gap, or every map exact (bo::GapPrior::exact)
+  bool all_maps;          ///< MLEI over every drawn map, or EI over the first intact map drawn
+  GaitEvidence evidence;  ///< MLEI's tells: with kSimulated, each map's simulated distance for the gait
+  bool learned_gap;       ///< the gap prior RealityGapOptions::gap, or every map exact (bo::GapPrior::exact)
   /// The priors are every drawn map as each prior situation predicts it (the map's gaits simulated in
   /// that situation, hexapod_priors' prior_map_evaluation): a situation's priors stand or fall
   /// together, a map's share its gaits (bo::Options::policy_groups), and the first trial is the gait
@@ -98,9 +100,9 @@ struct RealityGapOptions {
   /// The realities (tasks::hexapod::reality_model specs): each is a separate table, and with
   /// several the replicates of all of them are also pooled into one.
   std::vector<std::string> realities{"default"};
-  int replicates = 30;                                  ///< the paper had 5, on the robot
-  int iterations = 10;                                  ///< trials per replicate (the paper's 10)
-  int maps_per_replicate = 5;                           ///< drawn per prior situation (35 maps for MLEI)
+  int replicates = 30;         ///< the paper had 5, on the robot
+  int iterations = 10;         ///< trials per replicate (the paper's 10)
+  int maps_per_replicate = 5;  ///< drawn per prior situation (35 maps for MLEI)
   std::vector<int> test_iterations{5, 10};
   std::uint64_t seed = 1;
   /// MLEI's model, as `mlei hexapod adapt --protocol mlei` (its defaults): the policy spread's
@@ -124,8 +126,11 @@ struct RealityGapOptions {
   /// How each reality's gap is measured, on the gaits of the first intact map (its seed is `seed`).
   std::size_t gap_gaits = 200;
   int threads = 0;  ///< sessions run at once (0 = all cores); the results do not depend on it
-  /// The `mlei` executable whose `mlei session` the replicates talk to.
-  std::filesystem::path session_executable;
+  /// How each replicate's session is opened (not an option of the run: the trials are the same
+  /// either way): in this process (the default), or `mlei session` processes over pipes, as the
+  /// command line does (apps/mlei/session_process.hpp), so that the experiment exercises the very
+  /// interface a robot's program uses.
+  session::ChannelOpener open_session = session::open_in_process;
   /// The sessions' folders (one per replicate, kept for inspection); replaced if it exists.
   std::filesystem::path work_dir;
   ProgressSink progress;

@@ -1,4 +1,4 @@
-#include "mlei/session/client.hpp"
+#include "session_process.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -9,12 +9,14 @@
 #include <cerrno>
 #include <csignal>
 #include <cstring>
+#include <fstream>
+#include <stdexcept>
 
 #include "mlei/core/error.hpp"
 
 extern char** environ;
 
-namespace mlei::session {
+namespace mlei::cli {
 
 namespace {
 
@@ -101,4 +103,42 @@ int SessionClient::finish() {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-}  // namespace mlei::session
+namespace {
+
+class SessionProcess : public session::Channel {
+ public:
+  SessionProcess(const std::filesystem::path& executable, const std::vector<std::string>& args,
+                 const std::filesystem::path& log)
+      : client_(executable, args, log), log_(log) {}
+  nlohmann::json call(const nlohmann::json& request) override { return client_.call(request); }
+  void close() override {
+    if (client_.finish() != 0) throw Error("session process: it did not end well (see " + log_.string() + ")");
+  }
+
+ private:
+  SessionClient client_;
+  std::filesystem::path log_;
+};
+
+}  // namespace
+
+session::ChannelOpener session_process_opener(std::filesystem::path executable) {
+  return [executable](const std::filesystem::path& dir, const session::SessionConfig& config) {
+    const session::SessionConfig d;
+    const bool only_maps_and_bo = config.lower.size() == 0 && config.upper.size() == 0 && config.densities.empty() &&
+                                  config.centroids.empty() && config.selection == d.selection &&
+                                  config.fixed_prior == d.fixed_prior && config.initial_samples == d.initial_samples &&
+                                  config.kernel == d.kernel && config.seed == d.seed && config.prior == d.prior &&
+                                  config.constant_prior == d.constant_prior;
+    if (!only_maps_and_bo)  // a programming error: give the others in config.bo
+      throw std::logic_error("session process: only the maps and the BO options of a SessionConfig are passed");
+    std::filesystem::create_directories(dir);
+    const std::filesystem::path bo = dir / "bo.json";
+    std::ofstream(bo) << config.bo.dump(2) << "\n";
+    std::vector<std::string> args{"--dir", dir.string(), "--bo-config", bo.string(), "--maps"};
+    for (const auto& m : config.maps) args.push_back(m.string());
+    return std::make_unique<SessionProcess>(executable, args, dir / "stderr.log");
+  };
+}
+
+}  // namespace mlei::cli

@@ -1,7 +1,8 @@
 #pragma once
 // A `mlei session` process driven over pipes, as a robot's program drives it (docs/session.md):
-// one JSON request written to its stdin, one JSON response read from its stdout. The reality-gap
-// experiment runs its replicates through it, so the experiment exercises the real interface.
+// one JSON request written to its stdin, one JSON response read from its stdout. `mlei hexapod
+// reality-gap` runs its replicates through it (session_process_opener), so the experiment exercises
+// the real interface end to end; the tests drive the command with it too.
 #include <sys/types.h>
 
 #include <cstdio>
@@ -11,7 +12,9 @@
 #include <string_view>
 #include <vector>
 
-namespace mlei::session {
+#include "mlei/session/channel.hpp"
+
+namespace mlei::cli {
 
 class SessionClient {
  public:
@@ -46,4 +49,10 @@ class SessionClient {
   FILE* from_ = nullptr;
 };
 
-}  // namespace mlei::session
+/// Opens each session as a `executable session` process: its configuration's maps and BO options
+/// (SessionConfig::maps and ::bo, the only fields it passes; any other must keep its default) as
+/// `--maps` and `--bo-config DIR/bo.json`, its stderr in DIR/stderr.log. The same trials as
+/// session::open_in_process for the same configuration.
+session::ChannelOpener session_process_opener(std::filesystem::path executable);
+
+}  // namespace mlei::cli
