@@ -101,6 +101,7 @@ void OptionFlags::add(CLI::App& cmd, const std::vector<FlagSpec>& flags) {
       help += " (default: " + (spec.shown_default.empty() ? as_typed(ours_value) : spec.shown_default);
       if (paper_value != ours_value && spec.key != "protocol")
         help += "; with --protocol paper: " + as_typed(paper_value);
+      if (info->range) help += "; " + info->range->text();
       help += ")";
     }
     help = wrapped(help, 100);

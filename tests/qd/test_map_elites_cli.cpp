@@ -34,9 +34,9 @@ TEST(MapElitesCli, BadOptionsAreUsageErrorsNamingTheOption) {
       {{"--out", (dir / "m.xyz").string()}, "--out"},
       {{"--out", out, "--resume"}, "--resume needs --checkpoint"},
       {{"--out", out, "--resume", "--checkpoint", ck}, "does not exist"},
-      {{"--out", out, "--batch", "0"}, "batches need at least 1 genome"},
+      {{"--out", out, "--batch", "0"}, "'batch' must be >= 1"},
       {{"--out", out, "--mutation", "gaussian"}, "'mutation'"},
-      {{"--out", out, "--mutation-rate", "2"}, "mutation rate"},
+      {{"--out", out, "--mutation-rate", "2"}, "'mutation_rate' must be in [0, 1]"},
       {{"--out", out, "--arm-dofs", "0"}, "--arm-dofs"},
       {{"--out", out, "--checkpoint-every", "0"}, "--checkpoint-every"},
       {{"--out", out, "--evaluations", "0"}, "--evaluations"},
@@ -47,7 +47,8 @@ TEST(MapElitesCli, BadOptionsAreUsageErrorsNamingTheOption) {
       {{"--out", out, "--emitters", "cma"}, "'emitters': emitters: emitter 'cma' is unknown"},
       {{"--out", out, "--emitters", "cma-me:15", "--batch", "10"}, "cannot be shared among 15 emitters"},
       {{"--out", out, "--emitters", "[{\"kind\": \"iso-line\", \"sigma\": 1}]"}, "unknown emitter key"},
-      {{"--out", out, "--emitters", "cma-mae", "--archive-learning-rate", "1.5"}, "archive learning rate"},
+      {{"--out", out, "--emitters", "cma-mae", "--archive-learning-rate", "1.5"},
+       "'archive_learning_rate' must be in (0, 1]"},
       {{"--out", out, "--task", "sphere", "--projection-dims", "7"}, "must be even"},
   };
   for (const Case& c : cases) {
@@ -63,7 +64,7 @@ TEST(MapElitesCli, WritesMapStatsAndCheckpointAndRefusesToOverwriteACheckpoint) 
   fs::path dir = test::fresh_dir("mlei_me_cli_files");
   std::string out = (dir / "m.txt").string(), ck = (dir / "ck.bin").string(), stats = (dir / "s.csv").string();
   std::vector<std::string> args = {"--evaluations", "1000", "--batch", "100", "--arm-bins", "10", "--out", out,
-                                   "--checkpoint", ck, "--stats", stats, "--quiet"};
+                                   "--checkpoint",  ck,     "--stats", stats, "--quiet"};
   Outcome o = mlei_run(dir, args);
   ASSERT_EQ(o.code, 0) << o.log;
   qd::GridArchive map = io::load_map(out);
@@ -72,7 +73,8 @@ TEST(MapElitesCli, WritesMapStatsAndCheckpointAndRefusesToOverwriteACheckpoint) 
   EXPECT_GT(map.size(), 10u);
   std::string csv = test::read_text(stats);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "batch,evaluations,alive,dead,failed,added,improved,cells_filled,coverage,qd_score,best_reward,elapsed_s,evaluation_s");
+            "batch,evaluations,alive,dead,failed,added,improved,cells_filled,coverage,qd_score,best_reward,elapsed_s,"
+            "evaluation_s");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 9);  // batch 0 of 200, then 8 of 100
   EXPECT_NE(o.log.find("1000 evaluations"), std::string::npos) << o.log;
   // Running again without --resume would destroy the saved run.

@@ -2,6 +2,8 @@
 // that depend on other options follow them in any key order, and bad values are refused by key.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "mlei/core/error.hpp"
 #include "mlei/qd/emitter.hpp"
 #include "mlei/qd/map_elites_options.hpp"
@@ -63,8 +65,16 @@ TEST(MapElitesOptions, BadValuesAreRefusedNamingTheKey) {
   EXPECT_NE(message({{"emitters", "cma"}}).find("'emitters'"), std::string::npos);
   EXPECT_NE(message({{"mutation", "gaussian"}}).find("'mutation'"), std::string::npos);
   EXPECT_NE(message({{"batch", -1}}).find("'batch' has the wrong type"), std::string::npos);
-  EXPECT_NE(message({{"batch", 0}}).find("batch"), std::string::npos);
-  EXPECT_NE(message({{"mutation_rate", 2.0}}).find("mutation rate"), std::string::npos);
-  EXPECT_NE(message({{"archive_learning_rate", 0.0}}).find("archive learning rate"), std::string::npos);
+  EXPECT_NE(message({{"batch", 0}}).find("'batch' must be >= 1 (got 0)"), std::string::npos);
+  EXPECT_NE(message({{"mutation_rate", 2.0}}).find("'mutation_rate' must be in [0, 1] (got 2)"), std::string::npos);
+  EXPECT_NE(message({{"archive_learning_rate", 0.0}}).find("'archive_learning_rate' must be in (0, 1]"),
+            std::string::npos);
+  // The same ranges for options made in code (validate checks them through the table).
+  qd::MapElitesOptions bad;
+  bad.variation.eta = 0;
+  EXPECT_THROW(bad.validate(), InputError);
+  bad = {};
+  bad.threshold_min = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(bad.validate(), InputError);
   EXPECT_NE(message({{"emitters", "cma-me:15"}, {"batch", 10}}).find("15 emitters"), std::string::npos);
 }

@@ -21,9 +21,9 @@ void GapPrior::validate() const {
       require(stds[k] > stds[k - 1], "BO: the gap values must be increasing (" + std::to_string(stds[k - 1]) +
                                          " then " + std::to_string(stds[k]) + ")");
   }
-  require(weights.empty() || weights.size() == stds.size(),
-          "BO: the gap prior has " + std::to_string(weights.size()) + " weights for " + std::to_string(stds.size()) +
-              " values");
+  require(weights.empty() || weights.size() == stds.size(), "BO: the gap prior has " + std::to_string(weights.size()) +
+                                                                " weights for " + std::to_string(stds.size()) +
+                                                                " values");
   for (double w : weights)
     require(std::isfinite(w) && w > 0, "BO: gap weight " + std::to_string(w) + " must be finite and > 0");
 }

@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "mlei/bo/options_json.hpp"
 #include "mlei/core/enum_names.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/core/parallel.hpp"
@@ -44,37 +45,21 @@ std::string to_string(RewardUnit unit) { return name_of(kRewardUnits, unit); }
 
 void Options::validate(int num_priors) const {
   require(num_priors > 0, "BO: at least one prior is needed (use a zero prior for plain BO)");
-  require(initial_samples >= 0, "BO: initial_samples must be >= 0");
-  require(std::isfinite(noise_variance) && noise_variance >= 0, "BO: noise_variance must be finite and >= 0");
-  require(std::isfinite(prior_scaling.scale_std) && prior_scaling.scale_std >= 0 &&
-              std::isfinite(prior_scaling.offset_std) && prior_scaling.offset_std >= 0,
-          "BO: prior_scaling's scale_std and offset_std must be finite and >= 0");
-  require(fit.iterations >= 0, "BO: fit iterations must be >= 0");
-  require(std::isfinite(fit.relative_tolerance) && fit.relative_tolerance >= 0,
-          "BO: fit_tolerance must be finite and >= 0 (0: always fit_iterations)");
-  require(std::isfinite(fit.length_scale_prior_shape) && fit.length_scale_prior_shape >= 0 &&
-              (fit.length_scale_prior_shape == 0 ||
-               (std::isfinite(fit.length_scale_prior_rate) && fit.length_scale_prior_rate > 0)),
-          "BO: length_scale_prior_shape must be finite and >= 0 (0: no hyper-prior), and with a shape > 0 "
-          "length_scale_prior_rate finite and > 0");
+  option_table().check_ranges(*this);  // every single number's range (options_json.cpp)
+  require(fit.length_scale_prior_shape == 0 || fit.length_scale_prior_rate > 0,
+          "BO: with length_scale_prior_shape > 0, length_scale_prior_rate must be > 0");
   gp::initial_log_params(1, fit);  // throws on bad initial hyper-parameters
   selection::make_strategy(selection, selection_options)->check(num_priors, acquisition, gap.is_exact());
   const bool ucb = acquisition.kind == acquisition::AcquisitionKind::kUcb;
-  require(threads >= 0, "BO: threads must be >= 0");
-  require(std::isfinite(likelihood_weight) && likelihood_weight >= 0, "BO: likelihood_weight must be finite and >= 0");
   require(likelihood_groups.empty() || static_cast<int>(likelihood_groups.size()) == num_priors,
           "BO: likelihood_groups has " + std::to_string(likelihood_groups.size()) + " entries for " +
               std::to_string(num_priors) + " priors");
-  for (int g : likelihood_groups) require(g >= 0, "BO: likelihood_groups must be >= 0");
   require(policy_groups.empty() || static_cast<int>(policy_groups.size()) == num_priors,
           "BO: policy_groups has " + std::to_string(policy_groups.size()) + " entries for " +
               std::to_string(num_priors) + " priors");
-  for (int g : policy_groups) require(g >= 0, "BO: policy_groups must be >= 0");
   require(policy_spread.empty() || static_cast<int>(policy_spread.size()) == num_priors,
           "BO: policy_spread has " + std::to_string(policy_spread.size()) + " entries for " +
               std::to_string(num_priors) + " priors");
-  for (double s : policy_spread) require(std::isfinite(s) && s >= 0, "BO: policy_spread must be finite and >= 0");
-  require(std::isfinite(prediction_std) && prediction_std >= 0, "BO: prediction_std must be finite and >= 0");
   gap.validate();
   if (!gap.is_exact()) {
     require(!ucb, "BO: the gap prior integrates the gap into EI; it cannot be used with UCB (use gap = exact)");

@@ -1,5 +1,7 @@
 #include "mlei/bo/options_json.hpp"
 
+#include <map>
+
 #include "mlei/core/error.hpp"
 #include "mlei/selection/registry.hpp"
 
@@ -163,6 +165,37 @@ const std::vector<Field>& options_fields() {
   return table;
 }
 
+// The numbers' ranges, in one place: the JSON reader and Options::validate (check_ranges) refuse a
+// value outside them. What depends on several options (a count per prior, the gap values
+// increasing, the hyper-prior's rate with its shape) stays in validate().
+const std::vector<Field>& ranged_fields() {
+  static const std::vector<Field> table = [] {
+    const OptionRange non_negative = OptionRange::at_least(0), positive = OptionRange::above(0);
+    return with_ranges(options_fields(), {{"initial_samples", non_negative},
+                                          {"likelihood_weight", non_negative},
+                                          {"likelihood_groups", non_negative},
+                                          {"policy_groups", non_negative},
+                                          {"policy_spread", non_negative},
+                                          {"prediction_std", non_negative},
+                                          {"gap_stds", non_negative},
+                                          {"gap_weights", positive},
+                                          {"noise_variance", non_negative},
+                                          {"prior_scale_std", non_negative},
+                                          {"prior_offset_std", non_negative},
+                                          {"fit_iterations", non_negative},
+                                          {"fit_tolerance", non_negative},
+                                          {"length_scale_prior_shape", non_negative},
+                                          {"length_scale_prior_rate", non_negative},
+                                          {"initial_length_scale", positive},
+                                          {"initial_signal_std", positive},
+                                          {"global_evaluations", positive},
+                                          {"local_restarts", non_negative},
+                                          {"local_evaluations", positive},
+                                          {"threads", non_negative}});
+  }();
+  return table;
+}
+
 // A rule option's kind, from the JSON type of its default.
 OptionKind kind_of(const json& value) {
   if (value.is_boolean()) return OptionKind::kBool;
@@ -176,7 +209,7 @@ OptionKind kind_of(const json& value) {
 // their rule declares them (selection/registry.hpp).
 std::vector<Field> fields() {
   const std::vector<selection::StrategyInfo> rules = selection::strategies();
-  std::vector<Field> out = options_fields();
+  std::vector<Field> out = ranged_fields();
   for (Field& f : out) {
     if (f.key != "selection") continue;
     std::string help = "prior selection:";
@@ -210,7 +243,7 @@ OptionTable<Options> option_table() { return OptionTable<Options>("BO options", 
 
 std::vector<std::pair<std::string, std::string>> option_help() {
   std::vector<std::pair<std::string, std::string>> out;
-  for (const Field& f : fields()) out.emplace_back(f.key, f.help);
+  for (const Field& f : fields()) out.emplace_back(f.key, f.range ? f.help + " (" + f.range->text() + ")" : f.help);
   return out;
 }
 

@@ -1,6 +1,7 @@
 #include "mlei/core/option_table.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
@@ -37,6 +38,43 @@ long long integer(const std::string& text, const std::string& flag) {
 }
 
 }  // namespace
+
+bool OptionRange::contains(double v) const {
+  if (!std::isfinite(v)) return false;
+  if (min_open ? !(v > min) : !(v >= min)) return false;
+  return max_open ? v < max : v <= max;
+}
+
+std::string OptionRange::text() const {
+  const auto number = [](double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+  };
+  const bool low = std::isfinite(min), high = std::isfinite(max);
+  if (low && high)
+    return "in " + std::string(min_open ? "(" : "[") + number(min) + ", " + number(max) + (max_open ? ")" : "]");
+  if (low) return (min_open ? "> " : ">= ") + number(min);
+  if (high) return (max_open ? "< " : "<= ") + number(max);
+  return "finite";
+}
+
+void require_in_range(const std::string& what, const std::string& key, const OptionRange& range,
+                      const nlohmann::json& value) {
+  const auto check = [&](const nlohmann::json& v) {
+    if (!v.is_number()) return;
+    const double x = v.get<double>();
+    if (!range.contains(x)) {
+      std::ostringstream shown;
+      shown << x;
+      throw InputError(what + ": '" + key + "' must be " + range.text() + " (got " + shown.str() + ")");
+    }
+  };
+  if (value.is_array())
+    for (const nlohmann::json& v : value) check(v);
+  else
+    check(value);
+}
 
 std::string to_string(OptionKind kind) {
   static const char* const names[] = {"bool", "int",     "unsigned", "number", "text",

@@ -12,7 +12,11 @@
 //   Run r = table.from_json(nlohmann::json::parse(text), Run{});
 #include <cstdint>
 #include <functional>
+#include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -27,11 +31,30 @@ enum class OptionKind { kBool, kInt, kUnsigned, kNumber, kText, kInts, kNumbers,
 /// "bool", "int", "unsigned", "number", "text", "ints", "numbers", "texts" or "object".
 std::string to_string(OptionKind kind);
 
-/// One option's key, help and kind, with the nested options' under `key.inner_key`.
+/// The values a number (or each number of a list) may take: finite, and within [min, max], an end
+/// excluded when it is open. The default admits every finite number.
+struct OptionRange {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_open = false, max_open = false;
+
+  static OptionRange at_least(double v) { return {v, std::numeric_limits<double>::infinity(), false, false}; }
+  static OptionRange above(double v) { return {v, std::numeric_limits<double>::infinity(), true, false}; }
+  static OptionRange closed(double lo, double hi) { return {lo, hi, false, false}; }
+  /// (lo, hi]
+  static OptionRange above_up_to(double lo, double hi) { return {lo, hi, true, false}; }
+
+  bool contains(double v) const;
+  /// ">= 0", "> 0", "in [0, 1]", "in (0, 1]", or "finite".
+  std::string text() const;
+};
+
+/// One option's key, help, kind and range, with the nested options' under `key.inner_key`.
 struct OptionInfo {
   std::string key;
   std::string help;
   OptionKind kind = OptionKind::kText;
+  std::optional<OptionRange> range{};  ///< numbers only
 };
 
 template <class T>
@@ -43,7 +66,35 @@ struct OptionField {
   std::function<void(T&, const nlohmann::json&)> set;
   /// The nested options of a kObject field (empty for the others).
   std::function<std::vector<OptionInfo>()> inner;
+  /// The values a number field (or each number of a list) may take; none: any.
+  std::optional<OptionRange> range{};
 };
+
+/// `field` with its range: from_json and OptionTable::check_ranges refuse a value outside it.
+template <class T>
+OptionField<T> in_range(OptionField<T> field, OptionRange range) {
+  field.range = range;
+  return field;
+}
+
+/// `fields` with the ranges of `ranges` (by key), the one place a table states them. A key that is
+/// not a field's is a programming error (std::logic_error).
+template <class T>
+std::vector<OptionField<T>> with_ranges(std::vector<OptionField<T>> fields,
+                                        const std::map<std::string, OptionRange>& ranges) {
+  for (const auto& [key, range] : ranges) {
+    bool found = false;
+    for (OptionField<T>& f : fields)
+      if (f.key == key) f.range = range, found = true;
+    if (!found) throw std::logic_error("option ranges: no option '" + key + "'");
+  }
+  return fields;
+}
+
+/// Throws InputError "<what>: '<key>' must be <range> (got <value>)" for a number of `value` (a
+/// number or a list of them) outside `range`.
+void require_in_range(const std::string& what, const std::string& key, const OptionRange& range,
+                      const nlohmann::json& value);
 
 template <class T>
 class OptionTable {
@@ -72,7 +123,7 @@ class OptionTable {
   std::vector<OptionInfo> describe() const {
     std::vector<OptionInfo> out;
     for (const OptionField<T>& f : fields_) {
-      out.push_back({f.key, f.help, f.kind});
+      out.push_back({f.key, f.help, f.kind, f.range});
       if (!f.inner) continue;
       for (OptionInfo i : f.inner()) {
         i.key = f.key + "." + i.key;
@@ -103,15 +154,25 @@ class OptionTable {
       }
       try {
         field->set(base, it.value());
+        if (field->range) require_in_range(what_, field->key, *field->range, field->get(base));
       } catch (const nlohmann::json::exception&) {
         const nlohmann::json example = field->get(T{});
         throw InputError(what_ + ": '" + it.key() + "' has the wrong type (" + it.value().dump() + "; it is " +
                          example.type_name() + ", e.g. " + example.dump() + ")");
       } catch (const InputError& e) {
-        throw InputError(what_ + ": '" + it.key() + "': " + e.what());
+        const std::string message = e.what();
+        if (message.rfind(what_ + ": '", 0) == 0) throw;  // a range's message names the key already
+        throw InputError(what_ + ": '" + it.key() + "': " + message);
       }
     }
     return base;
+  }
+
+  /// Throws InputError (require_in_range) for the first field of `value` outside its range: the
+  /// ranges' one check, for values made in code as for values read from JSON.
+  void check_ranges(const T& value) const {
+    for (const OptionField<T>& f : fields_)
+      if (f.range) require_in_range(what_, f.key, *f.range, f.get(value));
   }
 
  private:

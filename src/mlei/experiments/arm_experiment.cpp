@@ -4,6 +4,7 @@
 
 #include "mlei/core/error.hpp"
 #include "mlei/core/random.hpp"
+#include "mlei/experiments/arm_options.hpp"
 #include "mlei/experiments/replicates.hpp"
 
 namespace mlei::experiments {
@@ -61,17 +62,12 @@ const std::vector<ArmVariant>& arm_variants() {
 const ArmVariant& find_arm_variant(const std::string& name) { return find_variant(arm_variants(), name, "arm"); }
 
 void ArmExperimentOptions::validate() const {
-  require(replicates >= 1, "arm: ArmExperimentOptions::replicates must be at least 1");
-  require(initial_samples >= 1, "arm: ArmExperimentOptions::initial_samples must be at least 1");
-  require(iterations >= 0, "arm: ArmExperimentOptions::iterations must be >= 0");
+  arm_option_table().check_ranges(*this);  // each number's range (arm_options.cpp)
   require(!variants.empty(), "arm: no variant to run");
   for (const std::string& v : variants) find_arm_variant(v);
-  require(std::isfinite(constant_prior), "arm: the constant prior must be finite");
-  require(reach_threshold > 0, "arm: the reach threshold must be positive");
   for (int e : test_episodes)
     require(e >= 1 && e <= episodes(),
             "arm: test episode " + std::to_string(e) + " is outside 1.." + std::to_string(episodes()));
-  require(threads >= 0, "arm: ArmExperimentOptions::threads must be >= 0");
 }
 
 std::vector<int> ArmExperimentOptions::effective_test_episodes() const {
@@ -93,10 +89,12 @@ struct VariantConfig {
 VariantConfig configure(const std::string& name, const ArmSetup& setup, const ArmExperimentOptions& o) {
   const ArmVariant& variant = find_arm_variant(name);
   switch (variant.priors) {
-    case ArmVariant::Priors::kZero: return {{std::make_shared<prior::ZeroPrior>()}, variant.selection};
+    case ArmVariant::Priors::kZero:
+      return {{std::make_shared<prior::ZeroPrior>()}, variant.selection};
     case ArmVariant::Priors::kConstant:
       return {{std::make_shared<prior::ConstantPrior>(o.constant_prior)}, variant.selection};
-    case ArmVariant::Priors::kPapersTen: break;
+    case ArmVariant::Priors::kPapersTen:
+      break;
   }
   return {setup.priors(), variant.selection};
 }

@@ -113,11 +113,12 @@ ArmSummary summarize(const ArmResults& res) {
   static_cast<Comparison&>(s) = compare_variants(res.options.variants, best, res.options.effective_test_episodes());
   const int E = res.options.episodes();
   for (std::size_t v = 0; v < s.variants.size(); ++v) {
-    const auto first = std::find_if(s.median[v].begin(), s.median[v].end(),
-                                    [&](double d) { return d < res.options.reach_threshold; });
+    const auto first =
+        std::find_if(s.median[v].begin(), s.median[v].end(), [&](double d) { return d < res.options.reach_threshold; });
     s.episodes_to_reach.push_back(first == s.median[v].end() ? -1 : static_cast<int>(first - s.median[v].begin()) + 1);
     const std::vector<double> last = at_step(best[v], E);
-    const auto reached = std::count_if(last.begin(), last.end(), [&](double d) { return d < res.options.reach_threshold; });
+    const auto reached =
+        std::count_if(last.begin(), last.end(), [&](double d) { return d < res.options.reach_threshold; });
     s.fraction_reached.push_back(static_cast<double>(reached) / static_cast<double>(last.size()));
   }
   return s;

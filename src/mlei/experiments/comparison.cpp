@@ -98,8 +98,11 @@ std::string format_tests(const Comparison& c, const TableLayout& layout, const V
 nlohmann::json tests_json(const std::vector<VariantTest>& tests, const std::string& step) {
   nlohmann::json out = nlohmann::json::array();
   for (const VariantTest& t : tests)
-    out.push_back(
-        {{"baseline", t.baseline}, {step, t.step}, {"u", t.u}, {"p_value", t.p_value}, {"mlei_higher", t.reference_larger}});
+    out.push_back({{"baseline", t.baseline},
+                   {step, t.step},
+                   {"u", t.u},
+                   {"p_value", t.p_value},
+                   {"mlei_higher", t.reference_larger}});
   return out;
 }
 

@@ -10,6 +10,7 @@
 
 #include "mlei/core/error.hpp"
 #include "mlei/core/random.hpp"
+#include "mlei/experiments/adaptation_options.hpp"
 #include "mlei/experiments/map_shrinkage.hpp"
 #include "mlei/experiments/replicates.hpp"
 #include "mlei/experiments/simulated_predictions.hpp"
@@ -347,6 +348,7 @@ std::vector<std::string> default_variants(const AdaptationCase& adaptation_case)
 }
 
 void AdaptationOptions::validate() const {
+  adaptation_option_table().check_ranges(*this);  // each number's range (adaptation_options.cpp)
   const AdaptationCase& c = adaptation_case;
   require(!c.priors.empty(), "hexapod adaptation: the case has no prior situation");
   require(c.priors.front() == Situation{},
@@ -369,19 +371,9 @@ void AdaptationOptions::validate() const {
     require(std::count(weighed_situations.begin(), weighed_situations.end(), name) == 1,
             "hexapod adaptation: the situation '" + name + "' is named twice");
   }
-  require(replicates >= 1, "hexapod adaptation: replicates must be >= 1");
-  require(iterations >= 1, "hexapod adaptation: iterations must be >= 1");
-  require(maps_per_replicate >= 1, "hexapod adaptation: maps per replicate must be >= 1");
   for (int t : test_iterations)
     require(t >= 1 && t <= iterations,
             "hexapod adaptation: test iteration " + std::to_string(t) + " is outside 1.." + std::to_string(iterations));
-  require(threads >= 0, "hexapod adaptation: threads must be >= 0");
-  require(std::isfinite(imputation_variance_scale) && imputation_variance_scale >= 0,
-          "hexapod adaptation: imputation_variance_scale must be finite and >= 0");
-  require(std::isfinite(policy_spread_scale) && policy_spread_scale >= 0,
-          "hexapod adaptation: policy_spread_scale must be finite and >= 0");
-  require(std::isfinite(cell_mean_shrinkage) && cell_mean_shrinkage >= 0 && cell_mean_shrinkage <= 1,
-          "hexapod adaptation: cell_mean_shrinkage must be in [0, 1] (1: the maps as they are)");
   require(policy_spread_scale == 0 || maps_per_replicate >= 2,
           "hexapod adaptation: the policy spread is measured between a situation's maps: it needs at least 2 maps "
           "per replicate (or policy spread 0, --policy-spread 0)");

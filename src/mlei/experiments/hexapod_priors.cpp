@@ -24,24 +24,25 @@ constexpr int kGenomeSize = 54;  // the paper's controller, with the knee-2 cons
 
 nlohmann::json build_record(const Situation& situation, const PriorMapOptions& o, int index) {
   const auto& me = o.map_elites;
-  nlohmann::json record = {{"situation", situation.name()},
-          {"index", index},
-          {"evaluations", o.evaluations},
-          {"seed", o.seed},
-          {"initial", me.initial},
-          {"batch", me.batch},
-          {"mutation", to_string(me.variation.kind)},
-          {"mutation_rate", me.variation.rate},
-          {"grid_steps", me.variation.grid_steps},
-          {"eta", me.variation.eta},
-          {"controller", "54"},
-          {"descriptor", "body-orientation"},
-          // The robot of the paper's code (issue 8): a map built before these is refused.
-          {"knee2_signal", "plus-zero"},
-          {"orientation_binning", "round"},  // the descriptor's round(5 p) bins, not a CellLayout binning
-          {"stairs", "five-steps-plateau"},
-          {"max_distance", 3.0},
-          {"turned_over_reward", tasks::hexapod::kTurnedOverReward}};
+  nlohmann::json record = {
+      {"situation", situation.name()},
+      {"index", index},
+      {"evaluations", o.evaluations},
+      {"seed", o.seed},
+      {"initial", me.initial},
+      {"batch", me.batch},
+      {"mutation", to_string(me.variation.kind)},
+      {"mutation_rate", me.variation.rate},
+      {"grid_steps", me.variation.grid_steps},
+      {"eta", me.variation.eta},
+      {"controller", "54"},
+      {"descriptor", "body-orientation"},
+      // The robot of the paper's code (issue 8): a map built before these is refused.
+      {"knee2_signal", "plus-zero"},
+      {"orientation_binning", "round"},  // the descriptor's round(5 p) bins, not a CellLayout binning
+      {"stairs", "five-steps-plateau"},
+      {"max_distance", 3.0},
+      {"turned_over_reward", tasks::hexapod::kTurnedOverReward}};
   // Only maps of other emitters say so: the paper's maps, cached before emitters existed, stay valid.
   if (!(me.emitters == qd::MapElitesOptions{}.emitters)) {
     record["emitters"] = nlohmann::json::parse(qd::emitters_json(me.emitters));
@@ -97,8 +98,7 @@ Situation parse_situation(const std::string& text) {
 }
 
 void PriorMapOptions::validate() const {
-  require(maps_per_situation >= 1, "prior maps: maps per situation must be >= 1");
-  require(evaluations >= 1, "prior maps: evaluations per map must be >= 1");
+  prior_map_option_table().check_ranges(*this);  // each number's range (the table below)
   require(threads >= 0, "prior maps: threads must be >= 0");
   map_elites.validate();
 }
@@ -114,21 +114,25 @@ const OptionTable<PriorMapOptions>& prior_map_option_table() {
   using O = PriorMapOptions;
   static const OptionTable<O> table(
       "prior map options",
-      {plain_option<O, int>("maps_per_situation", "maps built per prior situation (the paper: 15)",
-                            [](O& o) -> auto& { return o.maps_per_situation; }),
-       plain_option<O, std::uint64_t>("evaluations", "MAP-Elites evaluations per map",
-                                      [](O& o) -> auto& { return o.evaluations; }),
-       plain_option<O, std::uint64_t>("seed", "seed of the maps (map k of a situation uses a stream derived from it)",
-                                      [](O& o) -> auto& { return o.seed; }),
-       {"emitters",
-        "emitters of the maps' MAP-Elites, sharing its batches of 200 (as mlei map-elites --emitters; the paper: "
-        "mutation)",
-        OptionKind::kText,
-        [](const O& o) { return nlohmann::json::parse(qd::emitters_json(o.map_elites.emitters)); },
-        [](O& o, const nlohmann::json& v) {
-          set_prior_map_emitters(o, v.is_string() ? v.get<std::string>() : v.dump(), "prior maps' emitters");
-        },
-        {}}});
+      with_ranges<O>(
+          {plain_option<O, int>(
+               "maps_per_situation", "maps built per prior situation (the paper: 15)",
+               [](O & o) -> auto& { return o.maps_per_situation; }),
+           plain_option<O, std::uint64_t>(
+               "evaluations", "MAP-Elites evaluations per map", [](O & o) -> auto& { return o.evaluations; }),
+           plain_option<O, std::uint64_t>(
+               "seed", "seed of the maps (map k of a situation uses a stream derived from it)",
+               [](O & o) -> auto& { return o.seed; }),
+           {"emitters",
+            "emitters of the maps' MAP-Elites, sharing its batches of 200 (as mlei map-elites --emitters; the paper: "
+            "mutation)",
+            OptionKind::kText,
+            [](const O& o) { return nlohmann::json::parse(qd::emitters_json(o.map_elites.emitters)); },
+            [](O& o, const nlohmann::json& v) {
+              set_prior_map_emitters(o, v.is_string() ? v.get<std::string>() : v.dump(), "prior maps' emitters");
+            },
+            {}}},
+          {{"maps_per_situation", OptionRange::at_least(1)}, {"evaluations", OptionRange::at_least(1)}}));
   return table;
 }
 
@@ -138,9 +142,10 @@ CellLayout prior_map_grid() {
 
 qd::GridArchive build_prior_map(const Situation& situation, const PriorMapOptions& o, int index) {
   o.validate();
-  auto scenario =
-      std::make_shared<const tasks::hexapod::Scenario>(situation.env, situation.damage, tasks::hexapod::ControllerKind::k54);
-  const qd::Evaluator evaluate = tasks::hexapod::make_evaluator(scenario, tasks::hexapod::DescriptorKind::kBodyOrientation);
+  auto scenario = std::make_shared<const tasks::hexapod::Scenario>(situation.env, situation.damage,
+                                                                   tasks::hexapod::ControllerKind::k54);
+  const qd::Evaluator evaluate =
+      tasks::hexapod::make_evaluator(scenario, tasks::hexapod::DescriptorKind::kBodyOrientation);
   // Seeded by a hash of the situation's name, so a situation's maps are the same whatever
   // experiment asks for them and in whatever order. Its basis is FNV's with the last decimal digit
   // missing, as it was first written: kept, so that maps built before are built again the same.
@@ -222,7 +227,8 @@ qd::GridArchive prior_map_evaluation(const Situation& situation, int k, const Si
   parallel_for(elites.size(), o.threads,
                [&](std::size_t i) { rewards[i] = tasks::hexapod::evaluate(simulator, elites[i]->genome).reward; });
   qd::GridArchive evaluated(map->shape(), map->genome_size());
-  for (std::size_t i = 0; i < elites.size(); ++i) evaluated.insert(elites[i]->descriptor, rewards[i], elites[i]->genome);
+  for (std::size_t i = 0; i < elites.size(); ++i)
+    evaluated.insert(elites[i]->descriptor, rewards[i], elites[i]->genome);
   require(evaluated.size() == map->size(), "prior map evaluation: " + map_path.string() + " has two gaits in a cell");
   io::save_map(path, evaluated);
   std::filesystem::path record_path = path;

@@ -21,17 +21,17 @@ constexpr TableLayout kLayout{"%-10s", "  trial %-16d", "  %.3f (%.3f-%.3f)    "
 std::string variant_name(const std::string& variant) { return variant; }
 
 void write_trials_csv(std::ostream& out, const AdaptationResults& res) {
-  CsvWriter csv(out, {"variant", "replicate", "trial", "situation", "map", "cell", "predicted_by", "predicted",
-                      "distance", "best_distance", "log_likelihood", "gap", "candidates", "pairs", "repeat",
-                      "ask_seconds"});
+  CsvWriter csv(out,
+                {"variant", "replicate", "trial", "situation", "map", "cell", "predicted_by", "predicted", "distance",
+                 "best_distance", "log_likelihood", "gap", "candidates", "pairs", "repeat", "ask_seconds"});
   for (const AdaptationRun& r : res.runs)
     for (std::size_t t = 0; t < r.trials.size(); ++t) {
       const AdaptationTrial& e = r.trials[t];
       csv.row({r.variant, std::to_string(r.replicate), std::to_string(t + 1), e.situation, std::to_string(e.map),
                std::to_string(e.cell), e.predicted_by, CsvWriter::number(e.predicted), CsvWriter::number(e.reward),
                CsvWriter::number(e.best), CsvWriter::number(e.log_likelihood),
-               std::isnan(e.gap) ? "" : CsvWriter::number(e.gap), std::to_string(r.candidates),
-               std::to_string(r.pairs), e.repeat ? "1" : "0", CsvWriter::number(e.seconds)});
+               std::isnan(e.gap) ? "" : CsvWriter::number(e.gap), std::to_string(r.candidates), std::to_string(r.pairs),
+               e.repeat ? "1" : "0", CsvWriter::number(e.seconds)});
     }
 }
 

@@ -238,6 +238,7 @@ const std::vector<RealityCondition>& reality_conditions() {
 }
 
 void RealityGapOptions::validate() const {
+  reality_gap_option_table().check_ranges(*this);  // each number's range (reality_gap_options.cpp)
   prior_maps.validate();
   require(!realities.empty(), "reality gap: no reality to run in");
   for (const std::string& r : realities) {
@@ -245,10 +246,7 @@ void RealityGapOptions::validate() const {
     require(std::count(realities.begin(), realities.end(), r) == 1,
             "reality gap: the reality '" + r + "' is named twice");
   }
-  require(gap_gaits >= 2, "reality gap: gap_gaits must be >= 2");
-  require(replicates >= 1, "reality gap: replicates must be >= 1");
-  require(iterations >= 1, "reality gap: iterations must be >= 1");
-  require(maps_per_replicate >= 1 && maps_per_replicate <= prior_maps.maps_per_situation,
+  require(maps_per_replicate <= prior_maps.maps_per_situation,
           "reality gap: maps_per_replicate must be in 1..prior_maps.maps_per_situation (" +
               std::to_string(prior_maps.maps_per_situation) + ")");
   require(replicates == 1 || maps_per_replicate < prior_maps.maps_per_situation,
@@ -260,9 +258,6 @@ void RealityGapOptions::validate() const {
   for (int t : test_iterations)
     require(t >= 1 && t <= iterations,
             "reality gap: test iteration " + std::to_string(t) + " is outside 1.." + std::to_string(iterations));
-  require(threads >= 0, "reality gap: threads must be >= 0");
-  require(std::isfinite(policy_spread_scale) && policy_spread_scale >= 0,
-          "reality gap: policy_spread_scale must be finite and >= 0");
   require(policy_spread_scale == 0 || maps_per_replicate >= 2,
           "reality gap: the policy spread is measured between a situation's maps: it needs at least 2 maps per "
           "replicate (or policy spread 0, --policy-spread 0)");

@@ -5,18 +5,16 @@
 #include <map>
 
 #include "mlei/core/error.hpp"
+#include "mlei/qd/map_elites_options.hpp"
 
 namespace mlei::qd {
 
 void MapElitesOptions::validate() const {
-  require(batch >= 1, "MAP-Elites: batches need at least 1 genome (MapElitesOptions::batch)");
+  map_elites_option_table().check_ranges(*this);  // each number's range (map_elites_options.cpp)
   variation.validate();
   require(!emitters.empty(), "MAP-Elites: at least one emitter (MapElitesOptions::emitters)");
   for (const EmitterOptions& e : emitters) e.validate();
   emitter_slots(emitters, batch);  // throws when a share would be empty
-  require(std::isfinite(archive_learning_rate) && archive_learning_rate > 0 && archive_learning_rate <= 1,
-          "MAP-Elites: the archive learning rate must be in (0, 1], got " + std::to_string(archive_learning_rate));
-  require(std::isfinite(threshold_min), "MAP-Elites: threshold_min must be finite");
 }
 
 double default_archive_learning_rate(const std::vector<EmitterOptions>& emitters) {
@@ -47,9 +45,9 @@ MapElites::MapElites(State state) : state_(std::move(state)) {
     emitters_.push_back(make_emitter(slot.options, o.variation, state_.archive.genome_size()));
   const bool fresh = state_.batches == 0;
   if (!state_.emitters.empty()) {
-    require(state_.emitters.size() == slots_.size(), "MAP-Elites: the state holds " +
-                                                          std::to_string(state_.emitters.size()) + " emitter states for " +
-                                                          std::to_string(slots_.size()) + " emitters");
+    require(state_.emitters.size() == slots_.size(),
+            "MAP-Elites: the state holds " + std::to_string(state_.emitters.size()) + " emitter states for " +
+                std::to_string(slots_.size()) + " emitters");
     for (std::size_t e = 0; e < slots_.size(); ++e) emitters_[e]->restore(state_.emitters[e]);
   } else if (!fresh) {
     for (const EmitterSlot& slot : slots_)
@@ -204,8 +202,7 @@ void MapElites::update_thresholds(const std::vector<EvaluationResult>& results, 
 BatchSummary MapElites::tell(const std::vector<EvaluationResult>& results) {
   if (!pending_) throw Error("MAP-Elites: tell() without a pending ask()");
   require(results.size() == asked_.size(), "MAP-Elites: tell() got " + std::to_string(results.size()) +
-                                               " results for a batch of " + std::to_string(asked_.size()) +
-                                               " genomes");
+                                               " results for a batch of " + std::to_string(asked_.size()) + " genomes");
   BatchSummary s;
   s.batch = state_.batches;
   s.size = results.size();

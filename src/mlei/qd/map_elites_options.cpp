@@ -35,36 +35,44 @@ OptionField<O> emitters_option() {
 const OptionTable<MapElitesOptions>& map_elites_option_table() {
   static const OptionTable<O> table(
       "MAP-Elites options",
-      {
-          plain<std::size_t>(
-              "initial", "random genomes of the first batch (0: the emitters start at once)",
-              [](O & o) -> auto& { return o.initial; }),
-          plain<std::size_t>(
-              "batch", "offspring per batch after the first", [](O & o) -> auto& { return o.batch; }),
-          emitters_option(),
-          plain<double>(
-              "archive_learning_rate",
-              "CMA-MAE's alpha: each cell's threshold moves by this fraction toward a reward beating it, "
-              "and emitters rank by the improvement over it (1: no thresholds)",
-              [](O & o) -> auto& { return o.archive_learning_rate; }),
-          plain<double>(
-              "threshold_min", "the threshold of an empty cell, with archive_learning_rate below 1",
-              [](O & o) -> auto& { return o.threshold_min; }),
-          named_option<O>(
-              "mutation",
-              "variation operator: grid (genes on {0, 1/steps, ..., 1}, each redrawn with probability mutation_rate, "
-              "as Sferes2) or polynomial (bounded polynomial mutation)",
-              [](O & o) -> auto& { return o.variation.kind; },
-              [](const std::string& s) { return parse_mutation_kind(s); }),
-          plain<double>(
-              "mutation_rate", "per-gene mutation probability", [](O & o) -> auto& { return o.variation.rate; }),
-          plain<int>(
-              "grid_steps", "grid mutation: genes take grid_steps + 1 values",
-              [](O & o) -> auto& { return o.variation.grid_steps; }),
-          plain<double>(
-              "eta", "polynomial mutation: distribution index (larger = smaller steps)",
-              [](O & o) -> auto& { return o.variation.eta; }),
-      });
+      with_ranges<O>(
+          {
+              plain<std::size_t>(
+                  "initial", "random genomes of the first batch (0: the emitters start at once)",
+                  [](O & o) -> auto& { return o.initial; }),
+              plain<std::size_t>(
+                  "batch", "offspring per batch after the first", [](O & o) -> auto& { return o.batch; }),
+              emitters_option(),
+              plain<double>(
+                  "archive_learning_rate",
+                  "CMA-MAE's alpha: each cell's threshold moves by this fraction toward a reward beating it, "
+                  "and emitters rank by the improvement over it (1: no thresholds)",
+                  [](O & o) -> auto& { return o.archive_learning_rate; }),
+              plain<double>(
+                  "threshold_min", "the threshold of an empty cell, with archive_learning_rate below 1",
+                  [](O & o) -> auto& { return o.threshold_min; }),
+              named_option<O>(
+                  "mutation",
+                  "variation operator: grid (genes on {0, 1/steps, ..., 1}, each redrawn with probability "
+                  "mutation_rate, "
+                  "as Sferes2) or polynomial (bounded polynomial mutation)",
+                  [](O & o) -> auto& { return o.variation.kind; },
+                  [](const std::string& s) { return parse_mutation_kind(s); }),
+              plain<double>(
+                  "mutation_rate", "per-gene mutation probability", [](O & o) -> auto& { return o.variation.rate; }),
+              plain<int>(
+                  "grid_steps", "grid mutation: genes take grid_steps + 1 values",
+                  [](O & o) -> auto& { return o.variation.grid_steps; }),
+              plain<double>(
+                  "eta", "polynomial mutation: distribution index (larger = smaller steps)",
+                  [](O & o) -> auto& { return o.variation.eta; }),
+          },
+          {{"batch", OptionRange::at_least(1)},
+           {"archive_learning_rate", OptionRange::above_up_to(0, 1)},
+           {"threshold_min", OptionRange{}},
+           {"mutation_rate", OptionRange::closed(0, 1)},
+           {"grid_steps", OptionRange::at_least(1)},
+           {"eta", OptionRange::above(0)}}));
   return table;
 }
 

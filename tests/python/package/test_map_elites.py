@@ -118,7 +118,7 @@ def test_emitter_defaults_and_bad_specs():
         mlei.MapElites(task.archive(), emitters=[{"kind": "cma-me", "sigma": 0.1}])
     with pytest.raises(ValueError, match="cannot be shared among 15 emitters"):
         mlei.MapElites(task.archive(), emitters="cma-me:15", batch=10)
-    with pytest.raises(ValueError, match="learning rate"):
+    with pytest.raises(ValueError, match="archive_learning_rate"):
         mlei.MapElites(task.archive(), emitters="cma-mae", archive_learning_rate=0)
 
 
