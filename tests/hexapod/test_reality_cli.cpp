@@ -125,7 +125,9 @@ TEST(RealityCli, RealityCheckOfSeveralRealitiesIsOneTable) {
   fs::remove_all(dir);
 }
 
-// A tiny reality gap, then the same run from its setup.json: the same trials; a bad file is refused.
+// A tiny reality gap (its sessions `mlei session` processes), then the same run from its setup.json
+// with the sessions in the command's own process (--in-process): the same trials; a bad file is
+// refused.
 TEST(RealityCli, RealityGapRunsAgainFromItsSetup) {
   const fs::path dir = mlei::test::fresh_dir("mlei_reality_cli_gap");
   const std::vector<std::string> tiny = {"--maps-per-situation", "3",
@@ -144,8 +146,12 @@ TEST(RealityCli, RealityGapRunsAgainFromItsSetup) {
   fs::copy_file(dir / "first" / "setup.json", dir / "setup.json");
   const CliResult again =
       run_mlei({"hexapod", "reality-gap", "--config", (dir / "setup.json").string(), "--maps", (dir / "maps").string(),
-                "--out", (dir / "again").string(), "--no-plots", "--quiet"});
+                "--out", (dir / "again").string(), "--in-process", "--no-plots", "--quiet"});
   ASSERT_EQ(again.code, 0) << again.out;
+  EXPECT_TRUE(fs::exists(dir / "first" / "sessions" / "default" / "rear-leg-removed" / "mlei" / "replicate-0" /
+                         "stderr.log"));  // a process ran it
+  EXPECT_FALSE(fs::exists(dir / "again" / "sessions" / "default" / "rear-leg-removed" / "mlei" / "replicate-0" /
+                          "stderr.log"));
   EXPECT_EQ(mlei::test::read_text(dir / "again" / "trials.csv"), mlei::test::read_text(dir / "first" / "trials.csv"));
   const std::string setup = mlei::test::read_text(dir / "again" / "setup.json");
   EXPECT_NE(setup.find("\"replicates\": 2,"), std::string::npos) << setup;
