@@ -78,20 +78,25 @@ TEST(MapText, MalformedFilesNameTheLine) {
   EXPECT_NE(error_of("").find("m.txt: empty file"), std::string::npos);
   EXPECT_NE(error_of(replace(kSmall, "mlei-map-text 1", "mlei-map-txt 1")).find("m.txt:1: not an mlei text map"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kSmall, "mlei-map-text 1", "mlei-map-text 7")).find("m.txt:1: unsupported text map version 7"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(replace(kSmall, "mlei-map-text 1", "mlei-map-text 7")).find("m.txt:1: unsupported text map version 7"),
+      std::string::npos);
   EXPECT_NE(error_of(replace(kSmall, "bins: 2 3", "bins: 2")).find("m.txt:3: 'bins:' has 1 values, expected 2"),
             std::string::npos);
   EXPECT_NE(error_of(replace(kSmall, "bins: 2 3", "bins: 2 x")).find("m.txt:3: bin count 'x'"), std::string::npos);
   EXPECT_NE(error_of(replace(kSmall, "bins: 2 3", "bins: 0 3")).find("needs at least 1"), std::string::npos);
-  EXPECT_NE(error_of(replace(kSmall, "dims: 2", "dims: 0")).find("m.txt:2: dims must be at least 1"), std::string::npos);
+  EXPECT_NE(error_of(replace(kSmall, "dims: 2", "dims: 0")).find("m.txt:2: dims must be at least 1"),
+            std::string::npos);
   EXPECT_NE(error_of(replace(kSmall, "upper: 1 1", "upper: 1 0")).find("range of dimension 1 is empty"),
             std::string::npos);
   EXPECT_NE(error_of(replace(kSmall, "lower: 0 0", "lower: 0 nan")).find("m.txt:4: lower bound 'nan' is not finite"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kSmall, "binning: round", "binning: ceil")).find("m.txt:6: binning"), std::string::npos);
-  EXPECT_NE(error_of(replace(kSmall, "genome_size: 2", "genomes: 2")).find("m.txt:7: expected the header line 'genome_size"),
+  EXPECT_NE(error_of(replace(kSmall, "binning: round", "binning: ceil"))
+                .find("m.txt:6: unknown binning 'ceil' (expected floor or round)"),
             std::string::npos);
+  EXPECT_NE(
+      error_of(replace(kSmall, "genome_size: 2", "genomes: 2")).find("m.txt:7: expected the header line 'genome_size"),
+      std::string::npos);
   EXPECT_NE(error_of(replace(kSmall, "elites: 1", "elites: 2")).find("m.txt:10: the file ends after 1 elites"),
             std::string::npos);
   EXPECT_NE(error_of(replace(kSmall, "elites: 1", "elites: 7")).find("m.txt:8: elites 7 is larger than 6"),
@@ -105,17 +110,20 @@ TEST(MapText, MalformedFilesNameTheLine) {
   EXPECT_NE(error_of(replace(kSmall, "5 0.9", "4 0.9")).find("m.txt:10: the descriptor falls in cell 5"),
             std::string::npos);
   EXPECT_NE(error_of(replace(kSmall, "5 0.9", "6 0.9")).find("m.txt:10: cell 6 is larger than 5"), std::string::npos);
-  EXPECT_NE(error_of(replace(kSmall, "elites: 1", "elites: 2") + "5 0.9 1 -2 0 0\n").find("m.txt:11: cell 5 appears twice"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(replace(kSmall, "elites: 1", "elites: 2") + "5 0.9 1 -2 0 0\n").find("m.txt:11: cell 5 appears twice"),
+      std::string::npos);
   EXPECT_NE(error_of(kSmall.substr(0, 40)).find("m.txt:"), std::string::npos);
 }
 
 TEST(MapText, AbsurdSizesAreRefusedBeforeAllocating) {
   EXPECT_NE(error_of(replace(kSmall, "bins: 2 3", "bins: 1000000 1000000")).find("refusing to allocate"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kSmall, "genome_size: 2", "genome_size: 99999999999")).find("genome_size 99999999999 is larger"),
+  EXPECT_NE(
+      error_of(replace(kSmall, "genome_size: 2", "genome_size: 99999999999")).find("genome_size 99999999999 is larger"),
+      std::string::npos);
+  EXPECT_NE(error_of(replace(kSmall, "dims: 2", "dims: 100000")).find("dims 100000 is larger than 64"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kSmall, "dims: 2", "dims: 100000")).find("dims 100000 is larger than 64"), std::string::npos);
 }
 
 TEST(MapText, EveryTruncationIsAnErrorOrAShorterValidMap) {

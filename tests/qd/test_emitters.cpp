@@ -66,7 +66,7 @@ TEST(EmitterSpec, JsonFormRoundTrips) {
 }
 
 TEST(EmitterSpec, BadSpecsNameWhatIsWrong) {
-  expect_input_error([] { parse_emitters("cma-es"); }, "emitter 'cma-es' is unknown");
+  expect_input_error([] { parse_emitters("cma-es"); }, "unknown emitter 'cma-es'");
   expect_input_error([] { parse_emitters("cma-me:0"); }, "not a positive count");
   expect_input_error([] { parse_emitters("cma-me:x"); }, "not a positive count");
   expect_input_error([] { parse_emitters("mutation,,iso-line"); }, "empty emitter");
@@ -316,7 +316,8 @@ TEST_P(EveryEmitter, DeterministicAcrossThreadsAndResumable) {
   auto run = [&](MapElites& me, std::uint64_t evaluations, int threads) {
     RunOptions ro;
     ro.evaluations = evaluations;
-    run_map_elites(me, [&](const std::vector<Vector>& g) { return evaluate_batch(g, eval, threads); }, ro);
+    run_map_elites(
+        me, [&](const std::vector<Vector>& g) { return evaluate_batch(g, eval, threads); }, ro);
   };
   MapElites one(GridArchive(arm.grid(), arm.genome_size()), o, 3), two = one;
   run(one, 3000, 1);
@@ -380,7 +381,8 @@ TEST(Checkpoint, VersionOneFilesAreReadAsTheMutationEmitter) {
   RunOptions ro;
   ro.evaluations = 30;
   Evaluator eval = [&](const Vector& g) { return arm.evaluate(g); };
-  run_map_elites(me, [&](const std::vector<Vector>& g) { return evaluate_batch(g, eval, 1); }, ro);
+  run_map_elites(
+      me, [&](const std::vector<Vector>& g) { return evaluate_batch(g, eval, 1); }, ro);
   std::string v2 = serialize_checkpoint(Checkpoint{me.state(), "arm", 30, 0});
   const std::size_t section = 8 + emitters_json(o.emitters).size() + 8 + 8 + 8 + 8 + 8;
   const std::size_t payload = v2.size() - 8 - 24;

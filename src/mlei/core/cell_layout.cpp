@@ -5,16 +5,16 @@
 #include <limits>
 #include <string>
 
+#include "mlei/core/enum_names.hpp"
 #include "mlei/core/error.hpp"
 
 namespace mlei {
 
-std::string to_string(Binning binning) { return binning == Binning::kFloor ? "floor" : "round"; }
+constexpr NameTable<Binning, 2> kBinnings{{{Binning::kFloor, "floor"}, {Binning::kRound, "round"}}};
 
+std::string to_string(Binning binning) { return name_of(kBinnings, binning); }
 Binning parse_binning(const std::string& name, const std::string& what) {
-  if (name == "floor") return Binning::kFloor;
-  if (name == "round") return Binning::kRound;
-  throw InputError(what + ": binning '" + name + "' is unknown (expected floor or round)");
+  return parse_name(kBinnings, name, "binning", what);
 }
 
 CellLayout CellLayout::uniform(int dims, int bins, Binning binning) {

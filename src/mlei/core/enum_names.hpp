@@ -41,6 +41,16 @@ E parse_name(const NameTable<E, N>& table, const std::string& name, const std::s
   throw InputError("unknown " + what + " '" + name + "' (expected " + expected + ")");
 }
 
+/// The same, the error prefixed with "WHERE: " (the option, flag or file that gave the name).
+template <class E, std::size_t N>
+E parse_name(const NameTable<E, N>& table, const std::string& name, const std::string& what, const std::string& where) {
+  try {
+    return parse_name(table, name, what);
+  } catch (const InputError& e) {
+    throw InputError(where + ": " + e.what());
+  }
+}
+
 /// The first name of `value` ("?" if the table lacks it).
 template <class E, std::size_t N>
 std::string name_of(const NameTable<E, N>& table, E value) {

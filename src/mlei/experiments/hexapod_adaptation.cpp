@@ -8,6 +8,7 @@
 #include <memory>
 #include <utility>
 
+#include "mlei/core/enum_names.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/core/random.hpp"
 #include "mlei/experiments/adaptation_options.hpp"
@@ -254,21 +255,14 @@ const AdaptationVariant& find_adaptation_variant(const std::string& name) {
   return find_variant(adaptation_variants(), name, "hexapod adaptation");
 }
 
-CellSet parse_cell_set(const std::string& name) {
-  if (name == "own") return CellSet::kOwn;
-  if (name == "intersection") return CellSet::kIntersection;
-  throw InputError("unknown cell set '" + name + "' (expected own or intersection)");
-}
+constexpr NameTable<CellSet, 2> kCellSets{{{CellSet::kOwn, "own"}, {CellSet::kIntersection, "intersection"}}};
+constexpr NameTable<GaitEvidence, 2> kGaitEvidences{
+    {{GaitEvidence::kMapValue, "map"}, {GaitEvidence::kSimulated, "simulated"}}};
 
-std::string to_string(CellSet cells) { return cells == CellSet::kOwn ? "own" : "intersection"; }
-
-GaitEvidence parse_gait_evidence(const std::string& name) {
-  if (name == "map") return GaitEvidence::kMapValue;
-  if (name == "simulated") return GaitEvidence::kSimulated;
-  throw InputError("unknown gait evidence '" + name + "' (expected map or simulated)");
-}
-
-std::string to_string(GaitEvidence evidence) { return evidence == GaitEvidence::kMapValue ? "map" : "simulated"; }
+CellSet parse_cell_set(const std::string& name) { return parse_name(kCellSets, name, "cell set"); }
+std::string to_string(CellSet cells) { return name_of(kCellSets, cells); }
+GaitEvidence parse_gait_evidence(const std::string& name) { return parse_name(kGaitEvidences, name, "gait evidence"); }
+std::string to_string(GaitEvidence evidence) { return name_of(kGaitEvidences, evidence); }
 
 bo::Options adaptation_bo_options() {
   bo::Options o;

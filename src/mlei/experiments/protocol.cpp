@@ -1,16 +1,14 @@
 #include "mlei/experiments/protocol.hpp"
 
+#include "mlei/core/enum_names.hpp"
 #include "mlei/core/error.hpp"
 
 namespace mlei::experiments {
 
-Protocol parse_protocol(const std::string& name) {
-  if (name == "paper") return Protocol::kPaper;
-  if (name == "mlei") return Protocol::kMlei;
-  throw InputError("unknown protocol '" + name + "' (expected paper or mlei)");
-}
+constexpr NameTable<Protocol, 2> kProtocols{{{Protocol::kPaper, "paper"}, {Protocol::kMlei, "mlei"}}};
 
-std::string to_string(Protocol protocol) { return protocol == Protocol::kPaper ? "paper" : "mlei"; }
+Protocol parse_protocol(const std::string& name) { return parse_name(kProtocols, name, "protocol"); }
+std::string to_string(Protocol protocol) { return name_of(kProtocols, protocol); }
 
 namespace {
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "mlei/core/enum_names.hpp"
 #include "mlei/core/error.hpp"
 #include "mlei/qd/cma_emitter.hpp"
 #include "mlei/qd/iso_line_emitter.hpp"
@@ -13,14 +14,10 @@ namespace {
 
 using nlohmann::json;
 
-struct KindName {
-  EmitterKind kind;
-  const char* name;
-};
-constexpr KindName kKinds[] = {{EmitterKind::kMutation, "mutation"},
-                               {EmitterKind::kIsoLine, "iso-line"},
-                               {EmitterKind::kCmaMe, "cma-me"},
-                               {EmitterKind::kCmaMae, "cma-mae"}};
+constexpr NameTable<EmitterKind, 4> kKinds{{{EmitterKind::kMutation, "mutation"},
+                                            {EmitterKind::kIsoLine, "iso-line"},
+                                            {EmitterKind::kCmaMe, "cma-me"},
+                                            {EmitterKind::kCmaMae, "cma-mae"}}};
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\n");
@@ -107,16 +104,9 @@ EmitterOptions parse_object(const json& o, const std::string& what) {
 
 }  // namespace
 
-std::string to_string(EmitterKind kind) {
-  for (const KindName& k : kKinds)
-    if (k.kind == kind) return k.name;
-  return "?";
-}
-
+std::string to_string(EmitterKind kind) { return name_of(kKinds, kind); }
 EmitterKind parse_emitter_kind(const std::string& name, const std::string& what) {
-  for (const KindName& k : kKinds)
-    if (name == k.name) return k.kind;
-  throw InputError(what + ": emitter '" + name + "' is unknown (choose mutation, iso-line, cma-me or cma-mae)");
+  return parse_name(kKinds, name, "emitter", what);
 }
 
 bool uses_cma(EmitterKind kind) { return kind == EmitterKind::kCmaMe || kind == EmitterKind::kCmaMae; }

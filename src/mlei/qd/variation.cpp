@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mlei/core/enum_names.hpp"
 #include "mlei/core/error.hpp"
 
 namespace mlei::qd {
@@ -30,16 +31,17 @@ double polynomial_step(double y, double eta, Rng& rng) {
 
 }  // namespace
 
-std::string to_string(MutationKind kind) { return kind == MutationKind::kGrid ? "grid" : "polynomial"; }
+constexpr NameTable<MutationKind, 2> kMutations{
+    {{MutationKind::kGrid, "grid"}, {MutationKind::kPolynomial, "polynomial"}}};
 
+std::string to_string(MutationKind kind) { return name_of(kMutations, kind); }
 MutationKind parse_mutation_kind(const std::string& name, const std::string& what) {
-  if (name == "grid") return MutationKind::kGrid;
-  if (name == "polynomial") return MutationKind::kPolynomial;
-  throw InputError(what + ": mutation operator '" + name + "' is unknown (choose grid or polynomial)");
+  return parse_name(kMutations, name, "mutation operator", what);
 }
 
 void VariationOptions::validate() const {
-  require(std::isfinite(rate) && rate >= 0 && rate <= 1, "mutation rate must be in [0, 1], got " + std::to_string(rate));
+  require(std::isfinite(rate) && rate >= 0 && rate <= 1,
+          "mutation rate must be in [0, 1], got " + std::to_string(rate));
   require(grid_steps >= 1, "mutation grid steps must be at least 1, got " + std::to_string(grid_steps));
   require(std::isfinite(eta) && eta > 0, "polynomial mutation eta must be positive, got " + std::to_string(eta));
 }
@@ -54,8 +56,9 @@ bool on_grid(double v, int steps) {
 
 void fill_random_genome(Vector& g, const VariationOptions& options, Rng& rng) {
   for (Eigen::Index i = 0; i < g.size(); ++i)
-    g[i] = options.kind == MutationKind::kGrid ? grid_value(random_grid_index(options.grid_steps, rng), options.grid_steps)
-                                              : rng.uniform();
+    g[i] = options.kind == MutationKind::kGrid
+               ? grid_value(random_grid_index(options.grid_steps, rng), options.grid_steps)
+               : rng.uniform();
 }
 
 Vector random_genome(int size, const VariationOptions& options, Rng& rng) {

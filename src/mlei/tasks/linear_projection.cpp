@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "mlei/core/enum_names.hpp"
 #include "mlei/core/error.hpp"
 
 namespace mlei::tasks {
@@ -20,19 +21,19 @@ double fold(double v) { return std::abs(v) <= kDomain ? v : kDomain / v; }
 
 }  // namespace
 
-std::string to_string(ProjectedFunction f) { return f == ProjectedFunction::kSphere ? "sphere" : "rastrigin"; }
+constexpr NameTable<ProjectedFunction, 2> kProjectedFunctions{
+    {{ProjectedFunction::kSphere, "sphere"}, {ProjectedFunction::kRastrigin, "rastrigin"}}};
 
+std::string to_string(ProjectedFunction f) { return name_of(kProjectedFunctions, f); }
 ProjectedFunction parse_projected_function(const std::string& name, const std::string& what) {
-  if (name == "sphere") return ProjectedFunction::kSphere;
-  if (name == "rastrigin") return ProjectedFunction::kRastrigin;
-  throw InputError(what + ": unknown function '" + name + "' (choose sphere or rastrigin)");
+  return parse_name(kProjectedFunctions, name, "function", what);
 }
 
 void LinearProjectionOptions::validate() const {
   require(dims >= 2 && dims <= 100000 && dims % 2 == 0,
           "linear projection: the solution dimension must be even and in [2, 100000], got " + std::to_string(dims));
-  require(bins >= 1 && bins <= 10000, "linear projection: bins per measure must be in [1, 10000], got " +
-                                          std::to_string(bins));
+  require(bins >= 1 && bins <= 10000,
+          "linear projection: bins per measure must be in [1, 10000], got " + std::to_string(bins));
 }
 
 LinearProjection::LinearProjection(LinearProjectionOptions options)

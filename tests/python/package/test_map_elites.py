@@ -112,7 +112,7 @@ def test_emitter_defaults_and_bad_specs():
     assert me.archive_learning_rate == 0.01  # CMA-MAE's published alpha
     assert [e["kind"] for e in me.emitters] == ["cma-mae"] and me.emitters[0]["count"] == 15
     assert mlei.MapElites(task.archive()).archive_learning_rate == 1.0
-    with pytest.raises(ValueError, match="emitter 'cma' is unknown"):
+    with pytest.raises(ValueError, match="unknown emitter 'cma'"):
         mlei.MapElites(task.archive(), emitters="cma")
     with pytest.raises(ValueError, match="unknown emitter key"):
         mlei.MapElites(task.archive(), emitters=[{"kind": "cma-me", "sigma": 0.1}])

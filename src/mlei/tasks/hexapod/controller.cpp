@@ -4,6 +4,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "mlei/core/enum_names.hpp"
 #include "mlei/core/error.hpp"
 
 namespace mlei::tasks::hexapod {
@@ -29,13 +30,12 @@ int wrap(long i) { return static_cast<int>(((i % kSignalSamples) + kSignalSample
 
 }  // namespace
 
-ControllerKind parse_controller(std::string_view name) {
-  if (name == "36") return ControllerKind::k36;
-  if (name == "54") return ControllerKind::k54;
-  throw InputError("unknown hexapod controller '" + std::string(name) + "' (expected 36 or 54)");
-}
+constexpr NameTable<ControllerKind, 2> kControllers{{{ControllerKind::k36, "36"}, {ControllerKind::k54, "54"}}};
 
-std::string to_string(ControllerKind kind) { return kind == ControllerKind::k36 ? "36" : "54"; }
+ControllerKind parse_controller(std::string_view name) {
+  return parse_name(kControllers, std::string(name), "hexapod controller");
+}
+std::string to_string(ControllerKind kind) { return name_of(kControllers, kind); }
 
 std::size_t parameter_count(ControllerKind kind) { return kind == ControllerKind::k36 ? 36 : 54; }
 

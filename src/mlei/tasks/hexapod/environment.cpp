@@ -1,33 +1,23 @@
 #include "mlei/tasks/hexapod/environment.hpp"
 
+#include "mlei/core/enum_names.hpp"
 #include "mlei/core/error.hpp"
 
 namespace mlei::tasks::hexapod {
 
-Environment parse_environment(std::string_view name) {
-  std::string n(name);
-  for (char& c : n) c = c == '-' ? '_' : c;
-  if (n == "flat") return Environment::kFlat;
-  if (n == "easy_stairs") return Environment::kEasyStairs;
-  if (n == "medium_stairs") return Environment::kMediumStairs;
-  if (n == "hard_stairs") return Environment::kHardStairs;
-  throw InputError("unknown hexapod environment '" + std::string(name) +
-                   "' (expected flat, easy_stairs, medium_stairs or hard_stairs)");
-}
+// The names with '_', and with '-' as aliases (medium-stairs).
+constexpr NameTable<Environment, 7> kEnvironments{{{Environment::kFlat, "flat"},
+                                                   {Environment::kEasyStairs, "easy_stairs"},
+                                                   {Environment::kMediumStairs, "medium_stairs"},
+                                                   {Environment::kHardStairs, "hard_stairs"},
+                                                   {Environment::kEasyStairs, "easy-stairs"},
+                                                   {Environment::kMediumStairs, "medium-stairs"},
+                                                   {Environment::kHardStairs, "hard-stairs"}}};
 
-std::string to_string(Environment env) {
-  switch (env) {
-    case Environment::kFlat:
-      return "flat";
-    case Environment::kEasyStairs:
-      return "easy_stairs";
-    case Environment::kMediumStairs:
-      return "medium_stairs";
-    case Environment::kHardStairs:
-      return "hard_stairs";
-  }
-  return "flat";
+Environment parse_environment(std::string_view name) {
+  return parse_name(kEnvironments, std::string(name), "hexapod environment");
 }
+std::string to_string(Environment env) { return name_of(kEnvironments, env); }
 
 std::vector<Environment> all_environments() {
   return {Environment::kFlat, Environment::kEasyStairs, Environment::kMediumStairs, Environment::kHardStairs};

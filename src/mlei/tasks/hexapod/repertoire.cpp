@@ -1,18 +1,17 @@
 #include "mlei/tasks/hexapod/repertoire.hpp"
 
+#include "mlei/core/enum_names.hpp"
 #include "mlei/core/error.hpp"
 
 namespace mlei::tasks::hexapod {
 
-DescriptorKind parse_descriptor(std::string_view name) {
-  if (name == "body-orientation") return DescriptorKind::kBodyOrientation;
-  if (name == "duty-cycle") return DescriptorKind::kDutyCycle;
-  throw InputError("unknown hexapod descriptor '" + std::string(name) + "' (choose body-orientation or duty-cycle)");
-}
+constexpr NameTable<DescriptorKind, 2> kDescriptors{
+    {{DescriptorKind::kBodyOrientation, "body-orientation"}, {DescriptorKind::kDutyCycle, "duty-cycle"}}};
 
-std::string to_string(DescriptorKind kind) {
-  return kind == DescriptorKind::kBodyOrientation ? "body-orientation" : "duty-cycle";
+DescriptorKind parse_descriptor(std::string_view name) {
+  return parse_name(kDescriptors, std::string(name), "hexapod descriptor");
 }
+std::string to_string(DescriptorKind kind) { return name_of(kDescriptors, kind); }
 
 CellLayout descriptor_grid(DescriptorKind kind) {
   return CellLayout::uniform(6, 5, kind == DescriptorKind::kBodyOrientation ? Binning::kFloor : Binning::kRound);
