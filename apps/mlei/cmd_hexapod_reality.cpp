@@ -218,6 +218,7 @@ void add_hexapod_reality_commands(CLI::App& hexapod) {
                              {"--likelihood-weight", "likelihood_weight"},
                              {"--prior-scale-std", "prior_scale_std"},
                              {"--prior-offset-std", "prior_offset_std"},
+                             {"--signal-std", "signal_std"},
                              {"--seed", "seed"},
                              {"--threads", "threads"},
                          });

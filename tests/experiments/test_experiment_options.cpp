@@ -217,6 +217,7 @@ TEST(RealityGapOptions, EveryFieldRoundTripsAndRealityListsExpand) {
                              {"likelihood_weight", 0.5},
                              {"prior_scale_std", 0.2},
                              {"prior_offset_std", 0.3},
+                             {"signal_std", 0.5},
                              {"threads", 1},
                              {"maps", {{"maps_per_situation", 4}, {"evaluations", 100}, {"seed", 2}}}});
   EXPECT_EQ(o.realities, (std::vector<std::string>{"default", "random:2", "random:3", "random:4"}));

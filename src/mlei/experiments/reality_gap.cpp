@@ -77,6 +77,7 @@ json session_bo(const RealityGapOptions& o, const RealityVariant& v, int replica
   if (v.all_maps) {
     bo.likelihood_weight = o.likelihood_weight;
     bo.prior_scaling = o.prior_scaling;
+    bo.fit.initial_signal_std = o.signal_std;
   }
   bo.gap = v.learned_gap ? o.gap : bo::GapPrior::exact();
   return bo::options_to_json(bo);

@@ -121,6 +121,10 @@ struct RealityGapOptions {
   /// --likelihood-weight, --prior-scale-std, --prior-offset-std).
   double likelihood_weight = 1.0;
   gp::PriorScaling prior_scaling;
+  /// The MLEI variants' GP signal standard deviation sigma_f (fixed, not fitted), in the models'
+  /// unit: how much of a miss the smooth residual may explain before the gap must (1: `mlei
+  /// hexapod adapt`'s).
+  double signal_std = adaptation_bo_options().fit.initial_signal_std;
   /// How the MLEI variants make a situation's log-likelihood from its maps' (bo::Options::group_pooling).
   acquisition::GroupPooling group_pooling = adaptation_bo_options().group_pooling;
   /// How each reality's gap is measured, on the gaits of the first intact map (its seed is `seed`).

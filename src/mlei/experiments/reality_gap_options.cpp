@@ -94,6 +94,11 @@ const OptionTable<RealityGapOptions>& reality_gap_option_table() {
                   "the MLEI variants: integrate each map's offset b ~ N(0, s^2) out of its GP, in the models' "
                   "unit (0: off)",
                   [](Options & o) -> auto& { return o.prior_scaling.offset_std; }),
+              plain<double>(
+                  "signal_std",
+                  "the MLEI variants' GP signal sd sigma_f (fixed), in the models' unit: how much of a miss the "
+                  "smooth residual may explain before the gap must (1: as mlei hexapod adapt)",
+                  [](Options & o) -> auto& { return o.signal_std; }),
               plain<int>(
                   "threads", "sessions run at once (0 = all cores); the results do not depend on it",
                   [](Options & o) -> auto& { return o.threads; }),
@@ -109,6 +114,7 @@ const OptionTable<RealityGapOptions>& reality_gap_option_table() {
            {"likelihood_weight", OptionRange::at_least(0)},
            {"prior_scale_std", OptionRange::at_least(0)},
            {"prior_offset_std", OptionRange::at_least(0)},
+           {"signal_std", OptionRange::above(0)},
            {"threads", OptionRange::at_least(0)}}));
   return table;
 }
