@@ -89,7 +89,6 @@ void add_arm_command(CLI::App& app) {
            "The gap prior of every variant (bo::GapPrior, docs/trust.md): the values, in the models' unit, "
            "of each prior's gap to the arm that runs, integrated out (0: every prior exact; comma-separated)"},
           {"--gap-weights", "bo.gap_weights"},
-          {"--gap-shrinkage", "bo.gap_shrinkage"},
           {"--fit-sigma-f", "bo.fit_signal_variance"},
           {"--warm-start", "bo.warm_start"},
           {"--fit-restart", "bo.restart_from_initial"},
