@@ -20,12 +20,17 @@ namespace {
 enum Stream : std::uint64_t { kInitial = 1, kSelection = 2, kSearch = 3 };
 
 // The population standard deviation of the values `known` marks in columns [first, first + count).
-double known_spread(const Matrix& values, const search::CandidateMask& known, Eigen::Index first, Eigen::Index count) {
+// The mean and the standard deviation of the values priors first..first+count-1 know.
+struct KnownMoments {
+  double mean, spread;
+};
+KnownMoments known_moments(const Matrix& values, const search::CandidateMask& known, Eigen::Index first,
+                           Eigen::Index count) {
   double n = 0, sum = 0, sum2 = 0;
   for (Eigen::Index p = first; p < first + count; ++p)
     for (Eigen::Index i = 0; i < values.rows(); ++i)
       if (known(i, p)) n += 1, sum += values(i, p), sum2 += values(i, p) * values(i, p);
-  return std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n)));
+  return {sum / n, std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n)))};
 }
 }  // namespace
 
@@ -125,13 +130,13 @@ Optimizer::Optimizer(Box space, Matrix candidates, std::vector<prior::PriorPtr> 
   if (options_.reward_unit == RewardUnit::kPriorSpread) {
     // One unit for all priors: a unit per prior would shift their log-likelihoods by different
     // amounts (n log unit) and so change MLEI's choice.
-    const double spread = known_spread(values, known, 0, P);
+    const double spread = known_moments(values, known, 0, P).spread;
     if (spread > 0 && std::isfinite(spread)) unit_ = spread;
     values /= unit_;
   }
   if (options_.signal_scale == SignalScale::kPriorSpread) {
     for (Eigen::Index p = 0; p < P; ++p) {
-      const double spread = known_spread(values, known, p, 1);
+      const double spread = known_moments(values, known, p, 1).spread;
       if (spread > 0) set_signal_std(static_cast<std::size_t>(p), options_.fit.initial_signal_std * spread);
     }
   }
@@ -165,13 +170,10 @@ void Optimizer::make_models() {
 
 void Optimizer::shrink_priors_to_mean(const Matrix& values, const search::CandidateMask& known) {
   for (Eigen::Index p = 0; p < values.cols(); ++p) {
-    const double spread = known_spread(values, known, p, 1);
-    if (!(spread > 0)) continue;  // a constant prior ranks nothing: shrunk it would be the same
-    double sum = 0, n = 0;
-    for (Eigen::Index i = 0; i < values.rows(); ++i)
-      if (known(i, p)) sum += values(i, p), n += 1;
+    const KnownMoments m = known_moments(values, known, p, 1);
+    if (!(m.spread > 0)) continue;  // a constant prior ranks nothing: shrunk it would be the same
     for (std::size_t k = 0; k < static_cast<std::size_t>(components_); ++k)
-      gps_[gp_index(static_cast<std::size_t>(p), k)].shrink_to_mean(sum / n, spread * spread);
+      gps_[gp_index(static_cast<std::size_t>(p), k)].shrink_to_mean(m.mean, m.spread * m.spread);
   }
 }
 

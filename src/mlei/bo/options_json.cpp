@@ -22,8 +22,9 @@ Field named(const char* key, const char* help, Member member, Parse parse) {
   return named_option<Options>(key, help, member, parse);
 }
 
-const std::vector<Field>& options_fields() {
-  static const std::vector<Field> table = {
+// Every BO option but the rules' (fields() adds them), without the ranges (ranged_fields()).
+std::vector<Field> options_fields() {
+  return {
       plain<int>("initial_samples",
                  "random trials before BO starts (0, finite candidates only: start from the prior's best)",
                  [](Options& o) -> int& { return o.initial_samples; }),
@@ -162,7 +163,6 @@ const std::vector<Field>& options_fields() {
       plain<std::uint64_t>("seed", "seed of every random choice: the same seed gives the same trials",
                            [](Options& o) -> std::uint64_t& { return o.seed; }),
   };
-  return table;
 }
 
 // The numbers' ranges, in one place: the JSON reader and Options::validate (check_ranges) refuse a

@@ -70,14 +70,8 @@ struct OptionField {
   std::optional<OptionRange> range{};
 };
 
-/// `field` with its range: from_json and OptionTable::check_ranges refuse a value outside it.
-template <class T>
-OptionField<T> in_range(OptionField<T> field, OptionRange range) {
-  field.range = range;
-  return field;
-}
-
-/// `fields` with the ranges of `ranges` (by key), the one place a table states them. A key that is
+/// `fields` with the ranges of `ranges` (by key), the one place a table states them: from_json and
+/// OptionTable::check_ranges refuse a value outside its range. A key that is
 /// not a field's is a programming error (std::logic_error).
 template <class T>
 std::vector<OptionField<T>> with_ranges(std::vector<OptionField<T>> fields,
@@ -154,16 +148,14 @@ class OptionTable {
       }
       try {
         field->set(base, it.value());
-        if (field->range) require_in_range(what_, field->key, *field->range, field->get(base));
       } catch (const nlohmann::json::exception&) {
         const nlohmann::json example = field->get(T{});
         throw InputError(what_ + ": '" + it.key() + "' has the wrong type (" + it.value().dump() + "; it is " +
                          example.type_name() + ", e.g. " + example.dump() + ")");
       } catch (const InputError& e) {
-        const std::string message = e.what();
-        if (message.rfind(what_ + ": '", 0) == 0) throw;  // a range's message names the key already
-        throw InputError(what_ + ": '" + it.key() + "': " + message);
+        throw InputError(what_ + ": '" + it.key() + "': " + e.what());
       }
+      if (field->range) require_in_range(what_, field->key, *field->range, field->get(base));
     }
     return base;
   }

@@ -45,7 +45,7 @@ nlohmann::json build_record(const Situation& situation, const PriorMapOptions& o
       {"turned_over_reward", tasks::hexapod::kTurnedOverReward}};
   // Only maps of other emitters say so: the paper's maps, cached before emitters existed, stay valid.
   if (!(me.emitters == qd::MapElitesOptions{}.emitters)) {
-    record["emitters"] = nlohmann::json::parse(qd::emitters_json(me.emitters));
+    record["emitters"] = qd::emitters_value(me.emitters);
     record["archive_learning_rate"] = me.archive_learning_rate;
     if (me.archive_learning_rate < 1) record["threshold_min"] = me.threshold_min;
   }
@@ -103,9 +103,9 @@ void PriorMapOptions::validate() const {
   map_elites.validate();
 }
 
-void set_prior_map_emitters(PriorMapOptions& options, const std::string& spec, const std::string& what) {
+void set_prior_map_emitters(PriorMapOptions& options, const nlohmann::json& spec, const std::string& what) {
   qd::MapElitesOptions& o = options.map_elites;
-  o.emitters = qd::parse_emitters(spec, what);
+  o.emitters = qd::emitters_from_value(spec, what);
   o.archive_learning_rate = qd::default_archive_learning_rate(o.emitters);
   o.threshold_min = tasks::hexapod::kRewardLowerBound;
 }
@@ -127,10 +127,8 @@ const OptionTable<PriorMapOptions>& prior_map_option_table() {
             "emitters of the maps' MAP-Elites, sharing its batches of 200 (as mlei map-elites --emitters; the paper: "
             "mutation)",
             OptionKind::kText,
-            [](const O& o) { return nlohmann::json::parse(qd::emitters_json(o.map_elites.emitters)); },
-            [](O& o, const nlohmann::json& v) {
-              set_prior_map_emitters(o, v.is_string() ? v.get<std::string>() : v.dump(), "prior maps' emitters");
-            },
+            [](const O& o) { return qd::emitters_value(o.map_elites.emitters); },
+            [](O& o, const nlohmann::json& v) { set_prior_map_emitters(o, v, "prior maps' emitters"); },
             {}}},
           {{"maps_per_situation", OptionRange::at_least(1)}, {"evaluations", OptionRange::at_least(1)}}));
   return table;

@@ -52,10 +52,10 @@ struct PriorMapOptions {
   void validate() const;
 };
 
-/// `options`' MAP-Elites run with the emitters of `spec` (qd::parse_emitters: "mutation",
-/// "cma-mae:5", a JSON array), with their archive learning rate and the hexapod's reward floor as
-/// the threshold of a CMA-MAE archive. InputError names `what`.
-void set_prior_map_emitters(PriorMapOptions& options, const std::string& spec, const std::string& what);
+/// `options`' MAP-Elites run with the emitters of `spec` (qd::emitters_from_value: the text
+/// "mutation", "cma-mae:5", or a JSON array), with their archive learning rate and the hexapod's
+/// reward floor as the threshold of a CMA-MAE archive. InputError names `what`.
+void set_prior_map_emitters(PriorMapOptions& options, const nlohmann::json& spec, const std::string& what);
 
 /// PriorMapOptions as data (setup.json's "maps"): maps_per_situation, evaluations, seed, emitters.
 const OptionTable<PriorMapOptions>& prior_map_option_table();

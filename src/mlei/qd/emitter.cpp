@@ -189,7 +189,7 @@ std::vector<EmitterOptions> parse_emitters(const std::string& text, const std::s
   return out;
 }
 
-std::string emitters_json(const std::vector<EmitterOptions>& emitters) {
+json emitters_value(const std::vector<EmitterOptions>& emitters) {
   json out = json::array();
   for (const EmitterOptions& e : emitters)
     out.push_back({{"kind", to_string(e.kind)},
@@ -200,7 +200,13 @@ std::string emitters_json(const std::vector<EmitterOptions>& emitters) {
                    {"sigma0", e.sigma0},
                    {"x0", e.x0},
                    {"es", e.separable ? "sep-cma-es" : "cma-es"}});
-  return out.dump();
+  return out;
+}
+
+std::string emitters_json(const std::vector<EmitterOptions>& emitters) { return emitters_value(emitters).dump(); }
+
+std::vector<EmitterOptions> emitters_from_value(const json& value, const std::string& what) {
+  return parse_emitters(value.is_string() ? value.get<std::string>() : value.dump(), what);
 }
 
 }  // namespace mlei::qd

@@ -7,6 +7,7 @@
 // Genomes live in [0, 1]^n; every emitter keeps them there.
 #include <cstddef>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -111,7 +112,11 @@ std::vector<EmitterSlot> emitter_slots(const std::vector<EmitterOptions>& emitte
 /// "mutation,iso-line:2"), or a JSON array of objects with the keys of EmitterOptions ("kind",
 /// "count", "batch", "sigma_iso", "sigma_line", "sigma0", "x0", "es"). InputError names `what`.
 std::vector<EmitterOptions> parse_emitters(const std::string& text, const std::string& what = "--emitters");
-/// The JSON form of a list of emitters (what parse_emitters reads back).
+/// The JSON form of a list of emitters (what parse_emitters reads back), as text and as a value.
 std::string emitters_json(const std::vector<EmitterOptions>& emitters);
+nlohmann::json emitters_value(const std::vector<EmitterOptions>& emitters);
+/// An option's JSON value for the emitters: the text parse_emitters reads, or an array as
+/// emitters_value writes. InputError names `what`.
+std::vector<EmitterOptions> emitters_from_value(const nlohmann::json& value, const std::string& what);
 
 }  // namespace mlei::qd

@@ -24,10 +24,8 @@ OptionField<O> emitters_option() {
           "kind, count, batch, sigma_iso (0.01), sigma_line (0.2), sigma0 (0.1), x0 (0.5), in genome units "
           "(genomes are in [0, 1]), and es (cma-es, or sep-cma-es for a diagonal covariance). docs/map-elites.md",
           OptionKind::kText,
-          [](const O& o) { return nlohmann::json::parse(emitters_json(o.emitters)); },
-          [](O& o, const nlohmann::json& v) {
-            o.emitters = parse_emitters(v.is_string() ? v.get<std::string>() : v.dump(), "emitters");
-          },
+          [](const O& o) { return emitters_value(o.emitters); },
+          [](O& o, const nlohmann::json& v) { o.emitters = emitters_from_value(v, "emitters"); },
           {}};
 }
 }  // namespace
